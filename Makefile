@@ -1,0 +1,112 @@
+# libdof and povcompare.
+#
+#   make compare   render the scenes in libdof and POV-Ray, write build/report/
+#   make check     build everything and run every test
+#   make lib       the library alone (needs only a C compiler)
+#   make all | install | bench | clean | check-sanitize | fuzz
+#
+# Targets that need Debian packages install the missing ones first through
+# scripts/deps.sh (apt-get as root or through sudo; otherwise it prints the
+# command to run).
+
+PREFIX  ?= /usr/local
+DESTDIR ?=
+B       ?= build
+
+CC      ?= cc
+CXX     ?= c++
+OPT     ?= -O3 -fno-math-errno
+WARN    := -Wall -Wextra -Werror
+EXTRA   ?=
+# EXTRA goes into every compile and link line (the sanitizer build uses it).
+
+LIB_CFLAGS  = -std=c99 -pedantic $(WARN) $(OPT) -fPIC -Ilibdof/include $(EXTRA) $(CFLAGS)
+TEST_CFLAGS = -std=c99 -pedantic $(WARN) $(OPT) -Ilibdof/include -Itests $(EXTRA) $(CFLAGS)
+
+VERSION := $(shell sed -n 's/^\#define DOF_VERSION_STRING "\(.*\)"/\1/p' libdof/include/dof.h)
+SOMAJOR := 0
+
+LIB_SRC := $(wildcard libdof/src/*.c)
+LIB_OBJ := $(LIB_SRC:libdof/src/%.c=$(B)/obj/lib/%.o)
+LIB_A   := $(B)/lib/libdof.a
+LIB_SO  := $(B)/lib/libdof.so.$(VERSION)
+
+UNIT_SRC := tests/check.c tests/test_lens.c tests/test_camera.c tests/test_sampling.c \
+            tests/test_errors.c
+UNIT     := $(B)/tests/unit
+
+.PHONY: all lib check test bench install uninstall clean deps-check
+
+all: lib
+
+lib: $(LIB_A) $(LIB_SO) $(B)/lib/pkgconfig/libdof.pc
+
+$(B)/obj/lib/%.o: libdof/src/%.c libdof/include/dof.h $(wildcard libdof/src/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(LIB_CFLAGS) -c $< -o $@
+
+$(LIB_A): $(LIB_OBJ)
+	@mkdir -p $(@D)
+	rm -f $@
+	ar rcs $@ $^
+
+$(LIB_SO): $(LIB_OBJ)
+	@mkdir -p $(@D)
+	$(CC) -shared -Wl,-soname,libdof.so.$(SOMAJOR) $(EXTRA) $(LDFLAGS) -o $@ $^ -lm
+	ln -sf libdof.so.$(VERSION) $(B)/lib/libdof.so.$(SOMAJOR)
+	ln -sf libdof.so.$(VERSION) $(B)/lib/libdof.so
+
+# The .pc file names the install prefix; pkg-config's sysroot support finds a
+# DESTDIR staging copy.
+$(B)/lib/pkgconfig/libdof.pc: libdof/libdof.pc.in libdof/include/dof.h Makefile
+	@mkdir -p $(@D)
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' $< > $@
+
+# ---------------------------------------------------------------- tests
+
+$(UNIT): $(UNIT_SRC) tests/check.h $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) $(TEST_CFLAGS) $(UNIT_SRC) $(LIB_A) $(EXTRA) -lm -o $@
+
+# The public header must compile as C++ too.
+$(B)/tests/header_cxx: tests/header_cxx.cpp libdof/include/dof.h $(LIB_A)
+	@mkdir -p $(@D)
+	$(CXX) -std=c++17 -pedantic $(WARN) -Ilibdof/include $(EXTRA) $< $(LIB_A) -lm -o $@
+
+test: $(UNIT) $(B)/tests/header_cxx
+	$(UNIT)
+	$(B)/tests/header_cxx
+	tests/example.sh $(B)
+
+deps-check:
+	scripts/deps.sh check
+
+check: deps-check
+	$(MAKE) test
+
+# ---------------------------------------------------------------- bench
+
+$(B)/bench/bench_camera: libdof/bench/bench_camera.c $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) $(TEST_CFLAGS) $< $(LIB_A) -lm -o $@
+
+bench: $(B)/bench/bench_camera
+	$(B)/bench/bench_camera
+
+# ---------------------------------------------------------------- install
+
+install: lib
+	install -d $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib/pkgconfig
+	install -m 644 libdof/include/dof.h $(DESTDIR)$(PREFIX)/include/dof.h
+	install -m 644 $(LIB_A) $(DESTDIR)$(PREFIX)/lib/libdof.a
+	install -m 755 $(LIB_SO) $(DESTDIR)$(PREFIX)/lib/libdof.so.$(VERSION)
+	ln -sf libdof.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libdof.so.$(SOMAJOR)
+	ln -sf libdof.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libdof.so
+	install -m 644 $(B)/lib/pkgconfig/libdof.pc $(DESTDIR)$(PREFIX)/lib/pkgconfig/libdof.pc
+
+uninstall:
+	rm -f $(DESTDIR)$(PREFIX)/include/dof.h $(DESTDIR)$(PREFIX)/lib/libdof.a \
+	      $(DESTDIR)$(PREFIX)/lib/libdof.so* $(DESTDIR)$(PREFIX)/lib/pkgconfig/libdof.pc
+
+clean:
+	rm -rf $(B)

@@ -1,0 +1,300 @@
+/* The camera: focal-plane targeting, as in the seed's write-up.  For each
+ * image position a "fake" pinhole ray from the eye meets the plane of focus;
+ * the real ray leaves a point on the lens and is aimed at that intersection,
+ * so everything on the plane of focus lands where the pinhole put it. */
+#include "dof.h"
+#include "internal.h"
+
+#include <math.h>
+
+#define PI 3.14159265358979323846
+
+static dof_vec3 v3(double x, double y, double z)
+{
+    dof_vec3 r;
+    r.x = x;
+    r.y = y;
+    r.z = z;
+    return r;
+}
+static dof_vec3 sub(dof_vec3 a, dof_vec3 b) { return v3(a.x - b.x, a.y - b.y, a.z - b.z); }
+static dof_vec3 scale(dof_vec3 a, double s) { return v3(a.x * s, a.y * s, a.z * s); }
+static double dot(dof_vec3 a, dof_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static dof_vec3 cross(dof_vec3 a, dof_vec3 b)
+{
+    return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+static int finite3(dof_vec3 a) { return isfinite(a.x) && isfinite(a.y) && isfinite(a.z); }
+
+/* Unit vector along a, robust to tiny and huge components: scale by the
+ * largest component first so that the squares neither underflow nor
+ * overflow.  Returns 0 for a zero or non-finite vector. */
+static int unit(dof_vec3 a, dof_vec3 *out)
+{
+    double m = fabs(a.x), len;
+    m = fabs(a.y) > m ? fabs(a.y) : m;
+    m = fabs(a.z) > m ? fabs(a.z) : m;
+    if (!(m > 0) || !isfinite(m))
+        return 0;
+    a = scale(a, 1.0 / m);
+    len = sqrt(dot(a, a));
+    *out = scale(a, 1.0 / len);
+    return 1;
+}
+
+dof_status dof_camera_init(dof_camera *cam, const dof_camera_desc *desc)
+{
+    dof_camera c;
+    dof_vec3 fwd, up, right, upv;
+    dof_status st;
+    int i;
+    if (!cam || !desc)
+        return DOF_ERR_NULL;
+    st = dof_lens_resolve(&desc->lens, &c.lens);
+    if (st != DOF_OK)
+        return st;
+    if ((unsigned)desc->handedness > (unsigned)DOF_RIGHT_HANDED)
+        return DOF_ERR_HANDEDNESS;
+    st = dof__image_tangents(&c.lens, desc->width, desc->height,
+                             &c.tan_half_w, &c.tan_half_h);
+    if (st != DOF_OK)
+        return st;
+    if (!finite3(desc->eye) || !finite3(desc->look_at) || !finite3(desc->up))
+        return DOF_ERR_VECTOR;
+    fwd = sub(desc->look_at, desc->eye);
+    if (!finite3(fwd))
+        return DOF_ERR_VECTOR;   /* the difference overflowed */
+    if (!unit(fwd, &fwd))
+        return DOF_ERR_EYE_AT_LOOK_AT;
+    up = desc->up;
+    if (up.x == 0 && up.y == 0 && up.z == 0)
+        up = v3(0, 1, 0);
+    if (!unit(up, &up))
+        return DOF_ERR_UP_PARALLEL;
+    right = desc->handedness == DOF_LEFT_HANDED ? cross(up, fwd) : cross(fwd, up);
+    /* |right| = sin(angle between up and forward); below 1e-9 the roll is
+     * decided by rounding, not by the caller. */
+    if (!(sqrt(dot(right, right)) > 1e-9))
+        return DOF_ERR_UP_PARALLEL;
+    unit(right, &right);
+    upv = desc->handedness == DOF_LEFT_HANDED ? cross(fwd, right) : cross(right, fwd);
+    unit(upv, &upv);
+
+    c.width = desc->width;
+    c.height = desc->height;
+    c.eye = desc->eye;
+    c.forward = fwd;
+    c.right = right;
+    c.up = upv;
+    /* d(px, py) = forward + (2 px / W - 1) tw right + (1 - 2 py / H) th up */
+    c.d00 = v3(fwd.x - c.tan_half_w * right.x + c.tan_half_h * upv.x,
+               fwd.y - c.tan_half_w * right.y + c.tan_half_h * upv.y,
+               fwd.z - c.tan_half_w * right.z + c.tan_half_h * upv.z);
+    c.dpx = scale(right, 2.0 * c.tan_half_w / c.width);
+    c.dpy = scale(upv, -2.0 * c.tan_half_h / c.height);
+    c.focus = c.lens.focus_distance;
+    c.inv_focus = isinf(c.focus) ? 0.0 : 1.0 / c.focus;
+    c.dir_scale = c.focus >= 1.0 ? 1.0 : c.focus;
+    c.offset_scale = c.focus >= 1.0 ? c.inv_focus : 1.0;
+    c.lens_radius = isinf(c.lens.f_number)
+                        ? 0.0 : 0.5 * (c.lens.focal_length / c.lens.f_number);
+    if (!(c.lens_radius < 1e150))
+        return DOF_ERR_F_NUMBER;
+    c.px_per_film_m = dof__px_per_film_m(&c.lens, c.width, c.height);
+    c.rot_c = cos(c.lens.rotation);
+    c.rot_s = sin(c.lens.rotation);
+    c.poly_n = c.lens.aperture == DOF_APERTURE_POLYGON ? c.lens.blades : 0;
+    for (i = 0; i <= DOF_MAX_BLADES; i++)
+        c.poly_x[i] = c.poly_y[i] = 0;
+    for (i = 0; i < c.poly_n; i++) {
+        double a = c.lens.rotation + 2.0 * PI * i / c.poly_n;
+        c.poly_x[i] = cos(a);
+        c.poly_y[i] = sin(a);
+    }
+    if (c.poly_n) {
+        c.poly_x[c.poly_n] = c.poly_x[0];
+        c.poly_y[c.poly_n] = c.poly_y[0];
+    }
+    *cam = c;
+    return DOF_OK;
+}
+
+static inline void lens_point(const dof_camera *cam, double u, double v,
+                              double lens_xy[2])
+{
+    double p[2];
+    switch (cam->lens.aperture) {
+    case DOF_APERTURE_SQUARE:
+        /* half-side = radius: the side is f/N */
+        p[0] = 2.0 * dof__clamp01(u) - 1.0;
+        p[1] = 2.0 * dof__clamp01(v) - 1.0;
+        if (cam->lens.rotation != 0) {
+            double x = p[0];
+            p[0] = cam->rot_c * x - cam->rot_s * p[1];
+            p[1] = cam->rot_s * x + cam->rot_c * p[1];
+        }
+        break;
+    case DOF_APERTURE_POLYGON:
+        dof__warp_polygon_table(u, v, cam->poly_n, cam->poly_x, cam->poly_y, p);
+        break;
+    default:
+        /* A disk is round: its rotation changes nothing visible. */
+        dof__warp_disk(u, v, p);
+        break;
+    }
+    lens_xy[0] = cam->lens_radius * p[0];
+    lens_xy[1] = cam->lens_radius * p[1];
+}
+
+void dof_camera_lens_point(const dof_camera *cam, double u, double v,
+                           double lens_xy[2])
+{
+    lens_point(cam, u, v, lens_xy);
+}
+
+/* Unit direction along a, whose magnitude is within 1e-140 .. 1e150 for any
+ * camera dof_camera_init accepts; the slow path covers the rest. */
+#define NORM_MIN 1e-280
+#define NORM_MAX 1e280
+
+static inline dof_vec3 normalize_dir(dof_vec3 a)
+{
+    double l2 = dot(a, a);
+    if (l2 > NORM_MIN && l2 < NORM_MAX)
+        return scale(a, 1.0 / sqrt(l2));
+    if (!unit(a, &a))
+        return v3(0, 0, 1);   /* unreachable for finite inputs */
+    return a;
+}
+
+static inline dof_ray camera_ray(const dof_camera *cam, double px, double py,
+                                 double u, double v)
+{
+    dof_ray r;
+    double l[2];
+    dof_vec3 d, o;
+    d = v3(cam->d00.x + px * cam->dpx.x + py * cam->dpy.x,
+           cam->d00.y + px * cam->dpx.y + py * cam->dpy.y,
+           cam->d00.z + px * cam->dpx.z + py * cam->dpy.z);
+    if (cam->lens_radius == 0) {
+        r.origin = cam->eye;
+        r.dir = normalize_dir(d);
+        return r;
+    }
+    lens_point(cam, u, v, l);
+    o = v3(l[0] * cam->right.x + l[1] * cam->up.x,
+           l[0] * cam->right.y + l[1] * cam->up.y,
+           l[0] * cam->right.z + l[1] * cam->up.z);
+    r.origin = v3(cam->eye.x + o.x, cam->eye.y + o.y, cam->eye.z + o.z);
+    /* The focal-plane point is eye + F d (d has unit forward component), so
+     * the ray direction is F d - o, computed as d s_d - o s_o with
+     * (s_d, s_o) = (1, 1/F) when F >= 1 (exactly d at infinity: lens rays
+     * parallel to the pinhole ray) and (F, 1) otherwise, so that neither
+     * product can overflow. */
+    d = v3(d.x * cam->dir_scale - o.x * cam->offset_scale,
+           d.y * cam->dir_scale - o.y * cam->offset_scale,
+           d.z * cam->dir_scale - o.z * cam->offset_scale);
+    r.dir = normalize_dir(d);
+    return r;
+}
+
+dof_ray dof_camera_ray(const dof_camera *cam, double px, double py,
+                       double u, double v)
+{
+    return camera_ray(cam, px, py, u, v);
+}
+
+/* The same arithmetic as camera_ray, staged over blocks of rays so that each
+ * stage is a short loop without calls or branches: the compiler can
+ * vectorize it and the processor overlap the rays' long dependency chains
+ * (division, polynomial, square root).  Every operation is the one
+ * camera_ray performs, in the same order, so the results are bit-identical. */
+#define BLOCK 16
+
+void dof_camera_rays(const dof_camera *cam, size_t n, const double *samples,
+                     dof_ray *rays)
+{
+    double lx[BLOCK], ly[BLOCK], dx[BLOCK], dy[BLOCK], dz[BLOCK], l2[BLOCK];
+    const double rad = cam->lens_radius, sd = cam->dir_scale, so = cam->offset_scale;
+    size_t i0, j, m;
+    if (rad == 0 || cam->lens.aperture == DOF_APERTURE_POLYGON ||
+        (cam->lens.aperture == DOF_APERTURE_SQUARE && cam->lens.rotation != 0)) {
+        for (j = 0; j < n; j++)
+            rays[j] = camera_ray(cam, samples[4 * j], samples[4 * j + 1],
+                                 samples[4 * j + 2], samples[4 * j + 3]);
+        return;
+    }
+    for (i0 = 0; i0 < n; i0 += m) {
+        const double *s = samples + 4 * i0;
+        dof_ray *out = rays + i0;
+        int slow = 0;
+        m = n - i0 < BLOCK ? n - i0 : BLOCK;
+        if (cam->lens.aperture == DOF_APERTURE_DISK) {
+            for (j = 0; j < m; j++) {
+                double p[2];
+                dof__warp_disk(s[4 * j + 2], s[4 * j + 3], p);
+                lx[j] = rad * p[0];
+                ly[j] = rad * p[1];
+            }
+        } else {
+            for (j = 0; j < m; j++) {
+                lx[j] = rad * (2.0 * dof__clamp01(s[4 * j + 2]) - 1.0);
+                ly[j] = rad * (2.0 * dof__clamp01(s[4 * j + 3]) - 1.0);
+            }
+        }
+        for (j = 0; j < m; j++) {
+            double px = s[4 * j], py = s[4 * j + 1];
+            double ox = lx[j] * cam->right.x + ly[j] * cam->up.x;
+            double oy = lx[j] * cam->right.y + ly[j] * cam->up.y;
+            double oz = lx[j] * cam->right.z + ly[j] * cam->up.z;
+            double ex = cam->d00.x + px * cam->dpx.x + py * cam->dpy.x;
+            double ey = cam->d00.y + px * cam->dpx.y + py * cam->dpy.y;
+            double ez = cam->d00.z + px * cam->dpx.z + py * cam->dpy.z;
+            out[j].origin.x = cam->eye.x + ox;
+            out[j].origin.y = cam->eye.y + oy;
+            out[j].origin.z = cam->eye.z + oz;
+            dx[j] = ex * sd - ox * so;
+            dy[j] = ey * sd - oy * so;
+            dz[j] = ez * sd - oz * so;
+            l2[j] = dx[j] * dx[j] + dy[j] * dy[j] + dz[j] * dz[j];
+            slow |= !(l2[j] > NORM_MIN && l2[j] < NORM_MAX);
+        }
+        if (slow) {
+            for (j = 0; j < m; j++)
+                out[j].dir = normalize_dir(v3(dx[j], dy[j], dz[j]));
+            continue;
+        }
+        for (j = 0; j < m; j++) {
+            double k = 1.0 / sqrt(l2[j]);
+            out[j].dir.x = dx[j] * k;
+            out[j].dir.y = dy[j] * k;
+            out[j].dir.z = dz[j] * k;
+        }
+    }
+}
+
+dof_ray dof_camera_pinhole_ray(const dof_camera *cam, double px, double py)
+{
+    dof_ray r;
+    r.origin = cam->eye;
+    r.dir = normalize_dir(v3(cam->d00.x + px * cam->dpx.x + py * cam->dpy.x,
+                             cam->d00.y + px * cam->dpx.y + py * cam->dpy.y,
+                             cam->d00.z + px * cam->dpx.z + py * cam->dpy.z));
+    return r;
+}
+
+int dof_camera_project(const dof_camera *cam, dof_vec3 p, double *px,
+                       double *py, double *depth)
+{
+    dof_vec3 q = sub(p, cam->eye);
+    double x = dot(q, cam->right), y = dot(q, cam->up), z = dot(q, cam->forward);
+    if (!(z > 0) || !finite3(q))
+        return 0;
+    if (px)
+        *px = (x / z + cam->tan_half_w) / (2.0 * cam->tan_half_w) * cam->width;
+    if (py)
+        *py = (cam->tan_half_h - y / z) / (2.0 * cam->tan_half_h) * cam->height;
+    if (depth)
+        *depth = z;
+    return 1;
+}

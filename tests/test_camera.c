@@ -1,0 +1,306 @@
+/* Camera: focal-plane targeting, conventions, projection and extremes. */
+#include "check.h"
+#include "dof.h"
+
+#include <math.h>
+#include <string.h>
+
+static double dot3(dof_vec3 a, dof_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static dof_vec3 sub3(dof_vec3 a, dof_vec3 b)
+{
+    dof_vec3 r = {a.x - b.x, a.y - b.y, a.z - b.z};
+    return r;
+}
+static dof_vec3 axpy(dof_vec3 o, double t, dof_vec3 d)
+{
+    dof_vec3 r = {o.x + t * d.x, o.y + t * d.y, o.z + t * d.z};
+    return r;
+}
+static double len3(dof_vec3 a) { return sqrt(dot3(a, a)); }
+
+static dof_camera make_cam(dof_lens lens, int w, int h, dof_vec3 eye,
+                           dof_vec3 at)
+{
+    dof_camera cam;
+    dof_camera_desc d = {0};
+    d.lens = lens;
+    d.width = w;
+    d.height = h;
+    d.eye = eye;
+    d.look_at = at;
+    CHECK_INT(dof_camera_init(&cam, &d), DOF_OK);
+    return cam;
+}
+
+static dof_lens lens_of(double f, double n, double focus, dof_aperture_shape s)
+{
+    dof_lens l = {0};
+    l.focal_length = f;
+    l.f_number = n;
+    l.focus_distance = focus;
+    l.aperture = s;
+    l.blades = s == DOF_APERTURE_POLYGON ? 7 : 0;
+    l.rotation = s == DOF_APERTURE_POLYGON ? 0.3 : 0;
+    return l;
+}
+
+/* A tiny deterministic generator for test inputs (not the library's). */
+static double rnd(unsigned long long *s)
+{
+    *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double)(*s >> 11) * 0x1.0p-53;
+}
+
+static void every_lens_ray_passes_through_its_focal_plane_point(void)
+{
+    static const double focus[] = {0.25, 0.5, 0.9, 1.0, 22.75, 1e4};
+    static const double fnum[] = {0.025, 1.4, 3.5, 22};
+    dof_vec3 eye = {1.5, -2.0, 3.0}, at = {2.0, -1.5, 9.0};
+    unsigned long long seed = 1;
+    double worst = 0;
+    int s, i, j, k;
+    for (s = 0; s < 3; s++)
+        for (i = 0; i < 6; i++)
+            for (j = 0; j < 4; j++) {
+                dof_camera cam = make_cam(lens_of(0.05, fnum[j], focus[i],
+                                                  (dof_aperture_shape)s),
+                                          640, 480, eye, at);
+                for (k = 0; k < 2000; k++) {
+                    double px = rnd(&seed) * 640, py = rnd(&seed) * 480;
+                    dof_ray pin = dof_camera_pinhole_ray(&cam, px, py);
+                    dof_ray r = dof_camera_ray(&cam, px, py, rnd(&seed), rnd(&seed));
+                    /* pinhole ray meets the plane of focus at axial F */
+                    dof_vec3 p = axpy(pin.origin, cam.focus / dot3(pin.dir, cam.forward),
+                                      pin.dir);
+                    /* the lens ray, from its (axial ~0) origin to axial F */
+                    double t = (cam.focus - dot3(sub3(r.origin, cam.eye), cam.forward)) /
+                               dot3(r.dir, cam.forward);
+                    dof_vec3 q = axpy(r.origin, t, r.dir);
+                    double e = len3(sub3(q, p)) / len3(sub3(p, cam.eye));
+                    if (e > worst)
+                        worst = e;
+                }
+            }
+    CHECK(worst <= 1e-12);
+}
+
+static void at_infinite_focus_lens_rays_are_parallel_to_the_pinhole_ray(void)
+{
+    dof_vec3 eye = {0, 0, 0}, at = {0, 0, 1};
+    dof_camera cam = make_cam(lens_of(0.05, 0.025, INFINITY, DOF_APERTURE_DISK),
+                              320, 240, eye, at);
+    unsigned long long seed = 7;
+    int k;
+    CHECK(cam.inv_focus == 0 && isinf(cam.focus));
+    for (k = 0; k < 1000; k++) {
+        double px = rnd(&seed) * 320, py = rnd(&seed) * 240;
+        dof_ray pin = dof_camera_pinhole_ray(&cam, px, py);
+        dof_ray r = dof_camera_ray(&cam, px, py, rnd(&seed), rnd(&seed));
+        CHECK(len3(sub3(r.dir, pin.dir)) <= 4e-16);
+        CHECK(len3(sub3(r.origin, cam.eye)) > 0 || k == 0);
+    }
+}
+
+static void directions_are_finite_and_unit_at_the_extremes(void)
+{
+    /* focus at infinity, pinhole, f/0.025 (a 2 m lens), 1 mm and 1600 mm
+     * lenses, focus just past f, images 1x1 and 65536x65536 */
+    static const double f[] = {0.001, 0.05, 1.6};
+    static const double n[] = {0, 0.025, 1.0, 1000, INFINITY};
+    static const double focus[] = {INFINITY, 1e7, 22.75, 0.0500001, 1e-3};
+    static const int size[] = {1, 3, 640, 65536};
+    dof_vec3 eye = {1e6, -1e6, 1e6}, at = {1e6 + 1, -1e6, 1e6 + 2};
+    unsigned long long seed = 3;
+    size_t a, b, c, d;
+    int k, bad = 0;
+    for (a = 0; a < 3; a++)
+        for (b = 0; b < 5; b++)
+            for (c = 0; c < 5; c++)
+                for (d = 0; d < 4; d++) {
+                    dof_camera cam = make_cam(lens_of(f[a], n[b], focus[c],
+                                                      (dof_aperture_shape)(d % 3)),
+                                              size[d], size[3 - d], eye, at);
+                    for (k = 0; k < 200; k++) {
+                        double px = rnd(&seed) * size[d], py = rnd(&seed) * size[3 - d];
+                        dof_ray r = dof_camera_ray(&cam, px, py, rnd(&seed), rnd(&seed));
+                        double l = len3(r.dir);
+                        if (!(fabs(l - 1) <= 4e-16) || !isfinite(r.origin.x) ||
+                            !isfinite(r.origin.y) || !isfinite(r.origin.z))
+                            bad++;
+                    }
+                }
+    CHECK_INT(bad, 0);
+}
+
+static void lens_origins_lie_inside_the_aperture_shape(void)
+{
+    dof_vec3 eye = {0, 1, -3}, at = {0.3, 1.2, 0};
+    unsigned long long seed = 11;
+    int s, k;
+    for (s = 0; s < 3; s++) {
+        dof_lens l = lens_of(0.05, 1.4, 2.0, (dof_aperture_shape)s);
+        dof_camera cam;
+        double r;
+        l.rotation = 0.4;
+        cam = make_cam(l, 64, 48, eye, at);
+        r = cam.lens_radius;
+        CHECK_REL(r, 0.5 * 0.05 / 1.4, 1e-15);
+        for (k = 0; k < 5000; k++) {
+            dof_ray ray = dof_camera_ray(&cam, rnd(&seed) * 64, rnd(&seed) * 48,
+                                         rnd(&seed), rnd(&seed));
+            dof_vec3 o = sub3(ray.origin, cam.eye);
+            double x = dot3(o, cam.right) / r, y = dot3(o, cam.up) / r;
+            double z = dot3(o, cam.forward) / r;
+            CHECK(fabs(z) <= 1e-12);
+            if (s == DOF_APERTURE_DISK) {
+                CHECK(x * x + y * y <= 1 + 1e-12);
+            } else if (s == DOF_APERTURE_SQUARE) {
+                double c = cos(0.4), sn = sin(0.4);
+                double xr = c * x + sn * y, yr = -sn * x + c * y;   /* unrotate */
+                CHECK(fabs(xr) <= 1 + 1e-12 && fabs(yr) <= 1 + 1e-12);
+            } else {
+                int e;
+                for (e = 0; e < 7; e++) {
+                    /* inside every edge: distance to centre along the edge
+                     * normal <= the apothem cos(pi/7) */
+                    double mid = 0.4 + (2 * e + 1) * 3.14159265358979323846 / 7;
+                    CHECK(x * cos(mid) + y * sin(mid) <= cos(3.14159265358979323846 / 7) + 1e-12);
+                }
+            }
+        }
+    }
+}
+
+static void povray_convention_x_right_y_up_looking_along_z(void)
+{
+    dof_vec3 eye = {0, 0, 0}, at = {0, 0, 1};
+    dof_camera cam = make_cam(lens_of(0.05, 0, 0, DOF_APERTURE_DISK), 640, 480, eye, at);
+    dof_ray r = dof_camera_pinhole_ray(&cam, 640, 0);   /* top-right corner */
+    CHECK(r.dir.x > 0 && r.dir.y > 0 && r.dir.z > 0);
+    CHECK(cam.right.x == 1 && cam.up.y == 1 && cam.forward.z == 1);
+    /* right-handed: looking along -z with up +y, +x is still on the right */
+    {
+        dof_camera c2;
+        dof_camera_desc d = {0};
+        d.lens = lens_of(0.05, 0, 0, DOF_APERTURE_DISK);
+        d.width = 640;
+        d.height = 480;
+        d.look_at.z = -1;
+        d.handedness = DOF_RIGHT_HANDED;
+        CHECK_INT(dof_camera_init(&c2, &d), DOF_OK);
+        CHECK_NEAR(c2.right.x, 1, 1e-15);
+        CHECK_NEAR(c2.up.y, 1, 1e-15);
+    }
+}
+
+static void pixel_rays_match_povray_primary_rays(void)
+{
+    /* POV-Ray: dir = D + x0 R + y0 U, x0 = (i+0.5)/W - 0.5,
+     * y0 = 0.5 - (j+0.5)/H, |R| = W/H, |U| = 1, |D| = |R| / (2 tan(hfov/2)),
+     * hfov = 2 atan(tan(vfov/2) W / H). */
+    dof_vec3 eye = {0, 0, 0}, at = {0, 0, 1};
+    dof_camera cam = make_cam(lens_of(0.05, 0, 0, DOF_APERTURE_DISK), 64, 48, eye, at);
+    double vfov = 2 * atan(0.024 / 0.1), hfov = 2 * atan(tan(vfov / 2) * 64 / 48.0);
+    double rl = 64 / 48.0, dl = rl / (2 * tan(hfov / 2));
+    int i, j;
+    for (j = 0; j < 48; j += 7)
+        for (i = 0; i < 64; i += 5) {
+            double x0 = (i + 0.5) / 64 - 0.5, y0 = 0.5 - (j + 0.5) / 48;
+            dof_vec3 p = {x0 * rl, y0, dl};
+            double l = len3(p);
+            dof_ray r = dof_camera_pinhole_ray(&cam, i + 0.5, j + 0.5);
+            CHECK_NEAR(r.dir.x, p.x / l, 1e-15);
+            CHECK_NEAR(r.dir.y, p.y / l, 1e-15);
+            CHECK_NEAR(r.dir.z, p.z / l, 1e-15);
+        }
+}
+
+static void project_inverts_the_pinhole_ray(void)
+{
+    dof_vec3 eye = {3, 4, 5}, at = {-1, 2, 30};
+    dof_camera cam = make_cam(lens_of(0.035, 2, 5, DOF_APERTURE_DISK), 800, 600, eye, at);
+    unsigned long long seed = 5;
+    int k;
+    for (k = 0; k < 1000; k++) {
+        double px = rnd(&seed) * 800, py = rnd(&seed) * 600, qx = 0, qy = 0, z = 0;
+        dof_ray r = dof_camera_pinhole_ray(&cam, px, py);
+        double t = 0.1 + 100 * rnd(&seed);
+        CHECK(dof_camera_project(&cam, axpy(r.origin, t, r.dir), &qx, &qy, &z));
+        CHECK_NEAR(qx, px, 1e-9);
+        CHECK_NEAR(qy, py, 1e-9);
+        CHECK_NEAR(z, t * dot3(r.dir, cam.forward), 1e-12 * t);
+    }
+    CHECK(!dof_camera_project(&cam, axpy(eye, -1, cam.forward), NULL, NULL, NULL));
+    CHECK(!dof_camera_project(&cam, eye, NULL, NULL, NULL));
+}
+
+/* The blur of an on-axis point, traced: rays from the rim of the lens
+ * through a point at depth d cross the plane of focus on a circle whose
+ * pinhole image has the predicted CoC as its diameter. */
+static void traced_blur_of_a_point_matches_coc_px(void)
+{
+    static const double depth[] = {0.3, 0.45, 0.8, 3.0, 1e3};
+    dof_vec3 eye = {0, 0, 0}, at = {0, 0, 1};
+    int m;
+    size_t i;
+    for (m = 0; m < 2; m++)
+        for (i = 0; i < 5; i++) {
+            dof_lens l = lens_of(0.05, 1.4, 0.6, DOF_APERTURE_DISK);
+            dof_camera cam;
+            dof_vec3 p = {0, 0, depth[i]}, rim, q;
+            double px, py, cx, cy, t;
+            l.fov_model = m ? DOF_FOV_BREATHING : DOF_FOV_FIXED;
+            cam = make_cam(l, 640, 480, eye, at);
+            rim.x = cam.lens_radius;
+            rim.y = rim.z = 0;
+            /* from the rim through p, on to the plane of focus */
+            t = cam.focus / depth[i];
+            q = axpy(rim, t, sub3(p, rim));
+            CHECK(dof_camera_project(&cam, q, &px, &py, NULL));
+            CHECK(dof_camera_project(&cam, p, &cx, &cy, NULL));
+            CHECK_NEAR(2 * fabs(px - cx), dof_coc_px(&cam.lens, depth[i], 640, 480),
+                       1e-9);
+            (void)py;
+        }
+}
+
+static void batch_rays_equal_single_rays_bit_for_bit(void)
+{
+    static double smp[4 * 333];
+    static dof_ray batch[333];
+    dof_vec3 eye = {0.5, 1, -2}, at = {0, 1.1, 3};
+    unsigned long long seed = 21;
+    int s, k, f;
+    static const double focus[] = {0.4, 3.0, INFINITY};
+    for (s = 0; s < 3; s++)
+        for (f = 0; f < 3; f++) {
+            dof_camera cam = make_cam(lens_of(0.05, 1.8, focus[f], (dof_aperture_shape)s),
+                                      320, 200, eye, at);
+            for (k = 0; k < 333; k++) {
+                smp[4 * k] = rnd(&seed) * 320;
+                smp[4 * k + 1] = rnd(&seed) * 200;
+                smp[4 * k + 2] = rnd(&seed);
+                smp[4 * k + 3] = k % 50 == 0 ? 1.5 : rnd(&seed);   /* out of range too */
+            }
+            dof_camera_rays(&cam, 333, smp, batch);
+            for (k = 0; k < 333; k++) {
+                dof_ray r = dof_camera_ray(&cam, smp[4 * k], smp[4 * k + 1], smp[4 * k + 2],
+                                           smp[4 * k + 3]);
+                CHECK(memcmp(&r, &batch[k], sizeof r) == 0);
+            }
+        }
+}
+
+void suite_camera(void)
+{
+    CHECK_CASES(T(every_lens_ray_passes_through_its_focal_plane_point),
+                T(at_infinite_focus_lens_rays_are_parallel_to_the_pinhole_ray),
+                T(directions_are_finite_and_unit_at_the_extremes),
+                T(lens_origins_lie_inside_the_aperture_shape),
+                T(povray_convention_x_right_y_up_looking_along_z),
+                T(pixel_rays_match_povray_primary_rays),
+                T(project_inverts_the_pinhole_ray),
+                T(traced_blur_of_a_point_matches_coc_px),
+                T(batch_rays_equal_single_rays_bit_for_bit));
+    RUN_SUITE("camera");
+}
