@@ -386,6 +386,196 @@ void dof_sample_jittered(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,
  * key; bijective for every n >= 1 and key. */
 uint32_t dof_permute(uint32_t i, uint32_t n, uint64_t key);
 
+
+/* ------------------------------------------------------------------ */
+/* Scenes and tracing                                                 */
+/* ------------------------------------------------------------------ */
+/*
+ * A scene is what a file in the project's POV-Ray subset describes:
+ * spheres, boxes and planes under affine transforms, point lights, a
+ * background, and the physical camera declared through the identifiers that
+ * scenes/libdof.inc reads (DOF_Focal, DOF_FNumber, ...).  dof_scene_load
+ * reads one; dof_render_tile renders part of an image from it.  Scenes
+ * allocate (malloc); a loaded scene is read-only and may be shared by any
+ * number of rendering threads.
+ *
+ * Limits, enforced before allocating: DOF_MAX_OBJECTS objects,
+ * DOF_MAX_LIGHTS lights, DOF_MAX_SCENE_BYTES per file, DOF_MAX_INCLUDE_DEPTH
+ * nested includes, DOF_MAX_NESTING nested braces or parentheses.
+ */
+#define DOF_MAX_OBJECTS 1000000
+#define DOF_MAX_LIGHTS 1024
+#define DOF_MAX_SCENE_BYTES (64L * 1024 * 1024)
+#define DOF_MAX_INCLUDE_DEPTH 16
+#define DOF_MAX_NESTING 256
+#define DOF_MAX_SAMPLES 1048576      /* samples per pixel */
+
+typedef struct dof_rgb { double r, g, b; } dof_rgb;
+
+/* POV-Ray's finish, for the subset (defaults are POV-Ray 3.7's). */
+typedef struct dof_finish {
+    dof_rgb ambient;          /* default 0.1 */
+    dof_rgb emission;         /* default 0 */
+    double diffuse;           /* default 0.6 */
+    dof_rgb reflection;       /* default 0 */
+} dof_finish;
+
+typedef enum dof_object_kind {
+    DOF_SPHERE = 0,           /* centre p, radius r */
+    DOF_BOX,                  /* corners p and q (any order in the file; stored min, max) */
+    DOF_PLANE                 /* unit normal p, offset r: points x with p.x = r;
+                                 inside is p.x < r */
+} dof_object_kind;
+
+/* An affine map x -> M x + t, stored row-major as 3 rows of [M | t]. */
+typedef struct dof_xform { double m[3][4]; } dof_xform;
+
+typedef struct dof_object {
+    dof_object_kind kind;
+    dof_vec3 p, q;            /* see dof_object_kind, in object space */
+    double r;
+    int transformed;          /* 0: object space is world space */
+    dof_xform to_world;       /* object -> world */
+    dof_xform to_object;      /* world -> object (the inverse) */
+    dof_rgb pigment;
+    double filter, transmit;  /* rgbf / rgbt channels, 0 = opaque */
+    dof_finish finish;
+    double ior;               /* interior { ior }; 1 when absent */
+    int line, column;         /* where the object starts in its file */
+    int file;                 /* index into dof_scene.files */
+} dof_object;
+
+typedef struct dof_light {
+    dof_vec3 position;
+    dof_rgb color;
+} dof_light;
+
+/* The camera a scene declares (scenes/libdof.inc's identifiers), with the
+ * image size it was read for.  `samples` is DOF_Samples: lens samples per
+ * pixel (POV-Ray's blur_samples N,N). */
+typedef struct dof_scene_camera {
+    int present;              /* 0 if the scene never included libdof.inc */
+    dof_lens lens;
+    dof_vec3 eye, look_at, up;
+    int samples;
+} dof_scene_camera;
+
+/* A declared identifier: a float (n = 1) or a vector (n = 3, or 4-5 for
+ * colours with filter/transmit). */
+typedef struct dof_value {
+    int n;
+    double v[5];
+} dof_value;
+
+typedef struct dof_symbol {
+    char *name;
+    dof_value value;
+} dof_symbol;
+
+typedef struct dof_scene {
+    dof_object *objects;
+    size_t n_objects;
+    dof_light *lights;
+    size_t n_lights;
+    dof_rgb background;       /* default 0 */
+    dof_rgb ambient_light;    /* global_settings; default 1 */
+    double assumed_gamma;     /* global_settings; default 1 (only 1 is supported
+                                 for linear output, see the reader) */
+    int max_trace_level;      /* global_settings; default 5 */
+    dof_scene_camera camera;
+    dof_symbol *symbols;      /* every #declare'd identifier, final values */
+    size_t n_symbols;
+    char **files;             /* files read: [0] the scene, then includes */
+    size_t n_files;
+} dof_scene;
+
+/* Where a scene error is, and what it is: "FILE:LINE:COLUMN: MESSAGE". */
+typedef struct dof_error {
+    dof_status status;
+    char file[512];
+    int line, column;         /* 1-based; 0 when not about a position */
+    char message[512];
+} dof_error;
+
+/* Formats an error as one line "file:line:column: message" into buf. */
+void dof_error_format(const dof_error *err, char *buf, size_t size);
+
+typedef struct dof_scene_options {
+    int width, height;        /* image_width and image_height; 0 -> 640 x 480 */
+    /* Command-line declarations "Name=value" (POV-Ray's Declare=Name=value):
+     * defined before the file is read, as POV-Ray does. */
+    const char *const *declares;
+    size_t n_declares;
+    /* Extra directories searched for #include files, after the including
+     * file's own directory. */
+    const char *const *include_dirs;
+    size_t n_include_dirs;
+} dof_scene_options;
+
+/* Reads a scene file.  On success *out owns a new scene (free it with
+ * dof_scene_free).  On failure *out is NULL and err (if given) says where
+ * and why. */
+dof_status dof_scene_load(const char *path, const dof_scene_options *opt,
+                          dof_scene **out, dof_error *err);
+
+/* The same, from a string in memory; `name` is used in messages and as the
+ * base for relative includes. */
+dof_status dof_scene_parse(const char *name, const char *text, size_t len,
+                           const dof_scene_options *opt, dof_scene **out,
+                           dof_error *err);
+
+void dof_scene_free(dof_scene *scene);
+
+/* A declared identifier's final value, or NULL. */
+const dof_value *dof_scene_symbol(const dof_scene *scene, const char *name);
+
+/* The camera for a width x height image from the scene's declared camera. */
+dof_status dof_scene_make_camera(const dof_scene *scene, int width, int height,
+                                 dof_camera *cam);
+
+/* -------- tracing -------- */
+
+typedef enum dof_sampler {
+    DOF_SAMPLER_JITTERED = 0, /* default: k x k strata, k = floor(sqrt(spp));
+                                 disk lenses through the concentric map */
+    DOF_SAMPLER_RANDOM        /* the seed's: independent uniform samples */
+} dof_sampler;
+
+typedef struct dof_render_options {
+    int spp;                  /* samples per pixel, 1 .. DOF_MAX_SAMPLES; 0 -> scene's */
+    dof_sampler sampler;
+    uint64_t seed;
+    int adaptive;             /* 1: lens samples only where blur needs them */
+    int max_spp;              /* adaptive cap; 0 -> 4 spp */
+} dof_render_options;
+
+/* What a ray sees: the radiance along it, and the distance to the first hit
+ * (INFINITY for none). */
+typedef struct dof_hit_info {
+    double t;
+    size_t object;
+} dof_hit_info;
+
+/* Intersects a ray with the scene: 1 and the nearest hit with t > tmin, or 0. */
+int dof_scene_intersect(const dof_scene *scene, const dof_ray *ray,
+                        double tmin, dof_hit_info *hit);
+
+/* The radiance along a ray (POV-Ray 3.7 shading for the subset). */
+dof_rgb dof_trace(const dof_scene *scene, const dof_ray *ray);
+
+/*
+ * Renders pixels [x0, x1) x [y0, y1) of the camera's image into `rgbz`,
+ * four floats per pixel (R, G, B linear radiance, Z axial depth of the
+ * first hit of the pixel-centre pinhole ray, 0 where nothing is hit),
+ * row-major with a row stride of `stride` pixels.  Each pixel is the mean of
+ * its samples under a 1-pixel box filter.  The result depends only on the
+ * scene, camera, options and the pixel: tiles may be rendered in any order,
+ * on any thread, and give bit-identical images.
+ */
+dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
+                           const dof_render_options *opt, int x0, int y0,
+                           int x1, int y1, float *rgbz, size_t stride);
+
 #ifdef __cplusplus
 }
 #endif
