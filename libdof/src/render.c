@@ -1,0 +1,69 @@
+/* The render loop: lens and pixel samples from libdof's samplers, a 1-pixel
+ * box filter, and pixels that depend on nothing but their own counters. */
+#include "dof.h"
+#include "internal.h"
+
+#include <math.h>
+
+dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
+                           const dof_render_options *opt, int x0, int y0,
+                           int x1, int y1, float *rgbz, size_t stride)
+{
+    int spp, k, x, y;
+    dof_render_options o = {0};
+    if (!scene || !cam || !rgbz)
+        return DOF_ERR_NULL;
+    if (opt)
+        o = *opt;
+    spp = o.spp > 0 ? o.spp : (scene->camera.samples > 0 ? scene->camera.samples : 1);
+    if (spp > DOF_MAX_SAMPLES || o.spp < 0)
+        return DOF_ERR_LIMIT;
+    if (x0 < 0 || y0 < 0 || x1 > cam->width || y1 > cam->height || x0 > x1 ||
+        y0 > y1 || stride < (size_t)(x1 - x0))
+        return DOF_ERR_OUT_OF_RANGE;
+    if ((unsigned)o.sampler > (unsigned)DOF_SAMPLER_RANDOM)
+        return DOF_ERR_OUT_OF_RANGE;
+    k = (int)floor(sqrt((double)spp));
+    while ((k + 1) * (k + 1) <= spp)
+        k++;
+    while (k * k > spp)
+        k--;
+    for (y = y0; y < y1; y++)
+        for (x = x0; x < x1; x++) {
+            float *px = rgbz + 4 * ((size_t)(y - y0) * stride + (size_t)(x - x0));
+            double sr = 0, sg = 0, sb = 0;
+            dof_ray pin = dof_camera_pinhole_ray(cam, x + 0.5, y + 0.5);
+            dof_hit_info hit;
+            int s;
+            for (s = 0; s < spp; s++) {
+                double p[2], l[2];
+                dof_ray r;
+                dof_rgb c;
+                if (o.sampler == DOF_SAMPLER_RANDOM) {
+                    dof_sample_random(o.seed, (uint32_t)x, (uint32_t)y, (uint32_t)s,
+                                      DOF_DIM_PIXEL, p);
+                    dof_sample_random(o.seed, (uint32_t)x, (uint32_t)y, (uint32_t)s,
+                                      DOF_DIM_LENS, l);
+                } else {
+                    dof_sample_jittered(o.seed, (uint32_t)x, (uint32_t)y, (uint32_t)s,
+                                        (uint32_t)k, DOF_DIM_PIXEL, p);
+                    dof_sample_jittered(o.seed, (uint32_t)x, (uint32_t)y, (uint32_t)s,
+                                        (uint32_t)k, DOF_DIM_LENS, l);
+                }
+                r = dof_camera_ray(cam, x + p[0], y + p[1], l[0], l[1]);
+                c = dof_trace(scene, &r);
+                sr += c.r;
+                sg += c.g;
+                sb += c.b;
+            }
+            px[0] = (float)(sr / spp);
+            px[1] = (float)(sg / spp);
+            px[2] = (float)(sb / spp);
+            px[3] = dof_scene_intersect(scene, &pin, 0.0, &hit)
+                        ? (float)(hit.t * (pin.dir.x * cam->forward.x +
+                                           pin.dir.y * cam->forward.y +
+                                           pin.dir.z * cam->forward.z))
+                        : 0.0f;
+        }
+    return DOF_OK;
+}

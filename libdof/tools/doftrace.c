@@ -1,0 +1,363 @@
+/* doftrace: render a scene file of the project's POV-Ray subset with libdof
+ * and write a float32 linear OpenEXR (R, G, B and axial depth Z). */
+#define _POSIX_C_SOURCE 200809L
+#include "dof.h"
+#include "exr_write.h"
+
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+/* Caps checked before allocating: 16 bytes a pixel, so 2^28 pixels is 4 GiB. */
+#define MAX_PIXELS (1L << 28)
+#define MAX_THREADS 256
+#define TILE 16
+
+static const char *usage_text =
+    "usage: doftrace SCENE.pov -o OUT.exr [options] [Declare=Name=value ...]\n"
+    "\n"
+    "Renders SCENE.pov (the POV-Ray 3.7 subset libdof reads; see README) with\n"
+    "libdof's thin-lens camera and writes a float32 linear OpenEXR with channels\n"
+    "R, G, B (radiance) and Z (axial depth of the pixel-centre pinhole ray's\n"
+    "first hit; 0 where nothing is hit), plus the camera as header attributes.\n"
+    "\n"
+    "  -o, --output FILE     the EXR to write (written whole, or not at all)\n"
+    "  -W, --width N         image width in pixels (default 640)\n"
+    "  -H, --height N        image height in pixels (default 480)\n"
+    "  -s, --spp N           samples per pixel (default: the scene's DOF_Samples,\n"
+    "                        1 for a pinhole camera); at most 1048576\n"
+    "  -t, --threads N       worker threads (default: every core); the image is\n"
+    "                        bit-identical for any N\n"
+    "      --seed N          sampler seed (default 0)\n"
+    "      --sampler NAME    jittered (default: k x k strata, concentric disk) or\n"
+    "                        random (the seed write-up's unstratified square)\n"
+    "      --adaptive        spend lens samples only where the blur needs them\n"
+    "      --max-spp N       cap for --adaptive (default 4 x spp)\n"
+    "  -L, --include DIR     also search DIR for #include files (POV-Ray: +LDIR)\n"
+    "  -q, --quiet           no progress bar (it is shown only on a terminal)\n"
+    "      --help            this text\n"
+    "      --version         the version\n"
+    "  Declare=Name=value    define a float identifier before the scene is read,\n"
+    "                        as POV-Ray's Declare= does (e.g. Declare=DOF_FNumber=2.8)\n"
+    "\n"
+    "Exit status: 0 success; 1 the scene or the render failed; 2 bad command line.\n";
+
+static const char *prog = "doftrace";
+
+static void die(int code, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "%s: ", prog);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+    exit(code);
+}
+
+static long parse_int(const char *opt, const char *s, long lo, long hi)
+{
+    char *end;
+    long v;
+    if (!s)
+        die(2, "%s needs a value (see --help)", opt);
+    errno = 0;
+    v = strtol(s, &end, 10);
+    if (errno || end == s || *end || v < lo || v > hi)
+        die(2, "%s expects a whole number from %ld to %ld, got '%s'", opt, lo, hi, s);
+    return v;
+}
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+typedef struct job {
+    const dof_scene *scene;
+    const dof_camera *cam;
+    dof_render_options opt;
+    float *pixels;
+    int tiles_x, tiles_y;
+    pthread_mutex_t lock;
+    int next, done;
+    dof_status status;
+} job;
+
+static void *worker(void *arg)
+{
+    job *j = arg;
+    for (;;) {
+        int t, tx, ty, x0, y0, x1, y1;
+        dof_status st;
+        pthread_mutex_lock(&j->lock);
+        t = j->status == DOF_OK && j->next < j->tiles_x * j->tiles_y ? j->next++ : -1;
+        pthread_mutex_unlock(&j->lock);
+        if (t < 0)
+            return NULL;
+        tx = t % j->tiles_x;
+        ty = t / j->tiles_x;
+        x0 = tx * TILE;
+        y0 = ty * TILE;
+        x1 = x0 + TILE < j->cam->width ? x0 + TILE : j->cam->width;
+        y1 = y0 + TILE < j->cam->height ? y0 + TILE : j->cam->height;
+        st = dof_render_tile(j->scene, j->cam, &j->opt, x0, y0, x1, y1,
+                             j->pixels + 4 * ((size_t)y0 * (size_t)j->cam->width + (size_t)x0),
+                             (size_t)j->cam->width);
+        pthread_mutex_lock(&j->lock);
+        j->done++;
+        if (st != DOF_OK && j->status == DOF_OK)
+            j->status = st;
+        pthread_mutex_unlock(&j->lock);
+    }
+}
+
+static void progress(int done, int total, double elapsed)
+{
+    enum { WIDTH = 40 };
+    char bar[WIDTH + 1];
+    int i, fill = (int)((double)WIDTH * done / total);
+    double eta = done > 0 ? elapsed * (total - done) / done : 0;
+    for (i = 0; i < WIDTH; i++)
+        bar[i] = i < fill ? '#' : '.';
+    bar[WIDTH] = 0;
+    fprintf(stderr, "\r%s: [%s] %3d%%  %.1fs elapsed, %.1fs left ", prog, bar,
+            100 * done / total, elapsed, eta);
+    fflush(stderr);
+}
+
+static int default_threads(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    return n < 1 ? 1 : n > MAX_THREADS ? MAX_THREADS : (int)n;
+}
+
+int main(int argc, char **argv)
+{
+    const char *scene_path = NULL, *out_path = NULL;
+    const char **declares = calloc((size_t)argc + 1, sizeof *declares);
+    const char **incs = calloc((size_t)argc + 1, sizeof *incs);
+    size_t n_decl = 0, n_inc = 0;
+    long width = 640, height = 480, spp = 0, threads = 0, max_spp = 0;
+    unsigned long long seed = 0;
+    int quiet = 0, adaptive = 0, i;
+    dof_sampler sampler = DOF_SAMPLER_JITTERED;
+    dof_scene_options so;
+    dof_scene *scene = NULL;
+    dof_error err;
+    dof_camera cam;
+    dof_status st;
+    job j;
+    pthread_t tids[MAX_THREADS];
+    int started = 0;
+    double t0;
+    char msg[1024];
+
+    if (!declares || !incs)
+        die(1, "out of memory");
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        const char *next = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            fputs(usage_text, stdout);
+            return 0;
+        } else if (!strcmp(a, "--version")) {
+            printf("doftrace (libdof) %s\n", dof_version());
+            return 0;
+        } else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
+            if (!next)
+                die(2, "%s needs a file name", a);
+            out_path = next;
+            i++;
+        } else if (!strcmp(a, "-W") || !strcmp(a, "--width")) {
+            width = parse_int(a, next, 1, DOF_MAX_IMAGE_SIDE);
+            i++;
+        } else if (!strcmp(a, "-H") || !strcmp(a, "--height")) {
+            height = parse_int(a, next, 1, DOF_MAX_IMAGE_SIDE);
+            i++;
+        } else if (!strcmp(a, "-s") || !strcmp(a, "--spp")) {
+            spp = parse_int(a, next, 1, DOF_MAX_SAMPLES);
+            i++;
+        } else if (!strcmp(a, "-t") || !strcmp(a, "--threads")) {
+            threads = parse_int(a, next, 1, MAX_THREADS);
+            i++;
+        } else if (!strcmp(a, "--seed")) {
+            seed = (unsigned long long)parse_int(a, next, 0, LONG_MAX);
+            i++;
+        } else if (!strcmp(a, "--max-spp")) {
+            max_spp = parse_int(a, next, 1, DOF_MAX_SAMPLES);
+            i++;
+        } else if (!strcmp(a, "--adaptive")) {
+            adaptive = 1;
+        } else if (!strcmp(a, "--sampler")) {
+            if (!next)
+                die(2, "--sampler needs a name: jittered or random");
+            if (!strcmp(next, "jittered"))
+                sampler = DOF_SAMPLER_JITTERED;
+            else if (!strcmp(next, "random"))
+                sampler = DOF_SAMPLER_RANDOM;
+            else
+                die(2, "--sampler expects jittered or random, got '%s'", next);
+            i++;
+        } else if (!strcmp(a, "-L") || !strcmp(a, "--include")) {
+            if (!next)
+                die(2, "%s needs a directory", a);
+            incs[n_inc++] = next;
+            i++;
+        } else if (!strncmp(a, "+L", 2) && a[2]) {
+            incs[n_inc++] = a + 2;
+        } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
+            quiet = 1;
+        } else if (!strncmp(a, "Declare=", 8)) {
+            declares[n_decl++] = a + 8;
+        } else if (a[0] == '-' && a[1]) {
+            die(2, "unknown option '%s' (see --help)", a);
+        } else if (!scene_path) {
+            scene_path = a;
+        } else {
+            die(2, "more than one scene given ('%s' and '%s')", scene_path, a);
+        }
+    }
+    if (!scene_path)
+        die(2, "no scene file given (see --help)");
+    if (!out_path)
+        die(2, "no output file given: use -o OUT.exr");
+    if (width * height > MAX_PIXELS)
+        die(2, "an image of %ld x %ld pixels exceeds the limit of %ld pixels", width,
+            height, MAX_PIXELS);
+
+    memset(&so, 0, sizeof so);
+    so.width = (int)width;
+    so.height = (int)height;
+    so.declares = declares;
+    so.n_declares = n_decl;
+    so.include_dirs = incs;
+    so.n_include_dirs = n_inc;
+    st = dof_scene_load(scene_path, &so, &scene, &err);
+    if (st != DOF_OK) {
+        dof_error_format(&err, msg, sizeof msg);
+        fprintf(stderr, "%s: %s\n", prog, msg);
+        return 1;
+    }
+    st = dof_scene_make_camera(scene, (int)width, (int)height, &cam);
+    if (st != DOF_OK) {
+        fprintf(stderr, "%s: %s: cannot build the camera: %s\n", prog, scene_path,
+                dof_status_string(st));
+        dof_scene_free(scene);
+        return 1;
+    }
+
+    memset(&j, 0, sizeof j);
+    j.scene = scene;
+    j.cam = &cam;
+    j.opt.spp = (int)(spp ? spp : dof_is_pinhole(&cam.lens) ? 1 : scene->camera.samples);
+    j.opt.sampler = sampler;
+    j.opt.seed = seed;
+    j.opt.adaptive = adaptive;
+    j.opt.max_spp = (int)max_spp;
+    j.tiles_x = (int)((width + TILE - 1) / TILE);
+    j.tiles_y = (int)((height + TILE - 1) / TILE);
+    j.status = DOF_OK;
+    j.pixels = malloc((size_t)width * (size_t)height * 4 * sizeof(float));
+    if (!j.pixels) {
+        fprintf(stderr, "%s: out of memory for a %ld x %ld image\n", prog, width, height);
+        dof_scene_free(scene);
+        return 1;
+    }
+    pthread_mutex_init(&j.lock, NULL);
+    if (!threads)
+        threads = default_threads();
+    t0 = now();
+    for (i = 0; i < threads; i++) {
+        if (pthread_create(&tids[i], NULL, worker, &j) != 0)
+            break;
+        started++;
+    }
+    if (!started) {
+        worker(&j);   /* no threads available: render on this one */
+    } else {
+        int show = !quiet && isatty(2), shown = 0;
+        for (;;) {
+            int done;
+            struct timespec nap = {0, 100000000L};
+            pthread_mutex_lock(&j.lock);
+            done = j.done;
+            pthread_mutex_unlock(&j.lock);
+            if (done >= j.tiles_x * j.tiles_y || j.status != DOF_OK)
+                break;
+            /* A bar only for renders that last; short ones stay silent. */
+            if (show && now() - t0 > 1.0) {
+                progress(done, j.tiles_x * j.tiles_y, now() - t0);
+                shown = 1;
+            }
+            nanosleep(&nap, NULL);
+        }
+        for (i = 0; i < started; i++)
+            pthread_join(tids[i], NULL);
+        if (shown) {
+            progress(j.tiles_x * j.tiles_y, j.tiles_x * j.tiles_y, now() - t0);
+            fputc('\n', stderr);
+        }
+    }
+    pthread_mutex_destroy(&j.lock);
+    if (j.status != DOF_OK) {
+        fprintf(stderr, "%s: rendering failed: %s\n", prog, dof_status_string(j.status));
+        free(j.pixels);
+        dof_scene_free(scene);
+        return 1;
+    }
+    {
+        double render_s = now() - t0;
+        static const char *shapes[] = {"disk", "square", "polygon"};
+        exr_meta meta[24];
+        size_t n = 0;
+#define NUM(nm, v) (meta[n].name = (nm), meta[n].is_string = 0, meta[n].number = (v), n++)
+#define STR(nm, v) (meta[n].name = (nm), meta[n].is_string = 1, meta[n].text = (v), n++)
+        STR("software", "doftrace (libdof) " DOF_VERSION_STRING);
+        STR("libdofScene", scene_path);
+        NUM("libdofFocalLength", cam.lens.focal_length);
+        NUM("libdofFNumber", isinf(cam.lens.f_number) ? 0 : cam.lens.f_number);
+        NUM("libdofFocusDistance", isinf(cam.lens.focus_distance) ? 0 : cam.lens.focus_distance);
+        NUM("libdofFilmWidth", cam.lens.film_width);
+        NUM("libdofFilmHeight", cam.lens.film_height);
+        STR("libdofAperture", shapes[cam.lens.aperture]);
+        NUM("libdofBlades", cam.lens.blades);
+        NUM("libdofRotation", cam.lens.rotation);
+        STR("libdofFovModel", cam.lens.fov_model == DOF_FOV_FIXED ? "fixed" : "breathing");
+        STR("libdofFit", cam.lens.fit == DOF_FIT_VERTICAL ? "vertical" : "horizontal");
+        NUM("libdofEyeX", cam.eye.x);
+        NUM("libdofEyeY", cam.eye.y);
+        NUM("libdofEyeZ", cam.eye.z);
+        NUM("libdofLookAtX", scene->camera.look_at.x);
+        NUM("libdofLookAtY", scene->camera.look_at.y);
+        NUM("libdofLookAtZ", scene->camera.look_at.z);
+        NUM("libdofSamplesPerPixel", j.opt.spp);
+        STR("libdofSampler", sampler == DOF_SAMPLER_RANDOM ? "random" : "jittered");
+        NUM("libdofSeed", (double)seed);
+        NUM("libdofRenderSeconds", render_s);
+        STR("libdofPixelFilter", "box 1px");
+#undef NUM
+#undef STR
+        if (exr_write_rgbz(out_path, (int)width, (int)height, j.pixels, meta, n, msg,
+                           sizeof msg) != 0) {
+            fprintf(stderr, "%s: %s: %s\n", prog, out_path, msg);
+            free(j.pixels);
+            dof_scene_free(scene);
+            return 1;
+        }
+    }
+    free(j.pixels);
+    dof_scene_free(scene);
+    free(declares);
+    free(incs);
+    return 0;
+}

@@ -1,0 +1,107 @@
+/* OpenEXRCore writer for doftrace's R, G, B, Z float images. */
+#include "exr_write.h"
+
+#include <openexr.h>
+#include <stdio.h>
+#include <string.h>
+
+typedef struct sink { char msg[256]; } sink;
+
+/* OpenEXR reports details through a callback; keep the last one for the
+ * message instead of letting the library print. */
+static void on_error(exr_const_context_t ctxt, exr_result_t code, const char *msg)
+{
+    void *ud = NULL;
+    (void)code;
+    if (exr_get_user_data(ctxt, &ud) == EXR_ERR_SUCCESS && ud && msg)
+        snprintf(((sink *)ud)->msg, sizeof ((sink *)ud)->msg, "%s", msg);
+}
+
+static int fail(char *err, size_t n, const char *what, exr_result_t rv,
+                const sink *s)
+{
+    if (s->msg[0])
+        snprintf(err, n, "%s: %s", what, s->msg);
+    else
+        snprintf(err, n, "%s: %s", what, exr_get_default_error_message(rv));
+    return -1;
+}
+
+int exr_write_rgbz(const char *path, int width, int height, const float *rgbz,
+                   const exr_meta *meta, size_t n_meta, char *err, size_t errlen)
+{
+    exr_context_t ctx = NULL;
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    exr_encode_pipeline_t enc;
+    exr_chunk_info_t chunk;
+    exr_result_t rv;
+    int part = 0, lines = 0, y, c, first = 1;
+    size_t i;
+    static const char *names[4] = {"R", "G", "B", "Z"};
+
+    sink s;
+    memset(&enc, 0, sizeof enc);
+    s.msg[0] = 0;
+    init.error_handler_fn = on_error;
+    init.user_data = &s;
+    rv = exr_start_write(&ctx, path, EXR_INTERMEDIATE_TEMP_FILE, &init);
+    if (rv != EXR_ERR_SUCCESS)
+        return fail(err, errlen, "cannot create the EXR file", rv, &s);
+    rv = exr_add_part(ctx, "rgbz", EXR_STORAGE_SCANLINE, &part);
+    if (rv == EXR_ERR_SUCCESS)
+        rv = exr_initialize_required_attr_simple(ctx, part, width, height,
+                                                 EXR_COMPRESSION_ZIP);
+    for (c = 0; c < 4 && rv == EXR_ERR_SUCCESS; c++)
+        rv = exr_add_channel(ctx, part, names[c], EXR_PIXEL_FLOAT,
+                             c < 3 ? EXR_PERCEPTUALLY_LOGARITHMIC
+                                   : EXR_PERCEPTUALLY_LINEAR, 1, 1);
+    for (i = 0; i < n_meta && rv == EXR_ERR_SUCCESS; i++)
+        rv = meta[i].is_string
+                 ? exr_attr_set_string(ctx, part, meta[i].name, meta[i].text)
+                 : exr_attr_set_double(ctx, part, meta[i].name, meta[i].number);
+    if (rv == EXR_ERR_SUCCESS)
+        rv = exr_write_header(ctx);
+    if (rv == EXR_ERR_SUCCESS)
+        rv = exr_get_scanlines_per_chunk(ctx, part, &lines);
+    if (rv != EXR_ERR_SUCCESS) {
+        exr_finish(&ctx);   /* removes its temporary file; `path` is untouched */
+        return fail(err, errlen, "cannot write the EXR header", rv, &s);
+    }
+    for (y = 0; y < height && rv == EXR_ERR_SUCCESS; y += lines) {
+        rv = exr_write_scanline_chunk_info(ctx, part, y, &chunk);
+        if (rv != EXR_ERR_SUCCESS)
+            break;
+        rv = first ? exr_encoding_initialize(ctx, part, &chunk, &enc)
+                   : exr_encoding_update(ctx, part, &chunk, &enc);
+        if (rv != EXR_ERR_SUCCESS)
+            break;
+        for (c = 0; c < enc.channel_count; c++) {
+            exr_coding_channel_info_t *ch = &enc.channels[c];
+            int k;
+            for (k = 0; k < 4 && strcmp(ch->channel_name, names[k]) != 0; k++)
+                ;
+            ch->user_pixel_stride = 4 * (int32_t)sizeof(float);
+            ch->user_line_stride = 4 * (int32_t)sizeof(float) * width;
+            ch->user_bytes_per_element = (int16_t)sizeof(float);
+            ch->user_data_type = EXR_PIXEL_FLOAT;
+            ch->encode_from_ptr =
+                (const uint8_t *)(rgbz + 4 * (size_t)chunk.start_y * (size_t)width + k);
+        }
+        if (first)
+            rv = exr_encoding_choose_default_routines(ctx, part, &enc);
+        if (rv == EXR_ERR_SUCCESS)
+            rv = exr_encoding_run(ctx, part, &enc);
+        first = 0;
+    }
+    if (!first)
+        exr_encoding_destroy(ctx, &enc);
+    if (rv != EXR_ERR_SUCCESS) {
+        /* An unfinished temporary file is removed by exr_finish. */
+        exr_finish(&ctx);
+        return fail(err, errlen, "cannot write the EXR pixels", rv, &s);
+    }
+    rv = exr_finish(&ctx);
+    if (rv != EXR_ERR_SUCCESS)
+        return fail(err, errlen, "cannot finish the EXR file", rv, &s);
+    return 0;
+}
