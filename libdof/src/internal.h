@@ -13,6 +13,10 @@ dof_status dof__image_tangents(const dof_lens *l, int width, int height,
                                double *tan_w, double *tan_h);
 
 #include <math.h>
+
+/* The tracer with the scene-wide transparency flag precomputed. */
+int dof__scene_has_transparency(const dof_scene *scene);
+dof_rgb dof__trace(const dof_scene *scene, const dof_ray *ray, int transparency);
 #include <string.h>
 
 

@@ -9,7 +9,7 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                            const dof_render_options *opt, int x0, int y0,
                            int x1, int y1, float *rgbz, size_t stride)
 {
-    int spp, k, x, y;
+    int spp, k, x, y, transparency;
     dof_render_options o = {0};
     if (!scene || !cam || !rgbz)
         return DOF_ERR_NULL;
@@ -23,6 +23,7 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
         return DOF_ERR_OUT_OF_RANGE;
     if ((unsigned)o.sampler > (unsigned)DOF_SAMPLER_RANDOM)
         return DOF_ERR_OUT_OF_RANGE;
+    transparency = dof__scene_has_transparency(scene);
     k = (int)floor(sqrt((double)spp));
     while ((k + 1) * (k + 1) <= spp)
         k++;
@@ -51,7 +52,7 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                                         (uint32_t)k, DOF_DIM_LENS, l);
                 }
                 r = dof_camera_ray(cam, x + p[0], y + p[1], l[0], l[1]);
-                c = dof_trace(scene, &r);
+                c = dof__trace(scene, &r, transparency);
                 sr += c.r;
                 sg += c.g;
                 sb += c.b;

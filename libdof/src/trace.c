@@ -251,171 +251,282 @@ int dof_scene_intersect(const dof_scene *scene, const dof_ray *ray,
     return 1;
 }
 
-/* Secondary rays start on a surface; hits closer than this (relative to the
- * size of the coordinates) are the surface itself. */
-static double surface_epsilon(vec3 p)
+/* Secondary rays start exactly at the hit point (as in POV-Ray, without an
+ * offset along the normal) and ignore hits closer than this: the rounding
+ * error of a point computed as o + t d is a few ulps of |o| + t, and 1e-9 of
+ * that is far above it yet far below any feature the scenes have. */
+static double surface_epsilon(const dof_ray *ray, double t)
 {
-    double m = fabs(p.x);
-    m = fabs(p.y) > m ? fabs(p.y) : m;
-    m = fabs(p.z) > m ? fabs(p.z) : m;
-    return 1e-9 * (m > 1 ? m : 1);
+    double m = fabs(ray->origin.x);
+    m = fabs(ray->origin.y) > m ? fabs(ray->origin.y) : m;
+    m = fabs(ray->origin.z) > m ? fabs(ray->origin.z) : m;
+    return 1e-9 * (m + t) + 1e-300;
 }
 
 static double max3(dof_rgb c)
 {
-    double m = c.r > c.g ? c.r : c.g;
-    return m > c.b ? m : c.b;
+    double m = fabs(c.r) > fabs(c.g) ? fabs(c.r) : fabs(c.g);
+    return m > fabs(c.b) ? m : fabs(c.b);
 }
 
+/* POV-Ray's grey value (base/types.h weights). */
+static double grey(dof_rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
+
+/* A ray's contribution below this is not traced (POV-Ray's adc_bailout). */
+#define ADC_BAILOUT (1.0 / 255.0)
+/* Interiors a ray can be nested in before the list stops growing. */
+#define MAX_INTERIORS 16
+
+/* The objects a ray is inside, innermost last (POV-Ray's interior list). */
+typedef struct interiors {
+    int n;
+    size_t obj[MAX_INTERIORS];
+} interiors;
+
 /* The fraction of a light's colour that reaches p: 0 behind an opaque
- * object; through transparent objects, filtered by their colour. */
-static dof_rgb light_through(const dof_scene *sc, vec3 p, vec3 to_light,
-                             double dist)
+ * object; each transparent surface crossed tints it by rgb f + t (a
+ * transparent sphere tints twice, once per surface, as POV-Ray does).
+ * Shadow rays go straight and use no trace level. */
+static dof_rgb light_through(const dof_scene *sc, const dof_ray *from, double t_hit,
+                             vec3 p, vec3 to_light, double dist)
 {
     dof_rgb att = rgb(1, 1, 1);
     dof_ray r;
-    double start = surface_epsilon(p), t;
+    double start = surface_epsilon(from, t_hit), t, end;
     size_t obj;
     int face, guard;
     r.origin = p;
     r.dir = to_light;
-    /* Walk through every surface between p and the light. */
-    for (guard = 0; guard < 64; guard++) {
+    end = dist * (1.0 - 1e-9);
+    for (guard = 0; guard < 1024; guard++) {
         const dof_object *ob;
-        double f, tr;
-        if (!intersect(sc, &r, start, dist, &obj, &face, &t))
+        if (!intersect(sc, &r, start, end, &obj, &face, &t))
             return att;
         ob = &sc->objects[obj];
-        f = ob->filter;
-        tr = ob->transmit;
-        if (f + tr <= 0)
+        if (ob->filter + ob->transmit == 0)
             return rgb(0, 0, 0);
-        att.r *= f * ob->pigment.r + tr;
-        att.g *= f * ob->pigment.g + tr;
-        att.b *= f * ob->pigment.b + tr;
-        if (max3(att) <= 0)
-            return att;
-        start = t + surface_epsilon(add(r.origin, mul(r.dir, t)));
+        att.r *= ob->pigment.r * ob->filter + ob->transmit;
+        att.g *= ob->pigment.g * ob->filter + ob->transmit;
+        att.b *= ob->pigment.b * ob->filter + ob->transmit;
+        if (max3(att) <= 1e-10)
+            return rgb(0, 0, 0);
+        start = t + surface_epsilon(&r, t);
     }
     return att;
 }
 
-typedef struct trace_state {
+typedef struct tracer {
     const dof_scene *sc;
     int max_level;
-} trace_state;
+} tracer;
 
-static dof_rgb trace_ray(const trace_state *ts, const dof_ray *ray, double tmin,
-                         int level, double weight, int inside, double ior_here);
+static dof_rgb trace_ray(const tracer *tr, const dof_ray *ray, double tmin,
+                         int level, double weight, const interiors *in,
+                         int continued);
 
-/* POV-Ray 3.7's shading of one hit for the subset (see README, "The
- * tracer"): ambient and emission, Lambertian diffuse from point lights
- * with hard (filtered) shadows, then reflection and transmission added. */
-static dof_rgb shade(const trace_state *ts, const dof_ray *ray, double t,
-                     size_t obj, int face, int level, double weight,
-                     int inside, double ior_here)
+static vec3 reflect(vec3 d, vec3 n) { return norm(sub(d, mul(n, 2.0 * dot(d, n)))); }
+
+/* The ior ratio n_from / n_to for a ray crossing object `obj`'s surface,
+ * and the interior list on the other side (POV-Ray's ComputeRefraction). */
+static double ior_step(const dof_scene *sc, const interiors *in, size_t obj,
+                       interiors *out)
 {
-    const dof_scene *sc = ts->sc;
+    int i, k = -1;
+    double ior = sc->objects[obj].ior > 0 ? sc->objects[obj].ior : 1.0;
+    *out = *in;
+    for (i = 0; i < in->n; i++)
+        if (in->obj[i] == obj)
+            k = i;
+    if (in->n == 0) {
+        out->n = 1;
+        out->obj[0] = obj;
+        return 1.0 / ior;
+    }
+    if (k == in->n - 1) {
+        /* leaving the innermost interior */
+        out->n--;
+        return ior / (out->n ? sc->objects[out->obj[out->n - 1]].ior : 1.0);
+    }
+    if (k >= 0) {
+        /* leaving an interior that is not the innermost: no bending */
+        for (i = k; i + 1 < in->n; i++)
+            out->obj[i] = in->obj[i + 1];
+        out->n--;
+        return 1.0;
+    }
+    /* entering a nested interior */
+    {
+        double from = sc->objects[in->obj[in->n - 1]].ior;
+        if (out->n < MAX_INTERIORS)
+            out->obj[out->n++] = obj;
+        return from / ior;
+    }
+}
+
+/* POV-Ray 3.7's shading of a hit for the subset (#version 3.7 rules; see
+ * the README, "The tracer"):
+ *   local = C (Ka ambient_light + Ke) a + sum over lights C S Kd (N.L) a,
+ *   with opacity a = 1 - filter - transmit and S the light reaching the
+ *   point through transparent blockers;
+ *   + T (x) trace(transmitted), T = C filter + transmit, refracted by the
+ *     ior ratio (a total internal reflection adds the reflected light
+ *     untinted and suppresses the mirror term);
+ *   + Kr (x) trace(reflected).
+ * The shading normal faces the incoming ray: every surface is two-sided. */
+static dof_rgb shade(const tracer *tr, const dof_ray *ray, double t, size_t obj,
+                     int face, int level, double weight, const interiors *in)
+{
+    const dof_scene *sc = tr->sc;
     const dof_object *ob = &sc->objects[obj];
     vec3 p = add(ray->origin, mul(ray->dir, t));
     vec3 n = object_normal(ob, p, face);
-    double cosi = dot(n, ray->dir);
-    int entering = cosi < 0;
-    vec3 ns = entering ? n : mul(n, -1.0);   /* facing the incoming ray */
-    dof_rgb pig = ob->pigment, c, local;
-    double f = ob->filter, tr = ob->transmit, opaque = 1.0 - f - tr;
+    dof_rgb C = ob->pigment, col, T;
+    double a = 1.0 - ob->filter - ob->transmit, eps = surface_epsilon(ray, t);
+    double trans;
+    int tir = 0;
     size_t i;
+    if (dot(n, ray->dir) > 0)
+        n = mul(n, -1.0);
 
-    local.r = pig.r * (ob->finish.ambient.r * sc->ambient_light.r + ob->finish.emission.r);
-    local.g = pig.g * (ob->finish.ambient.g * sc->ambient_light.g + ob->finish.emission.g);
-    local.b = pig.b * (ob->finish.ambient.b * sc->ambient_light.b + ob->finish.emission.b);
-    if (ob->finish.diffuse > 0) {
+    col.r = C.r * (ob->finish.ambient.r * sc->ambient_light.r + ob->finish.emission.r) * a;
+    col.g = C.g * (ob->finish.ambient.g * sc->ambient_light.g + ob->finish.emission.g) * a;
+    col.b = C.b * (ob->finish.ambient.b * sc->ambient_light.b + ob->finish.emission.b) * a;
+    if (ob->finish.diffuse != 0) {
         for (i = 0; i < sc->n_lights; i++) {
             const dof_light *li = &sc->lights[i];
             vec3 l = sub(li->position, p);
-            double dist = sqrt(dot(l, l)), ndl;
-            dof_rgb vis;
+            double dist = sqrt(dot(l, l)), c, k;
+            dof_rgb S;
             if (!(dist > 0))
                 continue;
             l = mul(l, 1.0 / dist);
-            ndl = dot(ns, l);
-            if (ndl <= 0)
-                continue;
-            vis = light_through(sc, p, l, dist);
-            local.r += pig.r * ob->finish.diffuse * ndl * li->color.r * vis.r;
-            local.g += pig.g * ob->finish.diffuse * ndl * li->color.g * vis.g;
-            local.b += pig.b * ob->finish.diffuse * ndl * li->color.b * vis.b;
+            c = dot(n, l);
+            if (c < 1e-10)
+                continue;   /* the light is behind the surface */
+            S = light_through(sc, ray, t, p, l, dist);
+            k = ob->finish.diffuse * c * a;
+            col.r += C.r * li->color.r * S.r * k;
+            col.g += C.g * li->color.g * S.g * k;
+            col.b += C.b * li->color.b * S.b * k;
         }
     }
-    c = rgb(local.r * opaque, local.g * opaque, local.b * opaque);
 
-    /* reflection */
-    if (max3(ob->finish.reflection) > 0) {
-        double w = weight * max3(ob->finish.reflection);
-        dof_ray rr;
-        dof_rgb rc;
-        rr.origin = p;
-        rr.dir = norm(sub(ray->dir, mul(ns, 2.0 * dot(ray->dir, ns))));
-        rc = trace_ray(ts, &rr, surface_epsilon(p), level + 1, w, inside, ior_here);
-        c.r += ob->finish.reflection.r * rc.r;
-        c.g += ob->finish.reflection.g * rc.g;
-        c.b += ob->finish.reflection.b * rc.b;
-    }
-
-    /* transmission, refracted by the interior's ior */
-    if (f + tr > 0) {
-        dof_rgb k = rgb(f * pig.r + tr, f * pig.g + tr, f * pig.b + tr);
-        double w = weight * max3(k);
-        dof_ray tr_ray;
-        dof_rgb tc;
-        double eta, c1, c2sq;
-        int now_inside = entering ? 1 : 0;
-        double n1 = entering ? 1.0 : ob->ior, n2 = entering ? ob->ior : 1.0;
-        (void)ior_here;
-        tr_ray.origin = p;
-        eta = n1 / n2;
-        c1 = -dot(ray->dir, ns);
-        c2sq = 1.0 - eta * eta * (1.0 - c1 * c1);
-        if (eta == 1.0) {
-            tr_ray.dir = ray->dir;
-        } else if (c2sq < 0) {
-            /* total internal reflection: the transmitted share reflects */
-            tr_ray.dir = norm(sub(ray->dir, mul(ns, 2.0 * dot(ray->dir, ns))));
-            now_inside = inside;
+    T = rgb(C.r * ob->filter + ob->transmit, C.g * ob->filter + ob->transmit,
+            C.b * ob->filter + ob->transmit);
+    trans = fabs(grey(T));
+    if (trans > 1)
+        trans = 1;
+    if (trans > ADC_BAILOUT) {
+        double w2 = weight * max3(T), eta, c1, k;
+        interiors in2;
+        dof_ray r2;
+        dof_rgb R;
+        eta = ior_step(sc, in, obj, &in2);
+        r2.origin = p;
+        if (fabs(eta - 1.0) < 1e-10) {
+            r2.dir = ray->dir;
+            R = trace_ray(tr, &r2, eps, level, w2, &in2, 1);
         } else {
-            tr_ray.dir = norm(add(mul(ray->dir, eta), mul(ns, eta * c1 - sqrt(c2sq))));
+            c1 = -dot(ray->dir, n);
+            k = 1.0 + eta * eta * (c1 * c1 - 1.0);
+            if (k < 0) {
+                tir = 1;
+                r2.dir = reflect(ray->dir, n);
+                R = trace_ray(tr, &r2, eps, level, w2, in, 0);
+            } else {
+                r2.dir = norm(add(mul(ray->dir, eta), mul(n, eta * c1 - sqrt(k))));
+                R = trace_ray(tr, &r2, eps, level, w2, &in2, 0);
+            }
         }
-        tc = trace_ray(ts, &tr_ray, surface_epsilon(p), level + 1, w, now_inside, n2);
-        c.r += k.r * tc.r;
-        c.g += k.g * tc.g;
-        c.b += k.b * tc.b;
+        if (tir) {
+            col.r += R.r;
+            col.g += R.g;
+            col.b += R.b;
+        } else {
+            col.r += T.r * R.r;
+            col.g += T.g * R.g;
+            col.b += T.b * R.b;
+        }
     }
-    return c;
+    if (!tir && (ob->finish.reflection.r != 0 || ob->finish.reflection.g != 0 ||
+                 ob->finish.reflection.b != 0)) {
+        dof_ray r2;
+        dof_rgb R;
+        r2.origin = p;
+        r2.dir = reflect(ray->dir, n);
+        R = trace_ray(tr, &r2, eps, level, weight * max3(ob->finish.reflection), in, 0);
+        col.r += ob->finish.reflection.r * R.r;
+        col.g += ob->finish.reflection.g * R.g;
+        col.b += ob->finish.reflection.b * R.b;
+    }
+    return col;
 }
 
-/* POV-Ray stops tracing a ray whose contribution falls below adc_bailout
- * (1/255) and past max_trace_level; such rays return black. */
-#define ADC_BAILOUT (1.0 / 255.0)
-
-static dof_rgb trace_ray(const trace_state *ts, const dof_ray *ray, double tmin,
-                         int level, double weight, int inside, double ior_here)
+/* A ray past max_trace_level surface hits, or worth less than adc_bailout,
+ * returns black; a ray that escapes returns the background.  A straight
+ * pass through an ior-1 surface ("continued") uses no level. */
+static dof_rgb trace_ray(const tracer *tr, const dof_ray *ray, double tmin,
+                         int level, double weight, const interiors *in,
+                         int continued)
 {
     size_t obj;
     int face;
     double t;
-    if (level > ts->max_level || weight < ADC_BAILOUT)
+    if (level >= tr->max_level || weight < ADC_BAILOUT)
         return rgb(0, 0, 0);
-    if (!intersect(ts->sc, ray, tmin, INFINITY, &obj, &face, &t))
-        return ts->sc->background;
-    return shade(ts, ray, t, obj, face, level, weight, inside, ior_here);
+    if (!intersect(tr->sc, ray, tmin, INFINITY, &obj, &face, &t))
+        return tr->sc->background;
+    if (!continued)
+        level++;
+    return shade(tr, ray, t, obj, face, level, weight, in);
+}
+
+/* Whether world point p is inside object ob (POV-Ray's Inside tests). */
+static int inside_object(const dof_object *ob, vec3 p)
+{
+    vec3 q = ob->transformed ? xf_point(&ob->to_object, p) : p;
+    switch (ob->kind) {
+    case DOF_SPHERE: {
+        vec3 d = sub(q, ob->p);
+        return dot(d, d) < ob->r * ob->r;
+    }
+    case DOF_BOX:
+        return q.x >= ob->p.x && q.x <= ob->q.x && q.y >= ob->p.y && q.y <= ob->q.y &&
+               q.z >= ob->p.z && q.z <= ob->q.z;
+    case DOF_PLANE:
+        return dot(ob->p, q) - ob->r < 1e-10;
+    }
+    return 0;
+}
+
+int dof__scene_has_transparency(const dof_scene *scene)
+{
+    size_t i;
+    for (i = 0; i < scene->n_objects; i++)
+        if (scene->objects[i].filter != 0 || scene->objects[i].transmit != 0)
+            return 1;
+    return 0;
+}
+
+dof_rgb dof__trace(const dof_scene *scene, const dof_ray *ray, int transparency)
+{
+    tracer tr;
+    interiors in;
+    size_t i;
+    tr.sc = scene;
+    tr.max_level = scene->max_trace_level > 0 ? scene->max_trace_level : 5;
+    if (tr.max_level > 256)
+        tr.max_level = 256;
+    /* A camera ray starts inside every object that contains its origin; the
+     * list matters only where light is transmitted. */
+    in.n = 0;
+    for (i = 0; transparency && i < scene->n_objects && in.n < MAX_INTERIORS; i++)
+        if (inside_object(&scene->objects[i], ray->origin))
+            in.obj[in.n++] = i;
+    return trace_ray(&tr, ray, 0.0, 0, 1.0, &in, 0);
 }
 
 dof_rgb dof_trace(const dof_scene *scene, const dof_ray *ray)
 {
-    trace_state ts;
-    ts.sc = scene;
-    ts.max_level = scene->max_trace_level > 0 ? scene->max_trace_level : 5;
-    if (ts.max_level > 256)
-        ts.max_level = 256;
-    return trace_ray(&ts, ray, 0.0, 1, 1.0, 0, 1.0);
+    return dof__trace(scene, ray, dof__scene_has_transparency(scene));
 }

@@ -1,0 +1,125 @@
+// ladder.inc - the blur-metric ladder: twelve flat emissive cards facing the
+// camera, each slanted 5 degrees about the view axis, at depths chosen so that
+// their predicted circles of confusion run from 0 (one card in focus) through
+// 0.5, 1, 2, 4, 8, 16, 32 and 60 px in front of the plane of focus, and 6 %,
+// 25 % and 70 % of the far-side limit (the CoC of infinity) behind it.
+//
+// The layout is in reference pixels of a 640 x 480 image and scales with
+// image_height; every card's sharp image keeps at least R_i + R_j + 16 px from
+// its neighbours and R + 2 px from the border, so blurs never overlap and no
+// card shades another's lens cone (blur-measurement.md).  The near CoC targets
+// are in pixels whatever the lens, so overriding DOF_FNumber moves the cards,
+// not the blur; the far ones are fractions of the lens's far limit.
+//
+// Needs, declared before it: DOF_Focal, DOF_FNumber > 0, DOF_FilmH, DOF_Focus
+// > 0 (finite), the fixed-FOV model and vertical fit (libdof.inc's defaults),
+// a camera at the origin looking along +z, and a default finish that makes
+// the cards emit (ambient 0 diffuse 0 emission 1).
+//
+// Lad_S is the size of one reference pixel at the card's depth:
+// image_height / 480 px per reference px, DOF_FilmH / (DOF_Focal image_height)
+// metres per px at unit depth.  Lad_PxA is the CoC in px per dioptre of
+// defocus, |1/d - 1/d_f|: (f/N) f image_height / film height.
+
+#declare Lad_K = image_height / 480;
+#declare Lad_PxM = DOF_FilmH / (DOF_Focal * image_height);
+#declare Lad_PxA = (DOF_Focal / DOF_FNumber) * DOF_Focal / DOF_FilmH * image_height;
+#declare Lad_Far = Lad_PxA / DOF_Focus;
+#declare Lad_CX = image_width / (2 * Lad_K);
+#declare Lad_CY = 240;
+
+// card 01: near CoC 60 px
+#declare Lad_D = 1 / (1 / DOF_Focus + 60 * Lad_K / Lad_PxA);
+#declare Lad_S = Lad_K * Lad_PxM * Lad_D;
+box { <-52, -88, 0> * Lad_S, <52 * Lad_S, 88 * Lad_S, 0.00001 * Lad_D>
+  pigment { rgb 1 }
+  rotate 5 * z
+  translate <(100 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> }
+
+// card 02: near CoC 32 px
+#declare Lad_D = 1 / (1 / DOF_Focus + 32 * Lad_K / Lad_PxA);
+#declare Lad_S = Lad_K * Lad_PxM * Lad_D;
+box { <-38, -74, 0> * Lad_S, <38 * Lad_S, 74 * Lad_S, 0.00001 * Lad_D>
+  pigment { rgb 1 }
+  rotate 5 * z
+  translate <(266 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> }
+
+// card 03: near CoC 16 px
+#declare Lad_D = 1 / (1 / DOF_Focus + 16 * Lad_K / Lad_PxA);
+#declare Lad_S = Lad_K * Lad_PxM * Lad_D;
+box { <-30, -66, 0> * Lad_S, <30 * Lad_S, 66 * Lad_S, 0.00001 * Lad_D>
+  pigment { rgb 1 }
+  rotate 5 * z
+  translate <(386 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> }
+
+// card 04: far 0.7 of the far limit
+#declare Lad_D = DOF_Focus / (1 - 0.7);
+#declare Lad_S = Lad_K * Lad_PxM * Lad_D;
+box { <-29, -65, 0> * Lad_S, <29 * Lad_S, 65 * Lad_S, 0.00001 * Lad_D>
+  pigment { rgb 1 }
+  rotate 5 * z
+  translate <(486 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> }
+
+// card 05: near CoC 8 px
+#declare Lad_D = 1 / (1 / DOF_Focus + 8 * Lad_K / Lad_PxA);
+#declare Lad_S = Lad_K * Lad_PxM * Lad_D;
+box { <-26, -62, 0> * Lad_S, <26 * Lad_S, 62 * Lad_S, 0.00001 * Lad_D>
+  pigment { rgb 1 }
+  rotate 5 * z
+  translate <(578 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> }
+
+// card 06: near CoC 4 px
+#declare Lad_D = 1 / (1 / DOF_Focus + 4 * Lad_K / Lad_PxA);
+#declare Lad_S = Lad_K * Lad_PxM * Lad_D;
+box { <-24, -60, 0> * Lad_S, <24 * Lad_S, 60 * Lad_S, 0.00001 * Lad_D>
+  pigment { rgb 1 }
+  rotate 5 * z
+  translate <(70 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
+
+// card 07: far 0.25 of the far limit
+#declare Lad_D = DOF_Focus / (1 - 0.25);
+#declare Lad_S = Lad_K * Lad_PxM * Lad_D;
+box { <-25, -61, 0> * Lad_S, <25 * Lad_S, 61 * Lad_S, 0.00001 * Lad_D>
+  pigment { rgb 1 }
+  rotate 5 * z
+  translate <(150 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
+
+// card 08: near CoC 2 px
+#declare Lad_D = 1 / (1 / DOF_Focus + 2 * Lad_K / Lad_PxA);
+#declare Lad_S = Lad_K * Lad_PxM * Lad_D;
+box { <-23, -59, 0> * Lad_S, <23 * Lad_S, 59 * Lad_S, 0.00001 * Lad_D>
+  pigment { rgb 1 }
+  rotate 5 * z
+  translate <(230 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
+
+// card 09: near CoC 1 px
+#declare Lad_D = 1 / (1 / DOF_Focus + 1 * Lad_K / Lad_PxA);
+#declare Lad_S = Lad_K * Lad_PxM * Lad_D;
+box { <-22.5, -58.5, 0> * Lad_S, <22.5 * Lad_S, 58.5 * Lad_S, 0.00001 * Lad_D>
+  pigment { rgb 1 }
+  rotate 5 * z
+  translate <(310 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
+
+// card 10: far 0.06 of the far limit
+#declare Lad_D = DOF_Focus / (1 - 0.06);
+#declare Lad_S = Lad_K * Lad_PxM * Lad_D;
+box { <-23, -59, 0> * Lad_S, <23 * Lad_S, 59 * Lad_S, 0.00001 * Lad_D>
+  pigment { rgb 1 }
+  rotate 5 * z
+  translate <(390 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
+
+// card 11: near CoC 0.5 px
+#declare Lad_D = 1 / (1 / DOF_Focus + 0.5 * Lad_K / Lad_PxA);
+#declare Lad_S = Lad_K * Lad_PxM * Lad_D;
+box { <-22.5, -58.5, 0> * Lad_S, <22.5 * Lad_S, 58.5 * Lad_S, 0.00001 * Lad_D>
+  pigment { rgb 1 }
+  rotate 5 * z
+  translate <(470 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
+
+// card 12: in focus
+#declare Lad_D = DOF_Focus;
+#declare Lad_S = Lad_K * Lad_PxM * Lad_D;
+box { <-22, -58, 0> * Lad_S, <22 * Lad_S, 58 * Lad_S, 0.00001 * Lad_D>
+  pigment { rgb 1 }
+  rotate 5 * z
+  translate <(550 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
