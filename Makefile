@@ -35,9 +35,28 @@ UNIT_SRC := tests/check.c tests/test_lens.c tests/test_camera.c tests/test_sampl
             tests/test_errors.c
 UNIT     := $(B)/tests/unit
 
-.PHONY: all lib check test bench install uninstall clean deps-check
+TOOL_CFLAGS = -std=c11 $(WARN) $(OPT) -Ilibdof/include $(EXTRA) $(CFLAGS)
+CXXFLAGS_PC = -std=c++17 $(WARN) $(OPT) -Ilibdof/include -Ipovcompare/src $(EXTRA) $(CXXFLAGS)
+PKG_EXR    = $(shell pkg-config --cflags OpenEXR 2>/dev/null)
+LIBS_EXR   = $(shell pkg-config --libs OpenEXR 2>/dev/null)
+PKG_CV     = $(shell pkg-config --cflags opencv4 2>/dev/null)
+LIBS_CV    = $(shell pkg-config --libs opencv4 2>/dev/null)
 
-all: lib
+DOFTRACE   := $(B)/bin/doftrace
+POVCOMPARE := $(B)/bin/povcompare
+PC_SRC     := $(wildcard povcompare/src/*.cpp)
+PC_OBJ     := $(PC_SRC:povcompare/src/%.cpp=$(B)/obj/pc/%.o)
+
+.PHONY: all lib tools check test bench install uninstall clean deps-check deps-tools
+
+all: lib tools
+
+# The tools need OpenEXR and OpenCV (scripts/deps.sh tools installs them).
+tools: deps-tools
+	$(MAKE) $(DOFTRACE) $(POVCOMPARE)
+
+deps-tools:
+	scripts/deps.sh tools
 
 lib: $(LIB_A) $(LIB_SO) $(B)/lib/pkgconfig/libdof.pc
 
@@ -61,6 +80,21 @@ $(LIB_SO): $(LIB_OBJ)
 $(B)/lib/pkgconfig/libdof.pc: libdof/libdof.pc.in libdof/include/dof.h Makefile
 	@mkdir -p $(@D)
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' $< > $@
+
+# ---------------------------------------------------------------- tools
+
+$(DOFTRACE): libdof/tools/doftrace.c libdof/tools/exr_write.c libdof/tools/exr_write.h $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) $(TOOL_CFLAGS) $(PKG_EXR) libdof/tools/doftrace.c libdof/tools/exr_write.c \
+	    $(LIB_A) $(LIBS_EXR) -lpthread -lm $(EXTRA) -o $@
+
+$(B)/obj/pc/%.o: povcompare/src/%.cpp $(wildcard povcompare/src/*.hpp) libdof/include/dof.h
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) -c $< -o $@
+
+$(POVCOMPARE): $(PC_OBJ) $(LIB_A)
+	@mkdir -p $(@D)
+	$(CXX) $(PC_OBJ) $(LIB_A) $(LIBS_CV) -lm $(EXTRA) -o $@
 
 # ---------------------------------------------------------------- tests
 

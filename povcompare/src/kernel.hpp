@@ -56,8 +56,9 @@ struct Kernel {
     // Any convex polygon (checked by valid()).
     static Kernel convex(std::vector<cv::Point2d> vertices);
 
-    // Disk, or a convex polygon of >= 3 finite vertices with non-zero area and
-    // its centroid within 1e-9 of the origin (the fit's offset assumes it).
+    // Disk, or a simple convex polygon of 3..256 finite vertices with non-zero
+    // area.  (An off-centre polygon only shifts the edge, which the fit's
+    // offset absorbs; its start guess assumes a centred one.)
     bool valid() const;
     // Area at unit size (pi for the disk).
     double area() const;
@@ -88,7 +89,8 @@ struct Kernel {
 //     "gauss:S"            Gaussian of sigma S px alone
 //     "box+gauss:S"        1-px box convolved with a Gaussian of sigma S px
 //     "box:W+gauss:S"      both, general
-// W and S are decimal numbers > 0.
+// W and S are decimal numbers > 0.  EdgeModel ignores sigma < 0.001 px (its
+// cost grows as 1/sigma; such a Gaussian changes Ebar by < 1e-3 / W).
 struct PixelFilter {
     double box_width = 1.0;    // px, >= 0
     double gauss_sigma = 0.0;  // px, >= 0
@@ -115,9 +117,10 @@ struct PixelFilter {
 //    G2(x) = R^2 g2(x/R), the second antiderivative of the disk ESF:
 //    Ebar(s) = [G2(s+p) - G2(s+q) - G2(s-q) + G2(s-p)] / (a b), p = (a+b)/2,
 //    q = (a-b)/2 (one difference of G1 when b ~ 0).  Evaluated on the dark
-//    side (s <= 0, Ebar(s) = 1 - Ebar(-s)) where G2 is small, so rounding
-//    stays below 1e-9 for R <= 80 and b >= 4e-6 a; below that b is treated as
-//    0, which moves Ebar by at most b / 8a.
+//    side (s <= 0, Ebar(s) = 1 - Ebar(-s)) where G2 is small: the rounding,
+//    ~1e-15 R^2 / (a b), stays below 2e-7 for R <= 80 px down to b = 4e-6 a
+//    (an edge 4e-6 rad off the pixel axes) and near 1e-12 at a 5-deg slant;
+//    below that b is treated as 0, which moves Ebar by at most b / 8a.
 //  * Polygon (x) box: exact piecewise-polynomial convolution.  The polygon's
 //    line-spread function L (chord length / area, from the vertex
 //    projections; E by integrating it) is piecewise linear and the
@@ -163,9 +166,6 @@ public:
     double filter_pdf(double x) const;
 
 private:
-    struct Acc {
-        double E = 0, Es = 0, ER = 0;
-    };
     double esf1(double u) const;  // unit kernel ESF
     double lsf1(double u) const;  // unit kernel LSF
     void filter_box(double x, double* F, double* f) const;  // trapezoid (no Gaussian)

@@ -21,18 +21,11 @@
 #include <unistd.h>
 #include <vector>
 
-namespace pc {
-int cmd_sweep(int argc, char **argv);   // sweep.cpp
-int cmd_report(int argc, char **argv);  // report.cpp
-}
-
 using namespace pc;
 
 static const char *usage_text =
     "usage: povcompare compare SCENE.pov... --out DIR [options]\n"
     "       povcompare measure SCENE.pov IMAGE.exr [options]\n"
-    "       povcompare sweep SCENE.pov... --out DIR [options]   (speed/accuracy sweep)\n"
-    "       povcompare report DIR                              (HTML report from compare output)\n"
     "       povcompare --help | --version\n"
     "\n"
     "compare: renders each scene (and each variant its header lists as\n"
@@ -388,7 +381,7 @@ static int cmd_compare(int argc, char **argv)
                     std::cerr << "povcompare: doftrace failed on " << label << ":\n" << rl.log << std::endl;
                     return 2;
                 }
-                ml = measure_image(*s, rs.out_exr, PixelFilterSpec::parse("box"));
+                ml = measure_image(*s, rs.out_exr, PixelFilter::box());
             }
             if (o.run_povray) {
                 rs.out_exr = o.out + "/images/" + label + "-povray.exr";
@@ -399,7 +392,7 @@ static int cmd_compare(int argc, char **argv)
                     std::cerr << "povcompare: POV-Ray failed on " << label << ":\n" << rp.log << std::endl;
                     return 2;
                 }
-                mp = measure_image(*s, rs.out_exr, PixelFilterSpec::parse("box"));
+                mp = measure_image(*s, rs.out_exr, PixelFilter::box());
             }
             for (size_t i = 0; i < s->targets.size(); i++) {
                 Row r = base_row(*s, s->targets[i], label, spp);
@@ -439,9 +432,9 @@ static int cmd_measure(int argc, char **argv)
                   << o.width << "x" << o.height << std::endl;
         return 2;
     }
-    PixelFilterSpec filter;
+    PixelFilter filter;
     try {
-        filter = PixelFilterSpec::parse(o.filter);
+        filter = parse_filter(o.filter);
     } catch (const std::exception &e) {
         usage_error(e.what());
     }
@@ -513,10 +506,6 @@ int main(int argc, char **argv)
             return cmd_compare(argc, argv);
         if (c == "measure")
             return cmd_measure(argc, argv);
-        if (c == "sweep")
-            return pc::cmd_sweep(argc, argv);
-        if (c == "report")
-            return pc::cmd_report(argc, argv);
     } catch (const std::exception &e) {
         std::cerr << "povcompare: " << e.what() << std::endl;
         return 2;

@@ -167,13 +167,24 @@ std::unique_ptr<SceneInfo> load_scene(const std::string &path, int width, int he
         t.predicted_coc_px = dof_coc_px(&cam.lens, t.depth_m, width, height);
         info->targets.push_back(t);
     }
-    // Gap to the nearest other card, less both blur radii.
+    // Gap to the nearest other card, less both blur radii; and the band of
+    // clean background the edge fit may use (edgefit.hpp, measure_card).  A
+    // square's or polygon's blur reaches up to its circumradius (sqrt 2 R for
+    // a square) from the sharp edge.
+    double reach = info->camera.lens.aperture == DOF_APERTURE_SQUARE ? std::sqrt(2.0) : 1.0;
     for (auto &a : info->targets) {
         a.margin_px = INFINITY;
+        a.dark_band_px = -1;
         for (auto &b : info->targets)
-            if (&a != &b)
-                a.margin_px = std::min(a.margin_px, quad_dist(a.corners, b.corners) -
-                                                        0.5 * (a.predicted_coc_px + b.predicted_coc_px));
+            if (&a != &b) {
+                double gap = quad_dist(a.corners, b.corners);
+                a.margin_px = std::min(a.margin_px,
+                                       gap - 0.5 * (a.predicted_coc_px + b.predicted_coc_px));
+                double band = gap - 1.2 * reach * 0.5 * b.predicted_coc_px;
+                a.dark_band_px = a.dark_band_px < 0 ? band : std::min(a.dark_band_px, band);
+            }
+        if (a.dark_band_px == 0)
+            a.dark_band_px = -1;
     }
     return info;
 }

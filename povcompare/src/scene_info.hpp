@@ -23,6 +23,8 @@ struct Target {
     int side = 0;                // -1 in front of the plane of focus, +1 behind, 0 on it
     double predicted_coc_px = 0; // dof_coc_px for the lens and image size
     double margin_px = 0;        // smallest gap to another card's sharp image minus both blur radii
+    double dark_band_px = -1;    // free background around it: gap to a neighbour minus 1.2x that
+                                 // neighbour's blur reach (-1: no neighbour)
 };
 
 struct SceneInfo {

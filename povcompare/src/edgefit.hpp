@@ -1,0 +1,124 @@
+// Blur-radius estimation from the straight edges of flat cards: the
+// pixel-integrated edge-spread fit of shared/blur-measurement.md.
+//
+// Do this:
+//     pc::Kernel k = pc::Kernel::square(0);            // the aperture as imaged
+//     pc::PixelFilter f = pc::PixelFilter::box();      // the renderer's filter
+//     pc::CardFit c = pc::measure_card(img, corners, k, f, R_predicted);
+//     if (c.ok()) use(c.R, c.R_se);
+// with `corners` the card's four corners projected by the same camera (the
+// region of interest comes from geometry, not segmentation).  For accuracy,
+// cards are rotated ~5 deg about the view axis, >= 2R + 40 px wide and
+// >= 2R + 110 px tall, on a uniform background, with >= R_i + R_j + 16 px
+// between neighbouring cards.
+//
+// Model: each pixel of a band around the edge reads lo + (hi - lo) Ebar(s; R)
+// (kernel.hpp: EdgeModel) with s the signed distance of its centre from the
+// edge line after a fitted rotation dtheta about the segment midpoint and a
+// fitted shift delta.  delta, dtheta, R^2, lo and hi are found by
+// Levenberg-Marquardt least squares, with analytic derivatives.  R^2 (not R)
+// is the fitted parameter: Ebar depends smoothly on R^2 down to 0, where
+// dEbar/dR vanishes, and R >= 0 is kept by clamping R^2 at 0.  Near R -> 0
+// any radius estimate is biased upward (R enters squared): below ~0.3 px
+// compare R2 (the excess LSF variance is R2 * kernel.lsf_variance(normal)).
+//
+// DOES NOT: find cards, correct lens distortion, handle curved edges or
+// spatially varying blur, or weight pixels by a noise model.
+#pragma once
+
+#include "kernel.hpp"
+
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <string>
+
+namespace pc {
+
+// The nominal edge from geometry.  The bright side (the card) is on the left
+// of the direction p0 -> p1 as seen on screen: toward n = (d.y, -d.x), d the
+// unit vector p0 -> p1 (x right, y down).  For a card whose corners run
+// counter-clockwise on screen, each edge (corner k -> corner k+1) has the card
+// on this side; measure_card orients the edges itself.
+struct EdgeSpec {
+    cv::Point2d p0, p1;         // px, pixel coordinates
+    // Defaults follow blur-measurement.md, with R_guess scaled by the kernel's
+    // reach e along the edge (margin) or across it (band): e = 1 for the disk,
+    // cos 5 + sin 5 = 1.08 for an axis-aligned square under a 5-deg edge.
+    double corner_margin = -1;  // px dropped at each end; < 0: 1.2 e R_guess + 10
+    double band = -1;           // px half-width of the band around the line; <= 0: 1.5 e R_guess + 8
+    // Caps on the band's extent on each side (px, <= 0: none).  measure_card
+    // caps the bright side at half the card's width across the edge, so the
+    // opposite edge's blur never enters the band, and the dark side at its
+    // dark_band argument.
+    double band_bright = -1;
+    double band_dark = -1;
+    int max_iterations = 100;   // Levenberg-Marquardt iterations
+};
+
+enum class FitStatus {
+    ok,
+    bad_input,       // empty or multi-channel image, invalid kernel/filter, NaN or negative R_guess, p0 == p1
+    too_few_pixels,  // fewer than 40 usable pixels (band off the image, segment shorter than 2 margins)
+    flat,            // no edge: the two sides of the band do not differ beyond their noise
+    singular,        // the fit's normal equations are singular (no information on some parameter)
+    not_converged,   // iteration limit reached; the values are the last iterate
+};
+const char* status_string(FitStatus s);
+
+struct EdgeFit {
+    FitStatus status = FitStatus::bad_input;
+    std::string message;  // why, when status != ok
+    bool ok() const { return status == FitStatus::ok; }
+
+    bool converged = false;
+    double R = 0;          // blur radius, px (>= 0)
+    double R_se = 0;       // standard error of R, px: sigma^2 (J^T J)^-1, sigma^2 = RSS/(n - 5)
+    double R_se_hc = 0;    // heteroscedasticity-consistent (sandwich, HC1) standard error, px
+    double R2 = 0, R2_se = 0, R2_se_hc = 0;  // R^2 and its standard errors, px^2
+    double delta = 0, delta_se = 0;          // shift of the edge toward the bright side, px
+    double dtheta = 0, dtheta_se = 0;        // rotation of the edge about the segment midpoint, rad
+    double lo = 0, hi = 0;                   // dark-side and bright-side levels
+    double rms = 0;                          // residual RMS, image units
+    int pixels = 0;                          // pixels in the fit
+    int iterations = 0;
+    cv::Point2d normal{0, 0};                // fitted unit normal toward the bright side
+};
+
+// Fits one edge.  image: single-channel CV_32F (CV_64F also accepted);
+// pixels that are NaN or infinite are left out.  R_guess (px, >= 0) is the
+// predicted radius: it sets the default margin and band and the start of the
+// fit.  Never throws; on failure status says why and the numbers are finite.
+EdgeFit fit_edge(const cv::Mat& image, const EdgeSpec& spec, const Kernel& kernel, const PixelFilter& filter,
+                 double R_guess);
+
+struct CardFit {
+    FitStatus status = FitStatus::bad_input;
+    std::string message;
+    bool ok() const { return status == FitStatus::ok; }
+
+    // Combined radius: the mean of each pair of opposite edges, then the mean
+    // of the two pairs (plain means, so one badly estimated error bar cannot
+    // dominate), with the standard error propagated from the per-edge R_se_hc.
+    // A failed edge drops out of its pair, a failed pair out of the card.
+    double R = 0, R_se = 0;
+    std::array<double, 2> pair_R{{0, 0}}, pair_se{{0, 0}};  // pairs (edge 0, 2) and (1, 3)
+    int edges_used = 0;
+    // sum over used edges of ((R_e - R) / R_se_hc_e)^2: ~ edges_used - 1 when
+    // the edges agree within their errors, much larger when they do not.
+    double chi2 = 0;
+    std::array<EdgeFit, 4> edges;  // edge k runs from corner k to corner k+1
+};
+
+// Fits the four edges of a convex quadrilateral card.  corners: in order
+// around the card, either winding.  Each edge gets the default margin and
+// band, the band capped at half the card's width across the edge on the
+// inside, and at dark_band (px, if > 0) outside.  dark_band is the free
+// background around the card: the gap to the nearest other card minus that
+// card's blur reach.  It matters: with the spacing of blur-measurement.md
+// (R_i + R_j + 16 px between sharp images) the default band 1.5 R_i + 8
+// reaches into a neighbour's blur once R_i > 16 px.
+CardFit measure_card(const cv::Mat& image, const std::array<cv::Point2d, 4>& corners, const Kernel& kernel,
+                     const PixelFilter& filter, double R_guess, double dark_band = -1);
+
+}  // namespace pc
