@@ -32,7 +32,7 @@ LIB_A   := $(B)/lib/libdof.a
 LIB_SO  := $(B)/lib/libdof.so.$(VERSION)
 
 UNIT_SRC := tests/check.c tests/test_lens.c tests/test_camera.c tests/test_sampling.c \
-            tests/test_errors.c
+            tests/test_errors.c tests/test_scene.c
 UNIT     := $(B)/tests/unit
 
 TOOL_CFLAGS = -std=c11 $(WARN) $(OPT) -Ilibdof/include $(EXTRA) $(CFLAGS)

@@ -18,6 +18,10 @@
 //   DOF_Fit        0 film height spans the image, 1 film width   (default 0)
 //   DOF_Eye, DOF_LookAt   camera position and target (required)
 //   DOF_Up         sky vector                                   (default y)
+//   DOF_Pinhole    1 = render through a pinhole, every other identifier
+//                  (DOF_FNumber too, which a scene may use for layout) kept (default 0)
+//   DOF_PovApertureScale  POV-Ray's aperture in lens diameters: 2 is right;
+//                  the tests set 1 to show that a wrong aperture is caught (default 2)
 //
 // POV-Ray's `aperture` is twice the lens diameter (its lens radius is
 // aperture/4), so a lens of diameter f/N is `aperture 2*f/N`.  The plane of
@@ -35,6 +39,8 @@
 #ifndef (DOF_FovModel) #declare DOF_FovModel = 0; #end
 #ifndef (DOF_Fit)      #declare DOF_Fit = 0; #end
 #ifndef (DOF_Up)       #declare DOF_Up = y; #end
+#ifndef (DOF_Pinhole)  #declare DOF_Pinhole = 0; #end
+#ifndef (DOF_PovApertureScale) #declare DOF_PovApertureScale = 2; #end
 
 // Film distance: f, or the image distance f s / (s - f) when breathing.
 #declare DOF_FilmDist_ = DOF_Focal;
@@ -62,8 +68,8 @@ camera {
   sky DOF_Up
   location DOF_Eye
   look_at DOF_LookAt
-  #if (DOF_FNumber > 0)
-    aperture 2 * DOF_Focal / DOF_FNumber
+  #if (DOF_FNumber > 0 & DOF_Pinhole = 0)
+    aperture DOF_PovApertureScale * DOF_Focal / DOF_FNumber
     blur_samples DOF_Samples, DOF_Samples
     focal_point DOF_Eye + DOF_FocusDist_ * vnormalize(DOF_LookAt - DOF_Eye)
     #if (DOF_Aperture = 1)

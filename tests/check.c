@@ -45,6 +45,7 @@ void suite_lens(void);
 void suite_camera(void);
 void suite_sampling(void);
 void suite_errors(void);
+void suite_scene(void);
 
 int main(int argc, char **argv)
 {
@@ -53,6 +54,7 @@ int main(int argc, char **argv)
     suite_camera();
     suite_sampling();
     suite_errors();
+    suite_scene();
     printf("unit tests: %d passed, %d failed\n", passed, failed);
     return failed ? 1 : (passed ? 0 : 1);
 }

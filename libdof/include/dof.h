@@ -541,9 +541,16 @@ typedef enum dof_sampler {
     DOF_SAMPLER_RANDOM        /* the seed's: independent uniform samples */
 } dof_sampler;
 
+typedef enum dof_pixel_filter {
+    DOF_FILTER_BOX = 0,       /* default: samples spread over the pixel (1-px box) */
+    DOF_FILTER_POINT          /* every sample through the pixel centre (POV-Ray
+                                 without anti-aliasing and without focal blur) */
+} dof_pixel_filter;
+
 typedef struct dof_render_options {
     int spp;                  /* samples per pixel, 1 .. DOF_MAX_SAMPLES; 0 -> scene's */
     dof_sampler sampler;
+    dof_pixel_filter filter;
     uint64_t seed;
     int adaptive;             /* 1: lens samples only where blur needs them */
     int max_spp;              /* adaptive cap; 0 -> 4 spp */
@@ -559,6 +566,18 @@ typedef struct dof_hit_info {
 /* Intersects a ray with the scene: 1 and the nearest hit with t > tmin, or 0. */
 int dof_scene_intersect(const dof_scene *scene, const dof_ray *ray,
                         double tmin, dof_hit_info *hit);
+
+/* The tracer's ray-primitive tests, for renderers and tests: 1 and the
+ * nearest hit parameter t > tmin along ray (origin + t dir; dir need not be
+ * unit length, t is in units of |dir|), or 0.  A sphere by centre and
+ * radius, an axis-aligned box by its min and max corners, a plane by a unit
+ * normal n and offset r (points x with n.x = r). */
+int dof_hit_sphere(const dof_ray *ray, dof_vec3 centre, double radius,
+                   double tmin, double *t);
+int dof_hit_box(const dof_ray *ray, dof_vec3 lo, dof_vec3 hi, double tmin,
+                double *t);
+int dof_hit_plane(const dof_ray *ray, dof_vec3 normal, double offset,
+                  double tmin, double *t);
 
 /* The radiance along a ray (POV-Ray 3.7 shading for the subset). */
 dof_rgb dof_trace(const dof_scene *scene, const dof_ray *ray);

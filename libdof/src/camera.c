@@ -186,6 +186,13 @@ static inline dof_ray camera_ray(const dof_camera *cam, double px, double py,
            l[0] * cam->right.y + l[1] * cam->up.y,
            l[0] * cam->right.z + l[1] * cam->up.z);
     r.origin = v3(cam->eye.x + o.x, cam->eye.y + o.y, cam->eye.z + o.z);
+    /* Aim from the origin as stored, not from eye + o: the sum rounds by up
+     * to half an ulp of |eye| (6e-11 m at 1e6 m; 2e-16 m at 3 m from the
+     * origin, still 2e-13 of a 1 mm focus), an error the ray would
+     * otherwise carry to the focal point.  (eye + o) - eye is exact where
+     * |eye| >= |o| (the Fast2Sum lemma), within half an ulp of o elsewhere.
+     * See tests/oracle/oracle.cpp. */
+    o = v3(r.origin.x - cam->eye.x, r.origin.y - cam->eye.y, r.origin.z - cam->eye.z);
     /* The focal-plane point is eye + F d (d has unit forward component), so
      * the ray direction is F d - o, computed as d s_d - o s_o with
      * (s_d, s_o) = (1, 1/F) when F >= 1 (exactly d at infinity: lens rays
@@ -253,6 +260,10 @@ void dof_camera_rays(const dof_camera *cam, size_t n, const double *samples,
             out[j].origin.x = cam->eye.x + ox;
             out[j].origin.y = cam->eye.y + oy;
             out[j].origin.z = cam->eye.z + oz;
+            /* aim from the stored origin, as camera_ray does */
+            ox = out[j].origin.x - cam->eye.x;
+            oy = out[j].origin.y - cam->eye.y;
+            oz = out[j].origin.z - cam->eye.z;
             dx[j] = ex * sd - ox * so;
             dy[j] = ey * sd - oy * so;
             dz[j] = ez * sd - oz * so;

@@ -21,7 +21,8 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
     if (x0 < 0 || y0 < 0 || x1 > cam->width || y1 > cam->height || x0 > x1 ||
         y0 > y1 || stride < (size_t)(x1 - x0))
         return DOF_ERR_OUT_OF_RANGE;
-    if ((unsigned)o.sampler > (unsigned)DOF_SAMPLER_RANDOM)
+    if ((unsigned)o.sampler > (unsigned)DOF_SAMPLER_RANDOM ||
+        (unsigned)o.filter > (unsigned)DOF_FILTER_POINT)
         return DOF_ERR_OUT_OF_RANGE;
     transparency = dof__scene_has_transparency(scene);
     k = (int)floor(sqrt((double)spp));
@@ -51,6 +52,8 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                     dof_sample_jittered(o.seed, (uint32_t)x, (uint32_t)y, (uint32_t)s,
                                         (uint32_t)k, DOF_DIM_LENS, l);
                 }
+                if (o.filter == DOF_FILTER_POINT)
+                    p[0] = p[1] = 0.5;
                 r = dof_camera_ray(cam, x + p[0], y + p[1], l[0], l[1]);
                 c = dof__trace(scene, &r, transparency);
                 sr += c.r;

@@ -65,15 +65,30 @@ static vec3 xf_normal(const dof_xform *inv, vec3 n)
  * the roots as c/q and q (no cancellation between -b and the root). */
 static double hit_sphere(vec3 o, vec3 d, vec3 c, double r, double tmin, int *face)
 {
-    double len = sqrt(dot(d, d)), b, disc, q, t0, t1, cc, s;
+    double dd = dot(d, d), len, b, disc, q, t0, t1, cc, s, pl;
     vec3 dn, f, perp;
-    if (!(len > 0))
-        return INFINITY;
+    int e = 0;
+    if (!(dd >= 1e-290 && dd <= 1e290)) {
+        /* |d| beyond 1e+-145: d.d would overflow or underflow (a valid
+         * direction then missed everything).  Rescale d by a power of two,
+         * which is exact, and t and tmin with it.  Zero, infinite or NaN
+         * directions miss. */
+        double m = fabs(d.x) > fabs(d.y) ? fabs(d.x) : fabs(d.y);
+        m = fabs(d.z) > m ? fabs(d.z) : m;
+        if (!(m > 0) || !(m < INFINITY) || dd != dd)
+            return INFINITY;
+        frexp(m, &e);
+        d = v3(ldexp(d.x, -e), ldexp(d.y, -e), ldexp(d.z, -e));
+        tmin = ldexp(tmin, e);
+        dd = dot(d, d);
+    }
+    len = sqrt(dd);
     dn = mul(d, 1.0 / len);
     f = sub(o, c);
     b = dot(f, dn);
     perp = sub(f, mul(dn, b));
-    disc = (r - sqrt(dot(perp, perp))) * (r + sqrt(dot(perp, perp)));
+    pl = sqrt(dot(perp, perp));
+    disc = (r - pl) * (r + pl);
     if (disc < 0)
         return INFINITY;
     cc = dot(f, f) - r * r;
@@ -93,11 +108,11 @@ static double hit_sphere(vec3 o, vec3 d, vec3 c, double r, double tmin, int *fac
     t1 /= len;
     if (t0 > tmin) {
         *face = 0;
-        return t0;
+        return e ? ldexp(t0, -e) : t0;
     }
     if (t1 > tmin) {
         *face = 1;
-        return t1;
+        return e ? ldexp(t1, -e) : t1;
     }
     return INFINITY;
 }
@@ -107,7 +122,16 @@ static double hit_sphere(vec3 o, vec3 d, vec3 c, double r, double tmin, int *fac
  * 0 * inf. */
 static double hit_box(vec3 o, vec3 d, vec3 lo, vec3 hi, double tmin, int *face)
 {
-    double tn = -INFINITY, tf = INFINITY;
+    /* Each slab parameter is (bound - o) / d: two roundings, so every
+     * computed t is t* (1 + e) with |e| <= gamma_2 = 2u / (1 - 2u).  (A
+     * reciprocal times the difference rounds three times, breaks ties that
+     * are exact, and gives 0 * inf = NaN for a subnormal d.)  The overlap
+     * test widens both ends by a relative 4u, more than the rounding can
+     * move them, so a ray that touches an edge or a corner (tn* = tf*) is
+     * never missed; a false hit needs tn* - tf* < 14u max(|tn*|, |tf*|).
+     * NaN anywhere gives a miss.  See tests/oracle/oracle.cpp. */
+    const double widen = 0x1p-51;   /* 4u */
+    double tn = -INFINITY, tf = INFINITY, tn_lo, tf_hi;
     int fn = -1, ff = -1, i;
     double oo[3], dd[3], l[3], h[3];
     oo[0] = o.x; oo[1] = o.y; oo[2] = o.z;
@@ -115,16 +139,18 @@ static double hit_box(vec3 o, vec3 d, vec3 lo, vec3 hi, double tmin, int *face)
     l[0] = lo.x; l[1] = lo.y; l[2] = lo.z;
     h[0] = hi.x; h[1] = hi.y; h[2] = hi.z;
     for (i = 0; i < 3; i++) {
-        double inv, t1, t2;
+        double t1, t2;
         int f1, f2;
         if (dd[i] == 0) {
-            if (oo[i] < l[i] || oo[i] > h[i])
+            /* parallel to the slab: inside it (closed) or never; NaN fails */
+            if (!(oo[i] >= l[i] && oo[i] <= h[i]))
                 return INFINITY;
             continue;
         }
-        inv = 1.0 / dd[i];
-        t1 = (l[i] - oo[i]) * inv;
-        t2 = (h[i] - oo[i]) * inv;
+        t1 = (l[i] - oo[i]) / dd[i];
+        t2 = (h[i] - oo[i]) / dd[i];
+        if (t1 != t1 || t2 != t2)
+            return INFINITY;   /* NaN input (or inf - inf) */
         f1 = i;
         f2 = i + 3;
         if (t1 > t2) {
@@ -143,9 +169,12 @@ static double hit_box(vec3 o, vec3 d, vec3 lo, vec3 hi, double tmin, int *face)
             tf = t2;
             ff = f2;
         }
-        if (tn > tf)
-            return INFINITY;
     }
+    /* tn moved down, tf up, by a relative 4u (multiplying keeps +-inf) */
+    tn_lo = tn * (tn > 0 ? 1.0 - widen : 1.0 + widen);
+    tf_hi = tf * (tf > 0 ? 1.0 + widen : 1.0 - widen);
+    if (tn_lo > tf_hi)
+        return INFINITY;
     if (tn > tmin && fn >= 0) {
         *face = fn;
         return tn;
@@ -159,11 +188,75 @@ static double hit_box(vec3 o, vec3 d, vec3 lo, vec3 hi, double tmin, int *face)
 
 static double hit_plane(vec3 o, vec3 d, vec3 n, double r, double tmin)
 {
-    double dn = dot(n, d), t;
+    /* t = (r - n.o) / (n.d).  Far from the origin r - n.o cancels: naively
+     * its error is a few ulps of |r| + |n||o| (1e-10 m at 1e6 m), so t
+     * would depend on where the origin is.  It is summed here as if in
+     * twice the working precision (Ogita, Rump and Oishi's Dot2: exact
+     * products by Dekker's split, or by fma where the hardware has it,
+     * and error-free sums): error <= u |r - n.o| + 16u^2 (|r| + |n||o|).
+     * n.d keeps its plain error, gamma_3 sum |n_i d_i|: that is the
+     * conditioning of a grazing ray, not of the position. */
+    double dn = dot(n, d), nn[3], oo[3], num = r, err = 0, t;
+    int i;
     if (dn == 0)
         return INFINITY;
-    t = (r - dot(n, o)) / dn;
+    nn[0] = -n.x; nn[1] = -n.y; nn[2] = -n.z;
+    oo[0] = o.x; oo[1] = o.y; oo[2] = o.z;
+    for (i = 0; i < 3; i++) {
+        double p = nn[i] * oo[i], e, s, z;
+#ifdef FP_FAST_FMA
+        e = fma(nn[i], oo[i], -p);
+#else
+        {
+            const double split = 134217729.0;   /* 2^27 + 1 (Veltkamp) */
+            double ca = split * nn[i], cb = split * oo[i];
+            double ah = ca - (ca - nn[i]), al = nn[i] - ah;
+            double bh = cb - (cb - oo[i]), bl = oo[i] - bh;
+            e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+        }
+#endif
+        s = num + p;
+        z = s - num;
+        err += ((num - (s - z)) + (p - z)) + e;
+        num = s;
+    }
+    num += err;
+    if (num != num)
+        num = r - dot(n, o);   /* the split overflowed (|o| > 1e300) or NaN */
+    t = num / dn;
     return t > tmin ? t : INFINITY;
+}
+
+int dof_hit_sphere(const dof_ray *ray, dof_vec3 centre, double radius,
+                   double tmin, double *t)
+{
+    int face;
+    double h = hit_sphere(ray->origin, ray->dir, centre, radius, tmin, &face);
+    if (!(h < INFINITY))
+        return 0;
+    *t = h;
+    return 1;
+}
+
+int dof_hit_box(const dof_ray *ray, dof_vec3 lo, dof_vec3 hi, double tmin,
+                double *t)
+{
+    int face;
+    double h = hit_box(ray->origin, ray->dir, lo, hi, tmin, &face);
+    if (!(h < INFINITY))
+        return 0;
+    *t = h;
+    return 1;
+}
+
+int dof_hit_plane(const dof_ray *ray, dof_vec3 normal, double offset,
+                  double tmin, double *t)
+{
+    double h = hit_plane(ray->origin, ray->dir, normal, offset, tmin);
+    if (!(h < INFINITY))
+        return 0;
+    *t = h;
+    return 1;
 }
 
 /* Intersects one object; returns t (world units along the world ray) and

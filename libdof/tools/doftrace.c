@@ -38,6 +38,9 @@ static const char *usage_text =
     "      --seed N          sampler seed (default 0)\n"
     "      --sampler NAME    jittered (default: k x k strata, concentric disk) or\n"
     "                        random (the seed write-up's unstratified square)\n"
+    "      --filter NAME     box (default: samples spread over each pixel, a 1-px\n"
+    "                        box filter) or point (every sample through the pixel\n"
+    "                        centre, like POV-Ray without anti-aliasing)\n"
     "      --adaptive        spend lens samples only where the blur needs them\n"
     "      --max-spp N       cap for --adaptive (default 4 x spp)\n"
     "  -L, --include DIR     also search DIR for #include files (POV-Ray: +LDIR)\n"
@@ -151,6 +154,7 @@ int main(int argc, char **argv)
     unsigned long long seed = 0;
     int quiet = 0, adaptive = 0, i;
     dof_sampler sampler = DOF_SAMPLER_JITTERED;
+    dof_pixel_filter filter = DOF_FILTER_BOX;
     dof_scene_options so;
     dof_scene *scene = NULL;
     dof_error err;
@@ -208,6 +212,16 @@ int main(int argc, char **argv)
             else
                 die(2, "--sampler expects jittered or random, got '%s'", next);
             i++;
+        } else if (!strcmp(a, "--filter")) {
+            if (!next)
+                die(2, "--filter needs a name: box or point");
+            if (!strcmp(next, "box"))
+                filter = DOF_FILTER_BOX;
+            else if (!strcmp(next, "point"))
+                filter = DOF_FILTER_POINT;
+            else
+                die(2, "--filter expects box or point, got '%s'", next);
+            i++;
         } else if (!strcmp(a, "-L") || !strcmp(a, "--include")) {
             if (!next)
                 die(2, "%s needs a directory", a);
@@ -261,6 +275,7 @@ int main(int argc, char **argv)
     j.cam = &cam;
     j.opt.spp = (int)(spp ? spp : dof_is_pinhole(&cam.lens) ? 1 : scene->camera.samples);
     j.opt.sampler = sampler;
+    j.opt.filter = filter;
     j.opt.seed = seed;
     j.opt.adaptive = adaptive;
     j.opt.max_spp = (int)max_spp;
@@ -344,7 +359,7 @@ int main(int argc, char **argv)
         STR("libdofSampler", sampler == DOF_SAMPLER_RANDOM ? "random" : "jittered");
         NUM("libdofSeed", (double)seed);
         NUM("libdofRenderSeconds", render_s);
-        STR("libdofPixelFilter", "box 1px");
+        STR("libdofPixelFilter", filter == DOF_FILTER_POINT ? "point" : "box 1px");
 #undef NUM
 #undef STR
         if (exr_write_rgbz(out_path, (int)width, (int)height, j.pixels, meta, n, msg,

@@ -1,6 +1,7 @@
 // povcompare: render a scene in libdof and POV-Ray, measure the blur of every
 // card at every depth, and compare both with the predicted circle of confusion.
 #include "measure.hpp"
+#include "povray_blur.hpp"
 #include "run.hpp"
 #include "scene_info.hpp"
 #include "table.hpp"
@@ -13,6 +14,8 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <algorithm>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -21,11 +24,16 @@
 #include <unistd.h>
 #include <vector>
 
+namespace pc {
+int cmd_parity(int argc, char **argv);  // parity.cpp
+}
+
 using namespace pc;
 
 static const char *usage_text =
     "usage: povcompare compare SCENE.pov... --out DIR [options]\n"
     "       povcompare measure SCENE.pov IMAGE.exr [options]\n"
+    "       povcompare parity SCENE.pov... [--blur] [--min-psnr DB] [--size WxH]\n"
     "       povcompare --help | --version\n"
     "\n"
     "compare: renders each scene (and each variant its header lists as\n"
@@ -34,6 +42,11 @@ static const char *usage_text =
     "  writes DIR/table.csv, DIR/table.md, DIR/table.json and DIR/images/*.exr.\n"
     "measure: measures IMAGE.exr, rendered by any renderer from SCENE.pov's camera,\n"
     "  against the prediction; prints the table (or writes it with --out DIR).\n"
+    "parity: renders each scene with a pinhole in both renderers (the same ray\n"
+    "  through every pixel centre) and prints the PSNR away from silhouettes\n"
+    "  (exit 1 below --min-psnr); with --blur, renders with focal blur and\n"
+    "  compares image means (--mean-tolerance REL) and card blurs\n"
+    "  (--blur-tolerance PX).\n"
     "\n"
     "options:\n"
     "  --out DIR              output directory (created)\n"
@@ -54,7 +67,9 @@ static const char *usage_text =
     "                         scene's directory and scenes/)\n"
     "  --tolerance A[,B]      fail (exit 1) when a libdof CoC is off by more than\n"
     "                         A px + B x predicted (default: no check)\n"
-    "  --povray-tolerance A[,B]  the same for POV-Ray\n"
+    "  --povray-tolerance A[,B]  the same for POV-Ray, around the blur its finite\n"
+    "                         lens-sample pattern is expected to show (the\n"
+    "                         povray_expected_coc_px column; README, POV-Ray's sampling)\n"
     "  --quiet                no progress on stderr\n"
     "\n"
     "Exit status: 0 success (and within tolerance); 1 a target is off tolerance or\n"
@@ -98,9 +113,12 @@ static Tolerance parse_tolerance(const std::string &opt, const std::string &v)
     return t;
 }
 
-static bool within(const Tolerance &t, const Measured &m, double predicted)
+// Within A + B x predicted of `expected` (the prediction itself for libdof;
+// for POV-Ray, what its sample pattern should show).
+static bool within(const Tolerance &t, const Measured &m, double predicted, double expected)
 {
-    return !t.set || !m.present || (m.ok && std::fabs(m.err_px) <= t.px + t.rel * predicted);
+    return !t.set || !m.present ||
+           (m.ok && std::fabs(m.coc_px - expected) <= t.px + t.rel * predicted);
 }
 
 static void check_declare(const std::string &d)
@@ -274,6 +292,24 @@ static std::string aperture_name(const dof_lens &l)
     }
 }
 
+// The factor by which POV-Ray's lens-sample pattern of N samples makes its
+// blur read small or large (povray_blur.hpp); 1 for a pinhole.
+static double povray_ratio(const dof_lens &lens, int spp)
+{
+    static std::map<std::pair<int, int>, double> cache;
+    if (dof_is_pinhole(&lens))
+        return 1.0;
+    int shape = lens.aperture == DOF_APERTURE_DISK ? 0 : 1;
+    auto key = std::make_pair(shape, spp);
+    auto it = cache.find(key);
+    if (it != cache.end())
+        return it->second;
+    // A polygon bokeh is Halton points kept by rejection, like the square's.
+    double r = shape == 0 ? povray_blur_ratio(spp) : povray_blur_ratio_square(spp);
+    cache[key] = r;
+    return r;
+}
+
 static Row base_row(const SceneInfo &s, const Target &t, const std::string &label, int spp)
 {
     Row r;
@@ -285,6 +321,7 @@ static Row base_row(const SceneInfo &s, const Target &t, const std::string &labe
     r.f_number = std::isinf(s.camera.lens.f_number) ? 0 : s.camera.lens.f_number;
     r.focus_m = std::isinf(s.camera.focus) ? 0 : s.camera.focus;
     r.predicted_coc_px = t.predicted_coc_px;
+    r.povray_expected_coc_px = t.predicted_coc_px * povray_ratio(s.camera.lens, spp);
     r.spp = spp;
     r.width = s.width;
     r.height = s.height;
@@ -400,8 +437,8 @@ static int cmd_compare(int argc, char **argv)
                     fill(r.libdof, ml[i], r.predicted_coc_px, rl);
                 if (o.run_povray)
                     fill(r.povray, mp[i], r.predicted_coc_px, rp);
-                if (!within(o.tol, r.libdof, r.predicted_coc_px) ||
-                    !within(o.pov_tol, r.povray, r.predicted_coc_px))
+                if (!within(o.tol, r.libdof, r.predicted_coc_px, r.predicted_coc_px) ||
+                    !within(o.pov_tol, r.povray, r.predicted_coc_px, r.povray_expected_coc_px))
                     all_ok = false;
                 rows.push_back(r);
             }
@@ -464,7 +501,7 @@ static int cmd_measure(int argc, char **argv)
         fill(r.libdof, m[i], r.predicted_coc_px, none);
         r.libdof.seconds = NAN;
         r.libdof.cpu_seconds = NAN;
-        if (!m[i].ok || !within(o.tol, r.libdof, r.predicted_coc_px))
+        if (!m[i].ok || !within(o.tol, r.libdof, r.predicted_coc_px, r.predicted_coc_px))
             ok = false;
         rows.push_back(r);
     }
@@ -506,6 +543,8 @@ int main(int argc, char **argv)
             return cmd_compare(argc, argv);
         if (c == "measure")
             return cmd_measure(argc, argv);
+        if (c == "parity")
+            return pc::cmd_parity(argc, argv);
     } catch (const std::exception &e) {
         std::cerr << "povcompare: " << e.what() << std::endl;
         return 2;

@@ -15,7 +15,7 @@ const std::vector<std::string> &csv_columns()
         "scene", "target", "depth_m", "predicted_coc_px", "libdof_coc_px", "libdof_err_px",
         "povray_coc_px", "povray_err_px", "spp", "libdof_s", "povray_s",
         // beyond the documented eleven
-        "libdof_se_px", "povray_se_px", "side", "aperture", "f_number", "focus_m", "width",
+        "libdof_se_px", "povray_se_px", "povray_expected_coc_px", "side", "aperture", "f_number", "focus_m", "width",
         "height", "libdof_cpu_s", "povray_cpu_s", "libdof_note", "povray_note"};
     return c;
 }
@@ -57,7 +57,7 @@ std::string to_csv(const std::vector<Row> &rows)
           << (r.libdof.present ? fmt(r.libdof.seconds, 3) : "") << ","
           << (r.povray.present ? fmt(r.povray.seconds, 3) : "") << ","
           << m(r.libdof, r.libdof.se_px, 4) << "," << m(r.povray, r.povray.se_px, 4) << ","
-          << side_name(r.side) << "," << r.aperture << "," << fmt(r.f_number, 4) << ","
+          << (r.povray.present ? fmt(r.povray_expected_coc_px, 4) : "") << "," << side_name(r.side) << "," << r.aperture << "," << fmt(r.f_number, 4) << ","
           << (r.focus_m > 0 ? fmt(r.focus_m, 6) : "inf") << "," << r.width << "," << r.height
           << "," << (r.libdof.present ? fmt(r.libdof.cpu_seconds, 3) : "") << ","
           << (r.povray.present ? fmt(r.povray.cpu_seconds, 3) : "") << ","
@@ -70,8 +70,8 @@ std::string to_markdown(const std::vector<Row> &rows)
 {
     std::ostringstream o;
     o << "| scene | target | depth (m) | side | predicted CoC (px) | libdof (px) | error | "
-         "± se | POV-Ray (px) | error | ± se | spp | libdof s | POV-Ray s |\n"
-      << "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+         "± se | POV-Ray (px) | error | ± se | POV-Ray expected (px) | spp | libdof s | POV-Ray s |\n"
+      << "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (auto &r : rows) {
         auto cell = [](const Measured &x, double v, int d) {
             if (!x.present)
@@ -83,7 +83,8 @@ std::string to_markdown(const std::vector<Row> &rows)
           << cell(r.libdof, r.libdof.coc_px, 3) << " | " << cell(r.libdof, r.libdof.err_px, 3)
           << " | " << cell(r.libdof, r.libdof.se_px, 3) << " | "
           << cell(r.povray, r.povray.coc_px, 3) << " | " << cell(r.povray, r.povray.err_px, 3)
-          << " | " << cell(r.povray, r.povray.se_px, 3) << " | " << r.spp << " | "
+          << " | " << cell(r.povray, r.povray.se_px, 3) << " | "
+          << (r.povray.present ? fmt(r.povray_expected_coc_px, 3) : "—") << " | " << r.spp << " | "
           << (r.libdof.present ? fmt(r.libdof.seconds, 2) : "—") << " | "
           << (r.povray.present ? fmt(r.povray.seconds, 2) : "—") << " |\n";
     }
@@ -133,7 +134,8 @@ std::string to_json(const std::vector<Row> &rows)
           << "\", \"aperture\": " << json_str(r.aperture) << ", \"f_number\": "
           << json_num(r.f_number, 4) << ", \"focus_m\": "
           << (r.focus_m > 0 ? json_num(r.focus_m, 6) : "null") << ", \"predicted_coc_px\": "
-          << json_num(r.predicted_coc_px, 4) << ", \"spp\": " << r.spp << ", \"width\": "
+          << json_num(r.predicted_coc_px, 4) << ", \"povray_expected_coc_px\": "
+          << json_num(r.povray_expected_coc_px, 4) << ", \"spp\": " << r.spp << ", \"width\": "
           << r.width << ", \"height\": " << r.height << ",\n   \"libdof\": "
           << json_measured(r.libdof) << ",\n   \"povray\": " << json_measured(r.povray) << "}"
           << (i + 1 < rows.size() ? "," : "") << "\n";

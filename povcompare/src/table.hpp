@@ -25,6 +25,9 @@ struct Row {
     std::string aperture;
     double f_number = 0, focus_m = 0;
     double predicted_coc_px = 0;
+    // What POV-Ray's finite lens-sample pattern is expected to show: the
+    // prediction times povray_blur_ratio(spp) (povray_blur.hpp).
+    double povray_expected_coc_px = 0;
     int spp = 0;
     int width = 0, height = 0;
     Measured libdof, povray;

@@ -1,0 +1,253 @@
+// povcompare parity: do both renderers draw the same picture?
+//
+// Pinhole parity: the scene rendered with a pinhole (DOF_FNumber=0) by POV-Ray
+// (no anti-aliasing: one ray through each pixel centre) and by libdof with
+// the point filter (the same rays), compared by PSNR over the pixels away
+// from silhouettes.  Silhouette pixels come from libdof's Z channel: a pixel
+// whose 3x3 neighbourhood holds a depth step (or a hit next to a miss) is
+// left out, with a one-pixel margin; there the two renderers' rounding can
+// pick different objects for a ray that grazes an edge.
+//
+// Blur parity (--blur): the scene as declared, with focal blur, in both
+// renderers: the image means must agree (defocus moves light, it does not
+// create or destroy it) and so must every card's measured blur.
+#include "measure.hpp"
+#include "run.hpp"
+#include "scene_info.hpp"
+#include "table.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace pc {
+
+struct ParityResult {
+    double psnr_db = 0;       // over kept pixels, peak 1
+    double max_abs = 0;       // largest |difference| over kept pixels
+    double kept_fraction = 0; // pixels compared / all pixels
+    double mean_libdof = 0, mean_povray = 0;
+};
+
+static cv::Mat read_rgbz(const std::string &path, int w, int h)
+{
+    setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 0);
+    std::string why;
+    int iw = 0, ih = 0;
+    if (!exr_size(path, iw, ih, why))
+        throw std::runtime_error(path + " " + why);
+    cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
+    if (m.cols != w || m.rows != h)
+        throw std::runtime_error(path + ": unexpected size");
+    cv::Mat f;
+    m.convertTo(f, CV_32F);
+    return f;
+}
+
+// Pixels to leave out: a depth step in the 3x3 neighbourhood, dilated by 1.
+static cv::Mat silhouettes(const cv::Mat &z)
+{
+    cv::Mat edge(z.size(), CV_8U, cv::Scalar(0));
+    for (int y = 0; y < z.rows; y++)
+        for (int x = 0; x < z.cols; x++) {
+            float a = z.at<float>(y, x);
+            for (int dy = -1; dy <= 1; dy++)
+                for (int dx = -1; dx <= 1; dx++) {
+                    int yy = y + dy, xx = x + dx;
+                    if (yy < 0 || xx < 0 || yy >= z.rows || xx >= z.cols)
+                        continue;
+                    float b = z.at<float>(yy, xx);
+                    bool step = (a > 0) != (b > 0) ||
+                                std::fabs(a - b) > 1e-3f * std::max(a, b);
+                    if (step)
+                        edge.at<uchar>(y, x) = 255;
+                }
+        }
+    cv::dilate(edge, edge, cv::Mat::ones(3, 3, CV_8U));
+    return edge;
+}
+
+static ParityResult compare_images(const cv::Mat &lib, const cv::Mat &pov, const cv::Mat *skip)
+{
+    ParityResult r;
+    double se = 0, n = 0, sl = 0, sp = 0;
+    for (int y = 0; y < lib.rows; y++)
+        for (int x = 0; x < lib.cols; x++) {
+            const float *a = lib.ptr<float>(y) + x * lib.channels();
+            const float *b = pov.ptr<float>(y) + x * pov.channels();
+            for (int c = 0; c < 3; c++) {
+                sl += a[c];
+                sp += b[c];
+            }
+            if (skip && skip->at<uchar>(y, x))
+                continue;
+            for (int c = 0; c < 3; c++) {
+                double d = (double)a[c] - (double)b[c];
+                if (!std::isfinite(d))
+                    d = 1e3;   // a NaN or inf counts as a gross error
+                se += d * d;
+                r.max_abs = std::max(r.max_abs, std::fabs(d));
+            }
+            n += 3;
+        }
+    double mse = n > 0 ? se / n : 0;
+    r.psnr_db = mse > 0 ? 10 * std::log10(1.0 / mse) : 200;
+    r.kept_fraction = n / 3 / (double)(lib.rows * lib.cols);
+    r.mean_libdof = sl / (3.0 * lib.rows * lib.cols);
+    r.mean_povray = sp / (3.0 * lib.rows * lib.cols);
+    return r;
+}
+
+int cmd_parity(int argc, char **argv)
+{
+    std::vector<std::string> scenes, include_dirs;
+    std::string povray = "povray", doftrace, out = "/tmp";
+    int w = 320, h = 240, threads = 2, spp = 0;
+    double min_psnr = -1, mean_tol = -1, blur_tol = -1;
+    bool blur = false;
+    for (int i = 2; i < argc; i++) {
+        std::string a = argv[i];
+        auto val = [&]() -> std::string {
+            if (i + 1 >= argc) {
+                std::cerr << "povcompare: " << a << " needs a value\n";
+                std::exit(2);
+            }
+            return argv[++i];
+        };
+        if (a == "--size") {
+            std::string s = val();
+            if (std::sscanf(s.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 ||
+                w > 65536 || h > 65536) {
+                std::cerr << "povcompare: --size expects WxH\n";
+                return 2;
+            }
+        } else if (a == "--blur")
+            blur = true;
+        else if (a == "--min-psnr")
+            min_psnr = std::atof(val().c_str());
+        else if (a == "--mean-tolerance")
+            mean_tol = std::atof(val().c_str());
+        else if (a == "--blur-tolerance")
+            blur_tol = std::atof(val().c_str());
+        else if (a == "--spp")
+            spp = std::atoi(val().c_str());
+        else if (a == "--threads")
+            threads = std::atoi(val().c_str());
+        else if (a == "--povray")
+            povray = val();
+        else if (a == "--doftrace")
+            doftrace = val();
+        else if (a == "--out")
+            out = val();
+        else if (a == "-L")
+            include_dirs.push_back(val());
+        else if (!a.empty() && a[0] == '-') {
+            std::cerr << "povcompare: unknown option '" << a << "' (see --help)\n";
+            return 2;
+        } else
+            scenes.push_back(a);
+    }
+    if (scenes.empty()) {
+        std::cerr << "povcompare: parity needs at least one scene\n";
+        return 2;
+    }
+    if (doftrace.empty()) {
+        char buf[4096];
+        ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+        std::string self = n > 0 ? std::string(buf, (size_t)n) : "./povcompare";
+        doftrace = self.substr(0, self.find_last_of('/')) + "/doftrace";
+    }
+    std::string pov = find_executable(povray);
+    if (pov.empty()) {
+        std::cerr << "povcompare: POV-Ray ('" << povray << "') was not found; install Debian's povray or pass --povray PATH\n";
+        return 2;
+    }
+    bool ok = true;
+    std::cout << (blur ? "| scene | mean libdof | mean POV-Ray | rel. diff | worst card blur diff (px) | cards |\n|---|---:|---:|---:|---:|---:|\n"
+                       : "| scene | PSNR (dB) | max abs diff | pixels compared |\n|---|---:|---:|---:|\n");
+    for (auto &scene : scenes) {
+        std::string name = scene.substr(scene.find_last_of('/') + 1);
+        std::vector<std::string> incs = include_dirs;
+        incs.push_back(scene.substr(0, scene.find_last_of('/') == std::string::npos ? 0 : scene.find_last_of('/')));
+        if (incs.back().empty())
+            incs.back() = ".";
+        RenderSpec rs;
+        rs.scene = scene;
+        rs.width = w;
+        rs.height = h;
+        rs.threads = threads;
+        rs.include_dirs = incs;
+        if (!blur) {
+            rs.declares = {"DOF_Pinhole=1"};
+            rs.spp = 1;
+            rs.extra = "--filter point";
+        } else {
+            rs.spp = spp;
+        }
+        std::string base = out + "/parity-" + name + (blur ? "-blur" : "-pinhole");
+        rs.out_exr = base + "-libdof.exr";
+        RunResult rl = render_libdof(doftrace, rs);
+        if (rl.status != 0) {
+            std::cerr << "povcompare: doftrace failed on " << scene << ":\n" << rl.log << "\n";
+            return 2;
+        }
+        rs.out_exr = base + "-povray.exr";
+        if (!blur)
+            rs.spp = 0;   // POV-Ray: no focal blur at all with a pinhole
+        RunResult rp = render_povray(pov, rs);
+        if (rp.status != 0) {
+            std::cerr << "povcompare: POV-Ray failed on " << scene << ":\n" << rp.log << "\n";
+            return 2;
+        }
+        cv::Mat lib = read_rgbz(base + "-libdof.exr", w, h);
+        cv::Mat pv = read_rgbz(base + "-povray.exr", w, h);
+        std::vector<cv::Mat> ch;
+        cv::split(lib, ch);
+        if (!blur) {
+            cv::Mat skip = silhouettes(ch.size() > 3 ? ch[3] : cv::Mat::zeros(lib.size(), CV_32F));
+            // OpenCV's channel order is B, G, R, (Z): compare the first three.
+            ParityResult r = compare_images(lib, pv, &skip);
+            std::cout << "| " << name << " | " << fmt(r.psnr_db, 1) << " | " << fmt(r.max_abs, 5)
+                      << " | " << fmt(100 * r.kept_fraction, 1) << " % |\n";
+            if (min_psnr >= 0 && !(r.psnr_db >= min_psnr))
+                ok = false;
+        } else {
+            ParityResult r = compare_images(lib, pv, nullptr);
+            double rel = std::fabs(r.mean_libdof - r.mean_povray) /
+                         std::max(1e-30, std::fabs(r.mean_povray));
+            std::unique_ptr<SceneInfo> s;
+            try {
+                s = load_scene(scene, w, h, {}, incs);
+            } catch (const std::exception &e) {
+                std::cerr << "povcompare: " << e.what() << "\n";
+                return 2;
+            }
+            auto ml = measure_image(*s, base + "-libdof.exr", PixelFilter::box());
+            auto mp = measure_image(*s, base + "-povray.exr", PixelFilter::box());
+            double worst = 0;
+            for (size_t i = 0; i < ml.size(); i++) {
+                if (!ml[i].ok || !mp[i].ok) {
+                    worst = INFINITY;
+                    continue;
+                }
+                worst = std::max(worst, std::fabs(ml[i].coc_px - mp[i].coc_px));
+            }
+            std::cout << "| " << name << " | " << fmt(r.mean_libdof, 6) << " | "
+                      << fmt(r.mean_povray, 6) << " | " << fmt(rel, 5) << " | "
+                      << (std::isfinite(worst) ? fmt(worst, 3) : "fit failed") << " | "
+                      << ml.size() << " |\n";
+            if (mean_tol >= 0 && !(rel <= mean_tol))
+                ok = false;
+            if (blur_tol >= 0 && !(worst <= blur_tol))
+                ok = false;
+        }
+    }
+    return ok ? 0 : 1;
+}
+
+} // namespace pc

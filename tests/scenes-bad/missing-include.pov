@@ -1,0 +1,2 @@
+sphere { <0, 0, 3>, 1 }
+  #include "no-such-file.inc"

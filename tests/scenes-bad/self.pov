@@ -1,0 +1,2 @@
+// includes itself: an include recursion
+#include "self.pov"

@@ -1,0 +1,878 @@
+/* The scene reader: the POV-Ray 3.7 subset parsed to the right values, the
+ * libdof.inc camera, and every kind of bad input reported where it is.
+ * Tests run from the repository root (scenes/, tests/scenes-good/ and
+ * tests/scenes-bad/ are relative paths). */
+#include "check.h"
+#include "dof.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+
+static const char *const scene_dirs[] = {"scenes"};
+
+/* Parses text with the project's include path; the scene or NULL. */
+static dof_scene *parse_opts(const char *text, const dof_scene_options *opt)
+{
+    dof_scene *s = NULL;
+    dof_error e;
+    dof_status st = dof_scene_parse("test.pov", text, strlen(text), opt, &s, &e);
+    if (st != DOF_OK) {
+        char buf[1200];
+        dof_error_format(&e, buf, sizeof buf);
+        check_fail(__FILE__, __LINE__, "unexpected error: %s", buf);
+        return NULL;
+    }
+    CHECK(s != NULL);
+    CHECK_INT(e.status, DOF_OK);
+    return s;
+}
+
+static dof_scene *parse(const char *text)
+{
+    dof_scene_options o;
+    memset(&o, 0, sizeof o);
+    o.include_dirs = scene_dirs;
+    o.n_include_dirs = 1;
+    return parse_opts(text, &o);
+}
+
+static double sym(const dof_scene *s, const char *name, int i)
+{
+    const dof_value *v = dof_scene_symbol(s, name);
+    if (!v) {
+        check_fail(__FILE__, __LINE__, "symbol %s not declared", name);
+        return NAN;
+    }
+    return i < v->n ? v->v[i] : NAN;
+}
+
+static int sym_n(const dof_scene *s, const char *name)
+{
+    const dof_value *v = dof_scene_symbol(s, name);
+    return v ? v->n : 0;
+}
+
+static dof_vec3 v3(double x, double y, double z)
+{
+    dof_vec3 v;
+    v.x = x;
+    v.y = y;
+    v.z = z;
+    return v;
+}
+
+static dof_vec3 apply(const dof_xform *m, dof_vec3 p)
+{
+    return v3(m->m[0][0] * p.x + m->m[0][1] * p.y + m->m[0][2] * p.z + m->m[0][3],
+              m->m[1][0] * p.x + m->m[1][1] * p.y + m->m[1][2] * p.z + m->m[1][3],
+              m->m[2][0] * p.x + m->m[2][1] * p.y + m->m[2][2] * p.z + m->m[2][3]);
+}
+
+#define CHECK_VEC(v, ex, ey, ez, tol) \
+    do { dof_vec3 v_ = (v); CHECK_NEAR(v_.x, ex, tol); CHECK_NEAR(v_.y, ey, tol); \
+         CHECK_NEAR(v_.z, ez, tol); } while (0)
+#define CHECK_RGB(c, er, eg, eb) \
+    do { dof_rgb c_ = (c); CHECK(c_.r == (er)); CHECK(c_.g == (eg)); \
+         CHECK(c_.b == (eb)); } while (0)
+
+/* ------------------------------------------------------------------ */
+
+static void objects_parse_to_their_values(void)
+{
+    dof_scene *s = parse(
+        "#version 3.7;\n"
+        "global_settings { assumed_gamma 1.0 }\n"
+        "sphere { <1, -2.5, 3>, .5 }\n"
+        "box { <2, -1, 5>, <-3, 4, 1> }\n"       /* corners swapped on x and z */
+        "plane { <0, 3, 4>, 2 }\n"               /* |n| = 5 */
+        "light_source { <10, 20, -30> color rgb <1, 0.5, 0.25> }\n"
+        "light_source { <0, 1, 0>, rgb 2 }\n");
+    if (!s)
+        return;
+    CHECK_INT(s->n_objects, 3);
+    CHECK_INT(s->n_lights, 2);
+    CHECK_INT(s->objects[0].kind, DOF_SPHERE);
+    CHECK_VEC(s->objects[0].p, 1, -2.5, 3, 0);
+    CHECK(s->objects[0].r == 0.5);
+    CHECK_INT(s->objects[1].kind, DOF_BOX);
+    CHECK_VEC(s->objects[1].p, -3, -1, 1, 0);
+    CHECK_VEC(s->objects[1].q, 2, 4, 5, 0);
+    /* POV-Ray normalizes the normal and keeps the distance along the unit
+     * normal (checked with renders: plane { <0,0,2>, 4 } is at z = 4) */
+    CHECK_INT(s->objects[2].kind, DOF_PLANE);
+    CHECK_VEC(s->objects[2].p, 0, 0.6, 0.8, 1e-15);
+    CHECK(s->objects[2].r == 2);
+    CHECK_VEC(s->lights[0].position, 10, 20, -30, 0);
+    CHECK_RGB(s->lights[0].color, 1, 0.5, 0.25);
+    CHECK_VEC(s->lights[1].position, 0, 1, 0, 0);
+    CHECK_RGB(s->lights[1].color, 2, 2, 2);
+    /* positions: the object's keyword */
+    CHECK_INT(s->objects[0].line, 3);
+    CHECK_INT(s->objects[0].column, 1);
+    CHECK_INT(s->objects[2].line, 5);
+    CHECK_INT(s->objects[2].file, 0);
+    CHECK_INT(s->n_files, 1);
+    CHECK(strcmp(s->files[0], "test.pov") == 0);
+    /* untransformed objects: identity maps */
+    CHECK_INT(s->objects[0].transformed, 0);
+    CHECK(s->objects[0].to_world.m[0][0] == 1 && s->objects[0].to_world.m[1][3] == 0);
+    CHECK(s->objects[0].to_object.m[2][2] == 1 && s->objects[0].to_object.m[0][1] == 0);
+    /* defaults of the scene */
+    CHECK_RGB(s->background, 0, 0, 0);
+    CHECK_RGB(s->ambient_light, 1, 1, 1);
+    CHECK(s->assumed_gamma == 1);
+    CHECK_INT(s->max_trace_level, 5);
+    CHECK_INT(s->camera.present, 0);
+    dof_scene_free(s);
+}
+
+static void a_non_unit_plane_normal_is_normalized_for_any_scale(void)
+{
+    dof_scene *s = parse("plane { <0, 0, 1e-9>, -1 } plane { <1e150, 1e150, 0>, 3 }\n"
+                         "plane { -y, 0.5 } plane { 2, 0 }");
+    if (!s)
+        return;
+    CHECK_VEC(s->objects[0].p, 0, 0, 1, 0);
+    CHECK(s->objects[0].r == -1);
+    CHECK_VEC(s->objects[1].p, sqrt(0.5), sqrt(0.5), 0, 2.3e-16);   /* 1 ulp */
+    CHECK(s->objects[1].r == 3);
+    CHECK_VEC(s->objects[2].p, 0, -1, 0, 0);
+    /* a float normal is promoted to <2, 2, 2> */
+    CHECK_VEC(s->objects[3].p, 1 / sqrt(3.0), 1 / sqrt(3.0), 1 / sqrt(3.0), 2.3e-16);
+    dof_scene_free(s);
+}
+
+static void colours_and_their_promotions(void)
+{
+    dof_scene *s = parse(
+        "background { colour rgb 0.25 }\n"
+        "global_settings { ambient_light rgb <0.5, 1, 2> max_trace_level 7 }\n"
+        "sphere { 0, 1 pigment { rgb 1 } }\n"                     /* 0 */
+        "sphere { 0, 1 pigment { rgb <1, 0.5> } }\n"              /* 1: z = 0 */
+        "sphere { 0, 1 pigment { rgbf <1, 0.5, 0.25, 0.75> } }\n" /* 2 */
+        "sphere { 0, 1 pigment { rgbf 0.5 } }\n"                  /* 3: filter too */
+        "sphere { 0, 1 pigment { color rgbf <0.2, 0.4, 0.6> } }\n"/* 4: filter 0 */
+        "sphere { 0, 1 pigment { color 0.5 } }\n"                 /* 5: all five */
+        "sphere { 0, 1 pigment { colour <0.1, 0.2, 0.3, 0.4, 0.5> } }\n" /* 6 */
+        "sphere { 0, 1 pigment { color <0.1, 0.2, 0.3, 0.4> } }\n"       /* 7 */
+        "sphere { 0, 1 pigment { rgb 1 } pigment { rgb <0, 0.5, 0> } }\n" /* 8 */
+        "sphere { 0, 1 }\n");                                     /* 9: default */
+    const dof_object *o;
+    if (!s)
+        return;
+    o = s->objects;
+    CHECK_RGB(s->background, 0.25, 0.25, 0.25);
+    CHECK_RGB(s->ambient_light, 0.5, 1, 2);
+    CHECK_INT(s->max_trace_level, 7);
+    CHECK_RGB(o[0].pigment, 1, 1, 1);
+    CHECK(o[0].filter == 0 && o[0].transmit == 0);
+    CHECK_RGB(o[1].pigment, 1, 0.5, 0);
+    CHECK_RGB(o[2].pigment, 1, 0.5, 0.25);
+    CHECK(o[2].filter == 0.75 && o[2].transmit == 0);
+    CHECK_RGB(o[3].pigment, 0.5, 0.5, 0.5);
+    CHECK(o[3].filter == 0.5 && o[3].transmit == 0);
+    CHECK_RGB(o[4].pigment, 0.2, 0.4, 0.6);
+    CHECK(o[4].filter == 0);
+    /* POV-Ray's bare colour expression: a float fills every channel (a
+     * render shows the background through "color 0.5") */
+    CHECK_RGB(o[5].pigment, 0.5, 0.5, 0.5);
+    CHECK(o[5].filter == 0.5 && o[5].transmit == 0.5);
+    CHECK_RGB(o[6].pigment, 0.1, 0.2, 0.3);
+    CHECK(o[6].filter == 0.4 && o[6].transmit == 0.5);
+    CHECK(o[7].filter == 0.4 && o[7].transmit == 0);
+    /* a later pigment replaces the earlier one */
+    CHECK_RGB(o[8].pigment, 0, 0.5, 0);
+    /* no pigment: opaque black, as POV-Ray renders it */
+    CHECK_RGB(o[9].pigment, 0, 0, 0);
+    CHECK(o[9].filter == 0 && o[9].transmit == 0 && o[9].ior == 1);
+    dof_scene_free(s);
+}
+
+static void finish_defaults_default_directive_and_interior(void)
+{
+    dof_scene *s = parse(
+        "sphere { 0, 1 }\n"                                                 /* 0 */
+        "sphere { 0, 1 finish { ambient 0.3 emission rgb <1, 2, 3> } }\n"   /* 1 */
+        "sphere { 0, 1 finish { ambient 1 diffuse 0 } finish { diffuse 0.25 } }\n" /* 2 */
+        "#default { finish { ambient 0 diffuse 0.9 } }\n"
+        "#default { finish { reflection 0.5 } }\n"
+        "sphere { 0, 1 interior { ior 1.5 } }\n"                            /* 3 */
+        "sphere { 0, 1 finish { reflection rgb <0.1, 0.2, 0.3> } interior { ior 1.2 ior 2 } }\n");
+    const dof_object *o;
+    if (!s)
+        return;
+    o = s->objects;
+    /* POV-Ray 3.7's defaults */
+    CHECK_RGB(o[0].finish.ambient, 0.1, 0.1, 0.1);
+    CHECK(o[0].finish.diffuse == 0.6);
+    CHECK_RGB(o[0].finish.emission, 0, 0, 0);
+    CHECK_RGB(o[0].finish.reflection, 0, 0, 0);
+    CHECK(o[0].ior == 1);
+    /* a finish changes only what it names */
+    CHECK_RGB(o[1].finish.ambient, 0.3, 0.3, 0.3);
+    CHECK_RGB(o[1].finish.emission, 1, 2, 3);
+    CHECK(o[1].finish.diffuse == 0.6);
+    /* a second finish block keeps the first one's items */
+    CHECK_RGB(o[2].finish.ambient, 1, 1, 1);
+    CHECK(o[2].finish.diffuse == 0.25);
+    /* #default applies to what follows, and a second #default keeps the
+     * first's items (both checked with POV-Ray renders) */
+    CHECK_RGB(o[3].finish.ambient, 0, 0, 0);
+    CHECK(o[3].finish.diffuse == 0.9);
+    CHECK_RGB(o[3].finish.reflection, 0.5, 0.5, 0.5);
+    CHECK(o[3].ior == 1.5);
+    CHECK_RGB(o[4].finish.reflection, 0.1, 0.2, 0.3);
+    CHECK(o[4].finish.diffuse == 0.9);
+    CHECK(o[4].ior == 2);
+    dof_scene_free(s);
+}
+
+static void arithmetic_has_povray_precedence_and_promotion(void)
+{
+    dof_scene_options o;
+    dof_scene *s;
+    memset(&o, 0, sizeof o);
+    o.width = 800;
+    o.height = 600;
+    s = parse_opts(
+        "#declare A = 2 + 3 * 4 - -1;\n"      /* 15 */
+        "#declare B = 8 / 2 / 2;\n"           /* left to right: 2 */
+        "#declare C = 1 - 2 - 3;\n"           /* -4 */
+        "#declare D = (1 + 2) * 3;\n"
+        "#declare E = -2 * -3 + +1;\n"        /* 7 */
+        "#declare F = .5 + 1e-3 + 2.5E+2 + 1.;\n"
+        "#declare G = image_width / image_height;\n"
+        "#declare V = 2 * <1, 2, 3> - 1 / 2;\n"  /* float promoted: <1.5, 3.5, 5.5> */
+        "#declare W = <1, 2, 3> / <2, 4, 8>;\n"  /* component-wise */
+        "#declare X = 1 / <1, 2, 4>;\n"
+        "#declare Y = -<1, 2, 3> * 2 + x;\n"     /* <-1, -4, -6> */
+        "#declare Z = <1, 2> + 1;\n"             /* a 2-vector stays 2: <2, 3> */
+        "#declare P = <1, 2> * <1, 1, 1>;\n"     /* padded with 0: <1, 2, 0> */
+        "#declare Q = <1, 2, 3, 4> + <1, 1, 1>;\n"
+        "#declare R = y + z * 2;\n"
+        "#declare A2 = A;\n"
+        "#declare A = A + 1;\n"                  /* redeclaration replaces */
+        "#declare A = <1, 1, 1>;\n",             /* even with another type */
+        &o);
+    if (!s)
+        return;
+    CHECK(sym(s, "A2", 0) == 15);
+    CHECK(sym(s, "B", 0) == 2);
+    CHECK(sym(s, "C", 0) == -4);
+    CHECK(sym(s, "D", 0) == 9);
+    CHECK(sym(s, "E", 0) == 7);
+    CHECK(sym(s, "F", 0) == 0.5 + 0.001 + 250 + 1);
+    CHECK(sym(s, "G", 0) == 800.0 / 600.0);
+    CHECK_INT(sym_n(s, "V"), 3);
+    CHECK(sym(s, "V", 0) == 1.5 && sym(s, "V", 1) == 3.5 && sym(s, "V", 2) == 5.5);
+    CHECK(sym(s, "W", 0) == 0.5 && sym(s, "W", 1) == 0.5 && sym(s, "W", 2) == 0.375);
+    CHECK(sym(s, "X", 0) == 1 && sym(s, "X", 1) == 0.5 && sym(s, "X", 2) == 0.25);
+    CHECK(sym(s, "Y", 0) == -1 && sym(s, "Y", 1) == -4 && sym(s, "Y", 2) == -6);
+    CHECK_INT(sym_n(s, "Z"), 2);
+    CHECK(sym(s, "Z", 0) == 2 && sym(s, "Z", 1) == 3);
+    CHECK_INT(sym_n(s, "P"), 3);
+    CHECK(sym(s, "P", 0) == 1 && sym(s, "P", 1) == 2 && sym(s, "P", 2) == 0);
+    CHECK_INT(sym_n(s, "Q"), 4);
+    CHECK(sym(s, "Q", 0) == 2 && sym(s, "Q", 2) == 4 && sym(s, "Q", 3) == 4);
+    CHECK(sym(s, "R", 0) == 0 && sym(s, "R", 1) == 1 && sym(s, "R", 2) == 2);
+    CHECK_INT(sym_n(s, "A"), 3);
+    CHECK(dof_scene_symbol(s, "Undeclared") == NULL);
+    CHECK(dof_scene_symbol(s, NULL) == NULL && dof_scene_symbol(NULL, "A") == NULL);
+    dof_scene_free(s);
+    /* image_width and image_height default to 640 x 480 */
+    s = parse("#declare W = image_width; #declare H = image_height;");
+    if (!s)
+        return;
+    CHECK(sym(s, "W", 0) == 640 && sym(s, "H", 0) == 480);
+    dof_scene_free(s);
+}
+
+static void float_literals_are_correctly_rounded(void)
+{
+    dof_scene *s = parse(
+        "#declare A = 0.1;\n#declare B = 2.2250738585072014e-308;\n"
+        "#declare C = 123456789012345678901234567890;\n#declare D = 0.000001e6;\n"
+        "#declare E = 1.7976931348623157e308;\n#declare F = 4.9e-324;\n"
+        "#declare G = 1e-400;\n");
+    if (!s)
+        return;
+    CHECK(sym(s, "A", 0) == 0.1);
+    CHECK(sym(s, "B", 0) == 2.2250738585072014e-308);
+    CHECK(sym(s, "C", 0) == 123456789012345678901234567890.0);
+    CHECK(sym(s, "D", 0) == 1);
+    CHECK(sym(s, "E", 0) == 1.7976931348623157e308);
+    CHECK(sym(s, "F", 0) == 4.9e-324);
+    CHECK(sym(s, "G", 0) == 0);
+    dof_scene_free(s);
+}
+
+static void transforms_compose_in_the_order_written(void)
+{
+    dof_scene *s = parse(
+        "sphere { 0, 1 scale 2 rotate <0, 0, 90> translate <1, 0, 0> }\n"   /* 0 */
+        "sphere { 0, 1 translate <1, 0, 0> scale 2 }\n"                     /* 1 */
+        "sphere { 0, 1 rotate <-90, 30, 0> }\n"                             /* 2 */
+        "sphere { 0, 1 rotate 90 * x }\n"                                   /* 3 */
+        "box { -1, 1 scale <1, 2, -3> rotate <10, 20, 30> translate <4, -5, 6>\n"
+        "      rotate -45 * y scale 0.125 translate 1e3 }\n"                /* 4 */
+        "sphere { 0, 1 translate 0 }\n");                                   /* 5 */
+    const dof_object *o;
+    int k, i, j;
+    if (!s)
+        return;
+    o = s->objects;
+    /* (1,0,0): scaled to (2,0,0), rotated about z by +90 to (0,2,0) (the
+     * direction POV-Ray's render shows), moved to (1,2,0) */
+    CHECK_VEC(apply(&o[0].to_world, v3(1, 0, 0)), 1, 2, 0, 1e-15);
+    CHECK_VEC(apply(&o[0].to_world, v3(0, 1, 0)), -1, 0, 0, 1e-15);
+    CHECK_INT(o[0].transformed, 1);
+    /* the other order: (1,0,0) -> (2,0,0) -> (4,0,0) */
+    CHECK_VEC(apply(&o[1].to_world, v3(1, 0, 0)), 4, 0, 0, 0);
+    /* x first, then y: (0,-3,0) -> (0,0,3) -> (3 sin 30, 0, 3 cos 30) */
+    CHECK_VEC(apply(&o[2].to_world, v3(0, -3, 0)), 1.5, 0, 3 * cos(PI / 6), 1e-14);
+    /* about x by +90: y goes to z */
+    CHECK_VEC(apply(&o[3].to_world, v3(0, 1, 0)), 0, 0, 1, 1e-15);
+    /* to_object is the inverse of to_world */
+    for (k = 0; k < 6; k++) {
+        dof_vec3 p = v3(0.3 - k, 1.7 * k, -2.5);
+        dof_vec3 w = apply(&o[k].to_world, p), b = apply(&o[k].to_object, w);
+        /* a point's round trip: the rounding of w (box 4 is moved 1000 m,
+         * |w| ~ 1e3) comes back magnified by the inverse's 1/0.125 */
+        double tol = k == 4 ? 8 * 8 * DBL_EPSILON * (fabs(w.x) + fabs(w.y) + fabs(w.z))
+                            : 1e-14;
+        CHECK_VEC(b, p.x, p.y, p.z, tol);
+        /* and as matrices: to_object o to_world = identity */
+        for (i = 0; i < 3; i++)
+            for (j = 0; j < 4; j++) {
+                double m = o[k].to_object.m[i][3] * (j == 3);
+                int q;
+                for (q = 0; q < 3; q++)
+                    m += o[k].to_object.m[i][q] * o[k].to_world.m[q][j];
+                CHECK_NEAR(m, i == j, 1e-12);
+            }
+    }
+    /* the box's geometry stays in object space */
+    CHECK_VEC(o[4].p, -1, -1, -1, 0);
+    CHECK_INT(o[5].transformed, 1);
+    CHECK_VEC(apply(&o[5].to_world, v3(1, 2, 3)), 1, 2, 3, 0);
+    dof_scene_free(s);
+}
+
+static void comments_nest_and_directives_work_anywhere(void)
+{
+    dof_scene *s = parse(
+        "/* a /* nested */ comment */ // and a line comment\n"
+        "#declare R = 2;\n"
+        "sphere { 0, #ifdef (R) R #else 1 #end }\n"
+        "sphere { 0, #ifndef (R) R #else 3 #end #declare R = 4; }\n"
+        "#ifdef (Nothing)\n"
+        "  cylinder { 0, 1, 1 } #while (1) #end #ifdef (R) #else #end \"str\"\n"
+        "#else\n"
+        "  sphere { 0, R }\n"
+        "#end\n"
+        "#ifndef (R) #declare S = 1; #end\n");
+    if (!s)
+        return;
+    CHECK_INT(s->n_objects, 3);
+    CHECK(s->objects[0].r == 2);
+    CHECK(s->objects[1].r == 3);
+    CHECK(s->objects[2].r == 4);
+    CHECK(dof_scene_symbol(s, "S") == NULL);
+    dof_scene_free(s);
+}
+
+static void command_line_declarations_override_ifndef_defaults(void)
+{
+    static const char *const decl[] = {"DOF_FNumber=8", "Extra=-2.5e-1"};
+    static const char text[] =
+        "#ifndef (DOF_FNumber) #declare DOF_FNumber = 3.5; #end\n"
+        "#ifndef (Other) #declare Other = 1; #end\n";
+    dof_scene_options o;
+    dof_scene *s;
+    memset(&o, 0, sizeof o);
+    s = parse_opts(text, &o);
+    if (!s)
+        return;
+    CHECK(sym(s, "DOF_FNumber", 0) == 3.5);
+    dof_scene_free(s);
+    o.declares = decl;
+    o.n_declares = 2;
+    s = parse_opts(text, &o);
+    if (!s)
+        return;
+    CHECK(sym(s, "DOF_FNumber", 0) == 8);
+    CHECK(sym(s, "Extra", 0) == -0.25);
+    CHECK(sym(s, "Other", 0) == 1);
+    CHECK_INT(s->n_symbols, 3);
+    dof_scene_free(s);
+}
+
+static void the_libdof_inc_camera(void)
+{
+    dof_scene *s = parse(
+        "#declare DOF_Focal = 0.085;\n#declare DOF_FNumber = 2.8;\n"
+        "#declare DOF_FilmW = 0.0236;\n#declare DOF_FilmH = 0.0156;\n"
+        "#declare DOF_Focus = 2;\n#declare DOF_Aperture = 2;\n#declare DOF_Blades = 7;\n"
+        "#declare DOF_Rotation = 30;\n#declare DOF_Samples = 16;\n"
+        "#declare DOF_FovModel = 1;\n#declare DOF_Fit = 1;\n"
+        "#declare DOF_Eye = <1, 2, -3>;\n#declare DOF_LookAt = <1, 2, 3>;\n"
+        "#declare DOF_Up = <0.1, 1, 0>;\n"
+        "#include \"libdof.inc\"\n");
+    dof_camera cam;
+    if (!s)
+        return;
+    CHECK_INT(s->camera.present, 1);
+    CHECK(s->camera.lens.focal_length == 0.085);
+    CHECK(s->camera.lens.f_number == 2.8);
+    CHECK(s->camera.lens.film_width == 0.0236 && s->camera.lens.film_height == 0.0156);
+    CHECK(s->camera.lens.focus_distance == 2);
+    CHECK_INT(s->camera.lens.aperture, DOF_APERTURE_POLYGON);
+    CHECK_INT(s->camera.lens.blades, 7);
+    CHECK_NEAR(s->camera.lens.rotation, PI / 6, 1e-15);
+    CHECK_INT(s->camera.lens.fov_model, DOF_FOV_BREATHING);
+    CHECK_INT(s->camera.lens.fit, DOF_FIT_HORIZONTAL);
+    CHECK_INT(s->camera.samples, 16);
+    CHECK_VEC(s->camera.eye, 1, 2, -3, 0);
+    CHECK_VEC(s->camera.look_at, 1, 2, 3, 0);
+    CHECK_VEC(s->camera.up, 0.1, 1, 0, 0);
+    /* libdof.inc is found on the include path and listed, not parsed */
+    CHECK_INT(s->n_files, 2);
+    CHECK(s->n_files == 2 && strcmp(s->files[1], "scenes/libdof.inc") == 0);
+    /* the camera: left-handed, looking along +z from the eye */
+    CHECK_INT(dof_scene_make_camera(s, 320, 200, &cam), DOF_OK);
+    CHECK_INT(cam.width, 320);
+    CHECK_VEC(cam.forward, 0, 0, 1, 1e-15);
+    CHECK(cam.right.x > 0.99);
+    CHECK_NEAR(cam.lens_radius, 0.5 * 0.085 / 2.8, 1e-15);
+    CHECK_INT(dof_scene_make_camera(s, 0, 200, &cam), DOF_ERR_IMAGE_SIZE);
+    CHECK_INT(dof_scene_make_camera(NULL, 320, 200, &cam), DOF_ERR_NULL);
+    dof_scene_free(s);
+}
+
+static void the_camera_defaults_to_a_pinhole(void)
+{
+    dof_scene *s = parse(
+        "#declare DOF_Focal = 0.050;\n#declare DOF_Eye = <0, 0, 0>;\n"
+        "#declare DOF_LookAt = z;\n#include \"libdof.inc\"\n"
+        "#declare Half = DOF_FilmH / 2;\n");
+    dof_scene *none;
+    dof_camera cam;
+    if (!s)
+        return;
+    CHECK_INT(s->camera.present, 1);
+    /* resolved: a pinhole at infinite focus on 36 x 24 mm film */
+    CHECK(isinf(s->camera.lens.f_number) && dof_is_pinhole(&s->camera.lens));
+    CHECK(isinf(s->camera.lens.focus_distance));
+    CHECK(s->camera.lens.film_width == 0.036 && s->camera.lens.film_height == 0.024);
+    CHECK_INT(s->camera.lens.aperture, DOF_APERTURE_DISK);
+    CHECK_INT(s->camera.lens.fov_model, DOF_FOV_FIXED);
+    CHECK_INT(s->camera.lens.fit, DOF_FIT_VERTICAL);
+    CHECK(s->camera.lens.rotation == 0);
+    CHECK_INT(s->camera.samples, 64);
+    CHECK_VEC(s->camera.up, 0, 1, 0, 0);
+    /* libdof.inc's #ifndef defaults are declared after it, as in POV-Ray */
+    CHECK(sym(s, "DOF_FNumber", 0) == 0);
+    CHECK(sym(s, "DOF_Blades", 0) == 6);
+    CHECK(sym(s, "Half", 0) == 0.012);
+    CHECK_INT(sym_n(s, "DOF_Up"), 3);
+    CHECK(sym(s, "DOF_Up", 1) == 1);
+    CHECK_INT(dof_scene_make_camera(s, 640, 480, &cam), DOF_OK);
+    CHECK(cam.lens_radius == 0);
+    CHECK_NEAR(cam.tan_half_h, 0.012 / 0.05, 1e-15);
+    dof_scene_free(s);
+    none = parse("sphere { 0, 1 }");
+    if (!none)
+        return;
+    CHECK_INT(dof_scene_make_camera(none, 640, 480, &cam), DOF_ERR_SCENE);
+    dof_scene_free(none);
+}
+
+static void files_from_disk_and_includes(void)
+{
+    static const char *const dirs[] = {"scenes"};
+    dof_scene_options o;
+    dof_scene *s = NULL;
+    dof_error e;
+    memset(&o, 0, sizeof o);
+    o.include_dirs = dirs;
+    o.n_include_dirs = 1;
+    CHECK_INT(dof_scene_load("tests/scenes-good/inc-main.pov", &o, &s, &e), DOF_OK);
+    if (!s)
+        return;
+    CHECK_INT(s->n_files, 3);
+    if (s->n_files == 3) {
+        CHECK(strcmp(s->files[0], "tests/scenes-good/inc-main.pov") == 0);
+        CHECK(strcmp(s->files[1], "tests/scenes-good/inc-part.inc") == 0);
+        CHECK(strcmp(s->files[2], "scenes/libdof.inc") == 0);
+    }
+    CHECK_INT(s->n_objects, 2);
+    /* the box comes from the include, on its line 3 */
+    CHECK_INT(s->objects[0].kind, DOF_BOX);
+    CHECK_INT(s->objects[0].file, 1);
+    CHECK_INT(s->objects[0].line, 3);
+    CHECK_VEC(s->objects[0].q, 1, 2, 3, 0);
+    CHECK_INT(s->objects[1].file, 0);
+    CHECK_INT(s->objects[1].line, 10);
+    CHECK(s->objects[1].r == 0.25);
+    CHECK(s->camera.present && s->camera.lens.focal_length == 0.035);
+    dof_scene_free(s);
+    /* a project scene finds libdof.inc in its own directory */
+    s = NULL;
+    CHECK_INT(dof_scene_load("scenes/seed-cornell.pov", NULL, &s, &e), DOF_OK);
+    if (s) {
+        CHECK(s->n_files == 2 && strcmp(s->files[1], "scenes/libdof.inc") == 0);
+        CHECK(s->camera.present);
+        dof_scene_free(s);
+    }
+}
+
+static void nesting_is_limited_exactly(void)
+{
+    char *t = malloc(2 * DOF_MAX_NESTING + 64);
+    dof_scene *s = NULL;
+    dof_error e;
+    int i, n;
+    if (!t)
+        return;
+    /* DOF_MAX_NESTING parentheses are fine, one more is not */
+    n = sprintf(t, "#declare A = ");
+    for (i = 0; i < DOF_MAX_NESTING; i++)
+        t[n++] = '(';
+    t[n++] = '1';
+    for (i = 0; i < DOF_MAX_NESTING; i++)
+        t[n++] = ')';
+    t[n++] = ';';
+    CHECK_INT(dof_scene_parse("n.pov", t, (size_t)n, NULL, &s, &e), DOF_OK);
+    dof_scene_free(s);
+    n = sprintf(t, "#declare A = (");
+    for (i = 0; i < DOF_MAX_NESTING; i++)
+        t[n++] = '<';
+    CHECK_INT(dof_scene_parse("n.pov", t, (size_t)n, NULL, &s, &e), DOF_ERR_LIMIT);
+    CHECK(s == NULL);
+    CHECK_INT(e.line, 1);
+    CHECK_INT(e.column, 14 + DOF_MAX_NESTING);   /* the bracket one too deep */
+    free(t);
+}
+
+/* ------------------------------------------------------------------ */
+/* Bad input                                                          */
+/* ------------------------------------------------------------------ */
+
+typedef struct bad_case {
+    const char *file;    /* loaded from disk when text is NULL */
+    const char *text;
+    dof_status status;
+    int line, col;
+    const char *word;    /* must appear in the message */
+} bad_case;
+
+static const char cam_head[] =
+    "#declare DOF_Focal = 0.05;\n#declare DOF_Eye = <0, 0, 0>;\n"
+    "#declare DOF_LookAt = <0, 0, 1>;\n";
+
+static void check_bad(const bad_case *c, const dof_scene_options *opt, int idx)
+{
+    static dof_scene sentinel;
+    dof_scene *s = &sentinel;           /* must be reset to NULL */
+    dof_error e;
+    dof_status st;
+    char line[1200];
+    if (c->text)
+        st = dof_scene_parse(c->file, c->text, strlen(c->text), opt, &s, &e);
+    else
+        st = dof_scene_load(c->file, opt, &s, &e);
+    dof_error_format(&e, line, sizeof line);
+    if (st != c->status || e.status != c->status || e.line != c->line ||
+        e.column != c->col || !strstr(e.message, c->word) || s != NULL)
+        check_fail(__FILE__, __LINE__,
+                   "case %d: want status %d at %d:%d with \"%s\"; got %d: %s", idx,
+                   (int)c->status, c->line, c->col, c->word, (int)st, line);
+    if (st == DOF_OK && s && s != &sentinel)
+        dof_scene_free(s);
+}
+
+static void bad_inputs_are_reported_where_they_are(void)
+{
+    static char cam_eye[512], cam_focal[512], cam_breath[512], cam_square[512];
+    static char cam_two[512], cam_blades[512], cam_same[512];
+    static const bad_case cases[] = {
+        /* files */
+        {"tests/scenes-bad/no-such-scene.pov", NULL, DOF_ERR_IO, 0, 0, "cannot open"},
+        {"tests/scenes-bad/self.pov", NULL, DOF_ERR_LIMIT, 2, 1, "recursion"},
+        {"tests/scenes-bad/deep.pov", NULL, DOF_ERR_LIMIT, 3, 1, "nested deeper"},
+        {"tests/scenes-bad/missing-include.pov", NULL, DOF_ERR_IO, 2, 3, "no-such-file.inc"},
+        {"tests/scenes-bad/binary.pov", NULL, DOF_ERR_SYNTAX, 2, 1, "0x00"},
+        /* lexical */
+        {"t.pov", "sphere { 0, 1 }\n/* a /* nested */ comment", DOF_ERR_SYNTAX, 2, 1,
+         "unterminated comment"},
+        {"t.pov", "sphere { 0, 1 }\n\n  \x01\x02garbage", DOF_ERR_SYNTAX, 3, 3, "0x01"},
+        {"t.pov", "sphere { 0, 1 } // \x7f in a comment", DOF_ERR_SYNTAX, 1, 20, "0x7F"},
+        {"t.pov", "sphere { 0, 1 } \xc3\xa9", DOF_ERR_SYNTAX, 1, 17, "0xC3"},
+        {"t.pov", "#include \"abc\n\"", DOF_ERR_SYNTAX, 1, 10, "unterminated string"},
+        {"t.pov", "sphere { 0, 1 } @", DOF_ERR_SYNTAX, 1, 17, "'@'"},
+        {"t.pov", "#declare A = 1.5.5;", DOF_ERR_SYNTAX, 1, 14, "second '.'"},
+        {"t.pov", "#declare A = 2e+;", DOF_ERR_SYNTAX, 1, 14, "exponent"},
+        /* grammar */
+        {"ladder.pov", "sphere { 0, 1 }\n\n    cylinder { 0, y, 1 }", DOF_ERR_UNSUPPORTED, 3, 5,
+         "objects supported here: sphere, box, plane, light_source"},
+        {"t.pov", "sphere { <0, 0, 3> 2.5 }", DOF_ERR_SYNTAX, 1, 20,
+         "expected ',' after the sphere's centre, found '2.5'"},
+        {"t.pov", "box { <0, 0, 0>, <1, 1, 1>\n pigment { rgb 1 }\n", DOF_ERR_SYNTAX, 1, 5,
+         "unterminated box"},
+        {"t.pov", "sphere { 0, 1 pigment { rgb 1 }", DOF_ERR_SYNTAX, 1, 8, "unterminated"},
+        {"t.pov", "sphere { 0, 1 } }", DOF_ERR_SYNTAX, 1, 17, "unexpected '}'"},
+        {"t.pov", "sphere { 0, Radius }", DOF_ERR_SYNTAX, 1, 13, "undeclared identifier 'Radius'"},
+        {"t.pov", "Thing { 0, 1 }", DOF_ERR_SYNTAX, 1, 1, "undeclared identifier 'Thing'"},
+        {"t.pov", "sphere { 0, 1 texture { } }", DOF_ERR_UNSUPPORTED, 1, 15, "'texture'"},
+        {"t.pov", "sphere { 0, 1 scale 2x }", DOF_ERR_SYNTAX, 1, 22, "unexpected keyword 'x'"},
+        {"t.pov", "sphere { 0, 1 pigment { Colour } }", DOF_ERR_SYNTAX, 1, 25,
+         "undeclared identifier 'Colour'"},
+        {"t.pov", "sphere { 0, 1 pigment { checker } }", DOF_ERR_UNSUPPORTED, 1, 25,
+         "'checker'"},
+        {"t.pov", "sphere { 0, 1 pigment { } }", DOF_ERR_UNSUPPORTED, 1, 25, "empty pigment"},
+        {"t.pov", "sphere { 0, 1 finish { phong 1 } }", DOF_ERR_UNSUPPORTED, 1, 24,
+         "supported there: ambient, emission, diffuse, reflection"},
+        {"t.pov", "sphere { 0, 1 finish { reflection 0.1, 0.5 } }", DOF_ERR_UNSUPPORTED,
+         1, 38, "reflection"},
+        {"t.pov", "sphere { 0, 1 finish { ambient <1, 0, 0> } }", DOF_ERR_UNSUPPORTED, 1, 32,
+         "rgb"},
+        {"t.pov", "global_settings { radiosity { } }", DOF_ERR_UNSUPPORTED, 1, 19,
+         "'radiosity'"},
+        {"t.pov", "sphere { 0, sin(1) }", DOF_ERR_UNSUPPORTED, 1, 13, "'sin'"},
+        {"t.pov", "camera { location 0 }", DOF_ERR_UNSUPPORTED, 1, 1, "libdof.inc"},
+        {"t.pov", "light_source { <0, 0, 0> rgb 1 spotlight }", DOF_ERR_UNSUPPORTED, 1, 32,
+         "'spotlight'"},
+        {"t.pov", "background { <1, 0, 0> }", DOF_ERR_UNSUPPORTED, 1, 14, "rgb"},
+        {"t.pov", "sphere { 0, 1 pigment { rgb <1, 1, 1, 0.5> } }", DOF_ERR_UNSUPPORTED, 1, 29,
+         "rgbf"},
+        {"t.pov", "sphere { <1, 2, 3, 4>, 1 }", DOF_ERR_SYNTAX, 1, 10, "4-component"},
+        {"t.pov", "sphere { 0, <1, 2> }", DOF_ERR_SYNTAX, 1, 13, "expected a float"},
+        {"t.pov", "#declare A = <1, <2, 3>>;", DOF_ERR_SYNTAX, 1, 18, "component"},
+        {"t.pov", "#declare A = <1, 2, 3, 4, 5, 6>;", DOF_ERR_SYNTAX, 1, 28, "at most 5"},
+        {"t.pov", "#declare A = 1\nsphere { 0, 1 }", DOF_ERR_SYNTAX, 2, 1, "';'"},
+        {"t.pov", "#declare x = 1;", DOF_ERR_SYNTAX, 1, 10, "reserved"},
+        {"t.pov", "#declare C = rgb <1, 0, 0>;", DOF_ERR_UNSUPPORTED, 1, 14, "colour"},
+        {"t.pov", "#declare A = V.x;", DOF_ERR_SYNTAX, 1, 14, "undeclared"},
+        {"t.pov", "#declare V = x; #declare A = V.x;", DOF_ERR_UNSUPPORTED, 1, 31, "'.'"},
+        /* directives */
+        {"t.pov", "#version 3.6;", DOF_ERR_UNSUPPORTED, 1, 10, "3.7"},
+        {"t.pov", "#version 3.7\nsphere { 0, 1 }", DOF_ERR_SYNTAX, 2, 1, "';'"},
+        {"t.pov", "#ifdef (A)\nsphere { 0, 1 }\n", DOF_ERR_SYNTAX, 1, 1, "unterminated #ifdef"},
+        {"t.pov", "#ifdef A #end", DOF_ERR_SYNTAX, 1, 8, "'('"},
+        {"t.pov", "#ifndef (A) #else #else #end", DOF_ERR_SYNTAX, 1, 19, "second #else"},
+        {"t.pov", "sphere { 0, 1 }\n#end", DOF_ERR_SYNTAX, 2, 1, "#end without"},
+        {"t.pov", "#while (1) #end", DOF_ERR_UNSUPPORTED, 1, 1, "#while"},
+        {"t.pov", "#frobnicate", DOF_ERR_SYNTAX, 1, 1, "unknown directive"},
+        {"t.pov", "#include \"missing.inc\"", DOF_ERR_IO, 1, 1, "missing.inc"},
+        {"t.pov", "#default { pigment { rgb 1 } }", DOF_ERR_UNSUPPORTED, 1, 12, "finish"},
+        /* values */
+        {"t.pov", "#declare A = 1e999;", DOF_ERR_SCENE, 1, 14, "not finite"},
+        {"t.pov", "#declare A = 1e308 * 10;", DOF_ERR_SCENE, 1, 20, "not finite"},
+        {"t.pov", "#declare A = <1, 2, 3> / <1, 0, 1>;", DOF_ERR_SCENE, 1, 24, "division by zero"},
+        /* a NaN radius (inf - inf) is stopped at the first overflow */
+        {"t.pov", "sphere { 0, (1e300 * 1e300) - (1e300 * 1e300) }", DOF_ERR_SCENE, 1, 20,
+         "not finite"},
+        {"t.pov", "sphere { 0, 0 / 0 }", DOF_ERR_SCENE, 1, 15, "division by zero"},
+        {"t.pov", "sphere { 0,\n  -1 }", DOF_ERR_SCENE, 2, 3,
+         "sphere radius must be a finite number greater than 0, got -1"},
+        {"t.pov", "box { <0, 1, 2>, <1, 1, 3> }", DOF_ERR_SCENE, 1, 18, "degenerate box"},
+        {"t.pov", "plane { <0, 0, 0>, 1 }", DOF_ERR_SCENE, 1, 9, "normal"},
+        /* POV-Ray's own limit: "Degenerate plane normal" below 1e-10 */
+        {"t.pov", "plane { <0, 0.99e-10, 0>, 1 }", DOF_ERR_SCENE, 1, 9, "1e-10"},
+        {"t.pov", "plane { <1e200, 0, 0>, 1 }", DOF_ERR_SCENE, 1, 9, "too long"},
+        {"t.pov", "sphere { 0, 1 scale <1, 0, 1> }", DOF_ERR_SCENE, 1, 21, "scale by 0"},
+        {"t.pov", "sphere { 0, 1 scale 0 }", DOF_ERR_SCENE, 1, 21, "singular"},
+        {"t.pov", "sphere { 0, 1 interior { ior 0 } }", DOF_ERR_SCENE, 1, 30, "ior"},
+        {"t.pov", "sphere { 0, 1 finish { diffuse -0.5 } }", DOF_ERR_SCENE, 1, 32, "diffuse"},
+        {"t.pov", "sphere { 0, 1 finish { ambient -1 } }", DOF_ERR_SCENE, 1, 32, "negative"},
+        {"t.pov", "sphere { 0, 1 pigment { rgbf <1, 1, 1, 2> } }", DOF_ERR_SCENE, 1, 25, "filter"},
+        {"t.pov", "global_settings {\n  assumed_gamma 2.2 }", DOF_ERR_SCENE, 2, 17,
+         "assumed_gamma 1"},
+        {"t.pov", "global_settings { max_trace_level 2.5 }", DOF_ERR_SCENE, 1, 35,
+         "max_trace_level"},
+        /* the camera (filled in below) */
+        {"t.pov", cam_eye, DOF_ERR_SCENE, 5, 1, "DOF_Eye must be a vector"},
+        {"t.pov", cam_focal, DOF_ERR_SCENE, 4, 3, "DOF_Focal is not declared"},
+        {"t.pov", cam_breath, DOF_ERR_SCENE, 6, 1, "greater than the focal length"},
+        {"t.pov", cam_square, DOF_ERR_SCENE, 7, 1, "square"},
+        {"t.pov", cam_two, DOF_ERR_SCENE, 5, 1, "second camera"},
+        {"t.pov", cam_blades, DOF_ERR_SCENE, 6, 1, "DOF_Blades"},
+        {"t.pov", cam_same, DOF_ERR_SCENE, 5, 1, "eye and look_at must differ"},
+        {"t.pov", "#declare DOF_Focal = 0.05; #declare DOF_Eye = 0; #declare DOF_LookAt = z;\n"
+                  "#include \"libdof.inc\"", DOF_ERR_SCENE, 2, 1, "DOF_Eye"},
+        {"sub/t.pov", "sphere { 0, 1 }\n#include \"nope.inc\"", DOF_ERR_IO, 2, 1,
+         "\"nope.inc\"; searched 'sub/', 'scenes'"},
+    };
+    dof_scene_options o;
+    size_t i;
+    memset(&o, 0, sizeof o);
+    o.include_dirs = scene_dirs;
+    o.n_include_dirs = 1;
+    snprintf(cam_eye, sizeof cam_eye, "%s#declare DOF_Eye = 1;\n#include \"libdof.inc\"\n",
+             cam_head);
+    snprintf(cam_focal, sizeof cam_focal,
+             "#declare DOF_Eye = <0, 0, 0>;\n#declare DOF_LookAt = z;\n\n"
+             "  #include \"libdof.inc\"\n");
+    snprintf(cam_breath, sizeof cam_breath,
+             "%s#declare DOF_FovModel = 1;\n#declare DOF_Focus = 0.05;\n"
+             "#include \"libdof.inc\"\n", cam_head);
+    snprintf(cam_square, sizeof cam_square,
+             "%s#declare DOF_FNumber = 4;\n#declare DOF_Aperture = 1;\n"
+             "#declare DOF_Rotation = 10;\n#include \"libdof.inc\"\n", cam_head);
+    snprintf(cam_two, sizeof cam_two, "%s#include \"libdof.inc\"\n#include \"libdof.inc\"\n",
+             cam_head);
+    snprintf(cam_blades, sizeof cam_blades,
+             "%s#declare DOF_Aperture = 2;\n#declare DOF_Blades = 2;\n"
+             "#include \"libdof.inc\"\n", cam_head);
+    snprintf(cam_same, sizeof cam_same,
+             "%s#declare DOF_LookAt = DOF_Eye;\n#include \"libdof.inc\"\n", cam_head);
+    for (i = 0; i < sizeof cases / sizeof cases[0]; i++)
+        check_bad(&cases[i], &o, (int)i);
+}
+
+static void deep_nesting_and_big_inputs_are_limits(void)
+{
+    const size_t n = 10000;
+    char *t = malloc(n + 32);
+    dof_scene *s = NULL;
+    dof_error e;
+    size_t i;
+    if (!t)
+        return;
+    /* 10000 '(' : an error at the first one too deep, no crash */
+    memcpy(t, "sphere { 0, ", 12);
+    for (i = 0; i < n; i++)
+        t[12 + i] = '(';
+    CHECK_INT(dof_scene_parse("deep.pov", t, 12 + n, NULL, &s, &e), DOF_ERR_LIMIT);
+    CHECK_INT(e.line, 1);
+    /* the sphere's '{' is level 1 */
+    CHECK_INT(e.column, 13 + DOF_MAX_NESTING - 1);
+    CHECK(strstr(e.message, "DOF_MAX_NESTING") != NULL);
+    /* 10000 unary minus signs are not nesting */
+    memcpy(t, "#declare A = ", 13);
+    for (i = 0; i < n; i++)
+        t[13 + i] = '-';
+    memcpy(t + 13 + n, "2;", 2);
+    CHECK_INT(dof_scene_parse("minus.pov", t, 15 + n, NULL, &s, &e), DOF_OK);
+    if (s) {
+        CHECK(dof_scene_symbol(s, "A")->v[0] == 2);   /* an even count */
+        dof_scene_free(s);
+    }
+    free(t);
+    /* more lights than DOF_MAX_LIGHTS */
+    {
+        static const char one[] = "light_source { 0 rgb 1 }\n";
+        size_t len = sizeof one - 1, k = DOF_MAX_LIGHTS + 1;
+        char *txt = malloc(len * k + 1);
+        if (!txt)
+            return;
+        for (i = 0; i < k; i++)
+            memcpy(txt + i * len, one, len);
+        s = NULL;
+        CHECK_INT(dof_scene_parse("lights.pov", txt, len * (k - 1), NULL, &s, &e), DOF_OK);
+        if (s) {
+            CHECK_INT(s->n_lights, DOF_MAX_LIGHTS);
+            dof_scene_free(s);
+        }
+        CHECK_INT(dof_scene_parse("lights.pov", txt, len * k, NULL, &s, &e), DOF_ERR_LIMIT);
+        CHECK_INT(e.line, DOF_MAX_LIGHTS + 1);
+        CHECK_INT(e.column, 1);
+        free(txt);
+    }
+    /* a text larger than DOF_MAX_SCENE_BYTES is refused before reading it */
+    {
+        size_t big = (size_t)DOF_MAX_SCENE_BYTES + 1;
+        char *txt = malloc(big);
+        if (!txt)
+            return;
+        memset(txt, ' ', big);
+        CHECK_INT(dof_scene_parse("big.pov", txt, big, NULL, &s, &e), DOF_ERR_LIMIT);
+        CHECK(strstr(e.message, "DOF_MAX_SCENE_BYTES") != NULL);
+        free(txt);
+    }
+}
+
+static void command_line_errors_name_the_command_line(void)
+{
+    static const char *const bad[] = {"DOF_Focus=1+2", "=1", "9Lives=1", "x=2",
+                                      "NoValue", "A=", "A=nan", "A=1e999", "A=0x10"};
+    static const dof_status want[] = {DOF_ERR_SYNTAX, DOF_ERR_SYNTAX, DOF_ERR_SYNTAX,
+                                      DOF_ERR_SYNTAX, DOF_ERR_SYNTAX, DOF_ERR_SYNTAX,
+                                      DOF_ERR_SYNTAX, DOF_ERR_SCENE, DOF_ERR_SYNTAX};
+    dof_scene_options o;
+    dof_scene *s = NULL;
+    dof_error e;
+    size_t i;
+    char line[1200];
+    memset(&o, 0, sizeof o);
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        o.declares = &bad[i];
+        o.n_declares = 1;
+        CHECK_INT(dof_scene_parse("t.pov", "", 0, &o, &s, &e), want[i]);
+        CHECK(strcmp(e.file, "command line") == 0);
+        CHECK_INT(e.line, 0);
+        dof_error_format(&e, line, sizeof line);
+        CHECK(strncmp(line, "command line: ", 14) == 0);
+    }
+    CHECK(s == NULL);
+    o.declares = NULL;
+    o.n_declares = 1;
+    CHECK_INT(dof_scene_parse("t.pov", "", 0, &o, &s, &e), DOF_ERR_NULL);
+}
+
+static void errors_format_as_file_line_column(void)
+{
+    static const char text[] = "\n\n  sphere { 0, 1 }\n  cylinder { }";
+    dof_error e;
+    dof_scene *s = NULL;
+    char buf[1200], small[16];
+    CHECK_INT(dof_scene_parse("ladder.pov", text, sizeof text - 1, NULL, &s, &e),
+              DOF_ERR_UNSUPPORTED);
+    dof_error_format(&e, buf, sizeof buf);
+    CHECK(strcmp(buf, "ladder.pov:4:3: unsupported keyword 'cylinder'; objects supported "
+                      "here: sphere, box, plane, light_source") == 0);
+    dof_error_format(&e, small, sizeof small);
+    CHECK(strcmp(small, "ladder.pov:4:3:") == 0);     /* truncated, terminated */
+    memset(&e, 0, sizeof e);
+    e.status = DOF_ERR_IO;
+    strcpy(e.file, "scene.pov");
+    strcpy(e.message, "cannot open the scene file");
+    dof_error_format(&e, buf, sizeof buf);
+    CHECK(strcmp(buf, "scene.pov: cannot open the scene file") == 0);
+    dof_error_format(NULL, buf, sizeof buf);
+    dof_error_format(&e, NULL, 0);
+    /* arguments */
+    CHECK_INT(dof_scene_parse("t.pov", "", 0, NULL, NULL, &e), DOF_ERR_NULL);
+    CHECK_INT(dof_scene_parse("t.pov", NULL, 5, NULL, &s, &e), DOF_ERR_NULL);
+    CHECK_INT(dof_scene_load(NULL, NULL, &s, NULL), DOF_ERR_NULL);
+    CHECK_INT(dof_scene_parse("t.pov", "", 0, NULL, &s, NULL), DOF_OK);   /* empty is fine */
+    dof_scene_free(s);
+    dof_scene_free(NULL);
+}
+
+void suite_scene(void)
+{
+    CHECK_CASES(T(objects_parse_to_their_values),
+                T(a_non_unit_plane_normal_is_normalized_for_any_scale),
+                T(colours_and_their_promotions),
+                T(finish_defaults_default_directive_and_interior),
+                T(arithmetic_has_povray_precedence_and_promotion),
+                T(float_literals_are_correctly_rounded),
+                T(transforms_compose_in_the_order_written),
+                T(comments_nest_and_directives_work_anywhere),
+                T(command_line_declarations_override_ifndef_defaults),
+                T(the_libdof_inc_camera),
+                T(the_camera_defaults_to_a_pinhole),
+                T(files_from_disk_and_includes),
+                T(nesting_is_limited_exactly),
+                T(bad_inputs_are_reported_where_they_are),
+                T(deep_nesting_and_big_inputs_are_limits),
+                T(command_line_errors_name_the_command_line),
+                T(errors_format_as_file_line_column));
+    RUN_SUITE("scene");
+}
