@@ -32,7 +32,7 @@ LIB_A   := $(B)/lib/libdof.a
 LIB_SO  := $(B)/lib/libdof.so.$(VERSION)
 
 UNIT_SRC := tests/check.c tests/test_lens.c tests/test_camera.c tests/test_sampling.c \
-            tests/test_errors.c tests/test_scene.c
+            tests/test_errors.c tests/test_scene.c tests/test_trace.c
 UNIT     := $(B)/tests/unit
 
 TOOL_CFLAGS = -std=c11 $(WARN) $(OPT) -Ilibdof/include $(EXTRA) $(CFLAGS)
@@ -47,7 +47,7 @@ POVCOMPARE := $(B)/bin/povcompare
 PC_SRC     := $(wildcard povcompare/src/*.cpp)
 PC_OBJ     := $(PC_SRC:povcompare/src/%.cpp=$(B)/obj/pc/%.o)
 
-.PHONY: all lib tools check test bench install uninstall clean deps-check deps-tools
+.PHONY: all lib tools check check-sanitize test test-lib bench install uninstall clean deps-check deps-tools
 
 all: lib tools
 
@@ -90,11 +90,11 @@ $(DOFTRACE): libdof/tools/doftrace.c libdof/tools/exr_write.c libdof/tools/exr_w
 
 $(B)/obj/pc/%.o: povcompare/src/%.cpp $(wildcard povcompare/src/*.hpp) libdof/include/dof.h
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) -c $< -o $@
+	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(PKG_EXR) -c $< -o $@
 
 $(POVCOMPARE): $(PC_OBJ) $(LIB_A)
 	@mkdir -p $(@D)
-	$(CXX) $(PC_OBJ) $(LIB_A) $(LIBS_CV) -lm $(EXTRA) -o $@
+	$(CXX) $(PC_OBJ) $(LIB_A) $(LIBS_CV) $(LIBS_EXR) -lm $(EXTRA) -o $@
 
 # ---------------------------------------------------------------- tests
 
@@ -107,13 +107,55 @@ $(B)/tests/header_cxx: tests/header_cxx.cpp libdof/include/dof.h $(LIB_A)
 	@mkdir -p $(@D)
 	$(CXX) -std=c++17 -pedantic $(WARN) -Ilibdof/include $(EXTRA) $< $(LIB_A) -lm -o $@
 
-test: $(UNIT) $(B)/tests/header_cxx
+# C++ tests of povcompare's pieces, and the exact-arithmetic oracle (CGAL).
+$(B)/tests/test_estimator: tests/test_estimator.cpp $(B)/obj/pc/kernel.o $(B)/obj/pc/edgefit.o $(B)/obj/pc/synth.o
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $^ $(LIBS_CV) $(EXTRA) -o $@
+
+$(B)/tests/test_povray_blur: tests/test_povray_blur.cpp $(B)/obj/pc/povray_blur.o
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS_PC) $^ $(EXTRA) -o $@
+
+ORACLE_SRC := $(wildcard tests/oracle/*.cpp)
+$(B)/tests/oracle: $(ORACLE_SRC) $(wildcard tests/oracle/*.hpp) $(LIB_A)
+	@mkdir -p $(@D)
+	$(CXX) -std=c++17 $(WARN) $(OPT) -Ilibdof/include $(EXTRA) $(ORACLE_SRC) $(LIB_A) \
+	    -lgmp -lmpfr -lm -o $@
+
+TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator \
+             $(B)/tests/test_povray_blur $(B)/tests/oracle
+
+# Everything that needs only the library.
+test-lib: $(UNIT) $(B)/tests/header_cxx
 	$(UNIT)
 	$(B)/tests/header_cxx
 	tests/example.sh $(B)
 
+# The whole suite (needs the Debian packages: make check installs them).
+test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE)
+	$(UNIT)
+	$(B)/tests/header_cxx
+	tests/example.sh $(B)
+	$(B)/tests/test_estimator
+	$(B)/tests/test_povray_blur
+	$(B)/tests/oracle > $(B)/tests/oracle.md
+	tests/blur_metric.sh $(B)
+	tests/parity.sh $(B)
+	@echo "make check: all tests passed"
+
 deps-check:
 	scripts/deps.sh check
+
+# The whole suite again, built with AddressSanitizer and UndefinedBehavior-
+# Sanitizer (gcc), in its own build directory.  LeakSanitizer is on; leaks
+# inside OpenCV's and OpenEXR's own start-up are suppressed by name
+# (tests/lsan.supp), nothing of the project's.
+SAN_FLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+check-sanitize: deps-check
+	scripts/deps.sh sanitize
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	$(MAKE) B=$(B)/sanitize OPT="-O1 -g -fno-math-errno" EXTRA="$(SAN_FLAGS)" test
 
 check: deps-check
 	$(MAKE) test

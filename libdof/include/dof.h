@@ -487,6 +487,9 @@ typedef struct dof_scene {
     size_t n_symbols;
     char **files;             /* files read: [0] the scene, then includes */
     size_t n_files;
+    void *accel;              /* internal: the bounding-volume hierarchy the
+                                 reader builds (NULL: every ray tests every
+                                 object) */
 } dof_scene;
 
 /* Where a scene error is, and what it is: "FILE:LINE:COLUMN: MESSAGE". */
@@ -561,6 +564,8 @@ typedef struct dof_render_options {
 typedef struct dof_hit_info {
     double t;
     size_t object;
+    int face;                 /* box: 0..5 (axis, +3 on the max side); sphere:
+                                 0 entering, 1 leaving; plane: 0 */
 } dof_hit_info;
 
 /* Intersects a ray with the scene: 1 and the nearest hit with t > tmin, or 0. */

@@ -14,6 +14,14 @@ dof_status dof__image_tangents(const dof_lens *l, int width, int height,
 
 #include <math.h>
 
+/* The bounding-volume hierarchy (accel.c) and the per-object ray test it
+ * calls (trace.c): the nearest hit in (tmin, tmax), as intersect() does. */
+dof_status dof__accel_build(dof_scene *scene);
+void dof__accel_free(dof_scene *scene);
+int dof__accel_intersect(const dof_scene *sc, const dof_ray *ray, double tmin,
+                         double tmax, size_t *obj, int *face, double *t_out);
+double dof__hit_object(const dof_object *ob, const dof_ray *ray, double tmin, int *face);
+
 /* The tracer with the scene-wide transparency flag precomputed. */
 int dof__scene_has_transparency(const dof_scene *scene);
 dof_rgb dof__trace(const dof_scene *scene, const dof_ray *ray, int transparency);

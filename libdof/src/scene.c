@@ -1,6 +1,7 @@
 /* Scenes: freeing, symbol look-up, the declared camera and error lines.
  * The reader itself is in scene_read.c. */
 #include "dof.h"
+#include "internal.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,6 +12,7 @@ void dof_scene_free(dof_scene *scene)
     size_t i;
     if (!scene)
         return;
+    dof__accel_free(scene);
     for (i = 0; i < scene->n_symbols; i++)
         free(scene->symbols[i].name);
     for (i = 0; i < scene->n_files; i++)

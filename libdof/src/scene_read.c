@@ -80,6 +80,7 @@
  * parser owns every allocation from the moment it is made.
  */
 #include "dof.h"
+#include "internal.h"
 
 #include <errno.h>
 #include <math.h>
@@ -2717,6 +2718,14 @@ static dof_status read_scene(const char *name, const char *text, size_t len, int
     P->nfiles = 0;
     parser_free(P);
     free(P);
+    if (dof__accel_build(sc) != DOF_OK) {
+        dof_scene_free(sc);
+        err->status = DOF_ERR_NO_MEMORY;
+        snprintf(err->file, sizeof err->file, "%s", name);
+        snprintf(err->message, sizeof err->message,
+                 "out of memory while building the scene's bounding-volume hierarchy");
+        return DOF_ERR_NO_MEMORY;
+    }
     err->status = DOF_OK;
     *out = sc;
     return DOF_OK;

@@ -261,8 +261,7 @@ int dof_hit_plane(const dof_ray *ray, dof_vec3 normal, double offset,
 
 /* Intersects one object; returns t (world units along the world ray) and
  * the face code for the normal. */
-static double hit_object(const dof_object *ob, const dof_ray *ray, double tmin,
-                         int *face)
+double dof__hit_object(const dof_object *ob, const dof_ray *ray, double tmin, int *face)
 {
     vec3 o = ray->origin, d = ray->dir;
     if (ob->transformed) {
@@ -310,8 +309,10 @@ static int intersect(const dof_scene *sc, const dof_ray *ray, double tmin,
     double best = tmax;
     size_t i, bi = 0;
     int found = 0, f = 0, bf = 0;
+    if (sc->accel)
+        return dof__accel_intersect(sc, ray, tmin, tmax, obj, face, t_out);
     for (i = 0; i < sc->n_objects; i++) {
-        double t = hit_object(&sc->objects[i], ray, tmin, &f);
+        double t = dof__hit_object(&sc->objects[i], ray, tmin, &f);
         if (t < best) {
             best = t;
             bi = i;
@@ -340,6 +341,7 @@ int dof_scene_intersect(const dof_scene *scene, const dof_ray *ray,
     if (hit) {
         hit->t = t;
         hit->object = obj;
+        hit->face = face;
     }
     return 1;
 }

@@ -25,8 +25,10 @@ static const char *usage_text =
     "\n"
     "Renders SCENE.pov (the POV-Ray 3.7 subset libdof reads; see README) with\n"
     "libdof's thin-lens camera and writes a float32 linear OpenEXR with channels\n"
-    "R, G, B (radiance) and Z (axial depth of the pixel-centre pinhole ray's\n"
-    "first hit; 0 where nothing is hit), plus the camera as header attributes.\n"
+    "R, G, B (radiance), Z (axial depth of the pixel-centre pinhole ray's first\n"
+    "hit; 0 where nothing is hit) and id (1 + 8 x object index + face of that\n"
+    "hit, 0 for none: edges between surfaces are where id changes), plus the\n"
+    "camera as header attributes.\n"
     "\n"
     "  -o, --output FILE     the EXR to write (written whole, or not at all)\n"
     "  -W, --width N         image width in pixels (default 640)\n"
@@ -362,13 +364,39 @@ int main(int argc, char **argv)
         STR("libdofPixelFilter", filter == DOF_FILTER_POINT ? "point" : "box 1px");
 #undef NUM
 #undef STR
-        if (exr_write_rgbz(out_path, (int)width, (int)height, j.pixels, meta, n, msg,
-                           sizeof msg) != 0) {
-            fprintf(stderr, "%s: %s: %s\n", prog, out_path, msg);
+        exr_plane planes[5];
+        float *ids = malloc((size_t)width * (size_t)height * sizeof(float));
+        long x, y;
+        if (!ids) {
+            fprintf(stderr, "%s: out of memory for a %ld x %ld image\n", prog, width, height);
             free(j.pixels);
             dof_scene_free(scene);
             return 1;
         }
+        /* What the pixel-centre pinhole ray hits: the tracer's own answer,
+         * so tools can tell the edges between surfaces. */
+        for (y = 0; y < height; y++)
+            for (x = 0; x < width; x++) {
+                dof_ray r = dof_camera_pinhole_ray(&cam, x + 0.5, y + 0.5);
+                dof_hit_info h;
+                ids[y * width + x] = dof_scene_intersect(scene, &r, 0.0, &h)
+                                         ? (float)(1 + 8 * h.object + (size_t)h.face)
+                                         : 0.0f;
+            }
+        planes[0].name = "R"; planes[0].base = j.pixels; planes[0].stride = 4;
+        planes[1].name = "G"; planes[1].base = j.pixels + 1; planes[1].stride = 4;
+        planes[2].name = "B"; planes[2].base = j.pixels + 2; planes[2].stride = 4;
+        planes[3].name = "Z"; planes[3].base = j.pixels + 3; planes[3].stride = 4;
+        planes[4].name = "id"; planes[4].base = ids; planes[4].stride = 1;
+        if (exr_write_planes(out_path, (int)width, (int)height, planes, 5, meta, n, msg,
+                             sizeof msg) != 0) {
+            fprintf(stderr, "%s: %s: %s\n", prog, out_path, msg);
+            free(ids);
+            free(j.pixels);
+            dof_scene_free(scene);
+            return 1;
+        }
+        free(ids);
     }
     free(j.pixels);
     dof_scene_free(scene);

@@ -27,8 +27,9 @@ static int fail(char *err, size_t n, const char *what, exr_result_t rv,
     return -1;
 }
 
-int exr_write_rgbz(const char *path, int width, int height, const float *rgbz,
-                   const exr_meta *meta, size_t n_meta, char *err, size_t errlen)
+int exr_write_planes(const char *path, int width, int height, const exr_plane *planes,
+                     int n_planes, const exr_meta *meta, size_t n_meta, char *err,
+                     size_t errlen)
 {
     exr_context_t ctx = NULL;
     exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
@@ -37,7 +38,6 @@ int exr_write_rgbz(const char *path, int width, int height, const float *rgbz,
     exr_result_t rv;
     int part = 0, lines = 0, y, c, first = 1;
     size_t i;
-    static const char *names[4] = {"R", "G", "B", "Z"};
 
     sink s;
     memset(&enc, 0, sizeof enc);
@@ -51,10 +51,13 @@ int exr_write_rgbz(const char *path, int width, int height, const float *rgbz,
     if (rv == EXR_ERR_SUCCESS)
         rv = exr_initialize_required_attr_simple(ctx, part, width, height,
                                                  EXR_COMPRESSION_ZIP);
-    for (c = 0; c < 4 && rv == EXR_ERR_SUCCESS; c++)
-        rv = exr_add_channel(ctx, part, names[c], EXR_PIXEL_FLOAT,
-                             c < 3 ? EXR_PERCEPTUALLY_LOGARITHMIC
-                                   : EXR_PERCEPTUALLY_LINEAR, 1, 1);
+    for (c = 0; c < n_planes && rv == EXR_ERR_SUCCESS; c++) {
+        const char *nm = planes[c].name;
+        int colour = !strcmp(nm, "R") || !strcmp(nm, "G") || !strcmp(nm, "B");
+        rv = exr_add_channel(ctx, part, nm, EXR_PIXEL_FLOAT,
+                             colour ? EXR_PERCEPTUALLY_LOGARITHMIC : EXR_PERCEPTUALLY_LINEAR,
+                             1, 1);
+    }
     for (i = 0; i < n_meta && rv == EXR_ERR_SUCCESS; i++)
         rv = meta[i].is_string
                  ? exr_attr_set_string(ctx, part, meta[i].name, meta[i].text)
@@ -78,16 +81,21 @@ int exr_write_rgbz(const char *path, int width, int height, const float *rgbz,
         for (c = 0; c < enc.channel_count; c++) {
             exr_coding_channel_info_t *ch = &enc.channels[c];
             int k;
-            for (k = 0; k < 4 && strcmp(ch->channel_name, names[k]) != 0; k++)
+            for (k = 0; k < n_planes && strcmp(ch->channel_name, planes[k].name) != 0; k++)
                 ;
-            ch->user_pixel_stride = 4 * (int32_t)sizeof(float);
-            ch->user_line_stride = 4 * (int32_t)sizeof(float) * width;
+            if (k == n_planes) {
+                rv = EXR_ERR_INVALID_ARGUMENT;
+                break;
+            }
+            ch->user_pixel_stride = planes[k].stride * (int32_t)sizeof(float);
+            ch->user_line_stride = planes[k].stride * (int32_t)sizeof(float) * width;
             ch->user_bytes_per_element = (int16_t)sizeof(float);
             ch->user_data_type = EXR_PIXEL_FLOAT;
-            ch->encode_from_ptr =
-                (const uint8_t *)(rgbz + 4 * (size_t)chunk.start_y * (size_t)width + k);
+            ch->encode_from_ptr = (const uint8_t *)(planes[k].base +
+                                                    (size_t)planes[k].stride *
+                                                        (size_t)chunk.start_y * (size_t)width);
         }
-        if (first)
+        if (rv == EXR_ERR_SUCCESS && first)
             rv = exr_encoding_choose_default_routines(ctx, part, &enc);
         if (rv == EXR_ERR_SUCCESS)
             rv = exr_encoding_run(ctx, part, &enc);

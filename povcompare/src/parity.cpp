@@ -3,14 +3,16 @@
 // Pinhole parity: the scene rendered with a pinhole (DOF_FNumber=0) by POV-Ray
 // (no anti-aliasing: one ray through each pixel centre) and by libdof with
 // the point filter (the same rays), compared by PSNR over the pixels away
-// from silhouettes.  Silhouette pixels come from libdof's Z channel: a pixel
-// whose 3x3 neighbourhood holds a depth step (or a hit next to a miss) is
-// left out, with a one-pixel margin; there the two renderers' rounding can
-// pick different objects for a ray that grazes an edge.
+// from silhouettes.  Silhouette pixels come from libdof's id channel (what
+// the pixel-centre ray hits: object and face): a pixel whose 3x3
+// neighbourhood holds another surface (or a hit next to a miss) is left out,
+// with a one-pixel margin; there a ray grazes an edge or a crease and the two
+// renderers' rounding can pick different surfaces.
 //
 // Blur parity (--blur): the scene as declared, with focal blur, in both
 // renderers: the image means must agree (defocus moves light, it does not
 // create or destroy it) and so must every card's measured blur.
+#include "exr_channels.hpp"
 #include "measure.hpp"
 #include "run.hpp"
 #include "scene_info.hpp"
@@ -49,22 +51,18 @@ static cv::Mat read_rgbz(const std::string &path, int w, int h)
     return f;
 }
 
-// Pixels to leave out: a depth step in the 3x3 neighbourhood, dilated by 1.
-static cv::Mat silhouettes(const cv::Mat &z)
+// Pixels to leave out: another surface in the 3x3 neighbourhood, dilated by 1.
+static cv::Mat silhouettes(const cv::Mat &id)
 {
-    cv::Mat edge(z.size(), CV_8U, cv::Scalar(0));
-    for (int y = 0; y < z.rows; y++)
-        for (int x = 0; x < z.cols; x++) {
-            float a = z.at<float>(y, x);
+    cv::Mat edge(id.size(), CV_8U, cv::Scalar(0));
+    for (int y = 0; y < id.rows; y++)
+        for (int x = 0; x < id.cols; x++) {
+            float a = id.at<float>(y, x);
             for (int dy = -1; dy <= 1; dy++)
                 for (int dx = -1; dx <= 1; dx++) {
                     int yy = y + dy, xx = x + dx;
-                    if (yy < 0 || xx < 0 || yy >= z.rows || xx >= z.cols)
-                        continue;
-                    float b = z.at<float>(yy, xx);
-                    bool step = (a > 0) != (b > 0) ||
-                                std::fabs(a - b) > 1e-3f * std::max(a, b);
-                    if (step)
+                    if (yy >= 0 && xx >= 0 && yy < id.rows && xx < id.cols &&
+                        id.at<float>(yy, xx) != a)
                         edge.at<uchar>(y, x) = 255;
                 }
         }
@@ -108,7 +106,7 @@ int cmd_parity(int argc, char **argv)
     std::vector<std::string> scenes, include_dirs;
     std::string povray = "povray", doftrace, out = "/tmp";
     int w = 320, h = 240, threads = 2, spp = 0;
-    double min_psnr = -1, mean_tol = -1, blur_tol = -1;
+    double min_psnr = -1, mean_tol = -1, blur_tol = -1, blur_rel = 0;
     bool blur = false;
     for (int i = 2; i < argc; i++) {
         std::string a = argv[i];
@@ -132,8 +130,15 @@ int cmd_parity(int argc, char **argv)
             min_psnr = std::atof(val().c_str());
         else if (a == "--mean-tolerance")
             mean_tol = std::atof(val().c_str());
-        else if (a == "--blur-tolerance")
-            blur_tol = std::atof(val().c_str());
+        else if (a == "--blur-tolerance") {
+            // A[,B]: |libdof - POV-Ray| <= A px + B x predicted CoC
+            std::string v = val();
+            if (std::sscanf(v.c_str(), "%lf,%lf", &blur_tol, &blur_rel) < 1 || blur_tol < 0 ||
+                blur_rel < 0) {
+                std::cerr << "povcompare: --blur-tolerance expects A or A,B\n";
+                return 2;
+            }
+        }
         else if (a == "--spp")
             spp = std::atoi(val().c_str());
         else if (a == "--threads")
@@ -206,11 +211,14 @@ int cmd_parity(int argc, char **argv)
         }
         cv::Mat lib = read_rgbz(base + "-libdof.exr", w, h);
         cv::Mat pv = read_rgbz(base + "-povray.exr", w, h);
-        std::vector<cv::Mat> ch;
-        cv::split(lib, ch);
         if (!blur) {
-            cv::Mat skip = silhouettes(ch.size() > 3 ? ch[3] : cv::Mat::zeros(lib.size(), CV_32F));
-            // OpenCV's channel order is B, G, R, (Z): compare the first three.
+            std::string why;
+            cv::Mat id = read_exr_channel(base + "-libdof.exr", "id", why);
+            if (id.empty()) {
+                std::cerr << "povcompare: " << base << "-libdof.exr " << why << "\n";
+                return 2;
+            }
+            cv::Mat skip = silhouettes(id);
             ParityResult r = compare_images(lib, pv, &skip);
             std::cout << "| " << name << " | " << fmt(r.psnr_db, 1) << " | " << fmt(r.max_abs, 5)
                       << " | " << fmt(100 * r.kept_fraction, 1) << " % |\n";
@@ -230,12 +238,17 @@ int cmd_parity(int argc, char **argv)
             auto ml = measure_image(*s, base + "-libdof.exr", PixelFilter::box());
             auto mp = measure_image(*s, base + "-povray.exr", PixelFilter::box());
             double worst = 0;
+            bool blur_ok = true;
             for (size_t i = 0; i < ml.size(); i++) {
                 if (!ml[i].ok || !mp[i].ok) {
                     worst = INFINITY;
+                    blur_ok = false;
                     continue;
                 }
-                worst = std::max(worst, std::fabs(ml[i].coc_px - mp[i].coc_px));
+                double d = std::fabs(ml[i].coc_px - mp[i].coc_px);
+                worst = std::max(worst, d);
+                if (blur_tol >= 0 && !(d <= blur_tol + blur_rel * s->targets[i].predicted_coc_px))
+                    blur_ok = false;
             }
             std::cout << "| " << name << " | " << fmt(r.mean_libdof, 6) << " | "
                       << fmt(r.mean_povray, 6) << " | " << fmt(rel, 5) << " | "
@@ -243,7 +256,7 @@ int cmd_parity(int argc, char **argv)
                       << ml.size() << " |\n";
             if (mean_tol >= 0 && !(rel <= mean_tol))
                 ok = false;
-            if (blur_tol >= 0 && !(worst <= blur_tol))
+            if (!blur_ok)
                 ok = false;
         }
     }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <random>
 
 namespace pc {
 
@@ -136,6 +137,76 @@ double disk_esf(double u)
     return 0.5 + (u * std::sqrt(1 - u * u) + std::asin(u)) / kPi;
 }
 
+// ESF of a uniform convex polygon (vertices at unit size) along the unit
+// normal n: the fraction of its area with p.n <= u.  The chord length across
+// n is linear between consecutive vertex projections, so the ESF is
+// piecewise quadratic; it is tabulated at the breakpoints and evaluated
+// exactly in between.
+class PolygonEsf {
+public:
+    PolygonEsf(const std::vector<P2>& v, double nx, double ny)
+    {
+        const std::size_t m = v.size();
+        std::vector<double> proj(m), tang(m);
+        for (std::size_t i = 0; i < m; ++i) {
+            proj[i] = v[i].x * nx + v[i].y * ny;
+            tang[i] = -v[i].x * ny + v[i].y * nx;
+        }
+        std::vector<double> lev(proj);
+        std::sort(lev.begin(), lev.end());
+        for (double x : lev)
+            if (h_.empty() || x - h_.back() > 1e-12)
+                h_.push_back(x);
+        // Chord length at t strictly inside (h_0, h_K): the two edges crossing
+        // the line p.n = t.
+        auto chord = [&](double t) {
+            double c[2] = {0, 0};
+            int found = 0;
+            for (std::size_t i = 0; i < m && found < 2; ++i) {
+                const std::size_t j = (i + 1) % m;
+                if ((proj[i] - t) * (proj[j] - t) >= 0)
+                    continue;
+                c[found++] = tang[i] + (t - proj[i]) / (proj[j] - proj[i]) * (tang[j] - tang[i]);
+            }
+            return found == 2 ? std::fabs(c[0] - c[1]) : 0.0;
+        };
+        const std::size_t K = h_.size() > 1 ? h_.size() - 1 : 0;
+        cl_.assign(K, 0);
+        cr_.assign(K, 0);
+        E_.assign(K + 1, 0);
+        for (std::size_t k = 0; k < K; ++k) {
+            const double d = h_[k + 1] - h_[k];
+            const double c1 = chord(h_[k] + d / 3), c2 = chord(h_[k] + 2 * d / 3);
+            cl_[k] = 2 * c1 - c2;
+            cr_[k] = 2 * c2 - c1;
+            E_[k + 1] = E_[k] + 0.5 * (cl_[k] + cr_[k]) * d;
+        }
+        const double total = K ? E_[K] : 0;
+        if (total > 0)
+            for (std::size_t k = 0; k <= K; ++k) {
+                E_[k] /= total;
+                if (k < K) {
+                    cl_[k] /= total;
+                    cr_[k] /= total;
+                }
+            }
+    }
+
+    double operator()(double u) const
+    {
+        if (h_.size() < 2 || u <= h_.front())
+            return 0;
+        if (u >= h_.back())
+            return 1;
+        const std::size_t k = std::size_t(std::upper_bound(h_.begin(), h_.end(), u) - h_.begin()) - 1;
+        const double d = h_[k + 1] - h_[k], x = u - h_[k];
+        return E_[k] + cl_[k] * x + (cr_[k] - cl_[k]) * x * x / (2 * d);
+    }
+
+private:
+    std::vector<double> h_, cl_, cr_, E_;
+};
+
 struct Resolved {
     double angle;  // rad
     double band;
@@ -171,10 +242,12 @@ std::vector<double> box_offsets(double width)
 // F on M; the residual is then minimised over delta (golden section, inner)
 // and R (golden section, outer).  Both are unimodal here: the data are a
 // smooth monotone ESF and the model family is a scale-shift family.
-BlurFit fit_esf(const std::vector<double>& s, const std::vector<double>& F, bool square_model,
-                const Resolved& r)
+//
+// `model(t, R)` is the model ESF at distance t from the edge for size R.
+template <class Model>
+BlurFit fit_esf_model(const std::vector<double>& s, const std::vector<double>& F, const Model& model,
+                      const Resolved& r)
 {
-    const double nx = std::fabs(std::cos(r.angle)), ny = std::fabs(std::sin(r.angle));
     const std::vector<double> box = box_offsets(r.pixel);
     const std::size_t n = s.size();
     std::vector<double> m(n);
@@ -187,8 +260,7 @@ BlurFit fit_esf(const std::vector<double>& s, const std::vector<double>& F, bool
         for (std::size_t i = 0; i < n; ++i) {
             double v = 0;
             for (double o : box) {
-                const double t = s[i] + o - delta;
-                v += square_model ? trapezoid_cdf(t, R * nx, R * ny) : disk_esf(t / R);
+                v += model(s[i] + o - delta, R);
             }
             v /= double(box.size());
             m[i] = v;
@@ -244,6 +316,16 @@ BlurFit fit_esf(const std::vector<double>& s, const std::vector<double>& F, bool
     out.hi = e.lo + e.c;
     out.rms = std::sqrt(e.rss / double(n));
     return out;
+}
+
+// The disk or the axis-aligned square model.
+BlurFit fit_esf(const std::vector<double>& s, const std::vector<double>& F, bool square_model,
+                const Resolved& r)
+{
+    const double nx = std::fabs(std::cos(r.angle)), ny = std::fabs(std::sin(r.angle));
+    if (square_model)
+        return fit_esf_model(s, F, [nx, ny](double t, double R) { return trapezoid_cdf(t, R * nx, R * ny); }, r);
+    return fit_esf_model(s, F, [](double t, double R) { return disk_esf(t / R); }, r);
 }
 
 std::vector<double> band_positions(const Resolved& r)
@@ -326,6 +408,73 @@ std::vector<P2> povray_bokeh_grid(int n)
     return out;
 }
 
+// FocalBlurData's bokeh branch.  Candidate j (j = 0, 1, ... over the whole
+// run, never restarted) is Halton point j on [-0.5, 0.5]^2; its weight is the
+// pigment's grey value at (v.x + 0.5, v.y + 0.5) plus j / n^2; it is kept
+// unless u_j > weight, u_j the (j+1)-th value of a default-seeded MT19937
+// (the generator's first value is thrown away when it is made) divided by
+// 2^32 -- boost::uniform_real<double>(0, 1) on boost::mt19937, which is the
+// same engine as std::mt19937 with its default seed 5489.
+std::vector<P2> povray_bokeh_grid(int n, const BokehGrey& grey, BokehStats* stats)
+{
+    std::vector<P2> out;
+    BokehStats st;
+    if (n > 0 && grey) {
+        std::mt19937 mt;
+        mt();
+        const double max_tries = double(n) * double(n);
+        std::uint64_t tries = 0;
+        for (int i = 0; i < n; ++i) {
+            P2 v;
+            double g = 0, u = 0;
+            do {
+                v = halton_square(tries);
+                g = grey(v.x + 0.5, v.y + 0.5);
+                const double w = g + double(tries) / max_tries;
+                ++tries;
+                u = double(mt()) / 4294967296.0;
+                if (u > w)
+                    continue;
+                break;
+            } while (true);
+            if (u > g)
+                ++st.leaked;
+            out.push_back(v);
+        }
+        st.candidates = int(tries);
+    }
+    if (stats)
+        *stats = st;
+    return out;
+}
+
+bool povray_polygon_bokeh_inside(double px, double py, int blades, double rotation_rad)
+{
+    if (blades < 3)
+        return false;
+    const double x = px - 0.5, y = py - 0.5;
+    for (int k = 0; k < blades; ++k) {
+        const double a0 = rotation_rad + 2 * kPi * k / blades, a1 = rotation_rad + 2 * kPi * (k + 1) / blades;
+        const double x0 = 0.5 * std::cos(a0), y0 = 0.5 * std::sin(a0);
+        const double x1 = 0.5 * std::cos(a1), y1 = 0.5 * std::sin(a1);
+        if ((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0) < 0)
+            return false;
+    }
+    return true;
+}
+
+std::vector<P2> povray_bokeh_grid_polygon(int n, int blades, double rotation_rad, BokehStats* stats)
+{
+    if (blades < 3) {
+        if (stats)
+            *stats = BokehStats();
+        return {};
+    }
+    return povray_bokeh_grid(
+        n, [blades, rotation_rad](double x, double y) { return povray_polygon_bokeh_inside(x, y, blades, rotation_rad) ? 1.0 : 0.0; },
+        stats);
+}
+
 double povray_max_jitter(int n, bool bokeh)
 {
     if (n <= 0)
@@ -367,6 +516,11 @@ std::vector<P2> povray_lens_samples_square(int n, unsigned seed)
     return jittered(povray_bokeh_grid(n), povray_max_jitter(n, true), seed);
 }
 
+std::vector<P2> povray_lens_samples_polygon(int n, int blades, double rotation_rad, unsigned seed)
+{
+    return jittered(povray_bokeh_grid_polygon(n, blades, rotation_rad), povray_max_jitter(n, true), seed);
+}
+
 // Method.  A flat card's defocused edge, seen by many pixels, is the edge
 // convolved with the kernel averaged over the jitter: every grid point g
 // smeared uniformly over the square g + [-J, J]^2.  Its ESF along the edge
@@ -381,17 +535,13 @@ std::vector<P2> povray_lens_samples_square(int n, unsigned seed)
 // the edge).  A point reflection of the kernel (near side of focus) or the
 // choice of the card's bright side mirrors the ESF, which a symmetric model
 // fits with the same R, so one fit per edge direction suffices.
-BlurFit fit_pattern_esf(const std::vector<P2>& grid, double jitter, bool square_model, double angle_deg,
-                        const BlurFitOptions& opt)
+static std::vector<double> pattern_esf(const std::vector<P2>& grid, double jitter, const Resolved& r,
+                                       const std::vector<double>& s)
 {
-    const Resolved r = resolve(opt, angle_deg);
     const double nx = std::cos(r.angle), ny = std::sin(r.angle);
     const double a = std::fabs(jitter * nx), b = std::fabs(jitter * ny);
-    const std::vector<double> s = band_positions(r);
     const std::vector<double> box = box_offsets(r.pixel);
     std::vector<double> F(s.size(), 0.0);
-    if (grid.empty())
-        return BlurFit();
     for (std::size_t i = 0; i < s.size(); ++i) {
         double acc = 0;
         for (double o : box)
@@ -399,7 +549,28 @@ BlurFit fit_pattern_esf(const std::vector<P2>& grid, double jitter, bool square_
                 acc += trapezoid_cdf(s[i] + o - (g.x * nx + g.y * ny), a, b);
         F[i] = acc / double(grid.size() * box.size());
     }
-    return fit_esf(s, F, square_model, r);
+    return F;
+}
+
+BlurFit fit_pattern_esf(const std::vector<P2>& grid, double jitter, bool square_model, double angle_deg,
+                        const BlurFitOptions& opt)
+{
+    if (grid.empty())
+        return BlurFit();
+    const Resolved r = resolve(opt, angle_deg);
+    const std::vector<double> s = band_positions(r);
+    return fit_esf(s, pattern_esf(grid, jitter, r, s), square_model, r);
+}
+
+BlurFit fit_pattern_esf_kernel(const std::vector<P2>& grid, double jitter, const std::vector<P2>& kernel,
+                               double angle_deg, const BlurFitOptions& opt)
+{
+    if (grid.empty() || kernel.size() < 3)
+        return BlurFit();
+    const Resolved r = resolve(opt, angle_deg);
+    const std::vector<double> s = band_positions(r);
+    const PolygonEsf esf(kernel, std::cos(r.angle), std::sin(r.angle));
+    return fit_esf_model(s, pattern_esf(grid, jitter, r, s), [&esf](double t, double R) { return esf(t / R); }, r);
 }
 
 BlurFit fit_samples_esf(const std::vector<P2>& samples, bool square_model, double angle_deg,
@@ -443,6 +614,34 @@ double povray_blur_ratio_square(int n, const BlurFitOptions& opt)
     const double J = 2 * povray_max_jitter(n, true);
     const double a = edge_angle(opt);
     return 0.5 * (fit_pattern_esf(grid, J, true, a, opt).R + fit_pattern_esf(grid, J, true, a + 90, opt).R);
+}
+
+std::vector<P2> libdof_polygon_kernel(int blades, double rotation_rad, int side)
+{
+    std::vector<P2> v;
+    for (int k = 0; k < blades && blades >= 3; ++k) {
+        const double a = rotation_rad + 2 * kPi * k / blades;
+        v.push_back(side < 0 ? P2{-std::cos(a), std::sin(a)} : P2{std::cos(a), -std::sin(a)});
+    }
+    return v;
+}
+
+// POV-Ray's far-side kernel is its lens offsets as they are (x right, y
+// image-down: JitterCameraRay moves the eye by x right - y up, and a point
+// behind focus images to +offset); the near side is turned by 180 degrees.
+// povcompare fits libdof's kernel for the same side.
+double povray_blur_ratio_polygon(int n, int blades, double rotation_rad, int side, const BlurFitOptions& opt)
+{
+    if (n <= 0 || blades < 3)
+        return 0;
+    const std::vector<P2> grid = scaled(povray_bokeh_grid_polygon(n, blades, rotation_rad), side < 0 ? -2.0 : 2.0);
+    const double J = 2 * povray_max_jitter(n, true);
+    const std::vector<P2> kernel = libdof_polygon_kernel(blades, rotation_rad, side);
+    const double a = edge_angle(opt);
+    double sum = 0;
+    for (int k = 0; k < 4; ++k)
+        sum += fit_pattern_esf_kernel(grid, J, kernel, a + 90 * k, opt).R;
+    return sum / 4;
 }
 
 }  // namespace pc

@@ -31,6 +31,7 @@
 // pigment other than a uniform white one (rgb 1 accepts every Halton point).
 #pragma once
 
+#include <functional>
 #include <vector>
 
 namespace pc {
@@ -55,6 +56,30 @@ std::vector<P2> povray_sample_grid(int n);
 // Halton sequence (bases 2, 3) on [-0.5, 0.5]^2; no fixed grid.
 std::vector<P2> povray_bokeh_grid(int n);
 
+// A bokeh pigment's grey value (0.297 r + 0.589 g + 0.114 b) at pigment
+// coordinates (x, y) in [0, 1]^2 (z = 0).
+using BokehGrey = std::function<double(double x, double y)>;
+
+struct BokehStats {
+    int candidates = 0;  // Halton candidates drawn in all
+    int leaked = 0;      // samples kept only because of the tries / n^2 term (random u above the grey value)
+};
+
+// Sample_Grid with any bokeh pigment: Halton candidates v on [-0.5, 0.5]^2,
+// each kept with probability grey(v + 0.5) + tries / n^2 (tries: candidates
+// drawn before it, over the whole run), decided by POV-Ray's own random
+// sequence (MT19937, default seed, first value skipped), so the result is
+// POV-Ray's list itself, not a draw from it.  grey = 1 everywhere gives
+// povray_bokeh_grid(n): every candidate is kept.  Empty for n <= 0.
+std::vector<P2> povray_bokeh_grid(int n, const BokehGrey& grey, BokehStats* stats = nullptr);
+
+// libdof.inc's polygon bokeh, `object { prism { regular blades-gon } rgb 0,
+// rgb 1 } translate <0.5, 0.5, 0>`: inside (grey 1) iff pigment point (x, y)
+// lies in the regular polygon of circumradius 0.5 centred at (0.5, 0.5) with
+// vertex k at angle rotation_rad + 2 pi k / blades from +x.
+bool povray_polygon_bokeh_inside(double x, double y, int blades, double rotation_rad);
+std::vector<P2> povray_bokeh_grid_polygon(int n, int blades, double rotation_rad, BokehStats* stats = nullptr);
+
 // Max_Jitter: each ray adds (jx, jy), both uniform on [-J, J], to its grid
 // point.  J = 0.144338, 0.096225, 0.0721688 for n = 7, 19, 37 exactly (half
 // the hexagon's spacing), else 0.5/sqrt(n); with a bokeh always 0.5/sqrt(n).
@@ -69,6 +94,11 @@ std::vector<P2> povray_lens_samples(int n, unsigned seed);
 
 // The same with bokeh { pigment { rgb 1 } }: [-1, 1]^2 is the aperture.
 std::vector<P2> povray_lens_samples_square(int n, unsigned seed);
+
+// The same with libdof.inc's polygon bokeh: the polygon's circumcircle is the
+// unit circle; x is the pigment's x (camera right), y the pigment's y (camera
+// DOWN), as for the other lists.
+std::vector<P2> povray_lens_samples_polygon(int n, int blades, double rotation_rad, unsigned seed);
 
 // --- The blur a uniform-kernel fit reads --------------------------------------
 
@@ -125,5 +155,19 @@ double povray_blur_ratio(int n, const BlurFitOptions& opt = BlurFitOptions());
 // n = 4, 0.871 at 7, 0.960 at 19, 0.980 at 37, 0.996 at 64, 0.999 at 256
 // (measured 0.864, 0.872, 0.962, 0.981, 0.998, 0.999).
 double povray_blur_ratio_square(int n, const BlurFitOptions& opt = BlurFitOptions());
+
+// fit_pattern_esf with a polygon model: `kernel` (convex, unit size, image
+// coordinates) in a fixed orientation, fitted for size, shift, lo and hi.
+BlurFit fit_pattern_esf_kernel(const std::vector<P2>& grid, double jitter, const std::vector<P2>& kernel,
+                               double angle_deg, const BlurFitOptions& opt = BlurFitOptions());
+
+// The kernel povcompare fits for a libdof polygon aperture (scene_info.cpp,
+// kernel_vertices): vertex k at a = rotation_rad + 2 pi k / blades in the
+// lens plane (x right, y up); image coordinates (y down) (cos a, -sin a)
+// behind focus (side > 0), (-cos a, sin a) in front (side < 0).
+std::vector<P2> libdof_polygon_kernel(int blades, double rotation_rad, int side);
+
+double povray_blur_ratio_polygon(int n, int blades, double rotation_rad, int side = 1,
+                                 const BlurFitOptions& opt = BlurFitOptions());
 
 }  // namespace pc

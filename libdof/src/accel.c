@@ -1,0 +1,412 @@
+/* A bounding-volume hierarchy over the scene's bounded objects (spheres and
+ * boxes; planes are unbounded and always tested), so that a ray tests the
+ * few objects near its path instead of all of them.  Built once by the
+ * reader; read-only afterwards. */
+#include "dof.h"
+#include "internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define LEAF_MAX 4
+#define BINS 12
+#define STACK 96
+
+typedef struct node {
+    double lo[3], hi[3];
+    uint32_t first;           /* leaf: first index; inner: right child */
+    uint16_t count;           /* objects in a leaf; 0 for an inner node */
+    uint16_t axis;            /* inner: split axis (left child follows the node) */
+} node;
+
+typedef struct accel {
+    node *nodes;
+    size_t n_nodes;
+    uint32_t *index;          /* object indices, leaves point into it */
+    uint32_t *unbounded;      /* planes */
+    size_t n_unbounded;
+} accel;
+
+typedef struct item {
+    double lo[3], hi[3], c[3];
+    uint32_t obj;
+} item;
+
+static void xf_corner(const dof_object *o, double x, double y, double z, double out[3])
+{
+    int i;
+    for (i = 0; i < 3; i++)
+        out[i] = o->to_world.m[i][0] * x + o->to_world.m[i][1] * y +
+                 o->to_world.m[i][2] * z + o->to_world.m[i][3];
+}
+
+/* World-space bounds of a sphere or box: the object-space box's eight
+ * corners mapped to world space, widened by a few ulps of their magnitude
+ * so that rounding can never make the hierarchy miss a hit the object test
+ * would find. */
+static void object_bounds(const dof_object *o, double lo[3], double hi[3])
+{
+    double a[3], b[3];
+    int i, k;
+    if (o->kind == DOF_SPHERE) {
+        a[0] = o->p.x - o->r; a[1] = o->p.y - o->r; a[2] = o->p.z - o->r;
+        b[0] = o->p.x + o->r; b[1] = o->p.y + o->r; b[2] = o->p.z + o->r;
+    } else {
+        a[0] = o->p.x; a[1] = o->p.y; a[2] = o->p.z;
+        b[0] = o->q.x; b[1] = o->q.y; b[2] = o->q.z;
+    }
+    if (!o->transformed) {
+        memcpy(lo, a, sizeof a);
+        memcpy(hi, b, sizeof b);
+    } else {
+        for (i = 0; i < 3; i++) {
+            lo[i] = INFINITY;
+            hi[i] = -INFINITY;
+        }
+        for (k = 0; k < 8; k++) {
+            double c[3];
+            xf_corner(o, k & 1 ? b[0] : a[0], k & 2 ? b[1] : a[1], k & 4 ? b[2] : a[2], c);
+            for (i = 0; i < 3; i++) {
+                lo[i] = c[i] < lo[i] ? c[i] : lo[i];
+                hi[i] = c[i] > hi[i] ? c[i] : hi[i];
+            }
+        }
+    }
+    for (i = 0; i < 3; i++) {
+        double m = fabs(lo[i]) > fabs(hi[i]) ? fabs(lo[i]) : fabs(hi[i]);
+        double pad = 1e-12 * (m + (hi[i] - lo[i])) + 1e-300;
+        lo[i] -= pad;
+        hi[i] += pad;
+    }
+}
+
+static double area(const double lo[3], const double hi[3])
+{
+    double x = hi[0] - lo[0], y = hi[1] - lo[1], z = hi[2] - lo[2];
+    return x * y + y * z + z * x;
+}
+
+static void grow(double lo[3], double hi[3], const double a[3], const double b[3])
+{
+    int i;
+    for (i = 0; i < 3; i++) {
+        lo[i] = a[i] < lo[i] ? a[i] : lo[i];
+        hi[i] = b[i] > hi[i] ? b[i] : hi[i];
+    }
+}
+
+static void empty(double lo[3], double hi[3])
+{
+    int i;
+    for (i = 0; i < 3; i++) {
+        lo[i] = INFINITY;
+        hi[i] = -INFINITY;
+    }
+}
+
+typedef struct builder {
+    item *items;
+    node *nodes;
+    size_t n_nodes, cap;
+} builder;
+
+/* Splits items[begin, end) by a binned surface-area heuristic on the axis of
+ * largest centroid spread; falls back to the median when all centroids
+ * coincide.  Returns the split point and the axis. */
+static size_t split(item *it, size_t begin, size_t end, int *axis_out)
+{
+    double clo[3], chi[3], best = INFINITY;
+    int axis = 0, i, b, best_b = -1;
+    size_t k, n = end - begin, mid;
+    empty(clo, chi);
+    for (k = begin; k < end; k++)
+        grow(clo, chi, it[k].c, it[k].c);
+    for (i = 1; i < 3; i++)
+        if (chi[i] - clo[i] > chi[axis] - clo[axis])
+            axis = i;
+    *axis_out = axis;
+    if (!(chi[axis] > clo[axis])) {
+        mid = begin + n / 2;
+        return mid;
+    }
+    {
+        double blo[BINS][3], bhi[BINS][3], scale = BINS / (chi[axis] - clo[axis]);
+        size_t cnt[BINS];
+        for (b = 0; b < BINS; b++) {
+            empty(blo[b], bhi[b]);
+            cnt[b] = 0;
+        }
+        for (k = begin; k < end; k++) {
+            int bi = (int)((it[k].c[axis] - clo[axis]) * scale);
+            bi = bi < 0 ? 0 : bi >= BINS ? BINS - 1 : bi;
+            cnt[bi]++;
+            grow(blo[bi], bhi[bi], it[k].lo, it[k].hi);
+        }
+        for (b = 0; b < BINS - 1; b++) {
+            double llo[3], lhi[3], rlo[3], rhi[3], cost;
+            size_t nl = 0, nr = 0;
+            int j;
+            empty(llo, lhi);
+            empty(rlo, rhi);
+            for (j = 0; j <= b; j++) {
+                if (cnt[j])
+                    grow(llo, lhi, blo[j], bhi[j]);
+                nl += cnt[j];
+            }
+            for (j = b + 1; j < BINS; j++) {
+                if (cnt[j])
+                    grow(rlo, rhi, blo[j], bhi[j]);
+                nr += cnt[j];
+            }
+            if (!nl || !nr)
+                continue;
+            cost = (double)nl * area(llo, lhi) + (double)nr * area(rlo, rhi);
+            if (cost < best) {
+                best = cost;
+                best_b = b;
+            }
+        }
+        if (best_b < 0)
+            return begin + n / 2;
+        /* partition by bin */
+        {
+            size_t l = begin, r = end;
+            while (l < r) {
+                int bi = (int)((it[l].c[axis] - clo[axis]) * scale);
+                bi = bi < 0 ? 0 : bi >= BINS ? BINS - 1 : bi;
+                if (bi <= best_b) {
+                    l++;
+                } else {
+                    item t = it[l];
+                    it[l] = it[--r];
+                    it[r] = t;
+                }
+            }
+            mid = l;
+        }
+        if (mid == begin || mid == end)
+            mid = begin + n / 2;
+        return mid;
+    }
+}
+
+/* Moves the k-th smallest centroid (on `axis`) of it[begin, end) to
+ * position k, smaller ones before it (Hoare's selection; no global state,
+ * so scenes may be built on several threads at once). */
+static void select_kth(item *it, size_t begin, size_t end, size_t k, int axis)
+{
+    while (end - begin > 1) {
+        double pivot = it[begin + (end - begin) / 2].c[axis];
+        size_t l = begin, r = end - 1;
+        while (l <= r) {
+            while (it[l].c[axis] < pivot)
+                l++;
+            while (it[r].c[axis] > pivot)
+                r--;
+            if (l <= r) {
+                item t = it[l];
+                it[l] = it[r];
+                it[r] = t;
+                l++;
+                if (r == 0)
+                    break;
+                r--;
+            }
+        }
+        if (k <= r)
+            end = r + 1;
+        else if (k >= l)
+            begin = l;
+        else
+            return;
+    }
+}
+
+/* Builds the subtree over items[begin, end) at nodes[at]; recursion depth is
+ * bounded because a degenerate split falls back to the median (depth at
+ * most log2 of the object count plus the SAH levels, far below STACK). */
+static void build(builder *B, size_t at, size_t begin, size_t end, int depth)
+{
+    node *nd = &B->nodes[at];
+    size_t k, mid;
+    int axis;
+    empty(nd->lo, nd->hi);
+    for (k = begin; k < end; k++)
+        grow(nd->lo, nd->hi, B->items[k].lo, B->items[k].hi);
+    if (end - begin <= LEAF_MAX || depth >= STACK / 2 - 2) {
+        nd->first = (uint32_t)begin;
+        nd->count = (uint16_t)(end - begin);
+        nd->axis = 0;
+        if (end - begin > 0xffff)
+            nd->count = 0xffff;   /* unreachable: depth cap far above log2(1e6) */
+        return;
+    }
+    mid = split(B->items, begin, end, &axis);
+    if (depth > 40) {
+        /* pathological SAH chains: a median split guarantees balance */
+        mid = begin + (end - begin) / 2;
+        select_kth(B->items, begin, end, mid, axis);
+    }
+    {
+        size_t left = B->n_nodes++, right;
+        build(B, left, begin, mid, depth + 1);
+        right = B->n_nodes++;
+        build(B, right, mid, end, depth + 1);
+        nd = &B->nodes[at];
+        nd->first = (uint32_t)right;
+        nd->count = 0;
+        nd->axis = (uint16_t)axis;
+        (void)left;
+    }
+}
+
+dof_status dof__accel_build(dof_scene *sc)
+{
+    accel *A;
+    builder B;
+    size_t i, nb = 0, nu = 0;
+    if (!sc || sc->accel)
+        return DOF_OK;
+    A = calloc(1, sizeof *A);
+    if (!A)
+        return DOF_ERR_NO_MEMORY;
+    for (i = 0; i < sc->n_objects; i++)
+        nu += sc->objects[i].kind == DOF_PLANE;
+    nb = sc->n_objects - nu;
+    B.items = nb ? malloc(nb * sizeof *B.items) : NULL;
+    B.cap = nb ? 2 * nb : 1;
+    B.nodes = malloc(B.cap * sizeof *B.nodes);
+    A->index = nb ? malloc(nb * sizeof *A->index) : NULL;
+    A->unbounded = nu ? malloc(nu * sizeof *A->unbounded) : NULL;
+    if ((nb && (!B.items || !A->index)) || !B.nodes || (nu && !A->unbounded)) {
+        free(B.items);
+        free(B.nodes);
+        free(A->index);
+        free(A->unbounded);
+        free(A);
+        return DOF_ERR_NO_MEMORY;
+    }
+    nb = 0;
+    for (i = 0; i < sc->n_objects; i++) {
+        const dof_object *o = &sc->objects[i];
+        if (o->kind == DOF_PLANE) {
+            A->unbounded[A->n_unbounded++] = (uint32_t)i;
+            continue;
+        }
+        object_bounds(o, B.items[nb].lo, B.items[nb].hi);
+        B.items[nb].c[0] = 0.5 * (B.items[nb].lo[0] + B.items[nb].hi[0]);
+        B.items[nb].c[1] = 0.5 * (B.items[nb].lo[1] + B.items[nb].hi[1]);
+        B.items[nb].c[2] = 0.5 * (B.items[nb].lo[2] + B.items[nb].hi[2]);
+        B.items[nb].obj = (uint32_t)i;
+        nb++;
+    }
+    B.n_nodes = 1;
+    if (nb)
+        build(&B, 0, 0, nb, 0);
+    else {
+        empty(B.nodes[0].lo, B.nodes[0].hi);
+        B.nodes[0].first = 0;
+        B.nodes[0].count = 0;
+        B.nodes[0].axis = 0;
+    }
+    for (i = 0; i < nb; i++)
+        A->index[i] = B.items[i].obj;
+    free(B.items);
+    A->nodes = B.nodes;
+    A->n_nodes = nb ? B.n_nodes : 0;
+    sc->accel = A;
+    return DOF_OK;
+}
+
+void dof__accel_free(dof_scene *sc)
+{
+    accel *A;
+    if (!sc || !sc->accel)
+        return;
+    A = sc->accel;
+    free(A->nodes);
+    free(A->index);
+    free(A->unbounded);
+    free(A);
+    sc->accel = NULL;
+}
+
+/* Whether the ray's parameter interval [tn, tf] meets the node's box.  NaN
+ * (an origin on a slab plane with a zero direction component: 0 x inf)
+ * leaves that slab unconstrained, which can only add work, never miss. */
+static int slab(const node *nd, const double o[3], const double inv[3], double tn,
+                double tf)
+{
+    int i;
+    for (i = 0; i < 3; i++) {
+        double t0 = (nd->lo[i] - o[i]) * inv[i], t1 = (nd->hi[i] - o[i]) * inv[i];
+        if (t0 > t1) {
+            double t = t0;
+            t0 = t1;
+            t1 = t;
+        }
+        if (t0 > tn)
+            tn = t0;
+        if (t1 < tf)
+            tf = t1;
+        if (tn > tf)
+            return 0;
+    }
+    return 1;
+}
+
+int dof__accel_intersect(const dof_scene *sc, const dof_ray *ray, double tmin,
+                         double tmax, size_t *obj, int *face, double *t_out)
+{
+    const accel *A = sc->accel;
+    double o[3], inv[3], best = tmax;
+    uint32_t stack[STACK];
+    int sp = 0, found = 0, f = 0, i;
+    size_t k;
+    o[0] = ray->origin.x; o[1] = ray->origin.y; o[2] = ray->origin.z;
+    inv[0] = 1.0 / ray->dir.x; inv[1] = 1.0 / ray->dir.y; inv[2] = 1.0 / ray->dir.z;
+    for (k = 0; k < A->n_unbounded; k++) {
+        double t = dof__hit_object(&sc->objects[A->unbounded[k]], ray, tmin, &f);
+        if (t < best) {
+            best = t;
+            *obj = A->unbounded[k];
+            *face = f;
+            found = 1;
+        }
+    }
+    if (A->n_nodes)
+        stack[sp++] = 0;
+    while (sp > 0) {
+        const node *nd = &A->nodes[stack[--sp]];
+        /* the interval is widened by a few ulps (Ize, "Robust BVH Ray
+         * Traversal", 2013) on top of the padded boxes */
+        if (!slab(nd, o, inv, tmin, best * (1.0 + 1e-15)))
+            continue;
+        if (nd->count) {
+            for (i = 0; i < nd->count; i++) {
+                uint32_t ob = A->index[nd->first + (uint32_t)i];
+                double t = dof__hit_object(&sc->objects[ob], ray, tmin, &f);
+                if (t < best) {
+                    best = t;
+                    *obj = ob;
+                    *face = f;
+                    found = 1;
+                }
+            }
+        } else {
+            uint32_t left = (uint32_t)(nd - A->nodes) + 1, right = nd->first;
+            /* near child last, so it is popped first */
+            if (inv[nd->axis] < 0) {
+                stack[sp++] = left;
+                stack[sp++] = right;
+            } else {
+                stack[sp++] = right;
+                stack[sp++] = left;
+            }
+        }
+    }
+    if (found)
+        *t_out = best;
+    return found;
+}

@@ -1,0 +1,252 @@
+/* The tracer and render loop: the hierarchy finds what brute force finds,
+ * shading follows POV-Ray's rules, tiles are independent. */
+#include "check.h"
+#include "dof.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static dof_scene *parse(const char *text)
+{
+    dof_scene *sc = NULL;
+    dof_error err;
+    static const char *dirs[] = {"scenes"};
+    dof_scene_options o;
+    memset(&o, 0, sizeof o);
+    o.width = 64;
+    o.height = 48;
+    o.include_dirs = dirs;
+    o.n_include_dirs = 1;
+    if (dof_scene_parse("test.pov", text, strlen(text), &o, &sc, &err) != DOF_OK) {
+        char buf[800];
+        dof_error_format(&err, buf, sizeof buf);
+        check_fail(__FILE__, __LINE__, "parse: %s", buf);
+        return NULL;
+    }
+    return sc;
+}
+
+static double rnd(unsigned long long *s)
+{
+    *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double)(*s >> 11) * 0x1.0p-53;
+}
+
+static void hierarchy_finds_what_brute_force_finds(void)
+{
+    /* 2000 random spheres and rotated boxes plus a plane; 20000 random rays
+     * from inside and outside the cloud: the same object, face and t. */
+    size_t cap = 2000 * 160 + 1000, n = 0;
+    char *text = malloc(cap);
+    unsigned long long s = 99;
+    int i, bad = 0;
+    dof_scene *sc;
+    void *accel;
+    n += (size_t)snprintf(text + n, cap - n, "#version 3.7;\nplane { <0,1,0>, -20 }\n");
+    for (i = 0; i < 2000; i++) {
+        double x = 40 * rnd(&s) - 20, y = 40 * rnd(&s) - 20, z = 40 * rnd(&s) - 20;
+        if (i % 2)
+            n += (size_t)snprintf(text + n, cap - n, "sphere { <%.6f,%.6f,%.6f>, %.6f }\n", x, y, z,
+                                  0.05 + 0.5 * rnd(&s));
+        else
+            n += (size_t)snprintf(text + n, cap - n,
+                                  "box { <-0.3,-0.2,-0.1>, <0.3,0.2,0.1> rotate <%.3f,%.3f,%.3f> "
+                                  "translate <%.6f,%.6f,%.6f> }\n",
+                                  360 * rnd(&s), 360 * rnd(&s), 360 * rnd(&s), x, y, z);
+    }
+    sc = parse(text);
+    free(text);
+    if (!sc)
+        return;
+    CHECK(sc->accel != NULL);
+    accel = sc->accel;
+    for (i = 0; i < 20000; i++) {
+        dof_ray r;
+        dof_hit_info a, b;
+        int ha, hb;
+        double l;
+        r.origin.x = 60 * rnd(&s) - 30;
+        r.origin.y = 60 * rnd(&s) - 30;
+        r.origin.z = 60 * rnd(&s) - 30;
+        r.dir.x = rnd(&s) - 0.5;
+        r.dir.y = rnd(&s) - 0.5;
+        r.dir.z = rnd(&s) - 0.5;
+        if (i % 7 == 0)
+            r.dir.y = 0;   /* zero components hit the slab test's special case */
+        l = sqrt(r.dir.x * r.dir.x + r.dir.y * r.dir.y + r.dir.z * r.dir.z);
+        r.dir.x /= l;
+        r.dir.y /= l;
+        r.dir.z /= l;
+        sc->accel = accel;
+        ha = dof_scene_intersect(sc, &r, 0, &a);
+        sc->accel = NULL;
+        hb = dof_scene_intersect(sc, &r, 0, &b);
+        if (ha != hb || (ha && (a.object != b.object || a.face != b.face || a.t != b.t)))
+            bad++;
+    }
+    sc->accel = accel;
+    CHECK_INT(bad, 0);
+    dof_scene_free(sc);
+}
+
+static void lit_sphere_follows_povrays_diffuse_formula(void)
+{
+    /* C (Ka + Kd N.L) with POV-Ray's defaults Ka 0.1, Kd 0.6, no fall-off */
+    dof_scene *sc = parse("#version 3.7;\n"
+                          "sphere { <0, 0, 5>, 1 pigment { rgb <0.8, 0.6, 0.4> } }\n"
+                          "light_source { <10, 10, -10> color rgb <1, 0.9, 0.8> }\n");
+    dof_ray r;
+    dof_rgb c;
+    double nx, ny, nz, lx, ly, lz, ll, ndl;
+    if (!sc)
+        return;
+    r.origin.x = 0.3;
+    r.origin.y = 0.2;
+    r.origin.z = 0;
+    r.dir.x = 0;
+    r.dir.y = 0;
+    r.dir.z = 1;
+    c = dof_trace(sc, &r);
+    /* hit at (0.3, 0.2, 5 - sqrt(1 - 0.13)) */
+    nx = 0.3;
+    ny = 0.2;
+    nz = -sqrt(1 - 0.13);
+    lx = 10 - 0.3;
+    ly = 10 - 0.2;
+    lz = -10 - (5 + nz);
+    ll = sqrt(lx * lx + ly * ly + lz * lz);
+    ndl = (nx * lx + ny * ly + nz * lz) / ll;
+    CHECK_NEAR(c.r, 0.8 * (0.1 + 0.6 * ndl * 1.0), 1e-12);
+    CHECK_NEAR(c.g, 0.6 * (0.1 + 0.6 * ndl * 0.9), 1e-12);
+    CHECK_NEAR(c.b, 0.4 * (0.1 + 0.6 * ndl * 0.8), 1e-12);
+    /* facing away from the light: ambient only */
+    r.origin.x = -0.5;
+    r.origin.y = -0.5;
+    c = dof_trace(sc, &r);
+    CHECK_NEAR(c.r, 0.08, 1e-12);
+    dof_scene_free(sc);
+}
+
+static void filtered_light_is_tinted_by_the_pigment(void)
+{
+    /* an emissive card behind a filtering sheet: T = C f + t per channel */
+    dof_scene *sc = parse("#version 3.7;\n"
+                          "box { <-1,-1,10>, <1,1,10.1> pigment { rgb 1 } "
+                          "finish { ambient 0 diffuse 0 emission 1 } }\n"
+                          "box { <-2,-2,5>, <2,2,5.1> pigment { rgbf <1, 0.5, 0.25, 0.8> } "
+                          "finish { ambient 0 diffuse 0 } }\n");
+    dof_ray r;
+    dof_rgb c;
+    if (!sc)
+        return;
+    memset(&r, 0, sizeof r);
+    r.dir.z = 1;
+    c = dof_trace(sc, &r);
+    /* two surfaces of the sheet, each tints by (0.8, 0.4, 0.2) */
+    CHECK_NEAR(c.r, 0.8 * 0.8, 1e-12);
+    CHECK_NEAR(c.g, 0.4 * 0.4, 1e-12);
+    CHECK_NEAR(c.b, 0.2 * 0.2, 1e-12);
+    dof_scene_free(sc);
+}
+
+static const char *card_scene =
+    "#version 3.7;\n"
+    "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 2; #declare DOF_Focus = 2;\n"
+    "#declare DOF_Eye = <0,0,0>; #declare DOF_LookAt = <0,0,1>; #declare DOF_Samples = 9;\n"
+    "#include \"libdof.inc\"\n"
+    "#default { finish { ambient 0 diffuse 0 emission 1 } }\n"
+    "box { <-0.1,-0.1,0>, <0.1,0.1,0.001> pigment { rgb 1 } rotate 5*z translate <0,0,1> }\n"
+    "sphere { <0.2,0.1,3>, 0.05 pigment { rgb <1,0.5,0> } }\n";
+
+static void tiles_in_any_order_give_identical_pixels(void)
+{
+    dof_scene *sc = parse(card_scene);
+    dof_camera cam;
+    dof_render_options o;
+    float *whole, *tiled;
+    int x0, y0, t, sizes[3] = {5, 7, 16};
+    if (!sc)
+        return;
+    CHECK_INT(dof_scene_make_camera(sc, 64, 48, &cam), DOF_OK);
+    memset(&o, 0, sizeof o);
+    o.seed = 7;
+    whole = calloc(64 * 48 * 4, sizeof(float));
+    tiled = calloc(64 * 48 * 4, sizeof(float));
+    CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 64, 48, whole, 64), DOF_OK);
+    for (t = 0; t < 3; t++) {
+        int ts = sizes[t];
+        memset(tiled, 0, 64 * 48 * 4 * sizeof(float));
+        /* bottom-up, right to left */
+        for (y0 = ((48 - 1) / ts) * ts; y0 >= 0; y0 -= ts)
+            for (x0 = ((64 - 1) / ts) * ts; x0 >= 0; x0 -= ts) {
+                int x1 = x0 + ts < 64 ? x0 + ts : 64, y1 = y0 + ts < 48 ? y0 + ts : 48;
+                CHECK_INT(dof_render_tile(sc, &cam, &o, x0, y0, x1, y1,
+                                          tiled + 4 * (y0 * 64 + x0), 64), DOF_OK);
+            }
+        CHECK(memcmp(whole, tiled, 64 * 48 * 4 * sizeof(float)) == 0);
+    }
+    free(whole);
+    free(tiled);
+    dof_scene_free(sc);
+}
+
+static void renders_are_finite_and_cards_read_their_emission(void)
+{
+    dof_scene *sc = parse(card_scene);
+    dof_camera cam;
+    dof_render_options o;
+    float *px;
+    int i, bad = 0;
+    if (!sc)
+        return;
+    CHECK_INT(dof_scene_make_camera(sc, 64, 48, &cam), DOF_OK);
+    memset(&o, 0, sizeof o);
+    o.spp = 16;
+    px = calloc(64 * 48 * 4, sizeof(float));
+    CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 64, 48, px, 64), DOF_OK);
+    for (i = 0; i < 64 * 48 * 4; i++)
+        bad += !isfinite(px[i]);
+    CHECK_INT(bad, 0);
+    /* the card covers the centre; its blur at 1 m with focus at 2 m is
+     * dof_coc_px = 0.025 * 0.05 * 0.5 / 0.024 * 48 = 1.25 px, far less than
+     * its 4.8 px half-size: the centre pixel is pure card, emission 1 */
+    CHECK_NEAR(px[4 * (24 * 64 + 32)], 1.0, 1e-6);
+    CHECK_NEAR(px[4 * (24 * 64 + 32) + 3], 1.0, 1e-6);   /* Z: axial depth 1 m */
+    CHECK(px[4 * (0 * 64 + 0) + 3] == 0);                 /* nothing hit: Z = 0 */
+    free(px);
+    dof_scene_free(sc);
+}
+
+static void render_rejects_bad_arguments(void)
+{
+    dof_scene *sc = parse(card_scene);
+    dof_camera cam;
+    dof_render_options o;
+    float px[4 * 16];
+    if (!sc)
+        return;
+    CHECK_INT(dof_scene_make_camera(sc, 64, 48, &cam), DOF_OK);
+    memset(&o, 0, sizeof o);
+    CHECK_INT(dof_render_tile(sc, &cam, &o, 60, 0, 65, 1, px, 5), DOF_ERR_OUT_OF_RANGE);
+    CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 4, 1, px, 3), DOF_ERR_OUT_OF_RANGE);
+    o.spp = DOF_MAX_SAMPLES + 1;
+    CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 4, 1, px, 4), DOF_ERR_LIMIT);
+    o.spp = 1;
+    o.sampler = (dof_sampler)7;
+    CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 4, 1, px, 4), DOF_ERR_OUT_OF_RANGE);
+    CHECK_INT(dof_render_tile(NULL, &cam, &o, 0, 0, 4, 1, px, 4), DOF_ERR_NULL);
+    dof_scene_free(sc);
+}
+
+void suite_trace(void)
+{
+    CHECK_CASES(T(hierarchy_finds_what_brute_force_finds),
+                T(lit_sphere_follows_povrays_diffuse_formula),
+                T(filtered_light_is_tinted_by_the_pigment),
+                T(tiles_in_any_order_give_identical_pixels),
+                T(renders_are_finite_and_cards_read_their_emission),
+                T(render_rejects_bad_arguments));
+    RUN_SUITE("trace");
+}
