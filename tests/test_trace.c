@@ -240,6 +240,60 @@ static void render_rejects_bad_arguments(void)
     dof_scene_free(sc);
 }
 
+static void adaptive_plan_spends_samples_only_where_blur_is(void)
+{
+    dof_scene *sc = parse(card_scene);
+    dof_camera cam;
+    dof_render_options o;
+    uint32_t *map, *all;
+    float *a, *b;
+    int i;
+    if (!sc)
+        return;
+    CHECK_INT(dof_scene_make_camera(sc, 64, 48, &cam), DOF_OK);
+    memset(&o, 0, sizeof o);
+    o.spp = 16;
+    o.ref_radius = 1.0;
+    map = calloc(64 * 48, sizeof *map);
+    all = calloc(64 * 48, sizeof *all);
+    a = calloc(64 * 48 * 4, sizeof *a);
+    b = calloc(64 * 48 * 4, sizeof *b);
+    CHECK_INT(dof_adaptive_plan(sc, &cam, &o, map), DOF_OK);
+    /* the corner sees only black background, far from any blur: 1 sample */
+    CHECK_INT(map[0], 1);
+    /* the card at 1 m (R 0.625 px) covers the centre: blurred, so at least
+     * the floor of 4 and at most the cap of 4 x spp */
+    CHECK(map[24 * 64 + 32] >= 4 && map[24 * 64 + 32] <= 64);
+    /* the card's edge is inside its blur band: at least spp there */
+    {
+        int edge_seen = 0, x;
+        for (x = 0; x < 64; x++)
+            if (map[24 * 64 + x] >= 16)
+                edge_seen = 1;
+        CHECK(edge_seen);
+    }
+    /* a map of spp everywhere renders exactly the uniform image */
+    for (i = 0; i < 64 * 48; i++)
+        all[i] = 16;
+    CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 64, 48, a, 64), DOF_OK);
+    o.adaptive = 1;
+    o.spp_map = all;
+    CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 64, 48, b, 64), DOF_OK);
+    CHECK(memcmp(a, b, 64 * 48 * 4 * sizeof *a) == 0);
+    /* the adaptive image is finite and close to the uniform one */
+    o.spp_map = map;
+    CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 64, 48, b, 64), DOF_OK);
+    for (i = 0; i < 64 * 48 * 4; i++)
+        CHECK(isfinite(b[i]) && fabs(b[i] - a[i]) < 0.5);
+    o.spp_map = NULL;
+    CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 64, 48, b, 64), DOF_ERR_NULL);
+    free(map);
+    free(all);
+    free(a);
+    free(b);
+    dof_scene_free(sc);
+}
+
 void suite_trace(void)
 {
     CHECK_CASES(T(hierarchy_finds_what_brute_force_finds),
@@ -247,6 +301,7 @@ void suite_trace(void)
                 T(filtered_light_is_tinted_by_the_pigment),
                 T(tiles_in_any_order_give_identical_pixels),
                 T(renders_are_finite_and_cards_read_their_emission),
-                T(render_rejects_bad_arguments));
+                T(render_rejects_bad_arguments),
+                T(adaptive_plan_spends_samples_only_where_blur_is));
     RUN_SUITE("trace");
 }

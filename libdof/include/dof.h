@@ -555,9 +555,36 @@ typedef struct dof_render_options {
     dof_sampler sampler;
     dof_pixel_filter filter;
     uint64_t seed;
-    int adaptive;             /* 1: lens samples only where blur needs them */
-    int max_spp;              /* adaptive cap; 0 -> 4 spp */
+    /* Adaptive sampling (dof_adaptive_plan): 1 to take each pixel's sample
+     * count from spp_map instead of spp. */
+    int adaptive;
+    const uint32_t *spp_map;  /* width x height counts, row-major, from the plan */
+    int max_spp;              /* plan: cap; 0 -> 4 spp */
+    double ref_radius;        /* plan: a pixel blurred by this radius (px) gets
+                                 spp samples; 0 -> 4 px */
 } dof_render_options;
+
+/*
+ * Adaptive sampling: decides from the scene's geometry how many samples each
+ * pixel needs, "modelling only what the scene requires".  A pinhole probe
+ * through every pixel centre finds what each pixel sees and its predicted
+ * blur radius R (dof_coc_px / 2 at the hit's axial depth); every hit's R is
+ * splatted over the square of half-size R + 1 px around it (a pixel can
+ * receive light from anything whose blur reaches it), giving each pixel the
+ * largest blur radius of its possible contributors.  Then:
+ *   - no contributor blurred by 0.25 px or more, and no edge between
+ *     surfaces in the pixel's 3 x 3 neighbourhood: 1 sample (nothing varies
+ *     across its lens or its footprint);
+ *   - an edge, unblurred: spp samples (the pixel filter needs them);
+ *   - blurred: spp x (R / ref_radius)^2 samples (in proportion to the blur
+ *     area), at least 4 (and at least spp at an edge), at most max_spp.
+ * A pixel's n samples are its own jittered sequence for n (k = floor(sqrt
+ * n) strata), exactly what a uniform render at n samples gives that pixel,
+ * so the estimate stays unbiased and the output deterministic.
+ * Writes cam->width x cam->height counts into spp_map.
+ */
+dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
+                             const dof_render_options *opt, uint32_t *spp_map);
 
 /* What a ray sees: the radiance along it, and the distance to the first hit
  * (INFINITY for none). */

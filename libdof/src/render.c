@@ -21,6 +21,8 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
     if (x0 < 0 || y0 < 0 || x1 > cam->width || y1 > cam->height || x0 > x1 ||
         y0 > y1 || stride < (size_t)(x1 - x0))
         return DOF_ERR_OUT_OF_RANGE;
+    if (o.adaptive && !o.spp_map)
+        return DOF_ERR_NULL;
     if ((unsigned)o.sampler > (unsigned)DOF_SAMPLER_RANDOM ||
         (unsigned)o.filter > (unsigned)DOF_FILTER_POINT)
         return DOF_ERR_OUT_OF_RANGE;
@@ -36,8 +38,18 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
             double sr = 0, sg = 0, sb = 0;
             dof_ray pin = dof_camera_pinhole_ray(cam, x + 0.5, y + 0.5);
             dof_hit_info hit;
-            int s;
-            for (s = 0; s < spp; s++) {
+            int s, n = spp, kk = k;
+            if (o.adaptive) {
+                /* this pixel's own count; its jittered strata from it */
+                uint32_t m = o.spp_map[(size_t)y * (size_t)cam->width + (size_t)x];
+                n = m < 1 ? 1 : m > DOF_MAX_SAMPLES ? DOF_MAX_SAMPLES : (int)m;
+                kk = (int)floor(sqrt((double)n));
+                while ((kk + 1) * (kk + 1) <= n)
+                    kk++;
+                while (kk * kk > n)
+                    kk--;
+            }
+            for (s = 0; s < n; s++) {
                 double p[2], l[2];
                 dof_ray r;
                 dof_rgb c;
@@ -48,9 +60,9 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                                       DOF_DIM_LENS, l);
                 } else {
                     dof_sample_jittered(o.seed, (uint32_t)x, (uint32_t)y, (uint32_t)s,
-                                        (uint32_t)k, DOF_DIM_PIXEL, p);
+                                        (uint32_t)kk, DOF_DIM_PIXEL, p);
                     dof_sample_jittered(o.seed, (uint32_t)x, (uint32_t)y, (uint32_t)s,
-                                        (uint32_t)k, DOF_DIM_LENS, l);
+                                        (uint32_t)kk, DOF_DIM_LENS, l);
                 }
                 if (o.filter == DOF_FILTER_POINT)
                     p[0] = p[1] = 0.5;
@@ -60,9 +72,9 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                 sg += c.g;
                 sb += c.b;
             }
-            px[0] = (float)(sr / spp);
-            px[1] = (float)(sg / spp);
-            px[2] = (float)(sb / spp);
+            px[0] = (float)(sr / n);
+            px[1] = (float)(sg / n);
+            px[2] = (float)(sb / n);
             px[3] = dof_scene_intersect(scene, &pin, 0.0, &hit)
                         ? (float)(hit.t * (pin.dir.x * cam->forward.x +
                                            pin.dir.y * cam->forward.y +

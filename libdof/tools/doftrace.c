@@ -45,6 +45,8 @@ static const char *usage_text =
     "                        centre, like POV-Ray without anti-aliasing)\n"
     "      --adaptive        spend lens samples only where the blur needs them\n"
     "      --max-spp N       cap for --adaptive (default 4 x spp)\n"
+    "      --ref-radius R    --adaptive: a pixel blurred by R px gets spp samples,\n"
+    "                        others in proportion to their blur area (default 4)\n"
     "  -L, --include DIR     also search DIR for #include files (POV-Ray: +LDIR)\n"
     "  -q, --quiet           no progress bar (it is shown only on a terminal)\n"
     "      --help            this text\n"
@@ -155,6 +157,8 @@ int main(int argc, char **argv)
     long width = 640, height = 480, spp = 0, threads = 0, max_spp = 0;
     unsigned long long seed = 0;
     int quiet = 0, adaptive = 0, i;
+    double ref_radius = 0, camera_rays = 0;
+    uint32_t *spp_map = NULL;
     dof_sampler sampler = DOF_SAMPLER_JITTERED;
     dof_pixel_filter filter = DOF_FILTER_BOX;
     dof_scene_options so;
@@ -201,6 +205,14 @@ int main(int argc, char **argv)
             i++;
         } else if (!strcmp(a, "--max-spp")) {
             max_spp = parse_int(a, next, 1, DOF_MAX_SAMPLES);
+            i++;
+        } else if (!strcmp(a, "--ref-radius")) {
+            char *end;
+            if (!next)
+                die(2, "--ref-radius needs a radius in pixels");
+            ref_radius = strtod(next, &end);
+            if (end == next || *end || !(ref_radius > 0) || !(ref_radius < 1e6))
+                die(2, "--ref-radius expects a radius in pixels above 0, got '%s'", next);
             i++;
         } else if (!strcmp(a, "--adaptive")) {
             adaptive = 1;
@@ -281,6 +293,7 @@ int main(int argc, char **argv)
     j.opt.seed = seed;
     j.opt.adaptive = adaptive;
     j.opt.max_spp = (int)max_spp;
+    j.opt.ref_radius = ref_radius;
     j.tiles_x = (int)((width + TILE - 1) / TILE);
     j.tiles_y = (int)((height + TILE - 1) / TILE);
     j.status = DOF_OK;
@@ -289,6 +302,23 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s: out of memory for a %ld x %ld image\n", prog, width, height);
         dof_scene_free(scene);
         return 1;
+    }
+    if (adaptive) {
+        size_t k, npx = (size_t)width * (size_t)height;
+        spp_map = malloc(npx * sizeof *spp_map);
+        st = spp_map ? dof_adaptive_plan(scene, &cam, &j.opt, spp_map) : DOF_ERR_NO_MEMORY;
+        if (st != DOF_OK) {
+            fprintf(stderr, "%s: adaptive sampling plan failed: %s\n", prog, dof_status_string(st));
+            free(spp_map);
+            free(j.pixels);
+            dof_scene_free(scene);
+            return 1;
+        }
+        j.opt.spp_map = spp_map;
+        for (k = 0; k < npx; k++)
+            camera_rays += spp_map[k];
+    } else {
+        camera_rays = (double)width * (double)height * j.opt.spp;
     }
     pthread_mutex_init(&j.lock, NULL);
     if (!threads)
@@ -334,8 +364,12 @@ int main(int argc, char **argv)
     }
     {
         double render_s = now() - t0;
+        if (!quiet)
+            fprintf(stderr, "%s: %ld x %ld, %.0f camera rays (%.2f per pixel, %s), %.2f s\n",
+                    prog, width, height, camera_rays, camera_rays / ((double)width * height),
+                    adaptive ? "adaptive" : "uniform", render_s);
         static const char *shapes[] = {"disk", "square", "polygon"};
-        exr_meta meta[24];
+        exr_meta meta[32];
         size_t n = 0;
 #define NUM(nm, v) (meta[n].name = (nm), meta[n].is_string = 0, meta[n].number = (v), n++)
 #define STR(nm, v) (meta[n].name = (nm), meta[n].is_string = 1, meta[n].text = (v), n++)
@@ -358,6 +392,8 @@ int main(int argc, char **argv)
         NUM("libdofLookAtY", scene->camera.look_at.y);
         NUM("libdofLookAtZ", scene->camera.look_at.z);
         NUM("libdofSamplesPerPixel", j.opt.spp);
+        NUM("libdofCameraRays", camera_rays);
+        STR("libdofSampling", adaptive ? "adaptive" : "uniform");
         STR("libdofSampler", sampler == DOF_SAMPLER_RANDOM ? "random" : "jittered");
         NUM("libdofSeed", (double)seed);
         NUM("libdofRenderSeconds", render_s);
@@ -399,6 +435,7 @@ int main(int argc, char **argv)
         free(ids);
     }
     free(j.pixels);
+    free(spp_map);
     dof_scene_free(scene);
     free(declares);
     free(incs);
