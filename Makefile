@@ -141,10 +141,14 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE)
 	$(B)/tests/oracle > $(B)/tests/oracle.md
 	tests/blur_metric.sh $(B)
 	tests/parity.sh $(B)
+	$(POVCOMPARE) compare scenes/ladder-disk.pov scenes/ladder-square.pov --out $(B)/tests/report \
+	    --size 640x480 --spp 16 --quiet > /dev/null
+	$(POVCOMPARE) report $(B)/tests/report
+	tests/report_check.sh $(B)/tests/report
 	@echo "make check: all tests passed"
 
 deps-check:
-	scripts/deps.sh check
+	scripts/deps.sh check browser
 
 # The whole suite again, built with AddressSanitizer and UndefinedBehavior-
 # Sanitizer (gcc), in its own build directory.  LeakSanitizer is on; leaks

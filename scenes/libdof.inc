@@ -20,6 +20,9 @@
 //   DOF_Up         sky vector                                   (default y)
 //   DOF_Pinhole    1 = render through a pinhole, every other identifier
 //                  (DOF_FNumber too, which a scene may use for layout) kept (default 0)
+//   DOF_MinSamples, DOF_Confidence, DOF_Variance  POV-Ray only: its adaptive
+//                  stop (blur_samples DOF_MinSamples, DOF_Samples); libdof has
+//                  its own adaptive sampling (doftrace --adaptive)
 //   DOF_PovApertureScale  POV-Ray's aperture in lens diameters: 2 is right;
 //                  the tests set 1 to show that a wrong aperture is caught (default 2)
 //
@@ -70,7 +73,14 @@ camera {
   look_at DOF_LookAt
   #if (DOF_FNumber > 0 & DOF_Pinhole = 0)
     aperture DOF_PovApertureScale * DOF_Focal / DOF_FNumber
-    blur_samples DOF_Samples, DOF_Samples
+    #ifdef (DOF_MinSamples)
+      // POV-Ray's adaptive stop: between DOF_MinSamples and DOF_Samples
+      blur_samples DOF_MinSamples, DOF_Samples
+      #ifdef (DOF_Confidence) confidence DOF_Confidence #end
+      #ifdef (DOF_Variance) variance DOF_Variance #end
+    #else
+      blur_samples DOF_Samples, DOF_Samples
+    #end
     focal_point DOF_Eye + DOF_FocusDist_ * vnormalize(DOF_LookAt - DOF_Eye)
     #if (DOF_Aperture = 1)
       // bokeh pigments cover [0,1]^2; a uniform one is a square of side f/N

@@ -10,7 +10,7 @@
 #define PI 3.14159265358979323846
 
 /* See sample_stream_is_the_same_on_every_machine. */
-#define SAMPLE_STREAM_DIGEST 0xfd9d5143e7afd91fULL
+#define SAMPLE_STREAM_DIGEST 0x2ac3db8bdb5563feULL
 
 /* Area of the axis-aligned cell [x0,x1]x[y0,y1] inside the convex polygon
  * (px, py, n vertices counter-clockwise), by clipping the polygon against
@@ -360,6 +360,24 @@ static void sample_stream_is_the_same_on_every_machine(void)
     if (h != SAMPLE_STREAM_DIGEST) check_fail(__FILE__, __LINE__, "digest %#llx", (unsigned long long)h);
 }
 
+static void pixel_sampler_gives_the_stateless_numbers(void)
+{
+    int x, i, k;
+    for (x = 0; x < 50; x++)
+        for (k = 1; k <= 9; k += 4)
+            for (i = 0; i < 100; i++) {
+                dof_pixel_sampler ps;
+                double a[2], b[2];
+                dof_pixel_sampler_init(&ps, 77, (uint32_t)x, 3);
+                dof_pixel_jittered(&ps, (uint32_t)i, (uint32_t)k, 1, a);
+                dof_sample_jittered(77, (uint32_t)x, 3, (uint32_t)i, (uint32_t)k, 1, b);
+                CHECK(a[0] == b[0] && a[1] == b[1]);
+                dof_pixel_random(&ps, (uint32_t)i, 0, a);
+                dof_sample_random(77, (uint32_t)x, 3, (uint32_t)i, 0, b);
+                CHECK(a[0] == b[0] && a[1] == b[1]);
+            }
+}
+
 void suite_sampling(void)
 {
     CHECK_CASES(T(warps_are_area_uniform_by_chi_square),
@@ -371,6 +389,7 @@ void suite_sampling(void)
                 T(pixel_and_lens_strata_are_independent),
                 T(random_square_is_uniform),
                 T(samples_depend_only_on_their_counters),
-                T(sample_stream_is_the_same_on_every_machine));
+                T(sample_stream_is_the_same_on_every_machine),
+                T(pixel_sampler_gives_the_stateless_numbers));
     RUN_SUITE("sampling");
 }

@@ -369,8 +369,8 @@ uint64_t dof_hash64(uint64_t x);
 /* Uniform double in [0,1) from 53 bits of h. */
 double dof_u01(uint64_t h);
 
-/* Random square: two independent uniform numbers in [0,1) (the seed's
- * unstratified aperture sampling). */
+/* Random square: two independent uniform numbers in [0,1) with 32 bits
+ * each (the seed's unstratified aperture sampling). */
 void dof_sample_random(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,
                        uint32_t dim, double out[2]);
 
@@ -381,6 +381,19 @@ void dof_sample_random(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,
  * new, independently permuted k x k set.  k must be >= 1 (k = 0 acts as 1). */
 void dof_sample_jittered(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,
                          uint32_t k, uint32_t dim, double out[2]);
+
+/* The same numbers, a pixel at a time: the pixel's key is hashed once and
+ * each sample costs one hash (plus a permutation for jittered).  For every
+ * argument, dof_pixel_jittered(&ps, i, k, dim) equals dof_sample_jittered(
+ * seed, x, y, i, k, dim) for ps from dof_pixel_sampler_init(&ps, seed, x, y),
+ * and likewise for random. */
+typedef struct dof_pixel_sampler { uint64_t key; } dof_pixel_sampler;
+void dof_pixel_sampler_init(dof_pixel_sampler *ps, uint64_t seed, uint32_t x,
+                            uint32_t y);
+void dof_pixel_jittered(const dof_pixel_sampler *ps, uint32_t index, uint32_t k,
+                        uint32_t dim, double out[2]);
+void dof_pixel_random(const dof_pixel_sampler *ps, uint32_t index, uint32_t dim,
+                      double out[2]);
 
 /* A pseudo-random permutation of [0, n): the image of i (i < n) for a given
  * key; bijective for every n >= 1 and key. */

@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define LEAF_MAX 4
+#define LEAF_MAX 1
 #define BINS 12
 #define STACK 96
 

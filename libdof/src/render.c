@@ -49,20 +49,18 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                 while (kk * kk > n)
                     kk--;
             }
+            dof_pixel_sampler ps;
+            dof_pixel_sampler_init(&ps, o.seed, (uint32_t)x, (uint32_t)y);
             for (s = 0; s < n; s++) {
                 double p[2], l[2];
                 dof_ray r;
                 dof_rgb c;
                 if (o.sampler == DOF_SAMPLER_RANDOM) {
-                    dof_sample_random(o.seed, (uint32_t)x, (uint32_t)y, (uint32_t)s,
-                                      DOF_DIM_PIXEL, p);
-                    dof_sample_random(o.seed, (uint32_t)x, (uint32_t)y, (uint32_t)s,
-                                      DOF_DIM_LENS, l);
+                    dof_pixel_random(&ps, (uint32_t)s, DOF_DIM_PIXEL, p);
+                    dof_pixel_random(&ps, (uint32_t)s, DOF_DIM_LENS, l);
                 } else {
-                    dof_sample_jittered(o.seed, (uint32_t)x, (uint32_t)y, (uint32_t)s,
-                                        (uint32_t)kk, DOF_DIM_PIXEL, p);
-                    dof_sample_jittered(o.seed, (uint32_t)x, (uint32_t)y, (uint32_t)s,
-                                        (uint32_t)kk, DOF_DIM_LENS, l);
+                    dof_pixel_jittered(&ps, (uint32_t)s, (uint32_t)kk, DOF_DIM_PIXEL, p);
+                    dof_pixel_jittered(&ps, (uint32_t)s, (uint32_t)kk, DOF_DIM_LENS, l);
                 }
                 if (o.filter == DOF_FILTER_POINT)
                     p[0] = p[1] = 0.5;

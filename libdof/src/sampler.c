@@ -20,21 +20,57 @@ double dof_u01(uint64_t h)
     return (double)(h >> 11) * 0x1.0p-53;
 }
 
-/* The hash of one (seed, pixel, index, dimension) counter. */
-static uint64_t key(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,
-                    uint32_t dim)
+/* SplitMix64's mixer, inlined in the hot paths below. */
+static inline uint64_t mix(uint64_t x)
 {
-    uint64_t h = dof_hash64(seed);
-    h = dof_hash64(h ^ (((uint64_t)y << 32) | x));
-    return dof_hash64(h ^ (((uint64_t)dim << 32) | index));
+    x += 0x9e3779b97f4a7c15ULL;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+    return x ^ (x >> 31);
+}
+
+/* One pixel's key: the seed and the pixel, hashed once per pixel. */
+static inline uint64_t pixel_key(uint64_t seed, uint32_t x, uint32_t y)
+{
+    return mix(mix(seed) ^ (((uint64_t)y << 32) | x));
+}
+
+/* Two uniform numbers in [0,1), 32 bits each, from one sample's hash of
+ * (pixel key, index, dimension): plenty for positions inside a pixel or a
+ * stratum, and one hash per sample pair. */
+static inline void uniform_pair(uint64_t pk, uint32_t index, uint32_t dim, double out[2])
+{
+    uint64_t h = mix(pk ^ (((uint64_t)dim << 32) | index));
+    out[0] = (double)(h >> 32) * 0x1.0p-32;
+    out[1] = (double)(h & 0xffffffffu) * 0x1.0p-32;
+}
+
+void dof_pixel_sampler_init(dof_pixel_sampler *ps, uint64_t seed, uint32_t x, uint32_t y)
+{
+    ps->key = pixel_key(seed, x, y);
+}
+
+void dof_pixel_random(const dof_pixel_sampler *ps, uint32_t index, uint32_t dim,
+                      double out[2])
+{
+    uniform_pair(ps->key, index, dim, out);
 }
 
 void dof_sample_random(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,
                        uint32_t dim, double out[2])
 {
-    uint64_t h = key(seed, x, y, index, dim);
-    out[0] = dof_u01(h);
-    out[1] = dof_u01(dof_hash64(h));
+    uniform_pair(pixel_key(seed, x, y), index, dim, out);
+}
+
+/* Bit length of a power of two minus one, by a de Bruijn multiplication. */
+static unsigned bit_length(uint32_t mask)
+{
+    static const unsigned char pos[32] = {
+        0, 1, 28, 2, 29, 14, 24, 3, 30, 22, 20, 15, 25, 17, 4, 8,
+        31, 27, 13, 23, 21, 19, 16, 7, 26, 12, 18, 6, 11, 5, 10, 9};
+    /* mask = 2^b - 1; mask + 1 = 2^b (0 for b = 32) */
+    uint32_t p = mask + 1u;
+    return p ? pos[(uint32_t)(p * 0x077CB531u) >> 27] : 32u;
 }
 
 uint32_t dof_permute(uint32_t i, uint32_t n, uint64_t k)
@@ -43,13 +79,16 @@ uint32_t dof_permute(uint32_t i, uint32_t n, uint64_t k)
      * through i must come back below n, so the walk ends (in under two steps
      * on average) and restricts the bijection to [0, n). */
     uint32_t mask, k0 = (uint32_t)k, k1 = (uint32_t)(k >> 32) | 1u;
-    unsigned b = 0, h;
+    unsigned h;
     if (n <= 1)
         return 0;
-    while (b < 32 && ((n - 1) >> b) != 0)
-        b++;
-    mask = b >= 32 ? 0xffffffffu : (1u << b) - 1u;
-    h = (b + 1) / 2;   /* shifts relative to the width mix high bits down */
+    mask = n - 1;
+    mask |= mask >> 1;
+    mask |= mask >> 2;
+    mask |= mask >> 4;
+    mask |= mask >> 8;
+    mask |= mask >> 16;
+    h = (bit_length(mask) + 1) / 2;   /* shifts relative to the width mix high bits down */
     do {
         /* xor with a constant, multiplication by an odd number and
          * x ^= x >> h are each invertible modulo 2^b. */
@@ -65,28 +104,46 @@ uint32_t dof_permute(uint32_t i, uint32_t n, uint64_t k)
     return i;
 }
 
-void dof_sample_jittered(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,
-                         uint32_t k, uint32_t dim, double out[2])
+void dof_pixel_jittered(const dof_pixel_sampler *ps, uint32_t index, uint32_t k,
+                        uint32_t dim, double out[2])
 {
-    uint32_t n, set, j, s;
+    uint32_t n, set, j, st;
     double j2[2];
     if (k == 0)
         k = 1;
     if (k > 65535)
         k = 65535;   /* k*k must fit in 32 bits */
     n = k * k;
-    set = index / n;
-    j = index % n;
+    if (index < n) {
+        set = 0;
+        j = index;
+    } else {
+        set = index / n;
+        j = index - set * n;
+    }
     /* The permutation key depends on the set, so the strata of each group of
-     * k*k samples are visited in a fresh order; the dimension bit in the key
-     * keeps pixel and lens strata independent. */
-    s = dof_permute(j, n, key(seed, x, y, set, dim ^ 0x80000000u));
-    dof_sample_random(seed, x, y, index, dim, j2);
-    out[0] = ((double)(s % k) + j2[0]) / k;
-    out[1] = ((double)(s / k) + j2[1]) / k;
-    /* (k-1) + (1 - 2^-53) can round up to k. */
+     * k*k samples are visited in a fresh order; the flipped top bit of the
+     * dimension keeps it apart from the jitter's hash, and the dimension
+     * itself keeps pixel and lens strata independent. */
+    st = dof_permute(j, n, mix(ps->key ^ (((uint64_t)(dim ^ 0x80000000u) << 32) | set)));
+    uniform_pair(ps->key, index, dim, j2);
+    {
+        uint32_t row = st / k, col = st - row * k;
+        double inv = 1.0 / k;
+        out[0] = ((double)col + j2[0]) * inv;
+        out[1] = ((double)row + j2[1]) * inv;
+    }
+    /* (k-1) + (1 - 2^-32) can round up to k for large k */
     if (out[0] >= 1)
         out[0] = DOF_ONE_MINUS_ULP;
     if (out[1] >= 1)
         out[1] = DOF_ONE_MINUS_ULP;
+}
+
+void dof_sample_jittered(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,
+                         uint32_t k, uint32_t dim, double out[2])
+{
+    dof_pixel_sampler ps;
+    dof_pixel_sampler_init(&ps, seed, x, y);
+    dof_pixel_jittered(&ps, index, k, dim, out);
 }

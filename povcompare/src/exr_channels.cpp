@@ -1,5 +1,6 @@
 #include "exr_channels.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <openexr.h>
 
@@ -85,6 +86,25 @@ cv::Mat read_exr_channel(const std::string &path, const std::string &name, std::
         return {};
     }
     return out;
+}
+
+double read_exr_double_attr(const std::string &path, const std::string &name)
+{
+    exr_context_t ctx = nullptr;
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.error_handler_fn = quiet;
+    if (exr_start_read(&ctx, path.c_str(), &init) != EXR_ERR_SUCCESS)
+        return NAN;
+    const exr_attribute_t *a = nullptr;
+    double v = NAN;
+    if (exr_get_attribute_by_name(ctx, 0, name.c_str(), &a) == EXR_ERR_SUCCESS && a) {
+        if (a->type == EXR_ATTR_DOUBLE)
+            v = a->d;
+        else if (a->type == EXR_ATTR_FLOAT)
+            v = a->f;
+    }
+    exr_finish(&ctx);
+    return v;
 }
 
 } // namespace pc

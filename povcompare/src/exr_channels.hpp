@@ -11,4 +11,8 @@ namespace pc {
 // in `why` if the file or the channel cannot be read.
 cv::Mat read_exr_channel(const std::string &path, const std::string &name, std::string &why);
 
+// A double (or float) header attribute of an OpenEXR file, e.g. doftrace's
+// libdofCameraRays; NaN when absent or unreadable.
+double read_exr_double_attr(const std::string &path, const std::string &name);
+
 } // namespace pc

@@ -2,6 +2,7 @@
 // card at every depth, and compare both with the predicted circle of confusion.
 #include "measure.hpp"
 #include "povray_blur.hpp"
+#include "report.hpp"
 #include "run.hpp"
 #include "scene_info.hpp"
 #include "table.hpp"
@@ -26,6 +27,7 @@
 
 namespace pc {
 int cmd_parity(int argc, char **argv);  // parity.cpp
+int cmd_sweep(int argc, char **argv);   // sweep.cpp
 }
 
 using namespace pc;
@@ -34,6 +36,9 @@ static const char *usage_text =
     "usage: povcompare compare SCENE.pov... --out DIR [options]\n"
     "       povcompare measure SCENE.pov IMAGE.exr [options]\n"
     "       povcompare parity SCENE.pov... [--blur] [--min-psnr DB] [--size WxH]\n"
+    "       povcompare report DIR [--title TEXT] [--diff-scale K]\n"
+    "       povcompare sweep SCENE.pov... --out DIR [--spp 4,16,...] [--povray-spp ...]\n"
+    "                  [--methods a,b] [--reference-spp N] [--adaptive-goal]\n"
     "       povcompare --help | --version\n"
     "\n"
     "compare: renders each scene (and each variant its header lists as\n"
@@ -42,11 +47,20 @@ static const char *usage_text =
     "  writes DIR/table.csv, DIR/table.md, DIR/table.json and DIR/images/*.exr.\n"
     "measure: measures IMAGE.exr, rendered by any renderer from SCENE.pov's camera,\n"
     "  against the prediction; prints the table (or writes it with --out DIR).\n"
+    "sweep: renders each scene with every method (libdof: the seed's random square\n"
+    "  aperture, jittered square, concentric disk with strata, adaptive; POV-Ray:\n"
+    "  blur_samples N,N and its adaptive stop) over sample counts, times each, and\n"
+    "  writes DIR/sweep.csv, sweep.md and a log-log plot sweep.svg of RMSE against\n"
+    "  wall time; the reference is exact for card scenes, else a libdof render at\n"
+    "  --reference-spp samples.\n"
     "parity: renders each scene with a pinhole in both renderers (the same ray\n"
     "  through every pixel centre) and prints the PSNR away from silhouettes\n"
     "  (exit 1 below --min-psnr); with --blur, renders with focal blur and\n"
     "  compares image means (--mean-tolerance REL) and card blurs\n"
     "  (--blur-tolerance PX).\n"
+    "report: turns compare's DIR into DIR/index.html (one self-contained page)\n"
+    "  and DIR/report.md: summary, PNG previews, difference images, per-card\n"
+    "  tables and gnuplot plots of measured vs predicted CoC over depth.\n"
     "\n"
     "options:\n"
     "  --out DIR              output directory (created)\n"
@@ -364,6 +378,7 @@ static int cmd_compare(int argc, char **argv)
     make_dirs(o.out + "/images");
 
     std::vector<Row> rows;
+    std::vector<std::string> scene_entries;   // DIR/scenes.json, for `report` (report.hpp)
     bool all_ok = true;
     int renders = 0;
     for (auto &scene : o.scenes) {
@@ -443,9 +458,13 @@ static int cmd_compare(int argc, char **argv)
                 rows.push_back(r);
             }
             write_tables(o.out, rows);   // partial tables survive an interruption
+            // scenes.json: lenses and predicted curves for `povcompare report`
+            scene_entries.push_back(scene_json(*s, label, spp, povray_ratio(s->camera.lens, spp)));
+            write_file(o.out + "/scenes.json", scenes_json(scene_entries));
         }
     }
     write_tables(o.out, rows);
+    write_file(o.out + "/scenes.json", scenes_json(scene_entries));
     std::cout << to_markdown(rows);
     if (!all_ok)
         std::cerr << "povcompare: some targets are off tolerance (see table)" << std::endl;
@@ -545,6 +564,10 @@ int main(int argc, char **argv)
             return cmd_measure(argc, argv);
         if (c == "parity")
             return pc::cmd_parity(argc, argv);
+        if (c == "sweep")
+            return pc::cmd_sweep(argc, argv);
+        if (c == "report")
+            return pc::cmd_report(argc, argv);
     } catch (const std::exception &e) {
         std::cerr << "povcompare: " << e.what() << std::endl;
         return 2;

@@ -1,0 +1,428 @@
+// povcompare sweep: the speed/accuracy trade, measured.
+//
+// For each method (a renderer with a sampler and an aperture) and each
+// sample count, render the scene, time it (wall and CPU, fixed threads, the
+// same size), and measure two errors: the RMSE of the image against a
+// reference, and the cards' blur errors.  The reference is exact for scenes
+// of fronto-parallel emissive cards whose blurs do not overlap: each card's
+// pinhole image convolved with its aperture kernel at its CoC and the 1-px
+// box filter (synth.hpp: a finely supersampled card mask, cv::filter2D),
+// rendered card by card over its own region.  For other scenes (lit spheres)
+// it is a uniform libdof render at many samples (--reference-spp).
+#include "exr_channels.hpp"
+#include "measure.hpp"
+#include "povray_blur.hpp"
+#include "run.hpp"
+#include "scene_info.hpp"
+#include "synth.hpp"
+#include "table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace pc {
+
+namespace {
+
+struct Method {
+    std::string name;       // e.g. "libdof-disk-jittered"
+    bool povray = false;
+    std::string aperture;   // "disk" or "square"
+    std::string libdof_args;
+    bool povray_adaptive = false;
+};
+
+struct SweepPoint {
+    std::string method, scene;
+    int spp = 0;
+    double rays = 0, wall = 0, cpu = 0, rmse = 0, coc_mean = 0, coc_max = 0;
+    int cards = 0;
+};
+
+std::string self_dir()
+{
+    char buf[4096];
+    ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+    if (n <= 0)
+        return ".";
+    std::string s(buf, (size_t)n);
+    return s.substr(0, s.find_last_of('/'));
+}
+
+// The exact reference of a card scene, in luminance.
+cv::Mat exact_reference(const SceneInfo &s)
+{
+    cv::Mat ref(s.height, s.width, CV_32F, cv::Scalar(0));
+    for (auto &t : s.targets) {
+        double R = 0.5 * t.predicted_coc_px;
+        Kernel k = target_kernel(s, t);
+        double reach = k.max_radius() * R + 3;
+        double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+        for (auto &c : t.corners) {
+            x0 = std::min(x0, c.x);
+            y0 = std::min(y0, c.y);
+            x1 = std::max(x1, c.x);
+            y1 = std::max(y1, c.y);
+        }
+        int ix0 = std::max(0, (int)std::floor(x0 - reach)), iy0 = std::max(0, (int)std::floor(y0 - reach));
+        int ix1 = std::min(s.width, (int)std::ceil(x1 + reach)),
+            iy1 = std::min(s.height, (int)std::ceil(y1 + reach));
+        if (ix1 <= ix0 || iy1 <= iy0)
+            continue;
+        SynthScene sc;
+        sc.size = cv::Size(ix1 - ix0, iy1 - iy0);
+        Card card;
+        for (auto &c : t.corners)
+            card.corners.push_back({c.x - ix0, c.y - iy0});
+        card.value = t.value;
+        sc.cards.push_back(card);
+        cv::Mat img = render_exact(sc, k, R);
+        if (img.empty())
+            throw std::runtime_error(s.name + ": cannot build the exact reference of " + t.name);
+        cv::Mat f;
+        img.convertTo(f, CV_32F);
+        cv::Mat roi = ref(cv::Rect(ix0, iy0, ix1 - ix0, iy1 - iy0));
+        roi += f;
+    }
+    return ref;
+}
+
+double rmse(const cv::Mat &a, const cv::Mat &b)
+{
+    cv::Mat d;
+    cv::subtract(a, b, d, cv::noArray(), CV_64F);
+    return std::sqrt(cv::mean(d.mul(d))[0]);
+}
+
+// rays (or seconds) a method needs to reach `target` RMSE, by log-log
+// interpolation of its sweep; NaN when outside the measured range (the
+// caller reports a bound instead).
+double cost_at(const std::vector<SweepPoint> &pts, double target, bool rays, bool *below)
+{
+    std::vector<std::pair<double, double>> v;   // (cost, rmse) sorted by cost
+    for (auto &p : pts)
+        v.push_back({rays ? p.rays : p.wall, p.rmse});
+    std::sort(v.begin(), v.end());
+    *below = false;
+    if (v.empty())
+        return NAN;
+    if (target >= v.front().second) {
+        *below = true;   // the cheapest point already does better
+        return v.front().first;
+    }
+    for (size_t i = 0; i + 1 < v.size(); i++) {
+        double e0 = v[i].second, e1 = v[i + 1].second;
+        if ((e0 - target) * (e1 - target) <= 0 && e0 != e1) {
+            double t = (std::log(target) - std::log(e0)) / (std::log(e1) - std::log(e0));
+            return std::exp(std::log(v[i].first) + t * (std::log(v[i + 1].first) - std::log(v[i].first)));
+        }
+    }
+    return NAN;
+}
+
+} // namespace
+
+int cmd_sweep(int argc, char **argv)
+{
+    std::vector<std::string> scenes, include_dirs, only;
+    std::string out, povray = "povray", doftrace = self_dir() + "/doftrace";
+    int w = 640, h = 480, threads = 2, ref_spp = 0;
+    std::vector<int> counts = {4, 16, 64, 256};
+    std::vector<int> pov_counts = {4, 16, 37, 64, 100, 256};
+    bool quiet = false, adaptive_goal = false;
+    for (int i = 2; i < argc; i++) {
+        std::string a = argv[i];
+        auto val = [&]() -> std::string {
+            if (i + 1 >= argc) {
+                std::cerr << "povcompare: " << a << " needs a value\n";
+                std::exit(2);
+            }
+            return argv[++i];
+        };
+        auto list = [&](const std::string &v) {
+            std::vector<int> r;
+            std::stringstream ss(v);
+            std::string x;
+            while (std::getline(ss, x, ',')) {
+                int n = std::atoi(x.c_str());
+                if (n < 1 || n > 1048576) {
+                    std::cerr << "povcompare: sample counts must be 1..1048576, got '" << x << "'\n";
+                    std::exit(2);
+                }
+                r.push_back(n);
+            }
+            return r;
+        };
+        if (a == "--out")
+            out = val();
+        else if (a == "--size") {
+            std::string s = val();
+            if (std::sscanf(s.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 65536 || h > 65536) {
+                std::cerr << "povcompare: --size expects WxH\n";
+                return 2;
+            }
+        } else if (a == "--spp")
+            counts = list(val());
+        else if (a == "--povray-spp")
+            pov_counts = list(val());
+        else if (a == "--threads")
+            threads = std::max(1, std::atoi(val().c_str()));
+        else if (a == "--reference-spp")
+            ref_spp = std::atoi(val().c_str());
+        else if (a == "--methods") {
+            std::stringstream ss(val());
+            std::string x;
+            while (std::getline(ss, x, ','))
+                only.push_back(x);
+        } else if (a == "--adaptive-goal")
+            adaptive_goal = true;
+        else if (a == "--povray")
+            povray = val();
+        else if (a == "--doftrace")
+            doftrace = val();
+        else if (a == "-L")
+            include_dirs.push_back(val());
+        else if (a == "--quiet" || a == "-q")
+            quiet = true;
+        else if (!a.empty() && a[0] == '-') {
+            std::cerr << "povcompare: unknown option '" << a << "' (see --help)\n";
+            return 2;
+        } else
+            scenes.push_back(a);
+    }
+    if (scenes.empty() || out.empty()) {
+        std::cerr << "povcompare: sweep needs scenes and --out DIR\n";
+        return 2;
+    }
+    std::string pov = find_executable(povray);
+    mkdir(out.c_str(), 0777);
+    mkdir((out + "/images").c_str(), 0777);
+
+    std::vector<Method> methods = {
+        {"libdof-random-square", false, "square", "--sampler random", false},
+        {"libdof-jittered-square", false, "square", "--sampler jittered", false},
+        {"libdof-disk-jittered", false, "disk", "--sampler jittered", false},
+        {"libdof-disk-adaptive", false, "disk", "--sampler jittered --adaptive", false},
+        {"povray-disk", true, "disk", "", false},
+        {"povray-disk-adaptive", true, "disk", "", true},
+    };
+    if (adaptive_goal)
+        methods = {{"libdof-uniform", false, "", "--sampler jittered", false},
+                   {"libdof-adaptive", false, "", "--sampler jittered --adaptive", false}};
+    if (!only.empty()) {
+        std::vector<Method> keep;
+        for (auto &m : methods)
+            if (std::find(only.begin(), only.end(), m.name) != only.end())
+                keep.push_back(m);
+        methods = keep;
+    }
+    std::vector<SweepPoint> points;
+    std::ostringstream md;
+    for (auto &scene : scenes) {
+        std::vector<std::string> incs = include_dirs;
+        std::string dir = scene.find('/') == std::string::npos ? "." : scene.substr(0, scene.find_last_of('/'));
+        incs.push_back(dir);
+        std::string sname = scene.substr(scene.find_last_of('/') + 1);
+        if (sname.size() > 4)
+            sname.resize(sname.size() - 4);
+        std::map<std::string, cv::Mat> refs;   // by aperture
+        for (auto &m : methods) {
+            if (m.povray && pov.empty()) {
+                std::cerr << "povcompare: POV-Ray not found; skipping " << m.name << "\n";
+                continue;
+            }
+            std::vector<std::string> decl;
+            if (m.aperture == "square")
+                decl.push_back("DOF_Aperture=1");
+            else if (m.aperture == "disk")
+                decl.push_back("DOF_Aperture=0");
+            std::unique_ptr<SceneInfo> s = load_scene(scene, w, h, decl, incs);
+            if (!refs.count(m.aperture)) {
+                if (ref_spp > 0) {
+                    RenderSpec rs;
+                    rs.scene = scene;
+                    rs.out_exr = out + "/images/" + sname + "-" + m.aperture + "-reference.exr";
+                    rs.width = w;
+                    rs.height = h;
+                    rs.spp = ref_spp;
+                    rs.threads = threads;
+                    rs.declares = decl;
+                    rs.include_dirs = incs;
+                    if (!quiet)
+                        std::cerr << "povcompare: " << sname << ": reference, libdof at " << ref_spp << " spp\n";
+                    RunResult r = render_libdof(doftrace, rs);
+                    if (r.status != 0) {
+                        std::cerr << "povcompare: doftrace failed:\n" << r.log << "\n";
+                        return 2;
+                    }
+                    refs[m.aperture] = read_luminance(rs.out_exr, w, h);
+                } else {
+                    if (s->targets.empty()) {
+                        std::cerr << "povcompare: " << scene << ": no cards for an exact reference; use --reference-spp\n";
+                        return 2;
+                    }
+                    refs[m.aperture] = exact_reference(*s);
+                }
+            }
+            const cv::Mat &ref = refs[m.aperture];
+            for (int n : m.povray ? pov_counts : counts) {
+                RenderSpec rs;
+                rs.scene = scene;
+                rs.width = w;
+                rs.height = h;
+                rs.threads = threads;
+                rs.declares = decl;
+                rs.include_dirs = incs;
+                rs.out_exr = out + "/images/" + sname + "-" + m.name + "-" + std::to_string(n) + ".exr";
+                if (!quiet)
+                    std::cerr << "povcompare: " << sname << ": " << m.name << " at " << n << " spp\n";
+                RunResult r;
+                if (m.povray) {
+                    rs.spp = n;
+                    if (m.povray_adaptive) {
+                        // POV-Ray's own adaptive stop: at least 4 rays, at most
+                        // n, its default confidence 0.9 and variance 1/10000.
+                        rs.declares.push_back("DOF_MinSamples=4");
+                        rs.declares.push_back("DOF_Confidence=0.9");
+                        rs.declares.push_back("DOF_Variance=0.0001");
+                    }
+                    r = render_povray(pov, rs);
+                } else {
+                    rs.spp = n;
+                    rs.extra = m.libdof_args;
+                    r = render_libdof(doftrace, rs);
+                }
+                if (r.status != 0) {
+                    std::cerr << "povcompare: " << m.name << " failed:\n" << r.log << "\n";
+                    return 2;
+                }
+                cv::Mat img = read_luminance(rs.out_exr, w, h);
+                SweepPoint p;
+                p.method = m.name;
+                p.scene = sname;
+                p.spp = n;
+                p.wall = r.wall_s;
+                p.cpu = r.cpu_s;
+                double rays = m.povray ? NAN : read_exr_double_attr(rs.out_exr, "libdofCameraRays");
+                p.rays = std::isfinite(rays) ? rays : (double)w * h * n;
+                p.rmse = rmse(img, ref);
+                auto ms = measure_image(*s, img, PixelFilter::box());
+                double sum = 0, mx = 0;
+                int k = 0;
+                for (size_t i = 0; i < ms.size(); i++) {
+                    if (!ms[i].ok)
+                        continue;
+                    double e = std::fabs(ms[i].coc_px - s->targets[i].predicted_coc_px);
+                    sum += e;
+                    mx = std::max(mx, e);
+                    k++;
+                }
+                p.cards = k;
+                p.coc_mean = k ? sum / k : NAN;
+                p.coc_max = k ? mx : NAN;
+                points.push_back(p);
+            }
+        }
+    }
+    // the table
+    std::ostringstream csv;
+    csv << "scene,method,spp,camera_rays,wall_s,cpu_s,rmse,coc_mean_abs_err_px,coc_max_abs_err_px,cards\n";
+    md << "| scene | method | spp | camera rays | wall s | CPU s | RMSE | mean \\|CoC err\\| px | max \\|CoC err\\| px |\n"
+       << "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (auto &p : points) {
+        csv << p.scene << "," << p.method << "," << p.spp << "," << fmt(p.rays, 0) << "," << fmt(p.wall, 3)
+            << "," << fmt(p.cpu, 3) << "," << fmt(p.rmse, 6) << "," << fmt(p.coc_mean, 4) << ","
+            << fmt(p.coc_max, 4) << "," << p.cards << "\n";
+        md << "| " << p.scene << " | " << p.method << " | " << p.spp << " | " << fmt(p.rays, 0) << " | "
+           << fmt(p.wall, 2) << " | " << fmt(p.cpu, 2) << " | " << fmt(p.rmse, 5) << " | "
+           << fmt(p.coc_mean, 3) << " | " << fmt(p.coc_max, 3) << " |\n";
+    }
+    // the ratios the project aims at
+    std::ostringstream goals;
+    for (auto &scene : scenes) {
+        std::string sname = scene.substr(scene.find_last_of('/') + 1);
+        if (sname.size() > 4)
+            sname.resize(sname.size() - 4);
+        auto of = [&](const std::string &m) {
+            std::vector<SweepPoint> v;
+            for (auto &p : points)
+                if (p.scene == sname && p.method == m)
+                    v.push_back(p);
+            return v;
+        };
+        if (adaptive_goal) {
+            auto u = of("libdof-uniform"), a = of("libdof-adaptive");
+            for (auto &p : a) {
+                bool below = false;
+                double ru = cost_at(u, p.rmse, true, &below);
+                goals << "- " << sname << ": adaptive at " << p.spp << " spp: RMSE " << fmt(p.rmse, 5) << " with "
+                      << fmt(p.rays, 0) << " camera rays; uniform needs "
+                      << (std::isfinite(ru) ? (below ? "at most " : "") + fmt(ru, 0) : std::string("(outside the sweep)"))
+                      << " for that RMSE: ratio "
+                      << (std::isfinite(ru) ? (below ? "<= " : "") + fmt(ru / p.rays, 2) : std::string("n/a")) << "\n";
+            }
+        } else {
+            auto pv = of("povray-disk"), lib = of("libdof-disk-jittered");
+            for (auto &p : pv)
+                if (p.spp == 100 && !lib.empty()) {
+                    bool below = false;
+                    double tl = cost_at(lib, p.rmse, false, &below);
+                    goals << "- " << sname << ": POV-Ray blur_samples 100,100: RMSE " << fmt(p.rmse, 5) << " in "
+                          << fmt(p.wall, 2) << " s wall; libdof (disk, jittered) reaches it in "
+                          << (below ? "at most " : "") << fmt(tl, 2) << " s: POV-Ray/libdof time ratio "
+                          << (below ? ">= " : "") << fmt(p.wall / tl, 1) << "\n";
+                }
+        }
+    }
+    write_file(out + "/sweep.csv", csv.str());
+    write_file(out + "/sweep.md", md.str() + "\n" + goals.str());
+    std::cout << md.str() << "\n" << goals.str();
+    // the log-log plot: RMSE against wall time, one line a method
+    std::string gp = find_executable("gnuplot");
+    if (!gp.empty()) {
+        std::ostringstream script;
+        script << "set terminal svg size 900,600 dynamic enhanced font 'sans,12'\n"
+               << "set output '" << out << "/sweep.svg'\n"
+               << "set logscale xy\nset grid\nset key outside right\n"
+               << "set xlabel 'wall time (s), " << threads << " threads, " << w << "x" << h << "'\n"
+               << "set ylabel 'RMSE against the reference'\n"
+               << "set title 'Speed against accuracy'\n"
+               << "set datafile separator ','\n";
+        std::vector<std::string> series;
+        for (auto &scene : scenes)
+            for (auto &m : methods) {
+                std::string sname = scene.substr(scene.find_last_of('/') + 1);
+                if (sname.size() > 4)
+                    sname.resize(sname.size() - 4);
+                series.push_back(sname + "," + m.name);
+            }
+        script << "plot ";
+        for (size_t i = 0; i < series.size(); i++) {
+            std::string sc = series[i].substr(0, series[i].find(','));
+            std::string mt = series[i].substr(series[i].find(',') + 1);
+            script << (i ? ", " : "") << "'" << out << "/sweep.csv' using "
+                   << "(strcol(1) eq '" << sc << "' && strcol(2) eq '" << mt << "' ? $5 : 1/0):7 "
+                   << "with linespoints title '" << sc << " " << mt << "'";
+        }
+        script << "\n";
+        write_file(out + "/sweep.gp", script.str());
+        RunResult r = run_command({gp, out + "/sweep.gp"});
+        if (r.status != 0)
+            std::cerr << "povcompare: gnuplot failed: " << r.log << "\n";
+    } else {
+        std::cerr << "povcompare: gnuplot (Debian gnuplot-nox) not found: no plot\n";
+    }
+    return 0;
+}
+
+} // namespace pc
