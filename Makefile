@@ -182,7 +182,8 @@ install: lib
 	install -m 755 $(LIB_SO) $(DESTDIR)$(PREFIX)/lib/libdof.so.$(VERSION)
 	ln -sf libdof.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libdof.so.$(SOMAJOR)
 	ln -sf libdof.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libdof.so
-	install -m 644 $(B)/lib/pkgconfig/libdof.pc $(DESTDIR)$(PREFIX)/lib/pkgconfig/libdof.pc
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' libdof/libdof.pc.in \
+	    > $(DESTDIR)$(PREFIX)/lib/pkgconfig/libdof.pc
 
 uninstall:
 	rm -f $(DESTDIR)$(PREFIX)/include/dof.h $(DESTDIR)$(PREFIX)/lib/libdof.a \

@@ -294,6 +294,48 @@ static void adaptive_plan_spends_samples_only_where_blur_is(void)
     dof_scene_free(sc);
 }
 
+static void camera_ray_culling_changes_no_pixel(void)
+{
+    /* The ladder and the seed's spheres, rendered with the camera-ray
+     * culling (tile candidates through the hierarchy) and with every ray
+     * testing every object: the same bits. */
+    static const char *files[] = {"scenes/ladder-polygon.pov", "scenes/seed-spheres.pov",
+                                  "scenes/seed-cornell.pov"};
+    static const char *dirs[] = {"scenes"};
+    size_t f;
+    for (f = 0; f < 3; f++) {
+        dof_scene *sc = NULL;
+        dof_scene_options so;
+        dof_error err;
+        dof_camera cam;
+        dof_render_options o;
+        float *a, *b;
+        void *accel;
+        memset(&so, 0, sizeof so);
+        so.width = 96;
+        so.height = 64;
+        so.include_dirs = dirs;
+        so.n_include_dirs = 1;
+        CHECK_INT(dof_scene_load(files[f], &so, &sc, &err), DOF_OK);
+        if (!sc)
+            continue;
+        CHECK_INT(dof_scene_make_camera(sc, 96, 64, &cam), DOF_OK);
+        memset(&o, 0, sizeof o);
+        o.spp = 4;
+        a = calloc(96 * 64 * 4, sizeof *a);
+        b = calloc(96 * 64 * 4, sizeof *b);
+        CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 96, 64, a, 96), DOF_OK);
+        accel = sc->accel;
+        sc->accel = NULL;
+        CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 96, 64, b, 96), DOF_OK);
+        sc->accel = accel;
+        CHECK(memcmp(a, b, 96 * 64 * 4 * sizeof *a) == 0);
+        free(a);
+        free(b);
+        dof_scene_free(sc);
+    }
+}
+
 void suite_trace(void)
 {
     CHECK_CASES(T(hierarchy_finds_what_brute_force_finds),
@@ -302,6 +344,7 @@ void suite_trace(void)
                 T(tiles_in_any_order_give_identical_pixels),
                 T(renders_are_finite_and_cards_read_their_emission),
                 T(render_rejects_bad_arguments),
-                T(adaptive_plan_spends_samples_only_where_blur_is));
+                T(adaptive_plan_spends_samples_only_where_blur_is),
+                T(camera_ray_culling_changes_no_pixel));
     RUN_SUITE("trace");
 }

@@ -410,3 +410,98 @@ int dof__accel_intersect(const dof_scene *sc, const dof_ray *ray, double tmin,
         *t_out = best;
     return found;
 }
+
+/* ---------------------------------------------------------------------- */
+/* Camera-ray culling: which objects can the lens rays of an image region  */
+/* reach?                                                                 */
+/* ---------------------------------------------------------------------- */
+
+/* Whether a world-space box can meet a lens ray of an image position in
+ * [x0, x1] x [y0, y1].  A lens ray through image position p, from lens
+ * point o, crosses axial depth z at a point whose pinhole image is p moved
+ * by (1/z - 1/F) o in units of the image plane at unit depth (the blur of
+ * depth z, as in dof_coc_px); so the box's projection, grown by that blur
+ * at the worst depth of the box, must meet the region.  Boxes reaching to
+ * or behind the lens plane are always kept. */
+static int reaches(const dof_camera *cam, const double lo[3], const double hi[3],
+                   double x0, double y0, double x1, double y1, double lens_reach)
+{
+    double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
+    double zmin = INFINITY, zmax = -INFINITY, blur, px_per_unit, grow;
+    int k;
+    for (k = 0; k < 8; k++) {
+        double p[3], x, y, z;
+        p[0] = (k & 1 ? hi[0] : lo[0]) - cam->eye.x;
+        p[1] = (k & 2 ? hi[1] : lo[1]) - cam->eye.y;
+        p[2] = (k & 4 ? hi[2] : lo[2]) - cam->eye.z;
+        x = p[0] * cam->right.x + p[1] * cam->right.y + p[2] * cam->right.z;
+        y = p[0] * cam->up.x + p[1] * cam->up.y + p[2] * cam->up.z;
+        z = p[0] * cam->forward.x + p[1] * cam->forward.y + p[2] * cam->forward.z;
+        if (!(z > 1e-9 * (fabs(x) + fabs(y) + fabs(z))) || !isfinite(x + y))
+            return 1;   /* at or behind the lens plane: no projection */
+        zmin = z < zmin ? z : zmin;
+        zmax = z > zmax ? z : zmax;
+        x /= z;
+        y /= z;
+        u0 = x < u0 ? x : u0;
+        u1 = x > u1 ? x : u1;
+        v0 = y < v0 ? y : v0;
+        v1 = y > v1 ? y : v1;
+    }
+    /* the worst |1/z - 1/F| over [zmin, zmax] is at an end */
+    blur = fabs(1.0 / zmin - cam->inv_focus);
+    if (fabs(1.0 / zmax - cam->inv_focus) > blur)
+        blur = fabs(1.0 / zmax - cam->inv_focus);
+    px_per_unit = cam->width / (2.0 * cam->tan_half_w);
+    /* one pixel of margin for rounding, plus the blur */
+    grow = blur * lens_reach * px_per_unit + 1.0;
+    {
+        double qx0 = (u0 / cam->tan_half_w + 1.0) * 0.5 * cam->width - grow;
+        double qx1 = (u1 / cam->tan_half_w + 1.0) * 0.5 * cam->width + grow;
+        double qy0 = (1.0 - v1 / cam->tan_half_h) * 0.5 * cam->height - grow;
+        double qy1 = (1.0 - v0 / cam->tan_half_h) * 0.5 * cam->height + grow;
+        if (!(qx0 <= x1 && qx1 >= x0 && qy0 <= y1 && qy1 >= y0))
+            return 0;
+    }
+    return 1;
+}
+
+int dof__camera_candidates(const dof_scene *sc, const dof_camera *cam, double x0,
+                           double y0, double x1, double y1, uint32_t *out, int cap)
+{
+    const accel *A = sc->accel;
+    uint32_t stack[STACK];
+    int sp = 0, n = 0;
+    size_t k;
+    /* how far from the centre a lens point reaches, m: the radius for a
+     * disk or polygon (tips on the circle), the half-diagonal for a square */
+    double lens_reach = cam->lens_radius *
+                        (cam->lens.aperture == DOF_APERTURE_SQUARE ? 1.4142135623730951 : 1.0);
+    lens_reach *= 1.0 + 1e-9;
+    if (!A)
+        return -1;
+    for (k = 0; k < A->n_unbounded; k++) {
+        if (n >= cap)
+            return -1;
+        out[n++] = A->unbounded[k];
+    }
+    if (A->n_nodes)
+        stack[sp++] = 0;
+    while (sp > 0) {
+        const node *nd = &A->nodes[stack[--sp]];
+        if (!reaches(cam, nd->lo, nd->hi, x0, y0, x1, y1, lens_reach))
+            continue;
+        if (nd->count) {
+            int i;
+            for (i = 0; i < nd->count; i++) {
+                if (n >= cap)
+                    return -1;
+                out[n++] = A->index[nd->first + (uint32_t)i];
+            }
+        } else {
+            stack[sp++] = nd->first;
+            stack[sp++] = (uint32_t)(nd - A->nodes) + 1;
+        }
+    }
+    return n;
+}

@@ -22,9 +22,19 @@ int dof__accel_intersect(const dof_scene *sc, const dof_ray *ray, double tmin,
                          double tmax, size_t *obj, int *face, double *t_out);
 double dof__hit_object(const dof_object *ob, const dof_ray *ray, double tmin, int *face);
 
-/* The tracer with the scene-wide transparency flag precomputed. */
+/* The objects a camera ray of an image position in [x0, x1] x [y0, y1]
+ * can hit (with their blur); -1 when there are more than cap or the scene
+ * has no hierarchy (then every object must be tested). */
+int dof__camera_candidates(const dof_scene *sc, const dof_camera *cam, double x0,
+                           double y0, double x1, double y1, uint32_t *out, int cap);
+
+/* The tracer with the scene-wide transparency flag precomputed; for a
+ * camera ray, the first surface is looked for among `cand` (n of them; all
+ * objects when n < 0), secondary rays among all objects. */
 int dof__scene_has_transparency(const dof_scene *scene);
 dof_rgb dof__trace(const dof_scene *scene, const dof_ray *ray, int transparency);
+dof_rgb dof__trace_camera(const dof_scene *scene, const dof_ray *ray, int transparency,
+                          const uint32_t *cand, int n);
 #include <string.h>
 
 

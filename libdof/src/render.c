@@ -9,7 +9,8 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                            const dof_render_options *opt, int x0, int y0,
                            int x1, int y1, float *rgbz, size_t stride)
 {
-    int spp, k, x, y, transparency;
+    int spp, k, x, y, transparency, ncand;
+    uint32_t cand[256];
     dof_render_options o = {0};
     if (!scene || !cam || !rgbz)
         return DOF_ERR_NULL;
@@ -27,6 +28,9 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
         (unsigned)o.filter > (unsigned)DOF_FILTER_POINT)
         return DOF_ERR_OUT_OF_RANGE;
     transparency = dof__scene_has_transparency(scene);
+    /* Camera rays of this tile test only the objects their blurred view can
+     * reach (all of them when there are too many to list). */
+    ncand = dof__camera_candidates(scene, cam, x0, y0, x1, y1, cand, 256);
     k = (int)floor(sqrt((double)spp));
     while ((k + 1) * (k + 1) <= spp)
         k++;
@@ -65,7 +69,7 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                 if (o.filter == DOF_FILTER_POINT)
                     p[0] = p[1] = 0.5;
                 r = dof_camera_ray(cam, x + p[0], y + p[1], l[0], l[1]);
-                c = dof__trace(scene, &r, transparency);
+                c = dof__trace_camera(scene, &r, transparency, cand, ncand);
                 sr += c.r;
                 sg += c.g;
                 sb += c.b;

@@ -621,6 +621,39 @@ dof_rgb dof__trace(const dof_scene *scene, const dof_ray *ray, int transparency)
     return trace_ray(&tr, ray, 0.0, 0, 1.0, &in, 0);
 }
 
+dof_rgb dof__trace_camera(const dof_scene *scene, const dof_ray *ray, int transparency,
+                          const uint32_t *cand, int n)
+{
+    tracer tr;
+    interiors in;
+    size_t i, obj = 0;
+    int face = 0, f = 0, k, found = 0;
+    double best = INFINITY;
+    if (n < 0)
+        return dof__trace(scene, ray, transparency);
+    tr.sc = scene;
+    tr.max_level = scene->max_trace_level > 0 ? scene->max_trace_level : 5;
+    if (tr.max_level > 256)
+        tr.max_level = 256;
+    in.n = 0;
+    for (i = 0; transparency && i < scene->n_objects && in.n < MAX_INTERIORS; i++)
+        if (inside_object(&scene->objects[i], ray->origin))
+            in.obj[in.n++] = i;
+    /* trace_ray's first step, over the candidates only */
+    for (k = 0; k < n; k++) {
+        double t = dof__hit_object(&scene->objects[cand[k]], ray, 0.0, &f);
+        if (t < best || (t == best && found && cand[k] < obj)) {
+            best = t;
+            obj = cand[k];
+            face = f;
+            found = 1;
+        }
+    }
+    if (!found)
+        return scene->background;
+    return shade(&tr, ray, best, obj, face, 1, 1.0, &in);
+}
+
 dof_rgb dof_trace(const dof_scene *scene, const dof_ray *ray)
 {
     return dof__trace(scene, ray, dof__scene_has_transparency(scene));
