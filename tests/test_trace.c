@@ -261,14 +261,14 @@ static void adaptive_plan_spends_samples_only_where_blur_is(void)
     CHECK_INT(dof_adaptive_plan(sc, &cam, &o, map), DOF_OK);
     /* the corner sees only black background, far from any blur: 1 sample */
     CHECK_INT(map[0], 1);
-    /* the card at 1 m (R 0.625 px) covers the centre: blurred, so at least
-     * the floor of 4 and at most the cap of 4 x spp */
-    CHECK(map[24 * 64 + 32] >= 4 && map[24 * 64 + 32] <= 64);
-    /* the card's edge is inside its blur band: at least spp there */
+    /* the card at 1 m (R 0.625 px) covers the centre; it only emits, so
+     * every lens point sees the same value there: 1 sample */
+    CHECK_INT(map[24 * 64 + 32], 1);
+    /* its edges (and their blur band) get the full count */
     {
         int edge_seen = 0, x;
         for (x = 0; x < 64; x++)
-            if (map[24 * 64 + x] >= 16)
+            if (map[24 * 64 + x] == 16)
                 edge_seen = 1;
         CHECK(edge_seen);
     }
@@ -291,6 +291,38 @@ static void adaptive_plan_spends_samples_only_where_blur_is(void)
     free(all);
     free(a);
     free(b);
+    dof_scene_free(sc);
+}
+
+static void adaptive_plan_gives_lit_blur_samples_by_area(void)
+{
+    /* a lit sphere far behind focus: inside its image, away from its rim,
+     * spp (R / ref)^2 samples, between 4 and the cap */
+    dof_scene *sc = parse("#version 3.7;\n"
+                          "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 2; #declare DOF_Focus = 1;\n"
+                          "#declare DOF_Eye = <0,0,0>; #declare DOF_LookAt = <0,0,1>;\n"
+                          "#include \"libdof.inc\"\n"
+                          "light_source { <1, 2, -1> color rgb 1 }\n"
+                          "sphere { <0, 0, 3>, 0.5 pigment { rgb 1 } }\n");
+    dof_camera cam;
+    dof_render_options o;
+    uint32_t *map;
+    double R, want;
+    if (!sc)
+        return;
+    CHECK_INT(dof_scene_make_camera(sc, 64, 48, &cam), DOF_OK);
+    memset(&o, 0, sizeof o);
+    o.spp = 16;
+    o.ref_radius = 2.0;
+    map = calloc(64 * 48, sizeof *map);
+    CHECK_INT(dof_adaptive_plan(sc, &cam, &o, map), DOF_OK);
+    /* the sphere's front at 2.5 m: R = coc/2 at that depth (the probe's hit
+     * at the image centre); the splat rounds R up to its sqrt-2 level */
+    R = 0.5 * dof_coc_px(&cam.lens, 2.5, 64, 48);
+    want = 16 * (R / 2.0) * (R / 2.0);
+    CHECK(map[24 * 64 + 32] >= (uint32_t)floor(want) && map[24 * 64 + 32] <= (uint32_t)ceil(2 * want));
+    CHECK(map[24 * 64 + 32] >= 4 && map[24 * 64 + 32] <= 64);
+    free(map);
     dof_scene_free(sc);
 }
 
@@ -345,6 +377,7 @@ void suite_trace(void)
                 T(renders_are_finite_and_cards_read_their_emission),
                 T(render_rejects_bad_arguments),
                 T(adaptive_plan_spends_samples_only_where_blur_is),
-                T(camera_ray_culling_changes_no_pixel));
+                T(camera_ray_culling_changes_no_pixel),
+                T(adaptive_plan_gives_lit_blur_samples_by_area));
     RUN_SUITE("trace");
 }

@@ -579,21 +579,27 @@ typedef struct dof_render_options {
 
 /*
  * Adaptive sampling: decides from the scene's geometry how many samples each
- * pixel needs, "modelling only what the scene requires".  A pinhole probe
- * through every pixel centre finds what each pixel sees and its predicted
- * blur radius R (dof_coc_px / 2 at the hit's axial depth); every hit's R is
- * splatted over the square of half-size R + 1 px around it (a pixel can
- * receive light from anything whose blur reaches it), giving each pixel the
- * largest blur radius of its possible contributors.  Then:
- *   - no contributor blurred by 0.25 px or more, and no edge between
- *     surfaces in the pixel's 3 x 3 neighbourhood: 1 sample (nothing varies
- *     across its lens or its footprint);
- *   - an edge, unblurred: spp samples (the pixel filter needs them);
- *   - blurred: spp x (R / ref_radius)^2 samples (in proportion to the blur
- *     area), at least 4 (and at least spp at an edge), at most max_spp.
+ * pixel needs, modelling only what the scene requires.  A pinhole probe
+ * through every pixel centre finds what each pixel sees (object and face)
+ * and its predicted blur radius R (dof_coc_px / 2 at the hit's axial depth;
+ * sqrt 2 times that for a square's corners).  Where the probe's surface
+ * changes between neighbours there is an edge, blurred by the larger R of
+ * the two sides; each edge's R is spread over the square of half-size R + 1
+ * around it (the band where the lens sees the edge), and so is each blurred
+ * surface's R whose radiance varies (lit, reflecting or transmitting).
+ * Then each pixel gets:
+ *   - spp samples in an edge's band, or on an edge: the lens (or the pixel)
+ *     is partly covered, and that variance does not fall with the blur;
+ *   - 1 sample where nothing varies: background, in-focus interiors, and
+ *     blurred views of constant (emissive, unlit) interiors -- the same
+ *     value from every lens point;
+ *   - elsewhere, blurred views of varying surfaces: spp x (R / ref_radius)^2
+ *     samples, in proportion to the blur's area, at least 4, at most max_spp.
  * A pixel's n samples are its own jittered sequence for n (k = floor(sqrt
  * n) strata), exactly what a uniform render at n samples gives that pixel,
- * so the estimate stays unbiased and the output deterministic.
+ * so the estimate stays unbiased and the output deterministic.  What the
+ * probe cannot see (objects thinner than a pixel between pixel centres) gets
+ * the samples of its surroundings: still unbiased, maybe noisier.
  * Writes cam->width x cam->height counts into spp_map.
  */
 dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,

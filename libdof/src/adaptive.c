@@ -39,66 +39,35 @@ static void max_filter(float *img, int w, int h, int r, int dir, float *tmp, flo
     }
 }
 
-dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
-                             const dof_render_options *opt, uint32_t *map)
+/* Whether an object's radiance can vary across its surface: lit by a
+ * point light, reflecting or transmitting.  Otherwise it is a constant
+ * (ambient and emission only) and a blurred view of its interior is too. */
+static int varies(const dof_scene *sc, const dof_object *o)
 {
-    int w, h, x, y, spp, cap, lvl;
-    size_t n, i;
-    float *R = NULL, *need = NULL, *mask = NULL, *tmp = NULL, *pre = NULL, *suf = NULL;
-    uint32_t *id = NULL;
-    double ref;
-    dof_status st = DOF_OK;
-    if (!scene || !cam || !opt || !map)
-        return DOF_ERR_NULL;
-    w = cam->width;
-    h = cam->height;
-    spp = opt->spp > 0 ? opt->spp : (scene->camera.samples > 0 ? scene->camera.samples : 1);
-    cap = opt->max_spp > 0 ? opt->max_spp : 4 * spp;
-    if (spp > DOF_MAX_SAMPLES || cap > DOF_MAX_SAMPLES || opt->spp < 0 || opt->max_spp < 0)
-        return DOF_ERR_LIMIT;
-    ref = opt->ref_radius > 0 ? opt->ref_radius : 4.0;
-    if (!isfinite(ref))
-        return DOF_ERR_OUT_OF_RANGE;
-    n = (size_t)w * (size_t)h;
-    R = malloc(n * sizeof *R);
-    need = malloc(n * sizeof *need);
-    mask = malloc(n * sizeof *mask);
-    id = malloc(n * sizeof *id);
-    tmp = malloc((size_t)(w > h ? w : h) * sizeof *tmp);
-    pre = malloc((size_t)(w > h ? w : h) * sizeof *pre);
-    suf = malloc((size_t)(w > h ? w : h) * sizeof *suf);
-    if (!R || !need || !mask || !id || !tmp || !pre || !suf) {
-        st = DOF_ERR_NO_MEMORY;
-        goto done;
-    }
-    /* the probe: what each pixel centre sees, and how blurred it is */
-    for (y = 0; y < h; y++)
-        for (x = 0; x < w; x++) {
-            dof_ray r = dof_camera_pinhole_ray(cam, x + 0.5, y + 0.5);
-            dof_hit_info hit;
-            size_t k = (size_t)y * w + x;
-            if (dof_scene_intersect(scene, &r, 0.0, &hit)) {
-                double depth = hit.t * (r.dir.x * cam->forward.x + r.dir.y * cam->forward.y +
-                                        r.dir.z * cam->forward.z);
-                double c = depth > 0 ? dof_coc_px(&cam->lens, depth, w, h) : 0;
-                R[k] = isfinite(c) ? (float)(0.5 * c) : 0.0f;
-                id[k] = (uint32_t)(1 + 8 * hit.object + (size_t)hit.face);
-            } else {
-                R[k] = 0;
-                id[k] = 0;
-            }
-            need[k] = 0;
-        }
-    /* splat each blur over its reach, level by level (radii in steps of
-     * sqrt 2, each level dilated by the top of its range plus one pixel, so
-     * the result can only err on the side of more samples) */
+    return (o->finish.diffuse != 0 && sc->n_lights > 0) || o->finish.reflection.r != 0 ||
+           o->finish.reflection.g != 0 || o->finish.reflection.b != 0 || o->filter != 0 ||
+           o->transmit != 0;
+}
+
+/* Splats src (a radius per pixel, 0 for none) over the square of half-size
+ * radius + 1 px around each pixel, keeping the largest: dst[x] = max of
+ * src[y] over the y whose reach covers x.  Radii go in levels of sqrt 2
+ * (each dilated by the top of its range, so the result only errs towards
+ * larger radii); every level costs O(pixels) whatever its radius. */
+static void splat(const float *src, float *dst, int w, int h, float *mask, float *tmp,
+                  float *pre, float *suf)
+{
+    size_t n = (size_t)w * (size_t)h, i;
+    int lvl;
+    for (i = 0; i < n; i++)
+        dst[i] = 0;
     for (lvl = 0; lvl < 64; lvl++) {
         double lo = IN_FOCUS_R * pow(2.0, lvl / 2.0), hi = IN_FOCUS_R * pow(2.0, (lvl + 1) / 2.0);
         int any = 0, rad;
         if (lo > 2.0 * (w > h ? w : h))
             break;
         for (i = 0; i < n; i++) {
-            mask[i] = R[i] >= lo && R[i] < hi ? 1.0f : 0.0f;
+            mask[i] = src[i] >= lo && src[i] < hi ? 1.0f : 0.0f;
             any |= mask[i] != 0;
         }
         if (!any)
@@ -109,40 +78,133 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
         max_filter(mask, w, h, rad, 0, tmp, pre, suf);
         max_filter(mask, w, h, rad, 1, tmp, pre, suf);
         for (i = 0; i < n; i++)
-            if (mask[i] != 0 && need[i] < (float)hi)
-                need[i] = (float)hi;
+            if (mask[i] != 0 && dst[i] < (float)hi)
+                dst[i] = (float)hi;
     }
+    /* anything at or past the last level (radius beyond twice the image) */
+    for (i = 0; i < n; i++)
+        if (src[i] >= IN_FOCUS_R && dst[i] < src[i])
+            dst[i] = (float)(w + h);
+}
+
+dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
+                             const dof_render_options *opt, uint32_t *map)
+{
+    int w, h, x, y, spp, cap;
+    size_t n, i;
+    float *R = NULL, *edgeR = NULL, *litR = NULL, *band = NULL, *lit = NULL, *mask = NULL;
+    float *tmp = NULL, *pre = NULL, *suf = NULL;
+    uint32_t *id = NULL;
+    unsigned char *isedge = NULL;
+    double ref;
+    dof_status st = DOF_OK;
+    if (!scene || !cam || !opt || !map)
+        return DOF_ERR_NULL;
+    w = cam->width;
+    h = cam->height;
+    spp = opt->spp > 0 ? opt->spp : (scene->camera.samples > 0 ? scene->camera.samples : 1);
+    cap = opt->max_spp > 0 ? opt->max_spp : 4 * spp;
+    if (spp > DOF_MAX_SAMPLES || cap > DOF_MAX_SAMPLES || opt->spp < 0 || opt->max_spp < 0)
+        return DOF_ERR_LIMIT;
+    if (cap > DOF_MAX_SAMPLES / 4 && opt->max_spp <= 0)
+        cap = DOF_MAX_SAMPLES;
+    ref = opt->ref_radius > 0 ? opt->ref_radius : 4.0;
+    if (!isfinite(ref))
+        return DOF_ERR_OUT_OF_RANGE;
+    n = (size_t)w * (size_t)h;
+    R = malloc(n * sizeof *R);
+    edgeR = malloc(n * sizeof *edgeR);
+    litR = malloc(n * sizeof *litR);
+    band = malloc(n * sizeof *band);
+    lit = malloc(n * sizeof *lit);
+    mask = malloc(n * sizeof *mask);
+    id = malloc(n * sizeof *id);
+    isedge = malloc(n);
+    tmp = malloc((size_t)(w > h ? w : h) * sizeof *tmp);
+    pre = malloc((size_t)(w > h ? w : h) * sizeof *pre);
+    suf = malloc((size_t)(w > h ? w : h) * sizeof *suf);
+    if (!R || !edgeR || !litR || !band || !lit || !mask || !id || !isedge || !tmp || !pre ||
+        !suf) {
+        st = DOF_ERR_NO_MEMORY;
+        goto done;
+    }
+    /* The probe: what each pixel centre sees, and how blurred it is. */
+    for (y = 0; y < h; y++)
+        for (x = 0; x < w; x++) {
+            dof_ray r = dof_camera_pinhole_ray(cam, x + 0.5, y + 0.5);
+            dof_hit_info hit;
+            size_t k = (size_t)y * w + x;
+            R[k] = 0;
+            litR[k] = 0;
+            id[k] = 0;
+            if (dof_scene_intersect(scene, &r, 0.0, &hit)) {
+                double depth = hit.t * (r.dir.x * cam->forward.x + r.dir.y * cam->forward.y +
+                                        r.dir.z * cam->forward.z);
+                double c = depth > 0 ? dof_coc_px(&cam->lens, depth, w, h) : 0;
+                /* a square's blur reaches sqrt 2 times its half-side */
+                c *= cam->lens.aperture == DOF_APERTURE_SQUARE ? 1.4142135623730951 : 1.0;
+                R[k] = isfinite(c) ? (float)(0.5 * c) : (float)(w + h);
+                id[k] = (uint32_t)(1 + 8 * hit.object + (size_t)hit.face);
+                if (varies(scene, &scene->objects[hit.object]))
+                    litR[k] = R[k];
+            }
+        }
+    /* Edges: another surface in the 3 x 3 neighbourhood; an edge blurs by
+     * the larger radius of the surfaces that meet there. */
     for (y = 0; y < h; y++)
         for (x = 0; x < w; x++) {
             size_t k = (size_t)y * w + x;
-            int dx, dy, edge = 0;
-            double m;
-            for (dy = -1; dy <= 1 && !edge; dy++)
+            int dx, dy;
+            float m = R[k];
+            isedge[k] = 0;
+            for (dy = -1; dy <= 1; dy++)
                 for (dx = -1; dx <= 1; dx++) {
                     int xx = x + dx, yy = y + dy;
-                    if (xx >= 0 && yy >= 0 && xx < w && yy < h && id[(size_t)yy * w + xx] != id[k]) {
-                        edge = 1;
-                        break;
+                    size_t kk;
+                    if (xx < 0 || yy < 0 || xx >= w || yy >= h)
+                        continue;
+                    kk = (size_t)yy * w + xx;
+                    if (id[kk] != id[k]) {
+                        isedge[k] = 1;
+                        if (R[kk] > m)
+                            m = R[kk];
                     }
                 }
-            if (need[k] < IN_FOCUS_R) {
-                map[k] = edge ? (uint32_t)spp : 1u;
-                continue;
-            }
-            m = ceil(spp * (need[k] / ref) * (need[k] / ref));
-            if (m < MIN_BLURRED)
-                m = MIN_BLURRED;
-            if (edge && m < spp)
-                m = spp;
-            if (m > cap)
-                m = cap;
-            map[k] = (uint32_t)m;
+            edgeR[k] = isedge[k] ? m : 0;
         }
+    /* The band each blurred edge spreads over, and the reach of every
+     * blurred surface whose radiance varies. */
+    splat(edgeR, band, w, h, mask, tmp, pre, suf);
+    splat(litR, lit, w, h, mask, tmp, pre, suf);
+    for (i = 0; i < n; i++) {
+        double m;
+        if (band[i] >= IN_FOCUS_R || isedge[i]) {
+            /* a partly covered lens (or pixel): its variance does not fall
+             * with the blur's size, so the full count */
+            map[i] = (uint32_t)spp;
+            continue;
+        }
+        if (lit[i] < IN_FOCUS_R) {
+            map[i] = 1u;   /* constant radiance over the lens and the pixel */
+            continue;
+        }
+        /* a blurred view of a varying surface: in proportion to blur area */
+        m = ceil(spp * ((double)lit[i] / ref) * ((double)lit[i] / ref));
+        if (m < MIN_BLURRED)
+            m = MIN_BLURRED;
+        if (m > cap)
+            m = cap;
+        map[i] = (uint32_t)m;
+    }
 done:
     free(R);
-    free(need);
+    free(edgeR);
+    free(litR);
+    free(band);
+    free(lit);
     free(mask);
     free(id);
+    free(isedge);
     free(tmp);
     free(pre);
     free(suf);

@@ -5,6 +5,9 @@
 
 #include <math.h>
 
+/* Samples whose camera rays are made together. */
+#define CHUNK 32
+
 dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                            const dof_render_options *opt, int x0, int y0,
                            int x1, int y1, float *rgbz, size_t stride)
@@ -55,24 +58,33 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
             }
             dof_pixel_sampler ps;
             dof_pixel_sampler_init(&ps, o.seed, (uint32_t)x, (uint32_t)y);
-            for (s = 0; s < n; s++) {
-                double p[2], l[2];
-                dof_ray r;
-                dof_rgb c;
-                if (o.sampler == DOF_SAMPLER_RANDOM) {
-                    dof_pixel_random(&ps, (uint32_t)s, DOF_DIM_PIXEL, p);
-                    dof_pixel_random(&ps, (uint32_t)s, DOF_DIM_LENS, l);
-                } else {
-                    dof_pixel_jittered(&ps, (uint32_t)s, (uint32_t)kk, DOF_DIM_PIXEL, p);
-                    dof_pixel_jittered(&ps, (uint32_t)s, (uint32_t)kk, DOF_DIM_LENS, l);
+            /* Rays a chunk at a time: dof_camera_rays overlaps their long
+             * arithmetic (it gives the same bits as one call a ray). */
+            for (s = 0; s < n; s += CHUNK) {
+                double smp[4 * CHUNK];
+                dof_ray rays[CHUNK];
+                int m = n - s < CHUNK ? n - s : CHUNK, i;
+                for (i = 0; i < m; i++) {
+                    double *p = smp + 4 * i, *l = smp + 4 * i + 2;
+                    if (o.sampler == DOF_SAMPLER_RANDOM) {
+                        dof_pixel_random(&ps, (uint32_t)(s + i), DOF_DIM_PIXEL, p);
+                        dof_pixel_random(&ps, (uint32_t)(s + i), DOF_DIM_LENS, l);
+                    } else {
+                        dof_pixel_jittered(&ps, (uint32_t)(s + i), (uint32_t)kk, DOF_DIM_PIXEL, p);
+                        dof_pixel_jittered(&ps, (uint32_t)(s + i), (uint32_t)kk, DOF_DIM_LENS, l);
+                    }
+                    if (o.filter == DOF_FILTER_POINT)
+                        p[0] = p[1] = 0.5;
+                    p[0] += x;
+                    p[1] += y;
                 }
-                if (o.filter == DOF_FILTER_POINT)
-                    p[0] = p[1] = 0.5;
-                r = dof_camera_ray(cam, x + p[0], y + p[1], l[0], l[1]);
-                c = dof__trace_camera(scene, &r, transparency, cand, ncand);
-                sr += c.r;
-                sg += c.g;
-                sb += c.b;
+                dof_camera_rays(cam, (size_t)m, smp, rays);
+                for (i = 0; i < m; i++) {
+                    dof_rgb c = dof__trace_camera(scene, &rays[i], transparency, cand, ncand);
+                    sr += c.r;
+                    sg += c.g;
+                    sb += c.b;
+                }
             }
             px[0] = (float)(sr / n);
             px[1] = (float)(sg / n);
