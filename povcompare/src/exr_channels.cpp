@@ -1,7 +1,9 @@
 #include "exr_channels.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstring>
+#include <vector>
 #include <openexr.h>
 
 namespace pc {
@@ -37,6 +39,10 @@ cv::Mat read_exr_channel(const std::string &path, const std::string &name, std::
         return {};
     }
     out = cv::Mat(h, w, CV_32F, cv::Scalar(0));
+    // Every channel is decoded, the others into scratch rows: OpenEXR 3.1's
+    // fast unpackers (e.g. three interleaved half channels) write through
+    // a skipped channel's NULL pointer.
+    std::vector<cv::Mat> scratch;
     exr_decode_pipeline_t dec;
     std::memset(&dec, 0, sizeof dec);
     bool first = true, found = false, ok = true;
@@ -62,7 +68,15 @@ cv::Mat read_exr_channel(const std::string &path, const std::string &name, std::
                 ch.user_bytes_per_element = sizeof(float);
                 ch.user_data_type = EXR_PIXEL_FLOAT;
             } else {
-                ch.decode_to_ptr = nullptr;
+                if ((int)scratch.size() <= c)
+                    scratch.resize(c + 1);
+                if (scratch[c].empty())
+                    scratch[c] = cv::Mat(std::max(1, lines), w, CV_32F);
+                ch.decode_to_ptr = reinterpret_cast<uint8_t *>(scratch[c].ptr<float>(0));
+                ch.user_pixel_stride = sizeof(float);
+                ch.user_line_stride = (int32_t)(sizeof(float) * w);
+                ch.user_bytes_per_element = sizeof(float);
+                ch.user_data_type = EXR_PIXEL_FLOAT;
             }
         }
         if (!found) {
