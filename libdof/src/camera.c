@@ -36,7 +36,16 @@ static int unit(dof_vec3 a, dof_vec3 *out)
     m = fabs(a.z) > m ? fabs(a.z) : m;
     if (!(m > 0) || !isfinite(m))
         return 0;
-    a = scale(a, 1.0 / m);
+    if (m < 0x1p-1000 || m > 0x1p1000) {
+        /* 1 / m would overflow (m subnormal: a ray aimed from a tiny lens
+         * at a subnormal focus) or lose bits (m near DBL_MAX): scale by a
+         * power of two instead, which is exact */
+        int e;
+        frexp(m, &e);
+        a = v3(ldexp(a.x, -e), ldexp(a.y, -e), ldexp(a.z, -e));
+    } else {
+        a = scale(a, 1.0 / m);
+    }
     len = sqrt(dot(a, a));
     *out = scale(a, 1.0 / len);
     return 1;
@@ -237,16 +246,34 @@ void dof_camera_rays(const dof_camera *cam, size_t n, const double *samples,
         int slow = 0;
         m = n - i0 < BLOCK ? n - i0 : BLOCK;
         if (cam->lens.aperture == DOF_APERTURE_DISK) {
+            double a[BLOCK], b[BLOCK], w[BLOCK];
+            for (j = 0; j < m; j++) {
+                /* dof__clamp01's values, with comparisons the vectorizer takes */
+                double u = s[4 * j + 2], v = s[4 * j + 3];
+                u = u >= 0 ? u : 0.0;
+                v = v >= 0 ? v : 0.0;
+                u = u < 1 ? u : DOF_ONE_MINUS_ULP;
+                v = v < 1 ? v : DOF_ONE_MINUS_ULP;
+                a[j] = 2.0 * u - 1.0;
+                b[j] = 2.0 * v - 1.0;
+            }
+            for (j = 0; j < m; j++)
+                w[j] = fabs(a[j]) <= fabs(b[j]) ? 1.0 : 0.0;
             for (j = 0; j < m; j++) {
                 double p[2];
-                dof__warp_disk(s[4 * j + 2], s[4 * j + 3], p);
+                dof__disk_from_w(a[j], b[j], w[j], p);
                 lx[j] = rad * p[0];
                 ly[j] = rad * p[1];
             }
         } else {
             for (j = 0; j < m; j++) {
-                lx[j] = rad * (2.0 * dof__clamp01(s[4 * j + 2]) - 1.0);
-                ly[j] = rad * (2.0 * dof__clamp01(s[4 * j + 3]) - 1.0);
+                double u = s[4 * j + 2], v = s[4 * j + 3];
+                u = u >= 0 ? u : 0.0;
+                v = v >= 0 ? v : 0.0;
+                u = u < 1 ? u : DOF_ONE_MINUS_ULP;
+                v = v < 1 ? v : DOF_ONE_MINUS_ULP;
+                lx[j] = rad * (2.0 * u - 1.0);
+                ly[j] = rad * (2.0 * v - 1.0);
             }
         }
         for (j = 0; j < m; j++) {
@@ -268,8 +295,9 @@ void dof_camera_rays(const dof_camera *cam, size_t n, const double *samples,
             dy[j] = ey * sd - oy * so;
             dz[j] = ez * sd - oz * so;
             l2[j] = dx[j] * dx[j] + dy[j] * dy[j] + dz[j] * dz[j];
-            slow |= !(l2[j] > NORM_MIN && l2[j] < NORM_MAX);
         }
+        for (j = 0; j < m; j++)
+            slow |= !(l2[j] > NORM_MIN && l2[j] < NORM_MAX);
         if (slow) {
             for (j = 0; j < m; j++)
                 out[j].dir = normalize_dir(v3(dx[j], dy[j], dz[j]));
@@ -298,14 +326,34 @@ int dof_camera_project(const dof_camera *cam, dof_vec3 p, double *px,
                        double *py, double *depth)
 {
     dof_vec3 q = sub(p, cam->eye);
-    double x = dot(q, cam->right), y = dot(q, cam->up), z = dot(q, cam->forward);
-    if (!(z > 0) || !finite3(q))
+    double x, y, z;
+    int e = 0;
+    if (!finite3(p))
+        return 0;
+    if (!finite3(q)) {
+        /* p - eye overflowed: work with half of it (exact for such sizes) */
+        q = sub(scale(p, 0.5), scale(cam->eye, 0.5));
+        e = 1;
+    }
+    x = dot(q, cam->right);
+    y = dot(q, cam->up);
+    z = dot(q, cam->forward);
+    if (!isfinite(x) || !isfinite(y) || !isfinite(z)) {
+        /* a dot product overflowed (|q| near DBL_MAX): a quarter of q keeps
+         * every sum finite, and the ratios x/z, y/z do not change */
+        q = scale(q, 0.25);
+        e += 2;
+        x = dot(q, cam->right);
+        y = dot(q, cam->up);
+        z = dot(q, cam->forward);
+    }
+    if (!(z > 0))
         return 0;
     if (px)
         *px = (x / z + cam->tan_half_w) / (2.0 * cam->tan_half_w) * cam->width;
     if (py)
         *py = (cam->tan_half_h - y / z) / (2.0 * cam->tan_half_h) * cam->height;
     if (depth)
-        *depth = z;
+        *depth = e ? ldexp(z, e) : z;   /* may overflow to INFINITY */
     return 1;
 }

@@ -83,18 +83,28 @@ static inline double dof__clamp01(double u)
     return dof__select(u < 1, u, DOF_ONE_MINUS_ULP);
 }
 
+/* The concentric map's arithmetic after the octant test: w = 1 when the
+ * angle is within pi/4 of +-y (|a| <= |b|), else 0.  The blends w x + (1 - w) y
+ * are exact for w in {0, 1} (and a, b are never -0), so the scalar path,
+ * which gets w without a branch, and the batch path, which gets it from a
+ * vectorizable comparison, give the same bits. */
+static inline void dof__disk_from_w(double a, double b, double w, double out[2])
+{
+    double nw = 1.0 - w;
+    double r = w * b + nw * a, num = w * a + nw * b;
+    double den = r + (r == 0 ? 1.0 : 0.0);  /* r = 0 only at the centre */
+    double s, c;
+    dof__sincos_small(0.78539816339744830962 * (num / den), &s, &c);
+    /* steep: angle pi/2 - phi, so cos and sin trade places */
+    out[0] = r * (w * s + nw * c);
+    out[1] = r * (w * c + nw * s);
+}
+
 static inline void dof__warp_disk(double u, double v, double out[2])
 {
     double a = 2.0 * dof__clamp01(u) - 1.0;
     double b = 2.0 * dof__clamp01(v) - 1.0;
-    int steep = fabs(a) <= fabs(b);         /* angle within pi/4 of +-y */
-    double r = dof__select(steep, b, a), num = dof__select(steep, a, b);
-    double den = dof__select(r != 0, r, 1.0);   /* r = 0 only at the centre */
-    double s, c;
-    dof__sincos_small(0.78539816339744830962 * (num / den), &s, &c);
-    /* steep: angle pi/2 - phi, so cos and sin trade places */
-    out[0] = r * dof__select(steep, s, c);
-    out[1] = r * dof__select(steep, c, s);
+    dof__disk_from_w(a, b, dof__select(fabs(a) <= fabs(b), 1.0, 0.0), out);
 }
 
 /* Polygon warp with precomputed vertices (n + 1 entries, the last repeating
