@@ -13,13 +13,20 @@
 //
 // Needs, declared before it: DOF_Focal, DOF_FNumber > 0, DOF_FilmH, DOF_Focus
 // > 0 (finite), the fixed-FOV model and vertical fit (libdof.inc's defaults),
-// a camera at the origin looking along +z, and a default finish that makes
-// the cards emit (ambient 0 diffuse 0 emission 1).
+// a camera looking along +z (from DOF_Eye: the cards are placed relative to
+// it), and a default finish that makes the cards emit (ambient 0 diffuse 0
+// emission 1).
 //
 // Lad_S is the size of one reference pixel at the card's depth:
 // image_height / 480 px per reference px, DOF_FilmH / (DOF_Focal image_height)
 // metres per px at unit depth.  Lad_PxA is the CoC in px per dioptre of
 // defocus, |1/d - 1/d_f|: (f/N) f image_height / film height.
+
+// The far cards' CoC as fractions of the far limit; a lens with a huge far
+// limit (f/0.025) declares smaller ones so they keep their sizes.
+#ifndef (Lad_FarFrac1) #declare Lad_FarFrac1 = 0.06; #end
+#ifndef (Lad_FarFrac2) #declare Lad_FarFrac2 = 0.25; #end
+#ifndef (Lad_FarFrac3) #declare Lad_FarFrac3 = 0.7; #end
 
 #declare Lad_K = image_height / 480;
 #declare Lad_PxM = DOF_FilmH / (DOF_Focal * image_height);
@@ -34,7 +41,7 @@
 box { <-52, -88, 0> * Lad_S, <52 * Lad_S, 88 * Lad_S, 0.00001 * Lad_D>
   pigment { rgb 1 }
   rotate 5 * z
-  translate <(100 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> }
+  translate <(100 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> + DOF_Eye }
 
 // card 02: near CoC 32 px
 #declare Lad_D = 1 / (1 / DOF_Focus + 32 * Lad_K / Lad_PxA);
@@ -42,7 +49,7 @@ box { <-52, -88, 0> * Lad_S, <52 * Lad_S, 88 * Lad_S, 0.00001 * Lad_D>
 box { <-38, -74, 0> * Lad_S, <38 * Lad_S, 74 * Lad_S, 0.00001 * Lad_D>
   pigment { rgb 1 }
   rotate 5 * z
-  translate <(266 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> }
+  translate <(266 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> + DOF_Eye }
 
 // card 03: near CoC 16 px
 #declare Lad_D = 1 / (1 / DOF_Focus + 16 * Lad_K / Lad_PxA);
@@ -50,15 +57,15 @@ box { <-38, -74, 0> * Lad_S, <38 * Lad_S, 74 * Lad_S, 0.00001 * Lad_D>
 box { <-30, -66, 0> * Lad_S, <30 * Lad_S, 66 * Lad_S, 0.00001 * Lad_D>
   pigment { rgb 1 }
   rotate 5 * z
-  translate <(386 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> }
+  translate <(386 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> + DOF_Eye }
 
-// card 04: far 0.7 of the far limit
-#declare Lad_D = DOF_Focus / (1 - 0.7);
+// card 04: far, Lad_FarFrac3 (0.7) of the far limit
+#declare Lad_D = DOF_Focus / (1 - Lad_FarFrac3);
 #declare Lad_S = Lad_K * Lad_PxM * Lad_D;
 box { <-29, -65, 0> * Lad_S, <29 * Lad_S, 65 * Lad_S, 0.00001 * Lad_D>
   pigment { rgb 1 }
   rotate 5 * z
-  translate <(486 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> }
+  translate <(486 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> + DOF_Eye }
 
 // card 05: near CoC 8 px
 #declare Lad_D = 1 / (1 / DOF_Focus + 8 * Lad_K / Lad_PxA);
@@ -66,7 +73,7 @@ box { <-29, -65, 0> * Lad_S, <29 * Lad_S, 65 * Lad_S, 0.00001 * Lad_D>
 box { <-26, -62, 0> * Lad_S, <26 * Lad_S, 62 * Lad_S, 0.00001 * Lad_D>
   pigment { rgb 1 }
   rotate 5 * z
-  translate <(578 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> }
+  translate <(578 - Lad_CX) * Lad_S, (Lad_CY - 128) * Lad_S, Lad_D> + DOF_Eye }
 
 // card 06: near CoC 4 px
 #declare Lad_D = 1 / (1 / DOF_Focus + 4 * Lad_K / Lad_PxA);
@@ -74,15 +81,15 @@ box { <-26, -62, 0> * Lad_S, <26 * Lad_S, 62 * Lad_S, 0.00001 * Lad_D>
 box { <-24, -60, 0> * Lad_S, <24 * Lad_S, 60 * Lad_S, 0.00001 * Lad_D>
   pigment { rgb 1 }
   rotate 5 * z
-  translate <(70 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
+  translate <(70 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> + DOF_Eye }
 
-// card 07: far 0.25 of the far limit
-#declare Lad_D = DOF_Focus / (1 - 0.25);
+// card 07: far, Lad_FarFrac2 (0.25) of the far limit
+#declare Lad_D = DOF_Focus / (1 - Lad_FarFrac2);
 #declare Lad_S = Lad_K * Lad_PxM * Lad_D;
 box { <-25, -61, 0> * Lad_S, <25 * Lad_S, 61 * Lad_S, 0.00001 * Lad_D>
   pigment { rgb 1 }
   rotate 5 * z
-  translate <(150 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
+  translate <(150 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> + DOF_Eye }
 
 // card 08: near CoC 2 px
 #declare Lad_D = 1 / (1 / DOF_Focus + 2 * Lad_K / Lad_PxA);
@@ -90,7 +97,7 @@ box { <-25, -61, 0> * Lad_S, <25 * Lad_S, 61 * Lad_S, 0.00001 * Lad_D>
 box { <-23, -59, 0> * Lad_S, <23 * Lad_S, 59 * Lad_S, 0.00001 * Lad_D>
   pigment { rgb 1 }
   rotate 5 * z
-  translate <(230 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
+  translate <(230 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> + DOF_Eye }
 
 // card 09: near CoC 1 px
 #declare Lad_D = 1 / (1 / DOF_Focus + 1 * Lad_K / Lad_PxA);
@@ -98,15 +105,15 @@ box { <-23, -59, 0> * Lad_S, <23 * Lad_S, 59 * Lad_S, 0.00001 * Lad_D>
 box { <-22.5, -58.5, 0> * Lad_S, <22.5 * Lad_S, 58.5 * Lad_S, 0.00001 * Lad_D>
   pigment { rgb 1 }
   rotate 5 * z
-  translate <(310 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
+  translate <(310 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> + DOF_Eye }
 
-// card 10: far 0.06 of the far limit
-#declare Lad_D = DOF_Focus / (1 - 0.06);
+// card 10: far, Lad_FarFrac1 (0.06) of the far limit
+#declare Lad_D = DOF_Focus / (1 - Lad_FarFrac1);
 #declare Lad_S = Lad_K * Lad_PxM * Lad_D;
 box { <-23, -59, 0> * Lad_S, <23 * Lad_S, 59 * Lad_S, 0.00001 * Lad_D>
   pigment { rgb 1 }
   rotate 5 * z
-  translate <(390 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
+  translate <(390 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> + DOF_Eye }
 
 // card 11: near CoC 0.5 px
 #declare Lad_D = 1 / (1 / DOF_Focus + 0.5 * Lad_K / Lad_PxA);
@@ -114,7 +121,7 @@ box { <-23, -59, 0> * Lad_S, <23 * Lad_S, 59 * Lad_S, 0.00001 * Lad_D>
 box { <-22.5, -58.5, 0> * Lad_S, <22.5 * Lad_S, 58.5 * Lad_S, 0.00001 * Lad_D>
   pigment { rgb 1 }
   rotate 5 * z
-  translate <(470 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
+  translate <(470 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> + DOF_Eye }
 
 // card 12: in focus
 #declare Lad_D = DOF_Focus;
@@ -122,4 +129,4 @@ box { <-22.5, -58.5, 0> * Lad_S, <22.5 * Lad_S, 58.5 * Lad_S, 0.00001 * Lad_D>
 box { <-22, -58, 0> * Lad_S, <22 * Lad_S, 58 * Lad_S, 0.00001 * Lad_D>
   pigment { rgb 1 }
   rotate 5 * z
-  translate <(550 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> }
+  translate <(550 - Lad_CX) * Lad_S, (Lad_CY - 330) * Lad_S, Lad_D> + DOF_Eye }

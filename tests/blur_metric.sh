@@ -24,10 +24,20 @@ run() { # name, expected exit, command...
         fail=$((fail + 1))
     fi
 }
-for s in ladder-disk ladder-square ladder-polygon ladder-f22; do
-    [ -f scenes/$s.pov ] || continue
+for s in ladder-disk ladder-square ladder-polygon ladder-f22 ladder-f0025 ladder-infinity; do
     run "$s" 0 "$PC" compare scenes/$s.pov --out "$out/$s" --quiet \
         --tolerance 0.1,0.01 --povray-tolerance 0.15,0.015
+done
+# The extremes where POV-Ray breaks down (README, "Extremes"): libdof must
+# still meet its tolerance, and POV-Ray must be seen to miss its own -- the
+# camera 1.7e6 m from the origin (its blur goes wrong by up to half), and a
+# ladder 10^4 times smaller (its nearest cards fall inside POV-Ray's minimum
+# hit distance, 1e-4 m, and vanish).
+for s in ladder-far-origin ladder-micro; do
+    run "$s-libdof" 0 "$PC" compare scenes/$s.pov --out "$out/$s" --quiet --only libdof \
+        --tolerance 0.1,0.01
+    run "$s-povray-breaks-down" 1 "$PC" compare scenes/$s.pov --out "$out/$s-pov" --quiet \
+        --only povray --povray-tolerance 0.15,0.015
 done
 # Negative control 1: POV-Ray's aperture set to f/N (its lens radius is then
 # half): every blurred card reads half its expected size and must fail.

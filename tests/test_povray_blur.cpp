@@ -30,6 +30,8 @@ void report(bool ok, const char* name, const char* fmt, ...)
     (ok ? g_passed : g_failed)++;
 }
 
+const double kPi = 3.14159265358979323846;
+
 double radius(const pc::P2& p) { return std::hypot(p.x, p.y); }
 double cheb(const pc::P2& p) { return std::max(std::fabs(p.x), std::fabs(p.y)); }
 
@@ -264,6 +266,204 @@ void test_measured(bool square, const Measured* m, std::size_t count)
     }
 }
 
+
+// --- Bokeh pigments other than rgb 1 (FocalBlurData's rejection loop) -------
+
+bool same_points(const std::vector<pc::P2>& a, const std::vector<pc::P2>& b)
+{
+    if (a.size() != b.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].x != b[i].x || a[i].y != b[i].y)
+            return false;
+    return true;
+}
+
+// rgb 1 (grey 1): u < 1 <= weight, so every candidate is kept and the
+// general loop gives exactly the plain Halton list, with no leak.  A black
+// pigment still ends: the weight tries / n^2 reaches 1 after n^2 tries.
+void test_bokeh_rejection_limits()
+{
+    bool ok = true;
+    for (int n : kCounts) {
+        pc::BokehStats st;
+        const std::vector<pc::P2> g = pc::povray_bokeh_grid(n, [](double, double) { return 1.0; }, &st);
+        ok = ok && same_points(g, pc::povray_bokeh_grid(n)) && st.candidates == n && st.leaked == 0;
+    }
+    pc::BokehStats black;
+    const int n = 16;
+    const std::vector<pc::P2> b = pc::povray_bokeh_grid(n, [](double, double) { return 0.0; }, &black);
+    ok = ok && b.size() == std::size_t(n) && black.leaked == n && black.candidates <= n * n + n;
+    ok = ok && pc::povray_bokeh_grid(0, [](double, double) { return 1.0; }).empty() &&
+         pc::povray_bokeh_grid_polygon(64, 2, 0).empty() && pc::povray_blur_ratio_polygon(64, 2, 0) == 0 &&
+         pc::povray_blur_ratio_polygon(0, 5, 0) == 0;
+    report(ok, "bokeh_rejection_limits",
+           "grey 1 keeps every Halton point (= povray_bokeh_grid(n), n in 1..512); grey 0, n = 16: %d candidates "
+           "(<= n^2 + n), all %d leaked",
+           black.candidates, black.leaked);
+}
+
+// libdof.inc's prism: vertex k at rotation + 2 pi k / blades on the circle of
+// radius 0.5 about (0.5, 0.5), counter-clockwise from +x in the pigment's x-y
+// plane.  A triangle at 90 deg has a tip at pigment (0.5, 1) and its base at
+// y = 0.25; a pentagon at 0 deg a tip at (1, 0.5) and a side at x = 0.5 -
+// 0.5 cos 36 deg = 0.095; a pentagon's area is (5/2) 0.25 sin 72 deg = 0.5944.
+void test_polygon_pigment()
+{
+    auto in = [](double x, double y, int blades, double rot) { return pc::povray_polygon_bokeh_inside(x, y, blades, rot); };
+    bool ok = in(0.5, 0.5, 3, kPi / 2) && in(0.5, 0.97, 3, kPi / 2) && !in(0.5, 0.2, 3, kPi / 2) && in(0.5, 0.3, 3, kPi / 2) &&
+              in(0.98, 0.5, 5, 0) && !in(0.08, 0.5, 5, 0) && in(0.11, 0.5, 5, 0) && !in(0.5, 0.5, 2, 0);
+    int inside = 0;
+    const int m = 1000;
+    for (int i = 0; i < m; ++i)
+        for (int j = 0; j < m; ++j)
+            inside += pc::povray_polygon_bokeh_inside((i + 0.5) / m, (j + 0.5) / m, 5, 0.3);
+    const double area = double(inside) / (double(m) * m), want = 2.5 * 0.25 * std::sin(2 * kPi / 5);
+    ok = ok && std::fabs(area - want) < 2e-3;
+    report(ok, "polygon_pigment_geometry", "triangle at 90 deg: tip at +y; pentagon area %.4f (exact %.4f)", area, want);
+}
+
+// The polygon lists: n samples, a subsequence of the Halton candidates, all
+// inside the polygon but the leaked ones.  The leaks are POV-Ray's: with its
+// MT19937 sequence candidate 30, pigment (31/32, 37/81) = lens (0.469, -0.043),
+// just outside the pentagon, gets u = 0.0048 < 30/64^2 and is kept at
+// n = 64 for 5 blades at 0..45 deg (measured: the bright sphere's image has a
+// spot there, and ignoring the leak would move the ratios by 0.5-0.9 %);
+// none of 256 leak for 5 blades; the hexagon at 0 deg holds candidate 30 and
+// has no leak at n = 64; a 90-deg triangle at n = 64 has 4.
+void test_polygon_grid()
+{
+    struct Case {
+        int n, blades;
+        double rot_deg;
+        int leaks;
+    };
+    const Case cases[] = {{64, 5, 0, 1}, {64, 5, 10, 1}, {64, 5, 18, 1}, {64, 5, 36, 1}, {64, 6, 0, 0},
+                          {64, 3, 90, 4}, {256, 5, 0, 0}, {256, 5, 18, 0}, {7, 5, 0, -1},  {37, 8, 11, -1}};
+    bool ok = true;
+    char buf[256] = "";
+    int len = 0;
+    for (const Case& c : cases) {
+        const double rot = c.rot_deg * kPi / 180;
+        pc::BokehStats st;
+        const std::vector<pc::P2> g = pc::povray_bokeh_grid_polygon(c.n, c.blades, rot, &st);
+        const std::vector<pc::P2> h = pc::povray_bokeh_grid(st.candidates);
+        int outside = 0;
+        std::size_t k = 0;
+        for (const pc::P2& p : g) {
+            outside += !pc::povray_polygon_bokeh_inside(p.x + 0.5, p.y + 0.5, c.blades, rot);
+            while (k < h.size() && (h[k].x != p.x || h[k].y != p.y))
+                ++k;
+            ok = ok && k < h.size();
+            ++k;
+        }
+        ok = ok && g.size() == std::size_t(c.n) && outside == st.leaked && (c.leaks < 0 || st.leaked == c.leaks) &&
+             pc::povray_lens_samples_polygon(c.n, c.blades, rot, 3).size() == std::size_t(c.n);
+        if (c.n == 64 && c.blades == 5 && c.rot_deg == 18) {
+            bool found = false;
+            for (const pc::P2& p : g)
+                found = found || (std::fabs(p.x - (31.0 / 32 - 0.5)) < 1e-12 && std::fabs(p.y - (37.0 / 81 - 0.5)) < 1e-12);
+            ok = ok && found;
+        }
+        if (c.leaks >= 0)
+            len += std::snprintf(buf + len, sizeof buf - len, "%d/%d/%g: %d; ", c.n, c.blades, c.rot_deg, st.leaked);
+    }
+    report(ok, "polygon_grid_and_leaks", "n samples, Halton subsequence, outside = leaked (n/blades/deg: leaks %s)", buf);
+}
+
+// The polygon ESF model: a dense uniform polygon fitted with its own shape
+// reads 1 at every edge normal; for a square it is the trapezoid model.
+void test_polygon_fit_uniform()
+{
+    const std::vector<pc::P2> k5 = pc::libdof_polygon_kernel(5, 0.3, 1);
+    std::vector<pc::P2> pent, square;
+    const int m = 200;
+    for (int i = 0; i < m; ++i)
+        for (int j = 0; j < m; ++j) {
+            const double x = (i + 0.5) / m, y = (j + 0.5) / m;
+            square.push_back({2 * x - 1, 2 * y - 1});
+            // libdof's far-side kernel is the lens mirrored in y
+            if (pc::povray_polygon_bokeh_inside(x, y, 5, 0.3))
+                pent.push_back({2 * x - 1, -(2 * y - 1)});
+        }
+    double worst = 0;
+    for (int e = 0; e < 4; ++e)
+        worst = std::max(worst, std::fabs(pc::fit_pattern_esf_kernel(pent, 0, k5, -5 + 90 * e).R - 1));
+    const std::vector<pc::P2> ksq = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+    std::vector<pc::P2> g = pc::povray_bokeh_grid(64);
+    for (pc::P2& p : g)
+        p = {2 * p.x, 2 * p.y};
+    const double J = 2 * pc::povray_max_jitter(64, true);
+    const double rp = pc::fit_pattern_esf_kernel(g, J, ksq, -5).R, rt = pc::fit_pattern_esf(g, J, true, -5).R;
+    const double rsq = pc::fit_pattern_esf_kernel(square, 0, ksq, 85).R;
+    report(worst < 2e-3 && std::fabs(rp - rt) < 1e-4 && std::fabs(rsq - 1) < 2e-3, "polygon_esf_model",
+           "uniform pentagon reads 1 (worst |R - 1| %.4f); square: polygon model %.5f = trapezoid model %.5f; uniform "
+           "square %.4f",
+           worst, rp, rt, rsq);
+}
+
+// libdof's kernel (the model povcompare fits): (cos a, -sin a) behind focus,
+// turned by 180 deg in front.  In front of focus POV-Ray's samples turn too;
+// that only swaps each edge normal n for -n, and the fit reads the same R
+// along n and -n even for an odd polygon, so the ratio has no side.
+void test_polygon_sides()
+{
+    const std::vector<pc::P2> f = pc::libdof_polygon_kernel(3, kPi / 2, 1), n = pc::libdof_polygon_kernel(3, kPi / 2, -1);
+    bool ok = f.size() == 3 && n.size() == 3 && std::fabs(f[0].x) < 1e-12 && std::fabs(f[0].y + 1) < 1e-12 &&
+              std::fabs(n[0].y - 1) < 1e-12;
+    std::vector<pc::P2> far = pc::povray_bokeh_grid_polygon(64, 3, kPi / 2), near;
+    for (pc::P2& p : far) {
+        p = {2 * p.x, 2 * p.y};
+        near.push_back({-p.x, -p.y});
+    }
+    const double J = 2 * pc::povray_max_jitter(64, true);
+    double worst = 0, spread = 0;
+    for (int e = 0; e < 4; ++e) {
+        const double rf = pc::fit_pattern_esf_kernel(far, J, f, -5 + 90 * e).R;
+        const double rn = pc::fit_pattern_esf_kernel(near, J, n, -5 + 90 * e).R;
+        const double ro = pc::fit_pattern_esf_kernel(far, J, f, 175 + 90 * e).R;
+        worst = std::max({worst, std::fabs(rf - rn), std::fabs(rf - ro)});
+        spread = std::max(spread, std::fabs(rf - pc::fit_pattern_esf_kernel(far, J, f, -5).R));
+    }
+    ok = ok && worst < 1e-6 && spread > 0.01;
+    report(ok, "polygon_side_and_opposite_edges",
+           "triangle at 90 deg: model tip up behind focus, down in front; far = near = opposite edge (worst %.1e) though the "
+           "two edge directions differ by %.3f",
+           worst, spread);
+}
+
+// Measured, POV-Ray 3.7.0.10 (Debian), 640x480, for this model:
+// `povcompare compare scenes/ladder-polygon.pov --only povray --no-variants
+// --declare DOF_Blades=B --declare DOF_Rotation=DEG --spp N`, measured /
+// predicted CoC, mean of cards 01-04 (radii 30, 16, 8 px in front of focus,
+// 6.25 px behind).  The card-to-card spread is 0.2-0.7 % (1.0 % at N = 37,
+// 0.8-1.4 % for the triangle); card 01 alone read 0.989, 1.024, 1.024 and
+// 1.013 for 5 blades at 0, 10, 18 and 36 deg.  The model stays within
+// 0.30 % of every mean; taking the leak in expectation instead of through
+// POV-Ray's random sequence misses by up to 1.8 % (triangle) and 0.7 %
+// (hexagon at 0 deg).
+struct MeasuredPolygon {
+    int n, blades;
+    double rot_deg, ratio, tol;
+};
+
+void test_polygon_measured()
+{
+    const MeasuredPolygon m[] = {
+        {64, 5, 0, 0.9898, 0.005},  {64, 5, 10, 1.0266, 0.005}, {64, 5, 18, 1.0251, 0.005}, {64, 5, 36, 1.0161, 0.005},
+        {64, 5, 25, 0.9995, 0.005}, {64, 5, 45, 1.0281, 0.005}, {64, 6, 0, 1.0085, 0.005},  {64, 6, 15, 0.9980, 0.005},
+        {64, 6, 30, 0.9953, 0.005}, {64, 4, 20, 1.0679, 0.005}, {64, 8, 11, 1.0161, 0.005}, {64, 3, 0, 1.0627, 0.01},
+        {64, 3, 90, 1.0463, 0.01},  {37, 5, 18, 1.0374, 0.005}, {100, 5, 18, 0.9960, 0.005}, {256, 5, 0, 1.0042, 0.005},
+        {256, 5, 10, 1.0093, 0.005}, {256, 5, 18, 0.9943, 0.005}, {256, 6, 15, 1.0033, 0.005}};
+    for (const MeasuredPolygon& c : m) {
+        const double r = pc::povray_blur_ratio_polygon(c.n, c.blades, c.rot_deg * kPi / 180);
+        const double rel = r / c.ratio - 1;
+        char name[64];
+        std::snprintf(name, sizeof name, "polygon_ratio_n%d_b%d_r%g", c.n, c.blades, c.rot_deg);
+        report(std::fabs(rel) <= c.tol, name, "model %.4f, measured %.4f (%+.2f %%, tolerance %.1f %%)", r, c.ratio, 100 * rel,
+               100 * c.tol);
+    }
+}
 }  // namespace
 
 int main()
@@ -287,6 +487,13 @@ int main()
                                {256, 0.9991, 0.005}, {512, 0.9996, 0.005}};
     test_measured(false, disk, sizeof disk / sizeof disk[0]);
     test_measured(true, square, sizeof square / sizeof square[0]);
+
+    test_bokeh_rejection_limits();
+    test_polygon_pigment();
+    test_polygon_grid();
+    test_polygon_fit_uniform();
+    test_polygon_sides();
+    test_polygon_measured();
 
     std::printf("povray-blur tests: %d passed, %d failed\n", g_passed, g_failed);
     return g_failed ? 1 : 0;

@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <tuple>
 #include <algorithm>
 #include <regex>
 #include <sstream>
@@ -310,16 +311,19 @@ static std::string aperture_name(const dof_lens &l)
 // blur read small or large (povray_blur.hpp); 1 for a pinhole.
 static double povray_ratio(const dof_lens &lens, int spp)
 {
-    static std::map<std::pair<int, int>, double> cache;
+    static std::map<std::tuple<int, int, int, double>, double> cache;
     if (dof_is_pinhole(&lens))
         return 1.0;
-    int shape = lens.aperture == DOF_APERTURE_DISK ? 0 : 1;
-    auto key = std::make_pair(shape, spp);
+    int shape = (int)lens.aperture;
+    int blades = shape == DOF_APERTURE_POLYGON ? lens.blades : 0;
+    double rot = shape == DOF_APERTURE_POLYGON ? lens.rotation : 0.0;
+    auto key = std::make_tuple(shape, spp, blades, rot);
     auto it = cache.find(key);
     if (it != cache.end())
         return it->second;
-    // A polygon bokeh is Halton points kept by rejection, like the square's.
-    double r = shape == 0 ? povray_blur_ratio(spp) : povray_blur_ratio_square(spp);
+    double r = shape == DOF_APERTURE_DISK     ? povray_blur_ratio(spp)
+               : shape == DOF_APERTURE_SQUARE ? povray_blur_ratio_square(spp)
+                                              : povray_blur_ratio_polygon(spp, blades, rot);
     cache[key] = r;
     return r;
 }

@@ -2,7 +2,8 @@
 // Sources (POV-Ray/povray, 3.7 tree): backend/render/tracepixel.cpp
 // (FocalBlurData::FocalBlurData, TraceRayWithFocalBlur, JitterCameraRay),
 // backend/support/randomsequences.cpp (HaltonGenerator, HaltonOnDiscGenerator,
-// Halton2dGenerator), backend/support/jitter.h (Jitter2d).  The tables below
+// Halton2dGenerator, GetRandomDoubleGenerator), backend/support/jitter.h
+// (Jitter2d).  The tables below
 // are POV-Ray's values, written here as the geometry they encode.
 #include "povray_blur.hpp"
 
@@ -409,12 +410,14 @@ std::vector<P2> povray_bokeh_grid(int n)
 }
 
 // FocalBlurData's bokeh branch.  Candidate j (j = 0, 1, ... over the whole
-// run, never restarted) is Halton point j on [-0.5, 0.5]^2; its weight is the
-// pigment's grey value at (v.x + 0.5, v.y + 0.5) plus j / n^2; it is kept
-// unless u_j > weight, u_j the (j+1)-th value of a default-seeded MT19937
-// (the generator's first value is thrown away when it is made) divided by
-// 2^32 -- boost::uniform_real<double>(0, 1) on boost::mt19937, which is the
-// same engine as std::mt19937 with its default seed 5489.
+// list, never restarted) is Halton point j on [-0.5, 0.5]^2; its weight is
+// the pigment's grey value at (v.x + 0.5, v.y + 0.5) plus j / n^2 (POV-Ray
+// adds tries / max_tries before counting the try); it is kept unless
+// u_j > weight.  u_j comes from GetRandomDoubleGenerator(0, 1): a
+// boost::variate_generator of boost::mt19937 (default seed 5489, the same
+// engine as std::mt19937) and uniform_real<double>(0, 1), i.e. one 32-bit
+// output over 2^32 per value, with the first value thrown away when the
+// generator is made.  So u_j is the (j + 2)-th output.
 std::vector<P2> povray_bokeh_grid(int n, const BokehGrey& grey, BokehStats* stats)
 {
     std::vector<P2> out;
@@ -426,17 +429,14 @@ std::vector<P2> povray_bokeh_grid(int n, const BokehGrey& grey, BokehStats* stat
         std::uint64_t tries = 0;
         for (int i = 0; i < n; ++i) {
             P2 v;
-            double g = 0, u = 0;
+            double g = 0, u = 0, w = 0;
             do {
                 v = halton_square(tries);
                 g = grey(v.x + 0.5, v.y + 0.5);
-                const double w = g + double(tries) / max_tries;
+                w = g + double(tries) / max_tries;  // w >= 1 after n^2 tries: the loop ends
                 ++tries;
                 u = double(mt()) / 4294967296.0;
-                if (u > w)
-                    continue;
-                break;
-            } while (true);
+            } while (u > w);
             if (u > g)
                 ++st.leaked;
             out.push_back(v);
@@ -470,9 +470,10 @@ std::vector<P2> povray_bokeh_grid_polygon(int n, int blades, double rotation_rad
             *stats = BokehStats();
         return {};
     }
-    return povray_bokeh_grid(
-        n, [blades, rotation_rad](double x, double y) { return povray_polygon_bokeh_inside(x, y, blades, rotation_rad) ? 1.0 : 0.0; },
-        stats);
+    auto grey = [blades, rotation_rad](double x, double y) {
+        return povray_polygon_bokeh_inside(x, y, blades, rotation_rad) ? 1.0 : 0.0;
+    };
+    return povray_bokeh_grid(n, grey, stats);
 }
 
 double povray_max_jitter(int n, bool bokeh)
@@ -626,22 +627,22 @@ std::vector<P2> libdof_polygon_kernel(int blades, double rotation_rad, int side)
     return v;
 }
 
-// POV-Ray's far-side kernel is its lens offsets as they are (x right, y
+// Behind focus POV-Ray's kernel is its lens offsets as they are (x right, y
 // image-down: JitterCameraRay moves the eye by x right - y up, and a point
-// behind focus images to +offset); the near side is turned by 180 degrees.
-// povcompare fits libdof's kernel for the same side.
-double povray_blur_ratio_polygon(int n, int blades, double rotation_rad, int side, const BlurFitOptions& opt)
+// behind focus images to +offset), and povcompare fits libdof's far-side
+// kernel.  In front of focus both are turned by 180 degrees, which maps the
+// fit along n to the fit along -n; that fit is the same one (s -> -s and
+// F -> 1 - F with lo and hi swapped, over a symmetric band), so one side
+// and two normals suffice.
+double povray_blur_ratio_polygon(int n, int blades, double rotation_rad, const BlurFitOptions& opt)
 {
     if (n <= 0 || blades < 3)
         return 0;
-    const std::vector<P2> grid = scaled(povray_bokeh_grid_polygon(n, blades, rotation_rad), side < 0 ? -2.0 : 2.0);
+    const std::vector<P2> grid = scaled(povray_bokeh_grid_polygon(n, blades, rotation_rad), 2.0);
     const double J = 2 * povray_max_jitter(n, true);
-    const std::vector<P2> kernel = libdof_polygon_kernel(blades, rotation_rad, side);
+    const std::vector<P2> kernel = libdof_polygon_kernel(blades, rotation_rad, 1);
     const double a = edge_angle(opt);
-    double sum = 0;
-    for (int k = 0; k < 4; ++k)
-        sum += fit_pattern_esf_kernel(grid, J, kernel, a + 90 * k, opt).R;
-    return sum / 4;
+    return 0.5 * (fit_pattern_esf_kernel(grid, J, kernel, a, opt).R + fit_pattern_esf_kernel(grid, J, kernel, a + 90, opt).R);
 }
 
 }  // namespace pc

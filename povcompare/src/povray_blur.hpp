@@ -5,30 +5,43 @@
 // prediction by a factor that depends on blur_samples only (0.82 at N = 7,
 // 1.00 at N = 256).  The cause is its sample pattern, not its optics: the
 // fixed hexagonal grids do not reach the edge of the aperture (the 7-point
-// hexagon has its outer ring at 0.577 of the lens radius).  The facts, with
-// the POV-Ray functions they come from, are in notes/povray-focal-blur.md.
+// hexagon has its outer ring at 0.577 of the lens radius).  With a polygon
+// bokeh the factor depends on the polygon's rotation too (0.988 to 1.027 for
+// 5 blades at N = 64): the few Halton points that survive the pigment's
+// rejection cover each orientation differently, and about one of them lies
+// outside the polygon (the rejection's tries / N^2 safeguard lets it
+// through).  The facts, with the POV-Ray functions they come from, are in
+// notes/povray-focal-blur.md.
 //
 // Do this:
 //     std::vector<pc::P2> s = pc::povray_lens_samples(64, pixel_seed);  // one pixel's 64 lens offsets
 //     double k = pc::povray_blur_ratio(64);          // 0.968: measured R / thin-lens R
 //     double q = pc::povray_blur_ratio_square(64);   // the same for bokeh { pigment { rgb 1 } }
+//     double p = pc::povray_blur_ratio_polygon(64, 5, lens.rotation);  // libdof.inc's polygon bokeh
 //
-// Units.  POV-Ray's own tables (povray_sample_grid, povray_bokeh_grid,
+// Units.  POV-Ray's own tables (povray_sample_grid, povray_bokeh_grid*,
 // povray_max_jitter) are in POV-Ray's units: offsets inside the disk of
 // radius 0.5 (or the square [-0.5, 0.5]^2), which JitterCameraRay multiplies
 // by aperture/2.  Everything else is in units of the true aperture size: the
 // lens radius aperture/4 for the disk (a perfect uniform disk fills the unit
-// disk) and the half-side aperture/4 for the square bokeh (a perfect square
-// fills [-1, 1]^2).  The image-space kernel is these offsets scaled by the
-// thin-lens blur radius (and point-reflected on one side of focus, which no
-// symmetric fit can see).  x is POV-Ray's camera right, y its camera up
-// negated, i.e. image-down: JitterCameraRay moves the eye by x*right - y*up.
+// disk), the half-side aperture/4 for the square bokeh (a perfect square
+// fills [-1, 1]^2) and the circumradius aperture/4 for libdof.inc's polygon.
+// x is POV-Ray's camera right, y its camera up negated, i.e. image-down:
+// JitterCameraRay moves the eye by x*right - y*up, and a bokeh pigment's
+// point (x, y) is lens offset (x - 0.5, y - 0.5).  So the pigment's +x is
+// camera right and its +y camera DOWN.  The image-space kernel is these
+// offsets scaled by the thin-lens blur radius as they are behind focus, and
+// turned by 180 degrees in front of it: a triangle bokeh drawn pointing +y
+// in the pigment shows pointing down behind focus and up in front of it
+// (checked by rendering a small bright sphere).  libdof draws its lens with
+// y up, so POV-Ray's polygon is libdof's mirrored in image y, i.e. libdof's
+// at rotation -rotation.
 //
 // DOES NOT: reproduce POV-Ray's jitter bit for bit (its hash tables are
 // emulated by a uniform distribution with the same bounds), model the
 // sub-pixel positions (a 1-px box with a -1/32 px shift, see povray.md), the
-// adaptive stop (blur_samples N,N or variance 0 switch it off), or any bokeh
-// pigment other than a uniform white one (rgb 1 accepts every Halton point).
+// adaptive stop (blur_samples N,N or variance 0 switch it off), or bokeh
+// pigments whose grey value exceeds 1 (POV-Ray does not check it either).
 #pragma once
 
 #include <functional>
@@ -57,27 +70,39 @@ std::vector<P2> povray_sample_grid(int n);
 std::vector<P2> povray_bokeh_grid(int n);
 
 // A bokeh pigment's grey value (0.297 r + 0.589 g + 0.114 b) at pigment
-// coordinates (x, y) in [0, 1]^2 (z = 0).
+// coordinates (x, y) (z = 0); POV-Ray asks for it on [0, 1]^2.
 using BokehGrey = std::function<double(double x, double y)>;
 
 struct BokehStats {
     int candidates = 0;  // Halton candidates drawn in all
-    int leaked = 0;      // samples kept only because of the tries / n^2 term (random u above the grey value)
+    int leaked = 0;      // samples kept only through the tries / n^2 term (u above the grey value)
 };
 
-// Sample_Grid with any bokeh pigment: Halton candidates v on [-0.5, 0.5]^2,
-// each kept with probability grey(v + 0.5) + tries / n^2 (tries: candidates
-// drawn before it, over the whole run), decided by POV-Ray's own random
-// sequence (MT19937, default seed, first value skipped), so the result is
-// POV-Ray's list itself, not a draw from it.  grey = 1 everywhere gives
-// povray_bokeh_grid(n): every candidate is kept.  Empty for n <= 0.
+// Sample_Grid with any bokeh pigment (FocalBlurData, bokeh branch).  The
+// candidates are the 2-D Halton points v_j (bases 2, 3) on [-0.5, 0.5]^2,
+// j = 0, 1, ... counted over the whole list, never restarted.  Candidate j
+// is kept unless u_j > grey(v_j + 0.5) + j / n^2, and the list takes the
+// first n kept.  u_j is POV-Ray's own random number: the (j + 2)-th output of
+// a default-seeded MT19937 over 2^32 (its generator throws the first value
+// away).  The list is therefore POV-Ray's list itself, not a draw from its
+// distribution, and one list serves every pixel.  The j / n^2 term is POV-
+// Ray's safeguard against an endless loop.  It lets a dark candidate through
+// with probability j / n^2, so on average 0.4 to 0.6 samples of a 5- or
+// 6-blade polygon lie outside it, whatever n.  Which candidates leak is
+// fixed by u_j: for 5 blades at the rotations tried, 1 of 64 at n = 64 and
+// none of 256 at n = 256; 3 or 4 of 64 for a triangle.  With grey = 1
+// everywhere (rgb 1) every candidate is kept, since u_j < 1: the result is
+// povray_bokeh_grid(n).  Empty for n <= 0.
 std::vector<P2> povray_bokeh_grid(int n, const BokehGrey& grey, BokehStats* stats = nullptr);
 
-// libdof.inc's polygon bokeh, `object { prism { regular blades-gon } rgb 0,
-// rgb 1 } translate <0.5, 0.5, 0>`: inside (grey 1) iff pigment point (x, y)
+// libdof.inc's polygon bokeh, `object { prism { ... rotate -90*x } rgb 0,
+// rgb 1 } translate <0.5, 0.5, 0>`: grey 1 (inside) iff pigment point (x, y)
 // lies in the regular polygon of circumradius 0.5 centred at (0.5, 0.5) with
-// vertex k at angle rotation_rad + 2 pi k / blades from +x.
+// vertex k at angle rotation_rad + 2 pi k / blades from +x toward +y (the
+// prism's <x, z> outline, which rotate -90*x stands up in the x-y plane),
+// else 0.  False for blades < 3.
 bool povray_polygon_bokeh_inside(double x, double y, int blades, double rotation_rad);
+// povray_bokeh_grid with that pigment (empty for blades < 3).
 std::vector<P2> povray_bokeh_grid_polygon(int n, int blades, double rotation_rad, BokehStats* stats = nullptr);
 
 // Max_Jitter: each ray adds (jx, jy), both uniform on [-J, J], to its grid
@@ -106,9 +131,11 @@ std::vector<P2> povray_lens_samples_polygon(int n, int blades, double rotation_r
 struct BlurFitOptions {
     // Edge normals, degrees from the sample x axis; the result is the mean
     // of the fits at edge_angle_deg and edge_angle_deg + 90 (a card's two
-    // pairs of opposite edges).  Default -5: scenes/ladder.inc rotates its
-    // cards by 5 deg counter-clockwise on screen, which with y image-down is
-    // a normal at -5 deg.  (Use a small non-zero value: 0 means default.)
+    // pairs of opposite edges: the fit along -n reads the same R as along n,
+    // even where the kernel's ESF is not symmetric, as for odd polygons).
+    // Default -5: scenes/ladder.inc rotates its cards by 5 deg
+    // counter-clockwise on screen, which with y image-down is a normal at
+    // -5 deg.  (Use a small non-zero value: 0 means default.)
     double edge_angle_deg = 0;
     // Half-width of the fitted band, in true radii.  Default 2: edgefit's
     // 1.5 R + 8 px is 2.78 at R = 6.25 px and 1.77 at R = 30 px.
@@ -156,8 +183,10 @@ double povray_blur_ratio(int n, const BlurFitOptions& opt = BlurFitOptions());
 // (measured 0.864, 0.872, 0.962, 0.981, 0.998, 0.999).
 double povray_blur_ratio_square(int n, const BlurFitOptions& opt = BlurFitOptions());
 
-// fit_pattern_esf with a polygon model: `kernel` (convex, unit size, image
-// coordinates) in a fixed orientation, fitted for size, shift, lo and hi.
+// fit_pattern_esf with a polygon model: `kernel` (convex, counter-clockwise
+// or clockwise, unit size, the same coordinates as grid) in a fixed
+// orientation, fitted for size, shift, lo and hi.  The polygon's ESF along
+// n is exact (piecewise quadratic between its vertex projections).
 BlurFit fit_pattern_esf_kernel(const std::vector<P2>& grid, double jitter, const std::vector<P2>& kernel,
                                double angle_deg, const BlurFitOptions& opt = BlurFitOptions());
 
@@ -167,7 +196,25 @@ BlurFit fit_pattern_esf_kernel(const std::vector<P2>& grid, double jitter, const
 // behind focus (side > 0), (-cos a, sin a) in front (side < 0).
 std::vector<P2> libdof_polygon_kernel(int blades, double rotation_rad, int side);
 
-double povray_blur_ratio_polygon(int n, int blades, double rotation_rad, int side = 1,
-                                 const BlurFitOptions& opt = BlurFitOptions());
+// The factor by which povcompare's fit reads POV-Ray's blur of a card seen
+// through libdof.inc's polygon bokeh (blades, rotation_rad: DOF_Blades and
+// radians(DOF_Rotation), libdof's lens.rotation), relative to the thin-lens
+// radius, for blur_samples n,n: the mean over the card's two edge directions
+// of fit_pattern_esf_kernel on povray_bokeh_grid_polygon(n) (in circumradii,
+// jitter 2 povray_max_jitter(n, true)) with the model
+// libdof_polygon_kernel(blades, rotation_rad, 1) -- POV-Ray's polygon
+// mirrored in image y.  The same on both sides of focus, for any blade
+// count: in front of focus data and model are both turned by 180 degrees,
+// which only swaps an edge's normal n for -n, and a fit with free shift and
+// levels over a symmetric band reads the same R along n and -n.  So the
+// result depends on rotation_rad through the sample set (which Halton points
+// the polygon keeps, and which leak) and through the mirror, not the side.
+// Model vs POV-Ray 3.7.0.10 measured (ladder-polygon, 640x480, mean of cards
+// 01-04), 5 blades, n = 64: rotation 0 deg 0.988 / 0.990, 10 deg
+// 1.027 / 1.027, 18 deg 1.024 / 1.025, 36 deg 1.014 / 1.016; n = 256:
+// 1.004 / 1.004, 1.009 / 1.009, 0.994 / 0.994 (0, 10, 18 deg); within 0.31 %
+// at the 19 blade/rotation/n combinations (tests/test_povray_blur.cpp).  0 for
+// n <= 0 or blades < 3.
+double povray_blur_ratio_polygon(int n, int blades, double rotation_rad, const BlurFitOptions& opt = BlurFitOptions());
 
 }  // namespace pc
