@@ -7,9 +7,10 @@
 #  - focal blur, on the ladders at 256 samples per pixel (where POV-Ray's
 #    sample pattern reads within 0.1 % of the true radius): image means within
 #    0.1 % (blur moves light, it neither makes nor loses it), and every card's
-#    measured CoC within 0.05 px + 1.5 % of the other renderer's (the two
-#    measurements' noise, 3 x sqrt(2) x se with se <= 0.08 px at CoC 30 px,
-#    plus the pattern model's 0.5 %).
+#    measured CoC within 4 standard errors of the difference (the two fits'
+#    se combined: a false alarm once in ~16000 cards) plus 1 % of the
+#    predicted CoC (POV-Ray's pattern at 256 samples reads 0.07 % large, the
+#    pattern model itself is good to 0.5 %).
 set -eu
 B=${1:-build}
 PC=$B/bin/povcompare
@@ -17,9 +18,24 @@ out=$B/tests/parity
 rm -rf "$out"
 mkdir -p "$out"
 status=0
-"$PC" parity scenes/*.pov --size 320x240 --min-psnr 65 --out "$out" > "$out/pinhole.md" || status=1
+# Every scene but the two extremes where POV-Ray itself breaks down (README,
+# "Extremes"): there the check must fail, or it would not be measuring.
+breaks="scenes/ladder-far-origin.pov scenes/ladder-micro.pov"
+scenes=""
+for f in scenes/*.pov; do
+    case " $breaks " in *" $f "*) ;; *) scenes="$scenes $f" ;; esac
+done
+# shellcheck disable=SC2086
+"$PC" parity $scenes --size 320x240 --min-psnr 65 --out "$out" > "$out/pinhole.md" || status=1
 cat "$out/pinhole.md"
-"$PC" parity --blur --spp 256 --size 320x240 --mean-tolerance 0.001 --blur-tolerance 0.05,0.015 \
+for f in $breaks; do
+    if "$PC" parity "$f" --size 320x240 --min-psnr 65 --out "$out" > "$out/breaks.md"; then
+        echo "FAIL: POV-Ray was expected to break down on $f"; status=1
+    else
+        tail -n 1 "$out/breaks.md" | sed 's/$/  (POV-Ray breaks down here, as expected)/'
+    fi
+done
+"$PC" parity --blur --spp 256 --size 320x240 --mean-tolerance 0.001 --blur-tolerance 4,0.01 \
     --out "$out" scenes/ladder-disk.pov scenes/ladder-square.pov > "$out/blur.md" || status=1
 cat "$out/blur.md"
 if [ "$status" -ne 0 ]; then echo "parity tests: FAILED"; exit 1; fi

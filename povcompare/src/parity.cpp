@@ -131,7 +131,8 @@ int cmd_parity(int argc, char **argv)
         else if (a == "--mean-tolerance")
             mean_tol = std::atof(val().c_str());
         else if (a == "--blur-tolerance") {
-            // A[,B]: |libdof - POV-Ray| <= A px + B x predicted CoC
+            // Z[,B]: |libdof - POV-Ray| <= Z x the difference's standard
+            // error (both fits' se combined) + B x predicted CoC
             std::string v = val();
             if (std::sscanf(v.c_str(), "%lf,%lf", &blur_tol, &blur_rel) < 1 || blur_tol < 0 ||
                 blur_rel < 0) {
@@ -247,8 +248,16 @@ int cmd_parity(int argc, char **argv)
                 }
                 double d = std::fabs(ml[i].coc_px - mp[i].coc_px);
                 worst = std::max(worst, d);
-                if (blur_tol >= 0 && !(d <= blur_tol + blur_rel * s->targets[i].predicted_coc_px))
+                double se = std::sqrt(ml[i].se_px * ml[i].se_px + mp[i].se_px * mp[i].se_px);
+                if (blur_tol >= 0 &&
+                    !(d <= blur_tol * se + blur_rel * s->targets[i].predicted_coc_px)) {
                     blur_ok = false;
+                    std::cerr << "povcompare: " << name << ": " << s->targets[i].name
+                              << ": libdof " << fmt(ml[i].coc_px, 3) << " px, POV-Ray "
+                              << fmt(mp[i].coc_px, 3) << " px (predicted "
+                              << fmt(s->targets[i].predicted_coc_px, 3) << ", se of the difference "
+                              << fmt(se, 3) << " px)\n";
+                }
             }
             std::cout << "| " << name << " | " << fmt(r.mean_libdof, 6) << " | "
                       << fmt(r.mean_povray, 6) << " | " << fmt(rel, 5) << " | "
