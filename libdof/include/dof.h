@@ -542,6 +542,12 @@ dof_status dof_scene_parse(const char *name, const char *text, size_t len,
 
 void dof_scene_free(dof_scene *scene);
 
+/* The reader builds the bounding-volume hierarchy; this drops it (every ray
+ * then tests every object -- for benchmarks and tests) and that builds it
+ * again (DOF_ERR_NO_MEMORY if it cannot). */
+void dof_scene_drop_accel(dof_scene *scene);
+dof_status dof_scene_build_accel(dof_scene *scene);
+
 /* A declared identifier's final value, or NULL. */
 const dof_value *dof_scene_symbol(const dof_scene *scene, const char *name);
 

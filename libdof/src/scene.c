@@ -24,6 +24,16 @@ void dof_scene_free(dof_scene *scene)
     free(scene);
 }
 
+void dof_scene_drop_accel(dof_scene *scene)
+{
+    dof__accel_free(scene);
+}
+
+dof_status dof_scene_build_accel(dof_scene *scene)
+{
+    return scene ? dof__accel_build(scene) : DOF_ERR_NULL;
+}
+
 const dof_value *dof_scene_symbol(const dof_scene *scene, const char *name)
 {
     size_t i;

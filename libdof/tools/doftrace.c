@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -48,6 +49,8 @@ static const char *usage_text =
     "      --ref-radius R    --adaptive: a pixel blurred by R px gets spp samples,\n"
     "                        others in proportion to their blur area (default 4)\n"
     "  -L, --include DIR     also search DIR for #include files (POV-Ray: +LDIR)\n"
+    "      --no-accel        test every object for every ray (no bounding-volume\n"
+    "                        hierarchy, no camera-ray culling): for benchmarks\n"
     "  -q, --quiet           no progress bar (it is shown only on a terminal)\n"
     "      --help            this text\n"
     "      --version         the version\n"
@@ -142,6 +145,44 @@ static void progress(int done, int total, double elapsed)
     fflush(stderr);
 }
 
+/* The output must be writable before the render starts, not after: its
+ * directory must exist and be writable, and the path must not name a
+ * directory.  The file itself is written whole or not at all (exr_write.c:
+ * a temporary file next to it, renamed).  Output problems are I/O
+ * failures, exit status 1, whether found here or when writing. */
+static void check_output(const char *path)
+{
+    struct stat st;
+    const char *slash = strrchr(path, '/');
+    char dir[4096];
+    if (!path[0])
+        die(2, "-o needs a file name, got ''");
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+        die(1, "%s: cannot write the output file: it is a directory", path);
+    if (!slash)
+        snprintf(dir, sizeof dir, ".");
+    else if (slash == path)
+        snprintf(dir, sizeof dir, "/");
+    else
+        snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
+    if (stat(dir, &st) != 0)
+        die(1, "%s: cannot write the output file: directory '%s': %s", path, dir,
+            strerror(errno));
+    if (!S_ISDIR(st.st_mode))
+        die(1, "%s: cannot write the output file: '%s' is not a directory", path, dir);
+    if (access(dir, W_OK | X_OK) != 0)
+        die(1, "%s: cannot write the output file: directory '%s': %s", path, dir,
+            strerror(errno));
+}
+
+/* The argument lists live until exit (die() may exit anywhere). */
+static const char **arg_declares, **arg_incs;
+static void free_args(void)
+{
+    free(arg_declares);
+    free(arg_incs);
+}
+
 static int default_threads(void)
 {
     long n = sysconf(_SC_NPROCESSORS_ONLN);
@@ -156,7 +197,7 @@ int main(int argc, char **argv)
     size_t n_decl = 0, n_inc = 0;
     long width = 640, height = 480, spp = 0, threads = 0, max_spp = 0;
     unsigned long long seed = 0;
-    int quiet = 0, adaptive = 0, i;
+    int quiet = 0, adaptive = 0, no_accel = 0, i;
     double ref_radius = 0, camera_rays = 0;
     uint32_t *spp_map = NULL;
     dof_sampler sampler = DOF_SAMPLER_JITTERED;
@@ -169,9 +210,13 @@ int main(int argc, char **argv)
     job j;
     pthread_t tids[MAX_THREADS];
     int started = 0;
+    float *ids = NULL;
     double t0;
     char msg[1024];
 
+    arg_declares = declares;
+    arg_incs = incs;
+    atexit(free_args);
     if (!declares || !incs)
         die(1, "out of memory");
     for (i = 1; i < argc; i++) {
@@ -243,6 +288,8 @@ int main(int argc, char **argv)
             i++;
         } else if (!strncmp(a, "+L", 2) && a[2]) {
             incs[n_inc++] = a + 2;
+        } else if (!strcmp(a, "--no-accel")) {
+            no_accel = 1;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
             quiet = 1;
         } else if (!strncmp(a, "Declare=", 8)) {
@@ -262,6 +309,7 @@ int main(int argc, char **argv)
     if (width * height > MAX_PIXELS)
         die(2, "an image of %ld x %ld pixels exceeds the limit of %ld pixels", width,
             height, MAX_PIXELS);
+    check_output(out_path);
 
     memset(&so, 0, sizeof so);
     so.width = (int)width;
@@ -274,8 +322,17 @@ int main(int argc, char **argv)
     if (st != DOF_OK) {
         dof_error_format(&err, msg, sizeof msg);
         fprintf(stderr, "%s: %s\n", prog, msg);
+        /* a bad Declare= is a command-line error */
+        return err.line == 0 && strcmp(err.file, "command line") == 0 ? 2 : 1;
+    }
+    if (!scene->camera.present) {
+        fprintf(stderr, "%s: %s: the scene has no camera: declare DOF_Focal, DOF_Eye and "
+                "DOF_LookAt, then #include \"libdof.inc\"\n", prog, scene_path);
+        dof_scene_free(scene);
         return 1;
     }
+    if (no_accel)
+        dof_scene_drop_accel(scene);
     st = dof_scene_make_camera(scene, (int)width, (int)height, &cam);
     if (st != DOF_OK) {
         fprintf(stderr, "%s: %s: cannot build the camera: %s\n", prog, scene_path,
@@ -297,9 +354,15 @@ int main(int argc, char **argv)
     j.tiles_x = (int)((width + TILE - 1) / TILE);
     j.tiles_y = (int)((height + TILE - 1) / TILE);
     j.status = DOF_OK;
+    /* every image buffer before the render, so that a lack of memory is
+     * reported at once, not after the render */
     j.pixels = malloc((size_t)width * (size_t)height * 4 * sizeof(float));
-    if (!j.pixels) {
-        fprintf(stderr, "%s: out of memory for a %ld x %ld image\n", prog, width, height);
+    ids = malloc((size_t)width * (size_t)height * sizeof(float));
+    if (!j.pixels || !ids) {
+        fprintf(stderr, "%s: out of memory: a %ld x %ld image needs %.2f GiB\n", prog, width,
+                height, (double)width * (double)height * 20 / (1024.0 * 1024 * 1024));
+        free(j.pixels);
+        free(ids);
         dof_scene_free(scene);
         return 1;
     }
@@ -311,6 +374,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "%s: adaptive sampling plan failed: %s\n", prog, dof_status_string(st));
             free(spp_map);
             free(j.pixels);
+            free(ids);
             dof_scene_free(scene);
             return 1;
         }
@@ -359,6 +423,8 @@ int main(int argc, char **argv)
     if (j.status != DOF_OK) {
         fprintf(stderr, "%s: rendering failed: %s\n", prog, dof_status_string(j.status));
         free(j.pixels);
+        free(ids);
+        free(spp_map);
         dof_scene_free(scene);
         return 1;
     }
@@ -401,14 +467,7 @@ int main(int argc, char **argv)
 #undef NUM
 #undef STR
         exr_plane planes[5];
-        float *ids = malloc((size_t)width * (size_t)height * sizeof(float));
         long x, y;
-        if (!ids) {
-            fprintf(stderr, "%s: out of memory for a %ld x %ld image\n", prog, width, height);
-            free(j.pixels);
-            dof_scene_free(scene);
-            return 1;
-        }
         /* What the pixel-centre pinhole ray hits: the tracer's own answer,
          * so tools can tell the edges between surfaces. */
         for (y = 0; y < height; y++)
@@ -429,6 +488,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "%s: %s: %s\n", prog, out_path, msg);
             free(ids);
             free(j.pixels);
+            free(spp_map);
             dof_scene_free(scene);
             return 1;
         }
@@ -437,7 +497,5 @@ int main(int argc, char **argv)
     free(j.pixels);
     free(spp_map);
     dof_scene_free(scene);
-    free(declares);
-    free(incs);
-    return 0;
+    return 0;   /* declares and incs: free_args, at exit */
 }
