@@ -387,7 +387,10 @@ void dof_sample_jittered(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,
  * argument, dof_pixel_jittered(&ps, i, k, dim) equals dof_sample_jittered(
  * seed, x, y, i, k, dim) for ps from dof_pixel_sampler_init(&ps, seed, x, y),
  * and likewise for random. */
-typedef struct dof_pixel_sampler { uint64_t key; } dof_pixel_sampler;
+typedef struct dof_pixel_sampler {
+    uint64_t key;             /* the pixel's hash */
+    uint64_t strata_key[2];   /* first set's permutation keys, dims 0 and 1 */
+} dof_pixel_sampler;
 void dof_pixel_sampler_init(dof_pixel_sampler *ps, uint64_t seed, uint32_t x,
                             uint32_t y);
 void dof_pixel_jittered(const dof_pixel_sampler *ps, uint32_t index, uint32_t k,

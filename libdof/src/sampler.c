@@ -45,9 +45,20 @@ static inline void uniform_pair(uint64_t pk, uint32_t index, uint32_t dim, doubl
     out[1] = (double)(h & 0xffffffffu) * 0x1.0p-32;
 }
 
+/* The key of the permutation that orders the strata of set `set` of
+ * dimension `dim`; the flipped top bit of the dimension keeps it apart from
+ * the jitter's hash, and the dimension itself keeps pixel and lens strata
+ * independent. */
+static inline uint64_t strata_key(uint64_t pk, uint32_t dim, uint32_t set)
+{
+    return mix(pk ^ (((uint64_t)(dim ^ 0x80000000u) << 32) | set));
+}
+
 void dof_pixel_sampler_init(dof_pixel_sampler *ps, uint64_t seed, uint32_t x, uint32_t y)
 {
     ps->key = pixel_key(seed, x, y);
+    ps->strata_key[0] = strata_key(ps->key, 0, 0);
+    ps->strata_key[1] = strata_key(ps->key, 1, 0);
 }
 
 void dof_pixel_random(const dof_pixel_sampler *ps, uint32_t index, uint32_t dim,
@@ -122,10 +133,10 @@ void dof_pixel_jittered(const dof_pixel_sampler *ps, uint32_t index, uint32_t k,
         j = index - set * n;
     }
     /* The permutation key depends on the set, so the strata of each group of
-     * k*k samples are visited in a fresh order; the flipped top bit of the
-     * dimension keeps it apart from the jitter's hash, and the dimension
-     * itself keeps pixel and lens strata independent. */
-    st = dof_permute(j, n, mix(ps->key ^ (((uint64_t)(dim ^ 0x80000000u) << 32) | set)));
+     * k*k samples are visited in a fresh order (the first set's keys of the
+     * pixel and lens dimensions are kept in the sampler). */
+    st = dof_permute(j, n, set == 0 && dim < 2 ? ps->strata_key[dim]
+                                               : strata_key(ps->key, dim, set));
     uniform_pair(ps->key, index, dim, j2);
     {
         uint32_t row = st / k, col = st - row * k;

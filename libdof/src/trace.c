@@ -473,19 +473,32 @@ static dof_rgb shade(const tracer *tr, const dof_ray *ray, double t, size_t obj,
 {
     const dof_scene *sc = tr->sc;
     const dof_object *ob = &sc->objects[obj];
-    vec3 p = add(ray->origin, mul(ray->dir, t));
-    vec3 n = object_normal(ob, p, face);
     dof_rgb C = ob->pigment, col, T;
-    double a = 1.0 - ob->filter - ob->transmit, eps = surface_epsilon(ray, t);
+    double a = 1.0 - ob->filter - ob->transmit, eps;
     double trans;
-    int tir = 0;
+    int tir = 0, reflects;
     size_t i;
-    if (dot(n, ray->dir) > 0)
-        n = mul(n, -1.0);
+    vec3 p, n;
 
     col.r = C.r * (ob->finish.ambient.r * sc->ambient_light.r + ob->finish.emission.r) * a;
     col.g = C.g * (ob->finish.ambient.g * sc->ambient_light.g + ob->finish.emission.g) * a;
     col.b = C.b * (ob->finish.ambient.b * sc->ambient_light.b + ob->finish.emission.b) * a;
+    T = rgb(C.r * ob->filter + ob->transmit, C.g * ob->filter + ob->transmit,
+            C.b * ob->filter + ob->transmit);
+    trans = fabs(grey(T));
+    if (trans > 1)
+        trans = 1;
+    reflects = ob->finish.reflection.r != 0 || ob->finish.reflection.g != 0 ||
+               ob->finish.reflection.b != 0;
+    /* Ambient and emission are all an unlit, opaque, non-reflecting surface
+     * shows: no point, normal or secondary ray is needed. */
+    if (!(ob->finish.diffuse != 0 && sc->n_lights > 0) && !(trans > ADC_BAILOUT) && !reflects)
+        return col;
+    p = add(ray->origin, mul(ray->dir, t));
+    n = object_normal(ob, p, face);
+    eps = surface_epsilon(ray, t);
+    if (dot(n, ray->dir) > 0)
+        n = mul(n, -1.0);
     if (ob->finish.diffuse != 0) {
         for (i = 0; i < sc->n_lights; i++) {
             const dof_light *li = &sc->lights[i];
@@ -506,11 +519,6 @@ static dof_rgb shade(const tracer *tr, const dof_ray *ray, double t, size_t obj,
         }
     }
 
-    T = rgb(C.r * ob->filter + ob->transmit, C.g * ob->filter + ob->transmit,
-            C.b * ob->filter + ob->transmit);
-    trans = fabs(grey(T));
-    if (trans > 1)
-        trans = 1;
     if (trans > ADC_BAILOUT) {
         double w2 = weight * max3(T), eta, c1, k;
         interiors in2;
@@ -543,8 +551,7 @@ static dof_rgb shade(const tracer *tr, const dof_ray *ray, double t, size_t obj,
             col.b += T.b * R.b;
         }
     }
-    if (!tir && (ob->finish.reflection.r != 0 || ob->finish.reflection.g != 0 ||
-                 ob->finish.reflection.b != 0)) {
+    if (!tir && reflects) {
         dof_ray r2;
         dof_rgb R;
         r2.origin = p;
