@@ -47,7 +47,7 @@ POVCOMPARE := $(B)/bin/povcompare
 PC_SRC     := $(wildcard povcompare/src/*.cpp)
 PC_OBJ     := $(PC_SRC:povcompare/src/%.cpp=$(B)/obj/pc/%.o)
 
-.PHONY: stability compare all lib tools check check-sanitize test test-lib bench install uninstall clean deps-check deps-tools deps-compare
+.PHONY: clang-check stability compare all lib tools check check-sanitize test test-lib bench install uninstall clean deps-check deps-tools deps-compare
 
 all: lib tools
 
@@ -145,8 +145,13 @@ test-lib: $(UNIT) $(B)/tests/header_cxx
 	$(B)/tests/header_cxx
 	tests/example.sh $(B)
 
+# The library must build clean with clang as well as gcc.
+clang-check:
+	clang -std=c99 -pedantic $(WARN) -Ilibdof/include -fsyntax-only $(LIB_SRC)
+	@echo "clang: the library builds clean at -std=c99 -pedantic $(WARN)"
+
 # The whole suite (needs the Debian packages: make check installs them).
-test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE)
+test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
 	$(UNIT)
 	$(B)/tests/header_cxx
 	tests/example.sh $(B)

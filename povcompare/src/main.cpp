@@ -18,7 +18,7 @@
 #include <map>
 #include <tuple>
 #include <algorithm>
-#include <regex>
+#include <cctype>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -136,10 +136,43 @@ static bool within(const Tolerance &t, const Measured &m, double predicted, doub
            (m.ok && std::fabs(m.coc_px - expected) <= t.px + t.rel * predicted);
 }
 
+// Name=decimal-number: POV-Ray reads only a leading number from Declare=
+// (1/10 reads as 1), so anything else would make the renderers disagree.
+static bool is_decimal(const std::string &v)
+{
+    size_t i = 0, digits = 0;
+    if (i < v.size() && (v[i] == '+' || v[i] == '-'))
+        i++;
+    while (i < v.size() && std::isdigit((unsigned char)v[i]))
+        i++, digits++;
+    if (i < v.size() && v[i] == '.') {
+        i++;
+        while (i < v.size() && std::isdigit((unsigned char)v[i]))
+            i++, digits++;
+    }
+    if (!digits)
+        return false;
+    if (i < v.size() && (v[i] == 'e' || v[i] == 'E')) {
+        size_t e = 0;
+        i++;
+        if (i < v.size() && (v[i] == '+' || v[i] == '-'))
+            i++;
+        while (i < v.size() && std::isdigit((unsigned char)v[i]))
+            i++, e++;
+        if (!e)
+            return false;
+    }
+    return i == v.size();
+}
+
 static void check_declare(const std::string &d)
 {
-    static const std::regex re("^[A-Za-z_][A-Za-z0-9_]*=[-+]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][-+]?[0-9]+)?$");
-    if (!std::regex_match(d, re))
+    size_t eq = d.find('=');
+    bool ok = eq != std::string::npos && eq > 0 &&
+              (std::isalpha((unsigned char)d[0]) || d[0] == '_') && is_decimal(d.substr(eq + 1));
+    for (size_t i = 0; ok && i < eq; i++)
+        ok = std::isalnum((unsigned char)d[i]) || d[i] == '_';
+    if (!ok)
         usage_error("--declare expects Name=decimal-number (POV-Ray reads expressions like 1/10 as 1), got '" + d + "'");
 }
 
