@@ -143,7 +143,7 @@ TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator \
 test-lib: $(UNIT) $(B)/tests/header_cxx
 	$(UNIT)
 	$(B)/tests/header_cxx
-	tests/example.sh $(B)
+	EXTRA="$(EXTRA)" tests/example.sh $(B)
 
 # The library must build clean with clang as well as gcc.
 clang-check:
@@ -154,7 +154,7 @@ clang-check:
 test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
 	$(UNIT)
 	$(B)/tests/header_cxx
-	tests/example.sh $(B)
+	EXTRA="$(EXTRA)" tests/example.sh $(B)
 	$(B)/tests/test_estimator
 	$(B)/tests/test_povray_blur
 	$(B)/tests/oracle > $(B)/tests/oracle.md
