@@ -584,6 +584,11 @@ typedef struct dof_render_options {
     int max_spp;              /* plan: cap; 0 -> 4 spp */
     double ref_radius;        /* plan: a pixel blurred by this radius (px) gets
                                  spp samples; 0 -> 4 px */
+    /* Optional output: cam->width x cam->height floats, row-major, receiving
+     * for each rendered pixel 1 + 8 x object + face of what its pixel-centre
+     * pinhole ray hits (0 for nothing): edges between surfaces are where it
+     * changes.  NULL: not written. */
+    float *ids;
 } dof_render_options;
 
 /*

@@ -128,27 +128,38 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
         st = DOF_ERR_NO_MEMORY;
         goto done;
     }
-    /* The probe: what each pixel centre sees, and how blurred it is. */
-    for (y = 0; y < h; y++)
-        for (x = 0; x < w; x++) {
-            dof_ray r = dof_camera_pinhole_ray(cam, x + 0.5, y + 0.5);
-            dof_hit_info hit;
-            size_t k = (size_t)y * w + x;
-            R[k] = 0;
-            litR[k] = 0;
-            id[k] = 0;
-            if (dof_scene_intersect(scene, &r, 0.0, &hit)) {
-                double depth = hit.t * (r.dir.x * cam->forward.x + r.dir.y * cam->forward.y +
-                                        r.dir.z * cam->forward.z);
-                double c = depth > 0 ? dof_coc_px(&cam->lens, depth, w, h) : 0;
-                /* a square's blur reaches sqrt 2 times its half-side */
-                c *= cam->lens.aperture == DOF_APERTURE_SQUARE ? 1.4142135623730951 : 1.0;
-                R[k] = isfinite(c) ? (float)(0.5 * c) : (float)(w + h);
-                id[k] = (uint32_t)(1 + 8 * hit.object + (size_t)hit.face);
-                if (varies(scene, &scene->objects[hit.object]))
-                    litR[k] = R[k];
+    /* The probe: what each pixel centre sees, and how blurred it is; tile
+     * by tile, each pinhole ray among the tile's camera-ray candidates. */
+    {
+        int tx, ty;
+        uint32_t cand[256];
+        for (ty = 0; ty < h; ty += 16)
+            for (tx = 0; tx < w; tx += 16) {
+                int x1 = tx + 16 < w ? tx + 16 : w, y1 = ty + 16 < h ? ty + 16 : h;
+                int nc = dof__camera_candidates(scene, cam, tx, ty, x1, y1, cand, 256);
+                for (y = ty; y < y1; y++)
+                    for (x = tx; x < x1; x++) {
+                        dof_ray r = dof_camera_pinhole_ray(cam, x + 0.5, y + 0.5);
+                        dof_hit_info hit;
+                        size_t k = (size_t)y * w + x;
+                        R[k] = 0;
+                        litR[k] = 0;
+                        id[k] = 0;
+                        if (dof__nearest_among(scene, &r, cand, nc, &hit)) {
+                            double depth = hit.t * (r.dir.x * cam->forward.x +
+                                                    r.dir.y * cam->forward.y +
+                                                    r.dir.z * cam->forward.z);
+                            double c = depth > 0 ? dof_coc_px(&cam->lens, depth, w, h) : 0;
+                            /* a square's blur reaches sqrt 2 times its half-side */
+                            c *= cam->lens.aperture == DOF_APERTURE_SQUARE ? 1.4142135623730951 : 1.0;
+                            R[k] = isfinite(c) ? (float)(0.5 * c) : (float)(w + h);
+                            id[k] = (uint32_t)(1 + 8 * hit.object + (size_t)hit.face);
+                            if (varies(scene, &scene->objects[hit.object]))
+                                litR[k] = R[k];
+                        }
+                    }
             }
-        }
+    }
     /* Edges: another surface in the 3 x 3 neighbourhood; an edge blurs by
      * the larger radius of the surfaces that meet there. */
     for (y = 0; y < h; y++)

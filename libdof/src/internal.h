@@ -33,6 +33,10 @@ int dof__camera_candidates(const dof_scene *sc, const dof_camera *cam, double x0
  * objects when n < 0), secondary rays among all objects. */
 int dof__scene_has_transparency(const dof_scene *scene);
 dof_rgb dof__trace(const dof_scene *scene, const dof_ray *ray, int transparency);
+/* The nearest hit (t > 0) of a camera ray among the candidates (all objects
+ * when n < 0), ties going to the lowest object index. */
+int dof__nearest_among(const dof_scene *scene, const dof_ray *ray, const uint32_t *cand,
+                       int n, dof_hit_info *hit);
 dof_rgb dof__trace_camera(const dof_scene *scene, const dof_ray *ray, int transparency,
                           const uint32_t *cand, int n);
 #include <string.h>

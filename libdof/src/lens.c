@@ -147,9 +147,37 @@ dof_status dof_image_fov(const dof_lens *lens, int width, int height,
     return DOF_OK;
 }
 
+/* x[0] x[1] ... / (y[0] y[1] ...) for positive finite factors, with the
+ * exponents kept apart so that no intermediate overflows or underflows:
+ * the result is 0 or INFINITY only when the true value is out of range,
+ * never the NaN of 0 * inf (a few roundings more than a plain product). */
+static double prod_quot(const double *x, int nx, const double *y, int ny)
+{
+    double m = 1.0;
+    long e = 0;
+    int k, ek;
+    for (k = 0; k < nx; k++) {
+        m *= frexp(x[k], &ek);
+        e += ek;
+        m = frexp(m, &ek);
+        e += ek;
+    }
+    for (k = 0; k < ny; k++) {
+        m /= frexp(y[k], &ek);
+        e -= ek;
+        m = frexp(m, &ek);
+        e += ek;
+    }
+    if (e > 4096)
+        return INFINITY;
+    if (e < -4096)
+        return 0.0;
+    return ldexp(m, (int)e);
+}
+
 dof_status dof_coc_film_s(const dof_lens *lens, double d, double *coc)
 {
-    double a, f, s, rel;
+    double a, f, s, rel, c;
     dof_lens l;
     if (!coc)
         return DOF_ERR_NULL;
@@ -175,7 +203,32 @@ dof_status dof_coc_film_s(const dof_lens *lens, double d, double *coc)
         rel = fabs(d - s) / d / s;
     if (l.fov_model == DOF_FOV_BREATHING && isfinite(s))
         rel /= 1.0 - f / s;   /* times s / (s - f) */
-    *coc = a * f * rel;
+    if ((isinf(d) && isinf(s)) || d == s)
+        c = 0;           /* in focus (not a f * 0, which is NaN for a f = inf) */
+    else
+        c = a * f * rel;
+    if (!(c > 0 && c < INFINITY) && !(isinf(d) && isinf(s)) && d != s) {
+        /* a f or rel underflowed or overflowed (extreme lenses and depths,
+         * e.g. a f below 1e-308 with a subnormal focus: 0 * inf): the
+         * same product with separate exponents. */
+        double x[3], y[3];
+        int nx = 2, ny = 0;
+        x[0] = a;
+        x[1] = f;
+        if (isinf(s)) {
+            y[ny++] = d;
+        } else if (isinf(d)) {
+            y[ny++] = s;
+        } else {
+            x[nx++] = fabs(d - s);
+            y[ny++] = d;
+            y[ny++] = s;
+        }
+        if (l.fov_model == DOF_FOV_BREATHING && isfinite(s))
+            y[ny++] = 1.0 - f / s;
+        c = prod_quot(x, nx, y, ny);
+    }
+    *coc = c;
     return DOF_OK;
 }
 
@@ -216,7 +269,19 @@ dof_status dof_coc_px_s(const dof_lens *lens, double d, int width, int height,
     if (width < 1 || height < 1 || width > DOF_MAX_IMAGE_SIDE ||
         height > DOF_MAX_IMAGE_SIDE)
         return DOF_ERR_IMAGE_SIZE;
+    if (c == 0) {
+        *coc_px = 0;     /* even when a subnormal film makes px/m infinite */
+        return DOF_OK;
+    }
     *coc_px = c * dof__px_per_film_m(&l, width, height);
+    if (!(*coc_px < INFINITY)) {
+        /* c * (size / film): px/m overflowed for a subnormal film */
+        double x[2], y[1];
+        x[0] = c;
+        x[1] = l.fit == DOF_FIT_VERTICAL ? (double)height : (double)width;
+        y[0] = l.fit == DOF_FIT_VERTICAL ? l.film_height : l.film_width;
+        *coc_px = c < INFINITY ? prod_quot(x, 2, y, 1) : INFINITY;
+    }
     return DOF_OK;
 }
 
@@ -273,6 +338,12 @@ dof_status dof_limits(const dof_lens *lens, double coc, double *near_m,
         *far_m = INFINITY;
         return DOF_OK;
     }
+    /* The textbook limits are for a focus beyond the focal length: with
+     * s < f (which the fixed-FOV model allows) they would put the near
+     * limit behind the far one.  dof_depth_for_coc gives model-exact
+     * limits there. */
+    if (s < f)
+        return DOF_ERR_OUT_OF_RANGE;
     /* H s / (H + (s - f)) and H s / (H - (s - f)), divided through by H so
      * that H s cannot overflow. */
     *near_m = s / (1.0 + (s - f) / h);

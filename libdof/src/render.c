@@ -89,11 +89,19 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
             px[0] = (float)(sr / n);
             px[1] = (float)(sg / n);
             px[2] = (float)(sb / n);
-            px[3] = dof_scene_intersect(scene, &pin, 0.0, &hit)
-                        ? (float)(hit.t * (pin.dir.x * cam->forward.x +
-                                           pin.dir.y * cam->forward.y +
-                                           pin.dir.z * cam->forward.z))
-                        : 0.0f;
+            /* the pinhole probe, among the tile's candidates like any camera
+             * ray: Z, and the surface id when asked for */
+            if (dof__nearest_among(scene, &pin, cand, ncand, &hit)) {
+                px[3] = (float)(hit.t * (pin.dir.x * cam->forward.x + pin.dir.y * cam->forward.y +
+                                         pin.dir.z * cam->forward.z));
+                if (o.ids)
+                    o.ids[(size_t)y * (size_t)cam->width + (size_t)x] =
+                        (float)(1 + 8 * hit.object + (size_t)hit.face);
+            } else {
+                px[3] = 0.0f;
+                if (o.ids)
+                    o.ids[(size_t)y * (size_t)cam->width + (size_t)x] = 0.0f;
+            }
         }
     return DOF_OK;
 }

@@ -2366,6 +2366,10 @@ static void parse_scene(parser *P)
                      FOUND(t), expect);
             }
         }
+        if (t->type == T_STR)   /* not "unexpected the string ..." */
+            fail(P, DOF_ERR_SYNTAX, t->at, "unexpected string %.*s%s; expected %s",
+                 (int)(t->len > 40 ? 40 : t->len), t->s, t->len > 40 ? "...\"" : "",
+                 expect);
         fail(P, DOF_ERR_SYNTAX, t->at, "unexpected %s; expected %s", FOUND(t), expect);
     }
 }

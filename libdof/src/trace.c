@@ -628,14 +628,38 @@ dof_rgb dof__trace(const dof_scene *scene, const dof_ray *ray, int transparency)
     return trace_ray(&tr, ray, 0.0, 0, 1.0, &in, 0);
 }
 
+int dof__nearest_among(const dof_scene *scene, const dof_ray *ray, const uint32_t *cand,
+                       int n, dof_hit_info *hit)
+{
+    size_t obj = 0;
+    int face = 0, f = 0, k, found = 0;
+    double best = INFINITY;
+    if (n < 0)
+        return dof_scene_intersect(scene, ray, 0.0, hit);
+    for (k = 0; k < n; k++) {
+        double t = dof__hit_object(&scene->objects[cand[k]], ray, 0.0, &f);
+        if (t < best || (t == best && found && cand[k] < obj)) {
+            best = t;
+            obj = cand[k];
+            face = f;
+            found = 1;
+        }
+    }
+    if (found) {
+        hit->t = best;
+        hit->object = obj;
+        hit->face = face;
+    }
+    return found;
+}
+
 dof_rgb dof__trace_camera(const dof_scene *scene, const dof_ray *ray, int transparency,
                           const uint32_t *cand, int n)
 {
     tracer tr;
     interiors in;
-    size_t i, obj = 0;
-    int face = 0, f = 0, k, found = 0;
-    double best = INFINITY;
+    size_t i;
+    dof_hit_info hit;
     if (n < 0)
         return dof__trace(scene, ray, transparency);
     tr.sc = scene;
@@ -647,18 +671,9 @@ dof_rgb dof__trace_camera(const dof_scene *scene, const dof_ray *ray, int transp
         if (inside_object(&scene->objects[i], ray->origin))
             in.obj[in.n++] = i;
     /* trace_ray's first step, over the candidates only */
-    for (k = 0; k < n; k++) {
-        double t = dof__hit_object(&scene->objects[cand[k]], ray, 0.0, &f);
-        if (t < best || (t == best && found && cand[k] < obj)) {
-            best = t;
-            obj = cand[k];
-            face = f;
-            found = 1;
-        }
-    }
-    if (!found)
+    if (!dof__nearest_among(scene, ray, cand, n, &hit))
         return scene->background;
-    return shade(&tr, ray, best, obj, face, 1, 1.0, &in);
+    return shade(&tr, ray, hit.t, hit.object, hit.face, 1, 1.0, &in);
 }
 
 dof_rgb dof_trace(const dof_scene *scene, const dof_ray *ray)

@@ -159,6 +159,11 @@ static void check_output(const char *path)
         die(2, "-o needs a file name, got ''");
     if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
         die(1, "%s: cannot write the output file: it is a directory", path);
+    /* the file is replaced by a rename: never do that to a device or a pipe
+     * (as root, -o /dev/null would replace /dev/null with an image) */
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))
+        die(1, "%s: cannot write the output file: it is not a regular file (a device, "
+            "pipe or socket)", path);
     if (!slash)
         snprintf(dir, sizeof dir, ".");
     else if (slash == path)
@@ -366,6 +371,9 @@ int main(int argc, char **argv)
         dof_scene_free(scene);
         return 1;
     }
+    /* the render writes what each pixel-centre pinhole ray hits, so tools
+     * can tell the edges between surfaces */
+    j.opt.ids = ids;
     if (adaptive) {
         size_t k, npx = (size_t)width * (size_t)height;
         spp_map = malloc(npx * sizeof *spp_map);
@@ -467,17 +475,6 @@ int main(int argc, char **argv)
 #undef NUM
 #undef STR
         exr_plane planes[5];
-        long x, y;
-        /* What the pixel-centre pinhole ray hits: the tracer's own answer,
-         * so tools can tell the edges between surfaces. */
-        for (y = 0; y < height; y++)
-            for (x = 0; x < width; x++) {
-                dof_ray r = dof_camera_pinhole_ray(&cam, x + 0.5, y + 0.5);
-                dof_hit_info h;
-                ids[y * width + x] = dof_scene_intersect(scene, &r, 0.0, &h)
-                                         ? (float)(1 + 8 * h.object + (size_t)h.face)
-                                         : 0.0f;
-            }
         planes[0].name = "R"; planes[0].base = j.pixels; planes[0].stride = 4;
         planes[1].name = "G"; planes[1].base = j.pixels + 1; planes[1].stride = 4;
         planes[2].name = "B"; planes[2].base = j.pixels + 2; planes[2].stride = 4;

@@ -1,9 +1,14 @@
 /* OpenEXRCore writer for doftrace's R, G, B, Z float images. */
+#define _POSIX_C_SOURCE 200809L
 #include "exr_write.h"
 
+#include <errno.h>
 #include <openexr.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 typedef struct sink { char msg[256]; } sink;
 
@@ -27,9 +32,64 @@ static int fail(char *err, size_t n, const char *what, exr_result_t rv,
     return -1;
 }
 
+/* The image goes to a temporary file next to `path` (".NAME.tmp-XXXXXX",
+ * created exclusively), renamed over `path` when complete and removed on
+ * any failure.  (OpenEXR's own EXR_INTERMEDIATE_TEMP_FILE leaves its
+ * temporary file behind when the rename fails, e.g. when `path` is a
+ * directory.) */
+static char *temp_name(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    size_t dn = slash ? (size_t)(slash - path) + 1 : 0, n = strlen(path) + 16;
+    char *t = malloc(n);
+    if (t)
+        snprintf(t, n, "%.*s.%s.tmp-XXXXXX", (int)dn, path, path + dn);
+    return t;
+}
+
+static int write_file(const char *path, int width, int height, const exr_plane *planes,
+                      int n_planes, const exr_meta *meta, size_t n_meta, char *err,
+                      size_t errlen);
+
 int exr_write_planes(const char *path, int width, int height, const exr_plane *planes,
                      int n_planes, const exr_meta *meta, size_t n_meta, char *err,
                      size_t errlen)
+{
+    char *tmp = temp_name(path);
+    int fd, rc;
+    mode_t um;
+    if (!tmp) {
+        snprintf(err, errlen, "cannot create the EXR file: out of memory");
+        return -1;
+    }
+    fd = mkstemp(tmp);
+    if (fd < 0) {
+        snprintf(err, errlen, "cannot create the EXR file (a temporary file in its "
+                 "directory): %s", strerror(errno));
+        free(tmp);
+        return -1;
+    }
+    /* mkstemp makes the file 0600; give it the permissions a new file gets */
+    um = umask(0);
+    umask(um);
+    if (fchmod(fd, 0666 & ~um) != 0) {
+        /* not fatal: the image is still right */
+    }
+    close(fd);
+    rc = write_file(tmp, width, height, planes, n_planes, meta, n_meta, err, errlen);
+    if (rc == 0 && rename(tmp, path) != 0) {
+        snprintf(err, errlen, "cannot put the EXR file in place: %s", strerror(errno));
+        rc = -1;
+    }
+    if (rc != 0)
+        unlink(tmp);
+    free(tmp);
+    return rc;
+}
+
+static int write_file(const char *path, int width, int height, const exr_plane *planes,
+                      int n_planes, const exr_meta *meta, size_t n_meta, char *err,
+                      size_t errlen)
 {
     exr_context_t ctx = NULL;
     exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
@@ -44,7 +104,7 @@ int exr_write_planes(const char *path, int width, int height, const exr_plane *p
     s.msg[0] = 0;
     init.error_handler_fn = on_error;
     init.user_data = &s;
-    rv = exr_start_write(&ctx, path, EXR_INTERMEDIATE_TEMP_FILE, &init);
+    rv = exr_start_write(&ctx, path, EXR_WRITE_FILE_DIRECTLY, &init);
     if (rv != EXR_ERR_SUCCESS)
         return fail(err, errlen, "cannot create the EXR file", rv, &s);
     rv = exr_add_part(ctx, "rgbz", EXR_STORAGE_SCANLINE, &part);
@@ -67,7 +127,7 @@ int exr_write_planes(const char *path, int width, int height, const exr_plane *p
     if (rv == EXR_ERR_SUCCESS)
         rv = exr_get_scanlines_per_chunk(ctx, part, &lines);
     if (rv != EXR_ERR_SUCCESS) {
-        exr_finish(&ctx);   /* removes its temporary file; `path` is untouched */
+        exr_finish(&ctx);   /* the caller removes the temporary file */
         return fail(err, errlen, "cannot write the EXR header", rv, &s);
     }
     for (y = 0; y < height && rv == EXR_ERR_SUCCESS; y += lines) {
@@ -104,7 +164,7 @@ int exr_write_planes(const char *path, int width, int height, const exr_plane *p
     if (!first)
         exr_encoding_destroy(ctx, &enc);
     if (rv != EXR_ERR_SUCCESS) {
-        /* An unfinished temporary file is removed by exr_finish. */
+        /* the caller removes the unfinished temporary file */
         exr_finish(&ctx);
         return fail(err, errlen, "cannot write the EXR pixels", rv, &s);
     }
