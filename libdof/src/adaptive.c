@@ -17,20 +17,25 @@
 static void max_filter(float *img, int w, int h, int r, int dir, float *tmp, float *pre,
                        float *suf)
 {
-    int n = dir ? h : w, lines = dir ? w : h, line, i, win = 2 * r + 1;
+    int n = dir ? h : w, lines = dir ? w : h, line, i, b, win = 2 * r + 1;
     for (line = 0; line < lines; line++) {
         for (i = 0; i < n; i++)
             tmp[i] = dir ? img[(size_t)i * w + line] : img[(size_t)line * w + i];
-        for (i = 0; i < n; i++)
-            pre[i] = i % win == 0 ? tmp[i] : (tmp[i] > pre[i - 1] ? tmp[i] : pre[i - 1]);
-        for (i = n - 1; i >= 0; i--)
-            suf[i] = (i % win == win - 1 || i == n - 1) ? tmp[i]
-                                                        : (tmp[i] > suf[i + 1] ? tmp[i] : suf[i + 1]);
+        /* running maxima within blocks of win samples, forwards and back */
+        for (b = 0; b < n; b += win) {
+            int e = b + win < n ? b + win : n;
+            pre[b] = tmp[b];
+            for (i = b + 1; i < e; i++)
+                pre[i] = tmp[i] > pre[i - 1] ? tmp[i] : pre[i - 1];
+            suf[e - 1] = tmp[e - 1];
+            for (i = e - 2; i >= b; i--)
+                suf[i] = tmp[i] > suf[i + 1] ? tmp[i] : suf[i + 1];
+        }
         for (i = 0; i < n; i++) {
             int lo = i - r < 0 ? 0 : i - r, hi = i + r >= n ? n - 1 : i + r;
+            /* [lo, hi] spans at most two blocks: the suffix of lo's block
+             * and the prefix of hi's cover it exactly */
             float m = suf[lo] > pre[hi] ? suf[lo] : pre[hi];
-            /* [lo, hi] spans at most two windows: suffix of lo's window and
-             * prefix of hi's window cover it exactly */
             if (dir)
                 img[(size_t)i * w + line] = m;
             else
@@ -59,11 +64,21 @@ static void splat(const float *src, float *dst, int w, int h, float *mask, float
 {
     size_t n = (size_t)w * (size_t)h, i;
     int lvl;
+    unsigned char present[64];
     for (i = 0; i < n; i++)
         dst[i] = 0;
+    memset(present, 0, sizeof present);
+    /* which levels occur: level L holds radii in [0.25 2^(L/2), 0.25 2^((L+1)/2)) */
+    for (i = 0; i < n; i++)
+        if (src[i] >= IN_FOCUS_R) {
+            int l = (int)floor(2.0 * log2(src[i] / IN_FOCUS_R));
+            present[l < 0 ? 0 : l > 63 ? 63 : l] = 1;
+        }
     for (lvl = 0; lvl < 64; lvl++) {
         double lo = IN_FOCUS_R * pow(2.0, lvl / 2.0), hi = IN_FOCUS_R * pow(2.0, (lvl + 1) / 2.0);
         int any = 0, rad;
+        if (!present[lvl] && !(lvl > 0 && present[lvl - 1]) && !(lvl < 63 && present[lvl + 1]))
+            continue;   /* (neighbours too: log2 may round a radius across a bound) */
         if (lo > 2.0 * (w > h ? w : h))
             break;
         for (i = 0; i < n; i++) {
