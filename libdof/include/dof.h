@@ -582,8 +582,9 @@ typedef struct dof_render_options {
     int adaptive;
     const uint32_t *spp_map;  /* width x height counts, row-major, from the plan */
     int max_spp;              /* plan: cap; 0 -> 4 spp */
-    double ref_radius;        /* plan: a pixel blurred by this radius (px) gets
-                                 spp samples; 0 -> 4 px */
+    double ref_radius;        /* plan: a varying surface blurred by this radius
+                                 (px) gets spp samples; 0 -> the largest such
+                                 blur in the image */
     /* Optional output: cam->width x cam->height floats, row-major, receiving
      * for each rendered pixel 1 + 8 x object + face of what its pixel-centre
      * pinhole ray hits (0 for nothing): edges between surfaces are where it
@@ -608,7 +609,10 @@ typedef struct dof_render_options {
  *     blurred views of constant (emissive, unlit) interiors -- the same
  *     value from every lens point;
  *   - elsewhere, blurred views of varying surfaces: spp x (R / ref_radius)^2
- *     samples, in proportion to the blur's area, at least 4, at most max_spp.
+ *     samples, in proportion to the blur's area, at least 4, at most max_spp
+ *     (ref_radius defaults to the largest such R in the image: smooth
+ *     shading seen through a stratified lens converges fast, and the edges,
+ *     which do not, already get spp).
  * A pixel's n samples are its own jittered sequence for n (k = floor(sqrt
  * n) strata), exactly what a uniform render at n samples gives that pixel,
  * so the estimate stays unbiased and the output deterministic.  What the

@@ -59,8 +59,8 @@ static int varies(const dof_scene *sc, const dof_object *o)
  * src[y] over the y whose reach covers x.  Radii go in levels of sqrt 2
  * (each dilated by the top of its range, so the result only errs towards
  * larger radii); every level costs O(pixels) whatever its radius. */
-static void splat(const float *src, float *dst, int w, int h, float *mask, float *tmp,
-                  float *pre, float *suf)
+static void splat_values(const float *src, const float *val, float *dst, int w, int h,
+                         float *mask, float *tmp, float *pre, float *suf)
 {
     size_t n = (size_t)w * (size_t)h, i;
     int lvl;
@@ -82,7 +82,7 @@ static void splat(const float *src, float *dst, int w, int h, float *mask, float
         if (lo > 2.0 * (w > h ? w : h))
             break;
         for (i = 0; i < n; i++) {
-            mask[i] = src[i] >= lo && src[i] < hi ? 1.0f : 0.0f;
+            mask[i] = src[i] >= lo && src[i] < hi ? (val ? val[i] : 1.0f) : 0.0f;
             any |= mask[i] != 0;
         }
         if (!any)
@@ -93,13 +93,38 @@ static void splat(const float *src, float *dst, int w, int h, float *mask, float
         max_filter(mask, w, h, rad, 0, tmp, pre, suf);
         max_filter(mask, w, h, rad, 1, tmp, pre, suf);
         for (i = 0; i < n; i++)
-            if (mask[i] != 0 && dst[i] < (float)hi)
-                dst[i] = (float)hi;
+            if (mask[i] != 0) {
+                float v = val ? mask[i] : (float)hi;
+                if (dst[i] < v)
+                    dst[i] = v;
+            }
     }
-    /* anything at or past the last level (radius beyond twice the image) */
-    for (i = 0; i < n; i++)
-        if (src[i] >= IN_FOCUS_R && dst[i] < src[i])
-            dst[i] = (float)(w + h);
+    /* a radius past the last level (beyond twice the image) reaches every
+     * pixel */
+    {
+        float big = 0, bigv = 0;
+        int any = 0;
+        for (i = 0; i < n; i++)
+            if (src[i] >= IN_FOCUS_R * pow(2.0, lvl / 2.0)) {
+                any = 1;
+                big = src[i] > big ? src[i] : big;
+                if (val && val[i] > bigv)
+                    bigv = val[i];
+            }
+        if (any)
+            for (i = 0; i < n; i++) {
+                float v = val ? bigv : big;
+                if (dst[i] < v)
+                    dst[i] = v;
+            }
+    }
+}
+
+/* dst[x] = the largest radius src[y] whose reach covers x. */
+static void splat(const float *src, float *dst, int w, int h, float *mask, float *tmp,
+                  float *pre, float *suf)
+{
+    splat_values(src, NULL, dst, w, h, mask, tmp, pre, suf);
 }
 
 dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
@@ -108,6 +133,9 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
     int w, h, x, y, spp, cap;
     size_t n, i;
     float *R = NULL, *edgeR = NULL, *litR = NULL, *band = NULL, *lit = NULL, *mask = NULL;
+    float *L = NULL, *edgeC = NULL, *bandC = NULL;
+    double cmax = 0;
+    int transparency = dof__scene_has_transparency(scene);
     float *tmp = NULL, *pre = NULL, *suf = NULL;
     uint32_t *id = NULL;
     unsigned char *isedge = NULL;
@@ -123,23 +151,26 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
         return DOF_ERR_LIMIT;
     if (cap > DOF_MAX_SAMPLES / 4 && opt->max_spp <= 0)
         cap = DOF_MAX_SAMPLES;
-    ref = opt->ref_radius > 0 ? opt->ref_radius : 4.0;
-    if (!isfinite(ref))
+    ref = opt->ref_radius;
+    if (!isfinite(ref) || ref < 0)
         return DOF_ERR_OUT_OF_RANGE;
     n = (size_t)w * (size_t)h;
-    R = malloc(n * sizeof *R);
-    edgeR = malloc(n * sizeof *edgeR);
-    litR = malloc(n * sizeof *litR);
-    band = malloc(n * sizeof *band);
-    lit = malloc(n * sizeof *lit);
-    mask = malloc(n * sizeof *mask);
-    id = malloc(n * sizeof *id);
-    isedge = malloc(n);
+    R = calloc(n, sizeof *R);
+    edgeR = calloc(n, sizeof *edgeR);
+    litR = calloc(n, sizeof *litR);
+    band = calloc(n, sizeof *band);
+    lit = calloc(n, sizeof *lit);
+    mask = calloc(n, sizeof *mask);
+    id = calloc(n, sizeof *id);
+    isedge = calloc(n, 1);
+    L = calloc(n, sizeof *L);
+    edgeC = calloc(n, sizeof *edgeC);
+    bandC = calloc(n, sizeof *bandC);
     tmp = malloc((size_t)(w > h ? w : h) * sizeof *tmp);
     pre = malloc((size_t)(w > h ? w : h) * sizeof *pre);
     suf = malloc((size_t)(w > h ? w : h) * sizeof *suf);
     if (!R || !edgeR || !litR || !band || !lit || !mask || !id || !isedge || !tmp || !pre ||
-        !suf) {
+        !suf || !L || !edgeC || !bandC) {
         st = DOF_ERR_NO_MEMORY;
         goto done;
     }
@@ -157,9 +188,14 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                         dof_ray r = dof_camera_pinhole_ray(cam, x + 0.5, y + 0.5);
                         dof_hit_info hit;
                         size_t k = (size_t)y * w + x;
+                        dof_rgb c3 = dof__trace_camera(scene, &r, transparency, cand, nc);
                         R[k] = 0;
                         litR[k] = 0;
                         id[k] = 0;
+                        /* the radiance the pinhole sees there, for edge contrasts */
+                        L[k] = (float)((fabs(c3.r) + fabs(c3.g) + fabs(c3.b)) / 3.0);
+                        if (!isfinite(L[k]))
+                            L[k] = 0;
                         if (dof__nearest_among(scene, &r, cand, nc, &hit)) {
                             double depth = hit.t * (r.dir.x * cam->forward.x +
                                                     r.dir.y * cam->forward.y +
@@ -181,7 +217,7 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
         for (x = 0; x < w; x++) {
             size_t k = (size_t)y * w + x;
             int dx, dy;
-            float m = R[k];
+            float m = R[k], con = 0;
             isedge[k] = 0;
             for (dy = -1; dy <= 1; dy++)
                 for (dx = -1; dx <= 1; dx++) {
@@ -191,23 +227,51 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                         continue;
                     kk = (size_t)yy * w + xx;
                     if (id[kk] != id[k]) {
+                        float d = (float)fabs(L[kk] - L[k]);
                         isedge[k] = 1;
                         if (R[kk] > m)
                             m = R[kk];
+                        if (d > con)
+                            con = d;
                     }
                 }
             edgeR[k] = isedge[k] ? m : 0;
+            edgeC[k] = isedge[k] ? con : 0;
+            if (con > cmax)
+                cmax = con;
         }
     /* The band each blurred edge spreads over, and the reach of every
      * blurred surface whose radiance varies. */
     splat(edgeR, band, w, h, mask, tmp, pre, suf);
+    splat_values(edgeR, edgeC, bandC, w, h, mask, tmp, pre, suf);
     splat(litR, lit, w, h, mask, tmp, pre, suf);
+    if (ref == 0) {
+        /* by default the most blurred varying surface gets spp, the rest
+         * less in proportion to their blur area */
+        for (i = 0; i < n; i++)
+            if (lit[i] > ref)
+                ref = lit[i];
+        if (ref < IN_FOCUS_R)
+            ref = IN_FOCUS_R;
+    }
     for (i = 0; i < n; i++) {
         double m;
         if (band[i] >= IN_FOCUS_R || isedge[i]) {
-            /* a partly covered lens (or pixel): its variance does not fall
-             * with the blur's size, so the full count */
-            map[i] = (uint32_t)spp;
+            /* a partly covered lens (or pixel).  With k x k strata the
+             * edge cuts about k of them, so the variance goes as
+             * contrast^2 x chord / n^1.5 whatever the blur's size; the
+             * counts that minimise the image's squared error for a given
+             * total then go as (contrast^2 x chord)^0.4: nearly flat across
+             * the band (the chord only falls near its rim), and as
+             * contrast^0.8 -- the full count at the image's strongest
+             * edge */
+            double c = isedge[i] ? (edgeC[i] > bandC[i] ? edgeC[i] : bandC[i]) : bandC[i];
+            m = cmax > 0 ? ceil(spp * pow(c / cmax, 0.8)) : spp;
+            if (m < MIN_BLURRED)
+                m = MIN_BLURRED;
+            if (m > spp)
+                m = spp;
+            map[i] = (uint32_t)m;
             continue;
         }
         if (lit[i] < IN_FOCUS_R) {
@@ -231,6 +295,9 @@ done:
     free(mask);
     free(id);
     free(isedge);
+    free(L);
+    free(edgeC);
+    free(bandC);
     free(tmp);
     free(pre);
     free(suf);
