@@ -597,14 +597,18 @@ typedef struct dof_render_options {
  * pixel needs, modelling only what the scene requires.  A pinhole probe
  * through every pixel centre finds what each pixel sees (object and face)
  * and its predicted blur radius R (dof_coc_px / 2 at the hit's axial depth;
- * sqrt 2 times that for a square's corners).  Where the probe's surface
+ * sqrt 2 times that for a square's corners), and shades that one ray.  Where the probe's surface
  * changes between neighbours there is an edge, blurred by the larger R of
  * the two sides; each edge's R is spread over the square of half-size R + 1
  * around it (the band where the lens sees the edge), and so is each blurred
  * surface's R whose radiance varies (lit, reflecting or transmitting).
  * Then each pixel gets:
- *   - spp samples in an edge's band, or on an edge: the lens (or the pixel)
- *     is partly covered, and that variance does not fall with the blur;
+ *   - in an edge's band, or on an edge: spp x (contrast / strongest
+ *     contrast)^0.8 samples (at least 4), the contrast being the step in the
+ *     probe's radiance across the edge: the lens (or the pixel) is partly
+ *     covered, and with k x k strata that variance goes as contrast^2 / n^1.5
+ *     whatever the blur's size, so these counts minimise the image's squared
+ *     error for their total;
  *   - 1 sample where nothing varies: background, in-focus interiors, and
  *     blurred views of constant (emissive, unlit) interiors -- the same
  *     value from every lens point;
@@ -612,7 +616,7 @@ typedef struct dof_render_options {
  *     samples, in proportion to the blur's area, at least 4, at most max_spp
  *     (ref_radius defaults to the largest such R in the image: smooth
  *     shading seen through a stratified lens converges fast, and the edges,
- *     which do not, already get spp).
+ *     which do not, are counted above).
  * A pixel's n samples are its own jittered sequence for n (k = floor(sqrt
  * n) strata), exactly what a uniform render at n samples gives that pixel,
  * so the estimate stays unbiased and the output deterministic.  What the
