@@ -9,21 +9,6 @@
 
 #define PI 3.14159265358979323846
 
-static dof_vec3 v3(double x, double y, double z)
-{
-    dof_vec3 r;
-    r.x = x;
-    r.y = y;
-    r.z = z;
-    return r;
-}
-static dof_vec3 sub(dof_vec3 a, dof_vec3 b) { return v3(a.x - b.x, a.y - b.y, a.z - b.z); }
-static dof_vec3 scale(dof_vec3 a, double s) { return v3(a.x * s, a.y * s, a.z * s); }
-static double dot(dof_vec3 a, dof_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-static dof_vec3 cross(dof_vec3 a, dof_vec3 b)
-{
-    return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
-}
 static int finite3(dof_vec3 a) { return isfinite(a.x) && isfinite(a.y) && isfinite(a.z); }
 
 /* Unit vector along a, robust to tiny and huge components: scale by the
@@ -44,10 +29,10 @@ static int unit(dof_vec3 a, dof_vec3 *out)
         frexp(m, &e);
         a = v3(ldexp(a.x, -e), ldexp(a.y, -e), ldexp(a.z, -e));
     } else {
-        a = scale(a, 1.0 / m);
+        a = vscale(a, 1.0 / m);
     }
-    len = sqrt(dot(a, a));
-    *out = scale(a, 1.0 / len);
+    len = sqrt(vdot(a, a));
+    *out = vscale(a, 1.0 / len);
     return 1;
 }
 
@@ -70,7 +55,7 @@ dof_status dof_camera_init(dof_camera *cam, const dof_camera_desc *desc)
         return st;
     if (!finite3(desc->eye) || !finite3(desc->look_at) || !finite3(desc->up))
         return DOF_ERR_VECTOR;
-    fwd = sub(desc->look_at, desc->eye);
+    fwd = vsub(desc->look_at, desc->eye);
     if (!finite3(fwd))
         return DOF_ERR_VECTOR;   /* the difference overflowed */
     if (!unit(fwd, &fwd))
@@ -80,13 +65,13 @@ dof_status dof_camera_init(dof_camera *cam, const dof_camera_desc *desc)
         up = v3(0, 1, 0);
     if (!unit(up, &up))
         return DOF_ERR_UP_PARALLEL;
-    right = desc->handedness == DOF_LEFT_HANDED ? cross(up, fwd) : cross(fwd, up);
+    right = desc->handedness == DOF_LEFT_HANDED ? vcross(up, fwd) : vcross(fwd, up);
     /* |right| = sin(angle between up and forward); below 1e-9 the roll is
      * decided by rounding, not by the caller. */
-    if (!(sqrt(dot(right, right)) > 1e-9))
+    if (!(sqrt(vdot(right, right)) > 1e-9))
         return DOF_ERR_UP_PARALLEL;
     unit(right, &right);
-    upv = desc->handedness == DOF_LEFT_HANDED ? cross(fwd, right) : cross(right, fwd);
+    upv = desc->handedness == DOF_LEFT_HANDED ? vcross(fwd, right) : vcross(right, fwd);
     unit(upv, &upv);
 
     c.width = desc->width;
@@ -99,8 +84,8 @@ dof_status dof_camera_init(dof_camera *cam, const dof_camera_desc *desc)
     c.d00 = v3(fwd.x - c.tan_half_w * right.x + c.tan_half_h * upv.x,
                fwd.y - c.tan_half_w * right.y + c.tan_half_h * upv.y,
                fwd.z - c.tan_half_w * right.z + c.tan_half_h * upv.z);
-    c.dpx = scale(right, 2.0 * c.tan_half_w / c.width);
-    c.dpy = scale(upv, -2.0 * c.tan_half_h / c.height);
+    c.dpx = vscale(right, 2.0 * c.tan_half_w / c.width);
+    c.dpy = vscale(upv, -2.0 * c.tan_half_h / c.height);
     c.focus = c.lens.focus_distance;
     c.inv_focus = isinf(c.focus) ? 0.0 : 1.0 / c.focus;
     c.dir_scale = c.focus >= 1.0 ? 1.0 : c.focus;
@@ -168,9 +153,9 @@ void dof_camera_lens_point(const dof_camera *cam, double u, double v,
 
 static inline dof_vec3 normalize_dir(dof_vec3 a)
 {
-    double l2 = dot(a, a);
+    double l2 = vdot(a, a);
     if (l2 > NORM_MIN && l2 < NORM_MAX)
-        return scale(a, 1.0 / sqrt(l2));
+        return vscale(a, 1.0 / sqrt(l2));
     if (!unit(a, &a))
         return v3(0, 0, 1);   /* unreachable for finite inputs */
     return a;
@@ -325,27 +310,27 @@ dof_ray dof_camera_pinhole_ray(const dof_camera *cam, double px, double py)
 int dof_camera_project(const dof_camera *cam, dof_vec3 p, double *px,
                        double *py, double *depth)
 {
-    dof_vec3 q = sub(p, cam->eye);
+    dof_vec3 q = vsub(p, cam->eye);
     double x, y, z;
     int e = 0;
     if (!finite3(p))
         return 0;
     if (!finite3(q)) {
         /* p - eye overflowed: work with half of it (exact for such sizes) */
-        q = sub(scale(p, 0.5), scale(cam->eye, 0.5));
+        q = vsub(vscale(p, 0.5), vscale(cam->eye, 0.5));
         e = 1;
     }
-    x = dot(q, cam->right);
-    y = dot(q, cam->up);
-    z = dot(q, cam->forward);
+    x = vdot(q, cam->right);
+    y = vdot(q, cam->up);
+    z = vdot(q, cam->forward);
     if (!isfinite(x) || !isfinite(y) || !isfinite(z)) {
         /* a dot product overflowed (|q| near DBL_MAX): a quarter of q keeps
          * every sum finite, and the ratios x/z, y/z do not change */
-        q = scale(q, 0.25);
+        q = vscale(q, 0.25);
         e += 2;
-        x = dot(q, cam->right);
-        y = dot(q, cam->up);
-        z = dot(q, cam->forward);
+        x = vdot(q, cam->right);
+        y = vdot(q, cam->up);
+        z = vdot(q, cam->forward);
     }
     if (!(z > 0))
         return 0;

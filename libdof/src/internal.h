@@ -14,6 +14,24 @@ dof_status dof__image_tangents(const dof_lens *l, int width, int height,
 
 #include <math.h>
 
+/* Small vector helpers shared by the camera and the tracer. */
+static inline dof_vec3 v3(double x, double y, double z)
+{
+    dof_vec3 r;
+    r.x = x;
+    r.y = y;
+    r.z = z;
+    return r;
+}
+static inline dof_vec3 vadd(dof_vec3 a, dof_vec3 b) { return v3(a.x + b.x, a.y + b.y, a.z + b.z); }
+static inline dof_vec3 vsub(dof_vec3 a, dof_vec3 b) { return v3(a.x - b.x, a.y - b.y, a.z - b.z); }
+static inline dof_vec3 vscale(dof_vec3 a, double s) { return v3(a.x * s, a.y * s, a.z * s); }
+static inline double vdot(dof_vec3 a, dof_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static inline dof_vec3 vcross(dof_vec3 a, dof_vec3 b)
+{
+    return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+
 /* The bounding-volume hierarchy (accel.c) and the per-object ray test it
  * calls (trace.c): the nearest hit in (tmin, tmax), as intersect() does. */
 dof_status dof__accel_build(dof_scene *scene);

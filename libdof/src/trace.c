@@ -9,22 +9,10 @@
 
 typedef dof_vec3 vec3;
 
-static vec3 v3(double x, double y, double z)
-{
-    vec3 r;
-    r.x = x;
-    r.y = y;
-    r.z = z;
-    return r;
-}
-static vec3 add(vec3 a, vec3 b) { return v3(a.x + b.x, a.y + b.y, a.z + b.z); }
-static vec3 sub(vec3 a, vec3 b) { return v3(a.x - b.x, a.y - b.y, a.z - b.z); }
-static vec3 mul(vec3 a, double s) { return v3(a.x * s, a.y * s, a.z * s); }
-static double dot(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 static vec3 norm(vec3 a)
 {
-    double l = sqrt(dot(a, a));
-    return l > 0 ? mul(a, 1.0 / l) : a;
+    double l = sqrt(vdot(a, a));
+    return l > 0 ? vscale(a, 1.0 / l) : a;
 }
 
 static dof_rgb rgb(double r, double g, double b)
@@ -65,7 +53,7 @@ static vec3 xf_normal(const dof_xform *inv, vec3 n)
  * the roots as c/q and q (no cancellation between -b and the root). */
 static double hit_sphere(vec3 o, vec3 d, vec3 c, double r, double tmin, int *face)
 {
-    double dd = dot(d, d), len, b, disc, q, t0, t1, cc, s, pl;
+    double dd = vdot(d, d), len, b, disc, q, t0, t1, cc, s, pl;
     vec3 dn, f, perp;
     int e = 0;
     if (!(dd >= 1e-290 && dd <= 1e290)) {
@@ -80,18 +68,18 @@ static double hit_sphere(vec3 o, vec3 d, vec3 c, double r, double tmin, int *fac
         frexp(m, &e);
         d = v3(ldexp(d.x, -e), ldexp(d.y, -e), ldexp(d.z, -e));
         tmin = ldexp(tmin, e);
-        dd = dot(d, d);
+        dd = vdot(d, d);
     }
     len = sqrt(dd);
-    dn = mul(d, 1.0 / len);
-    f = sub(o, c);
-    b = dot(f, dn);
-    perp = sub(f, mul(dn, b));
-    pl = sqrt(dot(perp, perp));
+    dn = vscale(d, 1.0 / len);
+    f = vsub(o, c);
+    b = vdot(f, dn);
+    perp = vsub(f, vscale(dn, b));
+    pl = sqrt(vdot(perp, perp));
     disc = (r - pl) * (r + pl);
     if (disc < 0)
         return INFINITY;
-    cc = dot(f, f) - r * r;
+    cc = vdot(f, f) - r * r;
     s = sqrt(disc);
     q = b >= 0 ? -(b + s) : -(b - s);
     if (q == 0)
@@ -196,7 +184,7 @@ static double hit_plane(vec3 o, vec3 d, vec3 n, double r, double tmin)
      * and error-free sums): error <= u |r - n.o| + 16u^2 (|r| + |n||o|).
      * n.d keeps its plain error, gamma_3 sum |n_i d_i|: that is the
      * conditioning of a grazing ray, not of the position. */
-    double dn = dot(n, d), nn[3], oo[3], num = r, err = 0, t;
+    double dn = vdot(n, d), nn[3], oo[3], num = r, err = 0, t;
     int i;
     if (dn == 0)
         return INFINITY;
@@ -222,7 +210,7 @@ static double hit_plane(vec3 o, vec3 d, vec3 n, double r, double tmin)
     }
     num += err;
     if (num != num)
-        num = r - dot(n, o);   /* the split overflowed (|o| > 1e300) or NaN */
+        num = r - vdot(n, o);   /* the split overflowed (|o| > 1e300) or NaN */
     t = num / dn;
     return t > tmin ? t : INFINITY;
 }
@@ -286,7 +274,7 @@ static vec3 object_normal(const dof_object *ob, vec3 p, int face)
     vec3 n, po = ob->transformed ? xf_point(&ob->to_object, p) : p;
     switch (ob->kind) {
     case DOF_SPHERE:
-        n = sub(po, ob->p);
+        n = vsub(po, ob->p);
         break;
     case DOF_BOX: {
         int axis = face % 3;
@@ -419,7 +407,7 @@ static dof_rgb trace_ray(const tracer *tr, const dof_ray *ray, double tmin,
                          int level, double weight, const interiors *in,
                          int continued);
 
-static vec3 reflect(vec3 d, vec3 n) { return norm(sub(d, mul(n, 2.0 * dot(d, n)))); }
+static vec3 reflect(vec3 d, vec3 n) { return norm(vsub(d, vscale(n, 2.0 * vdot(d, n)))); }
 
 /* The ior ratio n_from / n_to for a ray crossing object `obj`'s surface,
  * and the interior list on the other side (POV-Ray's ComputeRefraction). */
@@ -494,21 +482,21 @@ static dof_rgb shade(const tracer *tr, const dof_ray *ray, double t, size_t obj,
      * shows: no point, normal or secondary ray is needed. */
     if (!(ob->finish.diffuse != 0 && sc->n_lights > 0) && !(trans > ADC_BAILOUT) && !reflects)
         return col;
-    p = add(ray->origin, mul(ray->dir, t));
+    p = vadd(ray->origin, vscale(ray->dir, t));
     n = object_normal(ob, p, face);
     eps = surface_epsilon(ray, t);
-    if (dot(n, ray->dir) > 0)
-        n = mul(n, -1.0);
+    if (vdot(n, ray->dir) > 0)
+        n = vscale(n, -1.0);
     if (ob->finish.diffuse != 0) {
         for (i = 0; i < sc->n_lights; i++) {
             const dof_light *li = &sc->lights[i];
-            vec3 l = sub(li->position, p);
-            double dist = sqrt(dot(l, l)), c, k;
+            vec3 l = vsub(li->position, p);
+            double dist = sqrt(vdot(l, l)), c, k;
             dof_rgb S;
             if (!(dist > 0))
                 continue;
-            l = mul(l, 1.0 / dist);
-            c = dot(n, l);
+            l = vscale(l, 1.0 / dist);
+            c = vdot(n, l);
             if (c < 1e-10)
                 continue;   /* the light is behind the surface */
             S = light_through(sc, ray, t, p, l, dist);
@@ -530,14 +518,14 @@ static dof_rgb shade(const tracer *tr, const dof_ray *ray, double t, size_t obj,
             r2.dir = ray->dir;
             R = trace_ray(tr, &r2, eps, level, w2, &in2, 1);
         } else {
-            c1 = -dot(ray->dir, n);
+            c1 = -vdot(ray->dir, n);
             k = 1.0 + eta * eta * (c1 * c1 - 1.0);
             if (k < 0) {
                 tir = 1;
                 r2.dir = reflect(ray->dir, n);
                 R = trace_ray(tr, &r2, eps, level, w2, in, 0);
             } else {
-                r2.dir = norm(add(mul(ray->dir, eta), mul(n, eta * c1 - sqrt(k))));
+                r2.dir = norm(vadd(vscale(ray->dir, eta), vscale(n, eta * c1 - sqrt(k))));
                 R = trace_ray(tr, &r2, eps, level, w2, &in2, 0);
             }
         }
@@ -589,14 +577,14 @@ static int inside_object(const dof_object *ob, vec3 p)
     vec3 q = ob->transformed ? xf_point(&ob->to_object, p) : p;
     switch (ob->kind) {
     case DOF_SPHERE: {
-        vec3 d = sub(q, ob->p);
-        return dot(d, d) < ob->r * ob->r;
+        vec3 d = vsub(q, ob->p);
+        return vdot(d, d) < ob->r * ob->r;
     }
     case DOF_BOX:
         return q.x >= ob->p.x && q.x <= ob->q.x && q.y >= ob->p.y && q.y <= ob->q.y &&
                q.z >= ob->p.z && q.z <= ob->q.z;
     case DOF_PLANE:
-        return dot(ob->p, q) - ob->r < 1e-10;
+        return vdot(ob->p, q) - ob->r < 1e-10;
     }
     return 0;
 }

@@ -182,15 +182,6 @@ static std::string dir_of(const std::string &p)
     return k == std::string::npos ? "." : p.substr(0, k);
 }
 
-static std::string self_dir()
-{
-    char buf[4096];
-    ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-    if (n <= 0)
-        return ".";
-    buf[n] = 0;
-    return dir_of(buf);
-}
 
 static void make_dirs(const std::string &path)
 {
@@ -405,7 +396,7 @@ static int cmd_compare(int argc, char **argv)
         usage_error("compare needs at least one scene");
     if (o.out.empty())
         usage_error("compare needs --out DIR");
-    std::string doftrace = o.doftrace.empty() ? self_dir() + "/doftrace" : o.doftrace;
+    std::string doftrace = o.doftrace.empty() ? program_dir() + "/doftrace" : o.doftrace;
     if (o.run_libdof && find_executable(doftrace).empty())
         usage_error("libdof's renderer '" + doftrace + "' was not found; build it (make all) or pass --doftrace PATH");
     std::string povray = find_executable(o.povray);

@@ -162,12 +162,8 @@ int cmd_parity(int argc, char **argv)
         std::cerr << "povcompare: parity needs at least one scene\n";
         return 2;
     }
-    if (doftrace.empty()) {
-        char buf[4096];
-        ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-        std::string self = n > 0 ? std::string(buf, (size_t)n) : "./povcompare";
-        doftrace = self.substr(0, self.find_last_of('/')) + "/doftrace";
-    }
+    if (doftrace.empty())
+        doftrace = program_dir() + "/doftrace";
     std::string pov = find_executable(povray);
     if (pov.empty()) {
         std::cerr << "povcompare: POV-Ray ('" << povray << "') was not found; install Debian's povray or pass --povray PATH\n";

@@ -41,21 +41,6 @@ static std::string jnum(double v)
     return b;
 }
 
-static std::string jstr(const std::string &s)
-{
-    std::string q = "\"";
-    for (unsigned char c : s) {
-        if (c == '"' || c == '\\')
-            q += '\\', q += (char)c;
-        else if (c < 0x20) {
-            char b[8];
-            std::snprintf(b, sizeof b, "\\u%04x", c);
-            q += b;
-        } else
-            q += (char)c;
-    }
-    return q + "\"";
-}
 
 std::string scene_json(const SceneInfo &s, const std::string &label, int spp, double povray_factor)
 {
@@ -86,8 +71,8 @@ std::string scene_json(const SceneInfo &s, const std::string &label, int spp, do
                            : L.aperture == DOF_APERTURE_POLYGON ? "polygon"
                                                                 : "disk";
     std::ostringstream o;
-    o << "{\"label\": " << jstr(label) << ", \"scene\": " << jstr(s.name)
-      << ", \"path\": " << jstr(s.path) << ",\n   \"focal_length_m\": " << jnum(L.focal_length)
+    o << "{\"label\": " << json_string(label) << ", \"scene\": " << json_string(s.name)
+      << ", \"path\": " << json_string(s.path) << ",\n   \"focal_length_m\": " << jnum(L.focal_length)
       << ", \"f_number\": " << jnum(pinhole ? 0 : L.f_number)
       << ", \"focus_m\": " << jnum(focus) << ", \"film_width_m\": " << jnum(L.film_width)
       << ", \"film_height_m\": " << jnum(L.film_height) << ", \"aperture\": \"" << aperture
@@ -97,7 +82,7 @@ std::string scene_json(const SceneInfo &s, const std::string &label, int spp, do
       << "\", \"width\": " << s.width << ", \"height\": " << s.height << ", \"spp\": " << spp
       << ", \"povray_expected_factor\": " << jnum(povray_factor) << ",\n   \"cards\": [";
     for (size_t i = 0; i < s.targets.size(); i++)
-        o << (i ? ", " : "") << "{\"target\": " << jstr(s.targets[i].name)
+        o << (i ? ", " : "") << "{\"target\": " << json_string(s.targets[i].name)
           << ", \"depth_m\": " << jnum(s.targets[i].depth_m)
           << ", \"predicted_coc_px\": " << jnum(s.targets[i].predicted_coc_px) << "}";
     o << "],\n   \"curve\": [";

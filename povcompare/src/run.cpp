@@ -1,7 +1,9 @@
 #include "run.hpp"
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <fcntl.h>
 #include <fstream>
@@ -12,6 +14,16 @@
 #include <unistd.h>
 
 namespace pc {
+
+std::string program_dir()
+{
+    char buf[4096];
+    ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+    if (n <= 0)
+        return ".";
+    std::string s(buf, (size_t)n);
+    return s.substr(0, s.find_last_of('/'));
+}
 
 std::string find_executable(const std::string &name)
 {
@@ -51,6 +63,7 @@ RunResult run_command(const std::vector<std::string> &argv)
     getrusage(RUSAGE_CHILDREN, &before);
     auto t0 = std::chrono::steady_clock::now();
     pid_t pid = fork();
+    int fork_errno = errno;
     if (pid == 0) {
         dup2(logfd, 1);
         dup2(logfd, 2);
@@ -58,11 +71,29 @@ RunResult run_command(const std::vector<std::string> &argv)
         if (devnull >= 0)
             dup2(devnull, 0);
         execv(exe.c_str(), args.data());
+        {
+            // only async-signal-safe calls between fork and _exit (not
+            // strerror): the errno as a number
+            const char *m = "cannot execute ";
+            char num[16];
+            int e = errno, k = (int)sizeof num;
+            num[--k] = '\n';
+            do {
+                num[--k] = (char)('0' + e % 10);
+                e /= 10;
+            } while (e > 0 && k > 0);
+            ssize_t w = write(2, m, strlen(m));
+            w = write(2, exe.c_str(), exe.size());
+            w = write(2, ": errno ", 8);
+            w = write(2, num + k, sizeof num - (size_t)k);
+            (void)w;
+        }
         _exit(127);
     }
     int ws = 0;
     if (pid > 0)
-        waitpid(pid, &ws, 0);
+        while (waitpid(pid, &ws, 0) < 0 && errno == EINTR)
+            ;
     auto t1 = std::chrono::steady_clock::now();
     getrusage(RUSAGE_CHILDREN, &after);
     r.wall_s = std::chrono::duration<double>(t1 - t0).count();
@@ -75,6 +106,10 @@ RunResult run_command(const std::vector<std::string> &argv)
     std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     unlink(logname);
     r.log = all.size() > 4000 ? all.substr(all.size() - 4000) : all;
+    if (pid < 0)
+        r.log = "cannot start " + exe + ": " + std::strerror(fork_errno);
+    else if (WIFSIGNALED(ws))
+        r.log += "\n(" + exe + " was killed by signal " + std::to_string(WTERMSIG(ws)) + ")";
     return r;
 }
 
@@ -114,11 +149,17 @@ RunResult render_povray(const std::string &povray, const RenderSpec &s)
     for (auto &d : s.declares)
         a.push_back("Declare=" + d);
     a.push_back(s.scene);
+    // POV-Ray can exit 0 after a parse error in some builds: the image
+    // decides, so an image from an earlier run must not be there to decide.
+    unlink(s.out_exr.c_str());
     RunResult r = run_command(a);
-    // POV-Ray can exit 0 after a parse error in some builds: the image decides.
     struct stat st;
-    if (r.status == 0 && stat(s.out_exr.c_str(), &st) != 0)
+    if (r.status == 0 && stat(s.out_exr.c_str(), &st) != 0) {
         r.status = 1;
+        r.log += "\n(POV-Ray exited 0 but wrote no image " + s.out_exr + ")";
+    }
+    if (r.status != 0)
+        unlink(s.out_exr.c_str());   // no partial image left behind
     return r;
 }
 

@@ -17,6 +17,10 @@ struct RunResult {
 // waits, and times it.  Never throws for a failing child: see status.
 RunResult run_command(const std::vector<std::string> &argv);
 
+// The directory of the running executable (where doftrace is built beside
+// povcompare), or "." if it cannot be told.
+std::string program_dir();
+
 // The executable a name resolves to on PATH, or "" if none.
 std::string find_executable(const std::string &name);
 

@@ -49,15 +49,6 @@ struct SweepPoint {
     int cards = 0;
 };
 
-std::string self_dir()
-{
-    char buf[4096];
-    ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-    if (n <= 0)
-        return ".";
-    std::string s(buf, (size_t)n);
-    return s.substr(0, s.find_last_of('/'));
-}
 
 // The exact reference of a card scene, in luminance.
 cv::Mat exact_reference(const SceneInfo &s)
@@ -135,7 +126,7 @@ double cost_at(const std::vector<SweepPoint> &pts, double target, bool rays, boo
 int cmd_sweep(int argc, char **argv)
 {
     std::vector<std::string> scenes, include_dirs, only;
-    std::string out, povray = "povray", doftrace = self_dir() + "/doftrace";
+    std::string out, povray = "povray", doftrace = program_dir() + "/doftrace";
     int w = 640, h = 480, threads = 2, ref_spp = 0;
     std::vector<int> counts = {4, 16, 64, 256};
     std::vector<int> pov_counts = {4, 16, 37, 64, 100, 256};

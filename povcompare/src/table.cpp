@@ -91,7 +91,7 @@ std::string to_markdown(const std::vector<Row> &rows)
     return o.str();
 }
 
-static std::string json_str(const std::string &s)
+std::string json_string(const std::string &s)
 {
     std::string q = "\"";
     for (unsigned char c : s) {
@@ -118,7 +118,7 @@ static std::string json_measured(const Measured &m)
       << (m.ok ? json_num(m.coc_px, 4) : "null") << ", \"err_px\": "
       << (m.ok ? json_num(m.err_px, 4) : "null") << ", \"se_px\": "
       << (m.ok ? json_num(m.se_px, 4) : "null") << ", \"seconds\": " << json_num(m.seconds, 3)
-      << ", \"cpu_seconds\": " << json_num(m.cpu_seconds, 3) << ", \"note\": " << json_str(m.note)
+      << ", \"cpu_seconds\": " << json_num(m.cpu_seconds, 3) << ", \"note\": " << json_string(m.note)
       << "}";
     return o.str();
 }
@@ -129,9 +129,9 @@ std::string to_json(const std::vector<Row> &rows)
     o << "[\n";
     for (size_t i = 0; i < rows.size(); i++) {
         const Row &r = rows[i];
-        o << "  {\"scene\": " << json_str(r.scene) << ", \"target\": " << json_str(r.target)
+        o << "  {\"scene\": " << json_string(r.scene) << ", \"target\": " << json_string(r.target)
           << ", \"depth_m\": " << json_num(r.depth_m, 6) << ", \"side\": \"" << side_name(r.side)
-          << "\", \"aperture\": " << json_str(r.aperture) << ", \"f_number\": "
+          << "\", \"aperture\": " << json_string(r.aperture) << ", \"f_number\": "
           << json_num(r.f_number, 4) << ", \"focus_m\": "
           << (r.focus_m > 0 ? json_num(r.focus_m, 6) : "null") << ", \"predicted_coc_px\": "
           << json_num(r.predicted_coc_px, 4) << ", \"povray_expected_coc_px\": "

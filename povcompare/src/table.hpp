@@ -48,4 +48,7 @@ void write_file(const std::string &path, const std::string &text);
 // Formats a number with `digits` decimals; "" for NaN.
 std::string fmt(double v, int digits);
 
+// A JSON string literal (quoted, escaped).
+std::string json_string(const std::string &s);
+
 } // namespace pc
