@@ -47,7 +47,7 @@ POVCOMPARE := $(B)/bin/povcompare
 PC_SRC     := $(wildcard povcompare/src/*.cpp)
 PC_OBJ     := $(PC_SRC:povcompare/src/%.cpp=$(B)/obj/pc/%.o)
 
-.PHONY: clang-check stability compare all lib tools check check-sanitize test test-lib bench install uninstall clean deps-check deps-tools deps-compare
+.PHONY: fuzz deps-fuzz clang-check stability compare all lib tools check check-sanitize test test-lib bench install uninstall clean deps-check deps-tools deps-compare
 
 all: lib tools
 
@@ -136,8 +136,42 @@ $(B)/tests/oracle: $(ORACLE_SRC) $(wildcard tests/oracle/*.hpp) $(LIB_A)
 	$(CXX) -std=c++17 $(WARN) $(OPT) -Ilibdof/include $(EXTRA) $(ORACLE_SRC) $(LIB_A) \
 	    -lgmp -lmpfr -lm -o $@
 
+# Fuzzing (clang's libFuzzer): make fuzz runs each target FUZZ_SECONDS.  The
+# targets also build, with a plain main(), into replays that make check runs
+# on the seeds and on every input that ever broke them.
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_FLAGS   := -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined \
+                -fno-sanitize-recover=undefined -Ilibdof/include
+FUZZ_DIR     := $(B)/fuzz
+
+$(FUZZ_DIR)/fuzz_scene $(FUZZ_DIR)/fuzz_camera: $(FUZZ_DIR)/%: tests/fuzz/%.c $(LIB_SRC) \
+        libdof/include/dof.h $(wildcard libdof/src/*.h)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(LIB_SRC) -lm -o $@
+
+fuzz: deps-fuzz
+	$(MAKE) $(FUZZ_DIR)/fuzz_scene $(FUZZ_DIR)/fuzz_camera
+	@mkdir -p $(FUZZ_DIR)/corpus-scene $(FUZZ_DIR)/corpus-camera
+	$(FUZZ_DIR)/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -max_len=65536 -dict=tests/fuzz/scene.dict -artifact_prefix=$(FUZZ_DIR)/ \
+	    $(FUZZ_DIR)/corpus-scene tests/fuzz/seeds/scene $(wildcard tests/fuzz/regressions/fuzz_scene) \
+	    scenes tests/scenes-good tests/scenes-bad tests/bad < /dev/null
+	$(FUZZ_DIR)/fuzz_camera -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -artifact_prefix=$(FUZZ_DIR)/ $(FUZZ_DIR)/corpus-camera tests/fuzz/seeds/camera \
+	    $(wildcard tests/fuzz/regressions/fuzz_camera) < /dev/null
+
+deps-fuzz:
+	scripts/deps.sh fuzz
+
+$(B)/tests/replay_scene $(B)/tests/replay_camera: $(B)/tests/replay_%: tests/fuzz/replay.c \
+        tests/fuzz/fuzz_%.c $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) $(TEST_CFLAGS) tests/fuzz/replay.c tests/fuzz/fuzz_$*.c $(LIB_A) $(EXTRA) -lm -o $@
+
 TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator \
-             $(B)/tests/test_povray_blur $(B)/tests/oracle
+             $(B)/tests/test_povray_blur $(B)/tests/oracle \
+             $(B)/tests/replay_scene $(B)/tests/replay_camera
 
 # Everything that needs only the library.
 test-lib: $(UNIT) $(B)/tests/header_cxx
@@ -158,6 +192,9 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
 	$(B)/tests/test_estimator
 	$(B)/tests/test_povray_blur
 	$(B)/tests/oracle > $(B)/tests/oracle.md
+	$(B)/tests/replay_scene tests/fuzz/seeds/scene tests/fuzz/regressions/fuzz_scene < /dev/null
+	$(B)/tests/replay_camera tests/fuzz/seeds/camera tests/fuzz/regressions/fuzz_camera
+	tests/badinput.sh $(B)
 	tests/blur_metric.sh $(B)
 	tests/parity.sh $(B)
 	$(POVCOMPARE) compare scenes/ladder-disk.pov scenes/ladder-square.pov --out $(B)/tests/report \

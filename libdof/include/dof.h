@@ -417,7 +417,10 @@ uint32_t dof_permute(uint32_t i, uint32_t n, uint64_t key);
  *
  * Limits, enforced before allocating: DOF_MAX_OBJECTS objects,
  * DOF_MAX_LIGHTS lights, DOF_MAX_SCENE_BYTES per file, DOF_MAX_INCLUDE_DEPTH
- * nested includes, DOF_MAX_NESTING nested braces or parentheses.
+ * nested includes, DOF_MAX_NESTING nested braces or parentheses; colours and
+ * finish values at most DOF_MAX_RADIANCE_FACTOR.  Radiance is saturated at
+ * DOF_MAX_RADIANCE per ray and written to float images saturated at FLT_MAX,
+ * so no infinity or NaN reaches a pixel.
  */
 #define DOF_MAX_OBJECTS 1000000
 #define DOF_MAX_LIGHTS 1024
@@ -425,6 +428,8 @@ uint32_t dof_permute(uint32_t i, uint32_t n, uint64_t key);
 #define DOF_MAX_INCLUDE_DEPTH 16
 #define DOF_MAX_NESTING 256
 #define DOF_MAX_SAMPLES 1048576      /* samples per pixel */
+#define DOF_MAX_RADIANCE_FACTOR 1e30 /* any colour or finish value */
+#define DOF_MAX_RADIANCE 1e200       /* a ray's radiance saturates here */
 
 typedef struct dof_rgb { double r, g, b; } dof_rgb;
 

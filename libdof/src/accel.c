@@ -75,10 +75,21 @@ static void object_bounds(const dof_object *o, double lo[3], double hi[3])
     }
     for (i = 0; i < 3; i++) {
         double m = fabs(lo[i]) > fabs(hi[i]) ? fabs(lo[i]) : fabs(hi[i]);
-        double pad = 1e-12 * (m + (hi[i] - lo[i])) + 1e-300;
+        /* 1e-12 (m + extent) without forming an extent that could overflow */
+        double pad = 1e-12 * m + (1e-12 * hi[i] - 1e-12 * lo[i]) + 1e-300;
         lo[i] -= pad;
         hi[i] += pad;
     }
+}
+
+/* Bounds a hierarchy can hold: finite, so that centroids and bins are. */
+static int finite_bounds(const double lo[3], const double hi[3])
+{
+    int i;
+    for (i = 0; i < 3; i++)
+        if (!(lo[i] > -INFINITY && hi[i] < INFINITY))
+            return 0;
+    return 1;
 }
 
 static double area(const double lo[3], const double hi[3])
@@ -271,8 +282,17 @@ dof_status dof__accel_build(dof_scene *sc)
     A = calloc(1, sizeof *A);
     if (!A)
         return DOF_ERR_NO_MEMORY;
-    for (i = 0; i < sc->n_objects; i++)
-        nu += sc->objects[i].kind == DOF_PLANE;
+    /* planes, and objects whose bounds reach past the doubles, are tested
+     * by every ray */
+    for (i = 0; i < sc->n_objects; i++) {
+        double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+        if (sc->objects[i].kind == DOF_PLANE)
+            nu++;
+        else {
+            object_bounds(&sc->objects[i], lo, hi);
+            nu += !finite_bounds(lo, hi);
+        }
+    }
     nb = sc->n_objects - nu;
     B.items = nb ? malloc(nb * sizeof *B.items) : NULL;
     B.cap = nb ? 2 * nb : 1;
@@ -290,14 +310,19 @@ dof_status dof__accel_build(dof_scene *sc)
     nb = 0;
     for (i = 0; i < sc->n_objects; i++) {
         const dof_object *o = &sc->objects[i];
-        if (o->kind == DOF_PLANE) {
+        double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+        if (o->kind != DOF_PLANE)
+            object_bounds(o, lo, hi);
+        if (o->kind == DOF_PLANE || !finite_bounds(lo, hi)) {
             A->unbounded[A->n_unbounded++] = (uint32_t)i;
             continue;
         }
-        object_bounds(o, B.items[nb].lo, B.items[nb].hi);
-        B.items[nb].c[0] = 0.5 * (B.items[nb].lo[0] + B.items[nb].hi[0]);
-        B.items[nb].c[1] = 0.5 * (B.items[nb].lo[1] + B.items[nb].hi[1]);
-        B.items[nb].c[2] = 0.5 * (B.items[nb].lo[2] + B.items[nb].hi[2]);
+        memcpy(B.items[nb].lo, lo, sizeof lo);
+        memcpy(B.items[nb].hi, hi, sizeof hi);
+        /* halves first: lo + hi can overflow where both are near 1e308 */
+        B.items[nb].c[0] = 0.5 * lo[0] + 0.5 * hi[0];
+        B.items[nb].c[1] = 0.5 * lo[1] + 0.5 * hi[1];
+        B.items[nb].c[2] = 0.5 * lo[2] + 0.5 * hi[2];
         B.items[nb].obj = (uint32_t)i;
         nb++;
     }

@@ -3,7 +3,15 @@
 #include "dof.h"
 #include "internal.h"
 
+#include <float.h>
 #include <math.h>
+
+/* A double into a float pixel, saturated at the float range (radiance or a
+ * depth beyond FLT_MAX must not become inf). */
+static float to_float(double v)
+{
+    return v > FLT_MAX ? FLT_MAX : v < -FLT_MAX ? -FLT_MAX : (float)v;
+}
 
 /* Samples whose camera rays are made together. */
 #define CHUNK 32
@@ -86,14 +94,14 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                     sb += c.b;
                 }
             }
-            px[0] = (float)(sr / n);
-            px[1] = (float)(sg / n);
-            px[2] = (float)(sb / n);
+            px[0] = to_float(sr / n);
+            px[1] = to_float(sg / n);
+            px[2] = to_float(sb / n);
             /* the pinhole probe, among the tile's candidates like any camera
              * ray: Z, and the surface id when asked for */
             if (dof__nearest_among(scene, &pin, cand, ncand, &hit)) {
-                px[3] = (float)(hit.t * (pin.dir.x * cam->forward.x + pin.dir.y * cam->forward.y +
-                                         pin.dir.z * cam->forward.z));
+                px[3] = to_float(hit.t * (pin.dir.x * cam->forward.x + pin.dir.y * cam->forward.y +
+                                          pin.dir.z * cam->forward.z));
                 if (o.ids)
                     o.ids[(size_t)y * (size_t)cam->width + (size_t)x] =
                         (float)(1 + 8 * hit.object + (size_t)hit.face);

@@ -1757,14 +1757,21 @@ static dof_rgb rgb_of(const colour *c)
     return r;
 }
 
+/* Colours and finish values are at most DOF_MAX_RADIANCE_FACTOR (1e30): a
+ * shading term multiplies a handful of them, so with that cap no product
+ * can overflow a double (the tracer also saturates what a ray returns). */
 static void check_rgb(parser *P, dof_rgb c, const char *what, pos at)
 {
-    if (!(c.r >= 0 && c.g >= 0 && c.b >= 0)) {
-        char a[32], b[32], d[32];
+    char a[32], b[32], d[32];
+    if (!(c.r >= 0 && c.g >= 0 && c.b >= 0))
         fail(P, DOF_ERR_SCENE, at, "%s must not be negative, got <%s, %s, %s>", what,
              num_str(c.r, a, sizeof a), num_str(c.g, b, sizeof b),
              num_str(c.b, d, sizeof d));
-    }
+    if (!(c.r <= DOF_MAX_RADIANCE_FACTOR && c.g <= DOF_MAX_RADIANCE_FACTOR &&
+          c.b <= DOF_MAX_RADIANCE_FACTOR))
+        fail(P, DOF_ERR_LIMIT, at, "%s must be at most 1e30 (DOF_MAX_RADIANCE_FACTOR), got <%s, %s, %s>",
+             what, num_str(c.r, a, sizeof a), num_str(c.g, b, sizeof b),
+             num_str(c.b, d, sizeof d));
 }
 
 /* A colour keyword form, required (pigment, background, light_source). */
@@ -1902,6 +1909,10 @@ static void parse_finish(parser *P, dof_finish *f)
             if (!(d >= 0))
                 fail(P, DOF_ERR_SCENE, at,
                      "diffuse must be a finite number of at least 0, got %s",
+                     num_str(d, b, sizeof b));
+            if (!(d <= DOF_MAX_RADIANCE_FACTOR))
+                fail(P, DOF_ERR_LIMIT, at,
+                     "diffuse must be at most 1e30 (DOF_MAX_RADIANCE_FACTOR), got %s",
                      num_str(d, b, sizeof b));
             t = peek(P);
             if (is_punct(t, ','))

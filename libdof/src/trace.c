@@ -53,7 +53,7 @@ static vec3 xf_normal(const dof_xform *inv, vec3 n)
  * the roots as c/q and q (no cancellation between -b and the root). */
 static double hit_sphere(vec3 o, vec3 d, vec3 c, double r, double tmin, int *face)
 {
-    double dd = vdot(d, d), len, b, disc, q, t0, t1, cc, s, pl;
+    double dd = vdot(d, d), len, b, disc, q, t0, t1, cc, s, pl, tmin0 = tmin, r0, r1;
     vec3 dn, f, perp;
     int e = 0;
     if (!(dd >= 1e-290 && dd <= 1e290)) {
@@ -91,16 +91,20 @@ static double hit_sphere(vec3 o, vec3 d, vec3 c, double r, double tmin, int *fac
         t0 = t1;
         t1 = tt;
     }
-    /* t in units of the object-space direction's length */
+    /* t in units of the object-space direction's length; a rescaled t is
+     * scaled back, then tested again against the caller's tmin (the scaled
+     * tmin can round, and the scaled-back t can underflow or overflow) */
     t0 /= len;
     t1 /= len;
-    if (t0 > tmin) {
+    r0 = e ? ldexp(t0, -e) : t0;
+    r1 = e ? ldexp(t1, -e) : t1;
+    if (t0 > tmin && r0 > tmin0 && r0 < INFINITY) {
         *face = 0;
-        return e ? ldexp(t0, -e) : t0;
+        return r0;
     }
-    if (t1 > tmin) {
+    if (t1 > tmin && r1 > tmin0 && r1 < INFINITY) {
         *face = 1;
-        return e ? ldexp(t1, -e) : t1;
+        return r1;
     }
     return INFINITY;
 }
@@ -552,6 +556,18 @@ static dof_rgb shade(const tracer *tr, const dof_ray *ray, double t, size_t obj,
     return col;
 }
 
+/* A ray's radiance, saturated at DOF_MAX_RADIANCE: with colours at most
+ * DOF_MAX_RADIANCE_FACTOR (the reader's cap) a shading step multiplies it
+ * by at most ~1e60, so no step overflows, and gains above 1 per bounce
+ * (reflection 2 between two mirrors) stop growing instead of reaching inf. */
+static dof_rgb saturate(dof_rgb c)
+{
+    c.r = c.r < DOF_MAX_RADIANCE ? c.r : DOF_MAX_RADIANCE;
+    c.g = c.g < DOF_MAX_RADIANCE ? c.g : DOF_MAX_RADIANCE;
+    c.b = c.b < DOF_MAX_RADIANCE ? c.b : DOF_MAX_RADIANCE;
+    return c;
+}
+
 /* A ray past max_trace_level surface hits, or worth less than adc_bailout,
  * returns black; a ray that escapes returns the background.  A straight
  * pass through an ior-1 surface ("continued") uses no level. */
@@ -568,7 +584,7 @@ static dof_rgb trace_ray(const tracer *tr, const dof_ray *ray, double tmin,
         return tr->sc->background;
     if (!continued)
         level++;
-    return shade(tr, ray, t, obj, face, level, weight, in);
+    return saturate(shade(tr, ray, t, obj, face, level, weight, in));
 }
 
 /* Whether world point p is inside object ob (POV-Ray's Inside tests). */
@@ -661,7 +677,7 @@ dof_rgb dof__trace_camera(const dof_scene *scene, const dof_ray *ray, int transp
     /* trace_ray's first step, over the candidates only */
     if (!dof__nearest_among(scene, ray, cand, n, &hit))
         return scene->background;
-    return shade(&tr, ray, hit.t, hit.object, hit.face, 1, 1.0, &in);
+    return saturate(shade(&tr, ray, hit.t, hit.object, hit.face, 1, 1.0, &in));
 }
 
 dof_rgb dof_trace(const dof_scene *scene, const dof_ray *ray)

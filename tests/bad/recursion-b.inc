@@ -1,0 +1,2 @@
+// recursion-b: the other half of recursion-a.pov's include loop.
+#include "recursion-a.pov"

@@ -1,0 +1,5 @@
+// truncated: the file ends in the middle of an object.
+#version 3.7;
+#include "camera.inc"
+sphere { <0, 0, 3>, 0.5
+  pigment { rgb <1, 0.5,

@@ -1,0 +1,1 @@
+#declare DOF_Focal=.05;#declare DOF_Eye=<0,1,4>;#declare DOF_LookAt=<5,0>;#include"libdof.inc"plane{<0,1>,8888888888888888888888888888888888888}

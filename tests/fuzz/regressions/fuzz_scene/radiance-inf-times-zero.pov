@@ -1,0 +1,1 @@
+#declare DOF_Focal=5;#declare DOF_Eye=<0,1>;#declare DOF_LookAt=<0,0,8>;#include"libdof.inc"#default{finish{ambient 7}}plane{y,0pigment{rgb<1e308,0>}}sphere{<1,0>,5finish{reflection rgb<0,3>}}

@@ -1,0 +1,1 @@
+#ifndef(O)#declare DOF_Focal=.2;#end#declare DOF_Eye=<0,0>;#declare DOF_LookAt=<0,0,1>;#include"libdof.inc"box{<1,0>,<5,5,31>pigment{rgb 1e308}}

@@ -1,0 +1,1 @@
+sphere { <0, 0, 3>, 1 pigment { rgb
