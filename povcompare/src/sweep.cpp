@@ -363,16 +363,26 @@ int cmd_sweep(int argc, char **argv)
                       << (std::isfinite(ru) ? (below ? "<= " : "") + fmt(ru / p.rays, 2) : std::string("n/a")) << "\n";
             }
         } else {
-            auto pv = of("povray-disk"), lib = of("libdof-disk-jittered");
-            for (auto &p : pv)
-                if (p.spp == 100 && !lib.empty()) {
+            auto pv = of("povray-disk");
+            for (auto &p : pv) {
+                if (p.spp != 100)
+                    continue;
+                for (const char *lm : {"libdof-disk-jittered", "libdof-disk-adaptive"}) {
+                    auto lib = of(lm);
+                    if (lib.empty())
+                        continue;
                     bool below = false;
                     double tl = cost_at(lib, p.rmse, false, &below);
-                    goals << "- " << sname << ": POV-Ray blur_samples 100,100: RMSE " << fmt(p.rmse, 5) << " in "
-                          << fmt(p.wall, 2) << " s wall; libdof (disk, jittered) reaches it in "
-                          << (below ? "at most " : "") << fmt(tl, 2) << " s: POV-Ray/libdof time ratio "
-                          << (below ? ">= " : "") << fmt(p.wall / tl, 1) << "\n";
+                    goals << "- " << sname << ": POV-Ray blur_samples 100,100: RMSE " << fmt(p.rmse, 5)
+                          << " in " << fmt(p.wall, 2) << " s wall; " << lm << " reaches it in "
+                          << (std::isfinite(tl) ? (below ? "at most " : "") + fmt(tl, 2) + " s"
+                                                : std::string("(outside the sweep)"))
+                          << ": POV-Ray/libdof time ratio "
+                          << (std::isfinite(tl) ? (below ? ">= " : "") + fmt(p.wall / tl, 1)
+                                                : std::string("n/a"))
+                          << "\n";
                 }
+            }
         }
     }
     write_file(out + "/sweep.csv", csv.str());
