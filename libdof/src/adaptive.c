@@ -19,8 +19,13 @@ static void max_filter(float *img, int w, int h, int r, int dir, float *tmp, flo
 {
     int n = dir ? h : w, lines = dir ? w : h, line, i, b, win = 2 * r + 1;
     for (line = 0; line < lines; line++) {
-        for (i = 0; i < n; i++)
+        int any = 0;
+        for (i = 0; i < n; i++) {
             tmp[i] = dir ? img[(size_t)i * w + line] : img[(size_t)line * w + i];
+            any |= tmp[i] != 0;
+        }
+        if (!any)
+            continue;   /* nothing to spread: the line stays zero */
         /* running maxima within blocks of win samples, forwards and back */
         for (b = 0; b < n; b += win) {
             int e = b + win < n ? b + win : n;
@@ -59,61 +64,48 @@ static int varies(const dof_scene *sc, const dof_object *o)
  * src[y] over the y whose reach covers x.  Radii go in levels of sqrt 2
  * (each dilated by the top of its range, so the result only errs towards
  * larger radii); every level costs O(pixels) whatever its radius. */
+/* The level of a radius r >= IN_FOCUS_R: floor(2 log2(r / IN_FOCUS_R)),
+ * from its binary exponent (no log2 per pixel); levels step by sqrt 2. */
+static int level_of(double r)
+{
+    int e;
+    double m = frexp(r / IN_FOCUS_R, &e);   /* r / IN_FOCUS_R = m 2^e, m in [0.5, 1) */
+    int l = 2 * (e - 1) + (m >= 0.70710678118654752440 ? 1 : 0);
+    return l < 0 ? 0 : l > 63 ? 63 : l;
+}
+
+/* dst[x] = the largest val[y] (or, without val, the largest radius src[y],
+ * rounded up to its level's top) over the y whose reach, the square of
+ * half-size src[y] + 1 px around y, covers x.  Radii go in levels of
+ * sqrt 2, each dilated by the top of its range, so the result only errs
+ * towards larger radii (more samples, never fewer); every level costs
+ * O(pixels) whatever its radius, and rows and columns with nothing to
+ * spread are skipped. */
 static void splat_values(const float *src, const float *val, float *dst, int w, int h,
                          float *mask, float *tmp, float *pre, float *suf)
 {
     size_t n = (size_t)w * (size_t)h, i;
     int lvl;
-    unsigned char present[64];
+    uint64_t present = 0;
     for (i = 0; i < n; i++)
         dst[i] = 0;
-    memset(present, 0, sizeof present);
-    /* which levels occur: level L holds radii in [0.25 2^(L/2), 0.25 2^((L+1)/2)) */
     for (i = 0; i < n; i++)
-        if (src[i] >= IN_FOCUS_R) {
-            int l = (int)floor(2.0 * log2(src[i] / IN_FOCUS_R));
-            present[l < 0 ? 0 : l > 63 ? 63 : l] = 1;
-        }
+        if (src[i] >= IN_FOCUS_R)
+            present |= (uint64_t)1 << level_of(src[i]);
     for (lvl = 0; lvl < 64; lvl++) {
-        double lo = IN_FOCUS_R * pow(2.0, lvl / 2.0), hi = IN_FOCUS_R * pow(2.0, (lvl + 1) / 2.0);
-        int any = 0, rad;
-        if (!present[lvl] && !(lvl > 0 && present[lvl - 1]) && !(lvl < 63 && present[lvl + 1]))
-            continue;   /* (neighbours too: log2 may round a radius across a bound) */
-        if (lo > 2.0 * (w > h ? w : h))
-            break;
-        for (i = 0; i < n; i++) {
-            mask[i] = src[i] >= lo && src[i] < hi ? (val ? val[i] : 1.0f) : 0.0f;
-            any |= mask[i] != 0;
-        }
-        if (!any)
+        double hi = IN_FOCUS_R * pow(2.0, (lvl + 1) / 2.0);
+        int rad;
+        if (!(present >> lvl & 1))
             continue;
-        rad = (int)ceil(hi) + 1;
-        if (rad > w + h)
-            rad = w + h;
+        for (i = 0; i < n; i++)
+            mask[i] = src[i] >= IN_FOCUS_R && level_of(src[i]) == lvl ? (val ? val[i] : 1.0f)
+                                                                       : 0.0f;
+        rad = hi + 1.0 < (double)(w + h) ? (int)ceil(hi) + 1 : w + h;
         max_filter(mask, w, h, rad, 0, tmp, pre, suf);
         max_filter(mask, w, h, rad, 1, tmp, pre, suf);
         for (i = 0; i < n; i++)
             if (mask[i] != 0) {
                 float v = val ? mask[i] : (float)hi;
-                if (dst[i] < v)
-                    dst[i] = v;
-            }
-    }
-    /* a radius past the last level (beyond twice the image) reaches every
-     * pixel */
-    {
-        float big = 0, bigv = 0;
-        int any = 0;
-        for (i = 0; i < n; i++)
-            if (src[i] >= IN_FOCUS_R * pow(2.0, lvl / 2.0)) {
-                any = 1;
-                big = src[i] > big ? src[i] : big;
-                if (val && val[i] > bigv)
-                    bigv = val[i];
-            }
-        if (any)
-            for (i = 0; i < n; i++) {
-                float v = val ? bigv : big;
                 if (dst[i] < v)
                     dst[i] = v;
             }

@@ -111,6 +111,10 @@ static int write_file(const char *path, int width, int height, const exr_plane *
     if (rv == EXR_ERR_SUCCESS)
         rv = exr_initialize_required_attr_simple(ctx, part, width, height,
                                                  EXR_COMPRESSION_ZIP);
+    /* deflate's fastest level: the floats compress almost as well, and at
+     * the default level compression took longer than a small render */
+    if (rv == EXR_ERR_SUCCESS)
+        rv = exr_set_zip_compression_level(ctx, part, 1);
     for (c = 0; c < n_planes && rv == EXR_ERR_SUCCESS; c++) {
         const char *nm = planes[c].name;
         int colour = !strcmp(nm, "R") || !strcmp(nm, "G") || !strcmp(nm, "B");
