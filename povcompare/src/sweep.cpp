@@ -131,6 +131,7 @@ int cmd_sweep(int argc, char **argv)
     std::vector<int> counts = {4, 16, 64, 256};
     std::vector<int> pov_counts = {4, 16, 37, 64, 100, 256};
     bool quiet = false, adaptive_goal = false;
+    int repeat = 3;
     for (int i = 2; i < argc; i++) {
         std::string a = argv[i];
         auto val = [&]() -> std::string {
@@ -168,6 +169,8 @@ int cmd_sweep(int argc, char **argv)
             pov_counts = list(val());
         else if (a == "--threads")
             threads = std::max(1, std::atoi(val().c_str()));
+        else if (a == "--repeat")
+            repeat = std::max(1, std::min(15, std::atoi(val().c_str())));
         else if (a == "--reference-spp")
             ref_spp = std::atoi(val().c_str());
         else if (a == "--methods") {
@@ -277,7 +280,11 @@ int cmd_sweep(int argc, char **argv)
                 rs.out_exr = out + "/images/" + sname + "-" + m.name + "-" + std::to_string(n) + ".exr";
                 if (!quiet)
                     std::cerr << "povcompare: " << sname << ": " << m.name << " at " << n << " spp\n";
+                // each render `repeat` times: the median wall time (and its
+                // run's CPU time); the images are the same bits every time
+                std::vector<RunResult> runs;
                 RunResult r;
+                for (int rep = 0; rep < repeat; rep++) {
                 if (m.povray) {
                     rs.spp = n;
                     if (m.povray_adaptive) {
@@ -297,6 +304,11 @@ int cmd_sweep(int argc, char **argv)
                     std::cerr << "povcompare: " << m.name << " failed:\n" << r.log << "\n";
                     return 2;
                 }
+                runs.push_back(r);
+                }
+                std::sort(runs.begin(), runs.end(),
+                          [](const RunResult &x, const RunResult &y) { return x.wall_s < y.wall_s; });
+                r = runs[runs.size() / 2];
                 cv::Mat img = read_luminance(rs.out_exr, w, h);
                 SweepPoint p;
                 p.method = m.name;
