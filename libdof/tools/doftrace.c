@@ -100,6 +100,7 @@ typedef struct job {
     float *pixels;
     int tiles_x, tiles_y;
     pthread_mutex_t lock;
+    pthread_cond_t progressed;   /* a tile finished */
     int next, done;
     dof_status status;
 } job;
@@ -126,6 +127,7 @@ static void *worker(void *arg)
                              (size_t)j->cam->width);
         pthread_mutex_lock(&j->lock);
         j->done++;
+        pthread_cond_signal(&j->progressed);
         if (st != DOF_OK && j->status == DOF_OK)
             j->status = st;
         pthread_mutex_unlock(&j->lock);
@@ -394,6 +396,7 @@ int main(int argc, char **argv)
         camera_rays = (double)width * (double)height * j.opt.spp;
     }
     pthread_mutex_init(&j.lock, NULL);
+    pthread_cond_init(&j.progressed, NULL);
     if (!threads)
         threads = default_threads();
     t0 = now();
@@ -408,8 +411,17 @@ int main(int argc, char **argv)
         int show = !quiet && isatty(2), shown = 0;
         for (;;) {
             int done;
-            struct timespec nap = {0, 100000000L};
+            struct timespec until;
+            /* wake when a tile finishes, or every 0.1 s to redraw the bar */
+            clock_gettime(CLOCK_REALTIME, &until);
+            until.tv_nsec += 100000000L;
+            if (until.tv_nsec >= 1000000000L) {
+                until.tv_sec++;
+                until.tv_nsec -= 1000000000L;
+            }
             pthread_mutex_lock(&j.lock);
+            if (j.done < j.tiles_x * j.tiles_y && j.status == DOF_OK)
+                pthread_cond_timedwait(&j.progressed, &j.lock, &until);
             done = j.done;
             pthread_mutex_unlock(&j.lock);
             if (done >= j.tiles_x * j.tiles_y || j.status != DOF_OK)
@@ -419,7 +431,6 @@ int main(int argc, char **argv)
                 progress(done, j.tiles_x * j.tiles_y, now() - t0);
                 shown = 1;
             }
-            nanosleep(&nap, NULL);
         }
         for (i = 0; i < started; i++)
             pthread_join(tids[i], NULL);
@@ -428,6 +439,7 @@ int main(int argc, char **argv)
             fputc('\n', stderr);
         }
     }
+    pthread_cond_destroy(&j.progressed);
     pthread_mutex_destroy(&j.lock);
     if (j.status != DOF_OK) {
         fprintf(stderr, "%s: rendering failed: %s\n", prog, dof_status_string(j.status));
