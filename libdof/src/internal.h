@@ -14,6 +14,15 @@ dof_status dof__image_tangents(const dof_lens *l, int width, int height,
 
 #include <math.h>
 
+/* A jittered sampler's per-k constants, and the sample with them. */
+typedef struct dof__strata {
+    uint32_t k, n;            /* strata per side, k * k */
+    double inv;               /* 1 / k */
+} dof__strata;
+void dof__strata_init(dof__strata *S, uint32_t k);
+void dof__pixel_jittered_k(const dof_pixel_sampler *ps, uint32_t index, const dof__strata *S,
+                           uint32_t dim, double out[2]);
+
 /* Small vector helpers shared by the camera and the tracer. */
 static inline dof_vec3 v3(double x, double y, double z)
 {

@@ -65,7 +65,9 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                     kk--;
             }
             dof_pixel_sampler ps;
+            dof__strata strata;
             dof_pixel_sampler_init(&ps, o.seed, (uint32_t)x, (uint32_t)y);
+            dof__strata_init(&strata, (uint32_t)kk);
             /* Rays a chunk at a time: dof_camera_rays overlaps their long
              * arithmetic (it gives the same bits as one call a ray). */
             for (s = 0; s < n; s += CHUNK) {
@@ -78,8 +80,8 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                         dof_pixel_random(&ps, (uint32_t)(s + i), DOF_DIM_PIXEL, p);
                         dof_pixel_random(&ps, (uint32_t)(s + i), DOF_DIM_LENS, l);
                     } else {
-                        dof_pixel_jittered(&ps, (uint32_t)(s + i), (uint32_t)kk, DOF_DIM_PIXEL, p);
-                        dof_pixel_jittered(&ps, (uint32_t)(s + i), (uint32_t)kk, DOF_DIM_LENS, l);
+                        dof__pixel_jittered_k(&ps, (uint32_t)(s + i), &strata, DOF_DIM_PIXEL, p);
+                        dof__pixel_jittered_k(&ps, (uint32_t)(s + i), &strata, DOF_DIM_LENS, l);
                     }
                     if (o.filter == DOF_FILTER_POINT)
                         p[0] = p[1] = 0.5;

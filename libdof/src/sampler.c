@@ -115,40 +115,60 @@ uint32_t dof_permute(uint32_t i, uint32_t n, uint64_t k)
     return i;
 }
 
-void dof_pixel_jittered(const dof_pixel_sampler *ps, uint32_t index, uint32_t k,
-                        uint32_t dim, double out[2])
+/* One jittered sample, with the per-k constants precomputed (the render
+ * loop's path; dof_pixel_jittered computes them per call and gives the same
+ * numbers). */
+void dof__pixel_jittered_k(const dof_pixel_sampler *ps, uint32_t index, const dof__strata *S,
+                           uint32_t dim, double out[2])
 {
-    uint32_t n, set, j, st;
+    uint32_t set, j, st, row, col;
     double j2[2];
-    if (k == 0)
-        k = 1;
-    if (k > 65535)
-        k = 65535;   /* k*k must fit in 32 bits */
-    n = k * k;
-    if (index < n) {
+    if (index < S->n) {
         set = 0;
         j = index;
     } else {
-        set = index / n;
-        j = index - set * n;
+        set = index / S->n;
+        j = index - set * S->n;
     }
     /* The permutation key depends on the set, so the strata of each group of
      * k*k samples are visited in a fresh order (the first set's keys of the
      * pixel and lens dimensions are kept in the sampler). */
-    st = dof_permute(j, n, set == 0 && dim < 2 ? ps->strata_key[dim]
-                                               : strata_key(ps->key, dim, set));
+    st = dof_permute(j, S->n, set == 0 && dim < 2 ? ps->strata_key[dim]
+                                                  : strata_key(ps->key, dim, set));
     uniform_pair(ps->key, index, dim, j2);
-    {
-        uint32_t row = st / k, col = st - row * k;
-        double inv = 1.0 / k;
-        out[0] = ((double)col + j2[0]) * inv;
-        out[1] = ((double)row + j2[1]) * inv;
-    }
+    /* row = st / k by a multiplication, corrected to the exact quotient */
+    row = (uint32_t)((double)st * S->inv);
+    if (row * S->k > st)
+        row--;
+    else if ((row + 1) * S->k <= st)
+        row++;
+    col = st - row * S->k;
+    out[0] = ((double)col + j2[0]) * S->inv;
+    out[1] = ((double)row + j2[1]) * S->inv;
     /* (k-1) + (1 - 2^-32) can round up to k for large k */
     if (out[0] >= 1)
         out[0] = DOF_ONE_MINUS_ULP;
     if (out[1] >= 1)
         out[1] = DOF_ONE_MINUS_ULP;
+}
+
+void dof__strata_init(dof__strata *S, uint32_t k)
+{
+    if (k == 0)
+        k = 1;
+    if (k > 65535)
+        k = 65535;   /* k*k must fit in 32 bits */
+    S->k = k;
+    S->n = k * k;
+    S->inv = 1.0 / k;
+}
+
+void dof_pixel_jittered(const dof_pixel_sampler *ps, uint32_t index, uint32_t k,
+                        uint32_t dim, double out[2])
+{
+    dof__strata S;
+    dof__strata_init(&S, k);
+    dof__pixel_jittered_k(ps, index, &S, dim, out);
 }
 
 void dof_sample_jittered(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,

@@ -70,8 +70,15 @@ static double hit_sphere(vec3 o, vec3 d, vec3 c, double r, double tmin, int *fac
         tmin = ldexp(tmin, e);
         dd = vdot(d, d);
     }
-    len = sqrt(dd);
-    dn = vscale(d, 1.0 / len);
+    /* Directions of unit length (every world-space ray) skip the
+     * normalisation: |dd - 1| within 4 ulps means len = 1 to within 2 ulps. */
+    if (fabs(dd - 1.0) <= 0x1p-51) {
+        len = 1.0;
+        dn = d;
+    } else {
+        len = sqrt(dd);
+        dn = vscale(d, 1.0 / len);
+    }
     f = vsub(o, c);
     b = vdot(f, dn);
     perp = vsub(f, vscale(dn, b));
@@ -94,8 +101,10 @@ static double hit_sphere(vec3 o, vec3 d, vec3 c, double r, double tmin, int *fac
     /* t in units of the object-space direction's length; a rescaled t is
      * scaled back, then tested again against the caller's tmin (the scaled
      * tmin can round, and the scaled-back t can underflow or overflow) */
-    t0 /= len;
-    t1 /= len;
+    if (len != 1.0) {
+        t0 /= len;
+        t1 /= len;
+    }
     r0 = e ? ldexp(t0, -e) : t0;
     r1 = e ? ldexp(t1, -e) : t1;
     if (t0 > tmin && r0 > tmin0 && r0 < INFINITY) {
