@@ -22,6 +22,8 @@ typedef struct dof__strata {
 void dof__strata_init(dof__strata *S, uint32_t k);
 void dof__pixel_jittered_k(const dof_pixel_sampler *ps, uint32_t index, const dof__strata *S,
                            uint32_t dim, double out[2]);
+void dof__pixel_jittered_batch(const dof_pixel_sampler *ps, uint32_t first, uint32_t count,
+                               const dof__strata *S, double *out);
 
 /* Small vector helpers shared by the camera and the tracer. */
 static inline dof_vec3 v3(double x, double y, double z)

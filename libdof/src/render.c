@@ -74,14 +74,13 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                 double smp[4 * CHUNK];
                 dof_ray rays[CHUNK];
                 int m = n - s < CHUNK ? n - s : CHUNK, i;
+                if (o.sampler != DOF_SAMPLER_RANDOM)
+                    dof__pixel_jittered_batch(&ps, (uint32_t)s, (uint32_t)m, &strata, smp);
                 for (i = 0; i < m; i++) {
                     double *p = smp + 4 * i, *l = smp + 4 * i + 2;
                     if (o.sampler == DOF_SAMPLER_RANDOM) {
                         dof_pixel_random(&ps, (uint32_t)(s + i), DOF_DIM_PIXEL, p);
                         dof_pixel_random(&ps, (uint32_t)(s + i), DOF_DIM_LENS, l);
-                    } else {
-                        dof__pixel_jittered_k(&ps, (uint32_t)(s + i), &strata, DOF_DIM_PIXEL, p);
-                        dof__pixel_jittered_k(&ps, (uint32_t)(s + i), &strata, DOF_DIM_LENS, l);
                     }
                     if (o.filter == DOF_FILTER_POINT)
                         p[0] = p[1] = 0.5;

@@ -84,7 +84,7 @@ static unsigned bit_length(uint32_t mask)
     return p ? pos[(uint32_t)(p * 0x077CB531u) >> 27] : 32u;
 }
 
-uint32_t dof_permute(uint32_t i, uint32_t n, uint64_t k)
+static inline uint32_t permute(uint32_t i, uint32_t n, uint64_t k)
 {
     /* Cycle-walking over a keyed bijection of [0, 2^b), 2^b >= n: the cycle
      * through i must come back below n, so the walk ends (in under two steps
@@ -118,8 +118,13 @@ uint32_t dof_permute(uint32_t i, uint32_t n, uint64_t k)
 /* One jittered sample, with the per-k constants precomputed (the render
  * loop's path; dof_pixel_jittered computes them per call and gives the same
  * numbers). */
-void dof__pixel_jittered_k(const dof_pixel_sampler *ps, uint32_t index, const dof__strata *S,
-                           uint32_t dim, double out[2])
+uint32_t dof_permute(uint32_t i, uint32_t n, uint64_t k)
+{
+    return permute(i, n, k);
+}
+
+static inline void jittered_k(const dof_pixel_sampler *ps, uint32_t index, const dof__strata *S,
+                              uint32_t dim, double out[2])
 {
     uint32_t set, j, st, row, col;
     double j2[2];
@@ -133,8 +138,8 @@ void dof__pixel_jittered_k(const dof_pixel_sampler *ps, uint32_t index, const do
     /* The permutation key depends on the set, so the strata of each group of
      * k*k samples are visited in a fresh order (the first set's keys of the
      * pixel and lens dimensions are kept in the sampler). */
-    st = dof_permute(j, S->n, set == 0 && dim < 2 ? ps->strata_key[dim]
-                                                  : strata_key(ps->key, dim, set));
+    st = permute(j, S->n, set == 0 && dim < 2 ? ps->strata_key[dim]
+                                              : strata_key(ps->key, dim, set));
     uniform_pair(ps->key, index, dim, j2);
     /* row = st / k by a multiplication, corrected to the exact quotient */
     row = (uint32_t)((double)st * S->inv);
@@ -150,6 +155,25 @@ void dof__pixel_jittered_k(const dof_pixel_sampler *ps, uint32_t index, const do
         out[0] = DOF_ONE_MINUS_ULP;
     if (out[1] >= 1)
         out[1] = DOF_ONE_MINUS_ULP;
+}
+
+/* Samples first .. first + count - 1 of the pixel and lens dimensions into
+ * out[4 i .. 4 i + 3] = (pixel u, v, lens u, v): the render loop's path, one
+ * loop the processor can overlap. */
+void dof__pixel_jittered_batch(const dof_pixel_sampler *ps, uint32_t first, uint32_t count,
+                               const dof__strata *S, double *out)
+{
+    uint32_t i;
+    for (i = 0; i < count; i++) {
+        jittered_k(ps, first + i, S, DOF_DIM_PIXEL, out + 4 * i);
+        jittered_k(ps, first + i, S, DOF_DIM_LENS, out + 4 * i + 2);
+    }
+}
+
+void dof__pixel_jittered_k(const dof_pixel_sampler *ps, uint32_t index, const dof__strata *S,
+                           uint32_t dim, double out[2])
+{
+    jittered_k(ps, index, S, dim, out);
 }
 
 void dof__strata_init(dof__strata *S, uint32_t k)
