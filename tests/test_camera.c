@@ -1,6 +1,7 @@
 /* Camera: focal-plane targeting, conventions, projection and extremes. */
 #include "check.h"
 #include "dof.h"
+#include "../libdof/src/internal.h"   /* the staged loop's two builds */
 
 #include <math.h>
 #include <string.h>
@@ -291,6 +292,55 @@ static void batch_rays_equal_single_rays_bit_for_bit(void)
         }
 }
 
+/* dof_camera_rays picks its staged loop's build by the processor (AVX2 or
+ * the SSE2 baseline on x86-64): both builds, and the single-ray call, must
+ * give the same bits, or images would depend on the machine.  Samples
+ * include the lens centre, both ends of [0,1), -0, NaN and out-of-range
+ * values; cameras include infinite focus and an eye far from the origin. */
+static void staged_builds_give_the_same_bits(void)
+{
+    enum { N = 4099 };
+    static double smp[4 * N];
+    static dof_ray gen[N], fast[N];
+    static const double odd[] = {0.0, 0.5, 1.0, -0.0, -1e-300, 1.5, 0.25, 0.75, NAN,
+                                 DOF_ONE_MINUS_ULP, 4.9e-324, 0.5 + 1e-16};
+    unsigned long long seed = 77;
+    static const double focus[] = {0.06, 2.0, INFINITY};
+    dof_vec3 eyes[2] = {{0.5, 1, -2}, {1e6, -3e5, 2e6}};
+    int s, f, e, k, compared = 0;
+    for (s = 0; s < 2; s++)   /* disk, square: the staged apertures */
+        for (f = 0; f < 3; f++)
+            for (e = 0; e < 2; e++) {
+                dof_vec3 at = {eyes[e].x + 0.1, eyes[e].y + 0.2, eyes[e].z + 3};
+                dof_camera cam = make_cam(lens_of(0.05, s ? 0.025 : 1.4, focus[f],
+                                                  (dof_aperture_shape)s),
+                                          640, 480, eyes[e], at);
+                for (k = 0; k < N; k++) {
+                    int o = (int)(sizeof odd / sizeof odd[0]);
+                    smp[4 * k] = rnd(&seed) * 640;
+                    smp[4 * k + 1] = rnd(&seed) * 480;
+                    smp[4 * k + 2] = k % 7 == 0 ? odd[(k / 7) % o] : rnd(&seed);
+                    smp[4 * k + 3] = k % 5 == 0 ? odd[(k / 5) % o] : rnd(&seed);
+                }
+                dof__camera_rays_staged_generic(&cam, N, smp, gen);
+#if DOF__AVX2_DISPATCH
+                if (dof__cpu_has_avx2())
+                    dof__camera_rays_staged_avx2(&cam, N, smp, fast);
+                else
+#endif
+                    memcpy(fast, gen, sizeof gen);
+                for (k = 0; k < N; k++) {
+                    dof_ray r = dof_camera_ray(&cam, smp[4 * k], smp[4 * k + 1],
+                                               smp[4 * k + 2], smp[4 * k + 3]);
+                    CHECK(memcmp(&r, &gen[k], sizeof r) == 0);
+                    CHECK(memcmp(&fast[k], &gen[k], sizeof r) == 0);
+                    CHECK(isfinite(gen[k].dir.x + gen[k].dir.y + gen[k].dir.z));
+                    compared++;
+                }
+            }
+    CHECK(compared == 12 * N);
+}
+
 void suite_camera(void)
 {
     CHECK_CASES(T(every_lens_ray_passes_through_its_focal_plane_point),
@@ -301,6 +351,7 @@ void suite_camera(void)
                 T(pixel_rays_match_povray_primary_rays),
                 T(project_inverts_the_pinhole_ray),
                 T(traced_blur_of_a_point_matches_coc_px),
-                T(batch_rays_equal_single_rays_bit_for_bit));
+                T(batch_rays_equal_single_rays_bit_for_bit),
+                T(staged_builds_give_the_same_bits));
     RUN_SUITE("camera");
 }

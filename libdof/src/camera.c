@@ -209,22 +209,22 @@ dof_ray dof_camera_ray(const dof_camera *cam, double px, double py,
  * stage is a short loop without calls or branches: the compiler can
  * vectorize it and the processor overlap the rays' long dependency chains
  * (division, polynomial, square root).  Every operation is the one
- * camera_ray performs, in the same order, so the results are bit-identical. */
+ * camera_ray performs, in the same order, so the results are bit-identical.
+ * For the disk and the unrotated square only; the caller checks. */
 #define BLOCK 16
 
-void dof_camera_rays(const dof_camera *cam, size_t n, const double *samples,
-                     dof_ray *rays)
+#if defined(__GNUC__) || defined(__clang__)
+#define DOF_ALWAYS_INLINE __inline__ __attribute__((always_inline))
+#else
+#define DOF_ALWAYS_INLINE inline
+#endif
+
+static DOF_ALWAYS_INLINE void rays_staged(const dof_camera *cam, size_t n,
+                                          const double *samples, dof_ray *rays)
 {
     double lx[BLOCK], ly[BLOCK], dx[BLOCK], dy[BLOCK], dz[BLOCK], l2[BLOCK];
     const double rad = cam->lens_radius, sd = cam->dir_scale, so = cam->offset_scale;
     size_t i0, j, m;
-    if (rad == 0 || cam->lens.aperture == DOF_APERTURE_POLYGON ||
-        (cam->lens.aperture == DOF_APERTURE_SQUARE && cam->lens.rotation != 0)) {
-        for (j = 0; j < n; j++)
-            rays[j] = camera_ray(cam, samples[4 * j], samples[4 * j + 1],
-                                 samples[4 * j + 2], samples[4 * j + 3]);
-        return;
-    }
     for (i0 = 0; i0 < n; i0 += m) {
         const double *s = samples + 4 * i0;
         dof_ray *out = rays + i0;
@@ -295,6 +295,59 @@ void dof_camera_rays(const dof_camera *cam, size_t n, const double *samples,
             out[j].dir.z = dz[j] * k;
         }
     }
+}
+
+/* The staged loop compiled twice on x86-64: for the baseline (SSE2, two
+ * doubles a vector) and for AVX2 (four), chosen once per call by what the
+ * processor supports.  Neither build contracts a*b+c into a fused
+ * multiply-add (ISO C mode in gcc; AVX2 does not include FMA) and division
+ * and square root are correctly rounded in both, so the two give the same
+ * bits: tests/test_camera.c compares them. */
+void dof__camera_rays_staged_generic(const dof_camera *cam, size_t n,
+                                     const double *samples, dof_ray *rays)
+{
+    rays_staged(cam, n, samples, rays);
+}
+
+#if DOF__AVX2_DISPATCH
+__attribute__((target("avx2")))
+void dof__camera_rays_staged_avx2(const dof_camera *cam, size_t n,
+                                  const double *samples, dof_ray *rays)
+{
+    rays_staged(cam, n, samples, rays);
+}
+
+int dof__cpu_has_avx2(void)
+{
+    static int known = -1;   /* a benign race: every thread stores the same value */
+    if (known < 0) {
+        __builtin_cpu_init();
+        known = __builtin_cpu_supports("avx2") ? 1 : 0;
+    }
+    return known;
+}
+#else
+int dof__cpu_has_avx2(void) { return 0; }
+#endif
+
+void dof_camera_rays(const dof_camera *cam, size_t n, const double *samples,
+                     dof_ray *rays)
+{
+    size_t j;
+    if (cam->lens_radius == 0 || cam->lens.aperture == DOF_APERTURE_POLYGON ||
+        (cam->lens.aperture == DOF_APERTURE_SQUARE && cam->lens.rotation != 0)) {
+        for (j = 0; j < n; j++)
+            rays[j] = camera_ray(cam, samples[4 * j], samples[4 * j + 1],
+                                 samples[4 * j + 2], samples[4 * j + 3]);
+        return;
+    }
+#if DOF__AVX2_DISPATCH
+    if (dof__cpu_has_avx2()) {
+        dof__camera_rays_staged_avx2(cam, n, samples, rays);
+        return;
+    }
+#endif
+    dof__camera_rays_staged_generic(cam, n, samples, rays);
 }
 
 dof_ray dof_camera_pinhole_ray(const dof_camera *cam, double px, double py)

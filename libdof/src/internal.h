@@ -14,6 +14,23 @@ dof_status dof__image_tangents(const dof_lens *l, int width, int height,
 
 #include <math.h>
 
+/* dof_camera_rays' staged loop, for the baseline instruction set and, on
+ * x86-64 with gcc or clang, also for AVX2, picked at run time (define
+ * DOF_NO_DISPATCH to build the baseline only).  Both give the same bits. */
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && \
+    !defined(__AVX2__) && !defined(DOF_NO_DISPATCH)
+#define DOF__AVX2_DISPATCH 1
+#else
+#define DOF__AVX2_DISPATCH 0
+#endif
+void dof__camera_rays_staged_generic(const dof_camera *cam, size_t n,
+                                     const double *samples, dof_ray *rays);
+#if DOF__AVX2_DISPATCH
+void dof__camera_rays_staged_avx2(const dof_camera *cam, size_t n,
+                                  const double *samples, dof_ray *rays);
+#endif
+int dof__cpu_has_avx2(void);
+
 /* A jittered sampler's per-k constants, and the sample with them. */
 typedef struct dof__strata {
     uint32_t k, n;            /* strata per side, k * k */
