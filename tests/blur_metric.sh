@@ -39,6 +39,13 @@ for s in ladder-far-origin ladder-micro; do
     run "$s-povray-breaks-down" 1 "$PC" compare scenes/$s.pov --out "$out/$s-pov" --quiet \
         --only povray --povray-tolerance 0.15,0.015
 done
+# Adaptive sampling must not cost blur accuracy: the ladders rendered with
+# --adaptive (at their 64 samples, 640 x 480) meet libdof's tolerance too.
+for s in ladder-disk ladder-square; do
+    "$B/bin/doftrace" scenes/$s.pov -o "$out/$s-adaptive.exr" -q --adaptive \
+        2> "$out/$s-adaptive.log" || { echo "FAIL blur-metric: doftrace --adaptive $s"; exit 1; }
+    run "$s-adaptive" 0 "$PC" measure scenes/$s.pov "$out/$s-adaptive.exr" --tolerance 0.1,0.01
+done
 # Negative control 1: POV-Ray's aperture set to f/N (its lens radius is then
 # half): every blurred card reads half its expected size and must fail.
 run wrong-povray-aperture 1 "$PC" compare scenes/ladder-disk.pov --out "$out/wrong-pov" \

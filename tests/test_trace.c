@@ -368,6 +368,64 @@ static void camera_ray_culling_changes_no_pixel(void)
     }
 }
 
+/* Where the plan gives a pixel one sample, every lens and pixel sample must
+ * see the same value (or the pixel is noisier than the plan claims): on
+ * the emissive ladders, with the disk, square and polygon apertures on both
+ * sides of focus, two uniform renders with different seeds must agree
+ * bit for bit at every such pixel, and the plan must leave some there. */
+static void adaptive_single_sample_pixels_see_one_value(void)
+{
+    static const char *files[] = {"scenes/ladder-disk.pov", "scenes/ladder-square.pov",
+                                  "scenes/ladder-polygon.pov"};
+    static const char *dirs[] = {"scenes"};
+    enum { W = 240, H = 180 };
+    size_t f;
+    for (f = 0; f < 3; f++) {
+        dof_scene *sc = NULL;
+        dof_scene_options so;
+        dof_error err;
+        dof_camera cam;
+        dof_render_options o;
+        float *a, *b;
+        uint32_t *map;
+        int i, ones = 0, varied = 0, bad = 0;
+        memset(&so, 0, sizeof so);
+        so.width = W;
+        so.height = H;
+        so.include_dirs = dirs;
+        so.n_include_dirs = 1;
+        CHECK_INT(dof_scene_load(files[f], &so, &sc, &err), DOF_OK);
+        if (!sc)
+            continue;
+        CHECK_INT(dof_scene_make_camera(sc, W, H, &cam), DOF_OK);
+        memset(&o, 0, sizeof o);
+        o.spp = 16;
+        a = calloc((size_t)W * H * 4, sizeof *a);
+        b = calloc((size_t)W * H * 4, sizeof *b);
+        map = calloc((size_t)W * H, sizeof *map);
+        CHECK_INT(dof_adaptive_plan(sc, &cam, &o, map), DOF_OK);
+        o.seed = 1;
+        CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, W, H, a, W), DOF_OK);
+        o.seed = 2;
+        CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, W, H, b, W), DOF_OK);
+        for (i = 0; i < W * H; i++) {
+            int same = memcmp(a + 4 * i, b + 4 * i, 3 * sizeof *a) == 0;
+            varied += !same;
+            if (map[i] == 1) {
+                ones++;
+                bad += !same;
+            }
+        }
+        CHECK_INT(bad, 0);
+        CHECK(ones > W * H / 4);   /* the plan does save samples */
+        CHECK(varied > W * H / 50);   /* and the test sees blur bands */
+        free(a);
+        free(b);
+        free(map);
+        dof_scene_free(sc);
+    }
+}
+
 void suite_trace(void)
 {
     CHECK_CASES(T(hierarchy_finds_what_brute_force_finds),
@@ -377,6 +435,7 @@ void suite_trace(void)
                 T(renders_are_finite_and_cards_read_their_emission),
                 T(render_rejects_bad_arguments),
                 T(adaptive_plan_spends_samples_only_where_blur_is),
+                T(adaptive_single_sample_pixels_see_one_value),
                 T(camera_ray_culling_changes_no_pixel),
                 T(adaptive_plan_gives_lit_blur_samples_by_area));
     RUN_SUITE("trace");

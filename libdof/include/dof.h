@@ -604,16 +604,18 @@ typedef struct dof_render_options {
  * and its predicted blur radius R (dof_coc_px / 2 at the hit's axial depth;
  * sqrt 2 times that for a square's corners), and shades that one ray.  Where the probe's surface
  * changes between neighbours there is an edge, blurred by the larger R of
- * the two sides; each edge's R is spread over the square of half-size R + 1
- * around it (the band where the lens sees the edge), and so is each blurred
- * surface's R whose radiance varies (lit, reflecting or transmitting).
+ * the two sides; each edge's R is spread over the square of half-size
+ * R + sqrt(1/2) around it (the band where the lens, or the 1-px box filter,
+ * sees the edge), and so is each blurred surface's R whose radiance varies (lit,
+ * reflecting or transmitting).
  * Then each pixel gets:
  *   - in an edge's band, or on an edge: spp x (contrast / strongest
- *     contrast)^0.8 samples (at least 4), the contrast being the step in the
- *     probe's radiance across the edge: the lens (or the pixel) is partly
- *     covered, and with k x k strata that variance goes as contrast^2 / n^1.5
- *     whatever the blur's size, so these counts minimise the image's squared
- *     error for their total;
+ *     contrast)^0.8 samples (at least 4), the contrast being the range of the
+ *     probe's radiance over what the pixel's blurred view mixes (the square
+ *     of half-size R + 1 around it; at an in-focus edge, the step across
+ *     it): the lens (or the pixel) is partly covered, and with k x k strata
+ *     that variance goes as contrast^2 / n^1.5 whatever the blur's size, so
+ *     these counts minimise the image's squared error for their total;
  *   - 1 sample where nothing varies: background, in-focus interiors, and
  *     blurred views of constant (emissive, unlit) interiors -- the same
  *     value from every lens point;

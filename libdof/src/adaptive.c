@@ -59,11 +59,6 @@ static int varies(const dof_scene *sc, const dof_object *o)
            o->transmit != 0;
 }
 
-/* Splats src (a radius per pixel, 0 for none) over the square of half-size
- * radius + 1 px around each pixel, keeping the largest: dst[x] = max of
- * src[y] over the y whose reach covers x.  Radii go in levels of sqrt 2
- * (each dilated by the top of its range, so the result only errs towards
- * larger radii); every level costs O(pixels) whatever its radius. */
 /* The level of a radius r >= IN_FOCUS_R: floor(2 log2(r / IN_FOCUS_R)),
  * from its binary exponent (no log2 per pixel); levels step by sqrt 2. */
 static int level_of(double r)
@@ -75,32 +70,38 @@ static int level_of(double r)
 }
 
 /* dst[x] = the largest val[y] (or, without val, the largest radius src[y],
- * rounded up to its level's top) over the y whose reach, the square of
- * half-size src[y] + 1 px around y, covers x.  Radii go in levels of
- * sqrt 2, each dilated by the top of its range, so the result only errs
- * towards larger radii (more samples, never fewer); every level costs
- * O(pixels) whatever its radius, and rows and columns with nothing to
- * spread are skipped. */
+ * rounded up to the largest radius of its level) over the y whose reach,
+ * the square of half-size src[y] + sqrt(1/2) px around y (the blur's reach
+ * and half the diagonal of the 1-px box filter), covers x.  Radii go in
+ * levels of sqrt 2, each dilated by the largest radius it holds, so the
+ * result only errs towards larger radii (more samples, never fewer), and
+ * not at all where a level holds one radius (a card's edges all blur
+ * alike); every level costs O(pixels) whatever its radius, and rows and
+ * columns with nothing to spread are skipped. */
 static void splat_values(const float *src, const float *val, float *dst, int w, int h,
                          float *mask, float *tmp, float *pre, float *suf)
 {
     size_t n = (size_t)w * (size_t)h, i;
     int lvl;
     uint64_t present = 0;
+    float top[64] = {0};
     for (i = 0; i < n; i++)
         dst[i] = 0;
     for (i = 0; i < n; i++)
-        if (src[i] >= IN_FOCUS_R)
-            present |= (uint64_t)1 << level_of(src[i]);
+        if (src[i] >= IN_FOCUS_R) {
+            int l = level_of(src[i]);
+            present |= (uint64_t)1 << l;
+            top[l] = src[i] > top[l] ? src[i] : top[l];
+        }
     for (lvl = 0; lvl < 64; lvl++) {
-        double hi = IN_FOCUS_R * pow(2.0, (lvl + 1) / 2.0);
+        double hi = top[lvl];
         int rad;
         if (!(present >> lvl & 1))
             continue;
         for (i = 0; i < n; i++)
             mask[i] = src[i] >= IN_FOCUS_R && level_of(src[i]) == lvl ? (val ? val[i] : 1.0f)
                                                                        : 0.0f;
-        rad = hi + 1.0 < (double)(w + h) ? (int)ceil(hi) + 1 : w + h;
+        rad = hi + 1.0 < (double)(w + h) ? (int)ceil(hi + 0.70710678118654752440) : w + h;
         max_filter(mask, w, h, rad, 0, tmp, pre, suf);
         max_filter(mask, w, h, rad, 1, tmp, pre, suf);
         for (i = 0; i < n; i++)
@@ -119,13 +120,88 @@ static void splat(const float *src, float *dst, int w, int h, float *mask, float
     splat_values(src, NULL, dst, w, h, mask, tmp, pre, suf);
 }
 
+/* The contrast a band pixel's lens can see: the range (max - min) of the
+ * probe's radiance L over the square of half-size band + 1 around it, the
+ * region its blurred view mixes.  The step across the edge alone misses
+ * what lies behind it: a lit sphere's dark limb against the background is
+ * a small step, but a pixel blurred across it also sees the bright face.
+ * Pixels go in groups by their band level (one radius each); each group's
+ * max and min filters run over the group's bounding box grown by that
+ * radius, so the cost is about the area the bands cover. */
+static dof_status band_range(const float *band, const float *L, float *out, int w, int h,
+                             float *tmp, float *pre, float *suf)
+{
+    size_t n = (size_t)w * (size_t)h, i;
+    uint64_t present = 0;
+    int lvl;
+    float *mx = NULL, *mn = NULL;
+    for (i = 0; i < n; i++) {
+        out[i] = 0;
+        if (band[i] >= IN_FOCUS_R)
+            present |= (uint64_t)1 << level_of(band[i]);
+    }
+    if (!present)
+        return DOF_OK;
+    mx = malloc(n * sizeof *mx);
+    mn = malloc(n * sizeof *mn);
+    if (!mx || !mn) {
+        free(mx);
+        free(mn);
+        return DOF_ERR_NO_MEMORY;
+    }
+    for (lvl = 0; lvl < 64; lvl++) {
+        int x, y, x0 = w, y0 = h, x1 = -1, y1 = -1, rad, bw, bh;
+        float top = 0;
+        if (!(present >> lvl & 1))
+            continue;
+        for (y = 0; y < h; y++)
+            for (x = 0; x < w; x++) {
+                float b = band[(size_t)y * w + x];
+                if (b >= IN_FOCUS_R && level_of(b) == lvl) {
+                    x0 = x < x0 ? x : x0;
+                    x1 = x > x1 ? x : x1;
+                    y0 = y < y0 ? y : y0;
+                    y1 = y > y1 ? y : y1;
+                    top = b > top ? b : top;
+                }
+            }
+        rad = top + 1.0 < (double)(w + h) ? (int)ceil(top) + 1 : w + h;
+        /* the box, grown by rad and clipped to the image */
+        x0 = x0 - rad > 0 ? x0 - rad : 0;
+        y0 = y0 - rad > 0 ? y0 - rad : 0;
+        x1 = x1 + rad < w - 1 ? x1 + rad : w - 1;
+        y1 = y1 + rad < h - 1 ? y1 + rad : h - 1;
+        bw = x1 - x0 + 1;
+        bh = y1 - y0 + 1;
+        for (y = 0; y < bh; y++)
+            for (x = 0; x < bw; x++) {
+                float v = L[(size_t)(y0 + y) * w + (size_t)(x0 + x)];
+                mx[(size_t)y * bw + x] = v;
+                mn[(size_t)y * bw + x] = -v;
+            }
+        max_filter(mx, bw, bh, rad, 0, tmp, pre, suf);
+        max_filter(mx, bw, bh, rad, 1, tmp, pre, suf);
+        max_filter(mn, bw, bh, rad, 0, tmp, pre, suf);
+        max_filter(mn, bw, bh, rad, 1, tmp, pre, suf);
+        for (y = 0; y < bh; y++)
+            for (x = 0; x < bw; x++) {
+                size_t k = (size_t)(y0 + y) * w + (size_t)(x0 + x), kb = (size_t)y * bw + x;
+                if (band[k] >= IN_FOCUS_R && level_of(band[k]) == lvl)
+                    out[k] = mx[kb] + mn[kb];   /* max - min */
+            }
+    }
+    free(mx);
+    free(mn);
+    return DOF_OK;
+}
+
 dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                              const dof_render_options *opt, uint32_t *map)
 {
     int w, h, x, y, spp, cap;
     size_t n, i;
     float *R = NULL, *edgeR = NULL, *litR = NULL, *band = NULL, *lit = NULL, *mask = NULL;
-    float *L = NULL, *edgeC = NULL, *bandC = NULL;
+    float *L = NULL, *edgeC = NULL, *bandC = NULL, *rangeC = NULL;
     double cmax = 0;
     int transparency = dof__scene_has_transparency(scene);
     float *tmp = NULL, *pre = NULL, *suf = NULL;
@@ -158,11 +234,12 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
     L = calloc(n, sizeof *L);
     edgeC = calloc(n, sizeof *edgeC);
     bandC = calloc(n, sizeof *bandC);
+    rangeC = calloc(n, sizeof *rangeC);
     tmp = malloc((size_t)(w > h ? w : h) * sizeof *tmp);
     pre = malloc((size_t)(w > h ? w : h) * sizeof *pre);
     suf = malloc((size_t)(w > h ? w : h) * sizeof *suf);
     if (!R || !edgeR || !litR || !band || !lit || !mask || !id || !isedge || !tmp || !pre ||
-        !suf || !L || !edgeC || !bandC) {
+        !suf || !L || !edgeC || !bandC || !rangeC) {
         st = DOF_ERR_NO_MEMORY;
         goto done;
     }
@@ -237,6 +314,16 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
     splat(edgeR, band, w, h, mask, tmp, pre, suf);
     splat_values(edgeR, edgeC, bandC, w, h, mask, tmp, pre, suf);
     splat(litR, lit, w, h, mask, tmp, pre, suf);
+    st = band_range(band, L, rangeC, w, h, tmp, pre, suf);
+    if (st != DOF_OK)
+        goto done;
+    /* the strongest contrast, which gets the full count */
+    for (i = 0; i < n; i++) {
+        double c = edgeC[i] > bandC[i] ? edgeC[i] : bandC[i];
+        c = rangeC[i] > c ? rangeC[i] : c;
+        if ((band[i] >= IN_FOCUS_R || isedge[i]) && c > cmax)
+            cmax = c;
+    }
     if (ref == 0) {
         /* by default the most blurred varying surface gets spp, the rest
          * less in proportion to their blur area */
@@ -258,6 +345,7 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
              * contrast^0.8 -- the full count at the image's strongest
              * edge */
             double c = isedge[i] ? (edgeC[i] > bandC[i] ? edgeC[i] : bandC[i]) : bandC[i];
+            c = rangeC[i] > c ? rangeC[i] : c;
             m = cmax > 0 ? ceil(spp * pow(c / cmax, 0.8)) : spp;
             if (m < MIN_BLURRED)
                 m = MIN_BLURRED;
@@ -290,6 +378,7 @@ done:
     free(L);
     free(edgeC);
     free(bandC);
+    free(rangeC);
     free(tmp);
     free(pre);
     free(suf);
