@@ -234,7 +234,11 @@ bench: deps-compare $(B)/bench/bench_camera
 	$(MAKE) tools
 	$(B)/bench/bench_camera | tee $(B)/bench/camera.md
 	$(POVCOMPARE) sweep scenes/ladder-disk.pov --out $(B)/bench/sweep --size 640x480 \
-	    --spp 4,16,64,256 --povray-spp 4,16,37,64,100,256 --threads 2
+	    --spp 4,16,64,256 --povray-spp 4,16,37,64,100,256 --threads 2 \
+	    --methods libdof-disk-jittered,libdof-disk-adaptive,povray-disk,povray-disk-adaptive
+	$(POVCOMPARE) sweep scenes/ladder-square.pov --out $(B)/bench/sweep-square --size 640x480 \
+	    --spp 4,16,64,256 --povray-spp 4,16,37,64,100,256 --threads 2 \
+	    --methods libdof-random-square,libdof-jittered-square,libdof-square-adaptive,povray-square
 	$(POVCOMPARE) sweep scenes/seed-spheres.pov --out $(B)/bench/adaptive --size 720x480 \
 	    --adaptive-goal --reference-spp 2048 --spp 4,16,64,256 --threads 2
 	libdof/bench/throughput.sh $(B) | tee $(B)/bench/throughput.md

@@ -207,8 +207,10 @@ int cmd_sweep(int argc, char **argv)
         {"libdof-jittered-square", false, "square", "--sampler jittered", false},
         {"libdof-disk-jittered", false, "disk", "--sampler jittered", false},
         {"libdof-disk-adaptive", false, "disk", "--sampler jittered --adaptive", false},
+        {"libdof-square-adaptive", false, "square", "--sampler jittered --adaptive", false},
         {"povray-disk", true, "disk", "", false},
         {"povray-disk-adaptive", true, "disk", "", true},
+        {"povray-square", true, "square", "", false},
     };
     if (adaptive_goal)
         methods = {{"libdof-uniform", false, "", "--sampler jittered", false},
@@ -375,17 +377,21 @@ int cmd_sweep(int argc, char **argv)
                       << (std::isfinite(ru) ? (below ? "<= " : "") + fmt(ru / p.rays, 2) : std::string("n/a")) << "\n";
             }
         } else {
-            auto pv = of("povray-disk");
-            for (auto &p : pv) {
+            // each POV-Ray aperture against libdof's methods for that aperture
+            static const std::vector<std::pair<std::string, std::vector<std::string>>> pairs = {
+                {"povray-disk", {"libdof-disk-jittered", "libdof-disk-adaptive"}},
+                {"povray-square", {"libdof-random-square", "libdof-jittered-square", "libdof-square-adaptive"}}};
+            for (auto &pair : pairs)
+            for (auto &p : of(pair.first)) {
                 if (p.spp != 100)
                     continue;
-                for (const char *lm : {"libdof-disk-jittered", "libdof-disk-adaptive"}) {
+                for (auto &lm : pair.second) {
                     auto lib = of(lm);
                     if (lib.empty())
                         continue;
                     bool below = false;
                     double tl = cost_at(lib, p.rmse, false, &below);
-                    goals << "- " << sname << ": POV-Ray blur_samples 100,100: RMSE " << fmt(p.rmse, 5)
+                    goals << "- " << sname << ": " << pair.first << " blur_samples 100,100: RMSE " << fmt(p.rmse, 5)
                           << " in " << fmt(p.wall, 2) << " s wall; " << lm << " reaches it in "
                           << (std::isfinite(tl) ? (below ? "at most " : "") + fmt(tl, 2) + " s"
                                                 : std::string("(outside the sweep)"))
