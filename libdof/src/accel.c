@@ -122,6 +122,16 @@ typedef struct builder {
     size_t n_nodes, cap;
 } builder;
 
+/* The bin of a centroid coordinate c, clamped before the conversion to
+ * int: where the centroids' spread overflows (scale 0, c - lo infinite) or
+ * is nearly subnormal (scale infinite), the product can be NaN or
+ * infinite; NaN goes to bin 0. */
+static int bin_of(double c, double lo, double scale)
+{
+    double t = (c - lo) * scale;
+    return t > 0 ? (t < BINS ? (int)t : BINS - 1) : 0;
+}
+
 /* Splits items[begin, end) by a binned surface-area heuristic on the axis of
  * largest centroid spread; falls back to the median when all centroids
  * coincide.  Returns the split point and the axis. */
@@ -149,8 +159,7 @@ static size_t split(item *it, size_t begin, size_t end, int *axis_out)
             cnt[b] = 0;
         }
         for (k = begin; k < end; k++) {
-            int bi = (int)((it[k].c[axis] - clo[axis]) * scale);
-            bi = bi < 0 ? 0 : bi >= BINS ? BINS - 1 : bi;
+            int bi = bin_of(it[k].c[axis], clo[axis], scale);
             cnt[bi]++;
             grow(blo[bi], bhi[bi], it[k].lo, it[k].hi);
         }
@@ -184,8 +193,7 @@ static size_t split(item *it, size_t begin, size_t end, int *axis_out)
         {
             size_t l = begin, r = end;
             while (l < r) {
-                int bi = (int)((it[l].c[axis] - clo[axis]) * scale);
-                bi = bi < 0 ? 0 : bi >= BINS ? BINS - 1 : bi;
+                int bi = bin_of(it[l].c[axis], clo[axis], scale);
                 if (bi <= best_b) {
                     l++;
                 } else {

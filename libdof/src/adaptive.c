@@ -263,8 +263,11 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                         id[k] = 0;
                         /* the radiance the pinhole sees there, for edge contrasts */
                         L[k] = (float)((fabs(c3.r) + fabs(c3.g) + fabs(c3.b)) / 3.0);
-                        if (!isfinite(L[k]))
-                            L[k] = 0;
+                        /* contrasts are ratios to the strongest: saturated
+                         * radiance (up to 1e200) is capped where the
+                         * differences and sums of two stay finite floats */
+                        if (!(L[k] < 1e30f))
+                            L[k] = isnan(L[k]) ? 0.0f : 1e30f;
                         if (dof__nearest_among(scene, &r, cand, nc, &hit)) {
                             double depth = hit.t * (r.dir.x * cam->forward.x +
                                                     r.dir.y * cam->forward.y +
@@ -272,7 +275,9 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                             double c = depth > 0 ? dof_coc_px(&cam->lens, depth, w, h) : 0;
                             /* a square's blur reaches sqrt 2 times its half-side */
                             c *= cam->lens.aperture == DOF_APERTURE_SQUARE ? 1.4142135623730951 : 1.0;
-                            R[k] = isfinite(c) ? (float)(0.5 * c) : (float)(w + h);
+                            /* a blur past the image's size reaches all of it:
+                             * capped there, it stays a finite float */
+                            R[k] = 0.5 * c < (double)(w + h) ? (float)(0.5 * c) : (float)(w + h);
                             id[k] = (uint32_t)(1 + 8 * hit.object + (size_t)hit.face);
                             if (varies(scene, &scene->objects[hit.object]))
                                 litR[k] = R[k];
@@ -347,6 +352,8 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
             double c = isedge[i] ? (edgeC[i] > bandC[i] ? edgeC[i] : bandC[i]) : bandC[i];
             c = rangeC[i] > c ? rangeC[i] : c;
             m = cmax > 0 ? ceil(spp * pow(c / cmax, 0.8)) : spp;
+            if (isnan(m))
+                m = spp;   /* no input should give it; the safe side */
             if (m < MIN_BLURRED)
                 m = MIN_BLURRED;
             if (m > spp)
@@ -360,6 +367,8 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
         }
         /* a blurred view of a varying surface: in proportion to blur area */
         m = ceil(spp * ((double)lit[i] / ref) * ((double)lit[i] / ref));
+        if (isnan(m))
+            m = cap;
         if (m < MIN_BLURRED)
             m = MIN_BLURRED;
         if (m > cap)

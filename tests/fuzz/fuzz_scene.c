@@ -15,7 +15,8 @@
  *   success: every number of every object, light, symbol and setting is
  *            finite and within its documented range, the declared camera
  *            (if any) builds at a small size with the same aspect ratio, and
- *            a 4 x 3 render at 2 spp gives finite floats only.
+ *            a 4 x 3 render at 2 spp gives finite floats only; so does
+ *            the adaptive plan's render, its counts within 1 .. 4 x spp.
  *
  * Also built without libFuzzer by tests/fuzz/replay.c.
  */
@@ -192,6 +193,22 @@ static void render_tiny(const dof_scene *s)
         for (c = 0; c < 4; c++)
             FUZZ_CHECK(isfinite(px[4 * i + c]));
         FUZZ_CHECK(px[4 * i + 3] >= 0);
+    }
+    /* the adaptive plan: every count within 1 .. its cap (4 x spp), and the
+     * render from it finite too */
+    {
+        uint32_t map[W * H];
+        ro.max_spp = 0;
+        st = dof_adaptive_plan(s, &cam, &ro, map);
+        FUZZ_CHECK(st == DOF_OK);
+        for (i = 0; i < W * H; i++)
+            FUZZ_CHECK(map[i] >= 1 && map[i] <= 4u * (uint32_t)ro.spp);
+        ro.adaptive = 1;
+        ro.spp_map = map;
+        st = dof_render_tile(s, &cam, &ro, 0, 0, W, H, px, W);
+        FUZZ_CHECK(st == DOF_OK);
+        for (i = 0; i < W * H * 4; i++)
+            FUZZ_CHECK(isfinite(px[i]));
     }
 }
 

@@ -46,8 +46,8 @@
  * hit_plane into plain ones, and drop NaN tests; libdof must not be built
  * with it.
  *
- * Families (the extremes of the issue)
- * ------------------------------------
+ * Families (the extremes the project promises to handle)
+ * -----------------------------------------------------
  * camera: focal lengths 1 mm, 50 mm, 1600 mm; f/0.025, f/1.4, f/22, f/1000,
  *   pinhole (0 and inf); focus f(1 + 2^-30) (just beyond f, the breathing
  *   limit), 1.5 f, 0.999 m, 1 m (where the direction scaling switches),
