@@ -122,13 +122,14 @@ $(B)/tests/header_cxx: tests/header_cxx.cpp libdof/include/dof.h $(LIB_A)
 	$(CXX) -std=c++17 -pedantic $(WARN) -Ilibdof/include $(EXTRA) $< $(LIB_A) -lm -o $@
 
 # C++ tests of povcompare's pieces, and the exact-arithmetic oracle (CGAL).
-$(B)/tests/test_estimator: tests/test_estimator.cpp $(B)/obj/pc/kernel.o $(B)/obj/pc/edgefit.o $(B)/obj/pc/synth.o
+$(B)/tests/test_estimator: tests/test_estimator.cpp tests/report.hpp $(B)/obj/pc/kernel.o \
+                          $(B)/obj/pc/edgefit.o $(B)/obj/pc/synth.o
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $^ $(LIBS_CV) $(EXTRA) -o $@
+	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(filter-out %.hpp,$^) $(LIBS_CV) $(EXTRA) -o $@
 
-$(B)/tests/test_povray_blur: tests/test_povray_blur.cpp $(B)/obj/pc/povray_blur.o
+$(B)/tests/test_povray_blur: tests/test_povray_blur.cpp tests/report.hpp $(B)/obj/pc/povray_blur.o
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_PC) $^ $(EXTRA) -o $@
+	$(CXX) $(CXXFLAGS_PC) $(filter-out %.hpp,$^) $(EXTRA) -o $@
 
 ORACLE_SRC := $(wildcard tests/oracle/*.cpp)
 $(B)/tests/oracle: $(ORACLE_SRC) $(wildcard tests/oracle/*.hpp) $(LIB_A)

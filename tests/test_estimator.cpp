@@ -15,29 +15,16 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <string>
 #include <vector>
+
+#include "report.hpp"
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kSlant = 5 * kPi / 180;
-
-int g_passed = 0, g_failed = 0;
-
-void report(bool ok, const char* name, const char* fmt, ...)
-{
-    char buf[1024];
-    va_list ap;
-    va_start(ap, fmt);
-    std::vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    std::printf("%s %s: %s\n", ok ? "PASS" : "FAIL", name, buf);
-    std::fflush(stdout);
-    (ok ? g_passed : g_failed)++;
-}
 
 bool all_finite(const pc::EdgeFit& e)
 {

@@ -8,23 +8,40 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Options for a w x h image, with the project's include path scenes/. */
+static dof_scene_options sized(int w, int h)
+{
+    static const char *dirs[] = {"scenes"};
+    dof_scene_options o;
+    memset(&o, 0, sizeof o);
+    o.width = w;
+    o.height = h;
+    o.include_dirs = dirs;
+    o.n_include_dirs = 1;
+    return o;
+}
+
 static dof_scene *parse(const char *text)
 {
     dof_scene *sc = NULL;
     dof_error err;
-    static const char *dirs[] = {"scenes"};
-    dof_scene_options o;
-    memset(&o, 0, sizeof o);
-    o.width = 64;
-    o.height = 48;
-    o.include_dirs = dirs;
-    o.n_include_dirs = 1;
+    dof_scene_options o = sized(64, 48);
     if (dof_scene_parse("test.pov", text, strlen(text), &o, &sc, &err) != DOF_OK) {
         char buf[800];
         dof_error_format(&err, buf, sizeof buf);
         check_fail(__FILE__, __LINE__, "parse: %s", buf);
         return NULL;
     }
+    return sc;
+}
+
+/* A scene file of the project, read for a w x h image. */
+static dof_scene *load(const char *path, int w, int h)
+{
+    dof_scene *sc = NULL;
+    dof_error err;
+    dof_scene_options o = sized(w, h);
+    CHECK_INT(dof_scene_load(path, &o, &sc, &err), DOF_OK);
     return sc;
 }
 
@@ -333,22 +350,13 @@ static void camera_ray_culling_changes_no_pixel(void)
      * testing every object: the same bits. */
     static const char *files[] = {"scenes/ladder-polygon.pov", "scenes/seed-spheres.pov",
                                   "scenes/seed-cornell.pov"};
-    static const char *dirs[] = {"scenes"};
     size_t f;
     for (f = 0; f < 3; f++) {
-        dof_scene *sc = NULL;
-        dof_scene_options so;
-        dof_error err;
+        dof_scene *sc = load(files[f], 96, 64);
         dof_camera cam;
         dof_render_options o;
         float *a, *b;
         void *accel;
-        memset(&so, 0, sizeof so);
-        so.width = 96;
-        so.height = 64;
-        so.include_dirs = dirs;
-        so.n_include_dirs = 1;
-        CHECK_INT(dof_scene_load(files[f], &so, &sc, &err), DOF_OK);
         if (!sc)
             continue;
         CHECK_INT(dof_scene_make_camera(sc, 96, 64, &cam), DOF_OK);
@@ -377,24 +385,15 @@ static void adaptive_single_sample_pixels_see_one_value(void)
 {
     static const char *files[] = {"scenes/ladder-disk.pov", "scenes/ladder-square.pov",
                                   "scenes/ladder-polygon.pov"};
-    static const char *dirs[] = {"scenes"};
     enum { W = 240, H = 180 };
     size_t f;
     for (f = 0; f < 3; f++) {
-        dof_scene *sc = NULL;
-        dof_scene_options so;
-        dof_error err;
+        dof_scene *sc = load(files[f], W, H);
         dof_camera cam;
         dof_render_options o;
         float *a, *b;
         uint32_t *map;
         int i, ones = 0, varied = 0, bad = 0;
-        memset(&so, 0, sizeof so);
-        so.width = W;
-        so.height = H;
-        so.include_dirs = dirs;
-        so.n_include_dirs = 1;
-        CHECK_INT(dof_scene_load(files[f], &so, &sc, &err), DOF_OK);
         if (!sc)
             continue;
         CHECK_INT(dof_scene_make_camera(sc, W, H, &cam), DOF_OK);

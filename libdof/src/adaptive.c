@@ -311,8 +311,6 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                 }
             edgeR[k] = isedge[k] ? m : 0;
             edgeC[k] = isedge[k] ? con : 0;
-            if (con > cmax)
-                cmax = con;
         }
     /* The band each blurred edge spreads over, and the reach of every
      * blurred surface whose radiance varies. */
@@ -322,12 +320,15 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
     st = band_range(band, L, rangeC, w, h, tmp, pre, suf);
     if (st != DOF_OK)
         goto done;
-    /* the strongest contrast, which gets the full count */
+    /* each pixel's contrast, the largest of its edge's step (0 off edges),
+     * the splatted steps and the range its blurred view mixes, kept in
+     * rangeC; and the strongest of a band or edge, which gets the full
+     * count */
     for (i = 0; i < n; i++) {
-        double c = edgeC[i] > bandC[i] ? edgeC[i] : bandC[i];
-        c = rangeC[i] > c ? rangeC[i] : c;
-        if ((band[i] >= IN_FOCUS_R || isedge[i]) && c > cmax)
-            cmax = c;
+        float c = edgeC[i] > bandC[i] ? edgeC[i] : bandC[i];
+        rangeC[i] = rangeC[i] > c ? rangeC[i] : c;
+        if ((band[i] >= IN_FOCUS_R || isedge[i]) && rangeC[i] > cmax)
+            cmax = rangeC[i];
     }
     if (ref == 0) {
         /* by default the most blurred varying surface gets spp, the rest
@@ -349,9 +350,7 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
              * the band (the chord only falls near its rim), and as
              * contrast^0.8 -- the full count at the image's strongest
              * edge */
-            double c = isedge[i] ? (edgeC[i] > bandC[i] ? edgeC[i] : bandC[i]) : bandC[i];
-            c = rangeC[i] > c ? rangeC[i] : c;
-            m = cmax > 0 ? ceil(spp * pow(c / cmax, 0.8)) : spp;
+            m = cmax > 0 ? ceil(spp * pow(rangeC[i] / cmax, 0.8)) : spp;
             if (isnan(m))
                 m = spp;   /* no input should give it; the safe side */
             if (m < MIN_BLURRED)

@@ -230,35 +230,31 @@ static DOF_ALWAYS_INLINE void rays_staged(const dof_camera *cam, size_t n,
         dof_ray *out = rays + i0;
         int slow = 0;
         m = n - i0 < BLOCK ? n - i0 : BLOCK;
+        /* the lens sample mapped to [-1, 1)^2: dof__clamp01's values, with
+         * comparisons the vectorizer takes */
+        for (j = 0; j < m; j++) {
+            double u = s[4 * j + 2], v = s[4 * j + 3];
+            u = u >= 0 ? u : 0.0;
+            v = v >= 0 ? v : 0.0;
+            u = u < 1 ? u : DOF_ONE_MINUS_ULP;
+            v = v < 1 ? v : DOF_ONE_MINUS_ULP;
+            lx[j] = 2.0 * u - 1.0;
+            ly[j] = 2.0 * v - 1.0;
+        }
         if (cam->lens.aperture == DOF_APERTURE_DISK) {
-            double a[BLOCK], b[BLOCK], w[BLOCK];
-            for (j = 0; j < m; j++) {
-                /* dof__clamp01's values, with comparisons the vectorizer takes */
-                double u = s[4 * j + 2], v = s[4 * j + 3];
-                u = u >= 0 ? u : 0.0;
-                v = v >= 0 ? v : 0.0;
-                u = u < 1 ? u : DOF_ONE_MINUS_ULP;
-                v = v < 1 ? v : DOF_ONE_MINUS_ULP;
-                a[j] = 2.0 * u - 1.0;
-                b[j] = 2.0 * v - 1.0;
-            }
+            double w[BLOCK];
             for (j = 0; j < m; j++)
-                w[j] = fabs(a[j]) <= fabs(b[j]) ? 1.0 : 0.0;
+                w[j] = fabs(lx[j]) <= fabs(ly[j]) ? 1.0 : 0.0;
             for (j = 0; j < m; j++) {
                 double p[2];
-                dof__disk_from_w(a[j], b[j], w[j], p);
+                dof__disk_from_w(lx[j], ly[j], w[j], p);
                 lx[j] = rad * p[0];
                 ly[j] = rad * p[1];
             }
         } else {
             for (j = 0; j < m; j++) {
-                double u = s[4 * j + 2], v = s[4 * j + 3];
-                u = u >= 0 ? u : 0.0;
-                v = v >= 0 ? v : 0.0;
-                u = u < 1 ? u : DOF_ONE_MINUS_ULP;
-                v = v < 1 ? v : DOF_ONE_MINUS_ULP;
-                lx[j] = rad * (2.0 * u - 1.0);
-                ly[j] = rad * (2.0 * v - 1.0);
+                lx[j] *= rad;   /* the square: half-side = radius */
+                ly[j] *= rad;
             }
         }
         for (j = 0; j < m; j++) {

@@ -623,21 +623,28 @@ int dof__scene_has_transparency(const dof_scene *scene)
     return 0;
 }
 
+/* The tracer's state for a camera ray.  The ray starts inside every object
+ * that contains its origin; the list matters only where light is
+ * transmitted. */
+static void camera_start(const dof_scene *scene, const dof_ray *ray, int transparency,
+                         tracer *tr, interiors *in)
+{
+    size_t i;
+    tr->sc = scene;
+    tr->max_level = scene->max_trace_level > 0 ? scene->max_trace_level : 5;
+    if (tr->max_level > 256)
+        tr->max_level = 256;
+    in->n = 0;
+    for (i = 0; transparency && i < scene->n_objects && in->n < MAX_INTERIORS; i++)
+        if (inside_object(&scene->objects[i], ray->origin))
+            in->obj[in->n++] = i;
+}
+
 dof_rgb dof__trace(const dof_scene *scene, const dof_ray *ray, int transparency)
 {
     tracer tr;
     interiors in;
-    size_t i;
-    tr.sc = scene;
-    tr.max_level = scene->max_trace_level > 0 ? scene->max_trace_level : 5;
-    if (tr.max_level > 256)
-        tr.max_level = 256;
-    /* A camera ray starts inside every object that contains its origin; the
-     * list matters only where light is transmitted. */
-    in.n = 0;
-    for (i = 0; transparency && i < scene->n_objects && in.n < MAX_INTERIORS; i++)
-        if (inside_object(&scene->objects[i], ray->origin))
-            in.obj[in.n++] = i;
+    camera_start(scene, ray, transparency, &tr, &in);
     return trace_ray(&tr, ray, 0.0, 0, 1.0, &in, 0);
 }
 
@@ -671,18 +678,10 @@ dof_rgb dof__trace_camera(const dof_scene *scene, const dof_ray *ray, int transp
 {
     tracer tr;
     interiors in;
-    size_t i;
     dof_hit_info hit;
     if (n < 0)
         return dof__trace(scene, ray, transparency);
-    tr.sc = scene;
-    tr.max_level = scene->max_trace_level > 0 ? scene->max_trace_level : 5;
-    if (tr.max_level > 256)
-        tr.max_level = 256;
-    in.n = 0;
-    for (i = 0; transparency && i < scene->n_objects && in.n < MAX_INTERIORS; i++)
-        if (inside_object(&scene->objects[i], ray->origin))
-            in.obj[in.n++] = i;
+    camera_start(scene, ray, transparency, &tr, &in);
     /* trace_ray's first step, over the candidates only */
     if (!dof__nearest_among(scene, ray, cand, n, &hit))
         return scene->background;

@@ -532,14 +532,19 @@ void EdgeModel::filter_gauss(double x, double* F, double* f) const
     *f = h00 * tf_[i] + h10 * th_ * tdf_[i] + h01 * tf_[i + 1] + h11 * th_ * tdf_[i + 1];
 }
 
+void EdgeModel::filter(double x, double* F, double* f) const
+{
+    if (sigma_ > 0)
+        filter_gauss(x, F, f);
+    else
+        filter_box(x, F, f);
+}
+
 double EdgeModel::filter_esf(double x) const
 {
     if (!valid_) return 0;
     double F, f;
-    if (sigma_ > 0)
-        filter_gauss(x, &F, &f);
-    else
-        filter_box(x, &F, &f);
+    filter(x, &F, &f);
     return F;
 }
 
@@ -547,10 +552,7 @@ double EdgeModel::filter_pdf(double x) const
 {
     if (!valid_) return 0;
     double F, f;
-    if (sigma_ > 0)
-        filter_gauss(x, &F, &f);
-    else
-        filter_box(x, &F, &f);
+    filter(x, &F, &f);
     return f;
 }
 
@@ -573,10 +575,7 @@ EdgeModel::Value EdgeModel::eval(double s, double R) const
         return v;
     }
     if (R <= kTinyR) {
-        if (sigma_ > 0)
-            filter_gauss(s, &v.E, &v.dE_ds);
-        else
-            filter_box(s, &v.E, &v.dE_ds);
+        filter(s, &v.E, &v.dE_ds);
         return v;
     }
     if (sigma_ > 0) return eval_gauss(s, R);

@@ -170,6 +170,7 @@ private:
     double lsf1(double u) const;  // unit kernel LSF
     void filter_box(double x, double* F, double* f) const;  // trapezoid (no Gaussian)
     void filter_gauss(double x, double* F, double* f) const;  // tabulated trapezoid (x) Gaussian
+    void filter(double x, double* F, double* f) const;  // whichever of the two the model has
     Value eval_disk_box(double s, double R) const;
     Value eval_poly_box(double s, double R) const;
     Value eval_gauss(double s, double R) const;

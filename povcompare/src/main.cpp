@@ -1,5 +1,6 @@
 // povcompare: render a scene in libdof and POV-Ray, measure the blur of every
 // card at every depth, and compare both with the predicted circle of confusion.
+#include "cli.hpp"
 #include "measure.hpp"
 #include "povray_blur.hpp"
 #include "report.hpp"
@@ -260,13 +261,8 @@ static Options parse(int argc, char **argv, int first)
             o.out = val("a directory");
         else if (a == "--size") {
             std::string s = val("WxH");
-            int w = 0, h = 0;
-            char x = 0, extra = 0;
-            if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' ||
-                w < 1 || h < 1 || w > DOF_MAX_IMAGE_SIDE || h > DOF_MAX_IMAGE_SIDE)
+            if (!parse_size(s, o.width, o.height))
                 usage_error("--size expects WxH with sides 1..65536, got '" + s + "'");
-            o.width = w;
-            o.height = h;
             o.size_given = true;
         } else if (a == "--spp") {
             o.spp = std::atoi(val("a number").c_str());
@@ -453,28 +449,24 @@ static int cmd_compare(int argc, char **argv)
 
             std::vector<CardMeasurement> ml, mp;
             RunResult rl, rp;
-            if (o.run_libdof) {
-                rs.out_exr = o.out + "/images/" + label + "-libdof.exr";
-                progress("[" + std::to_string(++renders) + "] " + label + ": rendering in libdof (" +
-                         std::to_string(spp) + " spp)");
-                rl = render_libdof(doftrace, rs);
-                if (rl.status != 0) {
-                    std::cerr << "povcompare: doftrace failed on " << label << ":\n" << rl.log << std::endl;
-                    return 2;
+            // renders with one renderer and measures its image; false if it failed
+            auto render = [&](bool pov, RunResult &r, std::vector<CardMeasurement> &m) {
+                rs.out_exr = o.out + "/images/" + label + (pov ? "-povray.exr" : "-libdof.exr");
+                progress("[" + std::to_string(++renders) + "] " + label + ": rendering in " +
+                         (pov ? "POV-Ray" : "libdof") + " (" + std::to_string(spp) + " spp)");
+                r = pov ? render_povray(povray, rs) : render_libdof(doftrace, rs);
+                if (r.status != 0) {
+                    std::cerr << "povcompare: " << (pov ? "POV-Ray" : "doftrace") << " failed on " << label
+                              << ":\n" << r.log << std::endl;
+                    return false;
                 }
-                ml = measure_image(*s, rs.out_exr, PixelFilter::box());
-            }
-            if (o.run_povray) {
-                rs.out_exr = o.out + "/images/" + label + "-povray.exr";
-                progress("[" + std::to_string(++renders) + "] " + label + ": rendering in POV-Ray (" +
-                         std::to_string(spp) + " spp)");
-                rp = render_povray(povray, rs);
-                if (rp.status != 0) {
-                    std::cerr << "povcompare: POV-Ray failed on " << label << ":\n" << rp.log << std::endl;
-                    return 2;
-                }
-                mp = measure_image(*s, rs.out_exr, PixelFilter::box());
-            }
+                m = measure_image(*s, rs.out_exr, PixelFilter::box());
+                return true;
+            };
+            if (o.run_libdof && !render(false, rl, ml))
+                return 2;
+            if (o.run_povray && !render(true, rp, mp))
+                return 2;
             for (size_t i = 0; i < s->targets.size(); i++) {
                 Row r = base_row(*s, s->targets[i], label, spp);
                 if (o.run_libdof)

@@ -12,6 +12,7 @@
 // Blur parity (--blur): the scene as declared, with focal blur, in both
 // renderers: the image means must agree (defocus moves light, it does not
 // create or destroy it) and so must every card's measured blur.
+#include "cli.hpp"
 #include "exr_channels.hpp"
 #include "measure.hpp"
 #include "run.hpp"
@@ -119,8 +120,7 @@ int cmd_parity(int argc, char **argv)
         };
         if (a == "--size") {
             std::string s = val();
-            if (std::sscanf(s.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 ||
-                w > 65536 || h > 65536) {
+            if (!parse_size(s, w, h)) {
                 std::cerr << "povcompare: --size expects WxH\n";
                 return 2;
             }

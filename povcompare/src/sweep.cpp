@@ -9,6 +9,7 @@
 // box filter (synth.hpp: a finely supersampled card mask, cv::filter2D),
 // rendered card by card over its own region.  For other scenes (lit spheres)
 // it is a uniform libdof render at many samples (--reference-spp).
+#include "cli.hpp"
 #include "exr_channels.hpp"
 #include "measure.hpp"
 #include "povray_blur.hpp"
@@ -159,7 +160,7 @@ int cmd_sweep(int argc, char **argv)
             out = val();
         else if (a == "--size") {
             std::string s = val();
-            if (std::sscanf(s.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 65536 || h > 65536) {
+            if (!parse_size(s, w, h)) {
                 std::cerr << "povcompare: --size expects WxH\n";
                 return 2;
             }
@@ -243,17 +244,19 @@ int cmd_sweep(int argc, char **argv)
             else if (m.aperture == "disk")
                 decl.push_back("DOF_Aperture=0");
             std::unique_ptr<SceneInfo> s = load_scene(scene, w, h, decl, incs);
+            // what every render of this method shares
+            RenderSpec base;
+            base.scene = scene;
+            base.width = w;
+            base.height = h;
+            base.threads = threads;
+            base.declares = decl;
+            base.include_dirs = incs;
             if (!refs.count(m.aperture)) {
                 if (ref_spp > 0) {
-                    RenderSpec rs;
-                    rs.scene = scene;
+                    RenderSpec rs = base;
                     rs.out_exr = out + "/images/" + sname + "-" + m.aperture + "-reference.exr";
-                    rs.width = w;
-                    rs.height = h;
                     rs.spp = ref_spp;
-                    rs.threads = threads;
-                    rs.declares = decl;
-                    rs.include_dirs = incs;
                     if (!quiet)
                         std::cerr << "povcompare: " << sname << ": reference, libdof at " << ref_spp << " spp\n";
                     RunResult r = render_libdof(doftrace, rs);
@@ -271,14 +274,18 @@ int cmd_sweep(int argc, char **argv)
                 }
             }
             const cv::Mat &ref = refs[m.aperture];
+            if (m.povray_adaptive) {
+                // POV-Ray's own adaptive stop: at least 4 rays, at most n,
+                // its default confidence 0.9 and variance 1/10000.
+                base.declares.push_back("DOF_MinSamples=4");
+                base.declares.push_back("DOF_Confidence=0.9");
+                base.declares.push_back("DOF_Variance=0.0001");
+            }
+            if (!m.povray)
+                base.extra = m.libdof_args;
             for (int n : m.povray ? pov_counts : counts) {
-                RenderSpec rs;
-                rs.scene = scene;
-                rs.width = w;
-                rs.height = h;
-                rs.threads = threads;
-                rs.declares = decl;
-                rs.include_dirs = incs;
+                RenderSpec rs = base;
+                rs.spp = n;
                 rs.out_exr = out + "/images/" + sname + "-" + m.name + "-" + std::to_string(n) + ".exr";
                 if (!quiet)
                     std::cerr << "povcompare: " << sname << ": " << m.name << " at " << n << " spp\n";
@@ -287,26 +294,12 @@ int cmd_sweep(int argc, char **argv)
                 std::vector<RunResult> runs;
                 RunResult r;
                 for (int rep = 0; rep < repeat; rep++) {
-                if (m.povray) {
-                    rs.spp = n;
-                    if (m.povray_adaptive) {
-                        // POV-Ray's own adaptive stop: at least 4 rays, at most
-                        // n, its default confidence 0.9 and variance 1/10000.
-                        rs.declares.push_back("DOF_MinSamples=4");
-                        rs.declares.push_back("DOF_Confidence=0.9");
-                        rs.declares.push_back("DOF_Variance=0.0001");
+                    r = m.povray ? render_povray(pov, rs) : render_libdof(doftrace, rs);
+                    if (r.status != 0) {
+                        std::cerr << "povcompare: " << m.name << " failed:\n" << r.log << "\n";
+                        return 2;
                     }
-                    r = render_povray(pov, rs);
-                } else {
-                    rs.spp = n;
-                    rs.extra = m.libdof_args;
-                    r = render_libdof(doftrace, rs);
-                }
-                if (r.status != 0) {
-                    std::cerr << "povcompare: " << m.name << " failed:\n" << r.log << "\n";
-                    return 2;
-                }
-                runs.push_back(r);
+                    runs.push_back(r);
                 }
                 std::sort(runs.begin(), runs.end(),
                           [](const RunResult &x, const RunResult &y) { return x.wall_s < y.wall_s; });
