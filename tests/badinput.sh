@@ -371,6 +371,8 @@ run "compare: no --out" povcompare 2 '^povcompare: compare needs --out DIR' \
 KEEP='^\./out$|^\./out/images$'
 run "compare: bad scene" povcompare 2 '^povcompare: tests/bad/degenerate-box\.pov:4:20: degenerate box' \
     '"$PC" compare tests/bad/degenerate-box.pov --out "$W/out" --size 160x120 -L scenes --only libdof'
+run "sweep: --methods names no method" povcompare 2 "^povcompare: --methods: no method 'jitterd-disk'; this sweep has libdof-random-square " \
+    '"$PC" sweep tests/bad/card.pov --out "$W/out" --methods libdof-disk-jittered,jitterd-disk'
 run "unknown command" povcompare 2 "^povcompare: unknown command 'frobnicate'" \
     '"$PC" frobnicate'
 

@@ -200,8 +200,6 @@ int cmd_sweep(int argc, char **argv)
         return 2;
     }
     std::string pov = find_executable(povray);
-    mkdir(out.c_str(), 0777);
-    mkdir((out + "/images").c_str(), 0777);
 
     std::vector<Method> methods = {
         {"libdof-random-square", false, "square", "--sampler random", false},
@@ -217,12 +215,24 @@ int cmd_sweep(int argc, char **argv)
         methods = {{"libdof-uniform", false, "", "--sampler jittered", false},
                    {"libdof-adaptive", false, "", "--sampler jittered --adaptive", false}};
     if (!only.empty()) {
+        // every name must be a method of this sweep: a misspelt one would
+        // otherwise drop out without a word
+        for (auto &name : only)
+            if (std::none_of(methods.begin(), methods.end(), [&](const Method &m) { return m.name == name; })) {
+                std::cerr << "povcompare: --methods: no method '" << name << "'; this sweep has";
+                for (auto &m : methods)
+                    std::cerr << " " << m.name;
+                std::cerr << "\n";
+                return 2;
+            }
         std::vector<Method> keep;
         for (auto &m : methods)
             if (std::find(only.begin(), only.end(), m.name) != only.end())
                 keep.push_back(m);
         methods = keep;
     }
+    mkdir(out.c_str(), 0777);
+    mkdir((out + "/images").c_str(), 0777);
     std::vector<SweepPoint> points;
     std::ostringstream md;
     for (auto &scene : scenes) {
