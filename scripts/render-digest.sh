@@ -1,22 +1,34 @@
 #!/bin/sh
 # Renders every scene in scenes/ (and each variant its header lists) with
 # doftrace at its defaults (640 x 480, the scene's samples, uniform sampling,
-# seed 0) and prints one line per render: the SHA-256 of the EXR file and the
-# render's name.  Two builds whose digests agree render bit-identical images.
+# seed 0) and prints one line per render: the SHA-256 of the EXR file with its
+# libdofRenderSeconds attribute zeroed (the one value that changes from run to
+# run), and the render's name.  Two builds whose digests agree write
+# bit-identical files: the same pixels and the same header.  Needs python3.
 #   scripts/render-digest.sh [BUILD_DIR] > digests.txt
 set -eu
 B=${1:-build}
+digest() {
+    python3 -c '
+import hashlib, sys
+b = bytearray(open(sys.argv[1], "rb").read())
+key = b"libdofRenderSeconds\0double\0\x08\0\0\0"
+k = b.find(key)
+if k >= 0:
+    b[k + len(key):k + len(key) + 8] = bytes(8)
+print(hashlib.sha256(b).hexdigest())' "$1"
+}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 for s in scenes/*.pov; do
     name=$(basename "$s" .pov)
     "$B/bin/doftrace" "$s" -o "$out/$name.exr" -q
-    echo "$(sha256sum < "$out/$name.exr" | cut -c1-64)  $name"
+    echo "$(digest "$out/$name.exr")  $name"
     sed -n 's|^// *variant: *||p' "$s" | while read -r var decls; do
         args=""
         for d in $decls; do args="$args Declare=$d"; done
         # shellcheck disable=SC2086
         "$B/bin/doftrace" "$s" -o "$out/$name@$var.exr" -q $args
-        echo "$(sha256sum < "$out/$name@$var.exr" | cut -c1-64)  $name@$var"
+        echo "$(digest "$out/$name@$var.exr")  $name@$var"
     done
 done
