@@ -172,6 +172,78 @@ static void lens_origins_lie_inside_the_aperture_shape(void)
     }
 }
 
+/* Second moments of the ray origins about the eye, from the camera's own
+ * rays (single and batch), against the aperture's: a disk of diameter
+ * A = f/N has E[r^2] = A^2/8, a square of side A has E[x^2] = E[y^2] =
+ * A^2/12 whatever its rotation, a regular n-gon of circumradius R = A/2 has
+ * E[r^2] = R^2 (2 + cos(2 pi/n)) / 6 (a fan of n triangles with a vertex at
+ * the centre).  A regular grid of lens samples keeps the sampling error far
+ * below the 0.5 % bound, so a lens scaled by even 1 % fails.  The extent
+ * must be reached too: the farthest origin within 1 % of the aperture's
+ * rim (tip, corner, or the disk's edge). */
+static void lens_origins_have_the_aperture_moments_and_reach(void)
+{
+    enum { G = 128, N = G * G };
+    static double smp[4 * N];
+    static dof_ray batch[N];
+    const double pi = 3.14159265358979323846;
+    dof_vec3 eye = {0.2, 1.5, -2}, at = {0.4, 1.0, 3};
+    unsigned long long seed = 5;
+    static const struct { dof_aperture_shape shape; int blades; double rot; } cases[] = {
+        {DOF_APERTURE_DISK, 0, 0}, {DOF_APERTURE_SQUARE, 0, 0}, {DOF_APERTURE_SQUARE, 0, 0.4},
+        {DOF_APERTURE_POLYGON, 3, 0.1}, {DOF_APERTURE_POLYGON, 5, 0}, {DOF_APERTURE_POLYGON, 7, 0.3},
+    };
+    size_t c;
+    int k, batch_path;
+    for (c = 0; c < sizeof cases / sizeof cases[0]; c++)
+        for (batch_path = 0; batch_path < 2; batch_path++) {
+            dof_lens l = lens_of(0.05, 1.4, 2.0, cases[c].shape);
+            dof_camera cam;
+            double a = 0.05 / 1.4, sx = 0, sy = 0, sr = 0, reach = 0, want_r2, want_reach;
+            l.blades = cases[c].blades;
+            l.rotation = cases[c].rot;
+            cam = make_cam(l, 64, 48, eye, at);
+            for (k = 0; k < N; k++) {
+                smp[4 * k] = rnd(&seed) * 64;
+                smp[4 * k + 1] = rnd(&seed) * 48;
+                smp[4 * k + 2] = (k % G + 0.5) / G;
+                smp[4 * k + 3] = (k / G + 0.5) / G;
+            }
+            if (batch_path)
+                dof_camera_rays(&cam, N, smp, batch);
+            for (k = 0; k < N; k++) {
+                dof_ray r = batch_path ? batch[k]
+                                       : dof_camera_ray(&cam, smp[4 * k], smp[4 * k + 1],
+                                                        smp[4 * k + 2], smp[4 * k + 3]);
+                dof_vec3 o = sub3(r.origin, eye);
+                double x = dot3(o, cam.right), y = dot3(o, cam.up);
+                sx += x * x;
+                sy += y * y;
+                sr += x * x + y * y;
+                if (x * x + y * y > reach)
+                    reach = x * x + y * y;
+            }
+            sx /= N;
+            sy /= N;
+            sr /= N;
+            reach = sqrt(reach);
+            if (cases[c].shape == DOF_APERTURE_DISK) {
+                want_r2 = a * a / 8;
+                want_reach = a / 2;
+            } else if (cases[c].shape == DOF_APERTURE_SQUARE) {
+                want_r2 = a * a / 6;
+                want_reach = a / sqrt(2.0);   /* the corners */
+                CHECK_REL(sx, a * a / 12, 5e-3);
+                CHECK_REL(sy, a * a / 12, 5e-3);
+            } else {
+                want_r2 = a * a / 4 * (2 + cos(2 * pi / cases[c].blades)) / 6;
+                want_reach = a / 2;            /* the blade tips */
+            }
+            CHECK_REL(sr, want_r2, 5e-3);
+            CHECK(reach <= want_reach * (1 + 1e-12) && reach >= want_reach * 0.99);
+        }
+}
+
 static void povray_convention_x_right_y_up_looking_along_z(void)
 {
     dof_vec3 eye = {0, 0, 0}, at = {0, 0, 1};
@@ -347,6 +419,7 @@ void suite_camera(void)
                 T(at_infinite_focus_lens_rays_are_parallel_to_the_pinhole_ray),
                 T(directions_are_finite_and_unit_at_the_extremes),
                 T(lens_origins_lie_inside_the_aperture_shape),
+                T(lens_origins_have_the_aperture_moments_and_reach),
                 T(povray_convention_x_right_y_up_looking_along_z),
                 T(pixel_rays_match_povray_primary_rays),
                 T(project_inverts_the_pinhole_ray),

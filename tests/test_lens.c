@@ -163,22 +163,90 @@ static void hyperfocal_of_50mm_f8_is_10_4667_m(void)
     CHECK_REL(dof_coc_film(&l, INFINITY), 0.03e-3, 1e-12);
 }
 
-static void dof_limits_at_3_m_are_2_3404_and_4_1774(void)
+/* D_n = s (H - f) / (H + s - 2f), D_f = s (H - f) / (H - s): Wikipedia's
+ * depth of field article and DOFMaster, H = f^2 / (N c) + f. */
+static void dof_limits_at_3_m_are_2_3379_and_4_1853(void)
 {
     dof_lens l = seed_lens(8, 3.0);
-    double n = 0, f = 0;
+    double n = 0, f = 0, h = dof_hyperfocal(&l, 0.03e-3);
     CHECK_INT(dof_limits(&l, 0.03e-3, &n, &f), DOF_OK);
-    CHECK_NEAR(n, 2.3404, 5e-5);
-    CHECK_NEAR(f, 4.1774, 5e-5);
-    l.focus_distance = 20.0;   /* beyond H - f: far limit infinite */
+    CHECK_NEAR(n, 2.3379, 5e-5);
+    CHECK_NEAR(f, 4.1853, 5e-5);
+    /* the closed forms themselves, to rounding */
+    CHECK_REL(n, 3.0 * (h - 0.05) / (h + 3.0 - 0.1), 1e-14);
+    CHECK_REL(f, 3.0 * (h - 0.05) / (h - 3.0), 1e-14);
+}
+
+static void dof_limits_focused_at_h_reach_infinity_from_h_2(void)
+{
+    dof_lens l = seed_lens(8, 0);
+    double n = 0, f = 0, h;
+    l.focus_distance = h = dof_hyperfocal(&l, 0.03e-3);
     CHECK_INT(dof_limits(&l, 0.03e-3, &n, &f), DOF_OK);
-    CHECK(isinf(f) && n > 6 && n < 10.4667);
+    CHECK(isinf(f));
+    CHECK_REL(n, h / 2, 1e-12);
+    /* just short of H the far limit is finite and huge */
+    l.focus_distance = h * (1 - 1e-9);
+    CHECK_INT(dof_limits(&l, 0.03e-3, &n, &f), DOF_OK);
+    CHECK(isfinite(f) && f > 1e8);
+}
+
+static void dof_limits_beyond_h_and_at_infinity(void)
+{
+    dof_lens l = seed_lens(8, 20.0);
+    double n = 0, f = 0, h = dof_hyperfocal(&l, 0.03e-3);
+    CHECK_INT(dof_limits(&l, 0.03e-3, &n, &f), DOF_OK);
+    CHECK(isinf(f));
+    CHECK_REL(n, 20.0 * (h - 0.05) / (h + 20.0 - 0.1), 1e-14);
+    CHECK(n > h / 2 && n < h - 0.05);
+    /* focus at infinity: near = H - f = f^2 / (N c), the limit of D_n */
     l.focus_distance = INFINITY;
     CHECK_INT(dof_limits(&l, 0.03e-3, &n, &f), DOF_OK);
-    CHECK_NEAR(n, 10.4667, 5e-5);
+    CHECK_REL(n, 0.05 * 0.05 / (8 * 0.03e-3), 1e-14);
+    CHECK_NEAR(n, 10.4167, 5e-5);
+    CHECK(isinf(f));
+    l.focus_distance = 1e300;
+    CHECK_INT(dof_limits(&l, 0.03e-3, &n, &f), DOF_OK);
+    CHECK_REL(n, 0.05 * 0.05 / (8 * 0.03e-3), 1e-12);
+    /* a pinhole: everything is sharp */
     l.f_number = 0;
     CHECK_INT(dof_limits(&l, 0.03e-3, &n, &f), DOF_OK);
     CHECK(n == 0 && isinf(f));
+}
+
+static void dof_limits_close_in_tend_to_the_focal_length(void)
+{
+    dof_lens l = seed_lens(8, 0.05);
+    double n = 0, f = 0;
+    CHECK_INT(dof_limits(&l, 0.03e-3, &n, &f), DOF_OK);
+    CHECK(n == 0.05 && f == 0.05);
+    l.focus_distance = 0.05 * (1 + 1e-6);
+    CHECK_INT(dof_limits(&l, 0.03e-3, &n, &f), DOF_OK);
+    CHECK(n < l.focus_distance && f > l.focus_distance);
+    CHECK_REL(n, 0.05, 2e-6);
+    CHECK_REL(f, 0.05, 2e-6);
+    l.focus_distance = 0.049;   /* inside the focal length: no textbook limits */
+    CHECK_INT(dof_limits(&l, 0.03e-3, &n, &f), DOF_ERR_OUT_OF_RANGE);
+}
+
+/* Under the breathing model the textbook limits are exact: a point at
+ * either limit blurs by c on the film, as dof_depth_for_coc finds. */
+static void dof_limits_are_exact_under_breathing(void)
+{
+    static const double focus[] = {0.2, 1.0, 3.0, 9.0};
+    size_t i;
+    for (i = 0; i < 4; i++) {
+        dof_lens l = seed_lens(2.8, focus[i]);
+        double n = 0, f = 0, d = 0;
+        l.fov_model = DOF_FOV_BREATHING;
+        CHECK_INT(dof_limits(&l, 0.03e-3, &n, &f), DOF_OK);
+        CHECK_REL(dof_coc_film(&l, n), 0.03e-3, 1e-12);
+        CHECK_INT(dof_depth_for_coc(&l, 0.03e-3, -1, &d), DOF_OK);
+        CHECK_REL(n, d, 1e-12);
+        CHECK_INT(dof_depth_for_coc(&l, 0.03e-3, +1, &d), DOF_OK);
+        CHECK_REL(f, d, 1e-12);
+        CHECK_REL(dof_coc_film(&l, f), 0.03e-3, 1e-12);
+    }
 }
 
 static void depth_for_coc_inverts_coc_for_both_models(void)
@@ -228,7 +296,11 @@ void suite_lens(void)
                 T(coc_at_and_to_infinity),
                 T(coc_px_uses_the_fit_axis),
                 T(hyperfocal_of_50mm_f8_is_10_4667_m),
-                T(dof_limits_at_3_m_are_2_3404_and_4_1774),
+                T(dof_limits_at_3_m_are_2_3379_and_4_1853),
+                T(dof_limits_focused_at_h_reach_infinity_from_h_2),
+                T(dof_limits_beyond_h_and_at_infinity),
+                T(dof_limits_close_in_tend_to_the_focal_length),
+                T(dof_limits_are_exact_under_breathing),
                 T(depth_for_coc_inverts_coc_for_both_models),
                 T(fixed_fov_hyperfocal_from_depth_for_coc));
     RUN_SUITE("lens");

@@ -230,11 +230,16 @@ double dof_px_per_film_m(const dof_lens *lens, int width, int height);
 dof_status dof_hyperfocal_s(const dof_lens *lens, double coc, double *h);
 double dof_hyperfocal(const dof_lens *lens, double coc);
 
-/* Textbook near and far limits of acceptable sharpness (DOFMaster,
- * Wikipedia): D_n = H s / (H + (s - f)), D_f = H s / (H - (s - f)), far is
- * INFINITY when H <= s - f.  Focus at infinity gives near = H; a pinhole
- * gives near = 0 and far = INFINITY (everything is sharp).
- * 50 mm, f/8, c = 0.03 mm, s = 3 m -> 2.3404 m and 4.1774 m. */
+/* Textbook near and far limits of acceptable sharpness (Wikipedia's depth
+ * of field article, DOFMaster), with H the hyperfocal distance above:
+ *     D_n = s (H - f) / (H + s - 2f),   D_f = s (H - f) / (H - s),
+ * far is INFINITY for s >= H.  Focused at H: near = H / 2; focus at infinity:
+ * near = H - f = f^2 / (N c); s = f: both f; s < f: DOF_ERR_OUT_OF_RANGE.  A
+ * pinhole gives near = 0 and far = INFINITY (everything is sharp).  These are
+ * exact for the breathing model (a point at either limit blurs by exactly c
+ * on the film); under the fixed-FOV model dof_depth_for_coc() gives the
+ * model-exact limits.
+ * 50 mm, f/8, c = 0.03 mm, s = 3 m -> 2.3379 m and 4.1853 m. */
 dof_status dof_limits(const dof_lens *lens, double coc, double *near_m,
                       double *far_m);
 

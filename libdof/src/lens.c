@@ -1,6 +1,6 @@
 /* The lens: defaults, validation and the optics that predict blur.
- * Formulas: ../shared/optics.md of the project notes; thin-lens optics as in
- * any optics text (image distance v = f d / (d - f)). */
+ * Formulas: docs/optics.md; thin-lens optics as in any optics text (image
+ * distance v = f d / (d - f)). */
 #include "dof.h"
 #include "internal.h"
 
@@ -317,7 +317,7 @@ double dof_hyperfocal(const dof_lens *lens, double coc)
 dof_status dof_limits(const dof_lens *lens, double coc, double *near_m,
                       double *far_m)
 {
-    double h, s, f, den;
+    double h, hp, s, f, den;
     dof_status st;
     dof_lens l;
     if (!near_m || !far_m)
@@ -333,8 +333,10 @@ dof_status dof_limits(const dof_lens *lens, double coc, double *near_m,
     }
     s = l.focus_distance;
     f = l.focal_length;
+    /* H' = H - f = f^2 / (N c), as dof_hyperfocal_s forms it (before + f). */
+    hp = (f / l.f_number) * (f / coc);
     if (isinf(s)) {
-        *near_m = h;
+        *near_m = hp;
         *far_m = INFINITY;
         return DOF_OK;
     }
@@ -344,11 +346,18 @@ dof_status dof_limits(const dof_lens *lens, double coc, double *near_m,
      * limits there. */
     if (s < f)
         return DOF_ERR_OUT_OF_RANGE;
-    /* H s / (H + (s - f)) and H s / (H - (s - f)), divided through by H so
-     * that H s cannot overflow. */
-    *near_m = s / (1.0 + (s - f) / h);
-    den = 1.0 - (s - f) / h;
-    *far_m = den > 0 ? s / den : INFINITY;
+    /* D_n = s (H - f) / (H + s - 2f) = s / (1 + (s - f) / H'),
+     * D_f = s (H - f) / (H - s)     = s / (1 - (s - f) / H'),
+     * divided through by H' so that s H' cannot overflow.  The far limit is
+     * infinite from s = H on, compared with H itself so that focusing at
+     * dof_hyperfocal() gives exactly INFINITY whatever the rounding of s - f. */
+    if (s == f) {
+        *near_m = *far_m = f;   /* both forms' value at s = f, even for H' = 0 */
+        return DOF_OK;
+    }
+    *near_m = s / (1.0 + (s - f) / hp);
+    den = 1.0 - (s - f) / hp;
+    *far_m = s >= h || !(den > 0) ? INFINITY : s / den;
     return DOF_OK;
 }
 
