@@ -28,11 +28,16 @@ done
 # shellcheck disable=SC2086
 "$PC" parity $scenes --size 320x240 --min-psnr 65 --out "$out" > "$out/pinhole.md" || status=1
 cat "$out/pinhole.md"
+# Breaking down means exit 1, a PSNR below the bound: a crash, a signal or a
+# bad command line (exit 2) is a failure of the test, not POV-Ray's.
 for f in $breaks; do
-    if "$PC" parity "$f" --size 320x240 --min-psnr 65 --out "$out" > "$out/breaks.md"; then
-        echo "FAIL: POV-Ray was expected to break down on $f"; status=1
-    else
+    if "$PC" parity "$f" --size 320x240 --min-psnr 65 --out "$out" > "$out/breaks.md" \
+        2> "$out/breaks.log"; then got=0; else got=$?; fi
+    if [ "$got" -eq 1 ] && grep -q "PSNR" "$out/breaks.md"; then
         tail -n 1 "$out/breaks.md" | sed 's/$/  (POV-Ray breaks down here, as expected)/'
+    else
+        echo "FAIL: POV-Ray was expected to break down on $f (exit 1 with a PSNR below 65 dB), got exit $got"
+        cat "$out/breaks.md" "$out/breaks.log"; status=1
     fi
 done
 "$PC" parity --blur --spp 256 --size 320x240 --mean-tolerance 0.001 --blur-tolerance 4,0.01 \

@@ -517,6 +517,50 @@ void test_in_focus()
     report(f.ok() && all_finite(f) && f.R < 0.05, "in_focus_card", "R = %.4f px, R2 = %.2g px^2", f.R, f.edges[0].R2);
 }
 
+void test_unbiased_at_zero()
+{
+    // Monte-Carlo images of an in-focus card (R = 0) and of two slightly
+    // blurred ones, 48 seeds each at 4 spp (noisy on purpose).  The fit does
+    // not hold R^2 at 0, so:
+    //  * the mean signed reading at R = 0 is within 3 standard errors of the
+    //    mean of 0 (a fit clamped at R^2 >= 0 reads every noisy edge >= 0,
+    //    and its mean sits many standard errors above 0);
+    //  * z = (R2 - R^2) / R2_se, the reading's distance from the truth in its
+    //    own standard errors, has spread 1 within the sampling error of 48
+    //    seeds (0.75 .. 1.35) and |z| <= 3 for at least 46 of 48 (99.7 %
+    //    expected for a normal z): the standard error is honest at 0 too.
+    const int seeds = 48;
+    bool ok = true;
+    std::string detail;
+    for (double R : {0.0, 0.5, 2.0}) {
+        TestCard t = make_card(R);
+        const pc::Kernel k = pc::Kernel::disk();
+        double sum = 0, sum2 = 0, zsum2 = 0;
+        int within3 = 0, fits = 0;
+        for (int s = 0; s < seeds; ++s) {
+            const cv::Mat img = pc::render_mc(t.scene, k, R, pc::PixelFilter::box(), 4, 7000 + s);
+            const pc::CardFit f = pc::measure_card(img, t.corners, k, pc::PixelFilter::box(), R);
+            if (!f.ok() || !all_finite(f) || !(f.R2_se > 0)) continue;
+            ++fits;
+            sum += f.R;
+            sum2 += f.R * f.R;
+            const double z = (f.R2 - R * R) / f.R2_se;
+            zsum2 += z * z;
+            within3 += std::fabs(z) <= 3;
+        }
+        const double mean = sum / fits, sd = std::sqrt(std::max(0.0, (sum2 - sum * mean) / (fits - 1)));
+        const double zsd = std::sqrt(zsum2 / fits);
+        const bool this_ok = fits == seeds && zsd > 0.75 && zsd < 1.35 && within3 >= seeds - 2 &&
+                             (R > 0 || std::fabs(mean) < 3 * sd / std::sqrt(fits));
+        ok = ok && this_ok;
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%sR=%.1f: mean %+.4f (sd %.4f), z spread %.2f, |z|<=3 %d/%d", detail.empty() ? "" : "; ",
+                      R, mean, sd, zsd, within3, fits);
+        detail += buf;
+    }
+    report(ok, "unbiased_at_zero_and_honest_errors", "%s", detail.c_str());
+}
+
 void test_monte_carlo_errors()
 {
     // Spec 3: 16-spp Monte-Carlo images, R = 5, ten seeds.  The scatter of the
@@ -656,6 +700,7 @@ int main()
     test_two_cards();
     test_robust_start();
     test_in_focus();
+    test_unbiased_at_zero();
     test_monte_carlo_errors();
     test_degenerate();
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

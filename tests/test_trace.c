@@ -297,11 +297,31 @@ static void adaptive_plan_spends_samples_only_where_blur_is(void)
     o.spp_map = all;
     CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 64, 48, b, 64), DOF_OK);
     CHECK(memcmp(a, b, 64 * 48 * 4 * sizeof *a) == 0);
-    /* the adaptive image is finite and close to the uniform one */
+    /* The adaptive image: where the plan gives the full count, the pixel
+     * draws the uniform render's samples and is bit-identical to it; where
+     * it gives one sample, every lens point sees one value (the plan's
+     * claim), so the pixel equals the uniform mean to float rounding.  This
+     * scene's plan uses no other counts. */
     o.spp_map = map;
     CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 64, 48, b, 64), DOF_OK);
-    for (i = 0; i < 64 * 48 * 4; i++)
-        CHECK(isfinite(b[i]) && fabs(b[i] - a[i]) < 0.5);
+    {
+        int full = 0, single = 0;
+        for (i = 0; i < 64 * 48; i++) {
+            int c;
+            CHECK(map[i] == 1 || map[i] == 16);
+            for (c = 0; c < 4; c++) {
+                float x = b[4 * i + c], y = a[4 * i + c];
+                CHECK(isfinite(x));
+                if (map[i] == 16)
+                    CHECK(x == y);
+                else
+                    CHECK(fabs(x - y) <= 1e-6 * (1 + fabs(y)));
+            }
+            full += map[i] == 16;
+            single += map[i] == 1;
+        }
+        CHECK(full > 0 && single > 0);
+    }
     o.spp_map = NULL;
     CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 64, 48, b, 64), DOF_ERR_NULL);
     free(map);

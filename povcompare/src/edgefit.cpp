@@ -53,38 +53,76 @@ cv::Point2d rotate(cv::Point2d n, double a)
     return {c * n.x - s * n.y, s * n.x + c * n.y};
 }
 
+// The signed square root: the radius whose square, with v's sign, is v.
+double signed_root(double v) { return std::copysign(std::sqrt(std::fabs(v)), v); }
+
+// The model and its Jacobian at one pixel.  v = x[2] is the blur's R^2 and
+// is not held at 0: for v < 0 the profile is the reflection of the blurred
+// one about the unblurred one, Ebar(s; v) = 2 Ebar(s; 0) - Ebar(s; sqrt(-v)),
+// an edge sharper than the pixel filter alone.  No image shows that, but
+// noise does: with it, noise moves v to either side of 0 alike, so an
+// in-focus edge reads v ~ 0 on average instead of piling up above 0 (see
+// docs/blur-estimator.md).  The model is continuous in v, and dEbar/dv at
+// -v equals that at v.
+struct PixelModel {
+    double m;                // model value
+    double r;                // residual, data - model
+    double J[kParams];       // d model / d params
+};
+
 struct Problem {
     const std::vector<Pixel>* px;
     const Kernel* kernel;
     const PixelFilter* filter;
     cv::Point2d n0;
 
-    // RSS at p; with A, g: J^T J and J^T r (J = d model / d params, r = data - model).
-    double evaluate(const Params& p, cv::Matx<double, kParams, kParams>* A, cv::Vec<double, kParams>* g) const
+    template <class F>
+    void for_each_pixel(const Params& p, bool jacobian, F&& f) const
     {
         const cv::Point2d n = rotate(n0, p.dtheta());
         const cv::Point2d nt(-n.y, n.x);  // dn/dtheta
         const EdgeModel model(*kernel, *filter, n);
-        const double R = std::sqrt(std::max(0.0, p.v()));
+        const bool sharper = p.v() < 0;
+        const double R = std::sqrt(std::fabs(p.v()));
         const double Rd = std::max(R, kRfloor);
         const double c = p.hi() - p.lo();
+        for (const Pixel& q : *px) {
+            const double s = q.x * n.x + q.y * n.y - p.delta();
+            EdgeModel::Value e = model.eval(s, R);
+            if (sharper) {
+                const EdgeModel::Value e0 = model.eval(s, 0);
+                e.E = 2 * e0.E - e.E;
+                e.dE_ds = 2 * e0.dE_ds - e.dE_ds;
+            }
+            PixelModel pm;
+            pm.m = p.lo() + c * e.E;
+            pm.r = q.v - pm.m;
+            if (jacobian) {
+                const double dER = Rd == R ? e.dE_dR : model.eval(s, Rd).dE_dR;
+                pm.J[0] = -c * e.dE_ds;
+                pm.J[1] = c * e.dE_ds * (q.x * nt.x + q.y * nt.y);
+                pm.J[2] = c * dER / (2 * Rd);
+                pm.J[3] = 1 - e.E;
+                pm.J[4] = e.E;
+            }
+            f(pm);
+        }
+    }
+
+    // RSS at p; with A, g: J^T J and J^T r (J = d model / d params, r = data - model).
+    double evaluate(const Params& p, cv::Matx<double, kParams, kParams>* A, cv::Vec<double, kParams>* g) const
+    {
         if (A) *A = cv::Matx<double, kParams, kParams>::zeros();
         if (g) *g = cv::Vec<double, kParams>::all(0);
         double rss = 0;
-        for (const Pixel& q : *px) {
-            const double s = q.x * n.x + q.y * n.y - p.delta();
-            const EdgeModel::Value e = model.eval(s, R);
-            const double r = q.v - (p.lo() + c * e.E);
-            rss += r * r;
-            if (!A) continue;
-            const double dER = Rd == R ? e.dE_dR : model.eval(s, Rd).dE_dR;
-            const double J[kParams] = {-c * e.dE_ds, c * e.dE_ds * (q.x * nt.x + q.y * nt.y), c * dER / (2 * Rd),
-                                       1 - e.E, e.E};
+        for_each_pixel(p, A != nullptr, [&](const PixelModel& pm) {
+            rss += pm.r * pm.r;
+            if (!A) return;
             for (int a = 0; a < kParams; ++a) {
-                (*g)[a] += J[a] * r;
-                for (int b = 0; b <= a; ++b) (*A)(a, b) += J[a] * J[b];
+                (*g)[a] += pm.J[a] * pm.r;
+                for (int b = 0; b <= a; ++b) (*A)(a, b) += pm.J[a] * pm.J[b];
             }
-        }
+        });
         if (A)
             for (int a = 0; a < kParams; ++a)
                 for (int b = a + 1; b < kParams; ++b) (*A)(a, b) = (*A)(b, a);
@@ -94,34 +132,23 @@ struct Problem {
     // Meat of the sandwich covariance: sum r_i^2 J_i^T J_i.
     cv::Matx<double, kParams, kParams> meat(const Params& p) const
     {
-        const cv::Point2d n = rotate(n0, p.dtheta());
-        const cv::Point2d nt(-n.y, n.x);
-        const EdgeModel model(*kernel, *filter, n);
-        const double R = std::sqrt(std::max(0.0, p.v()));
-        const double Rd = std::max(R, kRfloor);
-        const double c = p.hi() - p.lo();
         cv::Matx<double, kParams, kParams> M = cv::Matx<double, kParams, kParams>::zeros();
-        for (const Pixel& q : *px) {
-            const double s = q.x * n.x + q.y * n.y - p.delta();
-            const EdgeModel::Value e = model.eval(s, R);
-            const double r = q.v - (p.lo() + c * e.E);
-            const double dER = Rd == R ? e.dE_dR : model.eval(s, Rd).dE_dR;
-            const double J[kParams] = {-c * e.dE_ds, c * e.dE_ds * (q.x * nt.x + q.y * nt.y), c * dER / (2 * Rd),
-                                       1 - e.E, e.E};
+        for_each_pixel(p, true, [&](const PixelModel& pm) {
             for (int a = 0; a < kParams; ++a)
-                for (int b = 0; b < kParams; ++b) M(a, b) += r * r * J[a] * J[b];
-        }
+                for (int b = 0; b < kParams; ++b) M(a, b) += pm.r * pm.r * pm.J[a] * pm.J[b];
+        });
         return M;
     }
 };
 
-// Standard error of R = sqrt(v) from that of v: se_v / 2R while R^2 >= se_v / 2,
-// sqrt(se_v / 2) below (the two agree at the switch).
+// Standard error of the signed radius g(v) = sign(v) sqrt(|v|) from that of
+// v: half the width of the interval v +- se_v mapped through g.  It is
+// se_v / 2R while R^2 >> se_v, and sqrt(se_v) at v = 0, where g is not
+// differentiable and the delta method would say infinity.
 double se_radius(double v, double se_v)
 {
     if (!(se_v > 0)) return 0;
-    const double R = std::sqrt(std::max(0.0, v));
-    return 2 * v >= se_v ? se_v / (2 * R) : std::sqrt(se_v / 2);
+    return 0.5 * (signed_root(v + se_v) - signed_root(v - se_v));
 }
 
 EdgeFit failure(FitStatus s, const std::string& why)
@@ -258,10 +285,10 @@ EdgeFit fit_edge(const cv::Mat& image, const EdgeSpec& spec, const Kernel& kerne
     // Converged when the undamped (Gauss-Newton) step is negligible: < 1e-7 px
     // in delta, R and the edge ends' positions, < 1e-8 of the contrast in levels.
     auto negligible = [&](const cv::Vec<double, kParams>& st) {
-        const double Rp = std::sqrt(p.v());
-        const double Rq = std::sqrt(std::max(0.0, p.v() + st[2]));
+        const double Rp = signed_root(p.v());
+        const double Rq = signed_root(p.v() + st[2]);
         const double c = std::fabs(p.hi() - p.lo());
-        return std::fabs(st[0]) < 1e-7 && std::fabs(st[1]) * half_len < 1e-7 && std::fabs(Rq - Rp) < 1e-7 * (1 + Rp) &&
+        return std::fabs(st[0]) < 1e-7 && std::fabs(st[1]) * half_len < 1e-7 && std::fabs(Rq - Rp) < 1e-7 * (1 + std::fabs(Rp)) &&
                std::fabs(st[3]) < 1e-8 * c && std::fabs(st[4]) < 1e-8 * c;
     };
     for (; it < spec.max_iterations && !converged; ++it) {
@@ -280,7 +307,6 @@ EdgeFit fit_edge(const cv::Mat& image, const EdgeSpec& spec, const Kernel& kerne
             if (!cv::solve(Al, g, step, cv::DECOMP_CHOLESKY)) cv::solve(Al, g, step, cv::DECOMP_SVD);
             Params q = p;
             for (int a = 0; a < kParams; ++a) q.x[a] += step[a];
-            q.x[2] = std::max(0.0, q.x[2]);
             bool finite_step = true;
             for (int a = 0; a < kParams; ++a) finite_step = finite_step && finite(q.x[a]);
             if (!finite_step) {
@@ -309,7 +335,7 @@ EdgeFit fit_edge(const cv::Mat& image, const EdgeSpec& spec, const Kernel& kerne
     f.iterations = it;
     f.pixels = static_cast<int>(px.size());
     f.R2 = p.v();
-    f.R = std::sqrt(p.v());
+    f.R = signed_root(p.v());
     f.delta = p.delta();
     f.dtheta = p.dtheta();
     f.lo = p.lo();
@@ -396,25 +422,30 @@ CardFit measure_card(const cv::Mat& image, const std::array<cv::Point2d, 4>& cor
         if (dark_band > 0 && std::isfinite(dark_band)) es.band_dark = dark_band;
         cf.edges[k] = fit_edge(image, es, kernel, filter, R_guess);
     }
-    // Pairs of opposite edges, then the two pairs: plain means, errors propagated.
+    // Pairs of opposite edges, then the two pairs: plain means of the signed
+    // R^2, errors propagated.  Averaging R^2 rather than R keeps the card's
+    // reading unbiased where R^2 is, at 0 too (docs/blur-estimator.md).
     int pairs = 0;
-    double sumR = 0, sumV = 0;
+    double sumV = 0, sumVar = 0;
     for (int pr = 0; pr < 2; ++pr) {
         const EdgeFit& a = cf.edges[pr];
         const EdgeFit& b = cf.edges[pr + 2];
+        double v, se;
         if (a.ok() && b.ok()) {
-            cf.pair_R[pr] = 0.5 * (a.R + b.R);
-            cf.pair_se[pr] = 0.5 * std::sqrt(a.R_se_hc * a.R_se_hc + b.R_se_hc * b.R_se_hc);
+            v = 0.5 * (a.R2 + b.R2);
+            se = 0.5 * std::sqrt(a.R2_se_hc * a.R2_se_hc + b.R2_se_hc * b.R2_se_hc);
         } else if (a.ok() || b.ok()) {
             const EdgeFit& e = a.ok() ? a : b;
-            cf.pair_R[pr] = e.R;
-            cf.pair_se[pr] = e.R_se_hc;
+            v = e.R2;
+            se = e.R2_se_hc;
         } else {
             continue;
         }
+        cf.pair_R[pr] = signed_root(v);
+        cf.pair_se[pr] = se_radius(v, se);
         ++pairs;
-        sumR += cf.pair_R[pr];
-        sumV += cf.pair_se[pr] * cf.pair_se[pr];
+        sumV += v;
+        sumVar += se * se;
     }
     for (const EdgeFit& e : cf.edges) cf.edges_used += e.ok() ? 1 : 0;
     if (pairs == 0) {
@@ -422,10 +453,13 @@ CardFit measure_card(const cv::Mat& image, const std::array<cv::Point2d, 4>& cor
         cf.message = "no edge could be fitted; edge 0: " + cf.edges[0].message;
         return cf;
     }
-    cf.R = sumR / pairs;
-    cf.R_se = std::sqrt(sumV) / pairs;
+    cf.R2 = sumV / pairs;
+    cf.R2_se = std::sqrt(sumVar) / pairs;
+    cf.R = signed_root(cf.R2);
+    cf.R_se = se_radius(cf.R2, cf.R2_se);
     for (const EdgeFit& e : cf.edges)
-        if (e.ok() && e.R_se_hc > 0) cf.chi2 += (e.R - cf.R) * (e.R - cf.R) / (e.R_se_hc * e.R_se_hc);
+        if (e.ok() && e.R2_se_hc > 0)
+            cf.chi2 += (e.R2 - cf.R2) * (e.R2 - cf.R2) / (e.R2_se_hc * e.R2_se_hc);
     cf.status = FitStatus::ok;
     return cf;
 }

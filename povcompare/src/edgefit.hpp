@@ -15,12 +15,17 @@
 // Model: each pixel of a band around the edge reads lo + (hi - lo) Ebar(s; R)
 // (kernel.hpp: EdgeModel) with s the signed distance of its centre from the
 // edge line after a fitted rotation dtheta about the segment midpoint and a
-// fitted shift delta.  delta, dtheta, R^2, lo and hi are found by
-// Levenberg-Marquardt least squares, with analytic derivatives.  R^2 (not R)
+// fitted shift delta.  delta, dtheta, v = R^2, lo and hi are found by
+// Levenberg-Marquardt least squares, with analytic derivatives.  v (not R)
 // is the fitted parameter: Ebar depends smoothly on R^2 down to 0, where
-// dEbar/dR vanishes, and R >= 0 is kept by clamping R^2 at 0.  Near R -> 0
-// any radius estimate is biased upward (R enters squared): below ~0.3 px
-// compare R2 (the excess LSF variance is R2 * kernel.lsf_variance(normal)).
+// dEbar/dR vanishes.  v is not held at 0: below it the model is the blurred
+// profile reflected about the unblurred one (sharper than the pixel filter),
+// so that noise moves v to either side of 0 alike and an in-focus edge reads
+// v ~ 0 on average -- clamping at 0 biased in-focus readings upward by
+// several hundredths of a pixel.  The reading is the signed radius
+// R = sign(v) sqrt(|v|), which is < 0 where noise made the edge look sharper
+// than the filter.  The statistical comparison with a prediction is made on
+// v (within_noise below); see docs/blur-estimator.md.
 //
 // DOES NOT: find cards, correct lens distortion, handle curved edges or
 // spatially varying blur, or weight pixels by a noise model.
@@ -72,10 +77,14 @@ struct EdgeFit {
     bool ok() const { return status == FitStatus::ok; }
 
     bool converged = false;
-    double R = 0;          // blur radius, px (>= 0)
-    double R_se = 0;       // standard error of R, px: sigma^2 (J^T J)^-1, sigma^2 = RSS/(n - 5)
-    double R_se_hc = 0;    // heteroscedasticity-consistent (sandwich, HC1) standard error, px
-    double R2 = 0, R2_se = 0, R2_se_hc = 0;  // R^2 and its standard errors, px^2
+    double R = 0;          // signed blur radius sign(R2) sqrt(|R2|), px (< 0: sharper than the filter)
+    // Standard errors of R, px: half the width of R2 +- se(R2) mapped to R
+    // (se(R2) / 2R for R^2 >> se(R2), sqrt(se(R2)) at R2 = 0), from the
+    // classic sigma^2 (J^T J)^-1, sigma^2 = RSS/(n - 5), or the
+    // heteroscedasticity-consistent sandwich (HC1) standard error of R2.
+    double R_se = 0;
+    double R_se_hc = 0;
+    double R2 = 0, R2_se = 0, R2_se_hc = 0;  // the fitted R^2 (signed) and its standard errors, px^2
     double delta = 0, delta_se = 0;          // shift of the edge toward the bright side, px
     double dtheta = 0, dtheta_se = 0;        // rotation of the edge about the segment midpoint, rad
     double lo = 0, hi = 0;                   // dark-side and bright-side levels
@@ -97,15 +106,17 @@ struct CardFit {
     std::string message;
     bool ok() const { return status == FitStatus::ok; }
 
-    // Combined radius: the mean of each pair of opposite edges, then the mean
-    // of the two pairs (plain means, so one badly estimated error bar cannot
-    // dominate), with the standard error propagated from the per-edge R_se_hc.
-    // A failed edge drops out of its pair, a failed pair out of the card.
+    // Combined blur: R2 is the mean of each pair of opposite edges' R2, then
+    // the mean of the two pairs (plain means, so one badly estimated error
+    // bar cannot dominate), with its standard error propagated from the
+    // per-edge R2_se_hc; R = sign(R2) sqrt(|R2|) and R_se as for an edge.  A
+    // failed edge drops out of its pair, a failed pair out of the card.
     double R = 0, R_se = 0;
+    double R2 = 0, R2_se = 0;
     std::array<double, 2> pair_R{{0, 0}}, pair_se{{0, 0}};  // pairs (edge 0, 2) and (1, 3)
     int edges_used = 0;
-    // sum over used edges of ((R_e - R) / R_se_hc_e)^2: ~ edges_used - 1 when
-    // the edges agree within their errors, much larger when they do not.
+    // sum over used edges of ((R2_e - R2) / R2_se_hc_e)^2: ~ edges_used - 1
+    // when the edges agree within their errors, much larger when they do not.
     double chi2 = 0;
     std::array<EdgeFit, 4> edges;  // edge k runs from corner k to corner k+1
 };
