@@ -11,16 +11,18 @@
 // are in pixels whatever the lens, so overriding DOF_FNumber moves the cards,
 // not the blur; the far ones are fractions of the lens's far limit.
 //
-// Needs, declared before it: DOF_Focal, DOF_FNumber > 0, DOF_FilmH, DOF_Focus
-// > 0 (finite), the fixed-FOV model and vertical fit (libdof.inc's defaults),
-// a camera looking along +z (from DOF_Eye: the cards are placed relative to
-// it), and a default finish that makes the cards emit (ambient 0 diffuse 0
-// emission 1).
+// Needs, declared before it: DOF_Focal, DOF_FNumber > 0, DOF_FilmW,
+// DOF_FilmH, DOF_Focus > 0 (finite), DOF_FovModel and DOF_Fit (libdof.inc
+// declares all of them), a camera looking along +z (from DOF_Eye: the cards
+// are placed relative to it), and a default finish that makes the cards emit
+// (ambient 0 diffuse 0 emission 1).  Either FOV model and either fit.
 //
 // Lad_S is the size of one reference pixel at the card's depth:
-// image_height / 480 px per reference px, DOF_FilmH / (DOF_Focal image_height)
-// metres per px at unit depth.  Lad_PxA is the CoC in px per dioptre of
-// defocus, |1/d - 1/d_f|: (f/N) f image_height / film height.
+// image_height / 480 px per reference px, film side / (film distance x image
+// side) metres per px at unit depth.  Lad_PxA is the CoC in px per dioptre of
+// defocus, |1/d - 1/d_f|: (f/N) x film distance x image side / film side
+// (the CoC on the film is A v |1/d - 1/d_f| under both FOV models, with v the
+// film distance).
 
 // The far cards' CoC as fractions of the far limit; a lens with a huge far
 // limit (f/0.025) declares smaller ones so they keep their sizes.
@@ -28,9 +30,16 @@
 #ifndef (Lad_FarFrac2) #declare Lad_FarFrac2 = 0.25; #end
 #ifndef (Lad_FarFrac3) #declare Lad_FarFrac3 = 0.7; #end
 
+// The fit axis (film height over image height, or with DOF_Fit = 1 film
+// width over image width) and the film distance (f, or the image distance
+// f d_f / (d_f - f) when breathing), picked by arithmetic: libdof's reader
+// has no #if.  Each is exact when the factor is 0.
+#declare Lad_FilmSide = DOF_FilmH + DOF_Fit * (DOF_FilmW - DOF_FilmH);
+#declare Lad_ImageSide = image_height + DOF_Fit * (image_width - image_height);
+#declare Lad_V = DOF_Focal + DOF_FovModel * (DOF_Focal * DOF_Focus / (DOF_Focus - DOF_Focal) - DOF_Focal);
 #declare Lad_K = image_height / 480;
-#declare Lad_PxM = DOF_FilmH / (DOF_Focal * image_height);
-#declare Lad_PxA = (DOF_Focal / DOF_FNumber) * DOF_Focal / DOF_FilmH * image_height;
+#declare Lad_PxM = Lad_FilmSide / (Lad_V * Lad_ImageSide);
+#declare Lad_PxA = (DOF_Focal / DOF_FNumber) * Lad_V / Lad_FilmSide * Lad_ImageSide;
 #declare Lad_Far = Lad_PxA / DOF_Focus;
 #declare Lad_CX = image_width / (2 * Lad_K);
 #declare Lad_CY = 240;

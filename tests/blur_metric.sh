@@ -24,7 +24,7 @@ run() { # name, expected exit, command...
         fail=$((fail + 1))
     fi
 }
-for s in ladder-disk ladder-square ladder-polygon ladder-f22 ladder-f0025 ladder-infinity; do
+for s in ladder-disk ladder-square ladder-polygon ladder-wide ladder-f22 ladder-f0025 ladder-infinity; do
     run "$s" 0 "$PC" compare scenes/$s.pov --out "$out/$s" --quiet \
         --tolerance 0.1,0.01 --povray-tolerance 0.15,0.015
 done
