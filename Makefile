@@ -44,8 +44,12 @@ LIBS_CV    = $(shell pkg-config --libs opencv4 2>/dev/null)
 
 DOFTRACE   := $(B)/bin/doftrace
 POVCOMPARE := $(B)/bin/povcompare
-PC_SRC     := $(wildcard povcompare/src/*.cpp)
+# povcompare/src: one file a command (compare, measure, parity, sweep, and
+# report/ with its page and plots) and the modules they share; objects keep
+# the folder (report/x.cpp -> $(B)/obj/pc/report/x.o), so names never collide.
+PC_SRC     := $(wildcard povcompare/src/*.cpp povcompare/src/report/*.cpp)
 PC_OBJ     := $(PC_SRC:povcompare/src/%.cpp=$(B)/obj/pc/%.o)
+PC_HDR     := $(wildcard povcompare/src/*.hpp povcompare/src/report/*.hpp)
 
 .PHONY: fuzz deps-fuzz clang-check stability compare all lib tools check check-sanitize test test-lib bench install uninstall clean deps-check deps-tools deps-compare
 
@@ -102,7 +106,7 @@ $(DOFTRACE): libdof/tools/doftrace.c libdof/tools/exr_write.c libdof/tools/exr_w
 	$(CC) $(TOOL_CFLAGS) $(PKG_EXR) libdof/tools/doftrace.c libdof/tools/exr_write.c \
 	    $(LIB_A) $(LIBS_EXR) -lpthread -lm $(EXTRA) -o $@
 
-$(B)/obj/pc/%.o: povcompare/src/%.cpp $(wildcard povcompare/src/*.hpp) libdof/include/dof.h
+$(B)/obj/pc/%.o: povcompare/src/%.cpp $(PC_HDR) libdof/include/dof.h
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(PKG_EXR) -c $< -o $@
 
@@ -122,14 +126,15 @@ $(B)/tests/header_cxx: tests/header_cxx.cpp libdof/include/dof.h $(LIB_A)
 	$(CXX) -std=c++17 -pedantic $(WARN) -Ilibdof/include $(EXTRA) $< $(LIB_A) -lm -o $@
 
 # C++ tests of povcompare's pieces, and the exact-arithmetic oracle (CGAL).
-$(B)/tests/test_estimator: tests/test_estimator.cpp tests/report.hpp $(B)/obj/pc/kernel.o \
-                          $(B)/obj/pc/edgefit.o $(B)/obj/pc/synth.o
+$(B)/tests/test_estimator: tests/test_estimator.cpp tests/tally.hpp $(B)/obj/pc/kernel.o \
+                          $(B)/obj/pc/lens_kernel.o $(B)/obj/pc/edgefit.o $(B)/obj/pc/synth.o
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(filter-out %.hpp,$^) $(LIBS_CV) $(EXTRA) -o $@
 
-$(B)/tests/test_povray_blur: tests/test_povray_blur.cpp tests/report.hpp $(B)/obj/pc/povray_blur.o
+$(B)/tests/test_povray_blur: tests/test_povray_blur.cpp tests/tally.hpp $(B)/obj/pc/povray_blur.o \
+                            $(B)/obj/pc/lens_kernel.o $(B)/obj/pc/kernel.o
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_PC) $(filter-out %.hpp,$^) $(EXTRA) -o $@
+	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(filter-out %.hpp,$^) $(LIBS_CV) $(EXTRA) -o $@
 
 ORACLE_SRC := $(wildcard tests/oracle/*.cpp)
 $(B)/tests/oracle: $(ORACLE_SRC) $(wildcard tests/oracle/*.hpp) $(LIB_A)

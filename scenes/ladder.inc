@@ -7,7 +7,7 @@
 // The layout is in reference pixels of a 640 x 480 image and scales with
 // image_height; every card's sharp image keeps at least R_i + R_j + 16 px from
 // its neighbours and R + 2 px from the border, so blurs never overlap and no
-// card shades another's lens cone (blur-measurement.md).  The near CoC targets
+// card shades another's lens cone (docs/blur-estimator.md).  The near CoC targets
 // are in pixels whatever the lens, so overriding DOF_FNumber moves the cards,
 // not the blur; the far ones are fractions of the lens's far limit.
 //

@@ -8,9 +8,9 @@ set -eu
 pkgs=""
 for group in "$@"; do
     case "$group" in
-    tools)    pkgs="$pkgs pkg-config libopenexr-dev libopencv-dev" ;;
-    compare)  pkgs="$pkgs pkg-config libopenexr-dev libopencv-dev povray gnuplot-nox" ;;
-    check)    pkgs="$pkgs pkg-config libopenexr-dev libopencv-dev povray gnuplot-nox libcgal-dev libgmp-dev libmpfr-dev clang" ;;
+    tools)    pkgs="$pkgs pkg-config libopenexr-dev libopencv-dev nlohmann-json3-dev" ;;
+    compare)  pkgs="$pkgs pkg-config libopenexr-dev libopencv-dev nlohmann-json3-dev povray gnuplot-nox" ;;
+    check)    pkgs="$pkgs pkg-config libopenexr-dev libopencv-dev nlohmann-json3-dev povray gnuplot-nox libcgal-dev libgmp-dev libmpfr-dev clang" ;;
     sanitize) pkgs="$pkgs clang libclang-rt-14-dev" ;;
     fuzz)     pkgs="$pkgs clang libclang-rt-14-dev" ;;
     browser)  pkgs="$pkgs chromium" ;;

@@ -2,11 +2,12 @@
 // synthetic images whose true radius is known.  Standalone: one line a test,
 // then "estimator tests: N passed, M failed"; exit status 1 on any failure.
 //
-// Cards follow shared/blur-measurement.md: rotated 5 deg, 2R + 40 px wide,
+// Cards follow docs/blur-estimator.md: rotated 5 deg, 2R + 40 px wide,
 // 2R + 110 px tall, on a uniform background; the fit is told R_guess = 1.1 R
 // (a 10 % prediction error) unless a test says otherwise.
 #include "edgefit.hpp"
 #include "kernel.hpp"
+#include "lens_kernel.hpp"
 #include "synth.hpp"
 
 #include <opencv2/core.hpp>
@@ -19,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "report.hpp"
+#include "tally.hpp"
 
 namespace {
 
@@ -70,7 +71,7 @@ pc::Kernel shape_kernel(int s)
 {
     // The square aperture is axis-aligned: the 5-deg card edges sit at 5 deg
     // to its sides, where its ESF is a trapezoid, not a ramp.
-    return s == 0 ? pc::Kernel::disk() : s == 1 ? pc::Kernel::square(0) : pc::Kernel::polygon(6, 0, false);
+    return s == 0 ? pc::Kernel::disk() : s == 1 ? pc::Kernel::square(0) : pc::Kernel::polygon(6, 0);
 }
 
 // ------------------------------------------------------------ model references
@@ -195,7 +196,7 @@ void test_filter_parse()
 
 void test_square_esf_closed_form()
 {
-    // blur-measurement.md's square ESF at angle phi to its sides; the polygon
+    // docs/blur-estimator.md's square ESF at angle phi to its sides; the polygon
     // path must reproduce it to rounding (both are exact).
     double worst = 0;
     for (double phi : {0.0, 0.0873, 0.5, kPi / 4}) {
@@ -221,7 +222,7 @@ void test_square_esf_closed_form()
 
 void test_lsf_variance()
 {
-    // Disk R^2/4, square a^2/3 at any angle (blur-measurement.md); the regular
+    // Disk R^2/4, square a^2/3 at any angle (docs/blur-estimator.md); the regular
     // hexagon of circumradius 1: 5/24 in every direction.
     double err = 0;
     err = std::max(err, std::fabs(pc::Kernel::disk().lsf_variance({1, 0}) - 0.25));
@@ -238,8 +239,12 @@ void test_model_box_exact()
     // shapes, edge angles (5 deg, axis-aligned, 45 deg, 1e-7 rad) and radii
     // including 0 and 80 px.  The claim is 1e-6; the reference itself is good
     // to ~3e-8 (disk rim singularity), so 1e-6 is a fair bound.
+    dof_lens pentagon{};   // five blades imaged behind focus: the lens polygon mirrored in y
+    pentagon.aperture = DOF_APERTURE_POLYGON;
+    pentagon.blades = 5;
+    pentagon.rotation = 0.1;
     const pc::Kernel ks[] = {pc::Kernel::disk(), pc::Kernel::square(0), pc::Kernel::polygon(6, 0.3),
-                             pc::Kernel::polygon(5, 0.1, true)};
+                             pc::imaged_kernel(pentagon, 1)};
     double worst = 0;
     for (const pc::Kernel& k : ks)
         for (double an : {kSlant, 0.0, kPi / 4, 1e-7}) {
@@ -410,7 +415,7 @@ void test_shape_matters()
 {
     // Spec 2a: a disk model on a square-aperture image.  The square's LSF
     // variance is a^2/3 against R^2/4 for the disk, so a variance match alone
-    // would read 2/sqrt(3) - 1 = +15 %; blur-measurement.md measured +17..20 %.
+    // would read 2/sqrt(3) - 1 = +15 %; docs/blur-estimator.md measured +17..20 %.
     // 10 % is a floor well clear of the exact-fit error (< 0.1 %).
     const double R = 10;
     TestCard t = make_card(R);
@@ -426,7 +431,7 @@ void test_filter_matters()
 {
     // Spec 2b: leaving the 1-px box out of the model at R = 0.5.  The box adds
     // variance 1/12 px^2; a disk absorbing it reads sqrt(0.25 + 4/12) = 0.76,
-    // i.e. about +0.26 (blur-measurement.md: +0.23).  Bound: >= +0.1 px.
+    // i.e. about +0.26 (docs/blur-estimator.md: +0.23).  Bound: >= +0.1 px.
     const double R = 0.5;
     TestCard t = make_card(R);
     const cv::Mat img = pc::render_exact(t.scene, pc::Kernel::disk(), R);
@@ -439,7 +444,7 @@ void test_filter_matters()
 void test_gauss_filter()
 {
     // A renderer with box (x) Gaussian(0.5 px): box-only model is biased by
-    // ~+0.55 px at R = 0.5 (blur-measurement.md); modelling the Gaussian
+    // ~+0.55 px at R = 0.5 (docs/blur-estimator.md); modelling the Gaussian
     // removes it.  Bounds: bias >= 0.3 px without, |error| < 0.02 px with (the
     // exact image's own error is ~0.002 px).
     const double R = 0.5;
@@ -458,7 +463,7 @@ void test_gauss_filter()
 void test_two_cards()
 {
     // Several cards per image: two cards (radiance 1 and 0.6) at R = 25 px
-    // whose sharp images are R_i + R_j + 16 px apart (blur-measurement.md).
+    // whose sharp images are R_i + R_j + 16 px apart (docs/blur-estimator.md).
     // With dark_band = gap - 1.2 R_neighbour both read R within 0.02 px (as
     // a lone card); with the default band the neighbour's blur enters the
     // band and the reading moves by more (shown, not required).
@@ -522,7 +527,7 @@ void test_monte_carlo_errors()
     // Spec 3: 16-spp Monte-Carlo images, R = 5, ten seeds.  The scatter of the
     // card's R over seeds against the reported standard error, and the mean
     // against the truth.
-    //  * sqrt(R/(L N)) from blur-measurement.md predicts ~0.07 px per long edge.
+    //  * sqrt(R/(L N)) from docs/blur-estimator.md predicts ~0.07 px per long edge.
     //  * With ten seeds the sample sd is itself uncertain by ~25 %, so "within
     //    a factor 2" has room; the sandwich error (used by CardFit) should sit
     //    near 1, the classic sigma^2 (J^T J)^-1 lower: Monte-Carlo noise lives

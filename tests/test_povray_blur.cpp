@@ -1,9 +1,9 @@
 // Tests of povcompare's model of POV-Ray 3.7's focal-blur lens samples
-// (povcompare/src/povray_blur.hpp).  Standalone, no OpenCV: one line a check,
-// then "povray-blur tests: N passed, M failed"; exit status 1 on any failure.
-//
-//     g++ -std=c++17 -O2 -Wall -Wextra -Werror povcompare/src/povray_blur.cpp
-//         tests/test_povray_blur.cpp -o /tmp/tpb && /tmp/tpb
+// (povcompare/src/povray_blur.hpp).  Standalone: one line a check, then
+// "povray-blur tests: N passed, M failed"; exit status 1 on any failure.
+// Built by make (build/tests/test_povray_blur) with povray_blur.cpp,
+// lens_kernel.cpp and kernel.cpp.
+#include "../povcompare/src/lens_kernel.hpp"
 #include "../povcompare/src/povray_blur.hpp"
 
 #include <algorithm>
@@ -13,14 +13,25 @@
 #include <utility>
 #include <vector>
 
-#include "report.hpp"
+#include "tally.hpp"
 
 namespace {
 
 const double kPi = 3.14159265358979323846;
 
-double radius(const pc::P2& p) { return std::hypot(p.x, p.y); }
-double cheb(const pc::P2& p) { return std::max(std::fabs(p.x), std::fabs(p.y)); }
+// A libdof polygon lens (DOF_Blades, DOF_Rotation in radians) as povcompare
+// images it on `side` of focus: the model its fit uses.
+std::vector<cv::Point2d> polygon_kernel(int blades, double rotation_rad, int side)
+{
+    dof_lens lens{};
+    lens.aperture = DOF_APERTURE_POLYGON;
+    lens.blades = blades;
+    lens.rotation = rotation_rad;
+    return pc::imaged_kernel(lens, side).vertices;
+}
+
+double radius(const cv::Point2d& p) { return std::hypot(p.x, p.y); }
+double cheb(const cv::Point2d& p) { return std::max(std::fabs(p.x), std::fabs(p.y)); }
 
 const int kCounts[] = {1, 3, 4, 6, 7, 8, 18, 19, 20, 36, 37, 38, 64, 100, 256, 512};
 
@@ -63,10 +74,10 @@ void test_hex_geometry()
     bool ok = true;
     double worst = 0;
     for (int k = 0; k < 3; ++k) {
-        const std::vector<pc::P2> g = pc::povray_sample_grid(sizes[k]);
+        const std::vector<cv::Point2d> g = pc::povray_sample_grid(sizes[k]);
         double rmax = 0, mx = 0, my = 0;
         std::set<std::pair<long, long>> distinct;
-        for (const pc::P2& p : g) {
+        for (const cv::Point2d& p : g) {
             rmax = std::max(rmax, radius(p));
             mx += p.x;
             my += p.y;
@@ -97,15 +108,15 @@ void test_grids_inside()
 {
     double rmax = 0, cmax = 0;
     for (int n : kCounts) {
-        for (const pc::P2& p : pc::povray_sample_grid(n))
+        for (const cv::Point2d& p : pc::povray_sample_grid(n))
             rmax = std::max(rmax, radius(p));
-        for (const pc::P2& p : pc::povray_bokeh_grid(n))
+        for (const cv::Point2d& p : pc::povray_bokeh_grid(n))
             cmax = std::max(cmax, cheb(p));
     }
     report(rmax < 0.5 && cmax < 0.5, "grids_inside_aperture", "max |g| = %.4f < 0.5 (disk), max |g|_inf = %.4f < 0.5 (square)",
            rmax, cmax);
 
-    const std::vector<pc::P2> g = pc::povray_sample_grid(64);
+    const std::vector<cv::Point2d> g = pc::povray_sample_grid(64);
     std::set<std::pair<int, int>> cells;
     for (std::size_t i = 37; i < g.size(); ++i)
         cells.insert({int((g[i].x + 0.5) * 11), int((g[i].y + 0.5) * 11)});
@@ -125,13 +136,13 @@ void test_samples_bounds()
     for (int n : kCounts) {
         const double J = pc::povray_max_jitter(n), Jb = pc::povray_max_jitter(n, true);
         for (unsigned seed = 0; seed < 200; ++seed) {
-            for (const pc::P2& p : pc::povray_lens_samples(n, seed)) {
+            for (const cv::Point2d& p : pc::povray_lens_samples(n, seed)) {
                 const double bound = (n <= 4 ? std::sqrt(0.5) : 1.0) + 2 * std::sqrt(2.0) * J;
                 worst_excess = std::max(worst_excess, radius(p) - bound);
                 if (n == 7)
                     hex7_max = std::max(hex7_max, radius(p));
             }
-            for (const pc::P2& p : pc::povray_lens_samples_square(n, seed))
+            for (const cv::Point2d& p : pc::povray_lens_samples_square(n, seed))
                 sq_excess = std::max(sq_excess, cheb(p) - (1 + 2 * Jb));
         }
     }
@@ -143,7 +154,7 @@ void test_samples_bounds()
 
 void test_samples_deterministic()
 {
-    const std::vector<pc::P2> a = pc::povray_lens_samples(64, 42), b = pc::povray_lens_samples(64, 42),
+    const std::vector<cv::Point2d> a = pc::povray_lens_samples(64, 42), b = pc::povray_lens_samples(64, 42),
                               c = pc::povray_lens_samples(64, 43);
     bool same = true, differ = false;
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -151,11 +162,11 @@ void test_samples_deterministic()
         differ = differ || a[i].x != c[i].x;
     }
     // The grid is shared: the mean of a sample over pixels is its grid point.
-    const std::vector<pc::P2> g = pc::povray_sample_grid(64);
+    const std::vector<cv::Point2d> g = pc::povray_sample_grid(64);
     double ex = 0, ey = 0;
     const int pixels = 4000;
     for (int s = 0; s < pixels; ++s) {
-        const std::vector<pc::P2> v = pc::povray_lens_samples(64, unsigned(s));
+        const std::vector<cv::Point2d> v = pc::povray_lens_samples(64, unsigned(s));
         ex += v[40].x;
         ey += v[40].y;
     }
@@ -166,14 +177,14 @@ void test_samples_deterministic()
 
 // The fit itself on known shapes: a uniform disk reads 1 with the disk model;
 // a uniform square reads 1 with the square model and 1.173 with the disk
-// model (shared/blur-measurement.md: +17..20 %).
+// model (docs/blur-estimator.md: +17..20 %).
 void test_fit_on_uniform_shapes()
 {
-    std::vector<pc::P2> disk, square;
+    std::vector<cv::Point2d> disk, square;
     const int m = 400;
     for (int i = 0; i < m; ++i)
         for (int j = 0; j < m; ++j) {
-            const pc::P2 p{-1 + (i + 0.5) * 2.0 / m, -1 + (j + 0.5) * 2.0 / m};
+            const cv::Point2d p{-1 + (i + 0.5) * 2.0 / m, -1 + (j + 0.5) * 2.0 / m};
             square.push_back(p);
             if (radius(p) <= 1)
                 disk.push_back(p);
@@ -192,9 +203,9 @@ void test_monte_carlo_agrees()
     char buf[256] = "";
     int len = 0;
     for (int n : {7, 64}) {
-        std::vector<pc::P2> all, allsq;
+        std::vector<cv::Point2d> all, allsq;
         for (unsigned s = 0; s < 20000; ++s) {
-            const std::vector<pc::P2> v = pc::povray_lens_samples(n, s), w = pc::povray_lens_samples_square(n, s);
+            const std::vector<cv::Point2d> v = pc::povray_lens_samples(n, s), w = pc::povray_lens_samples_square(n, s);
             all.insert(all.end(), v.begin(), v.end());
             allsq.insert(allsq.end(), w.begin(), w.end());
         }
@@ -256,7 +267,7 @@ void test_measured(bool square, const Measured* m, std::size_t count)
 
 // --- Bokeh pigments other than rgb 1 (FocalBlurData's rejection loop) -------
 
-bool same_points(const std::vector<pc::P2>& a, const std::vector<pc::P2>& b)
+bool same_points(const std::vector<cv::Point2d>& a, const std::vector<cv::Point2d>& b)
 {
     if (a.size() != b.size())
         return false;
@@ -274,12 +285,12 @@ void test_bokeh_rejection_limits()
     bool ok = true;
     for (int n : kCounts) {
         pc::BokehStats st;
-        const std::vector<pc::P2> g = pc::povray_bokeh_grid(n, [](double, double) { return 1.0; }, &st);
+        const std::vector<cv::Point2d> g = pc::povray_bokeh_grid(n, [](double, double) { return 1.0; }, &st);
         ok = ok && same_points(g, pc::povray_bokeh_grid(n)) && st.candidates == n && st.leaked == 0;
     }
     pc::BokehStats black;
     const int n = 16;
-    const std::vector<pc::P2> b = pc::povray_bokeh_grid(n, [](double, double) { return 0.0; }, &black);
+    const std::vector<cv::Point2d> b = pc::povray_bokeh_grid(n, [](double, double) { return 0.0; }, &black);
     ok = ok && b.size() == std::size_t(n) && black.leaked == n && black.candidates <= n * n + n;
     ok = ok && pc::povray_bokeh_grid(0, [](double, double) { return 1.0; }).empty() &&
          pc::povray_bokeh_grid_polygon(64, 2, 0).empty() && pc::povray_blur_ratio_polygon(64, 2, 0) == 0 &&
@@ -333,11 +344,11 @@ void test_polygon_grid()
     for (const Case& c : cases) {
         const double rot = c.rot_deg * kPi / 180;
         pc::BokehStats st;
-        const std::vector<pc::P2> g = pc::povray_bokeh_grid_polygon(c.n, c.blades, rot, &st);
-        const std::vector<pc::P2> h = pc::povray_bokeh_grid(st.candidates);
+        const std::vector<cv::Point2d> g = pc::povray_bokeh_grid_polygon(c.n, c.blades, rot, &st);
+        const std::vector<cv::Point2d> h = pc::povray_bokeh_grid(st.candidates);
         int outside = 0;
         std::size_t k = 0;
-        for (const pc::P2& p : g) {
+        for (const cv::Point2d& p : g) {
             outside += !pc::povray_polygon_bokeh_inside(p.x + 0.5, p.y + 0.5, c.blades, rot);
             while (k < h.size() && (h[k].x != p.x || h[k].y != p.y))
                 ++k;
@@ -348,7 +359,7 @@ void test_polygon_grid()
              pc::povray_lens_samples_polygon(c.n, c.blades, rot, 3).size() == std::size_t(c.n);
         if (c.n == 64 && c.blades == 5 && c.rot_deg == 18) {
             bool found = false;
-            for (const pc::P2& p : g)
+            for (const cv::Point2d& p : g)
                 found = found || (std::fabs(p.x - (31.0 / 32 - 0.5)) < 1e-12 && std::fabs(p.y - (37.0 / 81 - 0.5)) < 1e-12);
             ok = ok && found;
         }
@@ -362,8 +373,8 @@ void test_polygon_grid()
 // reads 1 at every edge normal; for a square it is the trapezoid model.
 void test_polygon_fit_uniform()
 {
-    const std::vector<pc::P2> k5 = pc::libdof_polygon_kernel(5, 0.3, 1);
-    std::vector<pc::P2> pent, square;
+    const std::vector<cv::Point2d> k5 = polygon_kernel(5, 0.3, 1);
+    std::vector<cv::Point2d> pent, square;
     const int m = 200;
     for (int i = 0; i < m; ++i)
         for (int j = 0; j < m; ++j) {
@@ -376,9 +387,9 @@ void test_polygon_fit_uniform()
     double worst = 0;
     for (int e = 0; e < 4; ++e)
         worst = std::max(worst, std::fabs(pc::fit_pattern_esf_kernel(pent, 0, k5, -5 + 90 * e).R - 1));
-    const std::vector<pc::P2> ksq = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
-    std::vector<pc::P2> g = pc::povray_bokeh_grid(64);
-    for (pc::P2& p : g)
+    const std::vector<cv::Point2d> ksq = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+    std::vector<cv::Point2d> g = pc::povray_bokeh_grid(64);
+    for (cv::Point2d& p : g)
         p = {2 * p.x, 2 * p.y};
     const double J = 2 * pc::povray_max_jitter(64, true);
     const double rp = pc::fit_pattern_esf_kernel(g, J, ksq, -5).R, rt = pc::fit_pattern_esf(g, J, true, -5).R;
@@ -395,11 +406,11 @@ void test_polygon_fit_uniform()
 // along n and -n even for an odd polygon, so the ratio has no side.
 void test_polygon_sides()
 {
-    const std::vector<pc::P2> f = pc::libdof_polygon_kernel(3, kPi / 2, 1), n = pc::libdof_polygon_kernel(3, kPi / 2, -1);
+    const std::vector<cv::Point2d> f = polygon_kernel(3, kPi / 2, 1), n = polygon_kernel(3, kPi / 2, -1);
     bool ok = f.size() == 3 && n.size() == 3 && std::fabs(f[0].x) < 1e-12 && std::fabs(f[0].y + 1) < 1e-12 &&
               std::fabs(n[0].y - 1) < 1e-12;
-    std::vector<pc::P2> far = pc::povray_bokeh_grid_polygon(64, 3, kPi / 2), near;
-    for (pc::P2& p : far) {
+    std::vector<cv::Point2d> far = pc::povray_bokeh_grid_polygon(64, 3, kPi / 2), near;
+    for (cv::Point2d& p : far) {
         p = {2 * p.x, 2 * p.y};
         near.push_back({-p.x, -p.y});
     }

@@ -1,5 +1,5 @@
 // Blur-radius estimation from the straight edges of flat cards: the
-// pixel-integrated edge-spread fit of shared/blur-measurement.md.
+// pixel-integrated edge-spread fit of docs/blur-estimator.md.
 //
 // Do this:
 //     pc::Kernel k = pc::Kernel::square(0);            // the aperture as imaged
@@ -42,7 +42,7 @@ namespace pc {
 // on this side; measure_card orients the edges itself.
 struct EdgeSpec {
     cv::Point2d p0, p1;         // px, pixel coordinates
-    // Defaults follow blur-measurement.md, with R_guess scaled by the kernel's
+    // Defaults follow docs/blur-estimator.md, with R_guess scaled by the kernel's
     // reach e along the edge (margin) or across it (band): e = 1 for the disk,
     // cos 5 + sin 5 = 1.08 for an axis-aligned square under a 5-deg edge.
     double corner_margin = -1;  // px dropped at each end; < 0: 1.2 e R_guess + 10
@@ -115,7 +115,7 @@ struct CardFit {
 // band, the band capped at half the card's width across the edge on the
 // inside, and at dark_band (px, if > 0) outside.  dark_band is the free
 // background around the card: the gap to the nearest other card minus that
-// card's blur reach.  It matters: with the spacing of blur-measurement.md
+// card's blur reach.  It matters: with the spacing of docs/blur-estimator.md
 // (R_i + R_j + 16 px between sharp images) the default band 1.5 R_i + 8
 // reaches into a neighbour's blur once R_i > 16 px.
 CardFit measure_card(const cv::Mat& image, const std::array<cv::Point2d, 4>& corners, const Kernel& kernel,

@@ -91,13 +91,13 @@ Kernel Kernel::square(double angle)
     return k;
 }
 
-Kernel Kernel::polygon(int n, double angle, bool mirror_y)
+Kernel Kernel::polygon(int n, double angle)
 {
     Kernel k;
     k.type = Type::polygon;
     for (int i = 0; i < n && i <= kMaxVertices; ++i) {
         const double a = angle + 2 * kPi * i / n;
-        k.vertices.emplace_back(std::cos(a), mirror_y ? -std::sin(a) : std::sin(a));
+        k.vertices.emplace_back(std::cos(a), std::sin(a));
     }
     return k;
 }

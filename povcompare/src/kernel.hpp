@@ -13,7 +13,7 @@
 // source at q images to the shape scaled by R and centred on q, and the
 // defocused image is the sharp image convolved with it.  (Its relation to the
 // lens aperture -- a point reflection on one side of focus, none on the other
-// -- is the caller's business; disks, squares and even-sided polygons do not
+// -- is lens_kernel.hpp's; disks, squares and even-sided polygons do not
 // care.)
 //
 // The model edge profile (EdgeModel): a straight edge with unit normal n, the
@@ -49,10 +49,10 @@ struct Kernel {
     // Square (+-1, +-1) rotated by `angle` rad from +x toward +y (clockwise on
     // screen, y pointing down).
     static Kernel square(double angle = 0.0);
-    // Regular n-gon: vertex k at (cos a_k, sin a_k), a_k = angle + 2 pi k / n;
-    // with mirror_y, y -> -y (then `angle` counts counter-clockwise on screen,
-    // libdof's convention for dof_lens.rotation).  n < 3 gives an invalid kernel.
-    static Kernel polygon(int n, double angle = 0.0, bool mirror_y = false);
+    // Regular n-gon: vertex k at (cos a_k, sin a_k), a_k = angle + 2 pi k / n
+    // (clockwise on screen).  n < 3 gives an invalid kernel.  A lens's
+    // polygon as imaged is imaged_kernel's (lens_kernel.hpp).
+    static Kernel polygon(int n, double angle = 0.0);
     // Any convex polygon (checked by valid()).
     static Kernel convex(std::vector<cv::Point2d> vertices);
 

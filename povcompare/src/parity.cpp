@@ -12,15 +12,17 @@
 // Blur parity (--blur): the scene as declared, with focal blur, in both
 // renderers: the image means must agree (defocus moves light, it does not
 // create or destroy it) and so must every card's measured blur.
-#include "cli.hpp"
+#include "args.hpp"
+#include "card_measure.hpp"
+#include "commands.hpp"
 #include "exr_channels.hpp"
-#include "measure.hpp"
 #include "run.hpp"
 #include "scene_info.hpp"
 #include "table.hpp"
 
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -106,57 +108,40 @@ int cmd_parity(int argc, char **argv)
 {
     std::vector<std::string> scenes, include_dirs;
     std::string povray = "povray", doftrace, out = "/tmp";
-    int w = 320, h = 240, threads = 2, spp = 0;
-    double min_psnr = -1, mean_tol = -1, blur_tol = -1, blur_rel = 0;
+    int w = 320, h = 240, threads = 2, spp = 0;   // spp 0: the scene's DOF_Samples
+    double min_psnr = -1, mean_tol = -1;          // < 0: not checked
+    // |libdof - POV-Ray| <= A x the difference's standard error (both fits'
+    // se combined) + B x predicted CoC
+    Tolerance blur_tol;
     bool blur = false;
-    for (int i = 2; i < argc; i++) {
-        std::string a = argv[i];
-        auto val = [&]() -> std::string {
-            if (i + 1 >= argc) {
-                std::cerr << "povcompare: " << a << " needs a value\n";
-                std::exit(2);
-            }
-            return argv[++i];
-        };
-        if (a == "--size") {
-            std::string s = val();
-            if (!parse_size(s, w, h)) {
-                std::cerr << "povcompare: --size expects WxH\n";
-                return 2;
-            }
-        } else if (a == "--blur")
+    Args a(argc, argv);
+    while (a.next()) {
+        if (a.is("--size"))
+            a.size(w, h);
+        else if (a.is("--blur"))
             blur = true;
-        else if (a == "--min-psnr")
-            min_psnr = std::atof(val().c_str());
-        else if (a == "--mean-tolerance")
-            mean_tol = std::atof(val().c_str());
-        else if (a == "--blur-tolerance") {
-            // Z[,B]: |libdof - POV-Ray| <= Z x the difference's standard
-            // error (both fits' se combined) + B x predicted CoC
-            std::string v = val();
-            if (std::sscanf(v.c_str(), "%lf,%lf", &blur_tol, &blur_rel) < 1 || blur_tol < 0 ||
-                blur_rel < 0) {
-                std::cerr << "povcompare: --blur-tolerance expects A or A,B\n";
-                return 2;
-            }
-        }
-        else if (a == "--spp")
-            spp = std::atoi(val().c_str());
-        else if (a == "--threads")
-            threads = std::atoi(val().c_str());
-        else if (a == "--povray")
-            povray = val();
-        else if (a == "--doftrace")
-            doftrace = val();
-        else if (a == "--out")
-            out = val();
-        else if (a == "-L")
-            include_dirs.push_back(val());
-        else if (!a.empty() && a[0] == '-') {
-            std::cerr << "povcompare: unknown option '" << a << "' (see --help)\n";
-            return 2;
-        } else
-            scenes.push_back(a);
+        else if (a.is("--min-psnr"))
+            min_psnr = a.number(0, false);
+        else if (a.is("--mean-tolerance"))
+            mean_tol = a.number(0, false);
+        else if (a.is("--blur-tolerance"))
+            blur_tol = a.tolerance();
+        else if (a.is("--spp"))
+            spp = a.integer(1, DOF_MAX_SAMPLES);
+        else if (a.is("--threads"))
+            threads = a.integer(1, 256);
+        else if (a.is("--povray"))
+            povray = a.text("a path");
+        else if (a.is("--doftrace"))
+            doftrace = a.text("a path");
+        else if (a.is("--out"))
+            out = a.text("a directory");
+        else if (a.is("-L"))
+            include_dirs.push_back(a.text("a directory"));
+        else if (a.is_option())
+            a.unknown();
+        else
+            scenes.push_back(a.arg());
     }
     if (scenes.empty()) {
         std::cerr << "povcompare: parity needs at least one scene\n";
@@ -245,8 +230,8 @@ int cmd_parity(int argc, char **argv)
                 double d = std::fabs(ml[i].coc_px - mp[i].coc_px);
                 worst = std::max(worst, d);
                 double se = std::sqrt(ml[i].se_px * ml[i].se_px + mp[i].se_px * mp[i].se_px);
-                if (blur_tol >= 0 &&
-                    !(d <= blur_tol * se + blur_rel * s->targets[i].predicted_coc_px)) {
+                if (blur_tol.set &&
+                    !(d <= blur_tol.a * se + blur_tol.b * s->targets[i].predicted_coc_px)) {
                     blur_ok = false;
                     std::cerr << "povcompare: " << name << ": " << s->targets[i].name
                               << ": libdof " << fmt(ml[i].coc_px, 3) << " px, POV-Ray "

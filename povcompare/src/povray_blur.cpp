@@ -7,6 +7,8 @@
 // are POV-Ray's values, written here as the geometry they encode.
 #include "povray_blur.hpp"
 
+#include "lens_kernel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -21,7 +23,7 @@ constexpr double kPi = 3.14159265358979323846;
 // --- Fixed grids (POV-Ray units: the lens is the disk of radius 0.5) --------
 
 // Grid1: the 2x2 square grid at (+-1/4, +-1/4), in POV-Ray's order.
-std::vector<P2> square_grid4()
+std::vector<cv::Point2d> square_grid4()
 {
     return {{-0.25, 0.25}, {0.25, 0.25}, {-0.25, -0.25}, {0.25, -0.25}};
 }
@@ -29,7 +31,7 @@ std::vector<P2> square_grid4()
 // POV-Ray writes its hexagons with six decimals; these are those numbers.
 // HexGrid2: centre and one ring of 6 at radius 1/(2 sqrt 3) = 0.288675,
 // spacing 0.288675, two points on the x axis.
-std::vector<P2> hex_grid7()
+std::vector<cv::Point2d> hex_grid7()
 {
     const double a = 0.288675, h = 0.144338, v = 0.25;
     return {{-a, 0}, {0, 0}, {a, 0}, {-h, v}, {-h, -v}, {h, v}, {h, -v}};
@@ -37,7 +39,7 @@ std::vector<P2> hex_grid7()
 
 // HexGrid3: the hexagonal lattice of spacing 0.19245 (= 1/(3 sqrt 3)) out to
 // its second ring (outer radius 0.3849), in POV-Ray's batch order 7, 6, 6.
-std::vector<P2> hex_grid19()
+std::vector<cv::Point2d> hex_grid19()
 {
     const double a = 0.192450, b = 0.333333, c = 0.384900, d = 0.288675, e = 0.166667,
                  f = 0.096225;
@@ -49,7 +51,7 @@ std::vector<P2> hex_grid19()
 // HexGrid4: the lattice of spacing 0.144338 (= 1/(4 sqrt 3)) out to its
 // third ring (outer radius 0.433013), in POV-Ray's batch order
 // 7, 6, 6, 4, 4, 4, 4, 2.
-std::vector<P2> hex_grid37()
+std::vector<cv::Point2d> hex_grid37()
 {
     const double a = 0.216506, b = 0.375, c = 0.433013, d = 0.144338, e = 0.25, f = 0.288675,
                  g = 0.072169, h = 0.125, k = 0.360844;
@@ -78,7 +80,7 @@ double radical_inverse(std::uint64_t i, unsigned base)
 
 // HaltonOnDiscGenerator(bases 2, 3, radius 0.5), element `index`:
 // r^2 = 0.25 h2, theta = 2 pi h3.
-P2 halton_disc(std::uint64_t index)
+cv::Point2d halton_disc(std::uint64_t index)
 {
     const double r = std::sqrt(0.25 * radical_inverse(index + 1, 2));
     const double t = 2 * kPi * radical_inverse(index + 1, 3);
@@ -86,7 +88,7 @@ P2 halton_disc(std::uint64_t index)
 }
 
 // Halton2dGenerator(bases 2, 3) on [-0.5, 0.5]^2, element `index`.
-P2 halton_square(std::uint64_t index)
+cv::Point2d halton_square(std::uint64_t index)
 {
     return {-0.5 + radical_inverse(index + 1, 2), -0.5 + radical_inverse(index + 1, 3)};
 }
@@ -108,8 +110,8 @@ struct Rng {
 // --- Edge-spread functions ------------------------------------------------
 
 // CDF of U(-a, a) + U(-b, b), a, b >= 0: the ESF of a uniform axis-aligned
-// rectangle of half-sides a/|nx|, b/|ny| along n (the square formula of
-// shared/blur-measurement.md with w1 = 2a, w2 = 2b).
+// rectangle of half-sides a/|nx|, b/|ny| along n (the square's ESF of
+// docs/blur-estimator.md with w1 = 2a, w2 = 2b).
 double trapezoid_cdf(double s, double a, double b)
 {
     if (a < b)
@@ -145,7 +147,7 @@ double disk_esf(double u)
 // exactly in between.
 class PolygonEsf {
 public:
-    PolygonEsf(const std::vector<P2>& v, double nx, double ny)
+    PolygonEsf(const std::vector<cv::Point2d>& v, double nx, double ny)
     {
         const std::size_t m = v.size();
         std::vector<double> proj(m), tang(m);
@@ -337,9 +339,9 @@ std::vector<double> band_positions(const Resolved& r)
     return s;
 }
 
-std::vector<P2> scaled(std::vector<P2> v, double k)
+std::vector<cv::Point2d> scaled(std::vector<cv::Point2d> v, double k)
 {
-    for (P2& p : v) {
+    for (cv::Point2d& p : v) {
         p.x *= k;
         p.y *= k;
     }
@@ -361,14 +363,14 @@ int povray_standard_grid_size(int n)
     return 4;
 }
 
-std::vector<P2> povray_sample_grid(int n)
+std::vector<cv::Point2d> povray_sample_grid(int n)
 {
     if (n <= 0)
         return {};
     const int size = povray_standard_grid_size(n);
-    const std::vector<P2> fixed = size == 37 ? hex_grid37() : size == 19 ? hex_grid19() : size == 7 ? hex_grid7()
+    const std::vector<cv::Point2d> fixed = size == 37 ? hex_grid37() : size == 19 ? hex_grid19() : size == 7 ? hex_grid7()
                                                                                                    : square_grid4();
-    std::vector<P2> out(fixed.begin(), fixed.begin() + std::min(size, n));
+    std::vector<cv::Point2d> out(fixed.begin(), fixed.begin() + std::min(size, n));
     if (n <= size)
         return out;
 
@@ -381,12 +383,12 @@ std::vector<P2> povray_sample_grid(int n)
     const int G = 2 * int(std::ceil(std::sqrt(n / kPi))) + 1;
     std::vector<int> occ(std::size_t(G) * G, 0);
     auto cell = [G](double v) { return std::min(int((v + 0.5) * G), G - 1); };
-    for (const P2& p : out)
+    for (const cv::Point2d& p : out)
         occ[std::size_t(cell(p.y)) * G + cell(p.x)]++;
     long long remain = 10LL * n;
     std::uint64_t next = 0;
     for (int i = size; i < n; ++i) {
-        P2 v = halton_disc(next++);
+        cv::Point2d v = halton_disc(next++);
         int xi = cell(v.x), yi = cell(v.y);
         --remain;
         while ((occ[std::size_t(yi) * G + xi] || v.x * v.x + v.y * v.y > 0.25) && remain > n - i) {
@@ -401,9 +403,9 @@ std::vector<P2> povray_sample_grid(int n)
     return out;
 }
 
-std::vector<P2> povray_bokeh_grid(int n)
+std::vector<cv::Point2d> povray_bokeh_grid(int n)
 {
-    std::vector<P2> out;
+    std::vector<cv::Point2d> out;
     for (int i = 0; i < n; ++i)
         out.push_back(halton_square(std::uint64_t(i)));
     return out;
@@ -418,9 +420,9 @@ std::vector<P2> povray_bokeh_grid(int n)
 // engine as std::mt19937) and uniform_real<double>(0, 1), i.e. one 32-bit
 // output over 2^32 per value, with the first value thrown away when the
 // generator is made.  So u_j is the (j + 2)-th output.
-std::vector<P2> povray_bokeh_grid(int n, const BokehGrey& grey, BokehStats* stats)
+std::vector<cv::Point2d> povray_bokeh_grid(int n, const BokehGrey& grey, BokehStats* stats)
 {
-    std::vector<P2> out;
+    std::vector<cv::Point2d> out;
     BokehStats st;
     if (n > 0 && grey) {
         std::mt19937 mt;
@@ -428,7 +430,7 @@ std::vector<P2> povray_bokeh_grid(int n, const BokehGrey& grey, BokehStats* stat
         const double max_tries = double(n) * double(n);
         std::uint64_t tries = 0;
         for (int i = 0; i < n; ++i) {
-            P2 v;
+            cv::Point2d v;
             double g = 0, u = 0, w = 0;
             do {
                 v = halton_square(tries);
@@ -463,7 +465,7 @@ bool povray_polygon_bokeh_inside(double px, double py, int blades, double rotati
     return true;
 }
 
-std::vector<P2> povray_bokeh_grid_polygon(int n, int blades, double rotation_rad, BokehStats* stats)
+std::vector<cv::Point2d> povray_bokeh_grid_polygon(int n, int blades, double rotation_rad, BokehStats* stats)
 {
     if (blades < 3) {
         if (stats)
@@ -495,29 +497,29 @@ double povray_max_jitter(int n, bool bokeh)
 // from POV-Ray's 256-entry jitter table in [-0.5, 0.5], indexed by a hash of
 // the ray's sub-pixel position: a fresh value for every ray.  In lens radii
 // (aperture/4) that is 2 grid[k] + 2 J u, u uniform on [-1, 1]^2.
-static std::vector<P2> jittered(const std::vector<P2>& grid, double J, unsigned seed)
+static std::vector<cv::Point2d> jittered(const std::vector<cv::Point2d>& grid, double J, unsigned seed)
 {
     Rng rng(seed);
-    std::vector<P2> out;
+    std::vector<cv::Point2d> out;
     out.reserve(grid.size());
-    for (const P2& g : grid) {
+    for (const cv::Point2d& g : grid) {
         const double jx = rng.uniform() - 0.5, jy = rng.uniform() - 0.5;
         out.push_back({2 * (g.x + 2 * J * jx), 2 * (g.y + 2 * J * jy)});
     }
     return out;
 }
 
-std::vector<P2> povray_lens_samples(int n, unsigned seed)
+std::vector<cv::Point2d> povray_lens_samples(int n, unsigned seed)
 {
     return jittered(povray_sample_grid(n), povray_max_jitter(n, false), seed);
 }
 
-std::vector<P2> povray_lens_samples_square(int n, unsigned seed)
+std::vector<cv::Point2d> povray_lens_samples_square(int n, unsigned seed)
 {
     return jittered(povray_bokeh_grid(n), povray_max_jitter(n, true), seed);
 }
 
-std::vector<P2> povray_lens_samples_polygon(int n, int blades, double rotation_rad, unsigned seed)
+std::vector<cv::Point2d> povray_lens_samples_polygon(int n, int blades, double rotation_rad, unsigned seed)
 {
     return jittered(povray_bokeh_grid_polygon(n, blades, rotation_rad), povray_max_jitter(n, true), seed);
 }
@@ -536,7 +538,7 @@ std::vector<P2> povray_lens_samples_polygon(int n, int blades, double rotation_r
 // the edge).  A point reflection of the kernel (near side of focus) or the
 // choice of the card's bright side mirrors the ESF, which a symmetric model
 // fits with the same R, so one fit per edge direction suffices.
-static std::vector<double> pattern_esf(const std::vector<P2>& grid, double jitter, const Resolved& r,
+static std::vector<double> pattern_esf(const std::vector<cv::Point2d>& grid, double jitter, const Resolved& r,
                                        const std::vector<double>& s)
 {
     const double nx = std::cos(r.angle), ny = std::sin(r.angle);
@@ -546,14 +548,14 @@ static std::vector<double> pattern_esf(const std::vector<P2>& grid, double jitte
     for (std::size_t i = 0; i < s.size(); ++i) {
         double acc = 0;
         for (double o : box)
-            for (const P2& g : grid)
+            for (const cv::Point2d& g : grid)
                 acc += trapezoid_cdf(s[i] + o - (g.x * nx + g.y * ny), a, b);
         F[i] = acc / double(grid.size() * box.size());
     }
     return F;
 }
 
-BlurFit fit_pattern_esf(const std::vector<P2>& grid, double jitter, bool square_model, double angle_deg,
+BlurFit fit_pattern_esf(const std::vector<cv::Point2d>& grid, double jitter, bool square_model, double angle_deg,
                         const BlurFitOptions& opt)
 {
     if (grid.empty())
@@ -563,7 +565,7 @@ BlurFit fit_pattern_esf(const std::vector<P2>& grid, double jitter, bool square_
     return fit_esf(s, pattern_esf(grid, jitter, r, s), square_model, r);
 }
 
-BlurFit fit_pattern_esf_kernel(const std::vector<P2>& grid, double jitter, const std::vector<P2>& kernel,
+BlurFit fit_pattern_esf_kernel(const std::vector<cv::Point2d>& grid, double jitter, const std::vector<cv::Point2d>& kernel,
                                double angle_deg, const BlurFitOptions& opt)
 {
     if (grid.empty() || kernel.size() < 3)
@@ -574,7 +576,7 @@ BlurFit fit_pattern_esf_kernel(const std::vector<P2>& grid, double jitter, const
     return fit_esf_model(s, pattern_esf(grid, jitter, r, s), [&esf](double t, double R) { return esf(t / R); }, r);
 }
 
-BlurFit fit_samples_esf(const std::vector<P2>& samples, bool square_model, double angle_deg,
+BlurFit fit_samples_esf(const std::vector<cv::Point2d>& samples, bool square_model, double angle_deg,
                         const BlurFitOptions& opt)
 {
     const Resolved r = resolve(opt, angle_deg);
@@ -601,7 +603,7 @@ double povray_blur_ratio(int n, const BlurFitOptions& opt)
 {
     if (n <= 0)
         return 0;
-    const std::vector<P2> grid = scaled(povray_sample_grid(n), 2.0);
+    const std::vector<cv::Point2d> grid = scaled(povray_sample_grid(n), 2.0);
     const double J = 2 * povray_max_jitter(n, false);
     const double a = edge_angle(opt);
     return 0.5 * (fit_pattern_esf(grid, J, false, a, opt).R + fit_pattern_esf(grid, J, false, a + 90, opt).R);
@@ -611,20 +613,10 @@ double povray_blur_ratio_square(int n, const BlurFitOptions& opt)
 {
     if (n <= 0)
         return 0;
-    const std::vector<P2> grid = scaled(povray_bokeh_grid(n), 2.0);
+    const std::vector<cv::Point2d> grid = scaled(povray_bokeh_grid(n), 2.0);
     const double J = 2 * povray_max_jitter(n, true);
     const double a = edge_angle(opt);
     return 0.5 * (fit_pattern_esf(grid, J, true, a, opt).R + fit_pattern_esf(grid, J, true, a + 90, opt).R);
-}
-
-std::vector<P2> libdof_polygon_kernel(int blades, double rotation_rad, int side)
-{
-    std::vector<P2> v;
-    for (int k = 0; k < blades && blades >= 3; ++k) {
-        const double a = rotation_rad + 2 * kPi * k / blades;
-        v.push_back(side < 0 ? P2{-std::cos(a), std::sin(a)} : P2{std::cos(a), -std::sin(a)});
-    }
-    return v;
 }
 
 // Behind focus POV-Ray's kernel is its lens offsets as they are (x right, y
@@ -638,9 +630,13 @@ double povray_blur_ratio_polygon(int n, int blades, double rotation_rad, const B
 {
     if (n <= 0 || blades < 3)
         return 0;
-    const std::vector<P2> grid = scaled(povray_bokeh_grid_polygon(n, blades, rotation_rad), 2.0);
+    const std::vector<cv::Point2d> grid = scaled(povray_bokeh_grid_polygon(n, blades, rotation_rad), 2.0);
     const double J = 2 * povray_max_jitter(n, true);
-    const std::vector<P2> kernel = libdof_polygon_kernel(blades, rotation_rad, 1);
+    dof_lens lens{};
+    lens.aperture = DOF_APERTURE_POLYGON;
+    lens.blades = blades;
+    lens.rotation = rotation_rad;
+    const std::vector<cv::Point2d> kernel = imaged_kernel(lens, 1).vertices;
     const double a = edge_angle(opt);
     return 0.5 * (fit_pattern_esf_kernel(grid, J, kernel, a, opt).R + fit_pattern_esf_kernel(grid, J, kernel, a + 90, opt).R);
 }

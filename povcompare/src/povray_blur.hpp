@@ -11,10 +11,10 @@
 // rejection cover each orientation differently, and about one of them lies
 // outside the polygon (the rejection's tries / N^2 safeguard lets it
 // through).  The facts, with the POV-Ray functions they come from, are in
-// notes/povray-focal-blur.md.
+// docs/povray-focal-blur.md.
 //
 // Do this:
-//     std::vector<pc::P2> s = pc::povray_lens_samples(64, pixel_seed);  // one pixel's 64 lens offsets
+//     std::vector<cv::Point2d> s = pc::povray_lens_samples(64, pixel_seed);  // one pixel's 64 lens offsets
 //     double k = pc::povray_blur_ratio(64);          // 0.968: measured R / thin-lens R
 //     double q = pc::povray_blur_ratio_square(64);   // the same for bokeh { pigment { rgb 1 } }
 //     double p = pc::povray_blur_ratio_polygon(64, 5, lens.rotation);  // libdof.inc's polygon bokeh
@@ -39,19 +39,18 @@
 //
 // DOES NOT: reproduce POV-Ray's jitter bit for bit (its hash tables are
 // emulated by a uniform distribution with the same bounds), model the
-// sub-pixel positions (a 1-px box with a -1/32 px shift, see povray.md), the
+// sub-pixel positions (a 1-px box with a -1/32 px shift, see
+// docs/povray-focal-blur.md), the
 // adaptive stop (blur_samples N,N or variance 0 switch it off), or bokeh
 // pigments whose grey value exceeds 1 (POV-Ray does not check it either).
 #pragma once
+
+#include <opencv2/core/types.hpp>
 
 #include <functional>
 #include <vector>
 
 namespace pc {
-
-struct P2 {
-    double x = 0, y = 0;
-};
 
 // --- POV-Ray's tables, in POV-Ray units (disk radius 0.5) -------------------
 
@@ -63,11 +62,11 @@ int povray_standard_grid_size(int n);
 // points when n < 4), then n - size points of the Halton disk (bases 2 and 3)
 // kept by POV-Ray's rejection on a coarse occupancy grid.  Entry k is used by
 // the k-th ray of every pixel.  Empty for n <= 0.
-std::vector<P2> povray_sample_grid(int n);
+std::vector<cv::Point2d> povray_sample_grid(int n);
 
 // Sample_Grid with bokeh { pigment { rgb 1 } }: the first n points of the 2-D
 // Halton sequence (bases 2, 3) on [-0.5, 0.5]^2; no fixed grid.
-std::vector<P2> povray_bokeh_grid(int n);
+std::vector<cv::Point2d> povray_bokeh_grid(int n);
 
 // A bokeh pigment's grey value (0.297 r + 0.589 g + 0.114 b) at pigment
 // coordinates (x, y) (z = 0); POV-Ray asks for it on [0, 1]^2.
@@ -93,7 +92,7 @@ struct BokehStats {
 // none of 256 at n = 256; 3 or 4 of 64 for a triangle.  With grey = 1
 // everywhere (rgb 1) every candidate is kept, since u_j < 1: the result is
 // povray_bokeh_grid(n).  Empty for n <= 0.
-std::vector<P2> povray_bokeh_grid(int n, const BokehGrey& grey, BokehStats* stats = nullptr);
+std::vector<cv::Point2d> povray_bokeh_grid(int n, const BokehGrey& grey, BokehStats* stats = nullptr);
 
 // libdof.inc's polygon bokeh, `object { prism { ... rotate -90*x } rgb 0,
 // rgb 1 } translate <0.5, 0.5, 0>`: grey 1 (inside) iff pigment point (x, y)
@@ -103,7 +102,7 @@ std::vector<P2> povray_bokeh_grid(int n, const BokehGrey& grey, BokehStats* stat
 // else 0.  False for blades < 3.
 bool povray_polygon_bokeh_inside(double x, double y, int blades, double rotation_rad);
 // povray_bokeh_grid with that pigment (empty for blades < 3).
-std::vector<P2> povray_bokeh_grid_polygon(int n, int blades, double rotation_rad, BokehStats* stats = nullptr);
+std::vector<cv::Point2d> povray_bokeh_grid_polygon(int n, int blades, double rotation_rad, BokehStats* stats = nullptr);
 
 // Max_Jitter: each ray adds (jx, jy), both uniform on [-J, J], to its grid
 // point.  J = 0.144338, 0.096225, 0.0721688 for n = 7, 19, 37 exactly (half
@@ -115,15 +114,15 @@ double povray_max_jitter(int n, bool bokeh = false);
 // One pixel's n lens offsets, in order of use, jitter included: the unit disk
 // is the lens.  `seed` stands for the pixel (POV-Ray hashes the ray's
 // sub-pixel position); the same seed gives the same offsets.
-std::vector<P2> povray_lens_samples(int n, unsigned seed);
+std::vector<cv::Point2d> povray_lens_samples(int n, unsigned seed);
 
 // The same with bokeh { pigment { rgb 1 } }: [-1, 1]^2 is the aperture.
-std::vector<P2> povray_lens_samples_square(int n, unsigned seed);
+std::vector<cv::Point2d> povray_lens_samples_square(int n, unsigned seed);
 
 // The same with libdof.inc's polygon bokeh: the polygon's circumcircle is the
 // unit circle; x is the pigment's x (camera right), y the pigment's y (camera
 // DOWN), as for the other lists.
-std::vector<P2> povray_lens_samples_polygon(int n, int blades, double rotation_rad, unsigned seed);
+std::vector<cv::Point2d> povray_lens_samples_polygon(int n, int blades, double rotation_rad, unsigned seed);
 
 // --- The blur a uniform-kernel fit reads --------------------------------------
 
@@ -159,12 +158,12 @@ struct BlurFit {
 // `angle_deg`, each point smeared by POV-Ray's jitter (uniform on a square of
 // half-side `jitter`), i.e. the ESF averaged over every pixel.  grid and
 // jitter in aperture units.
-BlurFit fit_pattern_esf(const std::vector<P2>& grid, double jitter, bool square_model, double angle_deg,
+BlurFit fit_pattern_esf(const std::vector<cv::Point2d>& grid, double jitter, bool square_model, double angle_deg,
                         const BlurFitOptions& opt = BlurFitOptions());
 
 // The same for a cloud of jittered samples (e.g. povray_lens_samples of many
 // pixels pooled): the empirical ESF.  A Monte-Carlo check of the above.
-BlurFit fit_samples_esf(const std::vector<P2>& samples, bool square_model, double angle_deg,
+BlurFit fit_samples_esf(const std::vector<cv::Point2d>& samples, bool square_model, double angle_deg,
                         const BlurFitOptions& opt = BlurFitOptions());
 
 // The factor by which a pixel-integrated edge-spread fit with a uniform disk
@@ -187,22 +186,16 @@ double povray_blur_ratio_square(int n, const BlurFitOptions& opt = BlurFitOption
 // or clockwise, unit size, the same coordinates as grid) in a fixed
 // orientation, fitted for size, shift, lo and hi.  The polygon's ESF along
 // n is exact (piecewise quadratic between its vertex projections).
-BlurFit fit_pattern_esf_kernel(const std::vector<P2>& grid, double jitter, const std::vector<P2>& kernel,
+BlurFit fit_pattern_esf_kernel(const std::vector<cv::Point2d>& grid, double jitter, const std::vector<cv::Point2d>& kernel,
                                double angle_deg, const BlurFitOptions& opt = BlurFitOptions());
-
-// The kernel povcompare fits for a libdof polygon aperture (scene_info.cpp,
-// kernel_vertices): vertex k at a = rotation_rad + 2 pi k / blades in the
-// lens plane (x right, y up); image coordinates (y down) (cos a, -sin a)
-// behind focus (side > 0), (-cos a, sin a) in front (side < 0).
-std::vector<P2> libdof_polygon_kernel(int blades, double rotation_rad, int side);
 
 // The factor by which povcompare's fit reads POV-Ray's blur of a card seen
 // through libdof.inc's polygon bokeh (blades, rotation_rad: DOF_Blades and
 // radians(DOF_Rotation), libdof's lens.rotation), relative to the thin-lens
 // radius, for blur_samples n,n: the mean over the card's two edge directions
 // of fit_pattern_esf_kernel on povray_bokeh_grid_polygon(n) (in circumradii,
-// jitter 2 povray_max_jitter(n, true)) with the model
-// libdof_polygon_kernel(blades, rotation_rad, 1) -- POV-Ray's polygon
+// jitter 2 povray_max_jitter(n, true)) with the model imaged_kernel(lens,
+// +1) (lens_kernel.hpp) of a lens with that polygon -- POV-Ray's polygon
 // mirrored in image y.  The same on both sides of focus, for any blade
 // count: in front of focus data and model are both turned by 180 degrees,
 // which only swaps an edge's normal n for -n, and a fit with free shift and

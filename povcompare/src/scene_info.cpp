@@ -37,7 +37,7 @@ static double card_value(const dof_scene &s, const dof_object &o)
 
 // Distance between two convex quads (0 if they overlap), by checking every
 // vertex against every edge segment of the other.
-static double seg_dist(Point p, Point a, Point b)
+static double seg_dist(cv::Point2d p, cv::Point2d a, cv::Point2d b)
 {
     double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
     double t = l2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / l2 : 0;
@@ -46,11 +46,11 @@ static double seg_dist(Point p, Point a, Point b)
     return std::sqrt(ex * ex + ey * ey);
 }
 
-static bool inside(const Point q[4], Point p)
+static bool inside(const std::array<cv::Point2d, 4> &q, cv::Point2d p)
 {
     int sgn = 0;
     for (int i = 0; i < 4; i++) {
-        const Point &a = q[i], &b = q[(i + 1) % 4];
+        const cv::Point2d &a = q[i], &b = q[(i + 1) % 4];
         double c = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
         int s = c > 0 ? 1 : c < 0 ? -1 : 0;
         if (s && sgn && s != sgn)
@@ -61,7 +61,7 @@ static bool inside(const Point q[4], Point p)
     return true;
 }
 
-static double quad_dist(const Point a[4], const Point b[4])
+static double quad_dist(const std::array<cv::Point2d, 4> &a, const std::array<cv::Point2d, 4> &b)
 {
     double d = INFINITY;
     for (int i = 0; i < 4; i++) {
@@ -147,7 +147,7 @@ std::unique_ptr<SceneInfo> load_scene(const std::string &path, int width, int he
         t.line = o.line;
         t.depth_m = zmin;
         t.value = v;
-        std::vector<Point> q;
+        std::vector<cv::Point2d> q;
         for (auto &p : front) {
             double px, py;
             if (!dof_camera_project(&cam, p, &px, &py, nullptr))
@@ -157,7 +157,7 @@ std::unique_ptr<SceneInfo> load_scene(const std::string &path, int width, int he
         // order counter-clockwise on screen around the centroid
         double cx = 0, cy = 0;
         for (auto &p : q) { cx += p.x / 4; cy += p.y / 4; }
-        std::sort(q.begin(), q.end(), [&](const Point &a, const Point &b) {
+        std::sort(q.begin(), q.end(), [&](const cv::Point2d &a, const cv::Point2d &b) {
             return std::atan2(a.y - cy, a.x - cx) < std::atan2(b.y - cy, b.x - cx);
         });
         for (int j = 0; j < 4; j++)
@@ -187,29 +187,6 @@ std::unique_ptr<SceneInfo> load_scene(const std::string &path, int width, int he
             a.dark_band_px = -1;
     }
     return info;
-}
-
-std::vector<Point> kernel_vertices(const dof_lens &lens, int side)
-{
-    std::vector<Point> v;
-    if (lens.aperture == DOF_APERTURE_DISK)
-        return v;
-    std::vector<Point> lensv;
-    if (lens.aperture == DOF_APERTURE_SQUARE) {
-        double c = std::cos(lens.rotation), s = std::sin(lens.rotation);
-        const double sq[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
-        for (auto &p : sq)
-            lensv.push_back({c * p[0] - s * p[1], s * p[0] + c * p[1]});
-    } else {
-        for (int i = 0; i < lens.blades; i++) {
-            double a = lens.rotation + 2 * M_PI * i / lens.blades;
-            lensv.push_back({std::cos(a), std::sin(a)});
-        }
-    }
-    // behind focus: (x, y)_lens -> (x, -y)_image; in front: (-x, y)_image
-    for (auto &p : lensv)
-        v.push_back(side < 0 ? Point{-p.x, p.y} : Point{p.x, -p.y});
-    return v;
 }
 
 std::vector<std::string> check_targets(const SceneInfo &s)

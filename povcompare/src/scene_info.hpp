@@ -4,13 +4,14 @@
 
 #include "dof.h"
 
+#include <opencv2/core/types.hpp>
+
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace pc {
-
-struct Point { double x, y; };
 
 // A flat emissive card facing the camera, found from the scene's geometry.
 struct Target {
@@ -18,7 +19,7 @@ struct Target {
     size_t object = 0;           // index into dof_scene.objects
     int line = 0;                // where the card is declared
     double depth_m = 0;          // axial depth of its front face
-    Point corners[4];            // projected front-face corners, px, counter-clockwise on screen
+    std::array<cv::Point2d, 4> corners;  // projected front-face corners, px, counter-clockwise on screen
     double value = 0;            // its emitted luminance (the plateau height)
     int side = 0;                // -1 in front of the plane of focus, +1 behind, 0 on it
     double predicted_coc_px = 0; // dof_coc_px for the lens and image size
@@ -46,12 +47,6 @@ struct SceneInfo {
 std::unique_ptr<SceneInfo> load_scene(const std::string &path, int width, int height,
                                       const std::vector<std::string> &declares,
                                       const std::vector<std::string> &include_dirs);
-
-// The aperture kernel's unit vertices in image coordinates for a target on
-// `side` of focus (empty for a disk): blur behind focus has the aperture's
-// orientation, blur in front of it is turned by 180 degrees; image y runs
-// down while the lens's y runs up.
-std::vector<Point> kernel_vertices(const dof_lens &lens, int side);
 
 // Problems that make a scene unmeasurable (no card, a card off-screen, cards
 // whose blurs overlap): one sentence each, naming the target.

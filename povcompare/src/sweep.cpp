@@ -9,9 +9,11 @@
 // box filter (synth.hpp: a finely supersampled card mask, cv::filter2D),
 // rendered card by card over its own region.  For other scenes (lit spheres)
 // it is a uniform libdof render at many samples (--reference-spp).
-#include "cli.hpp"
+#include "args.hpp"
+#include "card_measure.hpp"
+#include "commands.hpp"
 #include "exr_channels.hpp"
-#include "measure.hpp"
+#include "lens_kernel.hpp"
 #include "povray_blur.hpp"
 #include "run.hpp"
 #include "scene_info.hpp"
@@ -57,7 +59,7 @@ cv::Mat exact_reference(const SceneInfo &s)
     cv::Mat ref(s.height, s.width, CV_32F, cv::Scalar(0));
     for (auto &t : s.targets) {
         double R = 0.5 * t.predicted_coc_px;
-        Kernel k = target_kernel(s, t);
+        Kernel k = imaged_kernel(s.camera.lens, t.side);
         double reach = k.max_radius() * R + 3;
         double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
         for (auto &c : t.corners) {
@@ -128,72 +130,45 @@ int cmd_sweep(int argc, char **argv)
 {
     std::vector<std::string> scenes, include_dirs, only;
     std::string out, povray = "povray", doftrace = program_dir() + "/doftrace";
-    int w = 640, h = 480, threads = 2, ref_spp = 0;
+    int w = 640, h = 480, threads = 2, ref_spp = 0;   // ref_spp 0: the exact reference
     std::vector<int> counts = {4, 16, 64, 256};
     std::vector<int> pov_counts = {4, 16, 37, 64, 100, 256};
     bool quiet = false, adaptive_goal = false;
-    int repeat = 3;
-    for (int i = 2; i < argc; i++) {
-        std::string a = argv[i];
-        auto val = [&]() -> std::string {
-            if (i + 1 >= argc) {
-                std::cerr << "povcompare: " << a << " needs a value\n";
-                std::exit(2);
-            }
-            return argv[++i];
-        };
-        auto list = [&](const std::string &v) {
-            std::vector<int> r;
-            std::stringstream ss(v);
-            std::string x;
-            while (std::getline(ss, x, ',')) {
-                int n = std::atoi(x.c_str());
-                if (n < 1 || n > 1048576) {
-                    std::cerr << "povcompare: sample counts must be 1..1048576, got '" << x << "'\n";
-                    std::exit(2);
-                }
-                r.push_back(n);
-            }
-            return r;
-        };
-        if (a == "--out")
-            out = val();
-        else if (a == "--size") {
-            std::string s = val();
-            if (!parse_size(s, w, h)) {
-                std::cerr << "povcompare: --size expects WxH\n";
-                return 2;
-            }
-        } else if (a == "--spp")
-            counts = list(val());
-        else if (a == "--povray-spp")
-            pov_counts = list(val());
-        else if (a == "--threads")
-            threads = std::max(1, std::atoi(val().c_str()));
-        else if (a == "--repeat")
-            repeat = std::max(1, std::min(15, std::atoi(val().c_str())));
-        else if (a == "--reference-spp")
-            ref_spp = std::atoi(val().c_str());
-        else if (a == "--methods") {
-            std::stringstream ss(val());
-            std::string x;
-            while (std::getline(ss, x, ','))
-                only.push_back(x);
-        } else if (a == "--adaptive-goal")
+    int repeat = 3;   // renders of each point: the median's wall time is kept
+    Args a(argc, argv);
+    while (a.next()) {
+        if (a.is("--out"))
+            out = a.text("a directory");
+        else if (a.is("--size"))
+            a.size(w, h);
+        else if (a.is("--spp"))
+            counts = a.integers(1, DOF_MAX_SAMPLES);
+        else if (a.is("--povray-spp"))
+            pov_counts = a.integers(1, DOF_MAX_SAMPLES);
+        else if (a.is("--threads"))
+            threads = a.integer(1, 256);
+        else if (a.is("--repeat"))
+            repeat = a.integer(1, 15);
+        else if (a.is("--reference-spp"))
+            ref_spp = a.integer(0, DOF_MAX_SAMPLES);
+        else if (a.is("--methods")) {
+            for (auto &m : a.names("method names"))
+                only.push_back(m);
+        }
+        else if (a.is("--adaptive-goal"))
             adaptive_goal = true;
-        else if (a == "--povray")
-            povray = val();
-        else if (a == "--doftrace")
-            doftrace = val();
-        else if (a == "-L")
-            include_dirs.push_back(val());
-        else if (a == "--quiet" || a == "-q")
+        else if (a.is("--povray"))
+            povray = a.text("a path");
+        else if (a.is("--doftrace"))
+            doftrace = a.text("a path");
+        else if (a.is("-L"))
+            include_dirs.push_back(a.text("a directory"));
+        else if (a.is("--quiet") || a.is("-q"))
             quiet = true;
-        else if (!a.empty() && a[0] == '-') {
-            std::cerr << "povcompare: unknown option '" << a << "' (see --help)\n";
-            return 2;
-        } else
-            scenes.push_back(a);
+        else if (a.is_option())
+            a.unknown();
+        else
+            scenes.push_back(a.arg());
     }
     if (scenes.empty() || out.empty()) {
         std::cerr << "povcompare: sweep needs scenes and --out DIR\n";

@@ -1,8 +1,14 @@
 #include "table.hpp"
 
+#include "json_read.hpp"
+
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <unistd.h>
@@ -41,6 +47,8 @@ static std::string csv_quote(const std::string &s)
 
 static std::string side_name(int s) { return s < 0 ? "near" : s > 0 ? "far" : "focus"; }
 
+static int side_of(const std::string &s) { return s == "near" ? -1 : s == "far" ? 1 : 0; }
+
 std::string to_csv(const std::vector<Row> &rows)
 {
     std::ostringstream o;
@@ -66,30 +74,57 @@ std::string to_csv(const std::vector<Row> &rows)
     return o.str();
 }
 
-std::string to_markdown(const std::vector<Row> &rows)
+CellTable card_cells(const std::vector<Row> &rows, bool scene_column)
 {
-    std::ostringstream o;
-    o << "| scene | target | depth (m) | side | predicted CoC (px) | libdof (px) | error | "
-         "± se | POV-Ray (px) | error | ± se | POV-Ray expected (px) | spp | libdof s | POV-Ray s |\n"
-      << "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (auto &r : rows) {
-        auto cell = [](const Measured &x, double v, int d) {
-            if (!x.present)
-                return std::string("—");
-            return x.ok ? fmt(v, d) : std::string("fit failed");
-        };
-        o << "| " << r.scene << " | " << r.target << " | " << fmt(r.depth_m, 4) << " | "
-          << side_name(r.side) << " | " << fmt(r.predicted_coc_px, 3) << " | "
-          << cell(r.libdof, r.libdof.coc_px, 3) << " | " << cell(r.libdof, r.libdof.err_px, 3)
-          << " | " << cell(r.libdof, r.libdof.se_px, 3) << " | "
-          << cell(r.povray, r.povray.coc_px, 3) << " | " << cell(r.povray, r.povray.err_px, 3)
-          << " | " << cell(r.povray, r.povray.se_px, 3) << " | "
-          << (r.povray.present ? fmt(r.povray_expected_coc_px, 3) : "—") << " | " << r.spp << " | "
-          << (r.libdof.present ? fmt(r.libdof.seconds, 2) : "—") << " | "
-          << (r.povray.present ? fmt(r.povray.seconds, 2) : "—") << " |\n";
+    CellTable t;
+    t.head = {"scene", "target", "depth (m)", "side", "predicted CoC (px)", "libdof (px)", "error",
+              "± se", "POV-Ray (px)", "error", "± se", "POV-Ray expected (px)", "spp",
+              "libdof s", "POV-Ray s"};
+    t.right = {false, false, true, false, true, true, true, true,
+               true, true, true, true, true, true, true};
+    auto cell = [](const Measured &x, double v, int d) {
+        if (!x.present)
+            return std::string("—");
+        return x.ok ? fmt(v, d) : std::string("fit failed");
+    };
+    for (auto &r : rows)
+        t.body.push_back({r.scene, r.target, fmt(r.depth_m, 4), side_name(r.side),
+                          fmt(r.predicted_coc_px, 3), cell(r.libdof, r.libdof.coc_px, 3),
+                          cell(r.libdof, r.libdof.err_px, 3), cell(r.libdof, r.libdof.se_px, 3),
+                          cell(r.povray, r.povray.coc_px, 3), cell(r.povray, r.povray.err_px, 3),
+                          cell(r.povray, r.povray.se_px, 3),
+                          r.povray.present ? fmt(r.povray_expected_coc_px, 3) : "—",
+                          std::to_string(r.spp),
+                          r.libdof.present ? fmt(r.libdof.seconds, 2) : "—",
+                          r.povray.present ? fmt(r.povray.seconds, 2) : "—"});
+    if (!scene_column) {
+        t.head.erase(t.head.begin());
+        t.right.erase(t.right.begin());
+        for (auto &b : t.body)
+            b.erase(b.begin());
     }
-    return o.str();
+    return t;
 }
+
+std::string markdown_table(const CellTable &t)
+{
+    std::string o = "|";
+    for (auto &h : t.head)
+        o += " " + h + " |";
+    o += "\n|";
+    for (size_t i = 0; i < t.head.size(); i++)
+        o += t.right[i] ? "---:|" : "---|";
+    o += "\n";
+    for (auto &r : t.body) {
+        o += "|";
+        for (auto &c : r)
+            o += " " + c + " |";
+        o += "\n";
+    }
+    return o;
+}
+
+std::string to_markdown(const std::vector<Row> &rows) { return markdown_table(card_cells(rows, true)); }
 
 std::string json_string(const std::string &s)
 {
@@ -108,6 +143,15 @@ std::string json_string(const std::string &s)
 }
 
 static std::string json_num(double v, int d) { return std::isfinite(v) ? fmt(v, d) : "null"; }
+
+std::string json_number(double v)
+{
+    if (!std::isfinite(v))
+        return "null";
+    char b[40];
+    std::snprintf(b, sizeof b, "%.9g", v);
+    return b;
+}
 
 static std::string json_measured(const Measured &m)
 {
@@ -162,6 +206,152 @@ void write_file(const std::string &path, const std::string &text)
         std::remove(tmp.c_str());
         throw std::runtime_error(path + ": cannot be replaced");
     }
+}
+
+std::string read_file(const std::string &path)
+{
+    std::ifstream f(path, std::ios::binary);
+    if (!f)
+        throw std::runtime_error(path + ": cannot be read: " + std::strerror(errno));
+    std::ostringstream o;
+    o << f.rdbuf();
+    return o.str();
+}
+
+// ------------------------------------------------------------ reading
+
+static Measured measured_from_json(const Json &row, const char *k)
+{
+    Measured m;
+    auto v = row.find(k);
+    if (v == row.end() || !v->is_object())
+        return m;
+    m.present = true;
+    auto ok = v->find("ok");
+    m.ok = ok != v->end() && ok->is_boolean() && ok->get<bool>();
+    m.coc_px = json_double(*v, "coc_px", NAN);
+    m.err_px = json_double(*v, "err_px", NAN);
+    m.se_px = json_double(*v, "se_px", NAN);
+    m.seconds = json_double(*v, "seconds", NAN);
+    m.cpu_seconds = json_double(*v, "cpu_seconds", NAN);
+    m.note = json_text(*v, "note");
+    if (m.ok && !(std::isfinite(m.coc_px) && std::isfinite(m.err_px)))
+        m.ok = false;
+    return m;
+}
+
+std::vector<Row> read_table_json(const std::string &path)
+{
+    Json root = parse_json(path);
+    if (!root.is_array())
+        throw std::runtime_error(path + ": expected a JSON array of rows");
+    std::vector<Row> rows;
+    for (auto &e : root) {
+        if (!e.is_object())
+            throw std::runtime_error(path + ": a row is not a JSON object");
+        Row r;
+        r.scene = json_text(e, "scene");
+        r.target = json_text(e, "target");
+        r.depth_m = json_double(e, "depth_m", NAN);
+        r.side = side_of(json_text(e, "side"));
+        r.aperture = json_text(e, "aperture");
+        r.f_number = json_double(e, "f_number", 0);
+        r.focus_m = json_double(e, "focus_m", 0);
+        r.predicted_coc_px = json_double(e, "predicted_coc_px", NAN);
+        r.povray_expected_coc_px = json_double(e, "povray_expected_coc_px", NAN);
+        r.spp = (int)json_double(e, "spp", 0);
+        r.width = (int)json_double(e, "width", 0);
+        r.height = (int)json_double(e, "height", 0);
+        r.libdof = measured_from_json(e, "libdof");
+        r.povray = measured_from_json(e, "povray");
+        if (r.scene.empty() || r.target.empty())
+            throw std::runtime_error(path + ": a row lacks its scene or target");
+        rows.push_back(r);
+    }
+    return rows;
+}
+
+// One CSV line's fields (RFC 4180 quoting, a stray CR dropped).
+static std::vector<std::string> csv_split(const std::string &line)
+{
+    std::vector<std::string> f;
+    std::string cur;
+    bool q = false;
+    for (size_t i = 0; i < line.size(); i++) {
+        char c = line[i];
+        if (q) {
+            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+                cur += '"', i++;
+            else if (c == '"')
+                q = false;
+            else
+                cur += c;
+        } else if (c == '"')
+            q = true;
+        else if (c == ',')
+            f.push_back(cur), cur.clear();
+        else if (c != '\r')
+            cur += c;
+    }
+    f.push_back(cur);
+    return f;
+}
+
+std::vector<Row> read_table_csv(const std::string &path)
+{
+    std::istringstream in(read_file(path));
+    std::string line;
+    if (!std::getline(in, line))
+        throw std::runtime_error(path + ": empty");
+    std::vector<std::string> head = csv_split(line);
+    std::map<std::string, size_t> col;
+    for (size_t i = 0; i < head.size(); i++)
+        col[head[i]] = i;
+    for (const char *need : {"scene", "target", "depth_m", "predicted_coc_px"})
+        if (!col.count(need))
+            throw std::runtime_error(path + ": no column '" + need + "'");
+    std::vector<Row> rows;
+    while (std::getline(in, line)) {
+        if (line.empty())
+            continue;
+        std::vector<std::string> f = csv_split(line);
+        auto get = [&](const std::string &k) -> std::string {
+            auto it = col.find(k);
+            return it != col.end() && it->second < f.size() ? f[it->second] : "";
+        };
+        auto num = [&](const std::string &k) {
+            std::string v = get(k);
+            return v.empty() || v == "inf" ? NAN : std::strtod(v.c_str(), nullptr);
+        };
+        Row r;
+        r.scene = get("scene");
+        r.target = get("target");
+        r.depth_m = num("depth_m");
+        r.side = side_of(get("side"));
+        r.aperture = get("aperture");
+        r.f_number = std::isfinite(num("f_number")) ? num("f_number") : 0;
+        r.focus_m = std::isfinite(num("focus_m")) ? num("focus_m") : 0;
+        r.predicted_coc_px = num("predicted_coc_px");
+        r.povray_expected_coc_px = num("povray_expected_coc_px");
+        r.spp = std::atoi(get("spp").c_str());
+        r.width = std::atoi(get("width").c_str());
+        r.height = std::atoi(get("height").c_str());
+        for (int k = 0; k < 2; k++) {
+            std::string p = k ? "povray" : "libdof";
+            Measured &m = k ? r.povray : r.libdof;
+            std::string coc = get(p + "_coc_px");
+            m.present = !get(p + "_s").empty() || !coc.empty() || !get(p + "_note").empty();
+            m.ok = !coc.empty();
+            m.coc_px = num(p + "_coc_px");
+            m.err_px = num(p + "_err_px");
+            m.se_px = num(p + "_se_px");
+            m.seconds = num(p + "_s");
+            m.cpu_seconds = num(p + "_cpu_s");
+            m.note = get(p + "_note");
+        }
+        rows.push_back(r);
+    }
+    return rows;
 }
 
 } // namespace pc

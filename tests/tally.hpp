@@ -1,7 +1,7 @@
 // The C++ tests' PASS/FAIL lines and their tally (tests/test_estimator.cpp,
 // tests/test_povray_blur.cpp).
-#ifndef TESTS_REPORT_HPP
-#define TESTS_REPORT_HPP
+#ifndef TESTS_TALLY_HPP
+#define TESTS_TALLY_HPP
 
 #include <cstdarg>
 #include <cstdio>

@@ -1,4 +1,6 @@
-// Measuring a rendered image of a scene: read the EXR, fit every card.
+// Measuring a rendered image of a scene: read the EXR, fit every card with
+// the kernel its lens images (lens_kernel.hpp) and the renderer's pixel
+// filter (docs/blur-estimator.md).
 #pragma once
 
 #include "edgefit.hpp"
@@ -33,9 +35,6 @@ bool exr_size(const std::string &path, int &w, int &h, std::string &why);
 // std::runtime_error naming the file when it cannot be read, is not an EXR,
 // or is not width x height.
 cv::Mat read_luminance(const std::string &path, int width, int height);
-
-// The kernel of a target's blur as imaged (scene_info.hpp, kernel_vertices).
-Kernel target_kernel(const SceneInfo &s, const Target &t);
 
 // Fits every target of the scene in the image at `path`.
 std::vector<CardMeasurement> measure_image(const SceneInfo &s, const std::string &path,

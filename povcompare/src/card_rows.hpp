@@ -1,0 +1,61 @@
+// What the compare and measure commands share: their command line, a card's
+// row of the table, and the tolerance a measurement is held to.
+#pragma once
+
+#include "args.hpp"
+#include "card_measure.hpp"
+#include "run.hpp"
+#include "scene_info.hpp"
+#include "table.hpp"
+
+#include "dof.h"
+
+#include <string>
+#include <vector>
+
+namespace pc {
+
+struct CardOptions {
+    std::vector<std::string> scenes;   // compare: scenes; measure: scene and image
+    std::string out;
+    int width = 640, height = 480;
+    bool size_given = false;
+    int spp = 0, threads = 2;          // spp 0: the scene's DOF_Samples
+    std::vector<std::string> declares, include_dirs, only_variants;
+    bool variants = true, run_libdof = true, run_povray = true, quiet = false;
+    std::string povray = "povray", doftrace, libdof_args, filter = "box";
+    Tolerance tol, pov_tol;
+};
+
+// argv[2 ..] of compare or measure (one option set for both: each ignores
+// what does not concern it).
+CardOptions read_card_options(int argc, char **argv);
+
+// -L directories, then the scene's own directory.
+std::vector<std::string> include_dirs_for(const CardOptions &o, const std::string &scene);
+
+// Makes path and its parents; throws std::runtime_error naming it unless it
+// ends up a writable directory.
+void make_dirs(const std::string &path);
+
+// The factor by which POV-Ray's lens-sample pattern of spp samples makes its
+// blur read small or large (povray_blur.hpp); 1 for a pinhole.
+double povray_ratio(const dof_lens &lens, int spp);
+
+// A target's row, before any measurement: scene label, depth, lens,
+// predicted and POV-Ray-expected CoC.
+Row card_row(const SceneInfo &s, const Target &t, const std::string &label, int spp);
+
+// A renderer's columns of a row from its measurement of the card (predicted:
+// the row's predicted CoC, px) and its render's times.
+Measured measured_from(const CardMeasurement &c, double predicted, const RunResult &run);
+
+// Within A + B x predicted of `expected` (the prediction itself for libdof;
+// for POV-Ray, what its sample pattern should show).  An unset tolerance or
+// a renderer not run passes.
+bool within(const Tolerance &t, const Measured &m, double predicted, double expected);
+
+// DIR/table.csv, table.md and table.json.
+void write_tables(const std::string &dir, const std::vector<Row> &rows);
+
+} // namespace pc
