@@ -373,6 +373,15 @@ run "compare: bad scene" povcompare 2 '^povcompare: tests/bad/degenerate-box\.po
     '"$PC" compare tests/bad/degenerate-box.pov --out "$W/out" --size 160x120 -L scenes --only libdof'
 run "sweep: --methods names no method" povcompare 2 "^povcompare: --methods: no method 'jitterd-disk'; this sweep has libdof-random-square " \
     '"$PC" sweep tests/bad/card.pov --out "$W/out" --methods libdof-disk-jittered,jitterd-disk'
+# every command reads its numbers whole and in range
+run "compare: --spp with trailing junk" povcompare 2 "^povcompare: --spp expects an integer 1\\.\\.1048576, got '4x'" \
+    '"$PC" compare tests/bad/card.pov --out "$W/out" --spp 4x'
+run "parity: --min-psnr with trailing junk" povcompare 2 "^povcompare: --min-psnr expects a number >= 0, got '65dB'" \
+    '"$PC" parity tests/bad/card.pov --min-psnr 65dB'
+run "parity: --blur-tolerance with trailing junk" povcompare 2 "^povcompare: --blur-tolerance expects A or A,B with A, B >= 0, got '4,0\\.01x'" \
+    '"$PC" parity tests/bad/card.pov --blur --blur-tolerance 4,0.01x'
+run "sweep: --repeat out of range" povcompare 2 "^povcompare: --repeat expects an integer 1\\.\\.15, got '0'" \
+    '"$PC" sweep tests/bad/card.pov --out "$W/out" --repeat 0'
 run "unknown command" povcompare 2 "^povcompare: unknown command 'frobnicate'" \
     '"$PC" frobnicate'
 
