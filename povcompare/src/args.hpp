@@ -47,7 +47,7 @@ class Args {
     bool next();
     const std::string &arg() const { return arg_; }
     bool is(const char *name) const { return arg_ == name; }
-    // Starts with '-': an option (a scene or directory never does here).
+    // Starts with '-': an option (so a scene or directory may not).
     bool is_option() const { return !arg_.empty() && arg_[0] == '-'; }
 
     [[noreturn]] void fail(const std::string &msg) const;

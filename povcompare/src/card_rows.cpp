@@ -63,6 +63,17 @@ CardOptions read_card_options(int argc, char **argv)
     return o;
 }
 
+std::unique_ptr<SceneInfo> load_cards(const std::string &path, int width, int height,
+                                      const std::vector<std::string> &declares,
+                                      const std::vector<std::string> &include_dirs)
+{
+    std::unique_ptr<SceneInfo> s = load_scene(path, width, height, declares, include_dirs);
+    std::vector<std::string> problems = check_targets(*s);
+    if (!problems.empty())
+        throw std::runtime_error(problems.front());
+    return s;
+}
+
 static std::string dir_of(const std::string &p)
 {
     auto k = p.find_last_of('/');

@@ -10,6 +10,7 @@
 
 #include "dof.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,13 @@ struct CardOptions {
 // argv[2 ..] of compare or measure (one option set for both: each ignores
 // what does not concern it).
 CardOptions read_card_options(int argc, char **argv);
+
+// The scene read for a width x height image with every card measurable;
+// throws std::runtime_error with the reader's "file:line:column: message" or
+// the first problem check_targets finds.
+std::unique_ptr<SceneInfo> load_cards(const std::string &path, int width, int height,
+                                      const std::vector<std::string> &declares,
+                                      const std::vector<std::string> &include_dirs);
 
 // -L directories, then the scene's own directory.
 std::vector<std::string> include_dirs_for(const CardOptions &o, const std::string &scene);

@@ -1,7 +1,8 @@
 // povcompare's commands: the table main() dispatches through.  Each entry
 // point gets the whole argv (argv[1] is the command's name) and returns the
 // exit status: 0 success, 1 a target off tolerance or a failed measurement,
-// 2 a bad command line, a bad scene or a failed renderer.
+// 2 a bad command line, a bad scene or a failed renderer.  An exception
+// that leaves a command is reported by main() as "povcompare: WHAT", exit 2.
 #pragma once
 
 namespace pc {

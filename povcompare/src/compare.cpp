@@ -85,19 +85,10 @@ int cmd_compare(int argc, char **argv)
             std::vector<std::string> decl = var.declares;
             decl.insert(decl.end(), o.declares.begin(), o.declares.end());
             auto incs = include_dirs_for(o, scene);
-            std::unique_ptr<SceneInfo> s;
-            try {
-                s = load_scene(scene, o.width, o.height,
-                               o.spp ? [&] { auto d = decl; d.push_back("DOF_Samples=" + std::to_string(o.spp)); return d; }() : decl,
-                               incs);
-            } catch (const std::exception &e) {
-                std::cerr << "povcompare: " << e.what() << std::endl;
-                return 2;
-            }
-            for (auto &p : check_targets(*s)) {
-                std::cerr << "povcompare: " << p << std::endl;
-                return 2;
-            }
+            std::vector<std::string> scene_decl = decl;   // as the renders read it: --spp is DOF_Samples
+            if (o.spp)
+                scene_decl.push_back("DOF_Samples=" + std::to_string(o.spp));
+            std::unique_ptr<SceneInfo> s = load_cards(scene, o.width, o.height, scene_decl, incs);
             std::string label = s->name + (var.name.empty() ? "" : "@" + var.name);
             int spp = o.spp ? o.spp : s->scene->camera.samples;
             if (dof_is_pinhole(&s->camera.lens))

@@ -31,24 +31,8 @@ int cmd_measure(int argc, char **argv)
     } catch (const std::exception &e) {
         usage_error(e.what());
     }
-    std::unique_ptr<SceneInfo> s;
-    try {
-        s = load_scene(scene, w, h, o.declares, include_dirs_for(o, scene));
-    } catch (const std::exception &e) {
-        std::cerr << "povcompare: " << e.what() << std::endl;
-        return 2;
-    }
-    for (auto &p : check_targets(*s)) {
-        std::cerr << "povcompare: " << p << std::endl;
-        return 2;
-    }
-    std::vector<CardMeasurement> m;
-    try {
-        m = measure_image(*s, image, filter);
-    } catch (const std::exception &e) {
-        std::cerr << "povcompare: " << e.what() << std::endl;
-        return 2;
-    }
+    std::unique_ptr<SceneInfo> s = load_cards(scene, w, h, o.declares, include_dirs_for(o, scene));
+    std::vector<CardMeasurement> m = measure_image(*s, image, filter);
     std::vector<Row> rows;
     bool ok = true;
     for (size_t i = 0; i < s->targets.size(); i++) {

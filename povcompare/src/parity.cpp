@@ -22,8 +22,8 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <memory>
 #include <iostream>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>

@@ -154,8 +154,7 @@ int cmd_sweep(int argc, char **argv)
         else if (a.is("--methods")) {
             for (auto &m : a.names("method names"))
                 only.push_back(m);
-        }
-        else if (a.is("--adaptive-goal"))
+        } else if (a.is("--adaptive-goal"))
             adaptive_goal = true;
         else if (a.is("--povray"))
             povray = a.text("a path");

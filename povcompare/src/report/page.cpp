@@ -28,6 +28,7 @@ std::string count(size_t n, const char *what)
 
 namespace {
 
+// Text as HTML character data or an attribute value.
 std::string html(const std::string &s)
 {
     std::string r;
@@ -60,6 +61,7 @@ std::string url(const std::string &s)
     return r;
 }
 
+// A label as an element id: "s-" and its letters, digits, '-' and '_'.
 std::string anchor(const std::string &label)
 {
     std::string r = "s-";
@@ -68,6 +70,7 @@ std::string anchor(const std::string &label)
     return r;
 }
 
+// Table cells: "—" where there is no number.
 std::string num(double v, int d) { return std::isfinite(v) ? fmt(v, d) : "—"; }
 
 std::string gfmt(double v)
@@ -114,7 +117,8 @@ std::string ratio_cell(const Stats &l, const Stats &p)
                : "—";
 }
 
-
+// The page's style and its self-check, which tests/report_check.sh reads
+// from the body's data-selfcheck attribute in headless Chromium.
 const char *css = R"CSS(
 :root { --fg: #1d2330; --muted: #5b6372; --line: #d8dce3; --zebra: #f5f7fa; --lib: #1f77b4; --pov: #9b2fae; }
 * { box-sizing: border-box; }
@@ -185,8 +189,10 @@ const std::string err_def =
     "the scene's lens and image size. POV-Ray's finite lens-sample pattern makes its blur "
     "read smaller by a known factor (README, POV-Ray's sampling): “vs expected” is "
     "|measured − predicted × factor|. Times are render wall-clock seconds of the whole image.";
+
 const std::string preview_caption =
     "Previews: the EXR renders tone-mapped linearly — clamped to [0, 1], sRGB-encoded, 8-bit PNG.";
+
 std::string diff_caption(const Section &s)
 {
     std::ostringstream o;
@@ -197,6 +203,7 @@ std::string diff_caption(const Section &s)
       << fmt(100 * s.diff.saturated, 2) << " % of pixels saturated.";
     return o.str();
 }
+
 std::string plot_caption(const Section &s)
 {
     std::string c = "Measured CoC diameter (points, ± one standard error) against the "
@@ -208,7 +215,6 @@ std::string plot_caption(const Section &s)
         c += "; dotted red line: focus at " + metres(s.meta.focus);
     return c + ". Lower panel: measured − predicted.";
 }
-
 
 } // namespace
 
@@ -331,7 +337,6 @@ std::string index_html(const Page &p)
     h << "<footer><p><span id=\"selfcheck\" class=\"selfcheck\">self-check: not run (JavaScript off?)"
       << "</span></p><p class=\"meta\">" << html(err_def) << "</p></footer>\n</main>\n<script>"
       << selfcheck_js << "</script>\n</body>\n</html>\n";
-
     return h.str();
 }
 
@@ -393,7 +398,6 @@ std::string report_md(const Page &p)
             }
         md << "\n";
     }
-
     return md.str();
 }
 

@@ -51,7 +51,7 @@ struct Stats {
     std::string worst_target;
 };
 
-// Section: one scene label's rows, lens, statistics and image files.
+// One scene label's rows, lens, statistics and image files.
 struct Section {
     std::string label;
     std::vector<Row> rows;
