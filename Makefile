@@ -26,7 +26,11 @@ TEST_CFLAGS = -std=c99 -pedantic $(WARN) $(OPT) -Ilibdof/include -Itests $(EXTRA
 VERSION := $(shell sed -n 's/^\#define DOF_VERSION_STRING "\(.*\)"/\1/p' libdof/include/dof.h)
 SOMAJOR := 0
 
-LIB_SRC := $(wildcard libdof/src/*.c)
+# The camera layer, then the scene layer (its reader in a folder of its own).
+# Object files mirror the folders; basenames are unique, so the archive's
+# members never collide either.
+LIB_SRC := $(wildcard libdof/src/camera/*.c libdof/src/scene/*.c libdof/src/scene/reader/*.c)
+LIB_HDR := $(wildcard libdof/include/*.h libdof/src/*/*.h libdof/src/scene/reader/*.h)
 LIB_OBJ := $(LIB_SRC:libdof/src/%.c=$(B)/obj/lib/%.o)
 LIB_A   := $(B)/lib/libdof.a
 LIB_SO  := $(B)/lib/libdof.so.$(VERSION)
@@ -74,7 +78,7 @@ deps-tools:
 
 lib: $(LIB_A) $(LIB_SO) $(B)/lib/pkgconfig/libdof.pc
 
-$(B)/obj/lib/%.o: libdof/src/%.c libdof/include/dof.h $(wildcard libdof/src/*.h)
+$(B)/obj/lib/%.o: libdof/src/%.c $(LIB_HDR)
 	@mkdir -p $(@D)
 	$(CC) $(LIB_CFLAGS) -c $< -o $@
 
@@ -146,8 +150,7 @@ FUZZ_FLAGS   := -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined \
                 -fno-sanitize-recover=undefined -Ilibdof/include
 FUZZ_DIR     := $(B)/fuzz
 
-$(FUZZ_DIR)/fuzz_scene $(FUZZ_DIR)/fuzz_camera: $(FUZZ_DIR)/%: tests/fuzz/%.c $(LIB_SRC) \
-        libdof/include/dof.h $(wildcard libdof/src/*.h)
+$(FUZZ_DIR)/fuzz_scene $(FUZZ_DIR)/fuzz_camera: $(FUZZ_DIR)/%: tests/fuzz/%.c $(LIB_SRC) $(LIB_HDR)
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(LIB_SRC) -lm -o $@
 

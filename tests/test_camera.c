@@ -1,7 +1,7 @@
 /* Camera: focal-plane targeting, conventions, projection and extremes. */
 #include "check.h"
 #include "dof.h"
-#include "../libdof/src/internal.h"   /* the staged loop's two builds */
+#include "../libdof/src/camera/camera_internal.h"   /* the staged loop's two builds */
 
 #include <math.h>
 #include <string.h>

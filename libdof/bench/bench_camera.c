@@ -7,7 +7,7 @@
  * load; the median round is reported. */
 #define _POSIX_C_SOURCE 199309L
 #include "dof.h"
-#include "../src/internal.h"   /* which build of the batch loop runs */
+#include "../src/camera/camera_internal.h"   /* which build of the batch loop runs */
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -3,7 +3,7 @@
  * few objects near its path instead of all of them.  Built once by the
  * reader; read-only afterwards. */
 #include "dof.h"
-#include "internal.h"
+#include "../camera/camera_internal.h"
 
 #include <math.h>
 #include <stdlib.h>

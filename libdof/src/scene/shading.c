@@ -2,7 +2,7 @@
  * way POV-Ray 3.7 shades the project's subset.  A brute-force loop over the
  * objects (see the README for where that stops scaling). */
 #include "dof.h"
-#include "internal.h"
+#include "../camera/camera_internal.h"
 
 #include <math.h>
 #include <stddef.h>

@@ -1,7 +1,7 @@
 /* Aperture warps: the unit square [0,1)^2 onto the aperture's shape, each
  * area-uniform, so uniform samples stay uniform on the lens. */
 #include "dof.h"
-#include "internal.h"
+#include "camera_internal.h"
 
 #include <math.h>
 

@@ -80,7 +80,7 @@
  * parser owns every allocation from the moment it is made.
  */
 #include "dof.h"
-#include "internal.h"
+#include "../../camera/camera_internal.h"
 
 #include <errno.h>
 #include <math.h>

@@ -1,6 +1,6 @@
 /* The adaptive sampling plan (see dof.h, dof_adaptive_plan). */
 #include "dof.h"
-#include "internal.h"
+#include "../camera/camera_internal.h"
 
 #include <math.h>
 #include <stdlib.h>

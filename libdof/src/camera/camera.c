@@ -3,7 +3,7 @@
  * the real ray leaves a point on the lens and is aimed at that intersection,
  * so everything on the plane of focus lands where the pinhole put it. */
 #include "dof.h"
-#include "internal.h"
+#include "camera_internal.h"
 
 #include <math.h>
 

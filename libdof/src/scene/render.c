@@ -1,7 +1,7 @@
 /* The render loop: lens and pixel samples from libdof's samplers, a 1-pixel
  * box filter, and pixels that depend on nothing but their own counters. */
 #include "dof.h"
-#include "internal.h"
+#include "../camera/camera_internal.h"
 
 #include <float.h>
 #include <math.h>

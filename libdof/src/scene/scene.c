@@ -1,7 +1,7 @@
 /* Scenes: freeing, symbol look-up, the declared camera and error lines.
  * The reader itself is in scene_read.c. */
 #include "dof.h"
-#include "internal.h"
+#include "../camera/camera_internal.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -2,7 +2,7 @@
  * Formulas: ../shared/optics.md of the project notes; thin-lens optics as in
  * any optics text (image distance v = f d / (d - f)). */
 #include "dof.h"
-#include "internal.h"
+#include "camera_internal.h"
 
 #include <math.h>
 

@@ -2,7 +2,7 @@
  * index, dimension), so any pixel's samples can be computed in any order,
  * on any thread, with the same result everywhere. */
 #include "dof.h"
-#include "internal.h"
+#include "camera_internal.h"
 
 uint64_t dof_hash64(uint64_t x)
 {
