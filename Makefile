@@ -36,7 +36,7 @@ LIB_A   := $(B)/lib/libdof.a
 LIB_SO  := $(B)/lib/libdof.so.$(VERSION)
 
 UNIT_SRC := tests/check.c tests/test_lens.c tests/test_camera.c tests/test_sampling.c \
-            tests/test_errors.c tests/test_scene.c tests/test_trace.c
+            tests/test_errors.c tests/test_scene.c tests/test_identifiers.c tests/test_trace.c
 UNIT     := $(B)/tests/unit
 
 TOOL_CFLAGS = -std=c11 $(WARN) $(OPT) -Ilibdof/include $(EXTRA) $(CFLAGS)
@@ -76,7 +76,11 @@ tools: deps-tools
 deps-tools:
 	scripts/deps.sh tools
 
-lib: $(LIB_A) $(LIB_SO) $(B)/lib/pkgconfig/libdof.pc
+# Two pkg-config names for the one library file: libdof (the camera,
+# dof.h) and libdof-scene (the scene layer, dof_scene.h; it requires libdof).
+PC_FILES := $(B)/lib/pkgconfig/libdof.pc $(B)/lib/pkgconfig/libdof-scene.pc
+
+lib: $(LIB_A) $(LIB_SO) $(PC_FILES)
 
 $(B)/obj/lib/%.o: libdof/src/%.c $(LIB_HDR)
 	@mkdir -p $(@D)
@@ -93,20 +97,21 @@ $(LIB_SO): $(LIB_OBJ)
 	ln -sf libdof.so.$(VERSION) $(B)/lib/libdof.so.$(SOMAJOR)
 	ln -sf libdof.so.$(VERSION) $(B)/lib/libdof.so
 
-# The .pc file names the install prefix; pkg-config's sysroot support finds a
-# DESTDIR staging copy.
-$(B)/lib/pkgconfig/libdof.pc: libdof/libdof.pc.in libdof/include/dof.h Makefile
+# The .pc files name the install prefix; pkg-config's sysroot support finds
+# a DESTDIR staging copy.
+$(B)/lib/pkgconfig/%.pc: libdof/%.pc.in libdof/include/dof.h Makefile
 	@mkdir -p $(@D)
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' $< > $@
 
 # ---------------------------------------------------------------- tools
 
-$(DOFTRACE): libdof/tools/doftrace.c libdof/tools/exr_write.c libdof/tools/exr_write.h $(LIB_A)
+$(DOFTRACE): libdof/tools/doftrace.c libdof/tools/exr_write.c libdof/tools/exr_write.h \
+             $(wildcard libdof/include/*.h) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) $(TOOL_CFLAGS) $(PKG_EXR) libdof/tools/doftrace.c libdof/tools/exr_write.c \
 	    $(LIB_A) $(LIBS_EXR) -lpthread -lm $(EXTRA) -o $@
 
-$(B)/obj/pc/%.o: povcompare/src/%.cpp $(wildcard povcompare/src/*.hpp) libdof/include/dof.h
+$(B)/obj/pc/%.o: povcompare/src/%.cpp $(wildcard povcompare/src/*.hpp) $(wildcard libdof/include/*.h)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(PKG_EXR) -c $< -o $@
 
@@ -116,12 +121,12 @@ $(POVCOMPARE): $(PC_OBJ) $(LIB_A)
 
 # ---------------------------------------------------------------- tests
 
-$(UNIT): $(UNIT_SRC) tests/check.h $(LIB_A)
+$(UNIT): $(UNIT_SRC) tests/check.h $(LIB_HDR) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) $(TEST_CFLAGS) $(UNIT_SRC) $(LIB_A) $(EXTRA) -lm -o $@
 
-# The public header must compile as C++ too.
-$(B)/tests/header_cxx: tests/header_cxx.cpp libdof/include/dof.h $(LIB_A)
+# The public headers must compile as C++ too.
+$(B)/tests/header_cxx: tests/header_cxx.cpp $(wildcard libdof/include/*.h) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CXX) -std=c++17 -pedantic $(WARN) -Ilibdof/include $(EXTRA) $< $(LIB_A) -lm -o $@
 
@@ -258,17 +263,21 @@ stability: $(B)/tests/oracle
 
 install: lib
 	install -d $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib/pkgconfig
-	install -m 644 libdof/include/dof.h $(DESTDIR)$(PREFIX)/include/dof.h
+	install -m 644 libdof/include/dof.h libdof/include/dof_scene.h $(DESTDIR)$(PREFIX)/include/
 	install -m 644 $(LIB_A) $(DESTDIR)$(PREFIX)/lib/libdof.a
 	install -m 755 $(LIB_SO) $(DESTDIR)$(PREFIX)/lib/libdof.so.$(VERSION)
 	ln -sf libdof.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libdof.so.$(SOMAJOR)
 	ln -sf libdof.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libdof.so
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' libdof/libdof.pc.in \
-	    > $(DESTDIR)$(PREFIX)/lib/pkgconfig/libdof.pc
+	for pc in libdof libdof-scene; do \
+	    sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' libdof/$$pc.pc.in \
+	        > $(DESTDIR)$(PREFIX)/lib/pkgconfig/$$pc.pc || exit 1; \
+	done
 
 uninstall:
-	rm -f $(DESTDIR)$(PREFIX)/include/dof.h $(DESTDIR)$(PREFIX)/lib/libdof.a \
-	      $(DESTDIR)$(PREFIX)/lib/libdof.so* $(DESTDIR)$(PREFIX)/lib/pkgconfig/libdof.pc
+	rm -f $(DESTDIR)$(PREFIX)/include/dof.h $(DESTDIR)$(PREFIX)/include/dof_scene.h \
+	      $(DESTDIR)$(PREFIX)/lib/libdof.a $(DESTDIR)$(PREFIX)/lib/libdof.so* \
+	      $(DESTDIR)$(PREFIX)/lib/pkgconfig/libdof.pc \
+	      $(DESTDIR)$(PREFIX)/lib/pkgconfig/libdof-scene.pc
 
 clean:
 	rm -rf $(B)

@@ -46,6 +46,7 @@ void suite_camera(void);
 void suite_sampling(void);
 void suite_errors(void);
 void suite_scene(void);
+void suite_identifiers(void);
 void suite_trace(void);
 
 int main(int argc, char **argv)
@@ -56,6 +57,7 @@ int main(int argc, char **argv)
     suite_sampling();
     suite_errors();
     suite_scene();
+    suite_identifiers();
     suite_trace();
     printf("unit tests: %d passed, %d failed\n", passed, failed);
     return failed ? 1 : (passed ? 0 : 1);

@@ -1,21 +1,34 @@
 #!/bin/sh
-# The README's example renderer, compiled against a staged `make install`
-# through pkg-config, then run: the README cannot drift from what links.
+# The README's two example programs, compiled against a staged `make install`
+# through pkg-config, then run: the camera example through `libdof` (dof.h
+# alone), the scene example through `libdof-scene` on a scene of scenes/.
+# The README cannot drift from what links.
 set -eu
 B=${1:-build}
 stage=$B/stage
 rm -rf "$stage"
 MAKEFLAGS= ${MAKE:-make} -s install DESTDIR="$stage" PREFIX=/usr B="$B" >/dev/null
-src=$B/tests/example.c
-awk '/<!-- example:begin -->/{f=1; next} /<!-- example:end -->/{f=0} f && !/^```/' README.md > "$src"
-[ -s "$src" ] || { echo "example.sh: no example found in README.md" >&2; exit 1; }
 export PKG_CONFIG_PATH="$stage/usr/lib/pkgconfig" PKG_CONFIG_SYSROOT_DIR="$stage"
-flags=$(pkg-config --cflags --libs libdof)
-# EXTRA: the flags the library was built with (the sanitizer build's)
-# shellcheck disable=SC2086
-${CC:-cc} -std=c99 -pedantic -Wall -Wextra -Werror ${EXTRA:-} -o "$B/tests/example" "$src" $flags -lm
+# build NAME MARKER PKG: the README's block between <!-- MARKER:begin --> and
+# <!-- MARKER:end --> into $B/tests/NAME, with PKG's flags.
+build() {
+    src=$B/tests/$1.c
+    awk -v b="<!-- $2:begin -->" -v e="<!-- $2:end -->" \
+        '$0 == b {f=1; next} $0 == e {f=0} f && !/^```/' README.md > "$src"
+    [ -s "$src" ] || { echo "example.sh: no $2 block found in README.md" >&2; exit 1; }
+    flags=$(pkg-config --cflags --libs "$3")
+    # EXTRA: the flags the library was built with (the sanitizer build's)
+    # shellcheck disable=SC2086
+    ${CC:-cc} -std=c99 -pedantic -Wall -Wextra -Werror ${EXTRA:-} -o "$B/tests/$1" "$src" $flags -lm
+}
+build example example libdof
+build example_scene example-scene libdof-scene
 (cd "$B/tests" && LD_LIBRARY_PATH="$OLDPWD/$stage/usr/lib" ./example > example.out)
-# The example prints the seed's vfov and the CoC it predicts; check both.
+# The example prints the write-up's vfov and the CoC it predicts; check both.
 grep -q "vfov 26.9915 deg" "$B/tests/example.out" || { cat "$B/tests/example.out"; echo "example.sh: wrong vfov" >&2; exit 1; }
 grep -q "^image written" "$B/tests/example.out" || { echo "example.sh: example did not render" >&2; exit 1; }
-echo "example: README example built with pkg-config against $stage and ran"
+# The scene example: the disk ladder (its cards, DOF_Samples 64) renders.
+LD_LIBRARY_PATH="$stage/usr/lib" "$B/tests/example_scene" scenes/ladder-disk.pov > "$B/tests/example_scene.out"
+grep -q " objects, 64 samples per pixel, mean green " "$B/tests/example_scene.out" ||
+    { cat "$B/tests/example_scene.out"; echo "example.sh: the scene example did not render" >&2; exit 1; }
+echo "example: README examples built with pkg-config (libdof, libdof-scene) against $stage and ran"

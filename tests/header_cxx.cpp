@@ -1,8 +1,10 @@
-// The public header compiles as C++17 and links against the C library.
+// The public headers compile as C++17 and link against the C library.
 #include "dof.h"
+#include "dof_scene.h"
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 int main()
 {
@@ -26,6 +28,26 @@ int main()
         std::fprintf(stderr, "header_cxx: unexpected values\n");
         return 1;
     }
-    std::printf("header_cxx: dof.h compiles and links as C++\n");
+
+    static const char text[] = "sphere { <0, 0, 2>, 0.5 }";
+    dof_scene *scene = nullptr;
+    dof_error err{};
+    if (dof_scene_parse("cxx.pov", text, std::strlen(text), nullptr, &scene, &err) != DOF_OK) {
+        char line[1100];
+        dof_error_format(&err, line, sizeof line);
+        std::fprintf(stderr, "header_cxx: %s\n", line);
+        return 1;
+    }
+    dof_hit_info hit{};
+    dof_ray axis{};
+    axis.dir.z = 1;
+    bool ok = dof_scene_object_count(scene) == 1 && dof_scene_intersect(scene, &axis, 0, &hit) &&
+              std::fabs(hit.t - 1.5) < 1e-12;
+    dof_scene_free(scene);
+    if (!ok) {
+        std::fprintf(stderr, "header_cxx: unexpected scene\n");
+        return 1;
+    }
+    std::printf("header_cxx: dof.h and dof_scene.h compile and link as C++\n");
     return 0;
 }

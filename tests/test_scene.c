@@ -3,7 +3,7 @@
  * Tests run from the repository root (scenes/, tests/scenes-good/ and
  * tests/scenes-bad/ are relative paths). */
 #include "check.h"
-#include "dof.h"
+#include "dof_scene.h"
 
 #include <float.h>
 #include <math.h>
@@ -14,6 +14,30 @@
 #define PI 3.14159265358979323846
 
 static const char *const scene_dirs[] = {"scenes"};
+
+/* Object or light i of a scene (a zero one, and a failed check, past the
+ * end). */
+static const dof_object *obj(const dof_scene *s, size_t i)
+{
+    static const dof_object none;
+    const dof_object *o = dof_scene_object(s, i);
+    if (!o) {
+        check_fail(__FILE__, __LINE__, "the scene has no object %zu", i);
+        return &none;
+    }
+    return o;
+}
+
+static const dof_light *light(const dof_scene *s, size_t i)
+{
+    static const dof_light none;
+    const dof_light *l = dof_scene_light(s, i);
+    if (!l) {
+        check_fail(__FILE__, __LINE__, "the scene has no light %zu", i);
+        return &none;
+    }
+    return l;
+}
 
 /* Parses text with the project's include path; the scene or NULL. */
 static dof_scene *parse_opts(const char *text, const dof_scene_options *opt)
@@ -94,40 +118,40 @@ static void objects_parse_to_their_values(void)
         "light_source { <0, 1, 0>, rgb 2 }\n");
     if (!s)
         return;
-    CHECK_INT(s->n_objects, 3);
-    CHECK_INT(s->n_lights, 2);
-    CHECK_INT(s->objects[0].kind, DOF_SPHERE);
-    CHECK_VEC(s->objects[0].p, 1, -2.5, 3, 0);
-    CHECK(s->objects[0].r == 0.5);
-    CHECK_INT(s->objects[1].kind, DOF_BOX);
-    CHECK_VEC(s->objects[1].p, -3, -1, 1, 0);
-    CHECK_VEC(s->objects[1].q, 2, 4, 5, 0);
+    CHECK_INT(dof_scene_object_count(s), 3);
+    CHECK_INT(dof_scene_light_count(s), 2);
+    CHECK_INT(obj(s, 0)->kind, DOF_SPHERE);
+    CHECK_VEC(obj(s, 0)->p, 1, -2.5, 3, 0);
+    CHECK(obj(s, 0)->r == 0.5);
+    CHECK_INT(obj(s, 1)->kind, DOF_BOX);
+    CHECK_VEC(obj(s, 1)->p, -3, -1, 1, 0);
+    CHECK_VEC(obj(s, 1)->q, 2, 4, 5, 0);
     /* POV-Ray normalizes the normal and keeps the distance along the unit
      * normal (checked with renders: plane { <0,0,2>, 4 } is at z = 4) */
-    CHECK_INT(s->objects[2].kind, DOF_PLANE);
-    CHECK_VEC(s->objects[2].p, 0, 0.6, 0.8, 1e-15);
-    CHECK(s->objects[2].r == 2);
-    CHECK_VEC(s->lights[0].position, 10, 20, -30, 0);
-    CHECK_RGB(s->lights[0].color, 1, 0.5, 0.25);
-    CHECK_VEC(s->lights[1].position, 0, 1, 0, 0);
-    CHECK_RGB(s->lights[1].color, 2, 2, 2);
+    CHECK_INT(obj(s, 2)->kind, DOF_PLANE);
+    CHECK_VEC(obj(s, 2)->p, 0, 0.6, 0.8, 1e-15);
+    CHECK(obj(s, 2)->r == 2);
+    CHECK_VEC(light(s, 0)->position, 10, 20, -30, 0);
+    CHECK_RGB(light(s, 0)->color, 1, 0.5, 0.25);
+    CHECK_VEC(light(s, 1)->position, 0, 1, 0, 0);
+    CHECK_RGB(light(s, 1)->color, 2, 2, 2);
     /* positions: the object's keyword */
-    CHECK_INT(s->objects[0].line, 3);
-    CHECK_INT(s->objects[0].column, 1);
-    CHECK_INT(s->objects[2].line, 5);
-    CHECK_INT(s->objects[2].file, 0);
-    CHECK_INT(s->n_files, 1);
-    CHECK(strcmp(s->files[0], "test.pov") == 0);
+    CHECK_INT(obj(s, 0)->line, 3);
+    CHECK_INT(obj(s, 0)->column, 1);
+    CHECK_INT(obj(s, 2)->line, 5);
+    CHECK_INT(obj(s, 2)->file, 0);
+    CHECK_INT(dof_scene_file_count(s), 1);
+    CHECK(strcmp(dof_scene_file(s, 0), "test.pov") == 0);
     /* untransformed objects: identity maps */
-    CHECK_INT(s->objects[0].transformed, 0);
-    CHECK(s->objects[0].to_world.m[0][0] == 1 && s->objects[0].to_world.m[1][3] == 0);
-    CHECK(s->objects[0].to_object.m[2][2] == 1 && s->objects[0].to_object.m[0][1] == 0);
+    CHECK_INT(obj(s, 0)->transformed, 0);
+    CHECK(obj(s, 0)->to_world.m[0][0] == 1 && obj(s, 0)->to_world.m[1][3] == 0);
+    CHECK(obj(s, 0)->to_object.m[2][2] == 1 && obj(s, 0)->to_object.m[0][1] == 0);
     /* defaults of the scene */
-    CHECK_RGB(s->background, 0, 0, 0);
-    CHECK_RGB(s->ambient_light, 1, 1, 1);
-    CHECK(s->assumed_gamma == 1);
-    CHECK_INT(s->max_trace_level, 5);
-    CHECK_INT(s->camera.present, 0);
+    CHECK_RGB(dof_scene_background(s), 0, 0, 0);
+    CHECK_RGB(dof_scene_ambient_light(s), 1, 1, 1);
+    CHECK(dof_scene_assumed_gamma(s) == 1);
+    CHECK_INT(dof_scene_max_trace_level(s), 5);
+    CHECK_INT(dof_scene_declared_camera(s)->present, 0);
     dof_scene_free(s);
 }
 
@@ -137,13 +161,13 @@ static void a_non_unit_plane_normal_is_normalized_for_any_scale(void)
                          "plane { -y, 0.5 } plane { 2, 0 }");
     if (!s)
         return;
-    CHECK_VEC(s->objects[0].p, 0, 0, 1, 0);
-    CHECK(s->objects[0].r == -1);
-    CHECK_VEC(s->objects[1].p, sqrt(0.5), sqrt(0.5), 0, 2.3e-16);   /* 1 ulp */
-    CHECK(s->objects[1].r == 3);
-    CHECK_VEC(s->objects[2].p, 0, -1, 0, 0);
+    CHECK_VEC(obj(s, 0)->p, 0, 0, 1, 0);
+    CHECK(obj(s, 0)->r == -1);
+    CHECK_VEC(obj(s, 1)->p, sqrt(0.5), sqrt(0.5), 0, 2.3e-16);   /* 1 ulp */
+    CHECK(obj(s, 1)->r == 3);
+    CHECK_VEC(obj(s, 2)->p, 0, -1, 0, 0);
     /* a float normal is promoted to <2, 2, 2> */
-    CHECK_VEC(s->objects[3].p, 1 / sqrt(3.0), 1 / sqrt(3.0), 1 / sqrt(3.0), 2.3e-16);
+    CHECK_VEC(obj(s, 3)->p, 1 / sqrt(3.0), 1 / sqrt(3.0), 1 / sqrt(3.0), 2.3e-16);
     dof_scene_free(s);
 }
 
@@ -162,34 +186,32 @@ static void colours_and_their_promotions(void)
         "sphere { 0, 1 pigment { color <0.1, 0.2, 0.3, 0.4> } }\n"       /* 7 */
         "sphere { 0, 1 pigment { rgb 1 } pigment { rgb <0, 0.5, 0> } }\n" /* 8 */
         "sphere { 0, 1 }\n");                                     /* 9: default */
-    const dof_object *o;
     if (!s)
         return;
-    o = s->objects;
-    CHECK_RGB(s->background, 0.25, 0.25, 0.25);
-    CHECK_RGB(s->ambient_light, 0.5, 1, 2);
-    CHECK_INT(s->max_trace_level, 7);
-    CHECK_RGB(o[0].pigment, 1, 1, 1);
-    CHECK(o[0].filter == 0 && o[0].transmit == 0);
-    CHECK_RGB(o[1].pigment, 1, 0.5, 0);
-    CHECK_RGB(o[2].pigment, 1, 0.5, 0.25);
-    CHECK(o[2].filter == 0.75 && o[2].transmit == 0);
-    CHECK_RGB(o[3].pigment, 0.5, 0.5, 0.5);
-    CHECK(o[3].filter == 0.5 && o[3].transmit == 0);
-    CHECK_RGB(o[4].pigment, 0.2, 0.4, 0.6);
-    CHECK(o[4].filter == 0);
+    CHECK_RGB(dof_scene_background(s), 0.25, 0.25, 0.25);
+    CHECK_RGB(dof_scene_ambient_light(s), 0.5, 1, 2);
+    CHECK_INT(dof_scene_max_trace_level(s), 7);
+    CHECK_RGB(obj(s, 0)->pigment, 1, 1, 1);
+    CHECK(obj(s, 0)->filter == 0 && obj(s, 0)->transmit == 0);
+    CHECK_RGB(obj(s, 1)->pigment, 1, 0.5, 0);
+    CHECK_RGB(obj(s, 2)->pigment, 1, 0.5, 0.25);
+    CHECK(obj(s, 2)->filter == 0.75 && obj(s, 2)->transmit == 0);
+    CHECK_RGB(obj(s, 3)->pigment, 0.5, 0.5, 0.5);
+    CHECK(obj(s, 3)->filter == 0.5 && obj(s, 3)->transmit == 0);
+    CHECK_RGB(obj(s, 4)->pigment, 0.2, 0.4, 0.6);
+    CHECK(obj(s, 4)->filter == 0);
     /* POV-Ray's bare colour expression: a float fills every channel (a
      * render shows the background through "color 0.5") */
-    CHECK_RGB(o[5].pigment, 0.5, 0.5, 0.5);
-    CHECK(o[5].filter == 0.5 && o[5].transmit == 0.5);
-    CHECK_RGB(o[6].pigment, 0.1, 0.2, 0.3);
-    CHECK(o[6].filter == 0.4 && o[6].transmit == 0.5);
-    CHECK(o[7].filter == 0.4 && o[7].transmit == 0);
+    CHECK_RGB(obj(s, 5)->pigment, 0.5, 0.5, 0.5);
+    CHECK(obj(s, 5)->filter == 0.5 && obj(s, 5)->transmit == 0.5);
+    CHECK_RGB(obj(s, 6)->pigment, 0.1, 0.2, 0.3);
+    CHECK(obj(s, 6)->filter == 0.4 && obj(s, 6)->transmit == 0.5);
+    CHECK(obj(s, 7)->filter == 0.4 && obj(s, 7)->transmit == 0);
     /* a later pigment replaces the earlier one */
-    CHECK_RGB(o[8].pigment, 0, 0.5, 0);
+    CHECK_RGB(obj(s, 8)->pigment, 0, 0.5, 0);
     /* no pigment: opaque black, as POV-Ray renders it */
-    CHECK_RGB(o[9].pigment, 0, 0, 0);
-    CHECK(o[9].filter == 0 && o[9].transmit == 0 && o[9].ior == 1);
+    CHECK_RGB(obj(s, 9)->pigment, 0, 0, 0);
+    CHECK(obj(s, 9)->filter == 0 && obj(s, 9)->transmit == 0 && obj(s, 9)->ior == 1);
     dof_scene_free(s);
 }
 
@@ -203,32 +225,30 @@ static void finish_defaults_default_directive_and_interior(void)
         "#default { finish { reflection 0.5 } }\n"
         "sphere { 0, 1 interior { ior 1.5 } }\n"                            /* 3 */
         "sphere { 0, 1 finish { reflection rgb <0.1, 0.2, 0.3> } interior { ior 1.2 ior 2 } }\n");
-    const dof_object *o;
     if (!s)
         return;
-    o = s->objects;
     /* POV-Ray 3.7's defaults */
-    CHECK_RGB(o[0].finish.ambient, 0.1, 0.1, 0.1);
-    CHECK(o[0].finish.diffuse == 0.6);
-    CHECK_RGB(o[0].finish.emission, 0, 0, 0);
-    CHECK_RGB(o[0].finish.reflection, 0, 0, 0);
-    CHECK(o[0].ior == 1);
+    CHECK_RGB(obj(s, 0)->finish.ambient, 0.1, 0.1, 0.1);
+    CHECK(obj(s, 0)->finish.diffuse == 0.6);
+    CHECK_RGB(obj(s, 0)->finish.emission, 0, 0, 0);
+    CHECK_RGB(obj(s, 0)->finish.reflection, 0, 0, 0);
+    CHECK(obj(s, 0)->ior == 1);
     /* a finish changes only what it names */
-    CHECK_RGB(o[1].finish.ambient, 0.3, 0.3, 0.3);
-    CHECK_RGB(o[1].finish.emission, 1, 2, 3);
-    CHECK(o[1].finish.diffuse == 0.6);
+    CHECK_RGB(obj(s, 1)->finish.ambient, 0.3, 0.3, 0.3);
+    CHECK_RGB(obj(s, 1)->finish.emission, 1, 2, 3);
+    CHECK(obj(s, 1)->finish.diffuse == 0.6);
     /* a second finish block keeps the first one's items */
-    CHECK_RGB(o[2].finish.ambient, 1, 1, 1);
-    CHECK(o[2].finish.diffuse == 0.25);
+    CHECK_RGB(obj(s, 2)->finish.ambient, 1, 1, 1);
+    CHECK(obj(s, 2)->finish.diffuse == 0.25);
     /* #default applies to what follows, and a second #default keeps the
      * first's items (both checked with POV-Ray renders) */
-    CHECK_RGB(o[3].finish.ambient, 0, 0, 0);
-    CHECK(o[3].finish.diffuse == 0.9);
-    CHECK_RGB(o[3].finish.reflection, 0.5, 0.5, 0.5);
-    CHECK(o[3].ior == 1.5);
-    CHECK_RGB(o[4].finish.reflection, 0.1, 0.2, 0.3);
-    CHECK(o[4].finish.diffuse == 0.9);
-    CHECK(o[4].ior == 2);
+    CHECK_RGB(obj(s, 3)->finish.ambient, 0, 0, 0);
+    CHECK(obj(s, 3)->finish.diffuse == 0.9);
+    CHECK_RGB(obj(s, 3)->finish.reflection, 0.5, 0.5, 0.5);
+    CHECK(obj(s, 3)->ior == 1.5);
+    CHECK_RGB(obj(s, 4)->finish.reflection, 0.1, 0.2, 0.3);
+    CHECK(obj(s, 4)->finish.diffuse == 0.9);
+    CHECK(obj(s, 4)->ior == 2);
     dof_scene_free(s);
 }
 
@@ -321,26 +341,24 @@ static void transforms_compose_in_the_order_written(void)
         "box { -1, 1 scale <1, 2, -3> rotate <10, 20, 30> translate <4, -5, 6>\n"
         "      rotate -45 * y scale 0.125 translate 1e3 }\n"                /* 4 */
         "sphere { 0, 1 translate 0 }\n");                                   /* 5 */
-    const dof_object *o;
     int k, i, j;
     if (!s)
         return;
-    o = s->objects;
     /* (1,0,0): scaled to (2,0,0), rotated about z by +90 to (0,2,0) (the
      * direction POV-Ray's render shows), moved to (1,2,0) */
-    CHECK_VEC(apply(&o[0].to_world, v3(1, 0, 0)), 1, 2, 0, 1e-15);
-    CHECK_VEC(apply(&o[0].to_world, v3(0, 1, 0)), -1, 0, 0, 1e-15);
-    CHECK_INT(o[0].transformed, 1);
+    CHECK_VEC(apply(&obj(s, 0)->to_world, v3(1, 0, 0)), 1, 2, 0, 1e-15);
+    CHECK_VEC(apply(&obj(s, 0)->to_world, v3(0, 1, 0)), -1, 0, 0, 1e-15);
+    CHECK_INT(obj(s, 0)->transformed, 1);
     /* the other order: (1,0,0) -> (2,0,0) -> (4,0,0) */
-    CHECK_VEC(apply(&o[1].to_world, v3(1, 0, 0)), 4, 0, 0, 0);
+    CHECK_VEC(apply(&obj(s, 1)->to_world, v3(1, 0, 0)), 4, 0, 0, 0);
     /* x first, then y: (0,-3,0) -> (0,0,3) -> (3 sin 30, 0, 3 cos 30) */
-    CHECK_VEC(apply(&o[2].to_world, v3(0, -3, 0)), 1.5, 0, 3 * cos(PI / 6), 1e-14);
+    CHECK_VEC(apply(&obj(s, 2)->to_world, v3(0, -3, 0)), 1.5, 0, 3 * cos(PI / 6), 1e-14);
     /* about x by +90: y goes to z */
-    CHECK_VEC(apply(&o[3].to_world, v3(0, 1, 0)), 0, 0, 1, 1e-15);
+    CHECK_VEC(apply(&obj(s, 3)->to_world, v3(0, 1, 0)), 0, 0, 1, 1e-15);
     /* to_object is the inverse of to_world */
     for (k = 0; k < 6; k++) {
         dof_vec3 p = v3(0.3 - k, 1.7 * k, -2.5);
-        dof_vec3 w = apply(&o[k].to_world, p), b = apply(&o[k].to_object, w);
+        dof_vec3 w = apply(&obj(s, k)->to_world, p), b = apply(&obj(s, k)->to_object, w);
         /* a point's round trip: the rounding of w (box 4 is moved 1000 m,
          * |w| ~ 1e3) comes back magnified by the inverse's 1/0.125 */
         double tol = k == 4 ? 8 * 8 * DBL_EPSILON * (fabs(w.x) + fabs(w.y) + fabs(w.z))
@@ -349,17 +367,17 @@ static void transforms_compose_in_the_order_written(void)
         /* and as matrices: to_object o to_world = identity */
         for (i = 0; i < 3; i++)
             for (j = 0; j < 4; j++) {
-                double m = o[k].to_object.m[i][3] * (j == 3);
+                double m = obj(s, k)->to_object.m[i][3] * (j == 3);
                 int q;
                 for (q = 0; q < 3; q++)
-                    m += o[k].to_object.m[i][q] * o[k].to_world.m[q][j];
+                    m += obj(s, k)->to_object.m[i][q] * obj(s, k)->to_world.m[q][j];
                 CHECK_NEAR(m, i == j, 1e-12);
             }
     }
     /* the box's geometry stays in object space */
-    CHECK_VEC(o[4].p, -1, -1, -1, 0);
-    CHECK_INT(o[5].transformed, 1);
-    CHECK_VEC(apply(&o[5].to_world, v3(1, 2, 3)), 1, 2, 3, 0);
+    CHECK_VEC(obj(s, 4)->p, -1, -1, -1, 0);
+    CHECK_INT(obj(s, 5)->transformed, 1);
+    CHECK_VEC(apply(&obj(s, 5)->to_world, v3(1, 2, 3)), 1, 2, 3, 0);
     dof_scene_free(s);
 }
 
@@ -378,10 +396,10 @@ static void comments_nest_and_directives_work_anywhere(void)
         "#ifndef (R) #declare S = 1; #end\n");
     if (!s)
         return;
-    CHECK_INT(s->n_objects, 3);
-    CHECK(s->objects[0].r == 2);
-    CHECK(s->objects[1].r == 3);
-    CHECK(s->objects[2].r == 4);
+    CHECK_INT(dof_scene_object_count(s), 3);
+    CHECK(obj(s, 0)->r == 2);
+    CHECK(obj(s, 1)->r == 3);
+    CHECK(obj(s, 2)->r == 4);
     CHECK(dof_scene_symbol(s, "S") == NULL);
     dof_scene_free(s);
 }
@@ -408,7 +426,7 @@ static void command_line_declarations_override_ifndef_defaults(void)
     CHECK(sym(s, "DOF_FNumber", 0) == 8);
     CHECK(sym(s, "Extra", 0) == -0.25);
     CHECK(sym(s, "Other", 0) == 1);
-    CHECK_INT(s->n_symbols, 3);
+    CHECK_INT(dof_scene_symbol_count(s), 3);
     dof_scene_free(s);
 }
 
@@ -424,25 +442,28 @@ static void the_libdof_inc_camera(void)
         "#declare DOF_Up = <0.1, 1, 0>;\n"
         "#include \"libdof.inc\"\n");
     dof_camera cam;
+    const dof_scene_camera *c;
     if (!s)
         return;
-    CHECK_INT(s->camera.present, 1);
-    CHECK(s->camera.lens.focal_length == 0.085);
-    CHECK(s->camera.lens.f_number == 2.8);
-    CHECK(s->camera.lens.film_width == 0.0236 && s->camera.lens.film_height == 0.0156);
-    CHECK(s->camera.lens.focus_distance == 2);
-    CHECK_INT(s->camera.lens.aperture, DOF_APERTURE_POLYGON);
-    CHECK_INT(s->camera.lens.blades, 7);
-    CHECK_NEAR(s->camera.lens.rotation, PI / 6, 1e-15);
-    CHECK_INT(s->camera.lens.fov_model, DOF_FOV_BREATHING);
-    CHECK_INT(s->camera.lens.fit, DOF_FIT_HORIZONTAL);
-    CHECK_INT(s->camera.samples, 16);
-    CHECK_VEC(s->camera.eye, 1, 2, -3, 0);
-    CHECK_VEC(s->camera.look_at, 1, 2, 3, 0);
-    CHECK_VEC(s->camera.up, 0.1, 1, 0, 0);
+    c = dof_scene_declared_camera(s);
+    CHECK_INT(c->present, 1);
+    CHECK(c->lens.focal_length == 0.085);
+    CHECK(c->lens.f_number == 2.8);
+    CHECK(c->lens.film_width == 0.0236 && c->lens.film_height == 0.0156);
+    CHECK(c->lens.focus_distance == 2);
+    CHECK_INT(c->lens.aperture, DOF_APERTURE_POLYGON);
+    CHECK_INT(c->lens.blades, 7);
+    CHECK_NEAR(c->lens.rotation, PI / 6, 1e-15);
+    CHECK_INT(c->lens.fov_model, DOF_FOV_BREATHING);
+    CHECK_INT(c->lens.fit, DOF_FIT_HORIZONTAL);
+    CHECK_INT(c->samples, 16);
+    CHECK_VEC(c->eye, 1, 2, -3, 0);
+    CHECK_VEC(c->look_at, 1, 2, 3, 0);
+    CHECK_VEC(c->up, 0.1, 1, 0, 0);
     /* libdof.inc is found on the include path and listed, not parsed */
-    CHECK_INT(s->n_files, 2);
-    CHECK(s->n_files == 2 && strcmp(s->files[1], "scenes/libdof.inc") == 0);
+    CHECK_INT(dof_scene_file_count(s), 2);
+    CHECK(dof_scene_file_count(s) == 2 &&
+          strcmp(dof_scene_file(s, 1), "scenes/libdof.inc") == 0);
     /* the camera: left-handed, looking along +z from the eye */
     CHECK_INT(dof_scene_make_camera(s, 320, 200, &cam), DOF_OK);
     CHECK_INT(cam.width, 320);
@@ -462,19 +483,21 @@ static void the_camera_defaults_to_a_pinhole(void)
         "#declare Half = DOF_FilmH / 2;\n");
     dof_scene *none;
     dof_camera cam;
+    const dof_scene_camera *c;
     if (!s)
         return;
-    CHECK_INT(s->camera.present, 1);
+    c = dof_scene_declared_camera(s);
+    CHECK_INT(c->present, 1);
     /* resolved: a pinhole at infinite focus on 36 x 24 mm film */
-    CHECK(isinf(s->camera.lens.f_number) && dof_is_pinhole(&s->camera.lens));
-    CHECK(isinf(s->camera.lens.focus_distance));
-    CHECK(s->camera.lens.film_width == 0.036 && s->camera.lens.film_height == 0.024);
-    CHECK_INT(s->camera.lens.aperture, DOF_APERTURE_DISK);
-    CHECK_INT(s->camera.lens.fov_model, DOF_FOV_FIXED);
-    CHECK_INT(s->camera.lens.fit, DOF_FIT_VERTICAL);
-    CHECK(s->camera.lens.rotation == 0);
-    CHECK_INT(s->camera.samples, 64);
-    CHECK_VEC(s->camera.up, 0, 1, 0, 0);
+    CHECK(isinf(c->lens.f_number) && dof_is_pinhole(&c->lens));
+    CHECK(isinf(c->lens.focus_distance));
+    CHECK(c->lens.film_width == 0.036 && c->lens.film_height == 0.024);
+    CHECK_INT(c->lens.aperture, DOF_APERTURE_DISK);
+    CHECK_INT(c->lens.fov_model, DOF_FOV_FIXED);
+    CHECK_INT(c->lens.fit, DOF_FIT_VERTICAL);
+    CHECK(c->lens.rotation == 0);
+    CHECK_INT(c->samples, 64);
+    CHECK_VEC(c->up, 0, 1, 0, 0);
     /* libdof.inc's #ifndef defaults are declared after it, as in POV-Ray */
     CHECK(sym(s, "DOF_FNumber", 0) == 0);
     CHECK(sym(s, "DOF_Blades", 0) == 6);
@@ -504,29 +527,31 @@ static void files_from_disk_and_includes(void)
     CHECK_INT(dof_scene_load("tests/scenes-good/inc-main.pov", &o, &s, &e), DOF_OK);
     if (!s)
         return;
-    CHECK_INT(s->n_files, 3);
-    if (s->n_files == 3) {
-        CHECK(strcmp(s->files[0], "tests/scenes-good/inc-main.pov") == 0);
-        CHECK(strcmp(s->files[1], "tests/scenes-good/inc-part.inc") == 0);
-        CHECK(strcmp(s->files[2], "scenes/libdof.inc") == 0);
+    CHECK_INT(dof_scene_file_count(s), 3);
+    if (dof_scene_file_count(s) == 3) {
+        CHECK(strcmp(dof_scene_file(s, 0), "tests/scenes-good/inc-main.pov") == 0);
+        CHECK(strcmp(dof_scene_file(s, 1), "tests/scenes-good/inc-part.inc") == 0);
+        CHECK(strcmp(dof_scene_file(s, 2), "scenes/libdof.inc") == 0);
     }
-    CHECK_INT(s->n_objects, 2);
+    CHECK_INT(dof_scene_object_count(s), 2);
     /* the box comes from the include, on its line 3 */
-    CHECK_INT(s->objects[0].kind, DOF_BOX);
-    CHECK_INT(s->objects[0].file, 1);
-    CHECK_INT(s->objects[0].line, 3);
-    CHECK_VEC(s->objects[0].q, 1, 2, 3, 0);
-    CHECK_INT(s->objects[1].file, 0);
-    CHECK_INT(s->objects[1].line, 10);
-    CHECK(s->objects[1].r == 0.25);
-    CHECK(s->camera.present && s->camera.lens.focal_length == 0.035);
+    CHECK_INT(obj(s, 0)->kind, DOF_BOX);
+    CHECK_INT(obj(s, 0)->file, 1);
+    CHECK_INT(obj(s, 0)->line, 3);
+    CHECK_VEC(obj(s, 0)->q, 1, 2, 3, 0);
+    CHECK_INT(obj(s, 1)->file, 0);
+    CHECK_INT(obj(s, 1)->line, 10);
+    CHECK(obj(s, 1)->r == 0.25);
+    CHECK(dof_scene_declared_camera(s)->present &&
+          dof_scene_declared_camera(s)->lens.focal_length == 0.035);
     dof_scene_free(s);
     /* a project scene finds libdof.inc in its own directory */
     s = NULL;
     CHECK_INT(dof_scene_load("scenes/seed-cornell.pov", NULL, &s, &e), DOF_OK);
     if (s) {
-        CHECK(s->n_files == 2 && strcmp(s->files[1], "scenes/libdof.inc") == 0);
-        CHECK(s->camera.present);
+        CHECK(dof_scene_file_count(s) == 2 &&
+              strcmp(dof_scene_file(s, 1), "scenes/libdof.inc") == 0);
+        CHECK(dof_scene_declared_camera(s)->present);
         dof_scene_free(s);
     }
 }
@@ -577,8 +602,8 @@ static const char cam_head[] =
 
 static void check_bad(const bad_case *c, const dof_scene_options *opt, int idx)
 {
-    static dof_scene sentinel;
-    dof_scene *s = &sentinel;           /* must be reset to NULL */
+    static char sentinel;
+    dof_scene *s = (dof_scene *)&sentinel;   /* must be reset to NULL */
     dof_error e;
     dof_status st;
     char line[1200];
@@ -592,7 +617,7 @@ static void check_bad(const bad_case *c, const dof_scene_options *opt, int idx)
         check_fail(__FILE__, __LINE__,
                    "case %d: want status %d at %d:%d with \"%s\"; got %d: %s", idx,
                    (int)c->status, c->line, c->col, c->word, (int)st, line);
-    if (st == DOF_OK && s && s != &sentinel)
+    if (st == DOF_OK && s && s != (dof_scene *)&sentinel)
         dof_scene_free(s);
 }
 
@@ -776,7 +801,7 @@ static void deep_nesting_and_big_inputs_are_limits(void)
         s = NULL;
         CHECK_INT(dof_scene_parse("lights.pov", txt, len * (k - 1), NULL, &s, &e), DOF_OK);
         if (s) {
-            CHECK_INT(s->n_lights, DOF_MAX_LIGHTS);
+            CHECK_INT(dof_scene_light_count(s), DOF_MAX_LIGHTS);
             dof_scene_free(s);
         }
         CHECK_INT(dof_scene_parse("lights.pov", txt, len * k, NULL, &s, &e), DOF_ERR_LIMIT);

@@ -1,7 +1,7 @@
 /* The tracer and render loop: the hierarchy finds what brute force finds,
  * shading follows POV-Ray's rules, tiles are independent. */
 #include "check.h"
-#include "dof.h"
+#include "dof_scene.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -59,8 +59,7 @@ static void hierarchy_finds_what_brute_force_finds(void)
     char *text = malloc(cap);
     unsigned long long s = 99;
     int i, bad = 0;
-    dof_scene *sc;
-    void *accel;
+    dof_scene *sc, *bf;
     n += (size_t)snprintf(text + n, cap - n, "#version 3.7;\nplane { <0,1,0>, -20 }\n");
     for (i = 0; i < 2000; i++) {
         double x = 40 * rnd(&s) - 20, y = 40 * rnd(&s) - 20, z = 40 * rnd(&s) - 20;
@@ -73,12 +72,18 @@ static void hierarchy_finds_what_brute_force_finds(void)
                                   "translate <%.6f,%.6f,%.6f> }\n",
                                   360 * rnd(&s), 360 * rnd(&s), 360 * rnd(&s), x, y, z);
     }
+    /* the same scene twice: with its hierarchy, and without (brute force) */
     sc = parse(text);
+    bf = parse(text);
     free(text);
-    if (!sc)
+    if (!sc || !bf) {
+        dof_scene_free(sc);
+        dof_scene_free(bf);
         return;
-    CHECK(sc->accel != NULL);
-    accel = sc->accel;
+    }
+    CHECK(dof_scene_has_accel(sc));
+    dof_scene_drop_accel(bf);
+    CHECK(!dof_scene_has_accel(bf));
     for (i = 0; i < 20000; i++) {
         dof_ray r;
         dof_hit_info a, b;
@@ -96,16 +101,14 @@ static void hierarchy_finds_what_brute_force_finds(void)
         r.dir.x /= l;
         r.dir.y /= l;
         r.dir.z /= l;
-        sc->accel = accel;
         ha = dof_scene_intersect(sc, &r, 0, &a);
-        sc->accel = NULL;
-        hb = dof_scene_intersect(sc, &r, 0, &b);
+        hb = dof_scene_intersect(bf, &r, 0, &b);
         if (ha != hb || (ha && (a.object != b.object || a.face != b.face || a.t != b.t)))
             bad++;
     }
-    sc->accel = accel;
     CHECK_INT(bad, 0);
     dof_scene_free(sc);
+    dof_scene_free(bf);
 }
 
 static void lit_sphere_follows_povrays_diffuse_formula(void)
@@ -346,8 +349,9 @@ static void adaptive_plan_gives_lit_blur_samples_by_area(void)
 static void camera_ray_culling_changes_no_pixel(void)
 {
     /* The ladder and the seed's spheres, rendered with the camera-ray
-     * culling (tile candidates through the hierarchy) and with every ray
-     * testing every object: the same bits. */
+     * culling (tile candidates through the hierarchy), with every ray
+     * testing every object, and with the hierarchy built again: the same
+     * bits. */
     static const char *files[] = {"scenes/ladder-polygon.pov", "scenes/seed-spheres.pov",
                                   "scenes/seed-cornell.pov"};
     size_t f;
@@ -356,7 +360,6 @@ static void camera_ray_culling_changes_no_pixel(void)
         dof_camera cam;
         dof_render_options o;
         float *a, *b;
-        void *accel;
         if (!sc)
             continue;
         CHECK_INT(dof_scene_make_camera(sc, 96, 64, &cam), DOF_OK);
@@ -365,10 +368,13 @@ static void camera_ray_culling_changes_no_pixel(void)
         a = calloc(96 * 64 * 4, sizeof *a);
         b = calloc(96 * 64 * 4, sizeof *b);
         CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 96, 64, a, 96), DOF_OK);
-        accel = sc->accel;
-        sc->accel = NULL;
+        dof_scene_drop_accel(sc);
+        CHECK(!dof_scene_has_accel(sc));
         CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 96, 64, b, 96), DOF_OK);
-        sc->accel = accel;
+        CHECK(memcmp(a, b, 96 * 64 * 4 * sizeof *a) == 0);
+        CHECK_INT(dof_scene_build_accel(sc), DOF_OK);
+        CHECK(dof_scene_has_accel(sc));
+        CHECK_INT(dof_render_tile(sc, &cam, &o, 0, 0, 96, 64, b, 96), DOF_OK);
         CHECK(memcmp(a, b, 96 * 64 * 4 * sizeof *a) == 0);
         free(a);
         free(b);

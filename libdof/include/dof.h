@@ -1,29 +1,35 @@
 /*
- * dof.h - libdof: a physical thin-lens camera for ray tracers.
+ * dof.h - libdof's camera: a physical thin lens for ray tracers.
  *
  * A camera described as a photographer describes one (focal length, film,
  * f-stop, focus distance, aperture shape), rays that give correct depth of
  * field by focal-plane targeting, deterministic aperture samplers, and the
  * optics that predict how blurred any depth will be (circle of confusion,
- * hyperfocal distance, limits of acceptable sharpness).  Beside the camera,
- * a minimal sphere/box/plane tracer for the POV-Ray scene subset the project
- * uses (see "Scenes and tracing" below).
+ * hyperfocal distance, limits of acceptable sharpness).  The formulas are
+ * those of docs/optics.md.  This header is the whole camera library; the
+ * POV-Ray scene reader and tracer built on it are in dof_scene.h.
  *
  * Units: metres for lengths, radians for angles, pixels for image positions.
  *
  * DO THIS
- *   dof_lens lens = { .focal_length = 0.050, .f_number = 3.5,
- *                     .focus_distance = 0.5 };          (disk, 36x24 mm film)
- *   dof_camera cam;
- *   dof_camera_desc desc = { .lens = lens, .width = 640, .height = 480,
- *                            .eye = {0, 0, 0}, .look_at = {0, 0, 1} };
- *   if (dof_camera_init(&cam, &desc) != DOF_OK) ...
- *   for every pixel (i, j) and sample s:
- *       double p[2], l[2];
- *       dof_sample_jittered(seed, i, j, s, k, DOF_DIM_PIXEL, p);
- *       dof_sample_jittered(seed, i, j, s, k, DOF_DIM_LENS, l);
- *       dof_ray r = dof_camera_ray(&cam, i + p[0], j + p[1], l[0], l[1]);
- *   double coc = dof_coc_px(&cam.lens, depth, 640, 480);   (blur diameter)
+ *   1. Describe the lens; zero means default (36 x 24 mm film, disk
+ *      aperture, fixed field of view, vertical fit):
+ *        dof_lens lens = { .focal_length = 0.050, .f_number = 3.5,
+ *                          .focus_distance = 0.5 };
+ *   2. Build the camera once for an image size and a view:
+ *        dof_camera cam;
+ *        dof_camera_desc desc = { .lens = lens, .width = 640, .height = 480,
+ *                                 .eye = {0, 0, 0}, .look_at = {0, 0, 1} };
+ *        if (dof_camera_init(&cam, &desc) != DOF_OK) ... dof_status_string()
+ *   3. For every pixel (i, j) and sample s < k*k, draw a pixel and a lens
+ *      sample and make the ray; trace it with your own renderer:
+ *        double p[2], l[2];
+ *        dof_sample_jittered(seed, i, j, s, k, DOF_DIM_PIXEL, p);
+ *        dof_sample_jittered(seed, i, j, s, k, DOF_DIM_LENS, l);
+ *        dof_ray r = dof_camera_ray(&cam, i + p[0], j + p[1], l[0], l[1]);
+ *      (dof_camera_rays makes many rays in one call, bit for bit the same.)
+ *   4. Predict the blur of any depth, to check a render or place an object:
+ *        double coc = dof_coc_px(&cam.lens, depth, 640, 480);   (diameter)
  *
  * CONVENTIONS
  *   Image positions are continuous: (0, 0) is the top-left corner of the
@@ -41,8 +47,8 @@
  *
  *   Two field-of-view models (dof_fov_model):
  *   - DOF_FOV_FIXED (default): the film sits one focal length behind the lens
- *     whatever the focus, so vfov = 2 atan(h / 2f).  The seed's and POV-Ray's
- *     convention: refocusing does not change the framing.
+ *     whatever the focus, so vfov = 2 atan(h / 2f).  The write-up's and
+ *     POV-Ray's convention: refocusing does not change the framing.
  *   - DOF_FOV_BREATHING: the textbook thin lens; the film sits at the image
  *     distance v = f d_f / (d_f - f), so the view narrows as the focus comes
  *     closer.  Needs d_f > f.
@@ -50,19 +56,21 @@
  *   with a render made with the same lens.
  *
  *   Aperture size: the aperture "diameter" is A = f / N.  A disk has
- *   diameter A; a square has side A (the seed's and POV-Ray's square bokeh);
- *   a regular polygon has its blade tips on the circle of diameter A.
+ *   diameter A; a square has side A (the write-up's and POV-Ray's square
+ *   bokeh); a regular polygon has its blade tips on the circle of diameter A.
  *
  * THREADS
  *   dof_lens and dof_camera are plain values.  A camera is built once and is
  *   read-only afterwards; every function taking a const pointer may be called
- *   from any number of threads at once.  Nothing here allocates, keeps global
- *   state or reads the clock.  (The scene functions allocate; see there.)
+ *   from any number of threads at once.  Nothing in this header allocates,
+ *   does I/O, keeps global state or reads the clock.
  *
- * libdof DOES NOT
+ * libdof's camera DOES NOT
  *   - model thick lenses, aberrations, vignetting or diffraction;
  *   - tilt or shift the lens (the plane of focus is always fronto-parallel);
  *   - pick samples for you: samplers and warps are separate functions;
+ *   - intersect rays with anything: that is the renderer's job (dof_scene.h
+ *     has a small tracer of its own);
  *   - depend on anything but the C99 standard library and libm.
  */
 #ifndef DOF_H
@@ -83,10 +91,9 @@ extern "C" {
 /* The library's version string, for checking the one linked at run time. */
 const char *dof_version(void);
 
-/* ------------------------------------------------------------------ */
-/* Status                                                             */
-/* ------------------------------------------------------------------ */
-
+/* Every function that can fail returns one of these; each invalid input has
+ * its own.  The codes after "scene layer" come only from dof_scene.h's
+ * functions; they are here so that both layers share one enum. */
 typedef enum dof_status {
     DOF_OK = 0,
     DOF_ERR_NULL,            /* a required pointer argument is NULL */
@@ -111,7 +118,7 @@ typedef enum dof_status {
     DOF_ERR_COC,             /* acceptable circle of confusion <= 0 or NaN */
     DOF_ERR_OUT_OF_RANGE,    /* an argument outside its documented range */
     DOF_ERR_NO_SOLUTION,     /* no depth has the requested blur */
-    /* scene and tracer */
+    /* scene layer */
     DOF_ERR_IO,              /* a file could not be opened, read or written */
     DOF_ERR_SYNTAX,          /* a scene file is malformed (see dof_error) */
     DOF_ERR_UNSUPPORTED,     /* a scene uses something outside the subset */
@@ -123,10 +130,6 @@ typedef enum dof_status {
 
 /* A fixed English sentence for a status; never NULL. */
 const char *dof_status_string(dof_status status);
-
-/* ------------------------------------------------------------------ */
-/* Lens                                                               */
-/* ------------------------------------------------------------------ */
 
 typedef enum dof_aperture_shape {
     DOF_APERTURE_DISK = 0,   /* default */
@@ -174,18 +177,16 @@ typedef struct dof_lens {
  * `out` may equal `in`.  On error `out` is left untouched. */
 dof_status dof_lens_resolve(const dof_lens *in, dof_lens *out);
 
-/* ------------------------------------------------------------------ */
-/* Optics: pure functions of a lens (defaults are applied, as by       */
-/* dof_lens_resolve, so a zero-default lens may be passed)            */
-/* ------------------------------------------------------------------ */
-/* Functions returning double return NaN only when given an invalid lens or
- * argument; the dof_status (_s) forms say why. */
+/* Optics: pure functions of a lens.  Defaults are applied as by
+ * dof_lens_resolve, so a zero-default lens may be passed.  Functions
+ * returning double return NaN only when given an invalid lens or argument;
+ * the dof_status (_s) forms say why. */
 
 /* True (1) for a pinhole lens (f_number 0 or infinite). */
 int dof_is_pinhole(const dof_lens *lens);
 
 /* Aperture "diameter" A = f/N in m (0 for a pinhole): disk diameter, square
- * side, polygon circumdiameter.  Seed values: 50 mm at f/3.5 -> 14.2857 mm;
+ * side, polygon circumdiameter.  The write-up's values: 50 mm at f/3.5 -> 14.2857 mm;
  * f/0.025 -> 2 m; 1600 mm at f/16 -> 100 mm. */
 double dof_aperture_diameter(const dof_lens *lens);
 
@@ -246,10 +247,6 @@ dof_status dof_limits(const dof_lens *lens, double coc, double *near_m,
 dof_status dof_depth_for_coc(const dof_lens *lens, double coc, int side,
                              double *depth);
 
-/* ------------------------------------------------------------------ */
-/* Vectors and rays                                                   */
-/* ------------------------------------------------------------------ */
-
 typedef struct dof_vec3 { double x, y, z; } dof_vec3;
 
 typedef struct dof_ray {
@@ -257,10 +254,7 @@ typedef struct dof_ray {
     dof_vec3 dir;             /* unit length */
 } dof_ray;
 
-/* ------------------------------------------------------------------ */
-/* Camera                                                             */
-/* ------------------------------------------------------------------ */
-
+/* Camera: a lens, an image size and a view, built once into a plain value. */
 #define DOF_MAX_IMAGE_SIDE 65536
 #define DOF_MAX_BLADES 64
 
@@ -337,11 +331,8 @@ void dof_camera_lens_point(const dof_camera *cam, double u, double v,
 int dof_camera_project(const dof_camera *cam, dof_vec3 p, double *px,
                        double *py, double *depth);
 
-/* ------------------------------------------------------------------ */
-/* Aperture warps: [0,1)^2 -> shape, area-uniform                      */
-/* ------------------------------------------------------------------ */
-
-/* Square [-1,1]^2. */
+/* Aperture warps: [0,1)^2 onto the aperture's shape, area-uniform, so
+ * uniform (or stratified) samples stay so on the lens.  Square [-1,1]^2: */
 void dof_warp_square(double u, double v, double out[2]);
 /* Unit disk by Shirley and Chiu's concentric mapping (strata stay compact). */
 void dof_warp_disk(double u, double v, double out[2]);
@@ -352,11 +343,8 @@ void dof_warp_disk(double u, double v, double out[2]);
 void dof_warp_polygon(double u, double v, int n, double rotation,
                       double out[2]);
 
-/* ------------------------------------------------------------------ */
-/* Samplers: deterministic, counter-based                             */
-/* ------------------------------------------------------------------ */
 /*
- * Every number is a pure function of (seed, pixel x, pixel y, sample index,
+ * Samplers, deterministic and counter-based: every number is a pure function of (seed, pixel x, pixel y, sample index,
  * dimension): no state, the same on every machine and thread count.
  * Dimensions separate independent uses within one sample; DOF_DIM_PIXEL and
  * DOF_DIM_LENS are the two the render loop uses.
@@ -370,7 +358,7 @@ uint64_t dof_hash64(uint64_t x);
 double dof_u01(uint64_t h);
 
 /* Random square: two independent uniform numbers in [0,1) with 32 bits
- * each (the seed's unstratified aperture sampling). */
+ * each (the write-up's unstratified aperture sampling). */
 void dof_sample_random(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,
                        uint32_t dim, double out[2]);
 
@@ -401,279 +389,6 @@ void dof_pixel_random(const dof_pixel_sampler *ps, uint32_t index, uint32_t dim,
 /* A pseudo-random permutation of [0, n): the image of i (i < n) for a given
  * key; bijective for every n >= 1 and key. */
 uint32_t dof_permute(uint32_t i, uint32_t n, uint64_t key);
-
-
-/* ------------------------------------------------------------------ */
-/* Scenes and tracing                                                 */
-/* ------------------------------------------------------------------ */
-/*
- * A scene is what a file in the project's POV-Ray subset describes:
- * spheres, boxes and planes under affine transforms, point lights, a
- * background, and the physical camera declared through the identifiers that
- * scenes/libdof.inc reads (DOF_Focal, DOF_FNumber, ...).  dof_scene_load
- * reads one; dof_render_tile renders part of an image from it.  Scenes
- * allocate (malloc); a loaded scene is read-only and may be shared by any
- * number of rendering threads.
- *
- * Limits, enforced before allocating: DOF_MAX_OBJECTS objects,
- * DOF_MAX_LIGHTS lights, DOF_MAX_SCENE_BYTES per file, DOF_MAX_INCLUDE_DEPTH
- * nested includes, DOF_MAX_NESTING nested braces or parentheses; colours and
- * finish values at most DOF_MAX_RADIANCE_FACTOR.  Radiance is saturated at
- * DOF_MAX_RADIANCE per ray and written to float images saturated at FLT_MAX,
- * so no infinity or NaN reaches a pixel.
- */
-#define DOF_MAX_OBJECTS 1000000
-#define DOF_MAX_LIGHTS 1024
-#define DOF_MAX_SCENE_BYTES (64L * 1024 * 1024)
-#define DOF_MAX_INCLUDE_DEPTH 16
-#define DOF_MAX_NESTING 256
-#define DOF_MAX_SAMPLES 1048576      /* samples per pixel */
-#define DOF_MAX_RADIANCE_FACTOR 1e30 /* any colour or finish value */
-#define DOF_MAX_RADIANCE 1e200       /* a ray's radiance saturates here */
-
-typedef struct dof_rgb { double r, g, b; } dof_rgb;
-
-/* POV-Ray's finish, for the subset (defaults are POV-Ray 3.7's). */
-typedef struct dof_finish {
-    dof_rgb ambient;          /* default 0.1 */
-    dof_rgb emission;         /* default 0 */
-    double diffuse;           /* default 0.6 */
-    dof_rgb reflection;       /* default 0 */
-} dof_finish;
-
-typedef enum dof_object_kind {
-    DOF_SPHERE = 0,           /* centre p, radius r */
-    DOF_BOX,                  /* corners p and q (any order in the file; stored min, max) */
-    DOF_PLANE                 /* unit normal p, offset r: points x with p.x = r;
-                                 inside is p.x < r */
-} dof_object_kind;
-
-/* An affine map x -> M x + t, stored row-major as 3 rows of [M | t]. */
-typedef struct dof_xform { double m[3][4]; } dof_xform;
-
-typedef struct dof_object {
-    dof_object_kind kind;
-    dof_vec3 p, q;            /* see dof_object_kind, in object space */
-    double r;
-    int transformed;          /* 0: object space is world space */
-    dof_xform to_world;       /* object -> world */
-    dof_xform to_object;      /* world -> object (the inverse) */
-    dof_rgb pigment;
-    double filter, transmit;  /* rgbf / rgbt channels, 0 = opaque */
-    dof_finish finish;
-    double ior;               /* interior { ior }; 1 when absent */
-    int line, column;         /* where the object starts in its file */
-    int file;                 /* index into dof_scene.files */
-} dof_object;
-
-typedef struct dof_light {
-    dof_vec3 position;
-    dof_rgb color;
-} dof_light;
-
-/* The camera a scene declares (scenes/libdof.inc's identifiers), with the
- * image size it was read for.  `samples` is DOF_Samples: lens samples per
- * pixel (POV-Ray's blur_samples N,N). */
-typedef struct dof_scene_camera {
-    int present;              /* 0 if the scene never included libdof.inc */
-    dof_lens lens;
-    dof_vec3 eye, look_at, up;
-    int samples;
-} dof_scene_camera;
-
-/* A declared identifier: a float (n = 1) or a vector (n = 3, or 4-5 for
- * colours with filter/transmit). */
-typedef struct dof_value {
-    int n;
-    double v[5];
-} dof_value;
-
-typedef struct dof_symbol {
-    char *name;
-    dof_value value;
-} dof_symbol;
-
-typedef struct dof_scene {
-    dof_object *objects;
-    size_t n_objects;
-    dof_light *lights;
-    size_t n_lights;
-    dof_rgb background;       /* default 0 */
-    dof_rgb ambient_light;    /* global_settings; default 1 */
-    double assumed_gamma;     /* global_settings; default 1 (only 1 is supported
-                                 for linear output, see the reader) */
-    int max_trace_level;      /* global_settings; default 5 */
-    dof_scene_camera camera;
-    dof_symbol *symbols;      /* every #declare'd identifier, final values */
-    size_t n_symbols;
-    char **files;             /* files read: [0] the scene, then includes */
-    size_t n_files;
-    void *accel;              /* internal: the bounding-volume hierarchy the
-                                 reader builds (NULL: every ray tests every
-                                 object) */
-} dof_scene;
-
-/* Where a scene error is, and what it is: "FILE:LINE:COLUMN: MESSAGE". */
-typedef struct dof_error {
-    dof_status status;
-    char file[512];
-    int line, column;         /* 1-based; 0 when not about a position */
-    char message[512];
-} dof_error;
-
-/* Formats an error as one line "file:line:column: message" into buf. */
-void dof_error_format(const dof_error *err, char *buf, size_t size);
-
-typedef struct dof_scene_options {
-    int width, height;        /* image_width and image_height; 0 -> 640 x 480 */
-    /* Command-line declarations "Name=value" (POV-Ray's Declare=Name=value):
-     * defined before the file is read, as POV-Ray does. */
-    const char *const *declares;
-    size_t n_declares;
-    /* Extra directories searched for #include files, after the including
-     * file's own directory. */
-    const char *const *include_dirs;
-    size_t n_include_dirs;
-} dof_scene_options;
-
-/* Reads a scene file.  On success *out owns a new scene (free it with
- * dof_scene_free).  On failure *out is NULL and err (if given) says where
- * and why. */
-dof_status dof_scene_load(const char *path, const dof_scene_options *opt,
-                          dof_scene **out, dof_error *err);
-
-/* The same, from a string in memory; `name` is used in messages and as the
- * base for relative includes. */
-dof_status dof_scene_parse(const char *name, const char *text, size_t len,
-                           const dof_scene_options *opt, dof_scene **out,
-                           dof_error *err);
-
-void dof_scene_free(dof_scene *scene);
-
-/* The reader builds the bounding-volume hierarchy; this drops it (every ray
- * then tests every object -- for benchmarks and tests) and that builds it
- * again (DOF_ERR_NO_MEMORY if it cannot). */
-void dof_scene_drop_accel(dof_scene *scene);
-dof_status dof_scene_build_accel(dof_scene *scene);
-
-/* A declared identifier's final value, or NULL. */
-const dof_value *dof_scene_symbol(const dof_scene *scene, const char *name);
-
-/* The camera for a width x height image from the scene's declared camera. */
-dof_status dof_scene_make_camera(const dof_scene *scene, int width, int height,
-                                 dof_camera *cam);
-
-/* -------- tracing -------- */
-
-typedef enum dof_sampler {
-    DOF_SAMPLER_JITTERED = 0, /* default: k x k strata, k = floor(sqrt(spp));
-                                 disk lenses through the concentric map */
-    DOF_SAMPLER_RANDOM        /* the seed's: independent uniform samples */
-} dof_sampler;
-
-typedef enum dof_pixel_filter {
-    DOF_FILTER_BOX = 0,       /* default: samples spread over the pixel (1-px box) */
-    DOF_FILTER_POINT          /* every sample through the pixel centre (POV-Ray
-                                 without anti-aliasing and without focal blur) */
-} dof_pixel_filter;
-
-typedef struct dof_render_options {
-    int spp;                  /* samples per pixel, 1 .. DOF_MAX_SAMPLES; 0 -> scene's */
-    dof_sampler sampler;
-    dof_pixel_filter filter;
-    uint64_t seed;
-    /* Adaptive sampling (dof_adaptive_plan): 1 to take each pixel's sample
-     * count from spp_map instead of spp. */
-    int adaptive;
-    const uint32_t *spp_map;  /* width x height counts, row-major, from the plan */
-    int max_spp;              /* plan: cap; 0 -> 4 spp */
-    double ref_radius;        /* plan: a varying surface blurred by this radius
-                                 (px) gets spp samples; 0 -> the largest such
-                                 blur in the image */
-    /* Optional output: cam->width x cam->height floats, row-major, receiving
-     * for each rendered pixel 1 + 8 x object + face of what its pixel-centre
-     * pinhole ray hits (0 for nothing): edges between surfaces are where it
-     * changes.  NULL: not written. */
-    float *ids;
-} dof_render_options;
-
-/*
- * Adaptive sampling: decides from the scene's geometry how many samples each
- * pixel needs, modelling only what the scene requires.  A pinhole probe
- * through every pixel centre finds what each pixel sees (object and face)
- * and its predicted blur radius R (dof_coc_px / 2 at the hit's axial depth;
- * sqrt 2 times that for a square's corners), and shades that one ray.  Where the probe's surface
- * changes between neighbours there is an edge, blurred by the larger R of
- * the two sides; each edge's R is spread over the square of half-size
- * R + sqrt(1/2) around it (the band where the lens, or the 1-px box filter,
- * sees the edge), and so is each blurred surface's R whose radiance varies (lit,
- * reflecting or transmitting).
- * Then each pixel gets:
- *   - in an edge's band, or on an edge: spp x (contrast / strongest
- *     contrast)^0.8 samples (at least 4), the contrast being the range of the
- *     probe's radiance over what the pixel's blurred view mixes (the square
- *     of half-size R + 1 around it; at an in-focus edge, the step across
- *     it): the lens (or the pixel) is partly covered, and with k x k strata
- *     that variance goes as contrast^2 / n^1.5 whatever the blur's size, so
- *     these counts minimise the image's squared error for their total;
- *   - 1 sample where nothing varies: background, in-focus interiors, and
- *     blurred views of constant (emissive, unlit) interiors -- the same
- *     value from every lens point;
- *   - elsewhere, blurred views of varying surfaces: spp x (R / ref_radius)^2
- *     samples, in proportion to the blur's area, at least 4, at most max_spp
- *     (ref_radius defaults to the largest such R in the image: smooth
- *     shading seen through a stratified lens converges fast, and the edges,
- *     which do not, are counted above).
- * A pixel's n samples are its own jittered sequence for n (k = floor(sqrt
- * n) strata), exactly what a uniform render at n samples gives that pixel,
- * so the estimate stays unbiased and the output deterministic.  What the
- * probe cannot see (objects thinner than a pixel between pixel centres) gets
- * the samples of its surroundings: still unbiased, maybe noisier.
- * Writes cam->width x cam->height counts into spp_map.
- */
-dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
-                             const dof_render_options *opt, uint32_t *spp_map);
-
-/* What a ray sees: the radiance along it, and the distance to the first hit
- * (INFINITY for none). */
-typedef struct dof_hit_info {
-    double t;
-    size_t object;
-    int face;                 /* box: 0..5 (axis, +3 on the max side); sphere:
-                                 0 entering, 1 leaving; plane: 0 */
-} dof_hit_info;
-
-/* Intersects a ray with the scene: 1 and the nearest hit with t > tmin, or 0. */
-int dof_scene_intersect(const dof_scene *scene, const dof_ray *ray,
-                        double tmin, dof_hit_info *hit);
-
-/* The tracer's ray-primitive tests, for renderers and tests: 1 and the
- * nearest hit parameter t > tmin along ray (origin + t dir; dir need not be
- * unit length, t is in units of |dir|), or 0.  A sphere by centre and
- * radius, an axis-aligned box by its min and max corners, a plane by a unit
- * normal n and offset r (points x with n.x = r). */
-int dof_hit_sphere(const dof_ray *ray, dof_vec3 centre, double radius,
-                   double tmin, double *t);
-int dof_hit_box(const dof_ray *ray, dof_vec3 lo, dof_vec3 hi, double tmin,
-                double *t);
-int dof_hit_plane(const dof_ray *ray, dof_vec3 normal, double offset,
-                  double tmin, double *t);
-
-/* The radiance along a ray (POV-Ray 3.7 shading for the subset). */
-dof_rgb dof_trace(const dof_scene *scene, const dof_ray *ray);
-
-/*
- * Renders pixels [x0, x1) x [y0, y1) of the camera's image into `rgbz`,
- * four floats per pixel (R, G, B linear radiance, Z axial depth of the
- * first hit of the pixel-centre pinhole ray, 0 where nothing is hit),
- * row-major with a row stride of `stride` pixels.  Each pixel is the mean of
- * its samples under a 1-pixel box filter.  The result depends only on the
- * scene, camera, options and the pixel: tiles may be rendered in any order,
- * on any thread, and give bit-identical images.
- */
-dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
-                           const dof_render_options *opt, int x0, int y0,
-                           int x1, int y1, float *rgbz, size_t stride);
 
 #ifdef __cplusplus
 }

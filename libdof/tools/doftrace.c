@@ -1,7 +1,7 @@
 /* doftrace: render a scene file of the project's POV-Ray subset with libdof
  * and write a float32 linear OpenEXR (R, G, B and axial depth Z). */
 #define _POSIX_C_SOURCE 200809L
-#include "dof.h"
+#include "dof_scene.h"
 #include "exr_write.h"
 
 #include <errno.h>
@@ -40,7 +40,7 @@ static const char *usage_text =
     "                        bit-identical for any N\n"
     "      --seed N          sampler seed (default 0)\n"
     "      --sampler NAME    jittered (default: k x k strata, concentric disk) or\n"
-    "                        random (the seed write-up's unstratified square)\n"
+    "                        random (the write-up's unstratified square)\n"
     "      --filter NAME     box (default: samples spread over each pixel, a 1-px\n"
     "                        box filter) or point (every sample through the pixel\n"
     "                        centre, like POV-Ray without anti-aliasing)\n"
@@ -183,7 +183,20 @@ static void check_output(const char *path)
             strerror(errno));
 }
 
-/* The argument lists live until exit (die() may exit anywhere). */
+/* The command line.  The argument lists live until exit (die() may exit
+ * anywhere, and --help and --version exit at once). */
+typedef struct options {
+    const char *scene_path, *out_path;
+    const char **declares, **incs;
+    size_t n_decl, n_inc;
+    long width, height, spp, threads, max_spp;
+    unsigned long long seed;
+    int quiet, adaptive, no_accel;
+    double ref_radius;
+    dof_sampler sampler;
+    dof_pixel_filter filter;
+} options;
+
 static const char **arg_declares, **arg_incs;
 static void free_args(void)
 {
@@ -197,85 +210,69 @@ static int default_threads(void)
     return n < 1 ? 1 : n > MAX_THREADS ? MAX_THREADS : (int)n;
 }
 
-int main(int argc, char **argv)
+/* Reads the command line into o; a bad one exits with status 2. */
+static void parse_args(int argc, char **argv, options *o)
 {
-    const char *scene_path = NULL, *out_path = NULL;
-    const char **declares = calloc((size_t)argc + 1, sizeof *declares);
-    const char **incs = calloc((size_t)argc + 1, sizeof *incs);
-    size_t n_decl = 0, n_inc = 0;
-    long width = 640, height = 480, spp = 0, threads = 0, max_spp = 0;
-    unsigned long long seed = 0;
-    int quiet = 0, adaptive = 0, no_accel = 0, i;
-    double ref_radius = 0, camera_rays = 0;
-    uint32_t *spp_map = NULL;
-    dof_sampler sampler = DOF_SAMPLER_JITTERED;
-    dof_pixel_filter filter = DOF_FILTER_BOX;
-    dof_scene_options so;
-    dof_scene *scene = NULL;
-    dof_error err;
-    dof_camera cam;
-    dof_status st;
-    job j;
-    pthread_t tids[MAX_THREADS];
-    int started = 0;
-    float *ids = NULL;
-    double t0;
-    char msg[1024];
-
-    arg_declares = declares;
-    arg_incs = incs;
+    int i;
+    memset(o, 0, sizeof *o);
+    o->width = 640;
+    o->height = 480;
+    o->sampler = DOF_SAMPLER_JITTERED;
+    o->filter = DOF_FILTER_BOX;
+    o->declares = arg_declares = calloc((size_t)argc + 1, sizeof *o->declares);
+    o->incs = arg_incs = calloc((size_t)argc + 1, sizeof *o->incs);
     atexit(free_args);
-    if (!declares || !incs)
+    if (!o->declares || !o->incs)
         die(1, "out of memory");
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *next = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
             fputs(usage_text, stdout);
-            return 0;
+            exit(0);
         } else if (!strcmp(a, "--version")) {
             printf("doftrace (libdof) %s\n", dof_version());
-            return 0;
+            exit(0);
         } else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
             if (!next)
                 die(2, "%s needs a file name", a);
-            out_path = next;
+            o->out_path = next;
             i++;
         } else if (!strcmp(a, "-W") || !strcmp(a, "--width")) {
-            width = parse_int(a, next, 1, DOF_MAX_IMAGE_SIDE);
+            o->width = parse_int(a, next, 1, DOF_MAX_IMAGE_SIDE);
             i++;
         } else if (!strcmp(a, "-H") || !strcmp(a, "--height")) {
-            height = parse_int(a, next, 1, DOF_MAX_IMAGE_SIDE);
+            o->height = parse_int(a, next, 1, DOF_MAX_IMAGE_SIDE);
             i++;
         } else if (!strcmp(a, "-s") || !strcmp(a, "--spp")) {
-            spp = parse_int(a, next, 1, DOF_MAX_SAMPLES);
+            o->spp = parse_int(a, next, 1, DOF_MAX_SAMPLES);
             i++;
         } else if (!strcmp(a, "-t") || !strcmp(a, "--threads")) {
-            threads = parse_int(a, next, 1, MAX_THREADS);
+            o->threads = parse_int(a, next, 1, MAX_THREADS);
             i++;
         } else if (!strcmp(a, "--seed")) {
-            seed = (unsigned long long)parse_int(a, next, 0, LONG_MAX);
+            o->seed = (unsigned long long)parse_int(a, next, 0, LONG_MAX);
             i++;
         } else if (!strcmp(a, "--max-spp")) {
-            max_spp = parse_int(a, next, 1, DOF_MAX_SAMPLES);
+            o->max_spp = parse_int(a, next, 1, DOF_MAX_SAMPLES);
             i++;
         } else if (!strcmp(a, "--ref-radius")) {
             char *end;
             if (!next)
                 die(2, "--ref-radius needs a radius in pixels");
-            ref_radius = strtod(next, &end);
-            if (end == next || *end || !(ref_radius > 0) || !(ref_radius < 1e6))
+            o->ref_radius = strtod(next, &end);
+            if (end == next || *end || !(o->ref_radius > 0) || !(o->ref_radius < 1e6))
                 die(2, "--ref-radius expects a radius in pixels above 0, got '%s'", next);
             i++;
         } else if (!strcmp(a, "--adaptive")) {
-            adaptive = 1;
+            o->adaptive = 1;
         } else if (!strcmp(a, "--sampler")) {
             if (!next)
                 die(2, "--sampler needs a name: jittered or random");
             if (!strcmp(next, "jittered"))
-                sampler = DOF_SAMPLER_JITTERED;
+                o->sampler = DOF_SAMPLER_JITTERED;
             else if (!strcmp(next, "random"))
-                sampler = DOF_SAMPLER_RANDOM;
+                o->sampler = DOF_SAMPLER_RANDOM;
             else
                 die(2, "--sampler expects jittered or random, got '%s'", next);
             i++;
@@ -283,132 +280,169 @@ int main(int argc, char **argv)
             if (!next)
                 die(2, "--filter needs a name: box or point");
             if (!strcmp(next, "box"))
-                filter = DOF_FILTER_BOX;
+                o->filter = DOF_FILTER_BOX;
             else if (!strcmp(next, "point"))
-                filter = DOF_FILTER_POINT;
+                o->filter = DOF_FILTER_POINT;
             else
                 die(2, "--filter expects box or point, got '%s'", next);
             i++;
         } else if (!strcmp(a, "-L") || !strcmp(a, "--include")) {
             if (!next)
                 die(2, "%s needs a directory", a);
-            incs[n_inc++] = next;
+            o->incs[o->n_inc++] = next;
             i++;
         } else if (!strncmp(a, "+L", 2) && a[2]) {
-            incs[n_inc++] = a + 2;
+            o->incs[o->n_inc++] = a + 2;
         } else if (!strcmp(a, "--no-accel")) {
-            no_accel = 1;
+            o->no_accel = 1;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
-            quiet = 1;
+            o->quiet = 1;
         } else if (!strncmp(a, "Declare=", 8)) {
-            declares[n_decl++] = a + 8;
+            o->declares[o->n_decl++] = a + 8;
         } else if (a[0] == '-' && a[1]) {
             die(2, "unknown option '%s' (see --help)", a);
-        } else if (!scene_path) {
-            scene_path = a;
+        } else if (!o->scene_path) {
+            o->scene_path = a;
         } else {
-            die(2, "more than one scene given ('%s' and '%s')", scene_path, a);
+            die(2, "more than one scene given ('%s' and '%s')", o->scene_path, a);
         }
     }
-    if (!scene_path)
+    if (!o->scene_path)
         die(2, "no scene file given (see --help)");
-    if (!out_path)
+    if (!o->out_path)
         die(2, "no output file given: use -o OUT.exr");
-    if (width * height > MAX_PIXELS)
-        die(2, "an image of %ld x %ld pixels exceeds the limit of %ld pixels", width,
-            height, MAX_PIXELS);
-    check_output(out_path);
+    if (o->width * o->height > MAX_PIXELS)
+        die(2, "an image of %ld x %ld pixels exceeds the limit of %ld pixels", o->width,
+            o->height, MAX_PIXELS);
+}
 
+/* What a render owns; release() frees it, whatever was reached. */
+typedef struct render {
+    dof_scene *scene;
+    dof_camera cam;
+    job j;
+    float *ids;               /* the id channel (what each pixel's centre sees) */
+    uint32_t *spp_map;        /* --adaptive: samples per pixel */
+    double camera_rays, seconds;
+} render;
+
+static void release(render *r)
+{
+    free(r->j.pixels);
+    free(r->ids);
+    free(r->spp_map);
+    dof_scene_free(r->scene);
+}
+
+/* The scene and its camera.  Returns the exit status: 0, 1, or 2 for a bad
+ * Declare= (a command-line error). */
+static int load(const options *o, render *r)
+{
+    dof_scene_options so;
+    dof_error err;
+    dof_status st;
+    char msg[1024];
     memset(&so, 0, sizeof so);
-    so.width = (int)width;
-    so.height = (int)height;
-    so.declares = declares;
-    so.n_declares = n_decl;
-    so.include_dirs = incs;
-    so.n_include_dirs = n_inc;
-    st = dof_scene_load(scene_path, &so, &scene, &err);
+    so.width = (int)o->width;
+    so.height = (int)o->height;
+    so.declares = o->declares;
+    so.n_declares = o->n_decl;
+    so.include_dirs = o->incs;
+    so.n_include_dirs = o->n_inc;
+    st = dof_scene_load(o->scene_path, &so, &r->scene, &err);
     if (st != DOF_OK) {
         dof_error_format(&err, msg, sizeof msg);
         fprintf(stderr, "%s: %s\n", prog, msg);
-        /* a bad Declare= is a command-line error */
         return err.line == 0 && strcmp(err.file, "command line") == 0 ? 2 : 1;
     }
-    if (!scene->camera.present) {
+    if (!dof_scene_declared_camera(r->scene)->present) {
         fprintf(stderr, "%s: %s: the scene has no camera: declare DOF_Focal, DOF_Eye and "
-                "DOF_LookAt, then #include \"libdof.inc\"\n", prog, scene_path);
-        dof_scene_free(scene);
+                "DOF_LookAt, then #include \"libdof.inc\"\n", prog, o->scene_path);
         return 1;
     }
-    if (no_accel)
-        dof_scene_drop_accel(scene);
-    st = dof_scene_make_camera(scene, (int)width, (int)height, &cam);
+    if (o->no_accel)
+        dof_scene_drop_accel(r->scene);
+    st = dof_scene_make_camera(r->scene, (int)o->width, (int)o->height, &r->cam);
     if (st != DOF_OK) {
-        fprintf(stderr, "%s: %s: cannot build the camera: %s\n", prog, scene_path,
+        fprintf(stderr, "%s: %s: cannot build the camera: %s\n", prog, o->scene_path,
                 dof_status_string(st));
-        dof_scene_free(scene);
         return 1;
     }
+    return 0;
+}
 
-    memset(&j, 0, sizeof j);
-    j.scene = scene;
-    j.cam = &cam;
-    j.opt.spp = (int)(spp ? spp : dof_is_pinhole(&cam.lens) ? 1 : scene->camera.samples);
-    j.opt.sampler = sampler;
-    j.opt.filter = filter;
-    j.opt.seed = seed;
-    j.opt.adaptive = adaptive;
-    j.opt.max_spp = (int)max_spp;
-    j.opt.ref_radius = ref_radius;
-    j.tiles_x = (int)((width + TILE - 1) / TILE);
-    j.tiles_y = (int)((height + TILE - 1) / TILE);
-    j.status = DOF_OK;
-    /* every image buffer before the render, so that a lack of memory is
-     * reported at once, not after the render */
-    j.pixels = malloc((size_t)width * (size_t)height * 4 * sizeof(float));
-    ids = malloc((size_t)width * (size_t)height * sizeof(float));
-    if (!j.pixels || !ids) {
-        fprintf(stderr, "%s: out of memory: a %ld x %ld image needs %.2f GiB\n", prog, width,
-                height, (double)width * (double)height * 20 / (1024.0 * 1024 * 1024));
-        free(j.pixels);
-        free(ids);
-        dof_scene_free(scene);
+/* The render's options and every buffer, allocated before the render so
+ * that a lack of memory is reported at once, not after it; with --adaptive
+ * the sampling plan.  Returns the exit status. */
+static int prepare(const options *o, render *r)
+{
+    job *j = &r->j;
+    size_t npx = (size_t)o->width * (size_t)o->height;
+    dof_status st;
+    j->scene = r->scene;
+    j->cam = &r->cam;
+    j->opt.spp = (int)(o->spp ? o->spp : dof_scene_default_spp(r->scene, &r->cam));
+    j->opt.sampler = o->sampler;
+    j->opt.filter = o->filter;
+    j->opt.seed = o->seed;
+    j->opt.adaptive = o->adaptive;
+    j->opt.max_spp = (int)o->max_spp;
+    j->opt.ref_radius = o->ref_radius;
+    j->tiles_x = (int)((o->width + TILE - 1) / TILE);
+    j->tiles_y = (int)((o->height + TILE - 1) / TILE);
+    j->status = DOF_OK;
+    j->pixels = malloc(npx * 4 * sizeof(float));
+    r->ids = malloc(npx * sizeof(float));
+    if (!j->pixels || !r->ids) {
+        fprintf(stderr, "%s: out of memory: a %ld x %ld image needs %.2f GiB\n", prog,
+                o->width, o->height,
+                (double)o->width * (double)o->height * 20 / (1024.0 * 1024 * 1024));
         return 1;
     }
     /* the render writes what each pixel-centre pinhole ray hits, so tools
      * can tell the edges between surfaces */
-    j.opt.ids = ids;
-    if (adaptive) {
-        size_t k, npx = (size_t)width * (size_t)height;
-        spp_map = malloc(npx * sizeof *spp_map);
-        st = spp_map ? dof_adaptive_plan(scene, &cam, &j.opt, spp_map) : DOF_ERR_NO_MEMORY;
-        if (st != DOF_OK) {
-            fprintf(stderr, "%s: adaptive sampling plan failed: %s\n", prog, dof_status_string(st));
-            free(spp_map);
-            free(j.pixels);
-            free(ids);
-            dof_scene_free(scene);
-            return 1;
-        }
-        j.opt.spp_map = spp_map;
-        for (k = 0; k < npx; k++)
-            camera_rays += spp_map[k];
-    } else {
-        camera_rays = (double)width * (double)height * j.opt.spp;
+    j->opt.ids = r->ids;
+    if (!o->adaptive) {
+        r->camera_rays = (double)o->width * (double)o->height * j->opt.spp;
+        return 0;
     }
-    pthread_mutex_init(&j.lock, NULL);
-    pthread_cond_init(&j.progressed, NULL);
-    if (!threads)
-        threads = default_threads();
+    r->spp_map = malloc(npx * sizeof *r->spp_map);
+    st = r->spp_map ? dof_adaptive_plan(r->scene, &r->cam, &j->opt, r->spp_map)
+                    : DOF_ERR_NO_MEMORY;
+    if (st != DOF_OK) {
+        fprintf(stderr, "%s: adaptive sampling plan failed: %s\n", prog, dof_status_string(st));
+        return 1;
+    }
+    j->opt.spp_map = r->spp_map;
+    {
+        size_t k;
+        for (k = 0; k < npx; k++)
+            r->camera_rays += r->spp_map[k];
+    }
+    return 0;
+}
+
+/* Renders every tile on the worker threads (on this one if none can be
+ * started), with a progress bar on a terminal for renders that last.
+ * Returns the exit status. */
+static int render_tiles(const options *o, render *r)
+{
+    job *j = &r->j;
+    pthread_t tids[MAX_THREADS];
+    int started = 0, i, threads = o->threads ? (int)o->threads : default_threads();
+    double t0;
+    pthread_mutex_init(&j->lock, NULL);
+    pthread_cond_init(&j->progressed, NULL);
     t0 = now();
     for (i = 0; i < threads; i++) {
-        if (pthread_create(&tids[i], NULL, worker, &j) != 0)
+        if (pthread_create(&tids[i], NULL, worker, j) != 0)
             break;
         started++;
     }
     if (!started) {
-        worker(&j);   /* no threads available: render on this one */
+        worker(j);
     } else {
-        int show = !quiet && isatty(2), shown = 0;
+        int show = !o->quiet && isatty(2), shown = 0;
         for (;;) {
             int done;
             struct timespec until;
@@ -419,93 +453,109 @@ int main(int argc, char **argv)
                 until.tv_sec++;
                 until.tv_nsec -= 1000000000L;
             }
-            pthread_mutex_lock(&j.lock);
-            if (j.done < j.tiles_x * j.tiles_y && j.status == DOF_OK)
-                pthread_cond_timedwait(&j.progressed, &j.lock, &until);
-            done = j.done;
-            pthread_mutex_unlock(&j.lock);
-            if (done >= j.tiles_x * j.tiles_y || j.status != DOF_OK)
+            pthread_mutex_lock(&j->lock);
+            if (j->done < j->tiles_x * j->tiles_y && j->status == DOF_OK)
+                pthread_cond_timedwait(&j->progressed, &j->lock, &until);
+            done = j->done;
+            pthread_mutex_unlock(&j->lock);
+            if (done >= j->tiles_x * j->tiles_y || j->status != DOF_OK)
                 break;
             /* A bar only for renders that last; short ones stay silent. */
             if (show && now() - t0 > 1.0) {
-                progress(done, j.tiles_x * j.tiles_y, now() - t0);
+                progress(done, j->tiles_x * j->tiles_y, now() - t0);
                 shown = 1;
             }
         }
         for (i = 0; i < started; i++)
             pthread_join(tids[i], NULL);
         if (shown) {
-            progress(j.tiles_x * j.tiles_y, j.tiles_x * j.tiles_y, now() - t0);
+            progress(j->tiles_x * j->tiles_y, j->tiles_x * j->tiles_y, now() - t0);
             fputc('\n', stderr);
         }
     }
-    pthread_cond_destroy(&j.progressed);
-    pthread_mutex_destroy(&j.lock);
-    if (j.status != DOF_OK) {
-        fprintf(stderr, "%s: rendering failed: %s\n", prog, dof_status_string(j.status));
-        free(j.pixels);
-        free(ids);
-        free(spp_map);
-        dof_scene_free(scene);
+    pthread_cond_destroy(&j->progressed);
+    pthread_mutex_destroy(&j->lock);
+    if (j->status != DOF_OK) {
+        fprintf(stderr, "%s: rendering failed: %s\n", prog, dof_status_string(j->status));
         return 1;
     }
-    {
-        double render_s = now() - t0;
-        if (!quiet)
-            fprintf(stderr, "%s: %ld x %ld, %.0f camera rays (%.2f per pixel, %s), %.2f s\n",
-                    prog, width, height, camera_rays, camera_rays / ((double)width * height),
-                    adaptive ? "adaptive" : "uniform", render_s);
-        static const char *shapes[] = {"disk", "square", "polygon"};
-        exr_meta meta[32];
-        size_t n = 0;
+    r->seconds = now() - t0;
+    return 0;
+}
+
+/* The image, its id channel and the camera as header attributes.  Returns
+ * the exit status. */
+static int write_image(const options *o, const render *r)
+{
+    static const char *shapes[] = {"disk", "square", "polygon"};
+    const dof_camera *cam = &r->cam;
+    const dof_scene_camera *declared = dof_scene_declared_camera(r->scene);
+    exr_meta meta[32];
+    exr_plane planes[5];
+    size_t n = 0;
+    char msg[1024];
+    if (!o->quiet)
+        fprintf(stderr, "%s: %ld x %ld, %.0f camera rays (%.2f per pixel, %s), %.2f s\n",
+                prog, o->width, o->height, r->camera_rays,
+                r->camera_rays / ((double)o->width * o->height),
+                o->adaptive ? "adaptive" : "uniform", r->seconds);
 #define NUM(nm, v) (meta[n].name = (nm), meta[n].is_string = 0, meta[n].number = (v), n++)
 #define STR(nm, v) (meta[n].name = (nm), meta[n].is_string = 1, meta[n].text = (v), n++)
-        STR("software", "doftrace (libdof) " DOF_VERSION_STRING);
-        STR("libdofScene", scene_path);
-        NUM("libdofFocalLength", cam.lens.focal_length);
-        NUM("libdofFNumber", isinf(cam.lens.f_number) ? 0 : cam.lens.f_number);
-        NUM("libdofFocusDistance", isinf(cam.lens.focus_distance) ? 0 : cam.lens.focus_distance);
-        NUM("libdofFilmWidth", cam.lens.film_width);
-        NUM("libdofFilmHeight", cam.lens.film_height);
-        STR("libdofAperture", shapes[cam.lens.aperture]);
-        NUM("libdofBlades", cam.lens.blades);
-        NUM("libdofRotation", cam.lens.rotation);
-        STR("libdofFovModel", cam.lens.fov_model == DOF_FOV_FIXED ? "fixed" : "breathing");
-        STR("libdofFit", cam.lens.fit == DOF_FIT_VERTICAL ? "vertical" : "horizontal");
-        NUM("libdofEyeX", cam.eye.x);
-        NUM("libdofEyeY", cam.eye.y);
-        NUM("libdofEyeZ", cam.eye.z);
-        NUM("libdofLookAtX", scene->camera.look_at.x);
-        NUM("libdofLookAtY", scene->camera.look_at.y);
-        NUM("libdofLookAtZ", scene->camera.look_at.z);
-        NUM("libdofSamplesPerPixel", j.opt.spp);
-        NUM("libdofCameraRays", camera_rays);
-        STR("libdofSampling", adaptive ? "adaptive" : "uniform");
-        STR("libdofSampler", sampler == DOF_SAMPLER_RANDOM ? "random" : "jittered");
-        NUM("libdofSeed", (double)seed);
-        NUM("libdofRenderSeconds", render_s);
-        STR("libdofPixelFilter", filter == DOF_FILTER_POINT ? "point" : "box 1px");
+    STR("software", "doftrace (libdof) " DOF_VERSION_STRING);
+    STR("libdofScene", o->scene_path);
+    NUM("libdofFocalLength", cam->lens.focal_length);
+    NUM("libdofFNumber", isinf(cam->lens.f_number) ? 0 : cam->lens.f_number);
+    NUM("libdofFocusDistance", isinf(cam->lens.focus_distance) ? 0 : cam->lens.focus_distance);
+    NUM("libdofFilmWidth", cam->lens.film_width);
+    NUM("libdofFilmHeight", cam->lens.film_height);
+    STR("libdofAperture", shapes[cam->lens.aperture]);
+    NUM("libdofBlades", cam->lens.blades);
+    NUM("libdofRotation", cam->lens.rotation);
+    STR("libdofFovModel", cam->lens.fov_model == DOF_FOV_FIXED ? "fixed" : "breathing");
+    STR("libdofFit", cam->lens.fit == DOF_FIT_VERTICAL ? "vertical" : "horizontal");
+    NUM("libdofEyeX", cam->eye.x);
+    NUM("libdofEyeY", cam->eye.y);
+    NUM("libdofEyeZ", cam->eye.z);
+    NUM("libdofLookAtX", declared->look_at.x);
+    NUM("libdofLookAtY", declared->look_at.y);
+    NUM("libdofLookAtZ", declared->look_at.z);
+    NUM("libdofSamplesPerPixel", r->j.opt.spp);
+    NUM("libdofCameraRays", r->camera_rays);
+    STR("libdofSampling", o->adaptive ? "adaptive" : "uniform");
+    STR("libdofSampler", o->sampler == DOF_SAMPLER_RANDOM ? "random" : "jittered");
+    NUM("libdofSeed", (double)o->seed);
+    NUM("libdofRenderSeconds", r->seconds);
+    STR("libdofPixelFilter", o->filter == DOF_FILTER_POINT ? "point" : "box 1px");
 #undef NUM
 #undef STR
-        exr_plane planes[5];
-        planes[0].name = "R"; planes[0].base = j.pixels; planes[0].stride = 4;
-        planes[1].name = "G"; planes[1].base = j.pixels + 1; planes[1].stride = 4;
-        planes[2].name = "B"; planes[2].base = j.pixels + 2; planes[2].stride = 4;
-        planes[3].name = "Z"; planes[3].base = j.pixels + 3; planes[3].stride = 4;
-        planes[4].name = "id"; planes[4].base = ids; planes[4].stride = 1;
-        if (exr_write_planes(out_path, (int)width, (int)height, planes, 5, meta, n, msg,
-                             sizeof msg) != 0) {
-            fprintf(stderr, "%s: %s: %s\n", prog, out_path, msg);
-            free(ids);
-            free(j.pixels);
-            free(spp_map);
-            dof_scene_free(scene);
-            return 1;
-        }
-        free(ids);
+    planes[0].name = "R"; planes[0].base = r->j.pixels; planes[0].stride = 4;
+    planes[1].name = "G"; planes[1].base = r->j.pixels + 1; planes[1].stride = 4;
+    planes[2].name = "B"; planes[2].base = r->j.pixels + 2; planes[2].stride = 4;
+    planes[3].name = "Z"; planes[3].base = r->j.pixels + 3; planes[3].stride = 4;
+    planes[4].name = "id"; planes[4].base = r->ids; planes[4].stride = 1;
+    if (exr_write_planes(o->out_path, (int)o->width, (int)o->height, planes, 5, meta, n, msg,
+                         sizeof msg) != 0) {
+        fprintf(stderr, "%s: %s: %s\n", prog, o->out_path, msg);
+        return 1;
     }
-    free(j.pixels);
-    free(spp_map);
-    dof_scene_free(scene);
-    return 0;   /* declares and incs: free_args, at exit */
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    options o;
+    render r;
+    int status;
+    parse_args(argc, argv, &o);
+    check_output(o.out_path);
+    memset(&r, 0, sizeof r);
+    status = load(&o, &r);
+    if (status == 0)
+        status = prepare(&o, &r);
+    if (status == 0)
+        status = render_tiles(&o, &r);
+    if (status == 0)
+        status = write_image(&o, &r);
+    release(&r);
+    return status;
 }

@@ -434,7 +434,7 @@ static int cmd_compare(int argc, char **argv)
                 return 2;
             }
             std::string label = s->name + (var.name.empty() ? "" : "@" + var.name);
-            int spp = o.spp ? o.spp : s->scene->camera.samples;
+            int spp = o.spp ? o.spp : dof_scene_declared_camera(s->scene)->samples;
             if (dof_is_pinhole(&s->camera.lens))
                 spp = 1;
             RenderSpec rs;
@@ -537,7 +537,7 @@ static int cmd_measure(int argc, char **argv)
     bool ok = true;
     RunResult none;
     for (size_t i = 0; i < s->targets.size(); i++) {
-        Row r = base_row(*s, s->targets[i], s->name, s->scene->camera.samples);
+        Row r = base_row(*s, s->targets[i], s->name, dof_scene_declared_camera(s->scene)->samples);
         fill(r.libdof, m[i], r.predicted_coc_px, none);
         r.libdof.seconds = NAN;
         r.libdof.cpu_seconds = NAN;

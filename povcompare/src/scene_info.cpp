@@ -29,9 +29,10 @@ static double axial(const dof_camera &c, dof_vec3 p)
 static double card_value(const dof_scene &s, const dof_object &o)
 {
     auto lum = [](double r, double g, double b) { return (r + g + b) / 3.0; };
-    double e = lum(o.pigment.r * (o.finish.emission.r + o.finish.ambient.r * s.ambient_light.r),
-                   o.pigment.g * (o.finish.emission.g + o.finish.ambient.g * s.ambient_light.g),
-                   o.pigment.b * (o.finish.emission.b + o.finish.ambient.b * s.ambient_light.b));
+    const dof_rgb al = dof_scene_ambient_light(&s);
+    double e = lum(o.pigment.r * (o.finish.emission.r + o.finish.ambient.r * al.r),
+                   o.pigment.g * (o.finish.emission.g + o.finish.ambient.g * al.g),
+                   o.pigment.b * (o.finish.emission.b + o.finish.ambient.b * al.b));
     return e;
 }
 
@@ -114,8 +115,8 @@ std::unique_ptr<SceneInfo> load_scene(const std::string &path, int width, int he
     const dof_camera &cam = info->camera;
     const dof_scene &s = *info->scene;
     int k = 0;
-    for (size_t i = 0; i < s.n_objects; i++) {
-        const dof_object &o = s.objects[i];
+    for (size_t i = 0; i < dof_scene_object_count(&s); i++) {
+        const dof_object &o = *dof_scene_object(&s, i);
         if (o.kind != DOF_BOX)
             continue;
         dof_vec3 c[8];

@@ -2,7 +2,7 @@
 // for one image size, and the measurable targets found from geometry.
 #pragma once
 
-#include "dof.h"
+#include "dof_scene.h"
 
 #include <memory>
 #include <string>

@@ -23,7 +23,7 @@
  *   - samplers: values in [0,1); dof_permute(i, n) < n;
  *   - dof_hit_*: a hit has a finite t > tmin.
  */
-#include "dof.h"
+#include "dof_scene.h"   /* the camera, and the ray-primitive tests */
 
 #include <float.h>
 #include <math.h>

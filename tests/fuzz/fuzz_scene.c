@@ -20,7 +20,7 @@
  *
  * Also built without libFuzzer by tests/fuzz/replay.c.
  */
-#include "dof.h"
+#include "dof_scene.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -106,7 +106,7 @@ static void check_object(const dof_scene *s, const dof_object *o)
     FUZZ_CHECK(isfinite(o->finish.diffuse) && o->finish.diffuse >= 0);
     FUZZ_CHECK(isfinite(o->ior) && o->ior > 0);
     FUZZ_CHECK(o->line > 0 && o->column > 0);
-    FUZZ_CHECK(o->file >= 0 && (size_t)o->file < s->n_files);
+    FUZZ_CHECK(o->file >= 0 && (size_t)o->file < dof_scene_file_count(s));
     switch (o->kind) {
     case DOF_SPHERE:
         FUZZ_CHECK(o->r > 0);
@@ -124,38 +124,46 @@ static void check_object(const dof_scene *s, const dof_object *o)
 
 static void check_scene(const dof_scene *s)
 {
-    size_t i;
-    FUZZ_CHECK(s->n_objects <= DOF_MAX_OBJECTS && s->n_lights <= DOF_MAX_LIGHTS);
-    FUZZ_CHECK(s->n_objects == 0 || s->objects);
-    FUZZ_CHECK(s->n_lights == 0 || s->lights);
-    FUZZ_CHECK(s->n_files >= 1 && s->files && s->files[0]);
-    for (i = 0; i < s->n_files; i++)
-        FUZZ_CHECK(s->files[i] != NULL);
-    for (i = 0; i < s->n_objects; i++)
-        check_object(s, &s->objects[i]);
-    for (i = 0; i < s->n_lights; i++) {
-        FUZZ_CHECK(finite3(s->lights[i].position));
-        FUZZ_CHECK(finite_rgb(s->lights[i].color) && nonneg_rgb(s->lights[i].color));
+    size_t i, n_objects = dof_scene_object_count(s), n_lights = dof_scene_light_count(s);
+    size_t n_files = dof_scene_file_count(s), n_symbols = dof_scene_symbol_count(s);
+    const dof_scene_camera *cam = dof_scene_declared_camera(s);
+    FUZZ_CHECK(n_objects <= DOF_MAX_OBJECTS && n_lights <= DOF_MAX_LIGHTS);
+    FUZZ_CHECK(n_files >= 1 && dof_scene_file(s, 0));
+    for (i = 0; i < n_files; i++)
+        FUZZ_CHECK(dof_scene_file(s, i) != NULL);
+    for (i = 0; i < n_objects; i++) {
+        FUZZ_CHECK(dof_scene_object(s, i) != NULL);
+        check_object(s, dof_scene_object(s, i));
     }
-    for (i = 0; i < s->n_symbols; i++) {
-        const dof_value *v = &s->symbols[i].value;
+    FUZZ_CHECK(dof_scene_object(s, n_objects) == NULL);
+    for (i = 0; i < n_lights; i++) {
+        const dof_light *l = dof_scene_light(s, i);
+        FUZZ_CHECK(l != NULL);
+        FUZZ_CHECK(finite3(l->position));
+        FUZZ_CHECK(finite_rgb(l->color) && nonneg_rgb(l->color));
+    }
+    for (i = 0; i < n_symbols; i++) {
+        const dof_symbol *sym = dof_scene_symbol_at(s, i);
+        const dof_value *v;
         int k;
-        FUZZ_CHECK(s->symbols[i].name && s->symbols[i].name[0]);
+        FUZZ_CHECK(sym != NULL);
+        v = &sym->value;
+        FUZZ_CHECK(sym->name && sym->name[0]);
         FUZZ_CHECK(v->n >= 1 && v->n <= 5);
         for (k = 0; k < v->n; k++)
             FUZZ_CHECK(isfinite(v->v[k]));
-        FUZZ_CHECK(dof_scene_symbol(s, s->symbols[i].name) != NULL);
+        FUZZ_CHECK(dof_scene_symbol(s, sym->name) != NULL);
     }
-    FUZZ_CHECK(finite_rgb(s->background) && nonneg_rgb(s->background));
-    FUZZ_CHECK(finite_rgb(s->ambient_light) && nonneg_rgb(s->ambient_light));
-    FUZZ_CHECK(s->assumed_gamma == 1);
-    FUZZ_CHECK(s->max_trace_level >= 1 && s->max_trace_level <= 256);
-    if (s->camera.present) {
+    FUZZ_CHECK(finite_rgb(dof_scene_background(s)) && nonneg_rgb(dof_scene_background(s)));
+    FUZZ_CHECK(finite_rgb(dof_scene_ambient_light(s)) && nonneg_rgb(dof_scene_ambient_light(s)));
+    FUZZ_CHECK(dof_scene_assumed_gamma(s) == 1);
+    FUZZ_CHECK(dof_scene_max_trace_level(s) >= 1 && dof_scene_max_trace_level(s) <= 256);
+    FUZZ_CHECK(cam != NULL);
+    if (cam->present) {
         dof_lens l;
-        FUZZ_CHECK(dof_lens_resolve(&s->camera.lens, &l) == DOF_OK);
-        FUZZ_CHECK(finite3(s->camera.eye) && finite3(s->camera.look_at) &&
-                   finite3(s->camera.up));
-        FUZZ_CHECK(s->camera.samples >= 1 && s->camera.samples <= DOF_MAX_SAMPLES);
+        FUZZ_CHECK(dof_lens_resolve(&cam->lens, &l) == DOF_OK);
+        FUZZ_CHECK(finite3(cam->eye) && finite3(cam->look_at) && finite3(cam->up));
+        FUZZ_CHECK(cam->samples >= 1 && cam->samples <= DOF_MAX_SAMPLES);
     }
 }
 
@@ -167,13 +175,13 @@ static void render_tiny(const dof_scene *s)
     float px[W * H * 4];
     size_t i;
     dof_status st;
-    if (!s->camera.present) {
+    if (!dof_scene_declared_camera(s)->present) {
         FUZZ_CHECK(dof_scene_make_camera(s, W, H, &cam) == DOF_ERR_SCENE);
         return;
     }
     st = dof_scene_make_camera(s, W, H, &cam);
     FUZZ_CHECK(st == DOF_OK);
-    if (s->n_objects > 1000)
+    if (dof_scene_object_count(s) > 1000)
         return;   /* a brute-force tracer: keep each run short */
     memset(&ro, 0, sizeof ro);
     ro.spp = 2;

@@ -33,8 +33,10 @@
  *
  * Build and run (from the repository root; needs libcgal-dev, libgmp, libmpfr):
  *
- *   for f in camera lens aperture sampler status trace; do
- *     gcc -std=c99 -O2 -Ilibdof/include -c libdof/src/$f.c -o /tmp/oracle_$f.o; done
+ *   for f in camera/camera camera/lens camera/aperture camera/sampler camera/status \
+ *            scene/shapes; do
+ *     gcc -std=c99 -O2 -Ilibdof/include -c libdof/src/$f.c -o /tmp/oracle_$(basename $f).o
+ *   done
  *   g++ -std=c++17 -O2 -Wall -Wextra -Werror -Ilibdof/include \
  *       tests/oracle/oracle.cpp tests/oracle/exact.cpp \
  *       /tmp/oracle_*.o -lgmp -lmpfr -lm -o /tmp/oracle && /tmp/oracle
@@ -218,7 +220,7 @@
  */
 #include "exact.hpp"
 
-#include "dof.h"
+#include "dof_scene.h"
 
 #include <cinttypes>
 #include <cmath>

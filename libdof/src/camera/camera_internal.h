@@ -1,18 +1,22 @@
-/* Library-internal helpers shared between source files. */
-#ifndef DOF_INTERNAL_H
-#define DOF_INTERNAL_H
+/* The camera layer's private header: what its files share, and what the
+ * scene layer above it may use (the render loop's batch sampler and the
+ * vector helpers).  Nothing here knows about scenes. */
+#ifndef DOF_CAMERA_INTERNAL_H
+#define DOF_CAMERA_INTERNAL_H
 
 #include "dof.h"
+
+#include <math.h>
+#include <string.h>
 
 /* The largest double below 1: the top of [0,1). */
 #define DOF_ONE_MINUS_ULP 0x1.fffffffffffffp-1
 
+/* lens.c's optics on an already resolved lens (the camera builds on them). */
 double dof__film_distance(const dof_lens *l);
 double dof__px_per_film_m(const dof_lens *l, int width, int height);
 dof_status dof__image_tangents(const dof_lens *l, int width, int height,
                                double *tan_w, double *tan_h);
-
-#include <math.h>
 
 /* dof_camera_rays' staged loop, for the baseline instruction set and, on
  * x86-64 with gcc or clang, also for AVX2, picked at run time (define
@@ -59,34 +63,6 @@ static inline dof_vec3 vcross(dof_vec3 a, dof_vec3 b)
 {
     return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
-
-/* The bounding-volume hierarchy (accel.c) and the per-object ray test it
- * calls (trace.c): the nearest hit in (tmin, tmax), as intersect() does. */
-dof_status dof__accel_build(dof_scene *scene);
-void dof__accel_free(dof_scene *scene);
-int dof__accel_intersect(const dof_scene *sc, const dof_ray *ray, double tmin,
-                         double tmax, size_t *obj, int *face, double *t_out);
-double dof__hit_object(const dof_object *ob, const dof_ray *ray, double tmin, int *face);
-
-/* The objects a camera ray of an image position in [x0, x1] x [y0, y1]
- * can hit (with their blur); -1 when there are more than cap or the scene
- * has no hierarchy (then every object must be tested). */
-int dof__camera_candidates(const dof_scene *sc, const dof_camera *cam, double x0,
-                           double y0, double x1, double y1, uint32_t *out, int cap);
-
-/* The tracer with the scene-wide transparency flag precomputed; for a
- * camera ray, the first surface is looked for among `cand` (n of them; all
- * objects when n < 0), secondary rays among all objects. */
-int dof__scene_has_transparency(const dof_scene *scene);
-dof_rgb dof__trace(const dof_scene *scene, const dof_ray *ray, int transparency);
-/* The nearest hit (t > 0) of a camera ray among the candidates (all objects
- * when n < 0), ties going to the lowest object index. */
-int dof__nearest_among(const dof_scene *scene, const dof_ray *ray, const uint32_t *cand,
-                       int n, dof_hit_info *hit);
-dof_rgb dof__trace_camera(const dof_scene *scene, const dof_ray *ray, int transparency,
-                          const uint32_t *cand, int n);
-#include <string.h>
-
 
 /* sin and cos of |x| <= pi/4 to about 1 ulp, without libm's range
  * reduction: Taylor series to x^15 and x^16 (the first omitted terms are

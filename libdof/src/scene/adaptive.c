@@ -1,6 +1,5 @@
 /* The adaptive sampling plan (see dof.h, dof_adaptive_plan). */
-#include "dof.h"
-#include "../camera/camera_internal.h"
+#include "scene_internal.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -213,7 +212,7 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
         return DOF_ERR_NULL;
     w = cam->width;
     h = cam->height;
-    spp = opt->spp > 0 ? opt->spp : (scene->camera.samples > 0 ? scene->camera.samples : 1);
+    spp = opt->spp > 0 ? opt->spp : dof_scene_default_spp(scene, cam);
     cap = opt->max_spp > 0 ? opt->max_spp : 4 * spp;
     if (spp > DOF_MAX_SAMPLES || cap > DOF_MAX_SAMPLES || opt->spp < 0 || opt->max_spp < 0)
         return DOF_ERR_LIMIT;

@@ -1,9 +1,9 @@
 /* A bounding-volume hierarchy over the scene's bounded objects (spheres and
  * boxes; planes are unbounded and always tested), so that a ray tests the
- * few objects near its path instead of all of them.  Built once by the
- * reader; read-only afterwards. */
-#include "dof.h"
-#include "../camera/camera_internal.h"
+ * few objects near its path instead of all of them, and the scene's
+ * nearest-hit queries that use it (or, without it, test every object).
+ * Built once by the scene loader; read-only afterwards. */
+#include "scene_internal.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -20,7 +20,7 @@ typedef struct node {
     uint16_t axis;            /* inner: split axis (left child follows the node) */
 } node;
 
-typedef struct accel {
+typedef struct dof__accel {
     node *nodes;
     size_t n_nodes;
     uint32_t *index;          /* object indices, leaves point into it */
@@ -389,7 +389,7 @@ static int slab(const node *nd, const double o[3], const double inv[3], double t
     return 1;
 }
 
-int dof__accel_intersect(const dof_scene *sc, const dof_ray *ray, double tmin,
+static int accel_nearest(const dof_scene *sc, const dof_ray *ray, double tmin,
                          double tmax, size_t *obj, int *face, double *t_out)
 {
     const accel *A = sc->accel;
@@ -444,15 +444,78 @@ int dof__accel_intersect(const dof_scene *sc, const dof_ray *ray, double tmin,
     return found;
 }
 
-/* ---------------------------------------------------------------------- */
-/* Camera-ray culling: which objects can the lens rays of an image region  */
-/* reach?                                                                 */
-/* ---------------------------------------------------------------------- */
+int dof__scene_nearest(const dof_scene *sc, const dof_ray *ray, double tmin, double tmax,
+                       size_t *obj, int *face, double *t_out)
+{
+    double best = tmax;
+    size_t i, bi = 0;
+    int found = 0, f = 0, bf = 0;
+    if (sc->accel)
+        return accel_nearest(sc, ray, tmin, tmax, obj, face, t_out);
+    for (i = 0; i < sc->n_objects; i++) {
+        double t = dof__hit_object(&sc->objects[i], ray, tmin, &f);
+        if (t < best) {
+            best = t;
+            bi = i;
+            bf = f;
+            found = 1;
+        }
+    }
+    if (found) {
+        *obj = bi;
+        *face = bf;
+        *t_out = best;
+    }
+    return found;
+}
 
-/* Whether a world-space box can meet a lens ray of an image position in
- * [x0, x1] x [y0, y1].  A lens ray through image position p, from lens
- * point o, crosses axial depth z at a point whose pinhole image is p moved
- * by (1/z - 1/F) o in units of the image plane at unit depth (the blur of
+int dof_scene_intersect(const dof_scene *scene, const dof_ray *ray,
+                        double tmin, dof_hit_info *hit)
+{
+    size_t obj = 0;
+    int face = 0;
+    double t = INFINITY;
+    if (!scene || !ray)
+        return 0;
+    if (!dof__scene_nearest(scene, ray, tmin, INFINITY, &obj, &face, &t))
+        return 0;
+    if (hit) {
+        hit->t = t;
+        hit->object = obj;
+        hit->face = face;
+    }
+    return 1;
+}
+
+int dof__nearest_among(const dof_scene *scene, const dof_ray *ray, const uint32_t *cand,
+                       int n, dof_hit_info *hit)
+{
+    size_t obj = 0;
+    int face = 0, f = 0, k, found = 0;
+    double best = INFINITY;
+    if (n < 0)
+        return dof_scene_intersect(scene, ray, 0.0, hit);
+    for (k = 0; k < n; k++) {
+        double t = dof__hit_object(&scene->objects[cand[k]], ray, 0.0, &f);
+        if (t < best || (t == best && found && cand[k] < obj)) {
+            best = t;
+            obj = cand[k];
+            face = f;
+            found = 1;
+        }
+    }
+    if (found) {
+        hit->t = best;
+        hit->object = obj;
+        hit->face = face;
+    }
+    return found;
+}
+
+/* Camera-ray culling.  Whether a world-space box can meet a lens ray of an
+ * image position in [x0, x1] x [y0, y1].  A lens ray through image
+ * position p, from lens point o, crosses axial depth z at a point whose
+ * pinhole image is p moved by (1/z - 1/F) o in units of the image plane at unit depth (the blur of
  * depth z, as in dof_coc_px); so the box's projection, grown by that blur
  * at the worst depth of the box, must meet the region.  Boxes reaching to
  * or behind the lens plane are always kept. */

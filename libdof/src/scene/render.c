@@ -1,7 +1,6 @@
 /* The render loop: lens and pixel samples from libdof's samplers, a 1-pixel
  * box filter, and pixels that depend on nothing but their own counters. */
-#include "dof.h"
-#include "../camera/camera_internal.h"
+#include "scene_internal.h"
 
 #include <float.h>
 #include <math.h>
@@ -27,7 +26,7 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
         return DOF_ERR_NULL;
     if (opt)
         o = *opt;
-    spp = o.spp > 0 ? o.spp : (scene->camera.samples > 0 ? scene->camera.samples : 1);
+    spp = o.spp > 0 ? o.spp : dof_scene_default_spp(scene, cam);
     if (spp > DOF_MAX_SAMPLES || o.spp < 0)
         return DOF_ERR_LIMIT;
     if (x0 < 0 || y0 < 0 || x1 > cam->width || y1 > cam->height || x0 > x1 ||

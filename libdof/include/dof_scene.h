@@ -1,0 +1,338 @@
+/*
+ * dof_scene.h - libdof's scene layer: a reader of the project's POV-Ray 3.7
+ * subset, a tracer of spheres, boxes and planes shaded as POV-Ray shades
+ * them, the render loop, and the adaptive sampling plan.  Built on the
+ * camera of dof.h, which this header includes.
+ *
+ * A scene is what a file in the subset describes: spheres, boxes and planes
+ * under affine transforms, point lights, a background, and the physical
+ * camera declared through the identifiers that scenes/libdof.inc reads
+ * (DOF_Focal, DOF_FNumber, ...).  The subset and its POV-Ray semantics are
+ * listed at the top of libdof/src/scene/reader/reader.h.
+ *
+ * DO THIS
+ *   1. Load a scene for an image size (and Declare=Name=value overrides):
+ *        dof_scene *scene;  dof_error err;
+ *        dof_scene_options opt = { .width = 640, .height = 480 };
+ *        if (dof_scene_load("scene.pov", &opt, &scene, &err) != DOF_OK) {
+ *            char line[1100];  dof_error_format(&err, line, sizeof line);
+ *            ... "file:line:column: message"
+ *        }
+ *   2. Build its camera, and decide the samples per pixel:
+ *        dof_camera cam;
+ *        dof_scene_make_camera(scene, 640, 480, &cam);
+ *        dof_render_options ro = { .spp = dof_scene_default_spp(scene, &cam) };
+ *   3. Render tiles, on as many threads as you like, into RGBZ floats:
+ *        dof_render_tile(scene, &cam, &ro, x0, y0, x1, y1, rgbz, stride);
+ *      or plan per-pixel sample counts first (dof_adaptive_plan, then
+ *      ro.adaptive = 1 and ro.spp_map = the plan).
+ *   4. dof_scene_free(scene).
+ *   What a scene holds is read through functions (dof_scene_object,
+ *   dof_scene_declared_camera, ...); the structure itself is private.
+ *
+ * THREADS
+ *   Loading allocates (malloc) and reads files; nothing else here does I/O.
+ *   A loaded scene is read-only: every function taking a const dof_scene
+ *   may be called from any number of threads at once.  dof_scene_drop_accel
+ *   and dof_scene_build_accel change the scene and must not run while
+ *   another thread uses it.  dof_adaptive_plan allocates its work images
+ *   (DOF_ERR_NO_MEMORY if it cannot); dof_render_tile allocates nothing.
+ *
+ * The scene layer DOES NOT
+ *   - read POV-Ray beyond the subset (anything else is an error naming the
+ *     file, line and column, what was met and what is supported there);
+ *   - run POV-Ray's camera statement: scenes #include "libdof.inc", and the
+ *     reader builds libdof's camera from the same identifiers;
+ *   - write images (doftrace, the tool beside the library, writes OpenEXR);
+ *   - shade textures, normal perturbations, media, area or spot lights, or
+ *     trace CSG, meshes or other shapes than spheres, boxes and planes.
+ *
+ * Limits, enforced before allocating: DOF_MAX_OBJECTS objects,
+ * DOF_MAX_LIGHTS lights, DOF_MAX_SCENE_BYTES per file, DOF_MAX_INCLUDE_DEPTH
+ * nested includes, DOF_MAX_NESTING nested braces or parentheses; colours and
+ * finish values at most DOF_MAX_RADIANCE_FACTOR.  Radiance is saturated at
+ * DOF_MAX_RADIANCE per ray and written to float images saturated at FLT_MAX,
+ * so no infinity or NaN reaches a pixel.
+ */
+#ifndef DOF_SCENE_H
+#define DOF_SCENE_H
+
+#include "dof.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define DOF_MAX_OBJECTS 1000000
+#define DOF_MAX_LIGHTS 1024
+#define DOF_MAX_SCENE_BYTES (64L * 1024 * 1024)
+#define DOF_MAX_INCLUDE_DEPTH 16
+#define DOF_MAX_NESTING 256
+#define DOF_MAX_SAMPLES 1048576      /* samples per pixel */
+#define DOF_MAX_RADIANCE_FACTOR 1e30 /* any colour or finish value */
+#define DOF_MAX_RADIANCE 1e200       /* a ray's radiance saturates here */
+
+typedef struct dof_rgb { double r, g, b; } dof_rgb;
+
+/* POV-Ray's finish, for the subset (defaults are POV-Ray 3.7's). */
+typedef struct dof_finish {
+    dof_rgb ambient;          /* default 0.1 */
+    dof_rgb emission;         /* default 0 */
+    double diffuse;           /* default 0.6 */
+    dof_rgb reflection;       /* default 0 */
+} dof_finish;
+
+typedef enum dof_object_kind {
+    DOF_SPHERE = 0,           /* centre p, radius r */
+    DOF_BOX,                  /* corners p and q (any order in the file; stored min, max) */
+    DOF_PLANE                 /* unit normal p, offset r: points x with p.x = r;
+                                 inside is p.x < r */
+} dof_object_kind;
+
+/* An affine map x -> M x + t, stored row-major as 3 rows of [M | t]. */
+typedef struct dof_xform { double m[3][4]; } dof_xform;
+
+typedef struct dof_object {
+    dof_object_kind kind;
+    dof_vec3 p, q;            /* see dof_object_kind, in object space */
+    double r;
+    int transformed;          /* 0: object space is world space */
+    dof_xform to_world;       /* object -> world */
+    dof_xform to_object;      /* world -> object (the inverse) */
+    dof_rgb pigment;
+    double filter, transmit;  /* rgbf / rgbt channels, 0 = opaque */
+    dof_finish finish;
+    double ior;               /* interior { ior }; 1 when absent */
+    int line, column;         /* where the object starts in its file */
+    int file;                 /* index of that file (dof_scene_file) */
+} dof_object;
+
+typedef struct dof_light {
+    dof_vec3 position;
+    dof_rgb color;
+} dof_light;
+
+/* The camera a scene declares (scenes/libdof.inc's identifiers).  `samples`
+ * is DOF_Samples: lens samples per pixel (POV-Ray's blur_samples N,N). */
+typedef struct dof_scene_camera {
+    int present;              /* 0 if the scene never included libdof.inc */
+    dof_lens lens;            /* resolved */
+    dof_vec3 eye, look_at, up;
+    int samples;
+} dof_scene_camera;
+
+/* A declared identifier: a float (n = 1) or a vector (n = 3, or 4-5 for
+ * colours with filter/transmit). */
+typedef struct dof_value {
+    int n;
+    double v[5];
+} dof_value;
+
+typedef struct dof_symbol {
+    char *name;
+    dof_value value;
+} dof_symbol;
+
+/* A loaded scene; opaque, read through the functions below. */
+typedef struct dof_scene dof_scene;
+
+/* Where a scene error is, and what it is: "FILE:LINE:COLUMN: MESSAGE". */
+typedef struct dof_error {
+    dof_status status;
+    char file[512];
+    int line, column;         /* 1-based; 0 when not about a position */
+    char message[512];
+} dof_error;
+
+/* Formats an error as one line "file:line:column: message" into buf. */
+void dof_error_format(const dof_error *err, char *buf, size_t size);
+
+typedef struct dof_scene_options {
+    int width, height;        /* image_width and image_height; 0 -> 640 x 480 */
+    /* Command-line declarations "Name=value" (POV-Ray's Declare=Name=value):
+     * defined before the file is read, as POV-Ray does. */
+    const char *const *declares;
+    size_t n_declares;
+    /* Extra directories searched for #include files, after the including
+     * file's own directory. */
+    const char *const *include_dirs;
+    size_t n_include_dirs;
+} dof_scene_options;
+
+/* Reads a scene file and builds its bounding-volume hierarchy.  On success
+ * *out owns a new scene (free it with dof_scene_free).  On failure *out is
+ * NULL and err (if given) says where and why. */
+dof_status dof_scene_load(const char *path, const dof_scene_options *opt,
+                          dof_scene **out, dof_error *err);
+
+/* The same, from a string in memory; `name` is used in messages and as the
+ * base for relative includes. */
+dof_status dof_scene_parse(const char *name, const char *text, size_t len,
+                           const dof_scene_options *opt, dof_scene **out,
+                           dof_error *err);
+
+void dof_scene_free(dof_scene *scene);
+
+/* What the scene holds.  Indices run from 0 to the count; past it (or for a
+ * NULL scene) the pointers are NULL and the counts 0. */
+size_t dof_scene_object_count(const dof_scene *scene);
+const dof_object *dof_scene_object(const dof_scene *scene, size_t i);
+size_t dof_scene_light_count(const dof_scene *scene);
+const dof_light *dof_scene_light(const dof_scene *scene, size_t i);
+/* Files read: [0] the scene, then includes in the order first met. */
+size_t dof_scene_file_count(const dof_scene *scene);
+const char *dof_scene_file(const dof_scene *scene, size_t i);
+/* Every #declare'd identifier with its final value, in declaration order. */
+size_t dof_scene_symbol_count(const dof_scene *scene);
+const dof_symbol *dof_scene_symbol_at(const dof_scene *scene, size_t i);
+/* A declared identifier's final value by name, or NULL. */
+const dof_value *dof_scene_symbol(const dof_scene *scene, const char *name);
+
+/* background (default 0) and global_settings: ambient_light (default 1),
+ * assumed_gamma (only 1 is read: linear output), max_trace_level
+ * (default 5).  A NULL scene gives zeros. */
+dof_rgb dof_scene_background(const dof_scene *scene);
+dof_rgb dof_scene_ambient_light(const dof_scene *scene);
+double dof_scene_assumed_gamma(const dof_scene *scene);
+int dof_scene_max_trace_level(const dof_scene *scene);
+
+/* The declared camera (present = 0 without libdof.inc); NULL for NULL. */
+const dof_scene_camera *dof_scene_declared_camera(const dof_scene *scene);
+
+/* The camera for a width x height image from the scene's declared camera
+ * (DOF_ERR_SCENE when it has none).  The reader builds it once for the size
+ * it read the scene for; that size is a copy of it. */
+dof_status dof_scene_make_camera(const dof_scene *scene, int width, int height,
+                                 dof_camera *cam);
+
+/* Samples per pixel when none is asked for: 1 through a pinhole (DOF_Samples
+ * counts lens samples, and a pinhole has no lens to sample), else the
+ * scene's DOF_Samples (1 without a camera).  `cam` is the camera the render
+ * uses; NULL takes the scene's declared lens.  The one place this rule is
+ * decided: dof_render_tile and dof_adaptive_plan use it for spp 0. */
+int dof_scene_default_spp(const dof_scene *scene, const dof_camera *cam);
+
+/* The loader builds the bounding-volume hierarchy; this drops it (every ray
+ * then tests every object -- for benchmarks and tests) and that builds it
+ * again (DOF_ERR_NO_MEMORY if it cannot), the same as before.  Whether the
+ * scene has one: */
+void dof_scene_drop_accel(dof_scene *scene);
+dof_status dof_scene_build_accel(dof_scene *scene);
+int dof_scene_has_accel(const dof_scene *scene);
+
+typedef enum dof_sampler {
+    DOF_SAMPLER_JITTERED = 0, /* default: k x k strata, k = floor(sqrt(spp));
+                                 disk lenses through the concentric map */
+    DOF_SAMPLER_RANDOM        /* the write-up's: independent uniform samples */
+} dof_sampler;
+
+typedef enum dof_pixel_filter {
+    DOF_FILTER_BOX = 0,       /* default: samples spread over the pixel (1-px box) */
+    DOF_FILTER_POINT          /* every sample through the pixel centre (POV-Ray
+                                 without anti-aliasing and without focal blur) */
+} dof_pixel_filter;
+
+typedef struct dof_render_options {
+    int spp;                  /* samples per pixel, 1 .. DOF_MAX_SAMPLES;
+                                 0 -> dof_scene_default_spp */
+    dof_sampler sampler;
+    dof_pixel_filter filter;
+    uint64_t seed;
+    /* Adaptive sampling (dof_adaptive_plan): 1 to take each pixel's sample
+     * count from spp_map instead of spp. */
+    int adaptive;
+    const uint32_t *spp_map;  /* width x height counts, row-major, from the plan */
+    int max_spp;              /* plan: cap; 0 -> 4 spp */
+    double ref_radius;        /* plan: a varying surface blurred by this radius
+                                 (px) gets spp samples; 0 -> the largest such
+                                 blur in the image */
+    /* Optional output: cam->width x cam->height floats, row-major, receiving
+     * for each rendered pixel 1 + 8 x object + face of what its pixel-centre
+     * pinhole ray hits (0 for nothing): edges between surfaces are where it
+     * changes.  NULL: not written. */
+    float *ids;
+} dof_render_options;
+
+/*
+ * Adaptive sampling: decides from the scene's geometry how many samples each
+ * pixel needs, modelling only what the scene requires.  A pinhole probe
+ * through every pixel centre finds what each pixel sees (object and face)
+ * and its predicted blur radius R (dof_coc_px / 2 at the hit's axial depth;
+ * sqrt 2 times that for a square's corners), and shades that one ray.  Where the probe's surface
+ * changes between neighbours there is an edge, blurred by the larger R of
+ * the two sides; each edge's R is spread over the square of half-size
+ * R + sqrt(1/2) around it (the band where the lens, or the 1-px box filter,
+ * sees the edge), and so is each blurred surface's R whose radiance varies (lit,
+ * reflecting or transmitting).
+ * Then each pixel gets:
+ *   - in an edge's band, or on an edge: spp x (contrast / strongest
+ *     contrast)^0.8 samples (at least 4), the contrast being the range of the
+ *     probe's radiance over what the pixel's blurred view mixes (the square
+ *     of half-size R + 1 around it; at an in-focus edge, the step across
+ *     it): the lens (or the pixel) is partly covered, and with k x k strata
+ *     that variance goes as contrast^2 / n^1.5 whatever the blur's size, so
+ *     these counts minimise the image's squared error for their total;
+ *   - 1 sample where nothing varies: background, in-focus interiors, and
+ *     blurred views of constant (emissive, unlit) interiors -- the same
+ *     value from every lens point;
+ *   - elsewhere, blurred views of varying surfaces: spp x (R / ref_radius)^2
+ *     samples, in proportion to the blur's area, at least 4, at most max_spp
+ *     (ref_radius defaults to the largest such R in the image: smooth
+ *     shading seen through a stratified lens converges fast, and the edges,
+ *     which do not, are counted above).
+ * A pixel's n samples are its own jittered sequence for n (k = floor(sqrt
+ * n) strata), exactly what a uniform render at n samples gives that pixel,
+ * so the estimate stays unbiased and the output deterministic.  What the
+ * probe cannot see (objects thinner than a pixel between pixel centres) gets
+ * the samples of its surroundings: still unbiased, maybe noisier.
+ * Writes cam->width x cam->height counts into spp_map.
+ */
+dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
+                             const dof_render_options *opt, uint32_t *spp_map);
+
+/* What a ray sees: the radiance along it, and the distance to the first hit
+ * (INFINITY for none). */
+typedef struct dof_hit_info {
+    double t;
+    size_t object;
+    int face;                 /* box: 0..5 (axis, +3 on the max side); sphere:
+                                 0 entering, 1 leaving; plane: 0 */
+} dof_hit_info;
+
+/* Intersects a ray with the scene: 1 and the nearest hit with t > tmin, or 0. */
+int dof_scene_intersect(const dof_scene *scene, const dof_ray *ray,
+                        double tmin, dof_hit_info *hit);
+
+/* The tracer's ray-primitive tests, for renderers and tests: 1 and the
+ * nearest hit parameter t > tmin along ray (origin + t dir; dir need not be
+ * unit length, t is in units of |dir|), or 0.  A sphere by centre and
+ * radius, an axis-aligned box by its min and max corners, a plane by a unit
+ * normal n and offset r (points x with n.x = r). */
+int dof_hit_sphere(const dof_ray *ray, dof_vec3 centre, double radius,
+                   double tmin, double *t);
+int dof_hit_box(const dof_ray *ray, dof_vec3 lo, dof_vec3 hi, double tmin,
+                double *t);
+int dof_hit_plane(const dof_ray *ray, dof_vec3 normal, double offset,
+                  double tmin, double *t);
+
+/* The radiance along a ray (POV-Ray 3.7 shading for the subset). */
+dof_rgb dof_trace(const dof_scene *scene, const dof_ray *ray);
+
+/*
+ * Renders pixels [x0, x1) x [y0, y1) of the camera's image into `rgbz`,
+ * four floats per pixel (R, G, B linear radiance, Z axial depth of the
+ * first hit of the pixel-centre pinhole ray, 0 where nothing is hit),
+ * row-major with a row stride of `stride` pixels.  Each pixel is the mean of
+ * its samples under a 1-pixel box filter.  The result depends only on the
+ * scene, camera, options and the pixel: tiles may be rendered in any order,
+ * on any thread, and give bit-identical images.
+ */
+dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
+                           const dof_render_options *opt, int x0, int y0,
+                           int x1, int y1, float *rgbz, size_t stride);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* DOF_SCENE_H */

@@ -1,0 +1,436 @@
+/* The reader's lexer: POV-Ray's keywords, numbers and tokens, one file at a
+ * time.  Directives are not interpreted here (directives.c does that). */
+#include "reader.h"
+
+static const struct { const char *name; int kw; } subset_keywords[] = {
+    {"sphere", K_SPHERE}, {"box", K_BOX}, {"plane", K_PLANE},
+    {"light_source", K_LIGHT_SOURCE}, {"global_settings", K_GLOBAL_SETTINGS},
+    {"background", K_BACKGROUND}, {"pigment", K_PIGMENT}, {"finish", K_FINISH},
+    {"interior", K_INTERIOR}, {"translate", K_TRANSLATE}, {"rotate", K_ROTATE},
+    {"scale", K_SCALE}, {"ambient", K_AMBIENT}, {"emission", K_EMISSION},
+    {"diffuse", K_DIFFUSE}, {"reflection", K_REFLECTION}, {"ior", K_IOR},
+    {"assumed_gamma", K_ASSUMED_GAMMA}, {"ambient_light", K_AMBIENT_LIGHT},
+    {"max_trace_level", K_MAX_TRACE_LEVEL}, {"rgb", K_RGB}, {"rgbf", K_RGBF},
+    {"color", K_COLOR}, {"colour", K_COLOUR}, {"x", K_X}, {"y", K_Y},
+    {"z", K_Z}, {"image_width", K_IMAGE_WIDTH},
+    {"image_height", K_IMAGE_HEIGHT}, {"version", K_VERSION},
+    {"declare", K_DECLARE}, {"ifdef", K_IFDEF}, {"ifndef", K_IFNDEF},
+    {"else", K_ELSE}, {"end", K_END}, {"include", K_INCLUDE},
+    {"default", K_DEFAULT}
+};
+
+/* POV-Ray 3.7's reserved words (sorted for bsearch in the C locale), so that
+ * a keyword outside the subset is reported as unsupported rather than as an
+ * undeclared identifier, and cannot be #declared.  Each was checked against
+ * povray 3.7.0: "#declare WORD = 1;" fails for every one of them.
+ * (image_width, image_height, clock_delta, frame_number and a few others
+ * are predeclared identifiers there, not reserved words.) */
+static const char *const pov_keywords[] = {
+
+    "aa_level", "aa_threshold", "abs", "absorption", "accuracy", "acos",
+    "acosh", "adaptive", "adc_bailout", "agate", "agate_turb", "albedo",
+    "all", "all_intersections", "alpha", "altitude", "always_sample", "ambient",
+    "ambient_light", "angle", "aoi", "aperture", "append", "arc_angle",
+    "area_illumination", "area_light", "array", "asc", "ascii", "asin",
+    "asinh", "assumed_gamma", "atan", "atan2", "atanh", "autostop",
+    "average", "b_spline", "background", "bezier_spline", "bicubic_patch", "bitwise_and",
+    "bitwise_or", "bitwise_xor", "black_hole", "blob", "blue", "blur_samples",
+    "bokeh", "bounded_by", "box", "boxed", "bozo", "break",
+    "brick", "brick_size", "brightness", "brilliance", "bump_map", "bump_size",
+    "bumps", "camera", "case", "caustics", "ceil", "cells",
+    "charset", "checker", "chr", "circular", "clipped_by", "clock",
+    "clock_on", "collect", "color", "color_map", "colour", "colour_map",
+    "component", "composite", "concat", "cone", "confidence", "conic_sweep",
+    "conserve_energy", "contained_by", "control0", "control1", "coords", "cos",
+    "cosh", "count", "crackle", "crand", "cube", "cubic",
+    "cubic_spline", "cubic_wave", "cutaway_textures", "cylinder", "cylindrical", "debug",
+    "declare", "default", "defined", "degrees", "density", "density_file",
+    "density_map", "dents", "df3", "difference", "diffuse", "dimension_size",
+    "dimensions", "direction", "disc", "dispersion", "dispersion_samples", "dist_exp",
+    "distance", "div", "double_illuminate", "eccentricity", "else", "elseif",
+    "emission", "end", "error", "error_bound", "evaluate", "exp",
+    "expand_thresholds", "exponent", "exr", "exterior", "extinction", "face_indices",
+    "facets", "fade_color", "fade_colour", "fade_distance", "fade_power", "falloff",
+    "falloff_angle", "false", "fclose", "file_exists", "filter", "finish",
+    "fisheye", "flatness", "flip", "floor", "focal_point", "fog",
+    "fog_alt", "fog_offset", "fog_type", "fopen", "for", "form",
+    "frequency", "fresnel", "function", "gamma", "gather", "gif",
+    "global_lights", "global_settings", "gradient", "granite", "gray", "gray_threshold",
+    "green", "hdr", "height_field", "hexagon", "hf_gray_16", "hierarchy",
+    "hollow", "hypercomplex", "if", "ifdef", "iff", "ifndef",
+    "image_map", "image_pattern", "importance", "include", "inside", "inside_vector",
+    "int", "interior", "interior_texture", "internal", "interpolate", "intersection",
+    "intervals", "inverse", "ior", "irid", "irid_wavelength", "isosurface",
+    "jitter", "jpeg", "julia", "julia_fractal", "lambda", "lathe",
+    "leopard", "light_group", "light_source", "linear_spline", "linear_sweep", "ln",
+    "load_file", "local", "location", "log", "look_at", "looks_like",
+    "low_error_factor", "macro", "magnet", "major_radius", "mandel", "map_type",
+    "marble", "material", "material_map", "matrix", "max", "max_extent",
+    "max_gradient", "max_intersections", "max_iteration", "max_sample", "max_trace", "max_trace_level",
+    "media", "media_attenuation", "media_interaction", "merge", "mesh", "mesh2",
+    "mesh_camera", "metallic", "method", "metric", "min", "min_extent",
+    "minimum_reuse", "mm_per_unit", "mod", "mortar", "natural_spline", "nearest_count",
+    "no", "no_bump_scale", "no_image", "no_radiosity", "no_reflection", "no_shadow",
+    "noise_generator", "normal", "normal_indices", "normal_map", "normal_vectors", "now",
+    "number_of_waves", "object", "octaves", "off", "offset", "omega",
+    "omnimax", "on", "once", "onion", "open", "orient",
+    "orientation", "orthographic", "ovus", "panoramic", "parallel", "parametric",
+    "pass_through", "pattern", "pavement", "perspective", "pgm", "phase",
+    "phong", "phong_size", "photons", "pi", "pigment", "pigment_map",
+    "pigment_pattern", "planar", "plane", "png", "point_at", "poly",
+    "poly_wave", "polygon", "polynomial", "pot", "pow", "ppm",
+    "precision", "precompute", "premultiplied", "pretrace_end", "pretrace_start", "prism",
+    "prod", "projected_through", "pwr", "quadratic_spline", "quadric", "quartic",
+    "quaternion", "quick_color", "quick_colour", "quilted", "radial", "radians",
+    "radiosity", "radius", "rainbow", "ramp_wave", "rand", "range",
+    "ratio", "read", "reciprocal", "recursion_limit", "red", "reflection",
+    "reflection_exponent", "refraction", "render", "repeat", "rgb", "rgbf",
+    "rgbft", "rgbt", "right", "ripples", "rotate", "roughness",
+    "samples", "save_file", "scale", "scallop_wave", "scattering", "seed",
+    "select", "shadowless", "sin", "sine_wave", "sinh", "size",
+    "sky", "sky_sphere", "slice", "slope", "slope_map", "smooth",
+    "smooth_triangle", "solid", "sor", "spacing", "specular", "sphere",
+    "sphere_sweep", "spherical", "spiral1", "spiral2", "spline", "split_union",
+    "spotlight", "spotted", "sqr", "sqrt", "srgb", "srgbf",
+    "srgbft", "srgbt", "statistics", "str", "strcmp", "strength",
+    "strlen", "strlwr", "strupr", "sturm", "substr", "subsurface",
+    "sum", "superellipsoid", "switch", "sys", "t", "tan",
+    "tanh", "target", "text", "texture", "texture_list", "texture_map",
+    "tga", "thickness", "threshold", "tiff", "tightness", "tile2",
+    "tiles", "tiling", "tolerance", "toroidal", "torus", "trace",
+    "transform", "translate", "translucency", "transmit", "triangle", "triangle_wave",
+    "true", "ttf", "turb_depth", "turbulence", "type", "u",
+    "u_steps", "ultra_wide_angle", "undef", "union", "up", "use_alpha",
+    "use_color", "use_colour", "use_index", "utf8", "uv_indices", "uv_mapping",
+    "uv_vectors", "v", "v_steps", "val", "variance", "vaxis_rotate",
+    "vcross", "vdot", "version", "vertex_vectors", "vlength", "vnormalize",
+    "vrotate", "vstr", "vturbulence", "warning", "warp", "water_level",
+    "waves", "while", "width", "wood", "wrinkles", "write",
+    "x", "y", "yes", "z",
+};
+
+
+int name_is(const char *name, const char *s, size_t n)
+{
+    return strncmp(name, s, n) == 0 && name[n] == '\0';
+}
+
+
+/* Length of the POV-Ray float literal at s (digits [. digits] or . digits,
+ * then an optional exponent e[+-]digits); *bad_exp is set when an 'e' has no
+ * digits after it.  0 if s does not start a number. */
+size_t scan_number(const char *s, size_t n, int *bad_exp)
+{
+    size_t i = 0, d = 0;
+    *bad_exp = 0;
+    while (i < n && is_digit(s[i]))
+        i++, d++;
+    if (i < n && s[i] == '.') {
+        i++;
+        while (i < n && is_digit(s[i]))
+            i++, d++;
+    }
+    if (d == 0)
+        return 0;
+    if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+        size_t j = i + 1;
+        if (j < n && (s[j] == '+' || s[j] == '-'))
+            j++;
+        if (j < n && is_digit(s[j])) {
+            while (j < n && is_digit(s[j]))
+                j++;
+            i = j;
+        } else {
+            *bad_exp = 1;
+            i = j;
+        }
+    }
+    return i;
+}
+
+/* The value of a literal scanned by scan_number, correctly rounded and
+ * independent of the C locale's decimal point: the digits are handed to
+ * strtod as an integer with an exponent.  At most 780 significant digits
+ * are kept, with a sticky 1 for any non-zero digit dropped: a halfway point
+ * between two doubles has at most 767 significant digits, so the rounding
+ * is unchanged. */
+#define KEEP_DIGITS 780
+double number_value(const char *s, size_t n)
+{
+    char buf[KEEP_DIGITS + 40];
+    size_t i = 0, nd = 0, frac = 0, dropped = 0;
+    long long e10 = 0;
+    int sticky = 0, infrac = 0, esign = 1;
+    for (; i < n && (is_digit(s[i]) || s[i] == '.'); i++) {
+        if (s[i] == '.') {
+            infrac = 1;
+            continue;
+        }
+        if (infrac)
+            frac++;
+        if (nd == 0 && s[i] == '0')
+            continue;                    /* leading zeros */
+        if (nd < KEEP_DIGITS)
+            buf[nd++] = s[i];
+        else {
+            dropped++;
+            sticky |= s[i] != '0';
+        }
+    }
+    if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+        i++;
+        if (i < n && (s[i] == '+' || s[i] == '-'))
+            esign = s[i++] == '-' ? -1 : 1;
+        for (; i < n && is_digit(s[i]); i++)
+            if (e10 < 1000000000000000LL)
+                e10 = e10 * 10 + (s[i] - '0');
+    }
+    if (nd == 0)
+        return 0.0;
+    if (sticky) {
+        buf[nd++] = '1';
+        dropped--;
+    }
+    e10 = esign * e10 - (long long)frac + (long long)dropped;
+    snprintf(buf + nd, sizeof buf - nd, "e%lld", e10);
+    return strtod(buf, NULL);
+}
+
+
+static int cmp_keyword(const void *key, const void *elem)
+{
+    const tok *t = key;
+    const char *w = *(const char *const *)elem;
+    size_t i;
+    for (i = 0; i < t->len; i++) {
+        unsigned char a = (unsigned char)t->s[i], b = (unsigned char)w[i];
+        if (a != b)
+            return a < b ? -1 : 1;      /* b == 0 sorts first */
+    }
+    return w[t->len] ? -1 : 0;
+}
+
+int keyword_of(const tok *t)
+{
+    size_t i;
+    if (t->len > 24 || !(t->s[0] >= 'a' && t->s[0] <= 'z'))
+        return K_NONE;               /* POV-Ray keywords are lower case */
+    for (i = 0; i < sizeof subset_keywords / sizeof subset_keywords[0]; i++)
+        if (name_is(subset_keywords[i].name, t->s, t->len))
+            return subset_keywords[i].kw;
+    if (bsearch(t, pov_keywords, sizeof pov_keywords / sizeof pov_keywords[0],
+                sizeof pov_keywords[0], cmp_keyword))
+        return K_OTHER;
+    return K_NONE;
+}
+
+int tok_is(const tok *t, const char *word)
+{
+    return t->type == T_IDENT && name_is(word, t->s, t->len);
+}
+
+int is_punct(const tok *t, int c)
+{
+    return t->type == T_PUNCT && t->c == c;
+}
+
+static pos src_pos(const src *s)
+{
+    pos p;
+    p.file = s->file;
+    p.line = s->line;
+    p.col = s->col;
+    return p;
+}
+
+static int is_control(int c)
+{
+    return (c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' &&
+            c != '\v') || c == 0x7f;
+}
+
+static NORETURN void bad_byte(parser *P, const src *s, int c, const char *where)
+{
+    fail(P, DOF_ERR_SYNTAX, src_pos(s),
+         "unexpected byte 0x%02X%s; a scene file is text (is this binary data?)",
+         (unsigned)c, where);
+}
+
+/* Steps over one byte that is not a line break. */
+static void step(src *s)
+{
+    s->pos++;
+    s->col++;
+}
+
+/* Steps over a line break at s->pos ("\n", "\r\n" or a lone "\r"). */
+static void step_newline(src *s)
+{
+    if (s->text[s->pos] == '\r' && s->pos + 1 < s->len && s->text[s->pos + 1] == '\n')
+        s->pos++;
+    s->pos++;
+    s->line++;
+    s->col = 1;
+}
+
+static void skip_block_comment(parser *P, src *s)
+{
+    pos start = src_pos(s);
+    long depth = 1;
+    step(s);
+    step(s);
+    while (depth > 0) {
+        int c;
+        if (s->pos >= s->len)
+            fail(P, DOF_ERR_SYNTAX, start,
+                 "unterminated comment: no '*/' closes the '/*' opened here "
+                 "(block comments nest, as in POV-Ray)");
+        c = (unsigned char)s->text[s->pos];
+        if (c == '/' && s->pos + 1 < s->len && s->text[s->pos + 1] == '*') {
+            depth++;
+            step(s);
+            step(s);
+        } else if (c == '*' && s->pos + 1 < s->len && s->text[s->pos + 1] == '/') {
+            depth--;
+            step(s);
+            step(s);
+        } else if (c == '\n' || c == '\r') {
+            step_newline(s);
+        } else if (is_control(c)) {
+            bad_byte(P, s, c, " in a comment");
+        } else {
+            step(s);
+        }
+    }
+}
+
+/* The next token of the current file, directives not interpreted. */
+void lex_raw(parser *P, tok *t)
+{
+    src *s = &P->srcs[P->nsrc - 1];
+    const char *p = s->text;
+    size_t n = s->len, i, k;
+    int c;
+    for (;;) {
+        if (s->pos >= n) {
+            t->type = T_EOF;
+            t->kw = K_NONE;
+            t->c = 0;
+            t->s = "";
+            t->len = 0;
+            t->num = 0;
+            t->at = src_pos(s);
+            return;
+        }
+        c = (unsigned char)p[s->pos];
+        if (c == '\n' || c == '\r')
+            step_newline(s);
+        else if (c == ' ' || c == '\t' || c == '\f' || c == '\v')
+            step(s);
+        else if (c == '/' && s->pos + 1 < n && p[s->pos + 1] == '/') {
+            while (s->pos < n && p[s->pos] != '\n' && p[s->pos] != '\r') {
+                if (is_control((unsigned char)p[s->pos]))
+                    bad_byte(P, s, (unsigned char)p[s->pos], " in a comment");
+                step(s);
+            }
+        } else if (c == '/' && s->pos + 1 < n && p[s->pos + 1] == '*')
+            skip_block_comment(P, s);
+        else
+            break;
+    }
+    i = s->pos;
+    t->at = src_pos(s);
+    t->s = p + i;
+    t->kw = K_NONE;
+    t->c = 0;
+    t->num = 0;
+    if (is_digit(c) || (c == '.' && i + 1 < n && is_digit(p[i + 1]))) {
+        int bad;
+        k = scan_number(p + i, n - i, &bad);
+        t->type = T_NUM;
+        t->len = k;
+        if (bad) {
+            FOUND_BUF;
+            fail(P, DOF_ERR_SYNTAX, t->at,
+                 "malformed number %s: the exponent has no digits", FOUND(t));
+        }
+        if (i + k < n && p[i + k] == '.') {
+            FOUND_BUF;
+            t->len = k + 1;
+            fail(P, DOF_ERR_SYNTAX, t->at,
+                 "malformed number %s: a second '.' in a number", FOUND(t));
+        }
+        t->num = number_value(p + i, k);
+    } else if (is_alpha(c)) {
+        k = 1;
+        while (i + k < n && is_alnum(p[i + k]))
+            k++;
+        t->type = T_IDENT;
+        t->len = k;
+        t->kw = keyword_of(t);
+    } else if (c == '"') {
+        for (k = 1;; k++) {
+            int ch = i + k < n ? (unsigned char)p[i + k] : -1;
+            if (ch < 0 || ch == '\n' || ch == '\r')
+                fail(P, DOF_ERR_SYNTAX, t->at,
+                     "unterminated string: no closing '\"' on its line");
+            if (ch == '"')
+                break;
+            if (ch == '\\') {
+                pos at = t->at;
+                at.col += (int)k;
+                fail(P, DOF_ERR_UNSUPPORTED, at,
+                     "escape sequences ('\\') in strings are not supported; "
+                     "write file names with '/'");
+            }
+            if (is_control(ch)) {
+                s->col += (int)k;
+                s->pos += k;
+                bad_byte(P, s, ch, " in a string");
+            }
+        }
+        t->type = T_STR;
+        t->len = k + 1;
+    } else if (c == '#') {
+        t->type = T_HASH;
+        t->len = 1;
+    } else if (c != 0 && strchr("{}()<>,;+-*/=.[]?:!&|", c)) {
+        t->type = T_PUNCT;
+        t->c = c;
+        t->len = 1;
+    } else if (is_control(c)) {
+        bad_byte(P, s, c, "");
+    } else if (c >= 0x80) {
+        fail(P, DOF_ERR_SYNTAX, t->at,
+             "unexpected byte 0x%02X: non-ASCII characters are allowed only in "
+             "comments and strings", (unsigned)c);
+    } else {
+        fail(P, DOF_ERR_SYNTAX, t->at, "unexpected character '%c'", c);
+    }
+    s->pos += t->len;
+    s->col += (int)t->len;
+}
+
+void push_src(parser *P, char *buf, const char *text, size_t len, int file)
+{
+    src *s = &P->srcs[P->nsrc++];
+    s->buf = buf;
+    s->text = text;
+    s->len = len;
+    s->pos = 0;
+    s->line = 1;
+    s->col = 1;
+    s->file = file;
+    s->cond_base = P->nconds;
+    /* a UTF-8 byte order mark at the start (POV-Ray skips it too) */
+    if (len >= 3 && (unsigned char)text[0] == 0xEF &&
+        (unsigned char)text[1] == 0xBB && (unsigned char)text[2] == 0xBF)
+        s->pos = 3;
+}
+
+void pop_src(parser *P)
+{
+    src *s = &P->srcs[--P->nsrc];
+    free(s->buf);
+    s->buf = NULL;
+}

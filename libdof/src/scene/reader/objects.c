@@ -1,0 +1,624 @@
+/* The reader's objects and statements: sphere, box, plane and light_source
+ * with their pigment, finish, interior and transforms; global_settings,
+ * background and #default { finish }.
+ *
+ * Transforms.  translate, rotate and scale apply to the object's geometry in
+ * the order written: to_world = T_k o ... o T_1 and to_object is built from
+ * the exact inverse of each step (-t, R^T, 1/s) composed in reverse order.
+ * rotate <a, b, c> (degrees) is a rotation about x by a, then about y by b,
+ * then about z by c, each the right-hand-rule matrix (for column vectors):
+ *
+ *   Rx(a) = | 1   0    0  |   Ry(b) = |  cb  0  sb |   Rz(c) = | cc -sc  0 |
+ *           | 0  ca  -sa  |           |  0   1  0  |           | sc  cc  0 |
+ *           | 0  sa   ca  |           | -sb  0  cb |           | 0   0   1 |
+ *
+ *   rotate <a, b, c> = Rz(c) Ry(b) Rx(a).
+ *
+ * Confirmed by renders: an emissive sphere at <1,0,3> with rotate <0,0,90>
+ * moves from the right of the image to above its centre (Rz(90) x = +y), and
+ * a sphere at <0,-3,0> with rotate <-90,30,0> appears right of centre at
+ * about x/z = 0.58 (Rx(-90) takes it to <0,0,3>, then Ry(30) to
+ * <1.5,0,2.6>; applying y first would have left it at the centre).
+ */
+#include "reader.h"
+
+static pos open_block(parser *P, const char *what)
+{
+    const tok *t = peek(P);
+    pos at = t->at;
+    FOUND_BUF;
+    if (!is_punct(t, '{'))
+        fail(P, DOF_ERR_SYNTAX, t->at, "expected '{' after %s, found %s", what, FOUND(t));
+    nest_in(P, at);
+    advance(P);
+    return at;
+}
+
+/* At '}' consumes it and returns 1; at the end of the input reports the
+ * block as unterminated where it opened. */
+static int close_block(parser *P, const char *what, pos open)
+{
+    const tok *t = peek(P);
+    if (t->type == T_EOF)
+        fail(P, DOF_ERR_SYNTAX, open,
+             "unterminated %s: the '{' opened here has no matching '}'", what);
+    if (!is_punct(t, '}'))
+        return 0;
+    advance(P);
+    P->depth--;
+    return 1;
+}
+
+static NORETURN void bad_item(parser *P, const tok *t, const char *what,
+                              const char *supported)
+{
+    FOUND_BUF;
+    if (t->type == T_IDENT && t->kw == K_OTHER)
+        fail(P, DOF_ERR_UNSUPPORTED, t->at,
+             "unsupported keyword %s in %s; supported there: %s", FOUND(t), what,
+             supported);
+    if (t->type == T_IDENT && t->kw != K_NONE)
+        fail(P, DOF_ERR_SYNTAX, t->at, "unexpected keyword %s in %s; expected %s or '}'",
+             FOUND(t), what, supported);
+    if (t->type == T_IDENT && sym_find(P, t->s, t->len) < 0)
+        fail(P, DOF_ERR_SYNTAX, t->at,
+             "undeclared identifier %s in %s; expected %s or '}'", FOUND(t), what,
+             supported);
+    fail(P, DOF_ERR_SYNTAX, t->at, "expected %s or '}' in %s, found %s", supported,
+         what, FOUND(t));
+}
+
+static void parse_finish(parser *P, dof_finish *f)
+{
+    static const char items[] = "ambient, emission, diffuse, reflection";
+    pos open = open_block(P, "finish"), at;
+    FOUND_BUF;
+    while (!close_block(P, "finish", open)) {
+        const tok *t = peek(P);
+        int kw = t->type == T_IDENT ? t->kw : -1;
+        if (kw == K_AMBIENT || kw == K_EMISSION || kw == K_REFLECTION) {
+            const char *name = kw == K_AMBIENT ? "ambient" : kw == K_EMISSION
+                               ? "emission" : "reflection";
+            char what[48];
+            dof_rgb c;
+            advance(P);
+            t = peek(P);
+            if (kw == K_REFLECTION && is_punct(t, '{'))
+                fail(P, DOF_ERR_UNSUPPORTED, t->at,
+                     "reflection { ... } blocks are not supported; write reflection "
+                     "F or reflection rgb <r, g, b>");
+            snprintf(what, sizeof what, "the finish's %s", name);
+            c = colour_or_float(P, what, &at);
+            check_rgb(P, c, what, at);
+            t = peek(P);
+            if (is_punct(t, ','))
+                fail(P, DOF_ERR_UNSUPPORTED, t->at,
+                     "%s with a second value (%s MIN, MAX) is not supported", name, name);
+            if (kw == K_AMBIENT)
+                f->ambient = c;
+            else if (kw == K_EMISSION)
+                f->emission = c;
+            else
+                f->reflection = c;
+        } else if (kw == K_DIFFUSE) {
+            double d;
+            char b[32];
+            advance(P);
+            t = peek(P);
+            if (t->type == T_IDENT && t->kw == K_OTHER)
+                fail(P, DOF_ERR_UNSUPPORTED, t->at,
+                     "unsupported keyword %s after diffuse; write diffuse F", FOUND(t));
+            d = float_arg(P, "diffuse", &at);
+            if (!(d >= 0))
+                fail(P, DOF_ERR_SCENE, at,
+                     "diffuse must be a finite number of at least 0, got %s",
+                     num_str(d, b, sizeof b));
+            if (!(d <= DOF_MAX_RADIANCE_FACTOR))
+                fail(P, DOF_ERR_LIMIT, at,
+                     "diffuse must be at most 1e30 (DOF_MAX_RADIANCE_FACTOR), got %s",
+                     num_str(d, b, sizeof b));
+            t = peek(P);
+            if (is_punct(t, ','))
+                fail(P, DOF_ERR_UNSUPPORTED, t->at,
+                     "diffuse with a backside value (diffuse F, B) is not supported");
+            f->diffuse = d;
+        } else {
+            bad_item(P, t, "finish", items);
+        }
+    }
+}
+
+static void parse_pigment(parser *P, dof_object *o)
+{
+    pos open = open_block(P, "pigment"), at;
+    const tok *t = peek(P);
+    colour c;
+    FOUND_BUF;
+    if (is_punct(t, '}'))
+        fail(P, DOF_ERR_UNSUPPORTED, t->at,
+             "an empty pigment is not supported; write pigment { rgb <r, g, b> }");
+    if (t->type == T_EOF)
+        fail(P, DOF_ERR_SYNTAX, open,
+             "unterminated pigment: the '{' opened here has no matching '}'");
+    c = colour_arg(P, "the pigment", &at);
+    o->pigment = rgb_of(&c);
+    check_rgb(P, o->pigment, "the pigment colour", at);
+    if (!(c.c[3] >= 0 && c.c[3] <= 1 && c.c[4] >= 0 && c.c[4] <= 1)) {
+        char a[32], b[32];
+        fail(P, DOF_ERR_SCENE, at,
+             "the pigment's filter and transmit must be between 0 and 1, got %s and %s",
+             num_str(c.c[3], a, sizeof a), num_str(c.c[4], b, sizeof b));
+    }
+    o->filter = c.c[3];
+    o->transmit = c.c[4];
+    if (!close_block(P, "pigment", open)) {
+        t = peek(P);
+        if (t->type == T_IDENT && t->kw == K_OTHER)
+            fail(P, DOF_ERR_UNSUPPORTED, t->at,
+                 "unsupported keyword %s in pigment; only a single colour is "
+                 "supported there", FOUND(t));
+        fail(P, DOF_ERR_SYNTAX, t->at, "expected '}' after the pigment's colour, found %s",
+             FOUND(t));
+    }
+}
+
+static void parse_interior(parser *P, dof_object *o)
+{
+    pos open = open_block(P, "interior"), at;
+    while (!close_block(P, "interior", open)) {
+        const tok *t = peek(P);
+        if (t->type == T_IDENT && t->kw == K_IOR) {
+            double v;
+            char b[32];
+            advance(P);
+            v = float_arg(P, "ior", &at);
+            if (!(v > 0))
+                fail(P, DOF_ERR_SCENE, at,
+                     "ior must be a finite number greater than 0, got %s",
+                     num_str(v, b, sizeof b));
+            o->ior = v;
+        } else {
+            bad_item(P, t, "interior", "ior");
+        }
+    }
+}
+
+
+/* x -> m x + t, and its inverse x -> mi x + ti, built step by step. */
+typedef struct xform_b { double m[3][3], t[3], mi[3][3], ti[3]; } xform_b;
+
+static void xb_identity(xform_b *x)
+{
+    int i, j;
+    for (i = 0; i < 3; i++) {
+        for (j = 0; j < 3; j++)
+            x->m[i][j] = x->mi[i][j] = i == j;
+        x->t[i] = x->ti[i] = 0;
+    }
+}
+
+/* Applies the step x -> a x + ta after the transform so far; ai, tai is the
+ * step's exact inverse. */
+static void xb_then(parser *P, xform_b *x, double a[3][3], const double ta[3],
+                    double ai[3][3], const double tai[3], pos at)
+{
+    double m[3][3], t[3], mi[3][3], ti[3];
+    int i, j, k;
+    for (i = 0; i < 3; i++) {
+        for (j = 0; j < 3; j++) {
+            double s = 0, si = 0;
+            for (k = 0; k < 3; k++) {
+                s += a[i][k] * x->m[k][j];
+                si += x->mi[i][k] * ai[k][j];
+            }
+            m[i][j] = s;
+            mi[i][j] = si;
+        }
+        t[i] = ta[i];
+        ti[i] = x->ti[i];
+        for (k = 0; k < 3; k++) {
+            t[i] += a[i][k] * x->t[k];
+            ti[i] += x->mi[i][k] * tai[k];
+        }
+    }
+    for (i = 0; i < 3; i++) {
+        for (j = 0; j < 3; j++)
+            if (!isfinite(m[i][j]) || !isfinite(mi[i][j]))
+                fail(P, DOF_ERR_SCENE, at,
+                     "the transform is not finite (a scale or translation overflows)");
+        if (!isfinite(t[i]) || !isfinite(ti[i]))
+            fail(P, DOF_ERR_SCENE, at,
+                 "the transform is not finite (a scale or translation overflows)");
+    }
+    memcpy(x->m, m, sizeof m);
+    memcpy(x->t, t, sizeof t);
+    memcpy(x->mi, mi, sizeof mi);
+    memcpy(x->ti, ti, sizeof ti);
+}
+
+static void xb_translate(parser *P, xform_b *x, dof_vec3 v, pos at)
+{
+    double id[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    double t[3], ti[3];
+    t[0] = v.x; t[1] = v.y; t[2] = v.z;
+    ti[0] = -v.x; ti[1] = -v.y; ti[2] = -v.z;
+    xb_then(P, x, id, t, id, ti, at);
+}
+
+static void xb_scale(parser *P, xform_b *x, dof_vec3 v, pos at)
+{
+    static const double zero[3] = {0, 0, 0};
+    double s[3][3] = {{0}}, si[3][3] = {{0}};
+    s[0][0] = v.x; s[1][1] = v.y; s[2][2] = v.z;
+    si[0][0] = 1 / v.x; si[1][1] = 1 / v.y; si[2][2] = 1 / v.z;
+    xb_then(P, x, s, zero, si, zero, at);
+}
+
+/* The rotation by `deg` degrees about axis 0 (x), 1 (y) or 2 (z): the
+ * right-hand-rule matrix at the top of this file. */
+static void xb_rotate_axis(parser *P, xform_b *x, int axis, double deg, pos at)
+{
+    static const double zero[3] = {0, 0, 0};
+    double r[3][3] = {{0}}, ri[3][3];
+    double a = deg * (PI / 180), c = cos(a), s = sin(a);
+    int i = (axis + 1) % 3, j = (axis + 2) % 3, p, q;
+    r[axis][axis] = 1;
+    r[i][i] = c;
+    r[i][j] = -s;
+    r[j][i] = s;
+    r[j][j] = c;
+    for (p = 0; p < 3; p++)
+        for (q = 0; q < 3; q++)
+            ri[p][q] = r[q][p];
+    xb_then(P, x, r, zero, ri, zero, at);
+}
+
+/* translate V | rotate V | scale V (the keyword is the next token); returns
+ * 1 if it was a transform. */
+static int parse_transform(parser *P, xform_b *x)
+{
+    const tok *t = peek(P);
+    pos kat = t->at, at;
+    dof_vec3 v;
+    if (t->type != T_IDENT)
+        return 0;
+    switch (t->kw) {
+    case K_TRANSLATE:
+        advance(P);
+        v = vector_arg(P, "translate", &at);
+        xb_translate(P, x, v, kat);
+        return 1;
+    case K_ROTATE:
+        advance(P);
+        v = vector_arg(P, "rotate", &at);
+        xb_rotate_axis(P, x, 0, v.x, kat);
+        xb_rotate_axis(P, x, 1, v.y, kat);
+        xb_rotate_axis(P, x, 2, v.z, kat);
+        return 1;
+    case K_SCALE:
+        advance(P);
+        v = vector_arg(P, "scale", &at);
+        if (v.x == 0 || v.y == 0 || v.z == 0)
+            fail(P, DOF_ERR_SCENE, at,
+                 "scale by 0 (in %s) makes the transform singular; every scale "
+                 "component must be non-zero", v.x == 0 ? "x" : v.y == 0 ? "y" : "z");
+        xb_scale(P, x, v, kat);
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+
+void default_finish(dof_finish *f)
+{
+    f->ambient.r = f->ambient.g = f->ambient.b = 0.1;
+    f->emission.r = f->emission.g = f->emission.b = 0;
+    f->diffuse = 0.6;
+    f->reflection.r = f->reflection.g = f->reflection.b = 0;
+}
+
+static void xform_store(const xform_b *x, dof_xform *w, dof_xform *o)
+{
+    int i, j;
+    for (i = 0; i < 3; i++) {
+        for (j = 0; j < 3; j++) {
+            w->m[i][j] = x->m[i][j];
+            o->m[i][j] = x->mi[i][j];
+        }
+        w->m[i][3] = x->t[i];
+        o->m[i][3] = x->ti[i];
+    }
+}
+
+static void check_comma(parser *P, const char *after)
+{
+    const tok *t = peek(P);
+    FOUND_BUF;
+    if (!is_punct(t, ','))
+        fail(P, DOF_ERR_SYNTAX, t->at, "expected ',' after %s, found %s", after, FOUND(t));
+    advance(P);
+}
+
+static double vmax3(dof_vec3 v)
+{
+    double a = fabs(v.x), b = fabs(v.y), c = fabs(v.z);
+    return a > b ? (a > c ? a : c) : (b > c ? b : c);
+}
+
+static void parse_object(parser *P, int kind)
+{
+    static const char mods[] = "pigment, finish, interior, translate, rotate, scale";
+    const char *what = kind == DOF_SPHERE ? "sphere" : kind == DOF_BOX ? "box" : "plane";
+    const tok *t = peek(P);
+    pos kat = t->at, open, at, at2;
+    dof_object o;
+    xform_b xb;
+    int transformed = 0;
+    char b1[32], b2[32], b3[32];
+    if (P->nobjs >= DOF_MAX_OBJECTS)
+        fail(P, DOF_ERR_LIMIT, kat, "more than %d objects (DOF_MAX_OBJECTS)",
+             DOF_MAX_OBJECTS);
+    advance(P);
+    memset(&o, 0, sizeof o);
+    o.kind = (dof_object_kind)kind;
+    o.finish = P->deffinish;
+    o.ior = 1;
+    o.file = kat.file;
+    o.line = kat.line;
+    o.column = kat.col;
+    xb_identity(&xb);
+    open = open_block(P, what);
+    if (kind == DOF_SPHERE) {
+        o.p = vector_arg(P, "the sphere's centre", &at);
+        check_comma(P, "the sphere's centre");
+        o.r = float_arg(P, "the sphere's radius", &at);
+        if (!(o.r > 0))
+            fail(P, DOF_ERR_SCENE, at,
+                 "sphere radius must be a finite number greater than 0, got %s",
+                 num_str(o.r, b1, sizeof b1));
+    } else if (kind == DOF_BOX) {
+        dof_vec3 a, c;
+        a = vector_arg(P, "the box's first corner", &at);
+        check_comma(P, "the box's first corner");
+        c = vector_arg(P, "the box's second corner", &at2);
+        o.p.x = fmin(a.x, c.x); o.q.x = fmax(a.x, c.x);
+        o.p.y = fmin(a.y, c.y); o.q.y = fmax(a.y, c.y);
+        o.p.z = fmin(a.z, c.z); o.q.z = fmax(a.z, c.z);
+        if (o.p.x == o.q.x || o.p.y == o.q.y || o.p.z == o.q.z) {
+            const char *ax = o.p.x == o.q.x ? "x" : o.p.y == o.q.y ? "y" : "z";
+            double v = o.p.x == o.q.x ? o.p.x : o.p.y == o.q.y ? o.p.y : o.p.z;
+            fail(P, DOF_ERR_SCENE, at2,
+                 "degenerate box: both corners have %s = %s, but a box needs a "
+                 "non-zero extent on every axis", ax, num_str(v, b1, sizeof b1));
+        }
+    } else {
+        dof_vec3 n;
+        double s, len;
+        n = vector_arg(P, "the plane's normal", &at);
+        check_comma(P, "the plane's normal");
+        o.r = float_arg(P, "the plane's distance", &at2);
+        /* POV-Ray normalizes the normal and keeps the distance as the
+         * offset along the unit normal (see reader.h, "objects").  It
+         * rejects a normal shorter than 1e-10 ("Degenerate plane normal";
+         * 0.99e-10 fails, 1e-10 passes), and one whose length overflows
+         * would become <0, 0, 0> there: both are errors here. */
+        len = sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+        if (!(len >= 1e-10))
+            fail(P, DOF_ERR_SCENE, at,
+                 "the plane's normal must be non-zero (at least 1e-10 long, as "
+                 "POV-Ray requires), got <%s, %s, %s>", num_str(n.x, b1, sizeof b1),
+                 num_str(n.y, b2, sizeof b2), num_str(n.z, b3, sizeof b3));
+        if (!isfinite(len))
+            fail(P, DOF_ERR_SCENE, at, "the plane's normal is too long: its length "
+                 "is not finite");
+        s = vmax3(n);           /* normalize without rounding loss */
+        n.x /= s; n.y /= s; n.z /= s;
+        len = sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+        o.p.x = n.x / len; o.p.y = n.y / len; o.p.z = n.z / len;
+    }
+    while (!close_block(P, what, open)) {
+        t = peek(P);
+        if (t->type == T_IDENT && t->kw == K_PIGMENT) {
+            advance(P);
+            parse_pigment(P, &o);
+        } else if (t->type == T_IDENT && t->kw == K_FINISH) {
+            advance(P);
+            parse_finish(P, &o.finish);
+        } else if (t->type == T_IDENT && t->kw == K_INTERIOR) {
+            advance(P);
+            parse_interior(P, &o);
+        } else if (parse_transform(P, &xb)) {
+            transformed = 1;
+        } else {
+            bad_item(P, t, what, mods);
+        }
+    }
+    o.transformed = transformed;
+    xform_store(&xb, &o.to_world, &o.to_object);
+    P->objs = grow(P, P->objs, &P->capobjs, P->nobjs + 1, sizeof *P->objs,
+                   DOF_MAX_OBJECTS);
+    P->objs[P->nobjs++] = o;
+}
+
+static void parse_light(parser *P)
+{
+    const tok *t = peek(P);
+    pos kat = t->at, open, at;
+    dof_light l;
+    colour c;
+    FOUND_BUF;
+    if (P->nlights >= DOF_MAX_LIGHTS)
+        fail(P, DOF_ERR_LIMIT, kat, "more than %d lights (DOF_MAX_LIGHTS)", DOF_MAX_LIGHTS);
+    advance(P);
+    open = open_block(P, "light_source");
+    l.position = vector_arg(P, "the light's position", &at);
+    t = peek(P);
+    if (is_punct(t, ','))
+        advance(P);
+    c = colour_arg(P, "the light_source", &at);
+    l.color = rgb_of(&c);
+    check_rgb(P, l.color, "the light's colour", at);
+    if (!close_block(P, "light_source", open)) {
+        t = peek(P);
+        if (t->type == T_IDENT && t->kw == K_OTHER)
+            fail(P, DOF_ERR_UNSUPPORTED, t->at,
+                 "unsupported keyword %s in light_source; only point lights (a "
+                 "position and a colour) are supported", FOUND(t));
+        fail(P, DOF_ERR_SYNTAX, t->at, "expected '}' after the light's colour, found %s",
+             FOUND(t));
+    }
+    P->lights = grow(P, P->lights, &P->caplights, P->nlights + 1, sizeof *P->lights,
+                     DOF_MAX_LIGHTS);
+    P->lights[P->nlights++] = l;
+}
+
+static void parse_global(parser *P)
+{
+    static const char items[] = "assumed_gamma, ambient_light, max_trace_level";
+    pos open, at;
+    char b[32];
+    advance(P);
+    open = open_block(P, "global_settings");
+    while (!close_block(P, "global_settings", open)) {
+        const tok *t = peek(P);
+        int kw = t->type == T_IDENT ? t->kw : -1;
+        if (kw == K_ASSUMED_GAMMA) {
+            double g;
+            advance(P);
+            g = float_arg(P, "assumed_gamma", &at);
+            if (g != 1.0)
+                fail(P, DOF_ERR_SCENE, at,
+                     "assumed_gamma %s is not supported: libdof writes linear images, "
+                     "and POV-Ray needs assumed_gamma 1 for linear output",
+                     num_str(g, b, sizeof b));
+            P->assumed_gamma = g;
+        } else if (kw == K_AMBIENT_LIGHT) {
+            dof_rgb c;
+            advance(P);
+            c = colour_or_float(P, "ambient_light", &at);
+            check_rgb(P, c, "ambient_light", at);
+            P->ambient_light = c;
+        } else if (kw == K_MAX_TRACE_LEVEL) {
+            double v;
+            advance(P);
+            v = float_arg(P, "max_trace_level", &at);
+            if (!(v >= 1 && v <= 256 && v == floor(v)))
+                fail(P, DOF_ERR_SCENE, at,
+                     "max_trace_level must be an integer from 1 to 256, got %s",
+                     num_str(v, b, sizeof b));
+            P->max_trace_level = (int)v;
+        } else {
+            bad_item(P, t, "global_settings", items);
+        }
+    }
+}
+
+static void parse_background(parser *P)
+{
+    pos open, at;
+    colour c;
+    const tok *t;
+    FOUND_BUF;
+    advance(P);
+    open = open_block(P, "background");
+    t = peek(P);
+    if (t->type == T_EOF)
+        fail(P, DOF_ERR_SYNTAX, open,
+             "unterminated background: the '{' opened here has no matching '}'");
+    c = colour_arg(P, "the background", &at);
+    P->background = rgb_of(&c);
+    check_rgb(P, P->background, "the background colour", at);
+    if (!close_block(P, "background", open)) {
+        t = peek(P);
+        fail(P, t->type == T_IDENT && t->kw == K_OTHER ? DOF_ERR_UNSUPPORTED : DOF_ERR_SYNTAX,
+             t->at, "expected '}' after the background's colour, found %s", FOUND(t));
+    }
+}
+
+void parse_scene(parser *P)
+{
+    static const char expect[] =
+        "an object (sphere, box, plane, light_source), global_settings, background "
+        "or a directive";
+    for (;;) {
+        const tok *t = peek(P);
+        FOUND_BUF;
+        if (t->type == T_EOF)
+            return;
+        if (t->type == T_IDENT) {
+            switch (t->kw) {
+            case K_SPHERE: parse_object(P, DOF_SPHERE); continue;
+            case K_BOX: parse_object(P, DOF_BOX); continue;
+            case K_PLANE: parse_object(P, DOF_PLANE); continue;
+            case K_LIGHT_SOURCE: parse_light(P); continue;
+            case K_GLOBAL_SETTINGS: parse_global(P); continue;
+            case K_BACKGROUND: parse_background(P); continue;
+            case K_OTHER:
+                if (tok_is(t, "camera"))
+                    fail(P, DOF_ERR_UNSUPPORTED, t->at,
+                         "unsupported keyword 'camera'; declare the camera with the "
+                         "DOF_ identifiers and #include \"libdof.inc\"");
+                fail(P, DOF_ERR_UNSUPPORTED, t->at,
+                     "unsupported keyword %s; objects supported here: sphere, box, "
+                     "plane, light_source", FOUND(t));
+            case K_NONE:
+                if (sym_find(P, t->s, t->len) < 0)
+                    fail(P, DOF_ERR_SYNTAX, t->at, "undeclared identifier %s; expected %s",
+                         FOUND(t), expect);
+                fail(P, DOF_ERR_SYNTAX, t->at,
+                     "%s is a declared float or vector, not an object; expected %s",
+                     FOUND(t), expect);
+            default:
+                fail(P, DOF_ERR_SYNTAX, t->at, "%s is not allowed here; expected %s",
+                     FOUND(t), expect);
+            }
+        }
+        if (t->type == T_STR)   /* not "unexpected the string ..." */
+            fail(P, DOF_ERR_SYNTAX, t->at, "unexpected string %.*s%s; expected %s",
+                 (int)(t->len > 40 ? 40 : t->len), t->s, t->len > 40 ? "...\"" : "",
+                 expect);
+        fail(P, DOF_ERR_SYNTAX, t->at, "unexpected %s; expected %s", FOUND(t), expect);
+    }
+}
+
+
+void read_default(parser *P, pos at)
+{
+    const tok *t;
+    pos open;
+    FOUND_BUF;
+    if (P->in_directive)
+        fail(P, DOF_ERR_UNSUPPORTED, at,
+             "a #default inside a #declare or #default is not supported");
+    P->in_directive = 1;
+    t = peek(P);
+    if (!is_punct(t, '{'))
+        fail(P, DOF_ERR_SYNTAX, t->at, "expected '{' after #default, found %s", FOUND(t));
+    open = t->at;
+    nest_in(P, open);
+    advance(P);
+    for (;;) {
+        t = peek(P);
+        if (is_punct(t, '}'))
+            break;
+        if (t->type == T_EOF)
+            fail(P, DOF_ERR_SYNTAX, open,
+                 "unterminated #default: the '{' opened here has no '}'");
+        if (t->type == T_IDENT && t->kw == K_FINISH) {
+            advance(P);
+            parse_finish(P, &P->deffinish);
+        } else if (t->type == T_IDENT && (t->kw == K_OTHER || t->kw == K_PIGMENT)) {
+            fail(P, DOF_ERR_UNSUPPORTED, t->at,
+                 "unsupported keyword %s in #default; only finish { ... } is "
+                 "supported there", FOUND(t));
+        } else {
+            fail(P, DOF_ERR_SYNTAX, t->at,
+                 "expected finish { ... } or '}' in #default, found %s", FOUND(t));
+        }
+    }
+    advance(P);
+    P->depth--;
+    P->in_directive = 0;
+}
+
