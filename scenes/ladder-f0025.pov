@@ -1,4 +1,4 @@
-// ladder-f0025: an extreme of the numerical-stability work -- the seed's
+// ladder-f0025: an extreme of the numerical-stability work -- the write-up's
 // f/0.025 on a 50 mm lens, an aperture 2 m across, focused at 20 m.  The
 // blur-metric ladder (ladder.inc) then stands within a metre of the plane of
 // focus: one card in focus, CoC 0.5 to 60 px in front of focus (19.4 to

@@ -1,8 +1,8 @@
-// seed-cornell: the seed write-up's second experiment.  A Cornell box 10 m on
+// seed-cornell: the write-up's second experiment.  A Cornell box 10 m on
 // a side (its open front 20 m from the camera, which is what fits it in the
 // 26.99 degree vertical view of a 50 mm lens on 36 x 24 mm film), a glass
 // sphere at 22.75 m, focus 22.75 m, f/0.025: a 2 m aperture.  Rendered with the
-// square aperture (the seed's: square blur where the walls meet) and with the
+// square aperture (the write-up's: square blur where the walls meet) and with the
 // disk.  It measures one emissive card on the back wall (at 29.98 m,
 // predicted CoC 21 px at 480 px height), whose surround is the lit wall.
 // variant: square DOF_Aperture=1

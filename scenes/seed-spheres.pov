@@ -1,4 +1,4 @@
-// seed-spheres: the seed write-up's first experiment.  Spheres of radius
+// seed-spheres: the write-up's first experiment.  Spheres of radius
 // 50 mm at 0.25, 0.5 and 1 m and a green sphere of radius 12 m at 50 m (axial
 // depths of their centres), seen through a 50 mm lens at f/3.5 on 36 x 24 mm
 // film, rendered four times, focused on each of the four depths.  Beside the

@@ -1,4 +1,4 @@
-/* Lens optics: the seed's numbers and the textbook formulas (optics.md). */
+/* Lens optics: the seed's numbers and the textbook formulas (docs/optics.md). */
 #include "check.h"
 #include "dof.h"
 

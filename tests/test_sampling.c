@@ -1,5 +1,5 @@
 /* Aperture warps and samplers: area-uniformity, moments, stratification,
- * determinism (optics.md, "Sampling the aperture"). */
+ * determinism (docs/optics.md, "Sampling the aperture"). */
 #include "check.h"
 #include "dof.h"
 
@@ -158,7 +158,7 @@ static void w_naive_polar(double u, double v, double o[2], int n, double r)
 
 static void chi_square_rejects_the_naive_polar_map(void)
 {
-    /* r = u is not area-uniform (optics.md): the same test must reject it,
+    /* r = u is not area-uniform (docs/optics.md): the same test must reject it,
      * or passing it would prove nothing. */
     static double vx[4096], vy[4096];
     int i, k;

@@ -6,6 +6,7 @@
 #include "dof_scene.h"
 
 #include <float.h>
+#include <stddef.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -515,6 +516,143 @@ static void the_camera_defaults_to_a_pinhole(void)
     dof_scene_free(none);
 }
 
+/* Every field the same, bit for bit (the padding after poly_n aside). */
+static int same_camera(const dof_camera *a, const dof_camera *b)
+{
+    return memcmp(a, b, offsetof(dof_camera, poly_n)) == 0 && a->poly_n == b->poly_n &&
+           memcmp(a->poly_x, b->poly_x, sizeof *a - offsetof(dof_camera, poly_x)) == 0;
+}
+
+static void the_scenes_camera_is_built_once_and_is_dof_camera_inits(void)
+{
+    /* dof_scene_make_camera at the size the scene was read for hands out
+     * the reader's camera; it must be, bit for bit, the camera
+     * dof_camera_init builds from the declared values, at that size and at
+     * any other */
+    static const int sizes[3][2] = {{64, 48}, {64, 48}, {320, 200}};
+    dof_scene *s = parse(
+        "#declare DOF_Focal = 0.085;\n#declare DOF_FNumber = 2.8;\n"
+        "#declare DOF_Focus = 2;\n#declare DOF_Aperture = 2;\n#declare DOF_Blades = 7;\n"
+        "#declare DOF_Rotation = 30;\n#declare DOF_Eye = <1, 2, -3>;\n"
+        "#declare DOF_LookAt = <1, 2, 3>;\n#declare DOF_Up = <0.1, 1, 0>;\n"
+        "#include \"libdof.inc\"\n");
+    int i;
+    if (!s)
+        return;
+    for (i = 0; i < 3; i++) {
+        const dof_scene_camera *c = dof_scene_declared_camera(s);
+        dof_camera_desc d;
+        dof_camera a, b;
+        memset(&d, 0, sizeof d);
+        memset(&a, 0x55, sizeof a);
+        memset(&b, 0x55, sizeof b);
+        d.lens = c->lens;
+        d.width = sizes[i][0];
+        d.height = sizes[i][1];
+        d.eye = c->eye;
+        d.look_at = c->look_at;
+        d.up = c->up;
+        CHECK_INT(dof_camera_init(&a, &d), DOF_OK);
+        CHECK_INT(dof_scene_make_camera(s, sizes[i][0], sizes[i][1], &b), DOF_OK);
+        CHECK(same_camera(&a, &b));
+    }
+    dof_scene_free(s);
+}
+
+static void a_pinhole_renders_one_sample_unless_told_otherwise(void)
+{
+    static const char lens[] =
+        "#declare DOF_Focal = 0.05;\n#declare DOF_FNumber = 2;\n#declare DOF_Samples = 9;\n"
+        "#declare DOF_Focus = 1;\n#declare DOF_Eye = <0, 0, 0>;\n#declare DOF_LookAt = z;\n"
+        "#include \"libdof.inc\"\n"
+        "light_source { <1, 1, -1>, rgb 1 }\n"
+        "sphere { <0.05, 0, 2>, 0.1 pigment { rgb 1 } }\n";
+    static const char *const pin[] = {"DOF_Pinhole=1"};
+    dof_scene_options o;
+    dof_scene *s, *p, *none;
+    dof_camera cam, pcam;
+    dof_render_options ro;
+    float a[64 * 48 * 4], b[64 * 48 * 4];
+    memset(&o, 0, sizeof o);
+    o.width = 64;
+    o.height = 48;
+    o.include_dirs = scene_dirs;
+    o.n_include_dirs = 1;
+    s = parse_opts(lens, &o);
+    o.declares = pin;
+    o.n_declares = 1;
+    p = parse_opts(lens, &o);
+    none = parse("sphere { 0, 1 }");
+    if (!s || !p || !none) {
+        dof_scene_free(s);
+        dof_scene_free(p);
+        dof_scene_free(none);
+        return;
+    }
+    CHECK_INT(dof_scene_make_camera(s, 64, 48, &cam), DOF_OK);
+    CHECK_INT(dof_scene_make_camera(p, 64, 48, &pcam), DOF_OK);
+    /* a lens: its DOF_Samples; a pinhole: 1, by the camera or by the
+     * declared lens; no camera: 1 */
+    CHECK_INT(dof_scene_default_spp(s, &cam), 9);
+    CHECK_INT(dof_scene_default_spp(s, NULL), 9);
+    CHECK_INT(dof_scene_default_spp(p, &pcam), 1);
+    CHECK_INT(dof_scene_default_spp(p, NULL), 1);
+    CHECK_INT(dof_scene_default_spp(s, &pcam), 1);
+    CHECK_INT(dof_scene_default_spp(none, NULL), 1);
+    CHECK_INT(dof_scene_default_spp(NULL, NULL), 1);
+    /* the render loop takes it for spp 0 */
+    memset(&ro, 0, sizeof ro);
+    CHECK_INT(dof_render_tile(p, &pcam, &ro, 0, 0, 64, 48, a, 64), DOF_OK);
+    ro.spp = 1;
+    CHECK_INT(dof_render_tile(p, &pcam, &ro, 0, 0, 64, 48, b, 64), DOF_OK);
+    CHECK(memcmp(a, b, sizeof a) == 0);
+    ro.spp = 0;
+    CHECK_INT(dof_render_tile(s, &cam, &ro, 0, 0, 64, 48, a, 64), DOF_OK);
+    ro.spp = 9;
+    CHECK_INT(dof_render_tile(s, &cam, &ro, 0, 0, 64, 48, b, 64), DOF_OK);
+    CHECK(memcmp(a, b, sizeof a) == 0);
+    dof_scene_free(s);
+    dof_scene_free(p);
+    dof_scene_free(none);
+}
+
+static void a_scenes_contents_are_read_through_functions(void)
+{
+    dof_scene *s = parse(
+        "#declare A = 1;\n#declare B = <1, 2, 3>;\n"
+        "sphere { 0, 1 } box { 0, 1 }\nlight_source { <0, 5, 0>, rgb 1 }\n");
+    if (!s)
+        return;
+    CHECK_INT(dof_scene_object_count(s), 2);
+    CHECK(dof_scene_object(s, 1) && dof_scene_object(s, 1)->kind == DOF_BOX);
+    CHECK(dof_scene_object(s, 2) == NULL);
+    CHECK_INT(dof_scene_light_count(s), 1);
+    CHECK(dof_scene_light(s, 1) == NULL);
+    CHECK_INT(dof_scene_file_count(s), 1);
+    CHECK(dof_scene_file(s, 1) == NULL);
+    CHECK_INT(dof_scene_symbol_count(s), 2);
+    CHECK(dof_scene_symbol_at(s, 1) && strcmp(dof_scene_symbol_at(s, 1)->name, "B") == 0);
+    CHECK(dof_scene_symbol_at(s, 1) && dof_scene_symbol_at(s, 1)->value.n == 3);
+    CHECK(dof_scene_symbol_at(s, 2) == NULL);
+    CHECK(dof_scene_has_accel(s));
+    dof_scene_free(s);
+    /* a NULL scene: nothing, never a crash */
+    CHECK_INT(dof_scene_object_count(NULL), 0);
+    CHECK(dof_scene_object(NULL, 0) == NULL);
+    CHECK_INT(dof_scene_light_count(NULL), 0);
+    CHECK(dof_scene_light(NULL, 0) == NULL);
+    CHECK_INT(dof_scene_file_count(NULL), 0);
+    CHECK(dof_scene_file(NULL, 0) == NULL);
+    CHECK_INT(dof_scene_symbol_count(NULL), 0);
+    CHECK(dof_scene_symbol_at(NULL, 0) == NULL);
+    CHECK(dof_scene_declared_camera(NULL) == NULL);
+    CHECK_INT(dof_scene_max_trace_level(NULL), 0);
+    CHECK(dof_scene_assumed_gamma(NULL) == 0);
+    CHECK(dof_scene_background(NULL).r == 0 && dof_scene_ambient_light(NULL).g == 0);
+    CHECK(!dof_scene_has_accel(NULL));
+    CHECK_INT(dof_scene_build_accel(NULL), DOF_ERR_NULL);
+}
+
 static void files_from_disk_and_includes(void)
 {
     static const char *const dirs[] = {"scenes"};
@@ -893,6 +1031,9 @@ void suite_scene(void)
                 T(command_line_declarations_override_ifndef_defaults),
                 T(the_libdof_inc_camera),
                 T(the_camera_defaults_to_a_pinhole),
+                T(the_scenes_camera_is_built_once_and_is_dof_camera_inits),
+                T(a_pinhole_renders_one_sample_unless_told_otherwise),
+                T(a_scenes_contents_are_read_through_functions),
                 T(files_from_disk_and_includes),
                 T(nesting_is_limited_exactly),
                 T(bad_inputs_are_reported_where_they_are),

@@ -348,7 +348,7 @@ static void adaptive_plan_gives_lit_blur_samples_by_area(void)
 
 static void camera_ray_culling_changes_no_pixel(void)
 {
-    /* The ladder and the seed's spheres, rendered with the camera-ray
+    /* The ladder and the write-up's spheres, rendered with the camera-ray
      * culling (tile candidates through the hierarchy), with every ray
      * testing every object, and with the hierarchy built again: the same
      * bits. */

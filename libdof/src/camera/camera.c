@@ -1,4 +1,4 @@
-/* The camera: focal-plane targeting, as in the seed's write-up.  For each
+/* The camera: focal-plane targeting, as in the write-up.  For each
  * image position a "fake" pinhole ray from the eye meets the plane of focus;
  * the real ray leaves a point on the lens and is aimed at that intersection,
  * so everything on the plane of focus lands where the pinhole put it. */

@@ -1,6 +1,6 @@
 /* The lens: defaults, validation and the optics that predict blur.
- * Formulas: ../shared/optics.md of the project notes; thin-lens optics as in
- * any optics text (image distance v = f d / (d - f)). */
+ * Formulas: docs/optics.md; thin-lens optics as in any optics text (image
+ * distance v = f d / (d - f)). */
 #include "dof.h"
 #include "camera_internal.h"
 

@@ -1,4 +1,4 @@
-/* The adaptive sampling plan (see dof.h, dof_adaptive_plan). */
+/* The adaptive sampling plan (see dof_scene.h, dof_adaptive_plan). */
 #include "scene_internal.h"
 
 #include <math.h>

@@ -1,11 +1,12 @@
 /* The scene layer's private header: the scene itself, and what the layer's
  * files offer one another.  Calls point one way, down:
  *
- *   scene.c (loading) -> reader/ and hierarchy.c
  *   render.c, adaptive.c -> shading.c -> hierarchy.c -> shapes.c
- *                            (shading.c also uses shapes.c directly)
+ *   render.c, adaptive.c -> scene.c (the default spp) -> reader/, hierarchy.c
  *
- * and every file may use the camera layer below (camera_internal.h). */
+ * (render.c and adaptive.c also take camera-ray candidates from
+ * hierarchy.c; shading.c takes normals and inside tests from shapes.c), and
+ * every file may use the camera layer below (camera_internal.h). */
 #ifndef DOF_SCENE_INTERNAL_H
 #define DOF_SCENE_INTERNAL_H
 

@@ -288,7 +288,6 @@ vec3 dof__object_normal(const dof_object *ob, vec3 p, int face)
     return vnorm(n);
 }
 
-
 int dof__inside_object(const dof_object *ob, vec3 p)
 {
     vec3 q = ob->transformed ? xf_point(&ob->to_object, p) : p;

@@ -163,7 +163,6 @@ static size_t name_hash(const char *s, size_t n)
     return (size_t)(h ^ (h >> 29));
 }
 
-
 long sym_find(const parser *P, const char *s, size_t n)
 {
     size_t i, mask;
@@ -219,7 +218,6 @@ void sym_set(parser *P, const char *s, size_t n, const dof_value *v)
     hash_insert(P->hash, P->hcap, P->syms[P->nsyms].name, P->nsyms);
     P->nsyms++;
 }
-
 
 /* Directive names POV-Ray has and the subset does not. */
 static const char *const pov_directives[] = {

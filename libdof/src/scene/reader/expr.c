@@ -257,7 +257,6 @@ dof_vec3 vector_arg(parser *P, const char *what, pos *at)
     return r;
 }
 
-
 int is_colour_kw(const tok *t)
 {
     return t->type == T_IDENT && (t->kw == K_RGB || t->kw == K_RGBF ||
@@ -379,7 +378,8 @@ dof_rgb colour_or_float(parser *P, const char *what, pos *at)
     return r;
 }
 
-
+/* #declare NAME = EXPR; after the token layer has read "#declare" at `at`:
+ * floats and vectors only, and the ';' POV-Ray 3.7 requires. */
 void read_declare(parser *P, pos at)
 {
     tok name, eq;

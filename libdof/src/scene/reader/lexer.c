@@ -2,6 +2,7 @@
  * time.  Directives are not interpreted here (directives.c does that). */
 #include "reader.h"
 
+/* The subset's keywords (K_*), and its directive names. */
 static const struct { const char *name; int kw; } subset_keywords[] = {
     {"sphere", K_SPHERE}, {"box", K_BOX}, {"plane", K_PLANE},
     {"light_source", K_LIGHT_SOURCE}, {"global_settings", K_GLOBAL_SETTINGS},
@@ -109,12 +110,10 @@ static const char *const pov_keywords[] = {
     "x", "y", "yes", "z",
 };
 
-
 int name_is(const char *name, const char *s, size_t n)
 {
     return strncmp(name, s, n) == 0 && name[n] == '\0';
 }
-
 
 /* Length of the POV-Ray float literal at s (digits [. digits] or . digits,
  * then an optional exponent e[+-]digits); *bad_exp is set when an 'e' has no
@@ -195,7 +194,6 @@ double number_value(const char *s, size_t n)
     snprintf(buf + nd, sizeof buf - nd, "e%lld", e10);
     return strtod(buf, NULL);
 }
-
 
 static int cmp_keyword(const void *key, const void *elem)
 {

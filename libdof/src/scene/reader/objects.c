@@ -183,7 +183,6 @@ static void parse_interior(parser *P, dof_object *o)
     }
 }
 
-
 /* x -> m x + t, and its inverse x -> mi x + ti, built step by step. */
 typedef struct xform_b { double m[3][3], t[3], mi[3][3], ti[3]; } xform_b;
 
@@ -309,7 +308,7 @@ static int parse_transform(parser *P, xform_b *x)
     }
 }
 
-
+/* POV-Ray 3.7's finish defaults. */
 void default_finish(dof_finish *f)
 {
     f->ambient.r = f->ambient.g = f->ambient.b = 0.1;
@@ -536,6 +535,7 @@ static void parse_background(parser *P)
     }
 }
 
+/* The statements of the scene, up to the end of the scene file. */
 void parse_scene(parser *P)
 {
     static const char expect[] =
@@ -582,7 +582,8 @@ void parse_scene(parser *P)
     }
 }
 
-
+/* #default { finish { ... } } after the token layer has read "#default" at
+ * `at`: the finish of the objects that follow. */
 void read_default(parser *P, pos at)
 {
     const tok *t;
