@@ -63,7 +63,8 @@
  *   dof_lens and dof_camera are plain values.  A camera is built once and is
  *   read-only afterwards; every function taking a const pointer may be called
  *   from any number of threads at once.  Nothing in this header allocates,
- *   does I/O, keeps global state or reads the clock.
+ *   does I/O, reads the clock or keeps global state (beyond one cached flag:
+ *   whether the processor has AVX2).
  *
  * libdof's camera DOES NOT
  *   - model thick lenses, aberrations, vignetting or diffraction;
