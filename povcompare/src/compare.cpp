@@ -90,9 +90,8 @@ int cmd_compare(int argc, char **argv)
                 scene_decl.push_back("DOF_Samples=" + std::to_string(o.spp));
             std::unique_ptr<SceneInfo> s = load_cards(scene, o.width, o.height, scene_decl, incs);
             std::string label = s->name + (var.name.empty() ? "" : "@" + var.name);
-            int spp = o.spp ? o.spp : s->scene->camera.samples;
-            if (dof_is_pinhole(&s->camera.lens))
-                spp = 1;
+            // --spp, else the scene's default (its DOF_Samples; 1 for a pinhole)
+            int spp = o.spp ? o.spp : dof_scene_default_spp(s->scene, nullptr);
             RenderSpec rs;
             rs.scene = scene;
             rs.width = o.width;

@@ -36,7 +36,7 @@ int cmd_measure(int argc, char **argv)
     std::vector<Row> rows;
     bool ok = true;
     for (size_t i = 0; i < s->targets.size(); i++) {
-        Row r = card_row(*s, s->targets[i], s->name, s->scene->camera.samples);
+        Row r = card_row(*s, s->targets[i], s->name, dof_scene_declared_camera(s->scene)->samples);
         r.libdof = measured_from(m[i], r.predicted_coc_px, RunResult());
         r.libdof.seconds = NAN;   // not rendered here: no time to report
         r.libdof.cpu_seconds = NAN;
