@@ -155,6 +155,7 @@ std::vector<CardMeasurement> measure_image(const SceneInfo &s, const cv::Mat &lu
         m.R = f.R;
         m.coc_px = 2 * f.R;
         m.se_px = 2 * f.R_se;
+        m.coc_sq_se_px2 = 4 * f.R2_se;
         m.edges_used = f.edges_used;
         m.chi2 = f.chi2;
         if (!m.ok)

@@ -15,8 +15,9 @@ namespace pc {
 
 struct CardMeasurement {
     bool ok = false;
-    double coc_px = 0;        // 2 R
+    double coc_px = 0;        // 2 R, signed (edgefit.hpp: < 0 where noise made the edge sharper than the filter)
     double se_px = 0;         // 2 se(R)
+    double coc_sq_se_px2 = 0; // standard error of the signed square sign(R) (2 R)^2 = 4 R2
     double R = 0;
     int edges_used = 0;
     double chi2 = 0;

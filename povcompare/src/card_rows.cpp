@@ -153,7 +153,8 @@ Row card_row(const SceneInfo &s, const Target &t, const std::string &label, int 
     return r;
 }
 
-Measured measured_from(const CardMeasurement &c, double predicted, const RunResult &run)
+Measured measured_from(const CardMeasurement &c, double predicted, double reference,
+                       const RunResult &run)
 {
     Measured m;
     m.present = true;
@@ -161,6 +162,8 @@ Measured measured_from(const CardMeasurement &c, double predicted, const RunResu
     m.coc_px = c.coc_px;
     m.err_px = c.coc_px - predicted;
     m.se_px = c.se_px;
+    m.coc_sq_se_px2 = c.coc_sq_se_px2;
+    m.z = z_score(c.coc_px, c.coc_sq_se_px2, reference);
     m.seconds = run.wall_s;
     m.cpu_seconds = run.cpu_s;
     m.note = c.note;
@@ -169,8 +172,12 @@ Measured measured_from(const CardMeasurement &c, double predicted, const RunResu
 
 bool within(const Tolerance &t, const Measured &m, double predicted, double expected)
 {
-    return !t.set || !m.present ||
-           (m.ok && std::fabs(m.coc_px - expected) <= t.a + t.b * predicted);
+    if (!t.set || !m.present)
+        return true;
+    if (!m.ok)
+        return false;
+    const double z = z_score(m.coc_px, m.coc_sq_se_px2, expected);
+    return std::fabs(m.coc_px - expected) <= t.a + t.b * predicted || std::fabs(z) <= kAgreementZ;
 }
 
 void write_tables(const std::string &dir, const std::vector<Row> &rows)

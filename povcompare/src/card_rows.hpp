@@ -54,13 +54,24 @@ double povray_ratio(const dof_lens &lens, int spp);
 // predicted and POV-Ray-expected CoC.
 Row card_row(const SceneInfo &s, const Target &t, const std::string &label, int spp);
 
-// A renderer's columns of a row from its measurement of the card (predicted:
-// the row's predicted CoC, px) and its render's times.
-Measured measured_from(const CardMeasurement &c, double predicted, const RunResult &run);
+// A renderer's columns of a row from its measurement of the card
+// (predicted: the row's predicted CoC, px; reference: what this renderer
+// should show, the prediction for libdof and the expected CoC for POV-Ray,
+// the reference of the row's z) and its render's times.
+Measured measured_from(const CardMeasurement &c, double predicted, double reference,
+                       const RunResult &run);
 
-// Within A + B x predicted of `expected` (the prediction itself for libdof;
-// for POV-Ray, what its sample pattern should show).  An unset tolerance or
-// a renderer not run passes.
+// The accuracy promise (README, "The accuracy promise"): a reading agrees
+// with `expected` (the prediction itself for libdof; for POV-Ray, what its
+// sample pattern should show) when
+//     |measured - expected| <= A + B x predicted
+// or when it is within kAgreementZ standard errors of it, measured on the
+// signed square that the fit estimates without bias:
+//     |z| = |measured |measured| - expected |expected|| / se <= 3,
+// a 99.7 % interval for a normal z.  The first bounds the error where the
+// measurement is precise, the second where its own noise is larger.  An
+// unset tolerance or a renderer not run passes; a failed fit does not.
+constexpr double kAgreementZ = 3;
 bool within(const Tolerance &t, const Measured &m, double predicted, double expected);
 
 // DIR/table.csv, table.md and table.json.

@@ -125,9 +125,9 @@ int cmd_compare(int argc, char **argv)
             for (size_t i = 0; i < s->targets.size(); i++) {
                 Row r = card_row(*s, s->targets[i], label, spp);
                 if (o.run_libdof)
-                    r.libdof = measured_from(ml[i], r.predicted_coc_px, rl);
+                    r.libdof = measured_from(ml[i], r.predicted_coc_px, r.predicted_coc_px, rl);
                 if (o.run_povray)
-                    r.povray = measured_from(mp[i], r.predicted_coc_px, rp);
+                    r.povray = measured_from(mp[i], r.predicted_coc_px, r.povray_expected_coc_px, rp);
                 if (!within(o.tol, r.libdof, r.predicted_coc_px, r.predicted_coc_px) ||
                     !within(o.pov_tol, r.povray, r.predicted_coc_px, r.povray_expected_coc_px))
                     all_ok = false;

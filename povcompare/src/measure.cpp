@@ -37,7 +37,7 @@ int cmd_measure(int argc, char **argv)
     bool ok = true;
     for (size_t i = 0; i < s->targets.size(); i++) {
         Row r = card_row(*s, s->targets[i], s->name, dof_scene_declared_camera(s->scene)->samples);
-        r.libdof = measured_from(m[i], r.predicted_coc_px, RunResult());
+        r.libdof = measured_from(m[i], r.predicted_coc_px, r.predicted_coc_px, RunResult());
         r.libdof.seconds = NAN;   // not rendered here: no time to report
         r.libdof.cpu_seconds = NAN;
         if (!m[i].ok || !within(o.tol, r.libdof, r.predicted_coc_px, r.predicted_coc_px))
@@ -48,14 +48,15 @@ int cmd_measure(int argc, char **argv)
         make_dirs(o.out);
         write_tables(o.out, rows);
     }
-    std::cout << "| target | depth (m) | predicted CoC (px) | measured (px) | error | ± se |\n"
-              << "|---|---:|---:|---:|---:|---:|\n";
+    std::cout << "| target | depth (m) | predicted CoC (px) | measured (px) | error | ± se | z |\n"
+              << "|---|---:|---:|---:|---:|---:|---:|\n";
     for (auto &r : rows)
         std::cout << "| " << r.target << " | " << fmt(r.depth_m, 4) << " | "
                   << fmt(r.predicted_coc_px, 3) << " | "
                   << (r.libdof.ok ? fmt(r.libdof.coc_px, 3) : "fit failed: " + r.libdof.note) << " | "
                   << (r.libdof.ok ? fmt(r.libdof.err_px, 3) : "") << " | "
-                  << (r.libdof.ok ? fmt(r.libdof.se_px, 3) : "") << " |\n";
+                  << (r.libdof.ok ? fmt(r.libdof.se_px, 3) : "") << " | "
+                  << (r.libdof.ok ? fmt(r.libdof.z, 2) : "") << " |\n";
     return ok ? 0 : 1;
 }
 

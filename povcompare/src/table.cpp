@@ -22,8 +22,16 @@ const std::vector<std::string> &csv_columns()
         "povray_coc_px", "povray_err_px", "spp", "libdof_s", "povray_s",
         // beyond the documented eleven
         "libdof_se_px", "povray_se_px", "povray_expected_coc_px", "side", "aperture", "f_number", "focus_m", "width",
-        "height", "libdof_cpu_s", "povray_cpu_s", "libdof_note", "povray_note"};
+        "height", "libdof_cpu_s", "povray_cpu_s", "libdof_note", "povray_note",
+        "libdof_coc_sq_se_px2", "povray_coc_sq_se_px2", "libdof_z", "povray_z"};
     return c;
+}
+
+double z_score(double coc_px, double coc_sq_se_px2, double reference_px)
+{
+    if (!(coc_sq_se_px2 > 0) || !std::isfinite(coc_sq_se_px2))
+        return NAN;
+    return (coc_px * std::fabs(coc_px) - reference_px * std::fabs(reference_px)) / coc_sq_se_px2;
 }
 
 std::string fmt(double v, int digits)
@@ -69,7 +77,9 @@ std::string to_csv(const std::vector<Row> &rows)
           << (r.focus_m > 0 ? fmt(r.focus_m, 6) : "inf") << "," << r.width << "," << r.height
           << "," << (r.libdof.present ? fmt(r.libdof.cpu_seconds, 3) : "") << ","
           << (r.povray.present ? fmt(r.povray.cpu_seconds, 3) : "") << ","
-          << csv_quote(r.libdof.note) << "," << csv_quote(r.povray.note) << "\n";
+          << csv_quote(r.libdof.note) << "," << csv_quote(r.povray.note) << ","
+          << m(r.libdof, r.libdof.coc_sq_se_px2, 6) << "," << m(r.povray, r.povray.coc_sq_se_px2, 6) << ","
+          << m(r.libdof, r.libdof.z, 3) << "," << m(r.povray, r.povray.z, 3) << "\n";
     }
     return o.str();
 }
@@ -161,7 +171,9 @@ static std::string json_measured(const Measured &m)
     o << "{\"ok\": " << (m.ok ? "true" : "false") << ", \"coc_px\": "
       << (m.ok ? json_num(m.coc_px, 4) : "null") << ", \"err_px\": "
       << (m.ok ? json_num(m.err_px, 4) : "null") << ", \"se_px\": "
-      << (m.ok ? json_num(m.se_px, 4) : "null") << ", \"seconds\": " << json_num(m.seconds, 3)
+      << (m.ok ? json_num(m.se_px, 4) : "null") << ", \"coc_sq_se_px2\": "
+      << (m.ok ? json_num(m.coc_sq_se_px2, 6) : "null") << ", \"z\": "
+      << (m.ok ? json_num(m.z, 3) : "null") << ", \"seconds\": " << json_num(m.seconds, 3)
       << ", \"cpu_seconds\": " << json_num(m.cpu_seconds, 3) << ", \"note\": " << json_string(m.note)
       << "}";
     return o.str();
@@ -232,6 +244,8 @@ static Measured measured_from_json(const Json &row, const char *k)
     m.coc_px = json_double(*v, "coc_px", NAN);
     m.err_px = json_double(*v, "err_px", NAN);
     m.se_px = json_double(*v, "se_px", NAN);
+    m.coc_sq_se_px2 = json_double(*v, "coc_sq_se_px2", NAN);
+    m.z = json_double(*v, "z", NAN);
     m.seconds = json_double(*v, "seconds", NAN);
     m.cpu_seconds = json_double(*v, "cpu_seconds", NAN);
     m.note = json_text(*v, "note");
@@ -345,6 +359,8 @@ std::vector<Row> read_table_csv(const std::string &path)
             m.coc_px = num(p + "_coc_px");
             m.err_px = num(p + "_err_px");
             m.se_px = num(p + "_se_px");
+            m.coc_sq_se_px2 = num(p + "_coc_sq_se_px2");
+            m.z = num(p + "_z");
             m.seconds = num(p + "_s");
             m.cpu_seconds = num(p + "_cpu_s");
             m.note = get(p + "_note");

@@ -11,9 +11,16 @@ namespace pc {
 struct Measured {
     bool present = false;     // this renderer was run and measured
     bool ok = false;          // the fit converged
-    double coc_px = 0;        // measured CoC diameter (2 R)
+    double coc_px = 0;        // measured CoC diameter (2 R), signed: < 0 reads sharper than the filter
     double err_px = 0;        // measured - predicted
     double se_px = 0;         // standard error of coc_px
+    // Standard error of the signed square coc_px |coc_px|, the quantity the
+    // fit estimates without bias (docs/blur-estimator.md); NaN if unknown.
+    double coc_sq_se_px2 = 0;
+    // The reading's distance from the row's reference (the prediction for
+    // libdof, the expected value for POV-Ray) in standard errors of the
+    // signed square: z_score() below; NaN if unknown.
+    double z = 0;
     double seconds = 0;       // render wall time (the whole image)
     double cpu_seconds = 0;
     std::string note;         // why not ok
@@ -34,6 +41,10 @@ struct Row {
     int width = 0, height = 0;
     Measured libdof, povray;
 };
+
+// z of a reading c with standard error se_sq of c |c| against a reference
+// CoC r: (c |c| - r |r|) / se_sq; NaN without a standard error.
+double z_score(double coc_px, double coc_sq_se_px2, double reference_px);
 
 // Column names of the CSV, in order; the first eleven are the documented,
 // stable ones.
