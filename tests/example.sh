@@ -24,8 +24,14 @@ build() {
 build example example libdof
 build example_scene example-scene libdof-scene
 (cd "$B/tests" && LD_LIBRARY_PATH="$OLDPWD/$stage/usr/lib" ./example > example.out)
-# The example prints the write-up's vfov and the CoC it predicts; check both.
+# The example prints the write-up's vfov and the CoC it predicts; check both,
+# the CoC against the thin-lens formula computed here: A f |d - s| / (d s) on
+# the film (fixed FOV), A = f/N, times 64 px over the 24 mm film height, for
+# f = 50 mm, N = 2, s = 0.5 m, d = 2 m: 5.0 px.
 grep -q "vfov 26.9915 deg" "$B/tests/example.out" || { cat "$B/tests/example.out"; echo "example.sh: wrong vfov" >&2; exit 1; }
+want=$(awk 'BEGIN { f = 0.05; a = f / 2; s = 0.5; d = 2; printf "%.1f", a * f * (d - s) / (d * s) / 0.024 * 64 }')
+grep -q "far sphere blurs by $want px" "$B/tests/example.out" ||
+    { cat "$B/tests/example.out"; echo "example.sh: the predicted CoC is not $want px" >&2; exit 1; }
 grep -q "^image written" "$B/tests/example.out" || { echo "example.sh: example did not render" >&2; exit 1; }
 # The scene example: the disk ladder (its cards, DOF_Samples 64) renders.
 LD_LIBRARY_PATH="$stage/usr/lib" "$B/tests/example_scene" scenes/ladder-disk.pov > "$B/tests/example_scene.out"

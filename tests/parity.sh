@@ -40,6 +40,22 @@ for f in $breaks; do
         cat "$out/breaks.md" "$out/breaks.log"; status=1
     fi
 done
+# A PSNR needs pixels: at 4 x 3 every pixel of the Cornell box is next to a
+# crease, none is compared, and that must fail rather than read as a perfect
+# match; nor may a comparison covering less than --min-fraction pass.
+neg() { # name, expected stdout pattern, command...
+    name=$1; pat=$2; shift 2
+    if "$@" > "$out/$name.md" 2> "$out/$name.log"; then got=0; else got=$?; fi
+    if [ "$got" -eq 1 ] && grep -q "$pat" "$out/$name.md" "$out/$name.log"; then
+        echo "ok   parity.$name (exit 1: $pat)"
+    else
+        echo "FAIL parity.$name: expected exit 1 and '$pat', got exit $got"
+        cat "$out/$name.md" "$out/$name.log"; status=1
+    fi
+}
+neg no-pixels "no pixels compared" "$PC" parity scenes/seed-cornell.pov --size 4x3 --min-psnr 65 --out "$out"
+neg min-fraction "min-fraction 0.99" "$PC" parity scenes/ladder-disk.pov --size 320x240 --min-psnr 65 \
+    --min-fraction 0.99 --out "$out"
 "$PC" parity --blur --spp 256 --size 320x240 --mean-tolerance 0.001 --blur-tolerance 4,0.01 \
     --out "$out" scenes/ladder-disk.pov scenes/ladder-square.pov > "$out/blur.md" || status=1
 cat "$out/blur.md"

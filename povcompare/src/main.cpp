@@ -16,7 +16,7 @@ using namespace pc;
 static const char *usage_text =
     "usage: povcompare compare SCENE.pov... --out DIR [options]\n"
     "       povcompare measure SCENE.pov IMAGE.exr [options]\n"
-    "       povcompare parity SCENE.pov... [--blur] [--min-psnr DB] [--size WxH]\n"
+    "       povcompare parity SCENE.pov... [--blur] [--min-psnr DB] [--min-fraction F] [--size WxH]\n"
     "       povcompare report DIR [--title TEXT] [--diff-scale K]\n"
     "       povcompare sweep SCENE.pov... --out DIR [--spp 4,16,...] [--povray-spp ...]\n"
     "                  [--methods a,b] [--reference-spp N] [--adaptive-goal] [--repeat N]\n"
@@ -37,7 +37,8 @@ static const char *usage_text =
     "  --reference-spp samples; times are the median of --repeat runs (3).\n"
     "parity: renders each scene with a pinhole in both renderers (the same ray\n"
     "  through every pixel centre) and prints the PSNR away from silhouettes\n"
-    "  (exit 1 below --min-psnr); with --blur, renders with focal blur and\n"
+    "  (exit 1 below --min-psnr, or when fewer than --min-fraction of the pixels,\n"
+    "  default 0.5, are away from them); with --blur, renders with focal blur and\n"
     "  compares image means (--mean-tolerance REL) and card blurs (--blur-tolerance\n"
     "  Z,B: within Z standard errors of the difference plus B x predicted CoC).\n"
     "report: turns compare's DIR into DIR/index.html (one self-contained page)\n"

@@ -97,7 +97,8 @@ static ParityResult compare_images(const cv::Mat &lib, const cv::Mat &pov, const
             n += 3;
         }
     double mse = n > 0 ? se / n : 0;
-    r.psnr_db = mse > 0 ? 10 * std::log10(1.0 / mse) : 200;
+    // No pixel compared is no evidence: NaN, which fails any --min-psnr.
+    r.psnr_db = n == 0 ? NAN : mse > 0 ? 10 * std::log10(1.0 / mse) : INFINITY;
     r.kept_fraction = n / 3 / (double)(lib.rows * lib.cols);
     r.mean_libdof = sl / (3.0 * lib.rows * lib.cols);
     r.mean_povray = sp / (3.0 * lib.rows * lib.cols);
@@ -110,6 +111,9 @@ int cmd_parity(int argc, char **argv)
     std::string povray = "povray", doftrace, out = "/tmp";
     int w = 320, h = 240, threads = 2, spp = 0;   // spp 0: the scene's DOF_Samples
     double min_psnr = -1, mean_tol = -1;          // < 0: not checked
+    // The least fraction of the pixels the PSNR must cover: silhouettes and
+    // creases are left out, and a PSNR over a few pixels says little.
+    double min_fraction = 0.5;
     // |libdof - POV-Ray| <= A x the difference's standard error (both fits'
     // se combined) + B x predicted CoC
     Tolerance blur_tol;
@@ -122,6 +126,8 @@ int cmd_parity(int argc, char **argv)
             blur = true;
         else if (a.is("--min-psnr"))
             min_psnr = a.number(0, false);
+        else if (a.is("--min-fraction"))
+            min_fraction = a.number(0, false);
         else if (a.is("--mean-tolerance"))
             mean_tol = a.number(0, false);
         else if (a.is("--blur-tolerance"))
@@ -202,10 +208,19 @@ int cmd_parity(int argc, char **argv)
             }
             cv::Mat skip = silhouettes(id);
             ParityResult r = compare_images(lib, pv, &skip);
-            std::cout << "| " << name << " | " << fmt(r.psnr_db, 1) << " | " << fmt(r.max_abs, 5)
-                      << " | " << fmt(100 * r.kept_fraction, 1) << " % |\n";
+            std::string psnr = std::isnan(r.psnr_db) ? "no pixels compared"
+                               : std::isinf(r.psnr_db) ? "identical"
+                                                       : fmt(r.psnr_db, 1);
+            std::cout << "| " << name << " | " << psnr << " | " << fmt(r.max_abs, 5) << " | "
+                      << fmt(100 * r.kept_fraction, 1) << " % |\n";
             if (min_psnr >= 0 && !(r.psnr_db >= min_psnr))
                 ok = false;
+            if (!(r.kept_fraction >= min_fraction)) {
+                std::cerr << "povcompare: " << name << ": only " << fmt(100 * r.kept_fraction, 1)
+                          << " % of the pixels are away from silhouettes (--min-fraction "
+                          << min_fraction << ")\n";
+                ok = false;
+            }
         } else {
             ParityResult r = compare_images(lib, pv, nullptr);
             double rel = std::fabs(r.mean_libdof - r.mean_povray) /

@@ -53,6 +53,9 @@ struct SweepPoint {
 };
 
 
+// The sampler seed of a rendered reference; the scored renders use seed 0.
+constexpr unsigned kReferenceSeed = 0x5eed;
+
 // The exact reference of a card scene, in luminance.
 cv::Mat exact_reference(const SceneInfo &s)
 {
@@ -241,6 +244,10 @@ int cmd_sweep(int argc, char **argv)
                     RenderSpec rs = base;
                     rs.out_exr = out + "/images/" + sname + "-" + m.aperture + "-reference.exr";
                     rs.spp = ref_spp;
+                    // Another seed than the renders it scores (seed 0): at the
+                    // same seed the reference's first samples are theirs, so
+                    // it would share their noise and flatter their RMSE.
+                    rs.extra = "--seed " + std::to_string(kReferenceSeed);
                     if (!quiet)
                         std::cerr << "povcompare: " << sname << ": reference, libdof at " << ref_spp << " spp\n";
                     RunResult r = render_libdof(doftrace, rs);
