@@ -55,7 +55,7 @@ PC_SRC     := $(wildcard povcompare/src/*.cpp povcompare/src/report/*.cpp)
 PC_OBJ     := $(PC_SRC:povcompare/src/%.cpp=$(B)/obj/pc/%.o)
 PC_HDR     := $(wildcard povcompare/src/*.hpp povcompare/src/report/*.hpp)
 
-.PHONY: fuzz deps-fuzz clang-check stability compare all lib tools check check-sanitize test test-lib bench install uninstall clean deps-check deps-tools deps-compare
+.PHONY: calibration fuzz deps-fuzz clang-check stability compare all lib tools check check-sanitize test test-lib bench install uninstall clean deps-check deps-tools deps-compare
 
 all: lib tools
 
@@ -211,6 +211,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
 	tests/badinput.sh $(B)
 	tests/blur_metric.sh $(B)
 	tests/parity.sh $(B)
+	tests/calibration.sh -b $(B) -n 16 --check scenes/ladder-disk.pov
 	$(POVCOMPARE) compare scenes/ladder-disk.pov scenes/ladder-square.pov --out $(B)/tests/report \
 	    --size 640x480 --spp 16 --quiet > /dev/null
 	$(POVCOMPARE) report $(B)/tests/report
@@ -256,6 +257,16 @@ bench: deps-compare $(B)/bench/bench_camera
 	$(POVCOMPARE) sweep scenes/seed-spheres.pov --out $(B)/bench/adaptive --size 720x480 \
 	    --adaptive-goal --reference-spp 2048 --spp 4,16,64,256 --threads 2
 	libdof/bench/throughput.sh $(B) | tee $(B)/bench/throughput.md
+
+# The accuracy promise over 32 seeds of three ladders at 64 spp (README, "The
+# accuracy promise"): per card the pass rate, the reading's mean and spread,
+# and z's; tables in $(B)/calibration/.
+CALIBRATION_SCENES ?= scenes/ladder-disk.pov scenes/ladder-square.pov scenes/ladder-wide.pov
+calibration: tools
+	@mkdir -p $(B)/calibration
+	for s in $(CALIBRATION_SCENES); do \
+	    tests/calibration.sh -b $(B) -n 32 $$s | tee $(B)/calibration/$$(basename $$s .pov).md || exit 1; \
+	done
 
 # The numerical-stability table (README, "Numerical stability").
 stability: $(B)/tests/oracle
