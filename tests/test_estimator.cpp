@@ -566,6 +566,73 @@ void test_unbiased_at_zero()
     report(ok, "unbiased_at_zero_and_honest_errors", "%s", detail.c_str());
 }
 
+void test_card_weights()
+{
+    // A card's R^2 weighs its edges by their lengths in the fit.  The cards
+    // here (2R + 40 px wide, 2R + 110 px tall, 1.2 R_guess + 10 px dropped
+    // at each corner) keep about 20 rows on each short side against 90 on
+    // each long one, and an edge's variance of R^2 goes at least as 1 /
+    // length, so equal weights make the card noisier than its long pair
+    // alone: (s_L^2 + s_S^2) / 8 = 0.69 s_L^2 for s_S^2 = 4.5 s_L^2, against
+    // s_L^2 / 2; the length weights give 1 / (2 / s_L^2 + 2 / s_S^2) =
+    // 0.41 s_L^2.  Over 48 Monte-Carlo images (16 spp) at R = 0, 0.5 and 2:
+    //  * the card's R^2 scatters less than 0.9 times the equal-weight mean of
+    //    the same four fits (measured 0.48, 0.68, 0.83; equal weights are 1);
+    //  * at R > 0 its reported standard error is below the long pair's
+    //    (0.90, 0.91; equal weights 1.15, 1.18) and its scatter within 1.1
+    //    times the long pair's (0.97, 0.86; equal weights 1.43, 1.03).
+    // At R = 0 the short sides are worse than 1 / length says (variance 8 to
+    // 19 times the long sides') and the long pair alone scatters less than
+    // the card (1.27); the weights do not follow that, since the fits' own
+    // error bars move with the reading there (weighting by them reads
+    // -0.057 px of CoC on average at 16 spp).  The same images give every
+    // figure, so the ratios are far steadier than the scatters.
+    const int seeds = 48;
+    bool ok = true;
+    std::string detail;
+    for (double R : {0.0, 0.5, 2.0}) {
+        TestCard t = make_card(R);
+        const pc::Kernel k = pc::Kernel::disk();
+        std::vector<double> card, equal, pair;
+        double card_se = 0, pair_se = 0;
+        for (int s = 0; s < seeds; ++s) {
+            const cv::Mat img = pc::render_mc(t.scene, k, R, pc::PixelFilter::box(), 16, 11000 + s);
+            const pc::CardFit f = pc::measure_card(img, t.corners, k, pc::PixelFilter::box(), 1.1 * R);
+            ok = ok && f.ok();
+            // the comparisons need all four edges; at R = 0 a short edge now
+            // and then stops at the iteration limit (4 of these 48 images)
+            if (!f.ok() || f.edges_used != 4) continue;
+            // the long pair: the one whose edges keep more pixels
+            const int lp = f.edges[0].pixels > f.edges[1].pixels ? 0 : 1;
+            const pc::EdgeFit &a = f.edges[lp], &b = f.edges[lp + 2];
+            card.push_back(f.R2);
+            equal.push_back(0.25 * (f.edges[0].R2 + f.edges[1].R2 + f.edges[2].R2 + f.edges[3].R2));
+            pair.push_back(0.5 * (a.R2 + b.R2));
+            card_se += f.R2_se;
+            pair_se += 0.5 * std::sqrt(a.R2_se_hc * a.R2_se_hc + b.R2_se_hc * b.R2_se_hc);
+        }
+        auto sd = [](const std::vector<double>& v) {
+            double m = 0, q = 0;
+            for (double x : v) m += x / v.size();
+            for (double x : v) q += (x - m) * (x - m);
+            return std::sqrt(q / (v.size() - 1));
+        };
+        if (card.size() < 3) {
+            ok = false;
+            continue;
+        }
+        const double to_equal = sd(card) / sd(equal), to_pair = sd(card) / sd(pair), se_ratio = card_se / pair_se;
+        ok = ok && card.size() >= static_cast<size_t>(seeds) - 6 && to_equal < 0.9 &&
+             (R == 0 || (to_pair < 1.1 && se_ratio < 1));
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%sR=%.1f: %.2f, %.2f, se %.2f (%zu fits)", detail.empty() ? "" : "; ", R, to_equal,
+                      to_pair, se_ratio, card.size());
+        detail += buf;
+    }
+    report(ok, "card_weights_edges_by_length", "card scatter against equal weights, against the long pair, se against the long pair's: %s",
+           detail.c_str());
+}
+
 void test_monte_carlo_errors()
 {
     // Spec 3: 16-spp Monte-Carlo images, R = 5, ten seeds.  The scatter of the
@@ -706,6 +773,7 @@ int main()
     test_robust_start();
     test_in_focus();
     test_unbiased_at_zero();
+    test_card_weights();
     test_monte_carlo_errors();
     test_degenerate();
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

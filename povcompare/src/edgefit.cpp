@@ -60,9 +60,9 @@ double signed_root(double v) { return std::copysign(std::sqrt(std::fabs(v)), v);
 // is not held at 0: for v < 0 the profile is the reflection of the blurred
 // one about the unblurred one, Ebar(s; v) = 2 Ebar(s; 0) - Ebar(s; sqrt(-v)),
 // an edge sharper than the pixel filter alone.  No image shows that, but
-// noise does: with it, noise moves v to either side of 0 alike, so an
-// in-focus edge reads v ~ 0 on average instead of piling up above 0 (see
-// docs/blur-estimator.md).  The model is continuous in v, and dEbar/dv at
+// noise does: with it, symmetric noise moves v to either side of 0 alike,
+// so an in-focus edge reads v ~ 0 on average instead of piling up above 0
+// (docs/blur-estimator.md: how skewed render noise still shifts it a little).  The model is continuous in v, and dEbar/dv at
 // -v equals that at v.
 struct PixelModel {
     double m;                // model value
@@ -334,6 +334,7 @@ EdgeFit fit_edge(const cv::Mat& image, const EdgeSpec& spec, const Kernel& kerne
     f.converged = converged;
     f.iterations = it;
     f.pixels = static_cast<int>(px.size());
+    f.length = t1 - t0;
     f.R2 = p.v();
     f.R = signed_root(p.v());
     f.delta = p.delta();
@@ -422,30 +423,34 @@ CardFit measure_card(const cv::Mat& image, const std::array<cv::Point2d, 4>& cor
         if (dark_band > 0 && std::isfinite(dark_band)) es.band_dark = dark_band;
         cf.edges[k] = fit_edge(image, es, kernel, filter, R_guess);
     }
-    // Pairs of opposite edges, then the two pairs: plain means of the signed
-    // R^2, errors propagated.  Averaging R^2 rather than R keeps the card's
-    // reading unbiased where R^2 is, at 0 too (docs/blur-estimator.md).
+    // Pairs of opposite edges, then the two pairs: means of the signed R^2
+    // weighted by the edges' lengths in the fit, errors propagated.  An
+    // edge's variance of R^2 goes as 1 / length where the edges see the same
+    // profile and noise, so these are inverse-variance weights that do not
+    // use the fits' own error bars, which are noisy and near R^2 = 0 vary
+    // with the reading itself.  Equal weights let the short sides of a tall
+    // card (a quarter of the long sides' rows or fewer on the ladder)
+    // dominate its noise.  Averaging R^2
+    // rather than R keeps the card's reading unbiased where R^2 is, at 0 too
+    // (docs/blur-estimator.md).
+    double sumW = 0, sumV = 0, sumVar = 0;
     int pairs = 0;
-    double sumV = 0, sumVar = 0;
     for (int pr = 0; pr < 2; ++pr) {
-        const EdgeFit& a = cf.edges[pr];
-        const EdgeFit& b = cf.edges[pr + 2];
-        double v, se;
-        if (a.ok() && b.ok()) {
-            v = 0.5 * (a.R2 + b.R2);
-            se = 0.5 * std::sqrt(a.R2_se_hc * a.R2_se_hc + b.R2_se_hc * b.R2_se_hc);
-        } else if (a.ok() || b.ok()) {
-            const EdgeFit& e = a.ok() ? a : b;
-            v = e.R2;
-            se = e.R2_se_hc;
-        } else {
-            continue;
-        }
+        double w = 0, wv = 0, wvar = 0;
+        for (const EdgeFit* e : {&cf.edges[pr], &cf.edges[pr + 2]})
+            if (e->ok()) {
+                w += e->length;
+                wv += e->length * e->R2;
+                wvar += e->length * e->length * e->R2_se_hc * e->R2_se_hc;
+            }
+        if (!(w > 0)) continue;
+        const double v = wv / w, se = std::sqrt(wvar) / w;
         cf.pair_R[pr] = signed_root(v);
         cf.pair_se[pr] = se_radius(v, se);
         ++pairs;
-        sumV += v;
-        sumVar += se * se;
+        sumW += w;
+        sumV += w * v;
+        sumVar += w * w * se * se;
     }
     for (const EdgeFit& e : cf.edges) cf.edges_used += e.ok() ? 1 : 0;
     if (pairs == 0) {
@@ -453,8 +458,8 @@ CardFit measure_card(const cv::Mat& image, const std::array<cv::Point2d, 4>& cor
         cf.message = "no edge could be fitted; edge 0: " + cf.edges[0].message;
         return cf;
     }
-    cf.R2 = sumV / pairs;
-    cf.R2_se = std::sqrt(sumVar) / pairs;
+    cf.R2 = sumV / sumW;
+    cf.R2_se = std::sqrt(sumVar) / sumW;
     cf.R = signed_root(cf.R2);
     cf.R_se = se_radius(cf.R2, cf.R2_se);
     for (const EdgeFit& e : cf.edges)

@@ -17,15 +17,23 @@
 // edge line after a fitted rotation dtheta about the segment midpoint and a
 // fitted shift delta.  delta, dtheta, v = R^2, lo and hi are found by
 // Levenberg-Marquardt least squares, with analytic derivatives.  v (not R)
-// is the fitted parameter: Ebar depends smoothly on R^2 down to 0, where
-// dEbar/dR vanishes.  v is not held at 0: below it the model is the blurred
-// profile reflected about the unblurred one (sharper than the pixel filter),
-// so that noise moves v to either side of 0 alike and an in-focus edge reads
-// v ~ 0 on average -- clamping at 0 biased in-focus readings upward by
-// several hundredths of a pixel.  The reading is the signed radius
-// R = sign(v) sqrt(|v|), which is < 0 where noise made the edge look sharper
-// than the filter.  The statistical comparison with a prediction is made on
-// v (within_noise below); see docs/blur-estimator.md.
+// is the fitted parameter: dEbar/dR vanishes at R = 0.  v is not held at 0:
+// below it the model is the blurred profile reflected about the unblurred
+// one (sharper than the pixel filter), so that noise moves v to either side
+// of 0 and an in-focus edge reads v ~ 0 on average -- clamping at 0 biased
+// in-focus readings upward by several hundredths of a pixel.  The reading is
+// the signed radius R = sign(v) sqrt(|v|), which is < 0 where noise made the
+// edge look sharper than the filter.  A card's v is the mean of its edges'
+// weighted by their lengths in the fit (CardFit).  The statistical
+// comparison with a prediction is made on v; see docs/blur-estimator.md.
+//
+// Near v = 0 an edge still reads slightly sharper than it is under
+// Monte-Carlo noise (z = v / se(v) averages about -0.15 per edge at 64
+// stratified samples a pixel): with a box filter the model is not regular
+// at 0 (a small blur changes only the few pixels whose footprint corners
+// touch the edge) and those pixels' noise is skewed.  docs/blur-estimator.md
+// gives the figures, and why smoothing the fit across the edge, which
+// removes most of it but doubles the in-focus scatter of v, is not used.
 //
 // DOES NOT: find cards, correct lens distortion, handle curved edges or
 // spatially varying blur, or weight pixels by a noise model.
@@ -90,6 +98,7 @@ struct EdgeFit {
     double lo = 0, hi = 0;                   // dark-side and bright-side levels
     double rms = 0;                          // residual RMS, image units
     int pixels = 0;                          // pixels in the fit
+    double length = 0;                       // px along the edge in the fit: its length less both corner margins
     int iterations = 0;
     cv::Point2d normal{0, 0};                // fitted unit normal toward the bright side
 };
@@ -106,11 +115,15 @@ struct CardFit {
     std::string message;
     bool ok() const { return status == FitStatus::ok; }
 
-    // Combined blur: R2 is the mean of each pair of opposite edges' R2, then
-    // the mean of the two pairs (plain means, so one badly estimated error
-    // bar cannot dominate), with its standard error propagated from the
-    // per-edge R2_se_hc; R = sign(R2) sqrt(|R2|) and R_se as for an edge.  A
-    // failed edge drops out of its pair, a failed pair out of the card.
+    // Combined blur: R2 is the mean of the used edges' R2 weighted by their
+    // lengths in the fit (EdgeFit::length) -- taken per pair of opposite
+    // edges, then over the two pairs with each pair's total length -- with
+    // its standard error propagated from the per-edge R2_se_hc; R =
+    // sign(R2) sqrt(|R2|) and R_se as for an edge.  The weights are the
+    // inverse variances where the edges see the same profile (R2's variance
+    // goes as 1 / length), taken from geometry rather than from the fits'
+    // error bars, so that a noisy error bar cannot steer the mean.  A failed
+    // edge drops out of its pair, a failed pair out of the card.
     double R = 0, R_se = 0;
     double R2 = 0, R2_se = 0;
     std::array<double, 2> pair_R{{0, 0}}, pair_se{{0, 0}};  // pairs (edge 0, 2) and (1, 3)
