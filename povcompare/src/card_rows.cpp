@@ -176,8 +176,8 @@ bool within(const Tolerance &t, const Measured &m, double predicted, double expe
         return true;
     if (!m.ok)
         return false;
-    const double z = z_score(m.coc_px, m.coc_sq_se_px2, expected);
-    return std::fabs(m.coc_px - expected) <= t.a + t.b * predicted || std::fabs(z) <= kAgreementZ;
+    // m.z is against the same `expected` (measured_from's reference)
+    return std::fabs(m.coc_px - expected) <= t.a + t.b * predicted || std::fabs(m.z) <= kAgreementZ;
 }
 
 void write_tables(const std::string &dir, const std::vector<Row> &rows)

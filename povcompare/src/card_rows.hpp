@@ -70,7 +70,8 @@ Measured measured_from(const CardMeasurement &c, double predicted, double refere
 //     |z| = |measured |measured| - expected |expected|| / se <= 3,
 // a 99.7 % interval for a normal z.  The first bounds the error where the
 // measurement is precise, the second where its own noise is larger.  An
-// unset tolerance or a renderer not run passes; a failed fit does not.
+// unset tolerance or a renderer not run passes; a failed fit does not.  z
+// is m.z, so `expected` must be the reference m was made with.
 constexpr double kAgreementZ = 3;
 bool within(const Tolerance &t, const Measured &m, double predicted, double expected);
 
