@@ -49,6 +49,22 @@ struct TestCard {
     std::array<cv::Point2d, 4> corners;
 };
 
+double mean_of(const std::vector<double>& v)
+{
+    double m = 0;
+    for (double x : v) m += x;
+    return m / v.size();
+}
+
+// Sample standard deviation (n - 1).
+double sd_of(const std::vector<double>& v)
+{
+    const double m = mean_of(v);
+    double q = 0;
+    for (double x : v) q += (x - m) * (x - m);
+    return std::sqrt(q / (v.size() - 1));
+}
+
 TestCard make_card(double R, double lo = 0.0, double hi = 1.0)
 {
     const double w = 2 * R + 40, h = 2 * R + 110;
@@ -540,20 +556,20 @@ void test_unbiased_at_zero()
     for (double R : {0.0, 0.5, 2.0}) {
         TestCard t = make_card(R);
         const pc::Kernel k = pc::Kernel::disk();
-        double sum = 0, sum2 = 0, zsum2 = 0;
-        int within3 = 0, fits = 0;
+        std::vector<double> readings;
+        double zsum2 = 0;
+        int within3 = 0;
         for (int s = 0; s < seeds; ++s) {
             const cv::Mat img = pc::render_mc(t.scene, k, R, pc::PixelFilter::box(), 4, 7000 + s);
             const pc::CardFit f = pc::measure_card(img, t.corners, k, pc::PixelFilter::box(), R);
             if (!f.ok() || !all_finite(f) || !(f.R2_se > 0)) continue;
-            ++fits;
-            sum += f.R;
-            sum2 += f.R * f.R;
+            readings.push_back(f.R);
             const double z = (f.R2 - R * R) / f.R2_se;
             zsum2 += z * z;
             within3 += std::fabs(z) <= 3;
         }
-        const double mean = sum / fits, sd = std::sqrt(std::max(0.0, (sum2 - sum * mean) / (fits - 1)));
+        const int fits = static_cast<int>(readings.size());
+        const double mean = fits ? mean_of(readings) : NAN, sd = fits > 1 ? sd_of(readings) : NAN;
         const double zsd = std::sqrt(zsum2 / fits);
         const bool this_ok = fits == seeds && zsd > 0.75 && zsd < 1.35 && within3 >= seeds - 2 &&
                              (R > 0 || std::fabs(mean) < 3 * sd / std::sqrt(fits));
@@ -611,17 +627,11 @@ void test_card_weights()
             card_se += f.R2_se;
             pair_se += 0.5 * std::sqrt(a.R2_se_hc * a.R2_se_hc + b.R2_se_hc * b.R2_se_hc);
         }
-        auto sd = [](const std::vector<double>& v) {
-            double m = 0, q = 0;
-            for (double x : v) m += x / v.size();
-            for (double x : v) q += (x - m) * (x - m);
-            return std::sqrt(q / (v.size() - 1));
-        };
         if (card.size() < 3) {
             ok = false;
             continue;
         }
-        const double to_equal = sd(card) / sd(equal), to_pair = sd(card) / sd(pair), se_ratio = card_se / pair_se;
+        const double to_equal = sd_of(card) / sd_of(equal), to_pair = sd_of(card) / sd_of(pair), se_ratio = card_se / pair_se;
         ok = ok && card.size() >= static_cast<size_t>(seeds) - 6 && to_equal < 0.9 &&
              (R == 0 || (to_pair < 1.1 && se_ratio < 1));
         char buf[200];
@@ -672,20 +682,9 @@ void test_monte_carlo_errors()
         }
     }
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    auto mean = [](const std::vector<double>& v) {
-        double m = 0;
-        for (double x : v) m += x;
-        return m / v.size();
-    };
-    auto sd = [&](const std::vector<double>& v) {
-        const double m = mean(v);
-        double q = 0;
-        for (double x : v) q += (x - m) * (x - m);
-        return std::sqrt(q / (v.size() - 1));
-    };
-    const double m = mean(card_R), scatter = sd(card_R), se = mean(card_se);
+    const double m = mean_of(card_R), scatter = sd_of(card_R), se = mean_of(card_se);
     // pooled per-edge scatter of the two long edges (18 degrees of freedom)
-    const double edge_scatter = std::sqrt(0.5 * (sd(edge_dev[0]) * sd(edge_dev[0]) + sd(edge_dev[2]) * sd(edge_dev[2])));
+    const double edge_scatter = std::sqrt(0.5 * (sd_of(edge_dev[0]) * sd_of(edge_dev[0]) + sd_of(edge_dev[2]) * sd_of(edge_dev[2])));
     const double r_card = se / scatter, r_hc = hc_se / edges / edge_scatter, r_classic = classic_se / edges / edge_scatter;
     const double se_mean = scatter / std::sqrt(seeds);
     ok = ok && r_card > 0.5 && r_card < 2 && r_hc > 0.5 && r_hc < 2 && r_classic > 0.5 && r_classic < 2 &&
