@@ -241,13 +241,18 @@ $(B)/bench/bench_camera: libdof/bench/bench_camera.c $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) $(TEST_CFLAGS) $< $(LIB_A) -lm -o $@
 
+$(B)/bench/bench_edge_model: povcompare/bench/bench_edge_model.cpp $(B)/obj/pc/kernel.o $(B)/obj/pc/edgefit.o
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(filter-out %.hpp,$^) $(LIBS_CV) $(EXTRA) -o $@
+
 # make bench: camera-ray generation alone, the speed/accuracy sweep (libdof's
 # samplers and POV-Ray's blur_samples against an exact reference), adaptive
 # sampling against uniform on seed-spheres, and tracer throughput.  Everything
 # lands in $(B)/bench/.
 bench: deps-compare $(B)/bench/bench_camera
-	$(MAKE) tools
+	$(MAKE) tools $(B)/bench/bench_edge_model
 	$(B)/bench/bench_camera | tee $(B)/bench/camera.md
+	$(B)/bench/bench_edge_model | tee $(B)/bench/edge_model.md
 	$(POVCOMPARE) sweep scenes/ladder-disk.pov --out $(B)/bench/sweep --size 640x480 \
 	    --spp 4,16,64,256 --povray-spp 4,16,37,64,100,256 --threads 2 \
 	    --methods libdof-disk-jittered,libdof-disk-adaptive,povray-disk,povray-disk-adaptive

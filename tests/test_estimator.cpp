@@ -336,20 +336,6 @@ void test_model_derivatives()
     report(worst < 2e-5, "model_derivatives", "max |analytic - central difference| %.2g", worst);
 }
 
-void test_model_speed()
-{
-    // A fit evaluates Ebar ~10 times for each of a few thousand pixels: the
-    // box-filter paths must stay well under a microsecond.
-    const pc::EdgeModel md(pc::Kernel::disk(), pc::PixelFilter::box(), {std::cos(kSlant), std::sin(kSlant)});
-    const pc::EdgeModel mp(pc::Kernel::polygon(6, 0), pc::PixelFilter::box(), {std::cos(kSlant), std::sin(kSlant)});
-    const int N = 200000;
-    double acc = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < N; ++i) acc += md.eval(-11 + 22.0 * i / N, 10).E + mp.eval(-11 + 22.0 * i / N, 10).E;
-    const double us = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / (2 * N) * 1e6;
-    report(us < 1.0 && acc > 0, "model_speed", "%.3f us per value with derivatives (box filter, R = 10)", us);
-}
-
 // ------------------------------------------------------------ tests: synth
 
 void test_synth_exact_geometry()
@@ -761,7 +747,6 @@ int main()
     test_model_box_exact();
     test_model_gauss();
     test_model_derivatives();
-    test_model_speed();
     test_synth_exact_geometry();
     test_synth_flux();
     test_exact_recovery();
