@@ -129,6 +129,12 @@ $(UNIT): $(UNIT_SRC) tests/check.h $(LIB_HDR) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) $(TEST_CFLAGS) $(UNIT_SRC) $(LIB_A) $(EXTRA) -lm -o $@
 
+# The adaptive plan's promises on the benchmark corpus (README, "Adaptive
+# sampling"); POSIX threads for two render threads.
+$(B)/tests/test_adaptive: tests/test_adaptive.c $(LIB_HDR) $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) -std=c99 -D_POSIX_C_SOURCE=200809L $(WARN) $(OPT) -Ilibdof/include $(EXTRA) $(CFLAGS) $< $(LIB_A) -lpthread -lm -o $@
+
 # The public headers must compile as C++ too.
 $(B)/tests/header_cxx: tests/header_cxx.cpp $(wildcard libdof/include/*.h) $(LIB_A)
 	@mkdir -p $(@D)

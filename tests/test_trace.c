@@ -273,7 +273,6 @@ static void adaptive_plan_spends_samples_only_where_blur_is(void)
     CHECK_INT(dof_scene_make_camera(sc, 64, 48, &cam), DOF_OK);
     memset(&o, 0, sizeof o);
     o.spp = 16;
-    o.ref_radius = 1.0;
     map = calloc(64 * 48, sizeof *map);
     all = calloc(64 * 48, sizeof *all);
     a = calloc(64 * 48 * 4, sizeof *a);
@@ -353,7 +352,6 @@ static void adaptive_plan_gives_lit_blur_samples_by_area(void)
     CHECK_INT(dof_scene_make_camera(sc, 64, 48, &cam), DOF_OK);
     memset(&o, 0, sizeof o);
     o.spp = 16;
-    o.ref_radius = 2.0;
     map = calloc(64 * 48, sizeof *map);
     CHECK_INT(dof_adaptive_plan(sc, &cam, &o, map), DOF_OK);
     /* the sphere's front at 2.5 m: R = coc/2 at that depth (the probe's hit

@@ -243,9 +243,6 @@ typedef struct dof_render_options {
     int adaptive;
     const uint32_t *spp_map;  /* width x height counts, row-major, from the plan */
     int max_spp;              /* plan: cap; 0 -> 4 spp */
-    double ref_radius;        /* plan: a varying surface blurred by this radius
-                                 (px) gets spp samples; 0 -> the largest such
-                                 blur in the image */
     /* Optional output: cam->width x cam->height floats, row-major, receiving
      * for each rendered pixel 1 + 8 x object + face of what its pixel-centre
      * pinhole ray hits (0 for nothing): edges between surfaces are where it
@@ -254,38 +251,44 @@ typedef struct dof_render_options {
 } dof_render_options;
 
 /*
- * Adaptive sampling: decides from the scene's geometry how many samples each
- * pixel needs, modelling only what the scene requires.  A pinhole probe
- * through every pixel centre finds what each pixel sees (object and face)
- * and its predicted blur radius R (dof_coc_px / 2 at the hit's axial depth;
- * sqrt 2 times that for a square's corners), and shades that one ray.  Where the probe's surface
- * changes between neighbours there is an edge, blurred by the larger R of
- * the two sides; each edge's R is spread over the square of half-size
- * R + sqrt(1/2) around it (the band where the lens, or the 1-px box filter,
- * sees the edge), and so is each blurred surface's R whose radiance varies (lit,
- * reflecting or transmitting).
- * Then each pixel gets:
- *   - in an edge's band, or on an edge: spp x (contrast / strongest
- *     contrast)^0.8 samples (at least 4), the contrast being the range of the
- *     probe's radiance over what the pixel's blurred view mixes (the square
- *     of half-size R + 1 around it; at an in-focus edge, the step across
- *     it): the lens (or the pixel) is partly covered, and with k x k strata
- *     that variance goes as contrast^2 / n^1.5 whatever the blur's size, so
- *     these counts minimise the image's squared error for their total;
- *   - 1 sample where nothing varies: background, in-focus interiors, and
- *     blurred views of constant (emissive, unlit) interiors -- the same
- *     value from every lens point;
- *   - elsewhere, blurred views of varying surfaces: spp x (R / ref_radius)^2
- *     samples, in proportion to the blur's area, at least 4, at most max_spp
- *     (ref_radius defaults to the largest such R in the image: smooth
- *     shading seen through a stratified lens converges fast, and the edges,
- *     which do not, are counted above).
- * A pixel's n samples are its own jittered sequence for n (k = floor(sqrt
- * n) strata), exactly what a uniform render at n samples gives that pixel,
- * so the estimate stays unbiased and the output deterministic.  What the
- * probe cannot see (objects thinner than a pixel between pixel centres) gets
- * the samples of its surroundings: still unbiased, maybe noisier.
- * Writes cam->width x cam->height counts into spp_map.
+ * Adaptive sampling: decides how many samples each pixel needs, so that a
+ * render at nominal spp S has about the error of a uniform render at S
+ * with fewer camera rays.  A pinhole probe through every pixel centre finds
+ * what each pixel sees (object, face, and which point lights reach it),
+ * its predicted blur radius R (dof_coc_px / 2 at the hit's axial depth;
+ * sqrt 2 times that for a square's corners) and its radiance.  Edges are
+ * where the object, the face or the lights' signature (a shadow edge)
+ * changes between neighbours; each edge is blurred by the larger R of its
+ * two sides and spread over the square of half-size R + sqrt(1/2) around
+ * it (the band where the lens, or the 1-px box filter, sees it).  Each
+ * pixel then falls in one of four classes:
+ *   - full, S samples: within the reach of a surface that reflects or
+ *     transmits (its view moves with the lens point: a virtual image with
+ *     its own depth and blur, which the probe does not model), or of an
+ *     object narrower than 2 px that the probe may have missed between
+ *     pixel centres (every object's footprint, its projection grown by its
+ *     blur, is known from the geometry);
+ *   - edge: in a band or on an edge.  With k x k strata an edge of contrast
+ *     C (the range of the probe's radiance over the region the pixel's
+ *     blurred view mixes) gives a variance of about C^2 / n^1.5;
+ *   - smooth: shaded by point lights, or within the reach of a blurred
+ *     shaded surface, and no edge in view.  With a local gradient g of the
+ *     probe's radiance (per pixel) and a view of radius R, the variance of
+ *     a stratified estimate is about g^2 (R^2/4 + 1/12) / n^2;
+ *   - one sample where nothing varies: background and unlit, opaque,
+ *     non-reflecting surfaces away from every edge and band, in focus or
+ *     blurred -- the same value from every lens and pixel point.
+ * Within the edge class and within the smooth class, the counts minimise
+ * the total samples subject to the class's modelled error being at most
+ * what S samples everywhere give (n_i proportional to A_i^(1/(1+p)) for a
+ * variance A_i n^-p), between min(4, S) and max_spp.  Only ratios within a
+ * class enter, so the models' constants cancel; classes never trade error
+ * with one another.  A pixel's n samples are its own jittered sequence for
+ * n (k = floor(sqrt n) strata), exactly what a uniform render at n samples
+ * gives that pixel, so the estimate stays unbiased and the output
+ * deterministic.  Writes cam->width x cam->height counts into spp_map.
+ * Where it cannot help: scenes seen mostly through mirrors or glass, or
+ * made of many objects narrower than 2 px, get about S samples everywhere.
  */
 dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                              const dof_render_options *opt, uint32_t *spp_map);

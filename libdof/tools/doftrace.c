@@ -46,7 +46,6 @@ static const char *usage_text =
     "                        centre, like POV-Ray without anti-aliasing)\n"
     "      --adaptive        spend lens samples only where the blur needs them\n"
     "      --max-spp N       cap for --adaptive (default 4 x spp)\n"
-    "      --ref-radius R    --adaptive: a lit surface blurred by R px gets spp\n"
     "                        samples, others in proportion to their blur area\n"
     "                        (default: the image's most blurred lit surface)\n"
     "  -L, --include DIR     also search DIR for #include files (POV-Ray: +LDIR)\n"
@@ -192,7 +191,6 @@ typedef struct options {
     long width, height, spp, threads, max_spp;
     unsigned long long seed;
     int quiet, adaptive, no_accel;
-    double ref_radius;
     dof_sampler sampler;
     dof_pixel_filter filter;
 } options;
@@ -255,14 +253,6 @@ static void parse_args(int argc, char **argv, options *o)
             i++;
         } else if (!strcmp(a, "--max-spp")) {
             o->max_spp = parse_int(a, next, 1, DOF_MAX_SAMPLES);
-            i++;
-        } else if (!strcmp(a, "--ref-radius")) {
-            char *end;
-            if (!next)
-                die(2, "--ref-radius needs a radius in pixels");
-            o->ref_radius = strtod(next, &end);
-            if (end == next || *end || !(o->ref_radius > 0) || !(o->ref_radius < 1e6))
-                die(2, "--ref-radius expects a radius in pixels above 0, got '%s'", next);
             i++;
         } else if (!strcmp(a, "--adaptive")) {
             o->adaptive = 1;
@@ -387,7 +377,6 @@ static int prepare(const options *o, render *r)
     j->opt.seed = o->seed;
     j->opt.adaptive = o->adaptive;
     j->opt.max_spp = (int)o->max_spp;
-    j->opt.ref_radius = o->ref_radius;
     j->tiles_x = (int)((o->width + TILE - 1) / TILE);
     j->tiles_y = (int)((o->height + TILE - 1) / TILE);
     j->status = DOF_OK;
@@ -416,6 +405,8 @@ static int prepare(const options *o, render *r)
     j->opt.spp_map = r->spp_map;
     {
         size_t k;
+        /* the plan's probe is a camera ray a pixel too */
+        r->camera_rays = (double)npx;
         for (k = 0; k < npx; k++)
             r->camera_rays += r->spp_map[k];
     }

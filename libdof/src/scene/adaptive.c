@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <stdio.h>
 
 /* Blur radius below which a contributor counts as in focus, px. */
 #define IN_FOCUS_R 0.25
@@ -48,14 +49,24 @@ static void max_filter(float *img, int w, int h, int r, int dir, float *tmp, flo
     }
 }
 
-/* Whether an object's radiance can vary across its surface: lit by a
- * point light, reflecting or transmitting.  Otherwise it is a constant
- * (ambient and emission only) and a blurred view of its interior is too. */
-static int varies(const dof_scene *sc, const dof_object *o)
+/* What a pixel's pinhole probe sees, for the plan. */
+enum {
+    SEES_CONSTANT = 0,  /* background, or an unlit opaque surface that does not
+                           reflect: ambient and emission only, the same value
+                           from every lens point */
+    SEES_SHADED,        /* a surface lit by point lights: smooth shading, with
+                           shadow edges where the lights' signature changes */
+    SEES_SECONDARY      /* a surface that reflects or transmits: its view moves
+                           with the lens point (a virtual image with its own
+                           depth and blur), so it is never assumed smooth */
+};
+
+static int what_it_sees(const dof_scene *sc, const dof_object *o)
 {
-    return (o->finish.diffuse != 0 && sc->n_lights > 0) || o->finish.reflection.r != 0 ||
-           o->finish.reflection.g != 0 || o->finish.reflection.b != 0 || o->filter != 0 ||
-           o->transmit != 0;
+    if (o->finish.reflection.r != 0 || o->finish.reflection.g != 0 || o->finish.reflection.b != 0 ||
+        o->filter != 0 || o->transmit != 0)
+        return SEES_SECONDARY;
+    return o->finish.diffuse != 0 && sc->n_lights > 0 ? SEES_SHADED : SEES_CONSTANT;
 }
 
 /* The level of a radius r >= IN_FOCUS_R: floor(2 log2(r / IN_FOCUS_R)),
@@ -194,73 +205,184 @@ static dof_status band_range(const float *band, const float *L, float *out, int 
     return DOF_OK;
 }
 
+
+/* Objects narrower than this, in pixels at their farthest depth, may lie
+ * between pixel centres where the probe cannot see them. */
+#define SMALL_PX 2.0
+/* The variance models of the two classes whose counts the plan chooses
+ * (dof_adaptive_plan): a pixel's variance at n samples is A n^-p. */
+#define EDGE_P 1.5
+#define SMOOTH_P 2.0
+
+/* n^-p for the two exponents the plan uses, without pow in the loop. */
+static double neg_pow(double n, double p)
+{
+    return p == 2.0 ? 1.0 / (n * n) : p == 1.5 ? 1.0 / (n * sqrt(n)) : pow(n, -p);
+}
+
+/* The counts n_i = c w_i, w_i = A_i^(1/(1+p)), clamped to [lo, hi], that
+ * minimise their sum subject to sum A_i n_i^-p <= budget (the Lagrange
+ * condition), c found by bisection on its logarithm; written rounded up
+ * (which only lowers the variance) to map[idx[i]].  w is scratch of m. */
+static void allocate(const double *A, const size_t *idx, size_t m, double p, double budget,
+                     double lo, double hi, double *w, uint32_t *map)
+{
+    size_t i;
+    int it;
+    double clo, chi, wmin = INFINITY, wmax = 0;
+    if (m == 0)
+        return;
+    for (i = 0; i < m; i++) {
+        w[i] = A[i] > 0 ? pow(A[i], 1.0 / (1.0 + p)) : 0;
+        if (w[i] > 0) {
+            wmin = w[i] < wmin ? w[i] : wmin;
+            wmax = w[i] > wmax ? w[i] : wmax;
+        }
+    }
+    if (!(wmax > 0) || !(budget > 0)) {
+        for (i = 0; i < m; i++)
+            map[idx[i]] = (uint32_t)lo;
+        return;
+    }
+    /* at c = lo / wmax every n_i is lo; at c = hi / wmin every n_i is hi */
+    clo = log(lo / wmax);
+    chi = log(hi / wmin);
+    for (it = 0; it < 40; it++) {
+        double cm = 0.5 * (clo + chi), c = exp(cm), v = 0;
+        for (i = 0; i < m; i++) {
+            double n;
+            if (w[i] == 0)
+                continue;
+            n = c * w[i];
+            n = n < lo ? lo : n > hi ? hi : n;
+            v += A[i] * neg_pow(n, p);
+        }
+        if (v <= budget)
+            chi = cm;
+        else
+            clo = cm;
+    }
+    {
+        double c = exp(chi);
+        for (i = 0; i < m; i++) {
+            double n = w[i] > 0 ? ceil(c * w[i]) : lo;
+            n = n < lo ? lo : n > hi ? hi : n;
+            map[idx[i]] = (uint32_t)n;
+        }
+    }
+}
+
+/* The classes of dof_adaptive_plan. */
+enum { CLASS_ONE = 0, CLASS_FULL, CLASS_EDGE, CLASS_SMOOTH };
+
+/* The share of the edges' modelled error the smooth class may add: see
+ * dof_adaptive_plan ("smooth"). */
+#define SMOOTH_SLACK 0.0
+
+/* The probe's margin beyond the image, px, at most: edges outside the
+ * image blur into it by their radius, so the probe looks that far out. */
+#define PAD_MAX 64
+
 dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                              const dof_render_options *opt, uint32_t *map)
 {
-    int w, h, x, y, spp, cap;
+    int w, h, iw, ih, pad = 0, x, y, spp, cap;
     size_t n, i;
     float *R = NULL, *edgeR = NULL, *litR = NULL, *band = NULL, *lit = NULL, *mask = NULL;
-    float *L = NULL, *edgeC = NULL, *bandC = NULL, *rangeC = NULL;
-    double cmax = 0;
-    int transparency = dof__scene_has_transparency(scene);
+    float *L = NULL, *edgeC = NULL, *bandC = NULL, *rangeC = NULL, *secR = NULL, *sec = NULL;
+    float *grad2 = NULL, *small = NULL;
+    double *A = NULL, *scratch = NULL;
+    size_t *idx = NULL;
+    unsigned char *kind = NULL, *cls = NULL, *isedge = NULL;
+    uint32_t *id = NULL, *sig = NULL;
+    int transparency;
     float *tmp = NULL, *pre = NULL, *suf = NULL;
-    uint32_t *id = NULL;
-    unsigned char *isedge = NULL;
-    double ref;
+    double lo;
     dof_status st = DOF_OK;
     if (!scene || !cam || !opt || !map)
         return DOF_ERR_NULL;
-    w = cam->width;
-    h = cam->height;
+    iw = cam->width;
+    ih = cam->height;
     spp = opt->spp > 0 ? opt->spp : dof_scene_default_spp(scene, cam);
     cap = opt->max_spp > 0 ? opt->max_spp : 4 * spp;
     if (spp > DOF_MAX_SAMPLES || cap > DOF_MAX_SAMPLES || opt->spp < 0 || opt->max_spp < 0)
         return DOF_ERR_LIMIT;
     if (cap > DOF_MAX_SAMPLES / 4 && opt->max_spp <= 0)
         cap = DOF_MAX_SAMPLES;
-    ref = opt->ref_radius;
-    if (!isfinite(ref) || ref < 0)
+    if (cap < spp)
         return DOF_ERR_OUT_OF_RANGE;
+    lo = spp < MIN_BLURRED ? spp : MIN_BLURRED;
+    transparency = dof__scene_has_transparency(scene);
+    /* The probe covers the image and a margin around it, as wide as the
+     * largest blur of an object whose view crosses the image's border (an
+     * edge outside blurs into it); objects blurred wider than PAD_MAX get
+     * their whole footprint's samples below. */
+    {
+        size_t o;
+        double most = 0;
+        for (o = 0; o < scene->n_objects; o++) {
+            double q[4], width, blur;
+            if (!dof__object_footprint(scene, cam, o, q, &width, &blur))
+                continue;
+            if (q[1] >= 0 && q[0] <= iw && q[3] >= 0 && q[2] <= ih &&
+                (q[0] < 0 || q[1] > iw || q[2] < 0 || q[3] > ih) && blur > most)
+                most = blur;
+        }
+        pad = most + 2 < PAD_MAX ? (int)ceil(most + 2) : PAD_MAX;
+    }
+    w = iw + 2 * pad;
+    h = ih + 2 * pad;
     n = (size_t)w * (size_t)h;
     R = calloc(n, sizeof *R);
     edgeR = calloc(n, sizeof *edgeR);
     litR = calloc(n, sizeof *litR);
+    secR = calloc(n, sizeof *secR);
     band = calloc(n, sizeof *band);
     lit = calloc(n, sizeof *lit);
+    sec = calloc(n, sizeof *sec);
+    small = calloc(n + (size_t)w + 2, sizeof *small);
     mask = calloc(n, sizeof *mask);
     id = calloc(n, sizeof *id);
+    sig = calloc(n, sizeof *sig);
+    kind = calloc(n, 1);
+    cls = calloc(n, 1);
     isedge = calloc(n, 1);
     L = calloc(n, sizeof *L);
+    grad2 = calloc(n, sizeof *grad2);
     edgeC = calloc(n, sizeof *edgeC);
     bandC = calloc(n, sizeof *bandC);
     rangeC = calloc(n, sizeof *rangeC);
+    A = malloc(n * sizeof *A);
+    scratch = malloc(n * sizeof *scratch);
+    idx = malloc(n * sizeof *idx);
     tmp = malloc((size_t)(w > h ? w : h) * sizeof *tmp);
     pre = malloc((size_t)(w > h ? w : h) * sizeof *pre);
     suf = malloc((size_t)(w > h ? w : h) * sizeof *suf);
-    if (!R || !edgeR || !litR || !band || !lit || !mask || !id || !isedge || !tmp || !pre ||
-        !suf || !L || !edgeC || !bandC || !rangeC) {
+    if (!R || !edgeR || !litR || !secR || !band || !lit || !sec || !small || !mask || !id ||
+        !sig || !kind || !cls || !isedge || !L || !grad2 || !edgeC || !bandC || !rangeC || !A ||
+        !scratch || !idx || !tmp || !pre || !suf) {
         st = DOF_ERR_NO_MEMORY;
         goto done;
     }
-    /* The probe: what each pixel centre sees, and how blurred it is; tile
-     * by tile, each pinhole ray among the tile's camera-ray candidates. */
+    /* The probe: what each pixel centre sees, how blurred it is, and which
+     * lights reach it; tile by tile, each pinhole ray among the tile's
+     * camera-ray candidates. */
     {
         int tx, ty;
         uint32_t cand[256];
         for (ty = 0; ty < h; ty += 16)
             for (tx = 0; tx < w; tx += 16) {
                 int x1 = tx + 16 < w ? tx + 16 : w, y1 = ty + 16 < h ? ty + 16 : h;
-                int nc = dof__camera_candidates(scene, cam, tx, ty, x1, y1, cand, 256);
+                int nc = dof__camera_candidates(scene, cam, tx - pad, ty - pad, x1 - pad, y1 - pad,
+                                                cand, 256);
                 for (y = ty; y < y1; y++)
                     for (x = tx; x < x1; x++) {
-                        dof_ray r = dof_camera_pinhole_ray(cam, x + 0.5, y + 0.5);
+                        dof_ray r = dof_camera_pinhole_ray(cam, x - pad + 0.5, y - pad + 0.5);
                         dof_hit_info hit;
                         size_t k = (size_t)y * w + x;
                         dof_rgb c3 = dof__trace_camera(scene, &r, transparency, cand, nc);
-                        R[k] = 0;
-                        litR[k] = 0;
-                        id[k] = 0;
-                        /* the radiance the pinhole sees there, for edge contrasts */
+                        /* the radiance the pinhole sees there, for contrasts
+                         * and gradients */
                         L[k] = (float)((fabs(c3.r) + fabs(c3.g) + fabs(c3.b)) / 3.0);
                         /* contrasts are ratios to the strongest: saturated
                          * radiance (up to 1e200) is capped where the
@@ -271,26 +393,35 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                             double depth = hit.t * (r.dir.x * cam->forward.x +
                                                     r.dir.y * cam->forward.y +
                                                     r.dir.z * cam->forward.z);
-                            double c = depth > 0 ? dof_coc_px(&cam->lens, depth, w, h) : 0;
+                            double c = depth > 0 ? dof_coc_px(&cam->lens, depth, iw, ih) : 0;
                             /* a square's blur reaches sqrt 2 times its half-side */
                             c *= cam->lens.aperture == DOF_APERTURE_SQUARE ? 1.4142135623730951 : 1.0;
                             /* a blur past the image's size reaches all of it:
                              * capped there, it stays a finite float */
                             R[k] = 0.5 * c < (double)(w + h) ? (float)(0.5 * c) : (float)(w + h);
                             id[k] = (uint32_t)(1 + 8 * hit.object + (size_t)hit.face);
-                            if (varies(scene, &scene->objects[hit.object]))
+                            kind[k] = (unsigned char)what_it_sees(scene, &scene->objects[hit.object]);
+                            if (kind[k] == SEES_SHADED) {
+                                sig[k] = dof__light_signature(scene, &r, hit.t, hit.object, hit.face);
                                 litR[k] = R[k];
+                            } else if (kind[k] == SEES_SECONDARY) {
+                                /* its reach: at least the pixel filter's */
+                                secR[k] = R[k] > IN_FOCUS_R ? R[k] : (float)IN_FOCUS_R;
+                            }
                         }
                     }
             }
     }
-    /* Edges: another surface in the 3 x 3 neighbourhood; an edge blurs by
-     * the larger radius of the surfaces that meet there. */
+    /* Edges: another surface, or another light signature (a shadow edge),
+     * in the 3 x 3 neighbourhood; an edge blurs by the larger radius of the
+     * two sides.  Smooth shading's gradient from the neighbours on the same
+     * side (central differences, one-sided beside an edge). */
     for (y = 0; y < h; y++)
         for (x = 0; x < w; x++) {
             size_t k = (size_t)y * w + x;
-            int dx, dy;
+            int dx, dy, ax;
             float m = R[k], con = 0;
+            double g2 = 0;
             isedge[k] = 0;
             for (dy = -1; dy <= 1; dy++)
                 for (dx = -1; dx <= 1; dx++) {
@@ -299,7 +430,7 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                     if (xx < 0 || yy < 0 || xx >= w || yy >= h)
                         continue;
                     kk = (size_t)yy * w + xx;
-                    if (id[kk] != id[k]) {
+                    if (id[kk] != id[k] || sig[kk] != sig[k]) {
                         float d = (float)fabs(L[kk] - L[k]);
                         isedge[k] = 1;
                         if (R[kk] > m)
@@ -310,82 +441,150 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                 }
             edgeR[k] = isedge[k] ? m : 0;
             edgeC[k] = isedge[k] ? con : 0;
+            for (ax = 0; ax < 2; ax++) {
+                int xa = x - (ax == 0), ya = y - (ax == 1), xb = x + (ax == 0), yb = y + (ax == 1);
+                size_t ka = (size_t)ya * w + xa, kb = (size_t)yb * w + xb;
+                int ha = xa >= 0 && ya >= 0 && id[ka] == id[k] && sig[ka] == sig[k];
+                int hb = xb < w && yb < h && id[kb] == id[k] && sig[kb] == sig[k];
+                double d = ha && hb ? 0.5 * ((double)L[kb] - L[ka])
+                           : ha     ? (double)L[k] - L[ka]
+                           : hb     ? (double)L[kb] - L[k]
+                                    : 0.0;
+                g2 += d * d;
+            }
+            grad2[k] = g2 < 1e30 ? (float)g2 : 1e30f;
         }
+    /* Objects the probe can miss: every object narrower than SMALL_PX marks
+     * the pixels its blurred view can reach, and so does one blurred wider
+     * than the probe's margin whose view crosses the image's border (a sum
+     * of rectangles, by differences along rows, then a running sum). */
+    {
+        size_t o;
+        for (o = 0; o < scene->n_objects; o++) {
+            double q[4], width, blur;
+            int xa, xb, ya, yb;
+            if (!dof__object_footprint(scene, cam, o, q, &width, &blur))
+                continue;
+            if (!(q[1] >= 0 && q[0] <= iw && q[3] >= 0 && q[2] <= ih))
+                continue;
+            if (!(width < SMALL_PX) &&
+                !(blur + 2 > pad && (q[0] < 0 || q[1] > iw || q[2] < 0 || q[3] > ih)))
+                continue;
+            /* in the probe's grid, clipped to it */
+            xa = q[0] + pad > 0 ? (int)floor(q[0] + pad) : 0;
+            xb = q[1] + pad < w ? (int)ceil(q[1] + pad) : w;   /* exclusive */
+            ya = q[2] + pad > 0 ? (int)floor(q[2] + pad) : 0;
+            yb = q[3] + pad < h ? (int)ceil(q[3] + pad) : h;
+            for (y = ya; y < yb; y++) {
+                small[(size_t)y * w + xa] += 1;
+                if (xb < w)
+                    small[(size_t)y * w + xb] -= 1;
+            }
+        }
+        for (y = 0; y < h; y++) {
+            float run = 0;
+            for (x = 0; x < w; x++) {
+                run += small[(size_t)y * w + x];
+                small[(size_t)y * w + x] = run;
+            }
+        }
+    }
     /* The band each blurred edge spreads over, and the reach of every
-     * blurred surface whose radiance varies. */
+     * blurred surface that is shaded or shows a secondary view. */
     splat(edgeR, band, w, h, mask, tmp, pre, suf);
     splat_values(edgeR, edgeC, bandC, w, h, mask, tmp, pre, suf);
     splat(litR, lit, w, h, mask, tmp, pre, suf);
+    splat(secR, sec, w, h, mask, tmp, pre, suf);
     st = band_range(band, L, rangeC, w, h, tmp, pre, suf);
     if (st != DOF_OK)
         goto done;
-    /* each pixel's contrast, the largest of its edge's step (0 off edges),
-     * the splatted steps and the range its blurred view mixes, kept in
-     * rangeC; and the strongest of a band or edge, which gets the full
-     * count */
-    for (i = 0; i < n; i++) {
-        float c = edgeC[i] > bandC[i] ? edgeC[i] : bandC[i];
-        rangeC[i] = rangeC[i] > c ? rangeC[i] : c;
-        if ((band[i] >= IN_FOCUS_R || isedge[i]) && rangeC[i] > cmax)
-            cmax = rangeC[i];
-    }
-    if (ref == 0) {
-        /* by default the most blurred varying surface gets spp, the rest
-         * less in proportion to their blur area */
-        for (i = 0; i < n; i++)
-            if (lit[i] > ref)
-                ref = lit[i];
-        if (ref < IN_FOCUS_R)
-            ref = IN_FOCUS_R;
-    }
-    for (i = 0; i < n; i++) {
-        double m;
-        if (band[i] >= IN_FOCUS_R || isedge[i]) {
-            /* a partly covered lens (or pixel).  With k x k strata the
-             * edge cuts about k of them, so the variance goes as
-             * contrast^2 x chord / n^1.5 whatever the blur's size; the
-             * counts that minimise the image's squared error for a given
-             * total then go as (contrast^2 x chord)^0.4: nearly flat across
-             * the band (the chord only falls near its rim), and as
-             * contrast^0.8 -- the full count at the image's strongest
-             * edge */
-            m = cmax > 0 ? ceil(spp * pow(rangeC[i] / cmax, 0.8)) : spp;
-            if (isnan(m))
-                m = spp;   /* no input should give it; the safe side */
-            if (m < MIN_BLURRED)
-                m = MIN_BLURRED;
-            if (m > spp)
-                m = spp;
-            map[i] = (uint32_t)m;
-            continue;
+    /* The classes of the image's pixels (cls, by image index), and each
+     * varying pixel's modelled variance per sample. */
+    for (y = 0; y < ih; y++)
+        for (x = 0; x < iw; x++) {
+            size_t j = (size_t)y * iw + x;
+            i = (size_t)(y + pad) * w + (size_t)(x + pad);
+            {
+                float c = edgeC[i] > bandC[i] ? edgeC[i] : bandC[i];
+                rangeC[i] = rangeC[i] > c ? rangeC[i] : c;
+            }
+            if (small[i] > 0.5f || sec[i] >= IN_FOCUS_R)
+                cls[j] = CLASS_FULL;
+            else if (band[i] >= IN_FOCUS_R || isedge[i])
+                cls[j] = CLASS_EDGE;
+            else if (lit[i] >= IN_FOCUS_R || kind[i] == SEES_SHADED)
+                cls[j] = CLASS_SMOOTH;
+            else
+                cls[j] = CLASS_ONE;
+            map[j] = cls[j] == CLASS_ONE ? 1u : (uint32_t)spp;
         }
-        if (lit[i] < IN_FOCUS_R) {
-            map[i] = 1u;   /* constant radiance over the lens and the pixel */
-            continue;
+    /* The edges' counts, then the smooth class's, each keeping its modelled
+     * error at a uniform render's. */
+    {
+        size_t m = 0, j;
+        double budget = 0, edge_budget;
+        for (j = 0; j < (size_t)iw * ih; j++)
+            if (cls[j] == CLASS_EDGE) {
+                double a;
+                i = (j / iw + pad) * (size_t)w + j % iw + pad;
+                a = (double)rangeC[i] * rangeC[i];
+                A[m] = a < 1e300 ? a : 1e300;
+                idx[m++] = j;
+                budget += A[m - 1] * neg_pow(spp, EDGE_P);
+            }
+        edge_budget = budget;
+        allocate(A, idx, m, EDGE_P, budget, lo, cap, scratch, map);
+        m = 0;
+        budget = 0;
+        for (j = 0; j < (size_t)iw * ih; j++)
+            if (cls[j] == CLASS_SMOOTH) {
+                double r, a;
+                i = (j / iw + pad) * (size_t)w + j % iw + pad;
+                r = lit[i] >= IN_FOCUS_R ? lit[i] : 0;
+                a = (double)grad2[i] * (0.25 * r * r + 1.0 / 12.0);
+                A[m] = a < 1e300 ? a : 1e300;
+                idx[m++] = j;
+                budget += A[m - 1] * neg_pow(spp, SMOOTH_P);
+            }
+        budget += SMOOTH_SLACK * edge_budget;
+        if (getenv("DOF_PLAN_DEBUG")) {
+            FILE *f = fopen(getenv("DOF_PLAN_DEBUG"), "wb");
+            for (j = 0; j < (size_t)iw * ih; j++) {
+                float v[2];
+                i = (j / iw + pad) * (size_t)w + j % iw + pad;
+                v[0] = cls[j];
+                v[1] = cls[j] == CLASS_EDGE ? (float)rangeC[i] * rangeC[i]
+                       : cls[j] == CLASS_SMOOTH ? (float)(grad2[i] * (0.25 * (lit[i] >= IN_FOCUS_R ? lit[i] * lit[i] : 0) + 1.0 / 12.0))
+                                                : 0;
+                fwrite(v, sizeof v, 1, f);
+            }
+            fclose(f);
         }
-        /* a blurred view of a varying surface: in proportion to blur area */
-        m = ceil(spp * ((double)lit[i] / ref) * ((double)lit[i] / ref));
-        if (isnan(m))
-            m = cap;
-        if (m < MIN_BLURRED)
-            m = MIN_BLURRED;
-        if (m > cap)
-            m = cap;
-        map[i] = (uint32_t)m;
+        allocate(A, idx, m, SMOOTH_P, budget, lo, cap, scratch, map);
     }
 done:
     free(R);
     free(edgeR);
     free(litR);
+    free(secR);
     free(band);
     free(lit);
+    free(sec);
+    free(small);
     free(mask);
     free(id);
+    free(sig);
+    free(kind);
+    free(cls);
     free(isedge);
     free(L);
+    free(grad2);
     free(edgeC);
     free(bandC);
     free(rangeC);
+    free(A);
+    free(scratch);
+    free(idx);
     free(tmp);
     free(pre);
     free(suf);

@@ -512,15 +512,17 @@ int dof__nearest_among(const dof_scene *scene, const dof_ray *ray, const uint32_
     return found;
 }
 
-/* Camera-ray culling.  Whether a world-space box can meet a lens ray of an
- * image position in [x0, x1] x [y0, y1].  A lens ray through image
- * position p, from lens point o, crosses axial depth z at a point whose
- * pinhole image is p moved by (1/z - 1/F) o in units of the image plane at unit depth (the blur of
- * depth z, as in dof_coc_px); so the box's projection, grown by that blur
- * at the worst depth of the box, must meet the region.  Boxes reaching to
- * or behind the lens plane are always kept. */
-static int reaches(const dof_camera *cam, const double lo[3], const double hi[3],
-                   double x0, double y0, double x1, double y1, double lens_reach)
+/* Camera-ray culling.  Where in the image a lens ray can meet a
+ * world-space box: a lens ray through image position p, from lens point o,
+ * crosses axial depth z at a point whose pinhole image is p moved by
+ * (1/z - 1/F) o in units of the image plane at unit depth (the blur of
+ * depth z, as in dof_coc_px); so the image positions whose rays can meet
+ * the box are its projection grown by that blur at the worst depth of the
+ * box (and a pixel for rounding).  Writes [q0, q1] x [q2, q3] in pixels
+ * and the box's farthest axial depth; 0 for a box reaching to or behind
+ * the lens plane, which has no projection (every position may see it). */
+static int footprint(const dof_camera *cam, const double lo[3], const double hi[3],
+                     double lens_reach, double q[4], double *zfar, double *blur_px)
 {
     double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
     double zmin = INFINITY, zmax = -INFINITY, blur, px_per_unit, grow;
@@ -534,7 +536,7 @@ static int reaches(const dof_camera *cam, const double lo[3], const double hi[3]
         y = p[0] * cam->up.x + p[1] * cam->up.y + p[2] * cam->up.z;
         z = p[0] * cam->forward.x + p[1] * cam->forward.y + p[2] * cam->forward.z;
         if (!(z > 1e-9 * (fabs(x) + fabs(y) + fabs(z))) || !isfinite(x + y))
-            return 1;   /* at or behind the lens plane: no projection */
+            return 0;
         zmin = z < zmin ? z : zmin;
         zmax = z > zmax ? z : zmax;
         x /= z;
@@ -551,14 +553,101 @@ static int reaches(const dof_camera *cam, const double lo[3], const double hi[3]
     px_per_unit = cam->width / (2.0 * cam->tan_half_w);
     /* one pixel of margin for rounding, plus the blur */
     grow = blur * lens_reach * px_per_unit + 1.0;
-    {
-        double qx0 = (u0 / cam->tan_half_w + 1.0) * 0.5 * cam->width - grow;
-        double qx1 = (u1 / cam->tan_half_w + 1.0) * 0.5 * cam->width + grow;
-        double qy0 = (1.0 - v1 / cam->tan_half_h) * 0.5 * cam->height - grow;
-        double qy1 = (1.0 - v0 / cam->tan_half_h) * 0.5 * cam->height + grow;
-        if (!(qx0 <= x1 && qx1 >= x0 && qy0 <= y1 && qy1 >= y0))
-            return 0;
+    q[0] = (u0 / cam->tan_half_w + 1.0) * 0.5 * cam->width - grow;
+    q[1] = (u1 / cam->tan_half_w + 1.0) * 0.5 * cam->width + grow;
+    q[2] = (1.0 - v1 / cam->tan_half_h) * 0.5 * cam->height - grow;
+    q[3] = (1.0 - v0 / cam->tan_half_h) * 0.5 * cam->height + grow;
+    *zfar = zmax;
+    *blur_px = grow - 1.0;
+    return 1;
+}
+
+/* Whether a world-space box can meet a lens ray of an image position in
+ * [x0, x1] x [y0, y1]. */
+static int reaches(const dof_camera *cam, const double lo[3], const double hi[3],
+                   double x0, double y0, double x1, double y1, double lens_reach)
+{
+    double q[4], zfar, blur;
+    if (!footprint(cam, lo, hi, lens_reach, q, &zfar, &blur))
+        return 1;
+    return q[0] <= x1 && q[1] >= x0 && q[2] <= y1 && q[3] >= y0;
+}
+
+/* How far from the centre a lens point reaches, m: the radius for a disk or
+ * polygon (tips on the circle), the half-diagonal for a square. */
+static double lens_reach_of(const dof_camera *cam)
+{
+    return cam->lens_radius * (cam->lens.aperture == DOF_APERTURE_SQUARE ? 1.4142135623730951 : 1.0) *
+           (1.0 + 1e-9);
+}
+
+int dof__object_footprint(const dof_scene *sc, const dof_camera *cam, size_t obj, double q[4],
+                          double *width_px, double *blur_px)
+{
+    const dof_object *o = &sc->objects[obj];
+    double lo[3], hi[3], zfar;
+    if (o->kind == DOF_PLANE)
+        return 0;
+    object_bounds(o, lo, hi);
+    if (!finite_bounds(lo, hi) || !footprint(cam, lo, hi, lens_reach_of(cam), q, &zfar, blur_px))
+        return 0;
+    /* Its smallest width on the image: the minimum width of the convex
+     * hull of its object-space box's projected corners (a sphere's: its
+     * diameter at its farthest depth).  A convex polygon is narrowest
+     * across one of its edges, and no direction is narrower than that, so
+     * the least spread across the direction of any two corners is it. */
+    if (o->kind == DOF_SPHERE) {
+        double s = INFINITY;
+        int i;
+        for (i = 0; i < 3; i++) {
+            double c = o->transformed ? sqrt(o->to_world.m[0][i] * o->to_world.m[0][i] +
+                                             o->to_world.m[1][i] * o->to_world.m[1][i] +
+                                             o->to_world.m[2][i] * o->to_world.m[2][i])
+                                      : 1.0;
+            s = c < s ? c : s;
+        }
+        *width_px = 2.0 * o->r * s / zfar * cam->width / (2.0 * cam->tan_half_w);
+    } else {
+        double u[8], v[8], best = INFINITY;
+        int k, a2, b2;
+        for (k = 0; k < 8; k++) {
+            double c[3], d[3], x, y, z;
+            double bx = k & 1 ? o->q.x : o->p.x, by = k & 2 ? o->q.y : o->p.y, bz = k & 4 ? o->q.z : o->p.z;
+            if (o->transformed)
+                xf_corner(o, bx, by, bz, c);
+            else {
+                c[0] = bx;
+                c[1] = by;
+                c[2] = bz;
+            }
+            d[0] = c[0] - cam->eye.x;
+            d[1] = c[1] - cam->eye.y;
+            d[2] = c[2] - cam->eye.z;
+            x = d[0] * cam->right.x + d[1] * cam->right.y + d[2] * cam->right.z;
+            y = d[0] * cam->up.x + d[1] * cam->up.y + d[2] * cam->up.z;
+            z = d[0] * cam->forward.x + d[1] * cam->forward.y + d[2] * cam->forward.z;
+            if (!(z > 0))
+                return 0;
+            u[k] = x / z / cam->tan_half_w * 0.5 * cam->width;
+            v[k] = y / z / cam->tan_half_h * 0.5 * cam->height;
+        }
+        for (a2 = 0; a2 < 8; a2++)
+            for (b2 = a2 + 1; b2 < 8; b2++) {
+                double ex = u[b2] - u[a2], ey = v[b2] - v[a2], len = sqrt(ex * ex + ey * ey);
+                double lo2 = INFINITY, hi2 = -INFINITY;
+                if (!(len > 1e-12))
+                    continue;
+                for (k = 0; k < 8; k++) {
+                    double dist = ((u[k] - u[a2]) * ey - (v[k] - v[a2]) * ex) / len;
+                    lo2 = dist < lo2 ? dist : lo2;
+                    hi2 = dist > hi2 ? dist : hi2;
+                }
+                best = hi2 - lo2 < best ? hi2 - lo2 : best;
+            }
+        *width_px = best;
     }
+    if (!isfinite(*width_px))
+        *width_px = 0;
     return 1;
 }
 
@@ -569,11 +658,7 @@ int dof__camera_candidates(const dof_scene *sc, const dof_camera *cam, double x0
     uint32_t stack[STACK];
     int sp = 0, n = 0;
     size_t k;
-    /* how far from the centre a lens point reaches, m: the radius for a
-     * disk or polygon (tips on the circle), the half-diagonal for a square */
-    double lens_reach = cam->lens_radius *
-                        (cam->lens.aperture == DOF_APERTURE_SQUARE ? 1.4142135623730951 : 1.0);
-    lens_reach *= 1.0 + 1e-9;
+    double lens_reach = lens_reach_of(cam);
     if (!A)
         return -1;
     for (k = 0; k < A->n_unbounded; k++) {

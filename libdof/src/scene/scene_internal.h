@@ -63,6 +63,13 @@ int dof__scene_nearest(const dof_scene *sc, const dof_ray *ray, double tmin, dou
                        size_t *obj, int *face, double *t_out);
 int dof__camera_candidates(const dof_scene *sc, const dof_camera *cam, double x0,
                            double y0, double x1, double y1, uint32_t *out, int cap);
+/* Where in the image lens rays can see object obj: [q0, q1] x [q2, q3] in
+ * pixels (its projection grown by its worst blur and a pixel); its smallest
+ * width on the image, px; and that worst blur, px (how far a lens ray's
+ * image position strays from the pinhole's).  0 for a plane, an unbounded
+ * object or one reaching behind the lens plane. */
+int dof__object_footprint(const dof_scene *sc, const dof_camera *cam, size_t obj, double q[4],
+                          double *width_px, double *blur_px);
 int dof__nearest_among(const dof_scene *scene, const dof_ray *ray, const uint32_t *cand,
                        int n, dof_hit_info *hit);
 
@@ -74,6 +81,13 @@ int dof__scene_has_transparency(const dof_scene *scene);
 dof_rgb dof__trace(const dof_scene *scene, const dof_ray *ray, int transparency);
 dof_rgb dof__trace_camera(const dof_scene *scene, const dof_ray *ray, int transparency,
                           const uint32_t *cand, int n);
+/* Which point lights reach a hit at distance t along `ray` on object obj's
+ * `face`, and how: for each light, behind the surface or blocked (code 1),
+ * tinted by transparent blockers (2), or fully (3), two bits a light for
+ * the first sixteen and hashed beyond; 0 for a surface no light shades.  A
+ * change between neighbouring pixels is a shadow edge. */
+uint32_t dof__light_signature(const dof_scene *scene, const dof_ray *ray, double t, size_t obj,
+                              int face);
 
 /* reader/.  Reads a scene file (load != 0: from the file `name`) or text
  * into `sc`, which must be zeroed: objects, lights, settings, the declared

@@ -322,3 +322,34 @@ dof_rgb dof_trace(const dof_scene *scene, const dof_ray *ray)
 {
     return dof__trace(scene, ray, dof__scene_has_transparency(scene));
 }
+
+uint32_t dof__light_signature(const dof_scene *scene, const dof_ray *ray, double t, size_t obj,
+                              int face)
+{
+    const dof_object *ob = &scene->objects[obj];
+    uint32_t sig = 0;
+    size_t i;
+    vec3 p, n;
+    if (ob->finish.diffuse == 0 || scene->n_lights == 0)
+        return 0;
+    p = vadd(ray->origin, vscale(ray->dir, t));
+    n = dof__object_normal(ob, p, face);
+    if (vdot(n, ray->dir) > 0)
+        n = vscale(n, -1.0);
+    for (i = 0; i < scene->n_lights; i++) {
+        vec3 l = vsub(scene->lights[i].position, p);
+        double dist = sqrt(vdot(l, l));
+        uint32_t code = 1;   /* behind the surface or blocked */
+        if (dist > 0) {
+            l = vscale(l, 1.0 / dist);
+            if (vdot(n, l) >= 1e-10) {
+                dof_rgb S = light_through(scene, ray, t, p, l, dist);
+                double m = max3(S);
+                code = m >= 1.0 ? 3u : m > 0 ? 2u : 1u;
+            }
+        }
+        /* two bits a light for the first sixteen, then a hash */
+        sig = i < 16 ? sig | code << (2 * i) : (sig ^ code) * 16777619u;
+    }
+    return sig;
+}
