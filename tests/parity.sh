@@ -1,5 +1,6 @@
 #!/bin/sh
-# Parity of the two renderers on every scene in scenes/ (README, "Tolerances"):
+# Parity of the two renderers on every scene in scenes/ and in the benchmark
+# corpus scenes/bench/ (README, "Tolerances"):
 #  - pinhole: the same ray through every pixel centre in both; PSNR >= 65 dB
 #    over the pixels away from silhouettes and creases.  POV-Ray writes half
 #    floats, whose rounding alone (up to 4.9e-4 below 2.0) limits the PSNR to
@@ -28,6 +29,18 @@ done
 # shellcheck disable=SC2086
 "$PC" parity $scenes --size 320x240 --min-psnr 65 --out "$out" > "$out/pinhole.md" || status=1
 cat "$out/pinhole.md"
+# The benchmark corpus (scenes/bench/), the same check; dense.pov at 640 x 480,
+# where half of its pixels are away from silhouettes (53 %; 25 % at 320 x 240).
+bench=""
+for f in scenes/bench/*.pov; do
+    [ "$f" = scenes/bench/dense.pov ] || bench="$bench $f"
+done
+# shellcheck disable=SC2086
+"$PC" parity $bench --size 320x240 --min-psnr 65 --out "$out" > "$out/bench.md" || status=1
+"$PC" parity scenes/bench/dense.pov --size 640x480 --min-psnr 65 --out "$out" \
+    > "$out/bench-dense.md" || status=1
+tail -n 1 "$out/bench-dense.md" >> "$out/bench.md"
+cat "$out/bench.md"
 # Breaking down means exit 1, a PSNR below the bound: a crash, a signal or a
 # bad command line (exit 2) is a failure of the test, not POV-Ray's.
 for f in $breaks; do
