@@ -29,8 +29,9 @@ HEADER = """\
 // scenes/bench/make-dense.py (python3, deterministic; edit that, not this).
 // Depths are uniform in dioptres (1/d), so the blur is spread evenly over
 // its range: about 15 px at 0.8 m, 0 at the 2.5 m focus, 6 px at 15 m at
-// 640 x 480; radii are 0.4-1.5 % of the depth (4-15 px), so spheres overlap
-// in depth and occlude one another, with shadows from two point lights.
+// 640 x 480; radii are 0.4-1.5 % of the depth (4-15 px), so spheres
+// overlap in depth and occlude one another, with shadows from two point
+// lights.
 // Almost every pixel holds several silhouettes within its blur: the scene
 // where adaptive sampling has the least to skip, where the tracer's
 // bounding-volume hierarchy and camera-ray culling carry the cost, and

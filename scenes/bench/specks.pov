@@ -12,7 +12,8 @@
 // pixels; the objects' projected bounds, grown by their blur, say where
 // the light lands.  Emission is set so that each blurred disk averages
 // about 0.4 at 640 x 480 (a speck's light spreads as (diameter / CoC)^2, a
-// rod's as width / CoC); the samples that hit one carry 30 to 430.
+// rod's as width / CoC); a sample that hits a speck carries 34 to 430,
+// one that hits a rod 6 to 14.
 // Lens: 50 mm at f/2.8 on 36 x 24 mm film, disk aperture, focus 1 m (the
 // layout assumes f/2.8 only for the emission: another f-number changes the
 // blur and the brightness, not the geometry).
