@@ -4,7 +4,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <stdio.h>
 
 /* Blur radius below which a contributor counts as in focus, px. */
 #define IN_FOCUS_R 0.25
@@ -220,10 +219,25 @@ static double neg_pow(double n, double p)
     return p == 2.0 ? 1.0 / (n * n) : p == 1.5 ? 1.0 / (n * sqrt(n)) : pow(n, -p);
 }
 
-/* The counts n_i = c w_i, w_i = A_i^(1/(1+p)), clamped to [lo, hi], that
- * minimise their sum subject to sum A_i n_i^-p <= budget (the Lagrange
- * condition), c found by bisection on its logarithm; written rounded up
- * (which only lowers the variance) to map[idx[i]].  w is scratch of m. */
+/* A count rounded up to a square k x k, within [lo, hi] (hi a square):
+ * the jittered sampler stratifies n samples into floor(sqrt n)^2 strata and
+ * a partial second set, whose few extra samples converge no faster than
+ * random ones and would spoil the variance models below. */
+static double square_up(double n, double lo, double hi)
+{
+    double k;
+    if (n <= lo)
+        return lo;
+    if (n >= hi)
+        return hi;
+    k = ceil(sqrt(n) - 1e-9);
+    return k * k < hi ? k * k : hi;
+}
+
+/* The counts n_i = c w_i, w_i = A_i^(1/(1+p)), rounded up to squares
+ * within [lo, hi], that minimise their sum subject to sum A_i n_i^-p <=
+ * budget (the Lagrange condition), c found by bisection on its logarithm,
+ * written to map[idx[i]].  w is scratch of m. */
 static void allocate(const double *A, const size_t *idx, size_t m, double p, double budget,
                      double lo, double hi, double *w, uint32_t *map)
 {
@@ -253,8 +267,7 @@ static void allocate(const double *A, const size_t *idx, size_t m, double p, dou
             double n;
             if (w[i] == 0)
                 continue;
-            n = c * w[i];
-            n = n < lo ? lo : n > hi ? hi : n;
+            n = square_up(c * w[i], lo, hi);
             v += A[i] * neg_pow(n, p);
         }
         if (v <= budget)
@@ -265,9 +278,7 @@ static void allocate(const double *A, const size_t *idx, size_t m, double p, dou
     {
         double c = exp(chi);
         for (i = 0; i < m; i++) {
-            double n = w[i] > 0 ? ceil(c * w[i]) : lo;
-            n = n < lo ? lo : n > hi ? hi : n;
-            map[idx[i]] = (uint32_t)n;
+            map[idx[i]] = (uint32_t)(w[i] > 0 ? square_up(c * w[i], lo, hi) : lo);
         }
     }
 }
@@ -275,9 +286,12 @@ static void allocate(const double *A, const size_t *idx, size_t m, double p, dou
 /* The classes of dof_adaptive_plan. */
 enum { CLASS_ONE = 0, CLASS_FULL, CLASS_EDGE, CLASS_SMOOTH };
 
-/* The share of the edges' modelled error the smooth class may add: see
- * dof_adaptive_plan ("smooth"). */
-#define SMOOTH_SLACK 0.0
+/* The share of the edge class's modelled error (C^2 n^-1.5 summed) that
+ * the smooth class may add to its own budget.  Measured on the corpus, a
+ * uniform render's actual squared error in the edge class is 0.11-0.14 of
+ * that model, and the smooth class's 0.5-1.7 of its own; at 0.002 the
+ * smooth class adds at most ~3 % to the edges' squared error. */
+#define SMOOTH_SLACK 0.002
 
 /* The probe's margin beyond the image, px, at most: edges outside the
  * image blur into it by their radius, so the probe looks that far out. */
@@ -297,7 +311,7 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
     uint32_t *id = NULL, *sig = NULL;
     int transparency;
     float *tmp = NULL, *pre = NULL, *suf = NULL;
-    double lo;
+    double lo, hi;
     dof_status st = DOF_OK;
     if (!scene || !cam || !opt || !map)
         return DOF_ERR_NULL;
@@ -312,6 +326,11 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
     if (cap < spp)
         return DOF_ERR_OUT_OF_RANGE;
     lo = spp < MIN_BLURRED ? spp : MIN_BLURRED;
+    /* the largest square within the cap, at least spp */
+    {
+        double k = floor(sqrt((double)cap) + 1e-9);
+        hi = k * k >= spp ? k * k : spp;
+    }
     transparency = dof__scene_has_transparency(scene);
     /* The probe covers the image and a margin around it, as wide as the
      * largest blur of an object whose view crosses the image's border (an
@@ -533,7 +552,7 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                 budget += A[m - 1] * neg_pow(spp, EDGE_P);
             }
         edge_budget = budget;
-        allocate(A, idx, m, EDGE_P, budget, lo, cap, scratch, map);
+        allocate(A, idx, m, EDGE_P, budget, lo, hi, scratch, map);
         m = 0;
         budget = 0;
         for (j = 0; j < (size_t)iw * ih; j++)
@@ -547,20 +566,7 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                 budget += A[m - 1] * neg_pow(spp, SMOOTH_P);
             }
         budget += SMOOTH_SLACK * edge_budget;
-        if (getenv("DOF_PLAN_DEBUG")) {
-            FILE *f = fopen(getenv("DOF_PLAN_DEBUG"), "wb");
-            for (j = 0; j < (size_t)iw * ih; j++) {
-                float v[2];
-                i = (j / iw + pad) * (size_t)w + j % iw + pad;
-                v[0] = cls[j];
-                v[1] = cls[j] == CLASS_EDGE ? (float)rangeC[i] * rangeC[i]
-                       : cls[j] == CLASS_SMOOTH ? (float)(grad2[i] * (0.25 * (lit[i] >= IN_FOCUS_R ? lit[i] * lit[i] : 0) + 1.0 / 12.0))
-                                                : 0;
-                fwrite(v, sizeof v, 1, f);
-            }
-            fclose(f);
-        }
-        allocate(A, idx, m, SMOOTH_P, budget, lo, cap, scratch, map);
+        allocate(A, idx, m, SMOOTH_P, budget, lo, hi, scratch, map);
     }
 done:
     free(R);
