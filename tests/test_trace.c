@@ -333,35 +333,113 @@ static void adaptive_plan_spends_samples_only_where_blur_is(void)
     dof_scene_free(sc);
 }
 
-static void adaptive_plan_gives_lit_blur_samples_by_area(void)
+/* The plan for one scene text at 64 x 48, 16 spp. */
+static uint32_t *plan_of(const char *text, dof_camera *cam)
 {
-    /* a lit sphere far behind focus: inside its image, away from its rim,
-     * spp (R / ref)^2 samples, between 4 and the cap */
-    dof_scene *sc = parse("#version 3.7;\n"
-                          "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 2; #declare DOF_Focus = 1;\n"
-                          "#declare DOF_Eye = <0,0,0>; #declare DOF_LookAt = <0,0,1>;\n"
-                          "#include \"libdof.inc\"\n"
-                          "light_source { <1, 2, -1> color rgb 1 }\n"
-                          "sphere { <0, 0, 3>, 0.5 pigment { rgb 1 } }\n");
-    dof_camera cam;
+    dof_scene *sc = parse(text);
     dof_render_options o;
-    uint32_t *map;
-    double R, want;
-    if (!sc)
-        return;
-    CHECK_INT(dof_scene_make_camera(sc, 64, 48, &cam), DOF_OK);
+    uint32_t *map = calloc(64 * 48, sizeof *map);
+    if (!sc || !map) {
+        free(map);
+        dof_scene_free(sc);
+        return NULL;
+    }
+    CHECK_INT(dof_scene_make_camera(sc, 64, 48, cam), DOF_OK);
     memset(&o, 0, sizeof o);
     o.spp = 16;
-    map = calloc(64 * 48, sizeof *map);
-    CHECK_INT(dof_adaptive_plan(sc, &cam, &o, map), DOF_OK);
-    /* the sphere's front at 2.5 m: R = coc/2 at that depth (the probe's hit
-     * at the image centre); the splat rounds R up to its sqrt-2 level */
-    R = 0.5 * dof_coc_px(&cam.lens, 2.5, 64, 48);
-    want = 16 * (R / 2.0) * (R / 2.0);
-    CHECK(map[24 * 64 + 32] >= (uint32_t)floor(want) && map[24 * 64 + 32] <= (uint32_t)ceil(2 * want));
-    CHECK(map[24 * 64 + 32] >= 4 && map[24 * 64 + 32] <= 64);
-    free(map);
+    CHECK_INT(dof_adaptive_plan(sc, cam, &o, map), DOF_OK);
     dof_scene_free(sc);
+    return map;
+}
+
+#define CAMERA_AT_1M "#version 3.7;\n" \
+    "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 2; #declare DOF_Focus = 1;\n" \
+    "#declare DOF_Eye = <0,0,0>; #declare DOF_LookAt = <0,0,1>;\n" \
+    "#include \"libdof.inc\"\n"
+
+/* What the pinhole probe cannot see without help: a lit surface in focus
+ * (it varies across the pixel), a hard shadow edge on it, a mirror's view,
+ * an object narrower than a pixel between pixel centres, and the blur of
+ * an object outside the image. */
+static void adaptive_plan_sees_what_the_probe_cannot(void)
+{
+    dof_camera cam;
+    uint32_t *map;
+    int i, x, y, ones;
+    /* a lit wall in focus, with the shadow of a small sphere: no pixel is
+     * given one sample, and the shadow's edge gets at least the interior's */
+    map = plan_of(CAMERA_AT_1M "light_source { <0.3, 0.2, 0.2> color rgb 1 }\n"
+                               "box { <-2, -2, 1>, <2, 2, 1.1> pigment { rgb 1 } }\n"
+                               "sphere { <0.06, 0.04, 0.6>, 0.03 pigment { rgb 1 } }\n",
+                  &cam);
+    if (map) {
+        for (i = 0, ones = 0; i < 64 * 48; i++)
+            ones += map[i] == 1;
+        CHECK_INT(ones, 0);
+        free(map);
+    }
+    /* an in-focus mirror: its view moves with the lens point, so every
+     * pixel that sees it gets the full count */
+    map = plan_of(CAMERA_AT_1M "box { <-2, -2, 1>, <2, 2, 1.1> pigment { rgb 0 }\n"
+                               "  finish { ambient 0 diffuse 0 reflection 1 } }\n"
+                               "box { <-0.2, -0.2, -1.2>, <0.2, 0.2, -1.1> pigment { rgb 1 }\n"
+                               "  finish { ambient 0 diffuse 0 emission 1 } }\n",
+                  &cam);
+    if (map) {
+        CHECK_INT(map[24 * 64 + 32], 16);
+        CHECK_INT(map[2 * 64 + 2], 16);
+        free(map);
+    }
+    /* a 0.3 px emissive sphere between pixel centres, blurred: the pixels
+     * its blur reaches get the full count though no probe ray hits it */
+    {
+        double d = 3.0, px = 0.024 / (0.05 * 48) * d;   /* metres per pixel at d */
+        char text[1024];
+        dof_scene *sc;
+        snprintf(text, sizeof text,
+                 CAMERA_AT_1M "sphere { <%.9f, %.9f, %.3f>, %.9f pigment { rgb 1 }\n"
+                              "  finish { ambient 0 diffuse 0 emission 1 } }\n",
+                 0.0, 0.0, d, 0.15 * px);
+        map = plan_of(text, &cam);
+        sc = parse(text);
+        if (map && sc) {
+            dof_hit_info hit;
+            int seen = 0, full = 0;
+            for (y = 0; y < 48; y++)
+                for (x = 0; x < 64; x++) {
+                    dof_ray r = dof_camera_pinhole_ray(&cam, x + 0.5, y + 0.5);
+                    seen += dof_scene_intersect(sc, &r, 0.0, &hit);
+                }
+            CHECK_INT(seen, 0);
+            /* the sphere's image sits on the corner of pixels 31-32 and
+             * 23-24, blurred by R = 0.88 px: with the 1-px box filter its
+             * light reaches the pixels whose centres are within 1.6 px */
+            for (y = 22; y < 26; y++)
+                for (x = 30; x < 34; x++)
+                    full += map[y * 64 + x] == 16;
+            CHECK_INT(full, 16);
+            CHECK_INT(map[0], 1);
+        }
+        free(map);
+        dof_scene_free(sc);
+    }
+    /* an emissive card just outside the image's left edge, blurred by
+     * several pixels: the pixels its blur reaches need samples */
+    map = plan_of("#version 3.7;\n"
+                  "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 0.5; #declare DOF_Focus = 1;\n"
+                  "#declare DOF_Eye = <0,0,0>; #declare DOF_LookAt = <0,0,1>;\n"
+                  "#include \"libdof.inc\"\n"
+                  "box { <-4, -1, 3>, <-0.98, 1, 3.01> pigment { rgb 1 }\n"
+                               "  finish { ambient 0 diffuse 0 emission 1 } }\n",
+                  &cam);
+    if (map) {
+        double R = 0.5 * dof_coc_px(&cam.lens, 3.0, 64, 48);
+        CHECK(R > 3);
+        CHECK(map[24 * 64 + 0] > 1);
+        CHECK(map[24 * 64 + 10] == 1);
+        CHECK(map[24 * 64 + 63] == 1);
+        free(map);
+    }
 }
 
 static void camera_ray_culling_changes_no_pixel(void)
@@ -460,6 +538,6 @@ void suite_trace(void)
                 T(adaptive_plan_spends_samples_only_where_blur_is),
                 T(adaptive_single_sample_pixels_see_one_value),
                 T(camera_ray_culling_changes_no_pixel),
-                T(adaptive_plan_gives_lit_blur_samples_by_area));
+                T(adaptive_plan_sees_what_the_probe_cannot));
     RUN_SUITE("trace");
 }
