@@ -189,7 +189,7 @@ $(B)/tests/replay_scene $(B)/tests/replay_camera: $(B)/tests/replay_%: tests/fuz
 	@mkdir -p $(@D)
 	$(CC) $(TEST_CFLAGS) tests/fuzz/replay.c tests/fuzz/fuzz_$*.c $(LIB_A) $(EXTRA) -lm -o $@
 
-TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator \
+TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator $(B)/tests/test_adaptive \
              $(B)/tests/test_povray_blur $(B)/tests/oracle \
              $(B)/tests/replay_scene $(B)/tests/replay_camera
 
@@ -204,6 +204,12 @@ clang-check:
 	clang -std=c99 -pedantic $(WARN) -Ilibdof/include -fsyntax-only $(LIB_SRC)
 	@echo "clang: the library builds clean at -std=c99 -pedantic $(WARN)"
 
+# The scenes the adaptive plan's promises are checked on: the benchmark
+# corpus with the write-up's scenes and the ladders (the sanitizer run
+# checks a few of them, at the sanitizers' speed).
+ADAPTIVE_SCENES ?= $(wildcard scenes/bench/*.pov) scenes/seed-cornell.pov scenes/seed-spheres.pov \
+                   scenes/ladder-disk.pov scenes/ladder-square.pov scenes/ladder-wide.pov
+
 # The whole suite (needs the Debian packages: make check installs them).
 test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
 	$(UNIT)
@@ -211,6 +217,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
 	EXTRA="$(EXTRA)" tests/example.sh $(B)
 	$(B)/tests/test_estimator
 	$(B)/tests/test_povray_blur
+	$(B)/tests/test_adaptive --reference-spp 2048 $(ADAPTIVE_SCENES)
 	$(B)/tests/oracle > $(B)/tests/oracle.md
 	$(B)/tests/replay_scene tests/fuzz/seeds/scene tests/fuzz/regressions/fuzz_scene < /dev/null
 	$(B)/tests/replay_camera tests/fuzz/seeds/camera tests/fuzz/regressions/fuzz_camera
@@ -236,7 +243,8 @@ check-sanitize: deps-check
 	scripts/deps.sh sanitize
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	$(MAKE) B=$(B)/sanitize OPT="-O1 -g -fno-math-errno" EXTRA="$(SAN_FLAGS)" test
+	$(MAKE) B=$(B)/sanitize OPT="-O1 -g -fno-math-errno" EXTRA="$(SAN_FLAGS)" \
+	    ADAPTIVE_SCENES="scenes/bench/shadow-sharp.pov scenes/bench/specks.pov scenes/bench/glass-sharp.pov" test
 
 check: deps-check
 	$(MAKE) test
