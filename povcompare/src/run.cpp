@@ -144,6 +144,9 @@ RunResult render_povray(const std::string &povray, const RenderSpec &s)
                                   "+FE", "+O" + s.out_exr};
     for (auto &d : s.include_dirs)
         a.push_back("+L" + d);
+    // after -GA, which silences every stream: the statistics alone, to a file
+    if (!s.povray_stats.empty())
+        a.push_back("+GS" + s.povray_stats);
     if (s.spp > 0)
         a.push_back("Declare=DOF_Samples=" + std::to_string(s.spp));
     for (auto &d : s.declares)

@@ -33,6 +33,7 @@ struct RenderSpec {
     std::vector<std::string> declares;      // "Name=value"
     std::vector<std::string> include_dirs;
     std::string extra;        // libdof: "--sampler random" etc. (split on spaces)
+    std::string povray_stats; // POV-Ray: write its render statistics to this file (+GS)
 };
 
 RunResult render_libdof(const std::string &doftrace, const RenderSpec &r);

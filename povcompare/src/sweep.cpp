@@ -13,11 +13,11 @@
 #include "card_measure.hpp"
 #include "commands.hpp"
 #include "exr_channels.hpp"
-#include "lens_kernel.hpp"
+#include "fronts.hpp"
 #include "povray_blur.hpp"
+#include "reference.hpp"
 #include "run.hpp"
 #include "scene_info.hpp"
-#include "synth.hpp"
 #include "table.hpp"
 
 #include <algorithm>
@@ -52,79 +52,13 @@ struct SweepPoint {
     int cards = 0;
 };
 
-
-// The sampler seed of a rendered reference; the scored renders use seed 0.
-constexpr unsigned kReferenceSeed = 0x5eed;
-
-// The exact reference of a card scene, in luminance.
-cv::Mat exact_reference(const SceneInfo &s)
+// a method's sweep as a curve of camera rays (or seconds) against RMSE
+std::vector<CostError> curve(const std::vector<SweepPoint> &pts, bool rays)
 {
-    cv::Mat ref(s.height, s.width, CV_32F, cv::Scalar(0));
-    for (auto &t : s.targets) {
-        double R = 0.5 * t.predicted_coc_px;
-        Kernel k = imaged_kernel(s.camera.lens, t.side);
-        double reach = k.max_radius() * R + 3;
-        double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-        for (auto &c : t.corners) {
-            x0 = std::min(x0, c.x);
-            y0 = std::min(y0, c.y);
-            x1 = std::max(x1, c.x);
-            y1 = std::max(y1, c.y);
-        }
-        int ix0 = std::max(0, (int)std::floor(x0 - reach)), iy0 = std::max(0, (int)std::floor(y0 - reach));
-        int ix1 = std::min(s.width, (int)std::ceil(x1 + reach)),
-            iy1 = std::min(s.height, (int)std::ceil(y1 + reach));
-        if (ix1 <= ix0 || iy1 <= iy0)
-            continue;
-        SynthScene sc;
-        sc.size = cv::Size(ix1 - ix0, iy1 - iy0);
-        Card card;
-        for (auto &c : t.corners)
-            card.corners.push_back({c.x - ix0, c.y - iy0});
-        card.value = t.value;
-        sc.cards.push_back(card);
-        cv::Mat img = render_exact(sc, k, R);
-        if (img.empty())
-            throw std::runtime_error(s.name + ": cannot build the exact reference of " + t.name);
-        cv::Mat f;
-        img.convertTo(f, CV_32F);
-        cv::Mat roi = ref(cv::Rect(ix0, iy0, ix1 - ix0, iy1 - iy0));
-        roi += f;
-    }
-    return ref;
-}
-
-double rmse(const cv::Mat &a, const cv::Mat &b)
-{
-    cv::Mat d;
-    cv::subtract(a, b, d, cv::noArray(), CV_64F);
-    return std::sqrt(cv::mean(d.mul(d))[0]);
-}
-
-// rays (or seconds) a method needs to reach `target` RMSE, by log-log
-// interpolation of its sweep; NaN when outside the measured range (the
-// caller reports a bound instead).
-double cost_at(const std::vector<SweepPoint> &pts, double target, bool rays, bool *below)
-{
-    std::vector<std::pair<double, double>> v;   // (cost, rmse) sorted by cost
+    std::vector<CostError> v;
     for (auto &p : pts)
         v.push_back({rays ? p.rays : p.wall, p.rmse});
-    std::sort(v.begin(), v.end());
-    *below = false;
-    if (v.empty())
-        return NAN;
-    if (target >= v.front().second) {
-        *below = true;   // the cheapest point already does better
-        return v.front().first;
-    }
-    for (size_t i = 0; i + 1 < v.size(); i++) {
-        double e0 = v[i].second, e1 = v[i + 1].second;
-        if ((e0 - target) * (e1 - target) <= 0 && e0 != e1) {
-            double t = (std::log(target) - std::log(e0)) / (std::log(e1) - std::log(e0));
-            return std::exp(std::log(v[i].first) + t * (std::log(v[i + 1].first) - std::log(v[i].first)));
-        }
-    }
-    return NAN;
+    return v;
 }
 
 } // namespace
@@ -352,8 +286,9 @@ int cmd_sweep(int argc, char **argv)
         if (adaptive_goal) {
             auto u = of("libdof-uniform"), a = of("libdof-adaptive");
             for (auto &p : a) {
-                bool below = false;
-                double ru = cost_at(u, p.rmse, true, &below);
+                Reach reach;
+                double ru = cost_at(curve(u, true), p.rmse, &reach);
+                bool below = reach == Reach::bound;
                 goals << "- " << sname << ": adaptive at " << p.spp << " spp: RMSE " << fmt(p.rmse, 5) << " with "
                       << fmt(p.rays, 0) << " camera rays; uniform needs "
                       << (std::isfinite(ru) ? (below ? "at most " : "") + fmt(ru, 0) : std::string("(outside the sweep)"))
@@ -373,8 +308,9 @@ int cmd_sweep(int argc, char **argv)
                     auto lib = of(lm);
                     if (lib.empty())
                         continue;
-                    bool below = false;
-                    double tl = cost_at(lib, p.rmse, false, &below);
+                    Reach reach;
+                    double tl = cost_at(curve(lib, false), p.rmse, &reach);
+                    bool below = reach == Reach::bound;
                     goals << "- " << sname << ": " << pair.first << " blur_samples 100,100: RMSE " << fmt(p.rmse, 5)
                           << " in " << fmt(p.wall, 2) << " s wall; " << lm << " reaches it in "
                           << (std::isfinite(tl) ? (below ? "at most " : "") + fmt(tl, 2) + " s"

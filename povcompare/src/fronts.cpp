@@ -1,0 +1,101 @@
+#include "fronts.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pc {
+
+namespace {
+
+bool usable(const CostError &p)
+{
+    return std::isfinite(p.cost) && std::isfinite(p.error) && p.cost > 0 && p.error > 0;
+}
+
+} // namespace
+
+double cost_at(const std::vector<CostError> &curve, double target, Reach *reach)
+{
+    std::vector<CostError> v;
+    for (auto &p : curve)
+        if (usable(p))
+            v.push_back(p);
+    std::stable_sort(v.begin(), v.end(), [](const CostError &a, const CostError &b) { return a.cost < b.cost; });
+    *reach = Reach::unreached;
+    if (v.empty() || !(target > 0) || !std::isfinite(target))
+        return NAN;
+    if (target >= v.front().error) {
+        *reach = v.front().error == target ? Reach::exact : Reach::bound;
+        return v.front().cost;
+    }
+    for (size_t i = 0; i + 1 < v.size(); i++) {
+        double e0 = v[i].error, e1 = v[i + 1].error;
+        if (e1 == target) {
+            *reach = Reach::exact;
+            return v[i + 1].cost;
+        }
+        if ((e0 - target) * (e1 - target) < 0) {
+            double t = (std::log(target) - std::log(e0)) / (std::log(e1) - std::log(e0));
+            *reach = Reach::exact;
+            return std::exp(std::log(v[i].cost) + t * (std::log(v[i + 1].cost) - std::log(v[i].cost)));
+        }
+    }
+    return NAN;
+}
+
+std::vector<size_t> pareto_front(const std::vector<CostError> &pts)
+{
+    std::vector<size_t> idx;
+    for (size_t i = 0; i < pts.size(); i++)
+        if (usable(pts[i]))
+            idx.push_back(i);
+    // by cost, then error: the first of each cost is its best, and a point
+    // is on the front when its error is below every cheaper point's
+    std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) {
+        return pts[a].cost < pts[b].cost || (pts[a].cost == pts[b].cost && pts[a].error < pts[b].error);
+    });
+    std::vector<size_t> front;
+    double best = INFINITY;
+    for (size_t i : idx)
+        if (pts[i].error < best) {
+            front.push_back(i);
+            best = pts[i].error;
+        }
+    return front;
+}
+
+double front_cost_at(const std::vector<CostError> &pts, double target, Reach *reach)
+{
+    std::vector<CostError> f;
+    for (size_t i : pareto_front(pts))
+        f.push_back(pts[i]);
+    return cost_at(f, target, reach);
+}
+
+size_t front_nearest(const std::vector<CostError> &pts, double target)
+{
+    size_t best = pts.size();
+    double d = INFINITY;
+    for (size_t i : pareto_front(pts)) {
+        double di = std::fabs(std::log(pts[i].error) - std::log(target));
+        if (di < d) {
+            d = di;
+            best = i;
+        }
+    }
+    return best;
+}
+
+double geometric_mean(const std::vector<double> &v)
+{
+    double s = 0;
+    int n = 0;
+    for (double x : v)
+        if (std::isfinite(x) && x > 0) {
+            s += std::log(x);
+            n++;
+        }
+    return n ? std::exp(s / n) : NAN;
+}
+
+} // namespace pc
