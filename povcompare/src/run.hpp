@@ -33,7 +33,9 @@ struct RenderSpec {
     std::vector<std::string> declares;      // "Name=value"
     std::vector<std::string> include_dirs;
     std::string extra;        // libdof: "--sampler random" etc. (split on spaces)
-    std::string povray_stats; // POV-Ray: write its render statistics to this file (+GS)
+    std::string povray_stats; // POV-Ray: write its render statistics (+GS) to a file of this
+                              // name, no directory: POV-Ray puts it beside out_exr and
+                              // refuses a path elsewhere
 };
 
 RunResult render_libdof(const std::string &doftrace, const RenderSpec &r);
