@@ -145,6 +145,11 @@ $(B)/tests/test_povray_blur: tests/test_povray_blur.cpp tests/tally.hpp $(B)/obj
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(filter-out %.hpp,$^) $(LIBS_CV) $(EXTRA) -o $@
 
+# The fronts of povcompare corpus and their log-log read-off, on made-up points.
+$(B)/tests/test_fronts: tests/test_fronts.cpp tests/tally.hpp $(B)/obj/pc/fronts.o
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS_PC) $(filter-out %.hpp,$^) $(EXTRA) -o $@
+
 ORACLE_SRC := $(wildcard tests/oracle/*.cpp)
 $(B)/tests/oracle: $(ORACLE_SRC) $(wildcard tests/oracle/*.hpp) $(LIB_A)
 	@mkdir -p $(@D)
@@ -184,7 +189,7 @@ $(B)/tests/replay_scene $(B)/tests/replay_camera: $(B)/tests/replay_%: tests/fuz
 	$(CC) $(TEST_CFLAGS) tests/fuzz/replay.c tests/fuzz/fuzz_$*.c $(LIB_A) $(EXTRA) -lm -o $@
 
 TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator \
-             $(B)/tests/test_povray_blur $(B)/tests/oracle \
+             $(B)/tests/test_povray_blur $(B)/tests/test_fronts $(B)/tests/oracle \
              $(B)/tests/replay_scene $(B)/tests/replay_camera
 
 # Everything that needs only the library.
@@ -205,6 +210,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
 	EXTRA="$(EXTRA)" tests/example.sh $(B)
 	$(B)/tests/test_estimator
 	$(B)/tests/test_povray_blur
+	$(B)/tests/test_fronts
 	$(B)/tests/oracle > $(B)/tests/oracle.md
 	$(B)/tests/replay_scene tests/fuzz/seeds/scene tests/fuzz/regressions/fuzz_scene < /dev/null
 	$(B)/tests/replay_camera tests/fuzz/seeds/camera tests/fuzz/regressions/fuzz_camera
@@ -212,6 +218,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
 	tests/blur_metric.sh $(B)
 	tests/parity.sh $(B)
 	tests/calibration.sh -b $(B) -n 16 --check scenes/ladder-disk.pov
+	tests/corpus_check.sh $(B)
 	$(POVCOMPARE) compare scenes/ladder-disk.pov scenes/ladder-square.pov --out $(B)/tests/report \
 	    --size 640x480 --spp 16 --quiet > /dev/null
 	$(POVCOMPARE) report $(B)/tests/report

@@ -1,0 +1,48 @@
+#!/bin/sh
+# One small run of `povcompare corpus` end to end (seed-spheres at 80 x 60:
+# a rendered reference in two halves, libdof uniform and adaptive, POV-Ray
+# uniform and one adaptive setting): summary.csv must have exactly the
+# summary's columns and one row whose numbers are finite (a cell may be
+# empty only where a front or curve does not reach the RMSE), points.csv a
+# row a render with on_front 0/1, and the plot must be drawn.  A --spp list
+# without 64 (where the summary is read) must be refused with exit 2.
+set -eu
+B=${1:-build}
+PC=$B/bin/povcompare
+out=$B/tests/corpus
+rm -rf "$out"
+status=0
+fail() { echo "FAIL corpus: $*"; status=1; }
+"$PC" corpus scenes/seed-spheres.pov --out "$out" --size 80x60 --spp 4,64 --povray-spp 16,256 \
+    --povray-grid min=4:max=64:conf=0.9:var=1e-3 --reference-spp 256 --quiet > /dev/null \
+    || fail "povcompare corpus exited $?"
+want="scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,povray_best_setting"
+[ -f "$out/summary.csv" ] || fail "no summary.csv"
+if [ -f "$out/summary.csv" ]; then
+    [ "$(head -n 1 "$out/summary.csv")" = "$want" ] || fail "summary.csv header: $(head -n 1 "$out/summary.csv")"
+    [ "$(wc -l < "$out/summary.csv")" -eq 2 ] || fail "summary.csv: $(wc -l < "$out/summary.csv") lines, want 2"
+    # the setting (last column) is quoted when it has a comma; the numbers
+    # are columns 2-8: the RMSE, uniform's rays and libdof's time always
+    # there, the others finite or empty
+    tail -n 1 "$out/summary.csv" | awk -F, '
+        { for (i = 2; i <= 8; i++) {
+              v = $i
+              if (v == "" && (i == 2 || i == 3 || i == 6)) { print "column " i " empty"; bad = 1 }
+              if (v != "" && (v !~ /^[0-9.eE+-]+$/ || v + 0 <= 0)) { print "column " i " not a finite number > 0: " v; bad = 1 }
+          }
+          if ($1 != "seed-spheres") { print "scene " $1; bad = 1 }
+          if ($9 == "") { print "no POV-Ray setting"; bad = 1 } }
+        END { exit bad }' || fail "summary.csv row: $(tail -n 1 "$out/summary.csv")"
+fi
+# 2 libdof methods x 2 spp + 2 POV-Ray uniform + 1 adaptive setting
+rows=$(($(wc -l < "$out/points.csv") - 1))
+[ "$rows" -eq 7 ] || fail "points.csv has $rows renders, want 7"
+awk -F, 'NR > 1 && $NF !~ /^[0-9.]+$/ { bad = 1 } END { exit bad }' "$out/points.csv" || fail "points.csv: a row without start-up"
+grep -q 'on_front' "$out/points.csv" || fail "points.csv has no on_front column"
+grep -q "^## 80 × 60" "$out/summary.md" || fail "summary.md has no table for 80 x 60"
+[ -s "$out/seed-spheres-80x60.svg" ] || fail "no plot seed-spheres-80x60.svg"
+ls "$out/images" | grep -q . && fail "rendered images left in $out/images"
+if "$PC" corpus scenes/seed-spheres.pov --out "$out/bad" --spp 4,16 > /dev/null 2> "$out/bad.log"; then got=0; else got=$?; fi
+[ "$got" -eq 2 ] && grep -q "must hold 64" "$out/bad.log" || fail "--spp without 64: exit $got, $(cat "$out/bad.log")"
+[ $status -eq 0 ] && echo "corpus: summary.csv, points.csv and the plot of an 80x60 run are complete"
+exit $status

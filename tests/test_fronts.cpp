@@ -1,0 +1,111 @@
+// Tests of the fronts and the log-log read-off (povcompare/src/fronts.hpp)
+// on made-up points whose answers are known in closed form.  One line a
+// check, then "fronts tests: N passed, M failed"; exit status 1 on any
+// failure.  Built by make (build/tests/test_fronts) with fronts.cpp.
+#include "../povcompare/src/fronts.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "tally.hpp"
+
+using pc::CostError;
+using pc::Reach;
+
+namespace {
+
+bool near(double a, double b, double rel = 1e-12)
+{
+    return std::fabs(a - b) <= rel * std::fabs(b);
+}
+
+void test_curve()
+{
+    // error = 1 / sqrt(cost): a straight line of slope -1/2 in log-log, so
+    // the read-off is exact between any two points
+    std::vector<CostError> c = {{100, 0.1}, {4, 0.5}, {1600, 0.025}, {25, 0.2}};   // unsorted on purpose
+    Reach r;
+    double x = pc::cost_at(c, 1 / std::sqrt(400.0), &r);
+    report(r == Reach::exact && near(x, 400), "curve-interpolate", "cost at error 0.05: %.12g (400)", x);
+    x = pc::cost_at(c, 0.2, &r);
+    report(r == Reach::exact && near(x, 25), "curve-at-point", "cost at a measured error: %.12g (25)", x);
+    x = pc::cost_at(c, 0.9, &r);
+    report(r == Reach::bound && x == 4, "curve-bound", "error above the cheapest point's: at most %.12g (4)", x);
+    x = pc::cost_at(c, 0.01, &r);
+    report(r == Reach::unreached && std::isnan(x), "curve-unreached", "error below every point's: %g (NaN)", x);
+    // a NaN cost (rays unknown) and a zero error take no part
+    c.push_back({NAN, 0.001});
+    c.push_back({10, 0});
+    x = pc::cost_at(c, 0.01, &r);
+    report(r == Reach::unreached, "curve-skips-unknown", "NaN cost and zero error left out: %g", x);
+    // a curve that rises again (noise): the first bracketing pair by cost
+    std::vector<CostError> bumpy = {{1, 0.4}, {2, 0.1}, {4, 0.2}, {8, 0.05}};
+    x = pc::cost_at(bumpy, 0.2, &r);
+    double want = std::exp(std::log(2.0) * std::log(2.0) / std::log(4.0));   // between (1,0.4) and (2,0.1)
+    report(r == Reach::exact && near(x, want), "curve-first-crossing", "%.12g (%.12g)", x, want);
+}
+
+void test_front()
+{
+    // two methods: A cheap and poor, B dear and good, one point dominated
+    std::vector<CostError> p = {
+        {1, 0.4},    // 0 front
+        {2, 0.5},    // 1 dominated by 0
+        {3, 0.1},    // 2 front
+        {3, 0.2},    // 3 same cost, worse: off
+        {10, 0.1},   // 4 same error, dearer: off
+        {12, 0.02},  // 5 front
+        {NAN, 0.001} // 6 unknown cost: off
+    };
+    std::vector<size_t> f = pc::pareto_front(p);
+    bool ok = f.size() == 3 && f[0] == 0 && f[1] == 2 && f[2] == 5;
+    report(ok, "front-members", "front %zu points: %zu %zu %zu (0 2 5)", f.size(), f.size() > 0 ? f[0] : 99,
+           f.size() > 1 ? f[1] : 99, f.size() > 2 ? f[2] : 99);
+    Reach r;
+    // between (3, 0.1) and (12, 0.02) in log-log: at error 0.1 * 5^-t the
+    // cost is 3 * 4^t
+    double t = 0.5, target = 0.1 * std::pow(5.0, -t);
+    double x = pc::front_cost_at(p, target, &r);
+    report(r == Reach::exact && near(x, 3 * std::pow(4.0, t)), "front-interpolate", "%.12g (%.12g)", x,
+           3 * std::pow(4.0, t));
+    // the dominated point (2, 0.5) must not make the front reach 0.45 at
+    // cost 2: the cheapest front point already does better, a bound of 1
+    x = pc::front_cost_at(p, 0.45, &r);
+    report(r == Reach::bound && x == 1, "front-bound", "at most %.12g (1)", x);
+    x = pc::front_cost_at(p, 0.01, &r);
+    report(r == Reach::unreached, "front-unreached", "%g", x);
+    size_t k = pc::front_nearest(p, 0.09);
+    report(k == 2, "front-nearest", "nearest to 0.09: point %zu (2)", k);
+    k = pc::front_nearest(p, 0.001);
+    report(k == 5, "front-nearest-beyond", "nearest to 0.001: point %zu (5, the best)", k);
+    // read at any measured render's error, the front of the union of two
+    // methods is never dearer than that render (it dominates or is it)
+    std::vector<CostError> u = {{1, 0.4}, {4, 0.2}, {16, 0.1}, {2, 0.3}, {3, 0.15}, {30, 0.05}, {5, 0.3}};
+    bool never_dearer = true;
+    for (auto &q : u) {
+        Reach ru;
+        double cu = pc::front_cost_at(u, q.error, &ru);
+        if (ru == Reach::unreached || cu > q.cost * (1 + 1e-12))
+            never_dearer = false;
+    }
+    report(never_dearer, "front-never-dearer", "at each of %zu renders' errors the front costs at most the render", u.size());
+}
+
+void test_geomean()
+{
+    double g = pc::geometric_mean({2, 8, NAN, -1, 0});
+    report(near(g, 4), "geometric-mean", "of 2 and 8 (NaN, -1, 0 left out): %.12g (4)", g);
+    report(std::isnan(pc::geometric_mean({})), "geometric-mean-empty", "NaN");
+}
+
+} // namespace
+
+int main()
+{
+    test_curve();
+    test_front();
+    test_geomean();
+    std::printf("fronts tests: %d passed, %d failed\n", g_passed, g_failed);
+    return g_failed ? 1 : 0;
+}
