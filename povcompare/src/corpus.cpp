@@ -209,7 +209,8 @@ std::vector<Setting> settings_of(const Grid &g)
 
 // POV-Ray's camera rays from its statistics (+GS): "Rays:" counts every ray
 // it traced but shadow rays, "Reflected Rays:", "Refracted Rays:" and
-// "Transmitted Rays:" the secondary ones among them (docs/povray-statistics.md).
+// "Transmitted Rays:" the secondary ones among them (docs/povray-focal-blur.md,
+// "Counting camera rays").
 // NaN when the file has no "Rays:" line.
 double povray_camera_rays(const std::string &path)
 {
@@ -504,6 +505,7 @@ int cmd_corpus(int argc, char **argv)
                         p.rays = read_exr_double_attr(rs.out_exr, "libdofCameraRays");
                         score(p, r, rs.out_exr);
                     }
+                bool pov_rays_trusted = true;
                 auto povray_point = [&](Point p, RenderSpec rs) {
                     rs.povray_stats = rs.out_exr.substr(rs.out_exr.find_last_of('/') + 1) + ".stats.txt";
                     std::string stats = img_dir + "/" + rs.povray_stats;
@@ -523,6 +525,15 @@ int cmd_corpus(int argc, char **argv)
                     rs.spp = n;
                     rs.out_exr = stem + "-povray-uniform-" + std::to_string(n) + ".exr";
                     povray_point(p, rs);
+                    // at N,N the count is known: a statistics reading that
+                    // misses it is not trusted for any render
+                    Point &q = points.back();
+                    if (std::isfinite(q.rays) && q.rays != (double)w * h * n) {
+                        std::cerr << "povcompare: corpus: " << tag << ": POV-Ray's statistics give " << q.rays
+                                  << " camera rays at " << q.setting << ", not " << (double)w * h * n
+                                  << ": its counts are left empty\n";
+                        pov_rays_trusted = false;
+                    }
                 }
                 for (auto &g : settings) {
                     Point p;
@@ -539,6 +550,11 @@ int cmd_corpus(int argc, char **argv)
                                  "-" + short_num(g.conf) + "-" + short_num(g.var) + ".exr";
                     povray_point(p, rs);
                 }
+
+                if (!pov_rays_trusted)
+                    for (auto &p : points)
+                        if (p.scene == sname && p.size == size && p.renderer == "povray")
+                            p.rays = NAN;
 
                 // fronts and the summary row
                 std::vector<Point *> lib, povp;
