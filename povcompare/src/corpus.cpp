@@ -314,6 +314,7 @@ int cmd_corpus(int argc, char **argv)
 {
     std::vector<std::string> scenes, include_dirs;
     std::vector<std::pair<int, int>> sizes;
+    std::vector<std::vector<std::string>> size_only;   // per size: its scenes, or empty for all
     std::string out, povray = "povray", doftrace = program_dir() + "/doftrace";
     std::vector<int> counts = {4, 16, 64, 256}, pov_counts = {4, 16, 64, 100, 256};
     Grid grid;
@@ -324,15 +325,23 @@ int cmd_corpus(int argc, char **argv)
         if (a.is("--out"))
             out = a.text("a directory");
         else if (a.is("--size")) {
-            std::string t = a.text("WxH[,WxH...]");
-            std::stringstream ss(t);
-            std::string one;
-            while (std::getline(ss, one, ',')) {
-                int w = 0, h = 0;
-                if (!parse_size(one, w, h))
-                    a.fail("--size expects WxH[,WxH...], got '" + t + "'");
-                sizes.push_back({w, h});
+            // WxH, or WxH:NAME,NAME for those scenes only (file names
+            // without directory and .pov)
+            std::string t = a.text("WxH[:SCENE,...]");
+            size_t colon = t.find(':');
+            int w = 0, h = 0;
+            if (!parse_size(t.substr(0, colon), w, h) || (colon != std::string::npos && colon + 1 == t.size()))
+                a.fail("--size expects WxH or WxH:SCENE,SCENE, got '" + t + "'");
+            sizes.push_back({w, h});
+            std::vector<std::string> only;
+            if (colon != std::string::npos) {
+                std::stringstream ss(t.substr(colon + 1));
+                std::string one;
+                while (std::getline(ss, one, ','))
+                    if (!one.empty())
+                        only.push_back(one);
             }
+            size_only.push_back(only);
         } else if (a.is("--spp"))
             counts = a.integers(1, DOF_MAX_SAMPLES);
         else if (a.is("--povray-spp"))
@@ -365,8 +374,10 @@ int cmd_corpus(int argc, char **argv)
     if (std::find(counts.begin(), counts.end(), kSummarySpp) == counts.end())
         usage_error("corpus: --spp must hold " + std::to_string(kSummarySpp) +
                     ": the summary is read at uniform libdof's RMSE there");
-    if (sizes.empty())
+    if (sizes.empty()) {
         sizes.push_back({640, 480});
+        size_only.push_back({});
+    }
     if (ref_spp == 0)
         ref_spp = std::min(DOF_MAX_SAMPLES, 16 * *std::max_element(counts.begin(), counts.end()));
     if (ref_spp % 2)
@@ -384,6 +395,18 @@ int cmd_corpus(int argc, char **argv)
         std::cerr << "povcompare: corpus: doftrace '" << doftrace << "' not found (--doftrace PATH)\n";
         return 2;
     }
+    // a size's scenes must be scenes of the run: a misspelt name would
+    // otherwise drop out without a word
+    auto base_name = [](const std::string &scene) {
+        std::string n = scene.substr(scene.find_last_of('/') + 1);
+        if (n.size() > 4 && n.compare(n.size() - 4, 4, ".pov") == 0)
+            n.resize(n.size() - 4);
+        return n;
+    };
+    for (auto &only : size_only)
+        for (auto &n : only)
+            if (std::none_of(scenes.begin(), scenes.end(), [&](const std::string &sc) { return base_name(sc) == n; }))
+                usage_error("corpus: --size names scene '" + n + "', which is not among the scenes given");
     std::vector<Setting> settings = settings_of(grid);
     mkdir(out.c_str(), 0777);
     std::string img_dir = out + "/images";
@@ -409,11 +432,12 @@ int cmd_corpus(int argc, char **argv)
         for (auto &scene : scenes) {
             std::vector<std::string> incs = include_dirs;
             incs.push_back(scene.find('/') == std::string::npos ? "." : scene.substr(0, scene.find_last_of('/')));
-            std::string sname = scene.substr(scene.find_last_of('/') + 1);
-            if (sname.size() > 4 && sname.compare(sname.size() - 4, 4, ".pov") == 0)
-                sname.resize(sname.size() - 4);
+            std::string sname = base_name(scene);
             names.push_back(sname);
             for (size_t si = 0; si < sizes.size(); si++) {
+                auto &only = size_only[si];
+                if (!only.empty() && std::find(only.begin(), only.end(), sname) == only.end())
+                    continue;
                 int w = sizes[si].first, h = sizes[si].second;
                 std::string size = std::to_string(w) + "x" + std::to_string(h);
                 std::string tag = sname + " " + size;
@@ -741,6 +765,8 @@ int cmd_corpus(int argc, char **argv)
             for (auto &p : points)
                 if (p.scene == sname && p.size == size)
                     v.push_back(&p);
+            if (v.empty())
+                continue;   // a size for other scenes
             // gnuplot data: one block a series, blocks two blank lines apart
             std::ostringstream dat;
             int block = 0;
