@@ -25,6 +25,7 @@
 #include "dof_scene.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -303,6 +304,7 @@ struct Summary {
     std::string scene, ref_kind;
     double target = NAN, target_corr = NAN, ref_noise = 0;
     double uniform_rays = NAN, startup_libdof = NAN, startup_povray = NAN;
+    double ref_wall = 0, elapsed = 0;   // s: the reference's renders; everything for the scene
     Reading adaptive_rays, libdof_s, povray_s, libdof_ns, povray_ns;
     double ray_ratio = NAN, time_ratio = NAN, time_ratio_ns = NAN;
     std::string povray_setting, libdof_setting;
@@ -441,6 +443,7 @@ int cmd_corpus(int argc, char **argv)
                 int w = sizes[si].first, h = sizes[si].second;
                 std::string size = std::to_string(w) + "x" + std::to_string(h);
                 std::string tag = sname + " " + size;
+                auto t_scene = std::chrono::steady_clock::now();
                 std::unique_ptr<SceneInfo> info = load_scene(scene, w, h, {}, incs);
                 RenderSpec base;
                 base.scene = scene;
@@ -469,7 +472,7 @@ int cmd_corpus(int argc, char **argv)
 
                 // the reference
                 cv::Mat ref;
-                double noise = 0;
+                double noise = 0, ref_wall = 0;
                 std::string ref_kind;
                 if (has_exact_reference(*info)) {
                     say(tag + ": reference, exact (emissive cards only)");
@@ -484,7 +487,7 @@ int cmd_corpus(int argc, char **argv)
                         rs.out_exr = stem + "-reference-" + std::to_string(k + 1) + ".exr";
                         say(tag + ": reference half " + std::to_string(k + 1) + ", libdof uniform at " +
                             std::to_string(rs.spp) + " spp");
-                        timed([&] { return render_libdof(doftrace, rs); }, 1, "doftrace (reference)");
+                        ref_wall += timed([&] { return render_libdof(doftrace, rs); }, 1, "doftrace (reference)").wall_s;
                         half[k] = read_luminance(rs.out_exr, w, h);
                         drop(rs.out_exr);
                     }
@@ -599,6 +602,8 @@ int cmd_corpus(int argc, char **argv)
                 s.ref_noise = noise;
                 s.startup_libdof = su_lib;
                 s.startup_povray = su_pov;
+                s.ref_wall = ref_wall;
+                s.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_scene).count();
                 std::vector<const Point *> adaptive;
                 for (auto *p : lib) {
                     if (p->method == "uniform" && p->spp == kSummarySpp) {
@@ -684,8 +689,9 @@ int cmd_corpus(int argc, char **argv)
            << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n";
         std::ostringstream ns, notes;
         ns << "Without start-up (each renderer's measured start-up subtracted from every time):\n\n"
-           << "| scene | libdof start-up s | POV-Ray start-up s | libdof s | POV-Ray s | POV-Ray / libdof time |\n"
-           << "|---|---:|---:|---:|---:|---:|\n";
+           << "| scene | libdof start-up s | POV-Ray start-up s | libdof s | POV-Ray s | POV-Ray / libdof time | "
+              "reference renders s | the scene's whole run s |\n"
+           << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
         std::vector<double> ray_ratios, time_ratios;
         bool every_ray_ratio = true;
         for (auto &s : summaries[si]) {
@@ -705,7 +711,8 @@ int cmd_corpus(int argc, char **argv)
                << s.libdof_setting << " |\n";
             ns << "| " << s.scene << " | " << fmt(s.startup_libdof, 3) << " | " << fmt(s.startup_povray, 3) << " | "
                << md_reading(s.libdof_ns, 2) << " | " << md_reading(s.povray_ns, 2) << " | "
-               << md_ratio(s.povray_ns, s.libdof_ns, s.time_ratio_ns, 1) << " |\n";
+               << md_ratio(s.povray_ns, s.libdof_ns, s.time_ratio_ns, 1) << " | " << fmt(s.ref_wall, 1) << " | "
+               << fmt(s.elapsed, 1) << " |\n";
             if (ad_ok)
                 ray_ratios.push_back(s.ray_ratio);
             if (!ad_ok || !(s.ray_ratio >= 1))
