@@ -252,22 +252,27 @@ $(B)/bench/bench_edge_model: povcompare/bench/bench_edge_model.cpp $(B)/obj/pc/k
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(filter-out %.hpp,$^) $(LIBS_CV) $(EXTRA) -o $@
 
-# make bench: camera-ray generation alone, the speed/accuracy sweep (libdof's
-# samplers and POV-Ray's blur_samples against an exact reference), adaptive
-# sampling against uniform on seed-spheres, and tracer throughput.  Everything
-# lands in $(B)/bench/.
+# make bench: camera-ray generation alone, the edge model's cost, the corpus
+# benchmark, and tracer throughput; everything lands in $(B)/bench/.
+#
+# The corpus benchmark (povcompare corpus, $(B)/bench/corpus/): every corpus
+# scene at 640x480, and CORPUS_LARGE (scene names) again at 1280x960; libdof
+# uniform and adaptive at 4-256 spp against POV-Ray's blur_samples N,N and its
+# adaptive stop over a grid; fronts read at uniform libdof's 64-spp RMSE.
+# Trimmed to keep the whole of make bench under about 40 minutes on 2 cores
+# (CORPUS_BUDGET below: what was measured and what was cut).
+CORPUS_SCENES ?= scenes/seed-spheres.pov scenes/seed-cornell.pov scenes/ladder-disk.pov \
+                 $(wildcard scenes/bench/*.pov)
+CORPUS_LARGE  ?= seed-spheres
+CORPUS_FLAGS  ?= --spp 4,16,64,256 --povray-spp 16,64,144 \
+                 --povray-grid min=4:max=64,256:conf=0.9:var=1e-3,1e-4 \
+                 --reference-spp 1024 --repeat 1 --threads 2
 bench: deps-compare $(B)/bench/bench_camera
 	$(MAKE) tools $(B)/bench/bench_edge_model
 	$(B)/bench/bench_camera | tee $(B)/bench/camera.md
 	$(B)/bench/bench_edge_model | tee $(B)/bench/edge_model.md
-	$(POVCOMPARE) sweep scenes/ladder-disk.pov --out $(B)/bench/sweep --size 640x480 \
-	    --spp 4,16,64,256 --povray-spp 4,16,37,64,100,256 --threads 2 \
-	    --methods libdof-disk-jittered,libdof-disk-adaptive,povray-disk,povray-disk-adaptive
-	$(POVCOMPARE) sweep scenes/ladder-square.pov --out $(B)/bench/sweep-square --size 640x480 \
-	    --spp 4,16,64,256 --povray-spp 4,16,37,64,100,256 --threads 2 \
-	    --methods libdof-random-square,libdof-jittered-square,libdof-square-adaptive,povray-square
-	$(POVCOMPARE) sweep scenes/seed-spheres.pov --out $(B)/bench/adaptive --size 720x480 \
-	    --adaptive-goal --reference-spp 2048 --spp 4,16,64,256 --threads 2
+	$(POVCOMPARE) corpus $(CORPUS_SCENES) --out $(B)/bench/corpus -L scenes \
+	    --size 640x480 --size 1280x960:$(CORPUS_LARGE) $(CORPUS_FLAGS)
 	libdof/bench/throughput.sh $(B) | tee $(B)/bench/throughput.md
 
 # The accuracy promise over 32 seeds of three ladders at 64 spp (README, "The

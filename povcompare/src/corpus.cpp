@@ -322,6 +322,7 @@ int cmd_corpus(int argc, char **argv)
     Grid grid;
     int threads = 2, repeat = 1, ref_spp = 0;   // ref_spp 0: 16 x the largest --spp
     bool quiet = false, keep = false;
+    std::vector<std::string> notes_text;   // --note: paragraphs for summary.md (what a run trimmed)
     Args a(argc, argv);
     while (a.next()) {
         if (a.is("--out"))
@@ -362,6 +363,8 @@ int cmd_corpus(int argc, char **argv)
             doftrace = a.text("a path");
         else if (a.is("-L"))
             include_dirs.push_back(a.text("a directory"));
+        else if (a.is("--note"))
+            notes_text.push_back(a.text("a sentence"));
         else if (a.is("--keep-images"))
             keep = true;
         else if (a.is("--quiet") || a.is("-q"))
@@ -405,6 +408,11 @@ int cmd_corpus(int argc, char **argv)
             n.resize(n.size() - 4);
         return n;
     };
+    for (size_t i = 0; i < scenes.size(); i++)
+        for (size_t j = 0; j < i; j++)
+            if (base_name(scenes[i]) == base_name(scenes[j]))
+                usage_error("corpus: two scenes named '" + base_name(scenes[i]) + "' (" + scenes[j] + ", " +
+                            scenes[i] + "): the tables tell scenes by name");
     for (auto &only : size_only)
         for (auto &n : only)
             if (std::none_of(scenes.begin(), scenes.end(), [&](const std::string &sc) { return base_name(sc) == n; }))
@@ -676,6 +684,8 @@ int cmd_corpus(int argc, char **argv)
        << "- A renderer's front: the lower-left Pareto set of (wall time, RMSE) over all its renders; "
           "readings at an RMSE are interpolated along it in log–log.  `≤` marks a bound: the cheapest "
           "point already does better than the target, so the cost there is at most that point's.\n\n";
+    for (auto &n : notes_text)
+        md << n << "\n\n";
     for (size_t si = 0; si < sizes.size(); si++) {
         std::string size = std::to_string(sizes[si].first) + "x" + std::to_string(sizes[si].second);
         std::ostringstream sc;
