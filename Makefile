@@ -257,22 +257,40 @@ $(B)/bench/bench_edge_model: povcompare/bench/bench_edge_model.cpp $(B)/obj/pc/k
 #
 # The corpus benchmark (povcompare corpus, $(B)/bench/corpus/): every corpus
 # scene at 640x480, and CORPUS_LARGE (scene names) again at 1280x960; libdof
-# uniform and adaptive at 4-256 spp against POV-Ray's blur_samples N,N and its
-# adaptive stop over a grid; fronts read at uniform libdof's 64-spp RMSE.
-# Trimmed to keep the whole of make bench under about 40 minutes on 2 cores
-# (CORPUS_BUDGET below: what was measured and what was cut).
+# uniform and adaptive against POV-Ray's blur_samples N,N and its adaptive
+# stop over a grid; fronts read at uniform libdof's 64-spp RMSE.
+#
+# Its budget, measured (2026-12-17, 2 cores shared with other jobs, load
+# average 3-4): seed-spheres, seed-cornell and ladder-disk at 640x480 with
+# these flags but a 1024-spp reference took 167, 359 and 85 s, 10.2 min
+# together, of which the references 84, 219 and 0 s (ladder-disk's is exact);
+# at 512 spp the references take half that, about 2.6 min a scene, so ~12
+# scenes ~31 min and seed-spheres at 1280x960 (4x the pixels) ~8 min on that
+# loaded machine.  The same renders ran about 2x faster on the idle machine
+# (seed-spheres at 64 spp: doftrace 2.7 s alone, 5.8 s in the loaded run;
+# POV-Ray 9.7 s and 21.7 s), ~20 min for the corpus.  Cut to fit, from the
+# command's defaults: libdof's 256 spp (the fronts stop at 64), POV-Ray at
+# N = 16, 64, 144 only, 4 of its 24 adaptive settings (min 4; max 64, 256;
+# confidence 0.9; variance 1e-3, 1e-4), one run per time, references at
+# 512 spp (8x the largest spp, not 16x), 1280x960 for seed-spheres alone, and
+# the older ladder sweeps (ladder-disk is in the corpus; bench_camera,
+# bench_edge_model and the throughput table stay).
 CORPUS_SCENES ?= scenes/seed-spheres.pov scenes/seed-cornell.pov scenes/ladder-disk.pov \
                  $(wildcard scenes/bench/*.pov)
 CORPUS_LARGE  ?= seed-spheres
-CORPUS_FLAGS  ?= --spp 4,16,64,256 --povray-spp 16,64,144 \
+CORPUS_FLAGS  ?= --spp 4,16,64 --povray-spp 16,64,144 \
                  --povray-grid min=4:max=64,256:conf=0.9:var=1e-3,1e-4 \
-                 --reference-spp 1024 --repeat 1 --threads 2
+                 --reference-spp 512 --repeat 1 --threads 2
+CORPUS_NOTE   ?= make bench trims this run to fit its budget of about 40 minutes on 2 cores \
+                 (Makefile, CORPUS_FLAGS): libdof at 4, 16 and 64 spp, POV-Ray at N = 16, 64, 144 \
+                 and 4 of the 24 adaptive settings, one run per time, references at 512 spp, \
+                 1280 x 960 for $(CORPUS_LARGE) only.
 bench: deps-compare $(B)/bench/bench_camera
 	$(MAKE) tools $(B)/bench/bench_edge_model
 	$(B)/bench/bench_camera | tee $(B)/bench/camera.md
 	$(B)/bench/bench_edge_model | tee $(B)/bench/edge_model.md
 	$(POVCOMPARE) corpus $(CORPUS_SCENES) --out $(B)/bench/corpus -L scenes \
-	    --size 640x480 --size 1280x960:$(CORPUS_LARGE) $(CORPUS_FLAGS)
+	    --size 640x480 --size 1280x960:$(CORPUS_LARGE) $(CORPUS_FLAGS) --note '$(CORPUS_NOTE)'
 	libdof/bench/throughput.sh $(B) | tee $(B)/bench/throughput.md
 
 # The accuracy promise over 32 seeds of three ladders at 64 spp (README, "The

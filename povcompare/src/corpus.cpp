@@ -683,7 +683,9 @@ int cmd_corpus(int argc, char **argv)
        << " render at 1 sample of the same scene (process start, parse, build).\n"
        << "- A renderer's front: the lower-left Pareto set of (wall time, RMSE) over all its renders; "
           "readings at an RMSE are interpolated along it in log–log.  `≤` marks a bound: the cheapest "
-          "point already does better than the target, so the cost there is at most that point's.\n\n";
+          "point already does better than the target, so the cost there is at most that point's.  Fronts and "
+          "readings use the RMSE as measured: a rendered reference's noise adds the same square to every "
+          "render's, so the corrected RMSE orders and crosses the same way.\n\n";
     for (auto &n : notes_text)
         md << n << "\n\n";
     for (size_t si = 0; si < sizes.size(); si++) {
@@ -702,7 +704,7 @@ int cmd_corpus(int argc, char **argv)
            << "| scene | libdof start-up s | POV-Ray start-up s | libdof s | POV-Ray s | POV-Ray / libdof time | "
               "reference renders s | the scene's whole run s |\n"
            << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-        std::vector<double> ray_ratios, time_ratios;
+        std::vector<double> ray_ratios, time_ratios, time_ratios_ns;
         bool every_ray_ratio = true;
         for (auto &s : summaries[si]) {
             bool pov_ok = s.povray_s.reach != Reach::unreached && s.libdof_s.reach != Reach::unreached;
@@ -729,6 +731,8 @@ int cmd_corpus(int argc, char **argv)
                 every_ray_ratio = false;
             if (pov_ok)
                 time_ratios.push_back(s.time_ratio);
+            if (s.povray_ns.reach != Reach::unreached && s.libdof_ns.reach != Reach::unreached)
+                time_ratios_ns.push_back(s.time_ratio_ns);
             if (s.adaptive_rays.reach == Reach::bound)
                 notes << "- " << s.scene << ": adaptive at its lowest spp already has a lower RMSE; its rays are "
                          "an upper bound, the ratio a lower bound.\n";
@@ -749,7 +753,9 @@ int cmd_corpus(int argc, char **argv)
         md << "\nGeometric means: adaptive ray ratio " << fmt(gm_ray, 2) << " over " << ray_ratios.size()
            << " of " << summaries[si].size() << " scenes; POV-Ray / libdof time " << fmt(gm_time, 2) << " over "
            << time_ratios.size() << " of " << summaries[si].size() << " scenes.\n\n"
-           << ns.str() << "\n";
+           << ns.str() << "\nGeometric mean of POV-Ray / libdof time without start-up: "
+           << fmt(geometric_mean(time_ratios_ns), 2) << " over " << time_ratios_ns.size() << " of "
+           << summaries[si].size() << " scenes.\n\n";
         if (!notes.str().empty())
             md << "Notes:\n\n" << notes.str() << "\n";
         md << "Goals:\n\n"
