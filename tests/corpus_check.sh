@@ -41,7 +41,7 @@ awk -F, 'NR > 1 && $NF !~ /^[0-9.]+$/ { bad = 1 } END { exit bad }' "$out/points
 grep -q 'on_front' "$out/points.csv" || fail "points.csv has no on_front column"
 grep -q "^## 80 × 60" "$out/summary.md" || fail "summary.md has no table for 80 x 60"
 [ -s "$out/seed-spheres-80x60.svg" ] || fail "no plot seed-spheres-80x60.svg"
-ls "$out/images" | grep -q . && fail "rendered images left in $out/images"
+[ -e "$out/images" ] && fail "rendered images left in $out/images"
 if "$PC" corpus scenes/seed-spheres.pov --out "$out/bad" --spp 4,16 > /dev/null 2> "$out/bad.log"; then got=0; else got=$?; fi
 [ "$got" -eq 2 ] && grep -q "must hold 64" "$out/bad.log" || fail "--spp without 64: exit $got, $(cat "$out/bad.log")"
 [ $status -eq 0 ] && echo "corpus: summary.csv, points.csv and the plot of an 80x60 run are complete"

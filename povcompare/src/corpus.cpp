@@ -644,6 +644,9 @@ int cmd_corpus(int argc, char **argv)
         return 2;
     }
 
+    if (!keep)
+        rmdir(img_dir.c_str());   // every render was scored and dropped
+
     // points.csv: every render
     std::ostringstream csv;
     csv << "scene,size,renderer,method,setting,spp,min_samples,max_samples,confidence,variance,camera_rays,"
@@ -672,9 +675,9 @@ int cmd_corpus(int argc, char **argv)
     md << " spp.\n- POV-Ray: `blur_samples N,N` for N =";
     for (int n : pov_counts)
         md << " " << n;
-    md << "; its adaptive stop (`blur_samples MIN,MAX`, `confidence`, `variance`) over "
-       << (settings.empty() ? std::string("no grid (none ran)")
-                            : "the grid " + grid_text(grid) + " (" + std::to_string(settings.size()) +
+    md << "; its adaptive stop (`blur_samples MIN,MAX`, `confidence`, `variance`) "
+       << (settings.empty() ? std::string("not run (`--povray-grid none`)")
+                            : "over the grid " + grid_text(grid) + " (" + std::to_string(settings.size()) +
                                   " settings with MIN ≤ MAX)")
        << ".\n- References: exact for scenes of emissive cards alone (noise 0); else a uniform libdof render at "
        << ref_spp << " spp made of two halves at seeds " << kReferenceSeed << " and " << kReferenceSeed + 1
