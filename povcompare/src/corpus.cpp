@@ -418,6 +418,9 @@ int cmd_corpus(int argc, char **argv)
             if (std::none_of(scenes.begin(), scenes.end(), [&](const std::string &sc) { return base_name(sc) == n; }))
                 usage_error("corpus: --size names scene '" + n + "', which is not among the scenes given");
     std::vector<Setting> settings = settings_of(grid);
+    // DIR and its parents, as mkdir -p
+    for (size_t i = out.find('/', 1); i != std::string::npos; i = out.find('/', i + 1))
+        mkdir(out.substr(0, i).c_str(), 0777);
     mkdir(out.c_str(), 0777);
     std::string img_dir = out + "/images";
     mkdir(img_dir.c_str(), 0777);
