@@ -261,14 +261,13 @@ $(B)/bench/bench_edge_model: povcompare/bench/bench_edge_model.cpp $(B)/obj/pc/k
 # stop over a grid; fronts read at uniform libdof's 64-spp RMSE.
 #
 # Its budget, measured (2026-12-17, 2 cores shared with other jobs, load
-# average 3-4): seed-spheres, seed-cornell and ladder-disk at 640x480 with
-# these flags but a 1024-spp reference took 167, 359 and 85 s, 10.2 min
-# together, of which the references 84, 219 and 0 s (ladder-disk's is exact);
-# at 512 spp the references take half that, about 2.6 min a scene, so ~12
-# scenes ~31 min and seed-spheres at 1280x960 (4x the pixels) ~8 min on that
-# loaded machine.  The same renders ran about 2x faster on the idle machine
-# (seed-spheres at 64 spp: doftrace 2.7 s alone, 5.8 s in the loaded run;
-# POV-Ray 9.7 s and 21.7 s), ~20 min for the corpus.  Cut to fit, from the
+# average 3-4): with these flags seed-spheres, seed-cornell and ladder-disk
+# at 640x480 took 75, 179 and 76 s (references 18, 60 and 0 s: ladder-disk's
+# is exact), seed-spheres at 1280x960 379 s; 12.0 min for the whole command.
+# Extrapolated: ~12 scenes at the three's mean, 110 s, ~22 min, plus the
+# 1280x960 scene, ~28 min on that loaded machine.  The same renders ran about
+# 2x faster when it was idle (seed-spheres at 64 spp: doftrace 2.7 s alone,
+# 5.8 s loaded; POV-Ray 9.7 s and 21.7 s).  Cut to fit, from the
 # command's defaults: libdof's 256 spp (the fronts stop at 64), POV-Ray at
 # N = 16, 64, 144 only, 4 of its 24 adaptive settings (min 4; max 64, 256;
 # confidence 0.9; variance 1e-3, 1e-4), one run per time, references at

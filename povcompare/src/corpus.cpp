@@ -767,7 +767,8 @@ int cmd_corpus(int argc, char **argv)
         md << "Goals:\n\n"
            << "- adaptive ray ratio ≥ 1 on every scene: " << (every_ray_ratio ? "met" : "not met") << "\n"
            << "- geometric mean of the adaptive ray ratio ≥ 4: "
-           << (gm_ray >= 4 ? "met" : "not met") << " (" << fmt(gm_ray, 2) << ")\n";
+           << (gm_ray >= 4 ? "met" : "not met") << " ("
+           << (std::isfinite(gm_ray) ? fmt(gm_ray, 2) : std::string("no scene has a ratio")) << ")\n";
         if (sizes[si] == std::make_pair(640, 480))
             md << "- libdof ≥ 10× less wall time than POV-Ray's best setting, geometric mean at 640 × 480, start-up "
                   "included: "
