@@ -151,6 +151,11 @@ $(B)/tests/test_povray_blur: tests/test_povray_blur.cpp tests/tally.hpp $(B)/obj
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(filter-out %.hpp,$^) $(LIBS_CV) $(EXTRA) -o $@
 
+# The fronts of povcompare corpus and their log-log read-off, on made-up points.
+$(B)/tests/test_fronts: tests/test_fronts.cpp tests/tally.hpp $(B)/obj/pc/fronts.o
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS_PC) $(filter-out %.hpp,$^) $(EXTRA) -o $@
+
 ORACLE_SRC := $(wildcard tests/oracle/*.cpp)
 $(B)/tests/oracle: $(ORACLE_SRC) $(wildcard tests/oracle/*.hpp) $(LIB_A)
 	@mkdir -p $(@D)
@@ -190,7 +195,7 @@ $(B)/tests/replay_scene $(B)/tests/replay_camera: $(B)/tests/replay_%: tests/fuz
 	$(CC) $(TEST_CFLAGS) tests/fuzz/replay.c tests/fuzz/fuzz_$*.c $(LIB_A) $(EXTRA) -lm -o $@
 
 TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator $(B)/tests/test_adaptive \
-             $(B)/tests/test_povray_blur $(B)/tests/oracle \
+             $(B)/tests/test_povray_blur $(B)/tests/test_fronts $(B)/tests/oracle \
              $(B)/tests/replay_scene $(B)/tests/replay_camera
 
 # Everything that needs only the library.
@@ -218,6 +223,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
 	$(B)/tests/test_estimator
 	$(B)/tests/test_povray_blur
 	$(B)/tests/test_adaptive --reference-spp 2048 $(ADAPTIVE_SCENES)
+	$(B)/tests/test_fronts
 	$(B)/tests/oracle > $(B)/tests/oracle.md
 	$(B)/tests/replay_scene tests/fuzz/seeds/scene tests/fuzz/regressions/fuzz_scene < /dev/null
 	$(B)/tests/replay_camera tests/fuzz/seeds/camera tests/fuzz/regressions/fuzz_camera
@@ -225,6 +231,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
 	tests/blur_metric.sh $(B)
 	tests/parity.sh $(B)
 	tests/calibration.sh -b $(B) -n 16 --check scenes/ladder-disk.pov
+	tests/corpus_check.sh $(B)
 	$(POVCOMPARE) compare scenes/ladder-disk.pov scenes/ladder-square.pov --out $(B)/tests/report \
 	    --size 640x480 --spp 16 --quiet > /dev/null
 	$(POVCOMPARE) report $(B)/tests/report
@@ -259,22 +266,44 @@ $(B)/bench/bench_edge_model: povcompare/bench/bench_edge_model.cpp $(B)/obj/pc/k
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(filter-out %.hpp,$^) $(LIBS_CV) $(EXTRA) -o $@
 
-# make bench: camera-ray generation alone, the speed/accuracy sweep (libdof's
-# samplers and POV-Ray's blur_samples against an exact reference), adaptive
-# sampling against uniform on seed-spheres, and tracer throughput.  Everything
-# lands in $(B)/bench/.
+# make bench: camera-ray generation alone, the edge model's cost, the corpus
+# benchmark, and tracer throughput; everything lands in $(B)/bench/.
+#
+# The corpus benchmark (povcompare corpus, $(B)/bench/corpus/): every corpus
+# scene at 640x480, and CORPUS_LARGE (scene names) again at 1280x960; libdof
+# uniform and adaptive against POV-Ray's blur_samples N,N and its adaptive
+# stop over a grid; fronts read at uniform libdof's 64-spp RMSE.
+#
+# Its budget, measured (2026-12-17, 2 cores shared with other jobs, load
+# average 3-4): with these flags seed-spheres, seed-cornell and ladder-disk
+# at 640x480 took 75, 179 and 76 s (references 18, 60 and 0 s: ladder-disk's
+# is exact), seed-spheres at 1280x960 379 s; 12.0 min for the whole command.
+# Extrapolated: ~12 scenes at the three's mean, 110 s, ~22 min, plus the
+# 1280x960 scene, ~28 min on that loaded machine.  The same renders ran about
+# 2x faster when it was idle (seed-spheres at 64 spp: doftrace 2.7 s alone,
+# 5.8 s loaded; POV-Ray 9.7 s and 21.7 s).  Cut to fit, from the
+# command's defaults: libdof's 256 spp (the fronts stop at 64), POV-Ray at
+# N = 16, 64, 144 only, 4 of its 24 adaptive settings (min 4; max 64, 256;
+# confidence 0.9; variance 1e-3, 1e-4), one run per time, references at
+# 512 spp (8x the largest spp, not 16x), 1280x960 for seed-spheres alone, and
+# the older ladder sweeps (ladder-disk is in the corpus; bench_camera,
+# bench_edge_model and the throughput table stay).
+CORPUS_SCENES ?= scenes/seed-spheres.pov scenes/seed-cornell.pov scenes/ladder-disk.pov \
+                 $(wildcard scenes/bench/*.pov)
+CORPUS_LARGE  ?= seed-spheres
+CORPUS_FLAGS  ?= --spp 4,16,64 --povray-spp 16,64,144 \
+                 --povray-grid min=4:max=64,256:conf=0.9:var=1e-3,1e-4 \
+                 --reference-spp 512 --repeat 1 --threads 2
+CORPUS_NOTE   ?= make bench trims this run to fit its budget of about 40 minutes on 2 cores \
+                 (Makefile, CORPUS_FLAGS): libdof at 4, 16 and 64 spp, POV-Ray at N = 16, 64, 144 \
+                 and 4 of the 24 adaptive settings, one run per time, references at 512 spp, \
+                 1280 x 960 for $(CORPUS_LARGE) only.
 bench: deps-compare $(B)/bench/bench_camera
 	$(MAKE) tools $(B)/bench/bench_edge_model
 	$(B)/bench/bench_camera | tee $(B)/bench/camera.md
 	$(B)/bench/bench_edge_model | tee $(B)/bench/edge_model.md
-	$(POVCOMPARE) sweep scenes/ladder-disk.pov --out $(B)/bench/sweep --size 640x480 \
-	    --spp 4,16,64,256 --povray-spp 4,16,37,64,100,256 --threads 2 \
-	    --methods libdof-disk-jittered,libdof-disk-adaptive,povray-disk,povray-disk-adaptive
-	$(POVCOMPARE) sweep scenes/ladder-square.pov --out $(B)/bench/sweep-square --size 640x480 \
-	    --spp 4,16,64,256 --povray-spp 4,16,37,64,100,256 --threads 2 \
-	    --methods libdof-random-square,libdof-jittered-square,libdof-square-adaptive,povray-square
-	$(POVCOMPARE) sweep scenes/seed-spheres.pov --out $(B)/bench/adaptive --size 720x480 \
-	    --adaptive-goal --reference-spp 2048 --spp 4,16,64,256 --threads 2
+	$(POVCOMPARE) corpus $(CORPUS_SCENES) --out $(B)/bench/corpus -L scenes \
+	    --size 640x480 --size 1280x960:$(CORPUS_LARGE) $(CORPUS_FLAGS) --note '$(CORPUS_NOTE)'
 	libdof/bench/throughput.sh $(B) | tee $(B)/bench/throughput.md
 
 # The accuracy promise over 32 seeds of three ladders at 64 spp (README, "The
