@@ -319,6 +319,7 @@ int cmd_corpus(int argc, char **argv)
     std::vector<std::vector<std::string>> size_only;   // per size: its scenes, or empty for all
     std::string out, povray = "povray", doftrace = program_dir() + "/doftrace";
     std::vector<int> counts = {4, 16, 64, 256}, pov_counts = {4, 16, 64, 100, 256};
+    std::vector<int> adaptive_counts;   // empty: the --spp list
     Grid grid;
     int threads = 2, repeat = 1, ref_spp = 0;   // ref_spp 0: 16 x the largest --spp
     bool quiet = false, keep = false;
@@ -347,6 +348,8 @@ int cmd_corpus(int argc, char **argv)
             size_only.push_back(only);
         } else if (a.is("--spp"))
             counts = a.integers(1, DOF_MAX_SAMPLES);
+        else if (a.is("--adaptive-spp"))
+            adaptive_counts = a.integers(1, DOF_MAX_SAMPLES);
         else if (a.is("--povray-spp"))
             pov_counts = a.integers(1, DOF_MAX_SAMPLES);
         else if (a.is("--povray-grid"))
@@ -389,6 +392,10 @@ int cmd_corpus(int argc, char **argv)
         usage_error("corpus: --reference-spp must be even: the reference is two halves");
     std::sort(counts.begin(), counts.end());
     counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
+    if (adaptive_counts.empty())
+        adaptive_counts = counts;
+    std::sort(adaptive_counts.begin(), adaptive_counts.end());
+    adaptive_counts.erase(std::unique(adaptive_counts.begin(), adaptive_counts.end()), adaptive_counts.end());
     std::sort(pov_counts.begin(), pov_counts.end());
     pov_counts.erase(std::unique(pov_counts.begin(), pov_counts.end()), pov_counts.end());
     std::string pov = find_executable(povray);
@@ -527,7 +534,7 @@ int cmd_corpus(int argc, char **argv)
                     points.push_back(p);
                 };
                 for (int adaptive = 0; adaptive < 2; adaptive++)
-                    for (int n : counts) {
+                    for (int n : adaptive ? adaptive_counts : counts) {
                         Point p;
                         p.renderer = "libdof";
                         p.method = adaptive ? "adaptive" : "uniform";
@@ -672,8 +679,11 @@ int cmd_corpus(int argc, char **argv)
           "machine: " << threads << " threads in both renderers; each time the median of " << repeat
        << (repeat == 1 ? " run" : " runs") << " (start-up renders: of " << std::max(3, repeat)
        << "); RMSE of luminance against the scene's reference.\n\n"
-       << "- libdof: `--sampler jittered`, uniform and `--adaptive`, at";
+       << "- libdof: `--sampler jittered`, uniform at";
     for (int n : counts)
+        md << " " << n;
+    md << " spp and `--adaptive` at";
+    for (int n : adaptive_counts)
         md << " " << n;
     md << " spp.\n- POV-Ray: `blur_samples N,N` for N =";
     for (int n : pov_counts)
