@@ -296,7 +296,7 @@ CORPUS_FLAGS  ?= --spp 4,16,64 --adaptive-spp 4,16,64,256 --povray-spp 16,64,144
                  --reference-spp 512 --repeat 1 --threads 2
 CORPUS_NOTE   ?= make bench trims this run to fit its budget of about 40 minutes on 2 cores \
                  (Makefile, CORPUS_FLAGS): libdof uniform at 4, 16 and 64 spp and adaptive at 4 to 256 \
-                 (its RMSE at 64 is about uniform's, so reading it there needs a point beyond), POV-Ray at N = 16, 64, 144 \
+                 (its RMSE at 64 is about that of uniform, so reading it there needs a point beyond), POV-Ray at N = 16, 64, 144 \
                  and 4 of the 24 adaptive settings, one run per time, references at 512 spp, \
                  1280 x 960 for $(CORPUS_LARGE) only.
 bench: deps-compare $(B)/bench/bench_camera
