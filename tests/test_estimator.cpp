@@ -462,6 +462,69 @@ void test_gauss_filter()
            full.R, ms);
 }
 
+void test_separable_filters()
+{
+    // The pixel filters renderers ship by default (docs/pixel-filters.md),
+    // on exact images (the filter applied to the 16x (R <= 1) to 4x
+    // super-sampled image): R within 0.02 px from 0.5 to 50 px for the disk
+    // and for a five-blade polygon, and the box model's error on pbrt's
+    // filter at R = 0.5 beside it (it must be large, or the test shows nothing).
+    const char* filters[] = {"pbrt", "mitsuba", "cycles", "gaussian:0.7,2.1", "blackman-harris:1"};
+    double worst = 0, box_bias = 0;
+    std::string where;
+    int bad = 0;
+    for (const char* ft : filters) {
+        pc::PixelFilter f;
+        pc::PixelFilter::parse(ft, &f);
+        for (int shape = 0; shape < 2; ++shape) {
+            const pc::Kernel k = shape == 0 ? pc::Kernel::disk() : pc::Kernel::polygon(5, 0.3);
+            for (double R : {0.5, 2.0, 10.0, 50.0}) {
+                TestCard t = make_card(R);
+                const cv::Mat img = pc::render_exact(t.scene, k, R, f);
+                const pc::CardFit c = pc::measure_card(img, t.corners, k, f, 1.1 * R);
+                const double e = c.ok() ? std::fabs(c.R - R) : 1e9;
+                if (e > worst) {
+                    worst = e;
+                    where = std::string(ft) + (shape ? " polygon(5)" : " disk") + " R=" + std::to_string(R);
+                }
+                if (!(e < 0.02)) ++bad;
+                if (R == 0.5 && shape == 0 && std::string(ft) == "pbrt") {
+                    const pc::CardFit b = pc::measure_card(img, t.corners, k, pc::PixelFilter::box(), 1.1 * R);
+                    box_bias = b.ok() ? std::fabs(b.R - R) : 1e9;
+                }
+            }
+        }
+    }
+    report(bad == 0 && box_bias > 0.1, "default_filters_modelled",
+           "worst |R - truth| %.4f px (%s; bound 0.02), %d off; pbrt's filter read with the box model at R = 0.5: off by %.3f px", worst,
+           where.c_str(), bad, box_bias);
+}
+
+void test_separable_filter_model()
+{
+    // The tabulated separable ESF against a direct 2-D quadrature of the
+    // filter (midpoint rule on 2000 x 2000 cells) at R = 0: 1e-5.
+    double worst = 0;
+    for (const char* ft : {"pbrt", "cycles"}) {
+        pc::PixelFilter f;
+        pc::PixelFilter::parse(ft, &f);
+        const cv::Point2d n(std::cos(kSlant), std::sin(kSlant));
+        const pc::EdgeModel m(pc::Kernel::disk(), f, n);
+        for (double s : {-1.2, -0.6, -0.2, 0.0, 0.3, 0.9}) {
+            const int N = 2000;
+            const double r = f.radius, h = 2 * r / N;
+            double acc = 0;
+            for (int i = 0; i < N; ++i) {
+                const double x = -r + (i + 0.5) * h;
+                // mass of y with x nx + y ny <= s: cdf1((s - x nx) / ny)
+                acc += f.pdf1(x) * h * f.cdf1((s - x * n.x) / n.y);
+            }
+            worst = std::max(worst, std::fabs(m(s, 0) - acc));
+        }
+    }
+    report(worst < 1e-5, "separable_filter_esf", "max |table - quadrature| %.2g (bound 1e-5)", worst);
+}
+
 void test_two_cards()
 {
     // Several cards per image: two cards (radiance 1 and 0.6) at R = 25 px
@@ -753,6 +816,8 @@ int main()
     test_shape_matters();
     test_filter_matters();
     test_gauss_filter();
+    test_separable_filter_model();
+    test_separable_filters();
     test_two_cards();
     test_robust_start();
     test_in_focus();

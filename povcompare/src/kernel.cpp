@@ -234,14 +234,93 @@ PixelFilter PixelFilter::box_gauss(double sigma, double width)
     return f;
 }
 
+PixelFilter PixelFilter::truncated_gaussian(double sigma, double radius)
+{
+    PixelFilter f;
+    f.shape = Shape::gaussian;
+    f.box_width = 0;
+    f.gauss_sigma = sigma;
+    f.radius = radius;
+    return f;
+}
+
+PixelFilter PixelFilter::blackman_harris(double half_width)
+{
+    PixelFilter f;
+    f.shape = Shape::blackman_harris;
+    f.box_width = 0;
+    f.gauss_sigma = 0;
+    f.radius = half_width;
+    return f;
+}
+
+namespace {
+
+// Largest separable filter radius, px: the support of every filter a
+// renderer ships is a few pixels; this bounds the tables' size.
+constexpr double kMaxFilterRadius = 64;
+
+// Blackman-Harris coefficients (Cycles' filter_func_blackman_harris).
+constexpr double kBH[4] = {0.35875, 0.48829, 0.14128, 0.01168};
+
+}  // namespace
+
 bool PixelFilter::valid() const
 {
-    return finite(box_width) && finite(gauss_sigma) && box_width >= 0 && gauss_sigma >= 0;
+    switch (shape) {
+    case Shape::box_gauss:
+        return finite(box_width) && finite(gauss_sigma) && box_width >= 0 && gauss_sigma >= 0;
+    case Shape::gaussian:
+        return finite(gauss_sigma) && finite(radius) && gauss_sigma > 0 && radius <= kMaxFilterRadius &&
+               radius >= 0.25 * gauss_sigma;
+    case Shape::blackman_harris:
+        return finite(radius) && radius > 0 && radius <= kMaxFilterRadius;
+    }
+    return false;
+}
+
+double PixelFilter::pdf1(double x) const
+{
+    if (!separable() || !(std::fabs(x) < radius)) return 0;
+    if (shape == Shape::gaussian) {
+        const double sg = gauss_sigma, er = std::exp(-0.5 * radius * radius / (sg * sg));
+        const double Z = sg * std::sqrt(2 * kPi) * (2 * Phi(radius / sg) - 1) - 2 * radius * er;
+        return (std::exp(-0.5 * x * x / (sg * sg)) - er) / Z;
+    }
+    const double u = 2 * kPi * (x / (2 * radius) + 0.5);
+    return (kBH[0] - kBH[1] * std::cos(u) + kBH[2] * std::cos(2 * u) - kBH[3] * std::cos(3 * u)) /
+           (2 * radius * kBH[0]);
+}
+
+double PixelFilter::cdf1(double x) const
+{
+    if (!separable()) return 0;
+    if (x <= -radius) return 0;
+    if (x >= radius) return 1;
+    if (shape == Shape::gaussian) {
+        // Evaluated on the lower half and mirrored, where the terms are small.
+        if (x > 0) return 1 - cdf1(-x);
+        const double sg = gauss_sigma, er = std::exp(-0.5 * radius * radius / (sg * sg));
+        const double g = sg * std::sqrt(2 * kPi);
+        const double Z = g * (2 * Phi(radius / sg) - 1) - 2 * radius * er;
+        return (g * (Phi(x / sg) - Phi(-radius / sg)) - er * (x + radius)) / Z;
+    }
+    const double u = 2 * kPi * (x / (2 * radius) + 0.5);
+    const double I = kBH[0] * u - kBH[1] * std::sin(u) + kBH[2] * std::sin(2 * u) / 2 - kBH[3] * std::sin(3 * u) / 3;
+    return I / (2 * kPi * kBH[0]);
 }
 
 double PixelFilter::variance() const
 {
-    return box_width * box_width / 12 + gauss_sigma * gauss_sigma;
+    if (!separable()) return box_width * box_width / 12 + gauss_sigma * gauss_sigma;
+    // Midpoint rule on 4000 cells: the density is smooth inside its support.
+    const int n = 4000;
+    double v = 0;
+    for (int i = 0; i < n; ++i) {
+        const double x = -radius + (i + 0.5) * 2 * radius / n;
+        v += x * x * pdf1(x) * 2 * radius / n;
+    }
+    return v;
 }
 
 namespace {
@@ -274,10 +353,49 @@ bool PixelFilter::parse(const std::string& text, PixelFilter* out, std::string* 
         return false;
     };
     const std::string t = trim(text);
-    if (t.empty()) return fail("empty; expected point, box, box:W, gauss:S or box+gauss:S");
+    if (t.empty())
+        return fail("empty; expected point, box, box:W, gauss:S, box+gauss:S, gaussian:S,R, "
+                    "blackman-harris:W, pbrt, mitsuba or cycles");
     if (t == "point") {
         if (out) *out = point();
         return true;
+    }
+    if (t == "pbrt" || t == "mitsuba" || t == "cycles") {
+        if (out)
+            *out = t == "pbrt" ? truncated_gaussian(0.5, 1.5)
+                   : t == "mitsuba" ? truncated_gaussian(0.5, 2.0)
+                                    : blackman_harris(1.5);
+        return true;
+    }
+    {
+        const size_t colon = t.find(':');
+        const std::string name = trim(t.substr(0, colon));
+        const std::string arg = colon == std::string::npos ? "" : trim(t.substr(colon + 1));
+        if (name == "gaussian") {
+            if (t.find('+') != std::string::npos) return fail("gaussian cannot be combined");
+            if (colon == std::string::npos) return fail("gaussian needs a sigma, e.g. gaussian:0.5,1.5");
+            const size_t comma = arg.find(',');
+            double sg = 0, r = 0;
+            if (!parse_positive(trim(arg.substr(0, comma)), &sg))
+                return fail("gaussian sigma \"" + trim(arg.substr(0, comma)) + "\" is not a number > 0");
+            r = 4 * sg;
+            if (comma != std::string::npos && !parse_positive(trim(arg.substr(comma + 1)), &r))
+                return fail("gaussian radius \"" + trim(arg.substr(comma + 1)) + "\" is not a number > 0");
+            const PixelFilter f = truncated_gaussian(sg, r);
+            if (!f.valid()) return fail("gaussian radius must be between sigma / 4 and 64 px");
+            if (out) *out = f;
+            return true;
+        }
+        if (name == "blackman-harris") {
+            if (t.find('+') != std::string::npos) return fail("blackman-harris cannot be combined");
+            double w = 1.5;
+            if (colon != std::string::npos && !parse_positive(arg, &w))
+                return fail("blackman-harris width \"" + arg + "\" is not a number > 0");
+            const PixelFilter f = blackman_harris(w);
+            if (!f.valid()) return fail("blackman-harris width must be at most 64 px");
+            if (out) *out = f;
+            return true;
+        }
     }
     PixelFilter f;
     f.box_width = 0;
@@ -305,7 +423,8 @@ bool PixelFilter::parse(const std::string& text, PixelFilter* out, std::string* 
         } else if (name == "point") {
             return fail("point cannot be combined");
         } else {
-            return fail("unknown part \"" + tok + "\"; expected box, box:W or gauss:S");
+            return fail("unknown part \"" + tok +
+                        "\"; expected box, box:W, gauss:S, gaussian:S,R, blackman-harris:W, pbrt, mitsuba or cycles");
         }
         if (plus == std::string::npos) break;
         start = plus + 1;
@@ -316,6 +435,15 @@ bool PixelFilter::parse(const std::string& text, PixelFilter* out, std::string* 
 
 std::string PixelFilter::str() const
 {
+    if (shape != Shape::box_gauss) {
+        std::ostringstream o;
+        o.precision(12);
+        if (shape == Shape::gaussian)
+            o << "gaussian:" << gauss_sigma << ',' << radius;
+        else
+            o << "blackman-harris:" << radius;
+        return o.str();
+    }
     if (!(box_width > 0) && !(gauss_sigma > 0)) return "point";
     std::ostringstream o;
     o.precision(12);
@@ -346,7 +474,9 @@ EdgeModel::EdgeModel(const Kernel& kernel, const PixelFilter& filter, cv::Point2
     if (b_ < kThinBox * a_) b_ = 0;
     p_ = 0.5 * (a_ + b_);
     q_ = 0.5 * (a_ - b_);
-    sigma_ = filter.gauss_sigma >= kMinSigma ? filter.gauss_sigma : 0;
+    sigma_ = !filter.separable() && filter.gauss_sigma >= kMinSigma ? filter.gauss_sigma : 0;
+    tab_ = sigma_ > 0 || filter.separable();
+    chunk_ = sigma_;
 
     if (!disk_) {
         // Unit polygon projected on n: its chord length is linear between
@@ -444,8 +574,63 @@ EdgeModel::EdgeModel(const Kernel& kernel, const PixelFilter& filter, cv::Point2
         }
         tF_[M] = 0.5;
         tdf_[M] = 0;
+    } else if (filter.separable()) {
+        separable_table(filter);
     }
     valid_ = true;
+}
+
+void EdgeModel::separable_table(const PixelFilter& filter)
+{
+    // Offset X = a U + b V along n (a >= b >= 0 the normal's components, U
+    // and V independent of the 1-D density p1, support [-r, r]):
+    //   F(x) = P(U <= u1) + int_{u1}^{u2} p1(u) C1((x - a u) / b) du,
+    //   f(x) = int_{u1}^{u2} p1(u) p1((x - a u) / b) / b du,
+    // with u1, u2 = (x -+ b r) / a clipped to [-r, r], where C1 leaves 0 and
+    // 1.  Both integrands are smooth between u1 and u2; 6-point
+    // Gauss-Legendre on pieces of at most r / 8.  The slope of f, used only
+    // for the Hermite interpolation of f, is a central difference.
+    const double r = filter.radius;
+    const double a = std::max(std::fabs(n_.x), std::fabs(n_.y));
+    const double b = std::min(std::fabs(n_.x), std::fabs(n_.y)) < kThinBox * a
+                         ? 0.0
+                         : std::min(std::fabs(n_.x), std::fabs(n_.y));
+    chunk_ = filter.shape == PixelFilter::Shape::gaussian ? std::min(filter.gauss_sigma, r / 3) : r / 4;
+    W_ = r * (a + b);
+    const int M = static_cast<int>(std::ceil(W_ / (chunk_ / 20)));
+    th_ = W_ / M;
+    tF_.assign(2 * M + 1, 0);
+    tf_.assign(2 * M + 1, 0);
+    tdf_.assign(2 * M + 1, 0);
+    for (int i = 0; i <= 2 * M; ++i) {
+        const double x = -W_ + i * th_;
+        if (b == 0) {
+            tF_[i] = filter.cdf1(x / a);
+            tf_[i] = filter.pdf1(x / a) / a;
+            continue;
+        }
+        const double u1 = std::max(-r, std::min(r, (x - b * r) / a));
+        const double u2 = std::max(-r, std::min(r, (x + b * r) / a));
+        double F = filter.cdf1(u1), f = 0;
+        if (u2 > u1) {
+            const int n = std::max(1, static_cast<int>(std::ceil((u2 - u1) / (r / 8))));
+            for (int c = 0; c < n; ++c) {
+                const double lo = u1 + (u2 - u1) * c / n, hi = u1 + (u2 - u1) * (c + 1) / n;
+                const double m = 0.5 * (lo + hi), hr = 0.5 * (hi - lo);
+                for (int q = 0; q < 6; ++q) {
+                    const double u = m + hr * kGL6x[q];
+                    const double w = hr * kGL6w[q] * filter.pdf1(u);
+                    F += w * filter.cdf1((x - a * u) / b);
+                    f += w * filter.pdf1((x - a * u) / b) / b;
+                }
+            }
+        }
+        tF_[i] = F;
+        tf_[i] = f;
+    }
+    tF_[0] = 0;
+    tF_[2 * M] = 1;
+    for (int i = 1; i < 2 * M; ++i) tdf_[i] = (tf_[i + 1] - tf_[i - 1]) / (2 * th_);
 }
 
 double EdgeModel::esf1(double u) const
@@ -534,7 +719,7 @@ void EdgeModel::filter_gauss(double x, double* F, double* f) const
 
 void EdgeModel::filter(double x, double* F, double* f) const
 {
-    if (sigma_ > 0)
+    if (tab_)
         filter_gauss(x, F, f);
     else
         filter_box(x, F, f);
@@ -560,7 +745,7 @@ double EdgeModel::reach(double R) const
 {
     if (!valid_) return 0;
     const double ext = disk_ ? 1.0 : std::max(-h_.front(), h_.back());
-    return std::max(R, 0.0) * ext + (sigma_ > 0 ? W_ : p_);
+    return std::max(R, 0.0) * ext + (tab_ ? W_ : p_);
 }
 
 EdgeModel::Value EdgeModel::eval(double s, double R) const
@@ -578,7 +763,7 @@ EdgeModel::Value EdgeModel::eval(double s, double R) const
         filter(s, &v.E, &v.dE_ds);
         return v;
     }
-    if (sigma_ > 0) return eval_gauss(s, R);
+    if (tab_) return eval_gauss(s, R);
     if (a_ == 0) return eval_point(s, R);
     return disk_ ? eval_disk_box(s, R) : eval_poly_box(s, R);
 }
@@ -679,10 +864,11 @@ EdgeModel::Value EdgeModel::eval_poly_box(double s, double R) const
 EdgeModel::Value EdgeModel::eval_gauss(double s, double R) const
 {
     // Ebar(s) = E_R(s - W) + int_{s-W}^{s+W} L_R(t) F_G(s - t) dt with
-    // 6-point Gauss-Legendre on chunks of at most sigma.
+    // 6-point Gauss-Legendre on chunks of at most chunk_ (sigma for a
+    // Gaussian part).
     Value v;
     v.E = esf1((s - W_) / R);
-    const double chunk = sigma_;
+    const double chunk = chunk_;
     double E = 0, Es = 0, ER = 0;
     if (disk_) {
         const double lo = std::max(s - W_, -R), hi = std::min(s + W_, R);

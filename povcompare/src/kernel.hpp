@@ -75,10 +75,22 @@ struct Kernel {
     std::string describe() const;
 };
 
-// How a renderer integrates over a pixel: an axis-aligned box of width
-// box_width (px) centred on the pixel centre, convolved with an isotropic
-// Gaussian of standard deviation gauss_sigma (px).  Zero switches a part off;
-// both zero is point sampling at the pixel centre.
+// How a renderer integrates over a pixel.  Two families:
+//
+//  * box_gauss: an axis-aligned box of width box_width (px) centred on the
+//    pixel centre, convolved with an isotropic Gaussian of standard deviation
+//    gauss_sigma (px).  Zero switches a part off; both zero is point
+//    sampling at the pixel centre.
+//  * separable filters f(x) f(y), as renderers ship them by default
+//    (docs/pixel-filters.md has the formulas and where they come from), each
+//    the normalised density of a sample's offset from the pixel centre:
+//      gaussian         pbrt-v4's and Mitsuba 3's truncated Gaussian:
+//                       f(x) ~ max(0, exp(-x^2 / (2 sigma^2)) - exp(-r^2 / (2 sigma^2)))
+//                       on |x| < r (gauss_sigma = sigma, radius = r);
+//      blackman_harris  Cycles' Blackman-Harris window over |x| <= W
+//                       (radius = W, Cycles' filter_width):
+//                       f(x) ~ 0.35875 - 0.48829 cos u + 0.14128 cos 2u - 0.01168 cos 3u,
+//                       u = 2 pi (x / (2 W) + 1/2).
 //
 // Text form (parse / str):
 //     "point"              point sampling (no filter)
@@ -86,25 +98,45 @@ struct Kernel {
 //                          without anti-aliasing (POV-Ray's 1/32 px sub-pixel
 //                          shift only moves the edge; the fitted offset takes it)
 //     "box:W"              box of width W px
-//     "gauss:S"            Gaussian of sigma S px alone
+//     "gauss:S"            Gaussian of sigma S px alone (not truncated)
 //     "box+gauss:S"        1-px box convolved with a Gaussian of sigma S px
 //     "box:W+gauss:S"      both, general
-// W and S are decimal numbers > 0.  EdgeModel ignores sigma < 0.001 px (its
-// cost grows as 1/sigma; such a Gaussian changes Ebar by < 1e-3 / W).
+//     "gaussian:S,R"       truncated Gaussian, sigma S px, radius R px
+//     "gaussian:S"         the same with R = 4 S (Mitsuba 3's radius)
+//     "blackman-harris:W"  Blackman-Harris over |x| <= W px ("blackman-harris": W = 1.5)
+//     "pbrt"               pbrt-v4's default, gaussian:0.5,1.5
+//     "mitsuba"            Mitsuba 3's default, gaussian:0.5,2
+//     "cycles"             Cycles' default, blackman-harris:1.5
+// W, S and R are decimal numbers > 0 (R at most 64 px, and R >= S / 4 so
+// that the truncated Gaussian is not a box).  EdgeModel ignores a box+gauss
+// sigma < 0.001 px (its cost grows as 1/sigma; such a Gaussian changes Ebar
+// by < 1e-3 / W).
 struct PixelFilter {
-    double box_width = 1.0;    // px, >= 0
-    double gauss_sigma = 0.0;  // px, >= 0
+    enum class Shape { box_gauss, gaussian, blackman_harris };
+
+    Shape shape = Shape::box_gauss;
+    double box_width = 1.0;    // px, >= 0 (box_gauss only)
+    double gauss_sigma = 0.0;  // px, >= 0 (box_gauss, gaussian)
+    double radius = 0.0;       // px: gaussian's truncation radius, blackman_harris' half-width
 
     static PixelFilter box(double width = 1.0);
     static PixelFilter point();
     static PixelFilter box_gauss(double sigma, double width = 1.0);
+    static PixelFilter truncated_gaussian(double sigma, double radius);
+    static PixelFilter blackman_harris(double half_width);
     // Returns false (out untouched, *error set when given) on bad text.
     static bool parse(const std::string& text, PixelFilter* out, std::string* error = nullptr);
 
-    bool valid() const;  // finite and >= 0
+    bool valid() const;  // finite and in range
     std::string str() const;
-    // Variance of the filter projected on any direction: W^2/12 + S^2.
+    // Variance of the filter projected on any direction: W^2/12 + S^2 for
+    // box_gauss, the 1-D density's variance for the separable filters.
     double variance() const;
+    bool separable() const { return shape != Shape::box_gauss; }
+    // Separable filters: the normalised 1-D density and its distribution
+    // function (0 below -radius, 1 above radius); 0 for box_gauss.
+    double pdf1(double x) const;
+    double cdf1(double x) const;
 };
 
 // Ebar(s; R) for one kernel, one pixel filter and one edge normal.
@@ -136,6 +168,12 @@ struct PixelFilter {
 //    beyond is < 1e-9).  For the disk t = R sin(theta) removes the
 //    square-root end points of L_R.  Cost grows like (2p + 12 sigma)/sigma
 //    nodes per value: ~2 us at sigma = 0.5 px, against ~0.1 us for box filters.
+//  * Separable filters f(x) f(y): projected on n the offset is
+//    |nx| U + |ny| V with U, V independent of density f, whose ESF is
+//    tabulated the same way (by Gauss-Legendre quadrature of the 1-D density
+//    and distribution function between their break points), and Ebar is
+//    integrated as with a Gaussian on chunks of at most sigma (truncated
+//    Gaussian) or W / 4 (Blackman-Harris).
 //  * R = 0 gives the filter's own ESF.  Derivatives are analytic:
 //    dEbar/ds = int L_R(t) f(s-t) dt and, as E_R(s) = E_1(s/R),
 //    dEbar/dR = -(1/R) int t L_R(t) f(s-t) dt (f: the filter's density).
@@ -175,6 +213,7 @@ private:
     Value eval_poly_box(double s, double R) const;
     Value eval_gauss(double s, double R) const;
     Value eval_point(double s, double R) const;
+    void separable_table(const PixelFilter& filter);
 
     bool valid_ = false;
     bool disk_ = true;
@@ -182,6 +221,10 @@ private:
     // projected box: widths a >= b, p = (a+b)/2, q = (a-b)/2
     double a_ = 0, b_ = 0, p_ = 0, q_ = 0;
     double sigma_ = 0;
+    // The filter is tabulated (tF_ ...): a Gaussian part, or a separable
+    // filter; chunk_ is the integration step its smoothness allows (px).
+    bool tab_ = false;
+    double chunk_ = 0;
     // unit polygon along n: breakpoints h_[0..K], LSF at both ends of each
     // interval (Ll_, Lr_), ESF at the breakpoints (Eh_)
     std::vector<double> h_, Ll_, Lr_, Eh_;

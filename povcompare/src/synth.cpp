@@ -276,6 +276,66 @@ cv::Mat render_exact(const SynthScene& scene, const Kernel& kernel, double R, in
     return out;
 }
 
+// Rows (along x) of a sub-pixel image sampled at the pixel centres through a
+// separable filter's 1-D density: out(j, i) = sum_k w_k in(j, S i + k), w_k
+// the filter's mass over sub-pixel S i + k (cells outside are 0).
+static cv::Mat filter_rows(const cv::Mat& in, int S, int out_width, const PixelFilter& f)
+{
+    const int k0 = static_cast<int>(std::floor(S * (0.5 - f.radius))) - 1;
+    const int k1 = static_cast<int>(std::ceil(S * (0.5 + f.radius))) + 1;
+    std::vector<double> w;
+    for (int k = k0; k <= k1; ++k)
+        w.push_back(f.cdf1((k + 1 - 0.5 * S) / S) - f.cdf1((k - 0.5 * S) / S));
+    cv::Mat out(in.rows, out_width, CV_64F, cv::Scalar(0));
+    for (int j = 0; j < in.rows; ++j) {
+        const double* src = in.ptr<double>(j);
+        double* dst = out.ptr<double>(j);
+        for (int i = 0; i < out_width; ++i) {
+            double acc = 0;
+            for (int k = k0; k <= k1; ++k) {
+                const int m = S * i + k;
+                if (m >= 0 && m < in.cols) acc += w[k - k0] * src[m];
+            }
+            dst[i] = acc;
+        }
+    }
+    return out;
+}
+
+cv::Mat render_exact(const SynthScene& scene, const Kernel& kernel, double R, const PixelFilter& filter,
+                     int supersample)
+{
+    if (!filter.valid()) return cv::Mat();
+    if (!filter.separable()) {
+        if (filter.box_width != 1) return cv::Mat();
+        return render_exact(scene, kernel, R, supersample, filter.gauss_sigma);
+    }
+    if (!scene_ok(scene) || !kernel.valid() || !std::isfinite(R) || R < 0) return cv::Mat();
+    const int S = supersample == 0 ? default_supersample(R) : supersample;
+    if (S < 1 || S > 64) return cv::Mat();
+    if (static_cast<double>(scene.size.width) * S * scene.size.height * S > kMaxSamples) return cv::Mat();
+    // The kernel-blurred sub-pixel image (no pixel filter), then the
+    // filter's rows and columns: render_exact at S x S with a box of one
+    // sub-pixel is that image averaged, so take it at full resolution.
+    SynthScene big = scene;
+    big.size = cv::Size(scene.size.width * S, scene.size.height * S);
+    big.background = 0;
+    for (Card& c : big.cards)
+        for (cv::Point2d& q : c.corners) q *= S;
+    for (size_t n = 0; n < big.cards.size(); ++n) big.cards[n].value = scene.cards[n].value - scene.background;
+    cv::Mat fine32 = render_exact(big, kernel, R * S, 1, 0);
+    if (fine32.empty()) return cv::Mat();
+    cv::Mat fine;
+    fine32.convertTo(fine, CV_64F);
+    cv::Mat rows = filter_rows(fine, S, scene.size.width, filter);
+    cv::Mat t = filter_rows(rows.t(), S, scene.size.height, filter);
+    cv::Mat small = t.t();
+    small += scene.background;
+    cv::Mat out;
+    small.convertTo(out, CV_32F);
+    return out;
+}
+
 cv::Mat render_mc(const SynthScene& scene, const Kernel& kernel, double R, const PixelFilter& filter, int spp,
                   std::uint64_t seed)
 {
@@ -298,8 +358,20 @@ cv::Mat render_mc(const SynthScene& scene, const Kernel& kernel, double R, const
             ky1 = std::max(ky1, v.y);
         }
     }
-    const double w = filter.box_width, sg = filter.gauss_sigma;
-    const double reach = R * kernel.max_radius() + w * 0.70710678118654752 + 9 * sg + 1e-9;
+    const bool sep = filter.separable();
+    const double w = sep ? 0 : filter.box_width, sg = sep ? 0 : filter.gauss_sigma;
+    const double reach = R * kernel.max_radius() + w * 0.70710678118654752 + 9 * sg +
+                         (sep ? filter.radius * 1.41421356237309505 : 0) + 1e-9;
+    // A separable filter's offsets by inverting its distribution function
+    // (bisection to 1e-12 px).
+    auto inverse_cdf = [&](double u) {
+        double lo = -filter.radius, hi = filter.radius;
+        for (int it = 0; it < 60 && hi - lo > 1e-12; ++it) {
+            const double m = 0.5 * (lo + hi);
+            (filter.cdf1(m) < u ? lo : hi) = m;
+        }
+        return 0.5 * (lo + hi);
+    };
 
     cv::Mat out(scene.size, CV_32F);
     for (int j = 0; j < scene.size.height; ++j) {
@@ -328,6 +400,10 @@ cv::Mat render_mc(const SynthScene& scene, const Kernel& kernel, double R, const
                 if (w > 0) {
                     p.x += (rng.uniform() - 0.5) * w;
                     p.y += (rng.uniform() - 0.5) * w;
+                }
+                if (sep) {
+                    p.x += inverse_cdf(rng.uniform());
+                    p.y += inverse_cdf(rng.uniform());
                 }
                 if (sg > 0) {
                     const double u1 = 1 - rng.uniform(), u2 = rng.uniform();

@@ -62,9 +62,17 @@ int default_supersample(double R);
 cv::Mat render_exact(const SynthScene& scene, const Kernel& kernel, double R, int supersample = 0,
                      double gauss_sigma = 0);
 
+// The same for any pixel filter: box_gauss with a 1-px box as above; a
+// separable filter (gaussian, blackman_harris) applied exactly to the
+// S x S sub-pixel image, each sub-pixel weighted by the filter's mass over
+// it.  Empty, as above, or for a box of another width.
+cv::Mat render_exact(const SynthScene& scene, const Kernel& kernel, double R, const PixelFilter& filter,
+                     int supersample = 0);
+
 // Monte-Carlo image, CV_32F: spp >= 1 samples a pixel, positions drawn from
-// `filter` (box: uniform over its square; Gaussian: normal offsets; point:
-// the centre), kernel offsets uniform in the shape.  Pixels whose every
+// `filter` (box: uniform over its square; Gaussian: normal offsets;
+// separable filters: each axis by its inverse distribution; point: the
+// centre), kernel offsets uniform in the shape.  Pixels whose every
 // sample is certain to land on one side of all card edges skip sampling.
 // Returns an empty Mat on invalid input.
 cv::Mat render_mc(const SynthScene& scene, const Kernel& kernel, double R, const PixelFilter& filter,
