@@ -146,6 +146,11 @@ $(B)/tests/test_estimator: tests/test_estimator.cpp tests/tally.hpp $(B)/obj/pc/
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(filter-out %.hpp,$^) $(LIBS_CV) $(EXTRA) -o $@
 
+$(B)/tests/test_measure: tests/test_measure.cpp tests/tally.hpp $(B)/obj/pc/kernel.o \
+                        $(B)/obj/pc/edgefit.o $(B)/obj/pc/synth.o $(B)/obj/pc/diagnose.o
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(filter-out %.hpp,$^) $(LIBS_CV) $(EXTRA) -o $@
+
 $(B)/tests/test_povray_blur: tests/test_povray_blur.cpp tests/tally.hpp $(B)/obj/pc/povray_blur.o \
                             $(B)/obj/pc/lens_kernel.o $(B)/obj/pc/kernel.o
 	@mkdir -p $(@D)
@@ -189,7 +194,7 @@ $(B)/tests/replay_scene $(B)/tests/replay_camera: $(B)/tests/replay_%: tests/fuz
 	@mkdir -p $(@D)
 	$(CC) $(TEST_CFLAGS) tests/fuzz/replay.c tests/fuzz/fuzz_$*.c $(LIB_A) $(EXTRA) -lm -o $@
 
-TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator $(B)/tests/test_adaptive \
+TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator $(B)/tests/test_measure $(B)/tests/test_adaptive \
              $(B)/tests/test_povray_blur $(B)/tests/oracle \
              $(B)/tests/replay_scene $(B)/tests/replay_camera
 
@@ -216,6 +221,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
 	$(B)/tests/header_cxx
 	EXTRA="$(EXTRA)" tests/example.sh $(B)
 	$(B)/tests/test_estimator
+	$(B)/tests/test_measure
 	$(B)/tests/test_povray_blur
 	$(B)/tests/test_adaptive --reference-spp 2048 $(ADAPTIVE_SCENES)
 	$(B)/tests/oracle > $(B)/tests/oracle.md
