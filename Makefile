@@ -228,6 +228,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
 	$(B)/tests/replay_scene tests/fuzz/seeds/scene tests/fuzz/regressions/fuzz_scene < /dev/null
 	$(B)/tests/replay_camera tests/fuzz/seeds/camera tests/fuzz/regressions/fuzz_camera
 	tests/badinput.sh $(B)
+	tests/measure_cli.sh $(B)
 	tests/blur_metric.sh $(B)
 	tests/parity.sh $(B)
 	tests/calibration.sh -b $(B) -n 16 --check scenes/ladder-disk.pov

@@ -4,6 +4,7 @@
 #include "lens_kernel.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -163,6 +164,27 @@ std::vector<CardMeasurement> measure_image(const SceneInfo &s, const cv::Mat &lu
         out.push_back(m);
     }
     return out;
+}
+
+std::vector<CardSpec> card_specs(const SceneInfo &s)
+{
+    std::vector<CardSpec> v;
+    dof_lens turned = s.camera.lens;
+    const bool polygon = turned.aperture == DOF_APERTURE_POLYGON && turned.blades >= 3;
+    if (polygon)
+        turned.rotation += M_PI / turned.blades;
+    for (auto &t : s.targets) {
+        CardSpec c;
+        c.name = t.name;
+        c.corners = t.corners;
+        c.kernel = imaged_kernel(s.camera.lens, t.side);
+        if (polygon)
+            c.turned = imaged_kernel(turned, t.side);
+        c.predicted_coc_px = t.predicted_coc_px;
+        c.dark_band = t.dark_band_px;
+        v.push_back(c);
+    }
+    return v;
 }
 
 std::vector<CardMeasurement> measure_image(const SceneInfo &s, const std::string &path,

@@ -3,6 +3,7 @@
 // filter (docs/blur-estimator.md).
 #pragma once
 
+#include "diagnose.hpp"
 #include "edgefit.hpp"
 #include "kernel.hpp"
 #include "scene_info.hpp"
@@ -36,6 +37,11 @@ bool exr_size(const std::string &path, int &w, int &h, std::string &why);
 // std::runtime_error naming the file when it cannot be read, is not an EXR,
 // or is not width x height.
 cv::Mat read_luminance(const std::string &path, int width, int height);
+
+// The scene's targets as the checks of diagnose.hpp take them: projected
+// corners, the kernel its lens images at each, and for a polygon aperture
+// the same turned by 180/N deg.
+std::vector<CardSpec> card_specs(const SceneInfo &s);
 
 // Fits every target of the scene in the image at `path`.
 std::vector<CardMeasurement> measure_image(const SceneInfo &s, const std::string &path,

@@ -47,6 +47,16 @@ CardOptions read_card_options(int argc, char **argv)
             o.libdof_args = a.text("arguments");
         else if (a.is("--filter"))
             o.filter = a.text("a filter");
+        else if (a.is("--renderer")) {
+            o.renderer = a.text("a name");
+            bool good = !o.renderer.empty() && o.renderer.size() <= 32;
+            for (char c : o.renderer)
+                good = good && ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-');
+            if (!good || o.renderer == "predicted")
+                usage_error("--renderer: \"" + o.renderer +
+                            "\" is not a name of 1-32 lower-case letters, digits, _ or - (nor \"predicted\")");
+        } else if (a.is("--report-only"))
+            o.report_only = true;
         else if (a.is("-L"))
             o.include_dirs.push_back(a.text("a directory"));
         else if (a.is("--tolerance"))

@@ -25,6 +25,8 @@ struct CardOptions {
     std::vector<std::string> declares, include_dirs, only_variants;
     bool variants = true, run_libdof = true, run_povray = true, quiet = false;
     std::string povray = "povray", doftrace, libdof_args, filter = "box";
+    std::string renderer = "measured";  // measure: the owner of the measured columns
+    bool report_only = false;           // measure: no verdict in the exit status
     Tolerance tol, pov_tol;
 };
 
