@@ -12,7 +12,8 @@
 //   DOF_Focus      focus distance along the view axis; 0 = infinity (default 0)
 //   DOF_Aperture   0 disk, 1 square (side f/N), 2 regular polygon (default 0)
 //   DOF_Blades     polygon blades, 3..64                         (default 6)
-//   DOF_Rotation   polygon rotation, degrees (a square cannot turn) (default 0)
+//   DOF_Rotation   polygon rotation, degrees, from image-right toward image-up
+//                  (counter-clockwise with y up) (a square cannot turn) (default 0)
 //   DOF_Samples    lens samples per pixel (blur_samples N,N)     (default 64)
 //   DOF_FovModel   0 fixed FOV (film at f), 1 focus breathing    (default 0)
 //   DOF_Fit        0 film height spans the image, 1 film width   (default 0)

@@ -169,7 +169,7 @@ typedef struct dof_lens {
     double focus_distance;    /* m, axial; finite > 0 or INFINITY */
     dof_aperture_shape aperture;
     int blades;               /* polygon: >= 3 */
-    double rotation;          /* rad, counter-clockwise as seen on the image */
+    double rotation;          /* rad, from image-right toward image-up (y up) */
     dof_fov_model fov_model;
     dof_fit fit;
 } dof_lens;
