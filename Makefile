@@ -109,15 +109,31 @@ $(B)/lib/pkgconfig/%.pc: libdof/%.pc.in libdof/include/dof.h Makefile
 
 # ---------------------------------------------------------------- tools
 
-$(DOFTRACE): libdof/tools/doftrace.c libdof/tools/exr_write.c libdof/tools/exr_write.h \
-             $(wildcard libdof/include/*.h) $(LIB_A)
+# The installed tools find libdof.inc and ladder.inc in $(SHARE_DIR), fixed
+# at build time; the stamp holds it, so that another PREFIX rebuilds what
+# uses it (doftrace and share_dir.o).
+SHARE_DIR   = $(PREFIX)/share/libdof
+SHARE_STAMP = $(B)/share-dir.txt
+SHARE_FILES = scenes/libdof.inc scenes/ladder.inc $(wildcard scenes/ladder-*.pov)
+$(SHARE_STAMP): FORCE
 	@mkdir -p $(@D)
-	$(CC) $(TOOL_CFLAGS) $(PKG_EXR) libdof/tools/doftrace.c libdof/tools/exr_write.c \
+	@echo '$(SHARE_DIR)' | cmp -s - $@ || echo '$(SHARE_DIR)' > $@
+FORCE:
+.PHONY: FORCE
+
+$(DOFTRACE): libdof/tools/doftrace.c libdof/tools/exr_write.c libdof/tools/exr_write.h \
+             $(wildcard libdof/include/*.h) $(LIB_A) $(SHARE_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(TOOL_CFLAGS) -DDOF_SHARE_DIR='"$(SHARE_DIR)"' $(PKG_EXR) libdof/tools/doftrace.c libdof/tools/exr_write.c \
 	    $(LIB_A) $(LIBS_EXR) -lpthread -lm $(EXTRA) -o $@
 
 $(B)/obj/pc/%.o: povcompare/src/%.cpp $(PC_HDR) $(wildcard libdof/include/*.h)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(PKG_EXR) -c $< -o $@
+
+$(B)/obj/pc/share_dir.o: povcompare/src/share_dir.cpp povcompare/src/share_dir.hpp $(SHARE_STAMP)
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS_PC) -DDOF_SHARE_DIR='"$(SHARE_DIR)"' -c $< -o $@
 
 $(POVCOMPARE): $(PC_OBJ) $(LIB_A)
 	@mkdir -p $(@D)
@@ -333,8 +349,13 @@ stability: $(B)/tests/oracle
 
 # ---------------------------------------------------------------- install
 
-install: lib
-	install -d $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib/pkgconfig
+# The library, then the tools and the files scenes include, with the
+# ladder scenes as examples (PREFIX/share/libdof, where the tools look).
+install: lib tools
+	install -d $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib/pkgconfig \
+	    $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(SHARE_DIR)
+	install -m 755 $(DOFTRACE) $(POVCOMPARE) $(DESTDIR)$(PREFIX)/bin/
+	install -m 644 $(SHARE_FILES) $(DESTDIR)$(SHARE_DIR)/
 	install -m 644 libdof/include/dof.h libdof/include/dof_scene.h $(DESTDIR)$(PREFIX)/include/
 	install -m 644 $(LIB_A) $(DESTDIR)$(PREFIX)/lib/libdof.a
 	install -m 755 $(LIB_SO) $(DESTDIR)$(PREFIX)/lib/libdof.so.$(VERSION)
@@ -349,7 +370,10 @@ uninstall:
 	rm -f $(DESTDIR)$(PREFIX)/include/dof.h $(DESTDIR)$(PREFIX)/include/dof_scene.h \
 	      $(DESTDIR)$(PREFIX)/lib/libdof.a $(DESTDIR)$(PREFIX)/lib/libdof.so* \
 	      $(DESTDIR)$(PREFIX)/lib/pkgconfig/libdof.pc \
-	      $(DESTDIR)$(PREFIX)/lib/pkgconfig/libdof-scene.pc
+	      $(DESTDIR)$(PREFIX)/lib/pkgconfig/libdof-scene.pc \
+	      $(DESTDIR)$(PREFIX)/bin/doftrace $(DESTDIR)$(PREFIX)/bin/povcompare \
+	      $(addprefix $(DESTDIR)$(SHARE_DIR)/,$(notdir $(SHARE_FILES)))
+	-rmdir $(DESTDIR)$(SHARE_DIR) 2>/dev/null
 
 clean:
 	rm -rf $(B)

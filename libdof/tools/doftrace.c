@@ -16,6 +16,11 @@
 #include <time.h>
 #include <unistd.h>
 
+/* PREFIX/share/libdof, fixed at build time (the Makefile defines it). */
+#ifndef DOF_SHARE_DIR
+#define DOF_SHARE_DIR "/usr/local/share/libdof"
+#endif
+
 /* Caps checked before allocating: 16 bytes a pixel, so 2^28 pixels is 4 GiB. */
 #define MAX_PIXELS (1L << 28)
 #define MAX_THREADS 256
@@ -48,7 +53,9 @@ static const char *usage_text =
     "                        error of a uniform render at spp, with fewer rays\n"
     "                        (one sample where nothing varies; see README)\n"
     "      --max-spp N       cap for --adaptive (default 4 x spp)\n"
-    "  -L, --include DIR     also search DIR for #include files (POV-Ray: +LDIR)\n"
+    "  -L, --include DIR     also search DIR for #include files (POV-Ray: +LDIR);\n"
+    "                        after the scene's directory and every -L comes\n"
+    "                        " DOF_SHARE_DIR "\n"
     "      --no-accel        test every object for every ray (no bounding-volume\n"
     "                        hierarchy, no camera-ray culling): for benchmarks\n"
     "  -q, --quiet           no progress bar (it is shown only on a terminal)\n"
@@ -297,6 +304,9 @@ static void parse_args(int argc, char **argv, options *o)
             die(2, "more than one scene given ('%s' and '%s')", o->scene_path, a);
         }
     }
+    /* The installed libdof.inc and ladder.inc, last: the array has argc + 1
+     * slots and every -L took at least one argument. */
+    o->incs[o->n_inc++] = DOF_SHARE_DIR;
     if (!o->scene_path)
         die(2, "no scene file given (see --help)");
     if (!o->out_path)

@@ -1,5 +1,7 @@
 #include "run.hpp"
 
+#include "share_dir.hpp"
+
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -142,7 +144,9 @@ RunResult render_povray(const std::string &povray, const RenderSpec &s)
     std::vector<std::string> a = {povray, "-D", "-GA", "-A", "+WT" + std::to_string(s.threads),
                                   "+W" + std::to_string(s.width), "+H" + std::to_string(s.height),
                                   "+FE", "+O" + s.out_exr};
-    for (auto &d : s.include_dirs)
+    // POV-Ray searches the scene's directory, then these: -L, then the
+    // installed share directory (where doftrace looks on its own).
+    for (auto &d : with_share_dir(s.include_dirs))
         a.push_back("+L" + d);
     // after -GA, which silences every stream: the statistics alone, to a file
     if (!s.povray_stats.empty())

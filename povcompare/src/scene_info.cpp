@@ -1,5 +1,7 @@
 #include "scene_info.hpp"
 
+#include "share_dir.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -93,7 +95,10 @@ std::unique_ptr<SceneInfo> load_scene(const std::string &path, int width, int he
     std::vector<const char *> decl, incs;
     for (auto &d : declares)
         decl.push_back(d.c_str());
-    for (auto &d : include_dirs)
+    // -L directories, then the installed share directory, so that a scene
+    // anywhere finds libdof.inc once the tools are installed.
+    const std::vector<std::string> dirs = with_share_dir(include_dirs);
+    for (auto &d : dirs)
         incs.push_back(d.c_str());
     dof_scene_options opt{};
     opt.width = width;
