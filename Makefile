@@ -172,6 +172,17 @@ $(B)/tests/test_povray_blur: tests/test_povray_blur.cpp tests/tally.hpp $(B)/obj
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(filter-out %.hpp,$^) $(LIBS_CV) $(EXTRA) -o $@
 
+# povcompare export's JSON read back: rewritten (a round trip) or rendered
+# by libdof's camera from the JSON alone, for tests/export_check.sh.
+$(B)/obj/tests/exr_write.o: libdof/tools/exr_write.c libdof/tools/exr_write.h
+	@mkdir -p $(@D)
+	$(CC) $(TOOL_CFLAGS) $(PKG_EXR) -c $< -o $@
+
+$(B)/tests/json_render: tests/json_render.cpp $(B)/obj/pc/export_json.o $(B)/obj/pc/json_read.o \
+                        $(B)/obj/pc/table.o $(B)/obj/tests/exr_write.o $(LIB_A)
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $^ $(LIBS_CV) $(LIBS_EXR) -lm $(EXTRA) -o $@
+
 # The fronts of povcompare corpus and their log-log read-off, on made-up points.
 $(B)/tests/test_fronts: tests/test_fronts.cpp tests/tally.hpp $(B)/obj/pc/fronts.o
 	@mkdir -p $(@D)
@@ -217,7 +228,7 @@ $(B)/tests/replay_scene $(B)/tests/replay_camera: $(B)/tests/replay_%: tests/fuz
 
 TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator $(B)/tests/test_measure $(B)/tests/test_adaptive \
              $(B)/tests/test_povray_blur $(B)/tests/test_fronts $(B)/tests/oracle \
-             $(B)/tests/replay_scene $(B)/tests/replay_camera
+             $(B)/tests/replay_scene $(B)/tests/replay_camera $(B)/tests/json_render
 
 # Everything that needs only the library.
 test-lib: $(UNIT) $(B)/tests/header_cxx
@@ -251,6 +262,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
 	$(B)/tests/replay_camera tests/fuzz/seeds/camera tests/fuzz/regressions/fuzz_camera
 	tests/badinput.sh $(B)
 	tests/measure_cli.sh $(B)
+	tests/export_check.sh $(B)
 	tests/blur_metric.sh $(B)
 	tests/parity.sh $(B)
 	tests/calibration.sh -b $(B) -n 16 --check scenes/ladder-disk.pov
