@@ -10,6 +10,11 @@
  * POV-Ray scene reader and tracer built on it are in dof_scene.h.
  *
  * Units: metres for lengths, radians for angles, pixels for image positions.
+ * Any other length unit works as well if the focal length, the film, the
+ * focus distance and the scene all share it: the camera is scale-free (its
+ * rays and its blur in pixels depend only on ratios of lengths).  Only the
+ * defaults are metres (36 x 24 mm film = 0.036 x 0.024): a scene in
+ * millimetres sets film_width = 36, film_height = 24.
  *
  * DO THIS
  *   1. Describe the lens; zero means default (36 x 24 mm film, disk
@@ -27,7 +32,8 @@
  *        dof_sample_jittered(seed, i, j, s, k, DOF_DIM_PIXEL, p);
  *        dof_sample_jittered(seed, i, j, s, k, DOF_DIM_LENS, l);
  *        dof_ray r = dof_camera_ray(&cam, i + p[0], j + p[1], l[0], l[1]);
- *      (dof_camera_rays makes many rays in one call, bit for bit the same.)
+ *      (dof_camera_rays makes many rays in one call, bit for bit the same;
+ *      dof_sample_stratified stratifies any sample count, not only k*k.)
  *   4. Predict the blur of any depth, to check a render or place an object:
  *        double coc = dof_coc_px(&cam.lens, depth, 640, 480);   (diameter)
  *
@@ -40,7 +46,12 @@
  *   convention) image-right is up x forward: a camera at the origin looking
  *   along +z with up +y has +x on the right, exactly as in POV-Ray.  With
  *   DOF_RIGHT_HANDED image-right is forward x up (OpenGL: looking along -z
- *   with up +y puts +x on the right).
+ *   with up +y puts +x on the right).  The wrong choice mirrors the image
+ *   left to right and nothing fails, so check it once, in one line: a point
+ *   your renderer calls right of the view axis must land right of centre,
+ *     dof_camera_project(&cam, right_point, &px, NULL, NULL) && px > cam.width / 2.0
+ *   (right_point = look_at + your camera's right vector); if it does not,
+ *   use the other handedness.
  *
  *   Depth means axial depth: distance along the view axis, not along the ray.
  *   The plane of focus is perpendicular to the view axis.
@@ -269,6 +280,16 @@ typedef enum dof_handedness {
     DOF_RIGHT_HANDED          /* right = forward x up */
 } dof_handedness;
 
+/* What the camera is built from.  `handedness` decides which side of the
+ * view axis is image-right, and so whether a scene comes out mirrored:
+ * - DOF_RIGHT_HANDED: right = forward x up.  A right-handed scene (OpenGL,
+ *   most renderers written with right-handed vector maths: x right, y up,
+ *   the camera looking along -z) renders as its author sees it.
+ * - DOF_LEFT_HANDED (default): right = up x forward.  A left-handed scene
+ *   (POV-Ray, pbrt) renders as its author sees it; a right-handed one comes
+ *   out mirrored left to right (x of the image flipped, up and depth and
+ *   every blur unchanged), which looks plausible: check with the one line
+ *   of CONVENTIONS above. */
 typedef struct dof_camera_desc {
     dof_lens lens;
     int width, height;        /* pixels, 1 .. DOF_MAX_IMAGE_SIDE */
@@ -337,6 +358,46 @@ void dof_camera_lens_point(const dof_camera *cam, double u, double v,
 int dof_camera_project(const dof_camera *cam, dof_vec3 p, double *px,
                        double *py, double *depth);
 
+/* The ray of dof_camera_ray in single precision, for renderers whose
+ * vectors are float: the double ray rounded to float (dir stays unit length
+ * to float rounding).  The double path is untouched.  Far from the world
+ * origin a float origin loses more than the double one: 2^-24 of |eye|. */
+void dof_camera_ray_f(const dof_camera *cam, double px, double py, double u,
+                      double v, float origin[3], float dir[3]);
+
+/* Helpers for renderers that describe their camera by a field of view and
+ * their focus by an object. */
+
+/* Axial depth of a world point for a camera at `eye` looking at `look_at`:
+ * (point - eye) . unit(look_at - eye), the depth dof_camera_project gives
+ * (bit for bit) without building a camera first.  Negative or 0 at and
+ * behind the eye.  DOF_ERR_VECTOR for non-finite input,
+ * DOF_ERR_EYE_AT_LOOK_AT when eye and look_at coincide. */
+dof_status dof_axial_depth(dof_vec3 eye, dof_vec3 look_at, dof_vec3 point,
+                           double *depth);
+
+/* Focuses desc->lens on a world point: focus_distance becomes the point's
+ * axial depth from desc->eye towards desc->look_at, so the point is sharp
+ * (its CoC is 0) in the camera dof_camera_init then builds.  DOF_ERR_DEPTH
+ * for a point at or behind the eye (or so far that its depth overflows);
+ * desc is left untouched on error. */
+dof_status dof_focus_on(dof_camera_desc *desc, dof_vec3 point);
+
+/* The focal length, in the film's unit, that gives the lens a field of view
+ * `fov` (radians, 0 < fov < pi) across the film's height (axis =
+ * DOF_FIT_VERTICAL) or width (DOF_FIT_HORIZONTAL), under the lens's FOV
+ * model and focus: the inverse of dof_vfov / dof_hfov.  lens->focal_length
+ * is ignored (0 is fine); every other field is used with its default.
+ *   fixed FOV:  f = h / (2 tan(fov/2))
+ *   breathing:  v = h / (2 tan(fov/2)), f = v d_f / (v + d_f)  (f = v at
+ *               infinite focus; always f < d_f)
+ * With axis equal to the lens's fit this is the image's field of view along
+ * that axis for every image size (the other axis follows the aspect ratio).
+ * 26.9915 degrees across 24 mm film -> 50 mm.  DOF_ERR_OUT_OF_RANGE for a
+ * bad fov, DOF_ERR_FIT for a bad axis, the lens's own errors otherwise. */
+dof_status dof_focal_length_for_fov(const dof_lens *lens, double fov,
+                                    dof_fit axis, double *focal_length);
+
 /* Aperture warps: [0,1)^2 onto the aperture's shape, area-uniform, so
  * uniform (or stratified) samples stay so on the lens.  Square [-1,1]^2: */
 void dof_warp_square(double u, double v, double out[2]);
@@ -376,11 +437,25 @@ void dof_sample_random(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,
 void dof_sample_jittered(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,
                          uint32_t k, uint32_t dim, double out[2]);
 
+/* Stratified for any count n >= 1 (n = 0 acts as 1): sample `index` in
+ * [0, n) falls in its own cell of an equal-area partition of the unit
+ * square, uniformly inside it.  For n = k*k the cells are the k x k grid and
+ * the numbers are dof_sample_jittered's with that k, bit for bit.  Otherwise
+ * r = round(sqrt(n)) rows; n mod r rows hold floor(n/r) + 1 cells and the
+ * others floor(n/r); a row of c cells is c/n high and its cells 1/c wide, so
+ * every cell has area 1/n and sides within a factor of about 2 of
+ * 1/sqrt(n) (docs/samplers.md).  Cells are ordered by a pseudo-random
+ * permutation per (pixel, dimension), so pixel and lens dimensions are not
+ * correlated; indices >= n start a new, independently permuted set. */
+void dof_sample_stratified(uint64_t seed, uint32_t x, uint32_t y,
+                           uint32_t index, uint32_t n, uint32_t dim,
+                           double out[2]);
+
 /* The same numbers, a pixel at a time: the pixel's key is hashed once and
  * each sample costs one hash (plus a permutation for jittered).  For every
  * argument, dof_pixel_jittered(&ps, i, k, dim) equals dof_sample_jittered(
  * seed, x, y, i, k, dim) for ps from dof_pixel_sampler_init(&ps, seed, x, y),
- * and likewise for random. */
+ * and likewise for random and stratified. */
 typedef struct dof_pixel_sampler {
     uint64_t key;             /* the pixel's hash */
     uint64_t strata_key[2];   /* first set's permutation keys, dims 0 and 1 */
@@ -391,6 +466,8 @@ void dof_pixel_jittered(const dof_pixel_sampler *ps, uint32_t index, uint32_t k,
                         uint32_t dim, double out[2]);
 void dof_pixel_random(const dof_pixel_sampler *ps, uint32_t index, uint32_t dim,
                       double out[2]);
+void dof_pixel_stratified(const dof_pixel_sampler *ps, uint32_t index,
+                          uint32_t n, uint32_t dim, double out[2]);
 
 /* A pseudo-random permutation of [0, n): the image of i (i < n) for a given
  * key; bijective for every n >= 1 and key. */

@@ -391,3 +391,49 @@ int dof_camera_project(const dof_camera *cam, dof_vec3 p, double *px,
         *depth = e ? ldexp(z, e) : z;   /* may overflow to INFINITY */
     return 1;
 }
+
+void dof_camera_ray_f(const dof_camera *cam, double px, double py, double u,
+                      double v, float origin[3], float dir[3])
+{
+    dof_ray r = camera_ray(cam, px, py, u, v);
+    origin[0] = (float)r.origin.x;
+    origin[1] = (float)r.origin.y;
+    origin[2] = (float)r.origin.z;
+    dir[0] = (float)r.dir.x;
+    dir[1] = (float)r.dir.y;
+    dir[2] = (float)r.dir.z;
+}
+
+dof_status dof_axial_depth(dof_vec3 eye, dof_vec3 look_at, dof_vec3 point,
+                           double *depth)
+{
+    dof_vec3 fwd;
+    if (!depth)
+        return DOF_ERR_NULL;
+    if (!finite3(eye) || !finite3(look_at) || !finite3(point))
+        return DOF_ERR_VECTOR;
+    fwd = vsub(look_at, eye);
+    if (!finite3(fwd))
+        return DOF_ERR_VECTOR;
+    /* the same unit vector dof_camera_init stores as `forward`, and the
+     * same dot product dof_camera_project takes, so the depths agree */
+    if (!unit(fwd, &fwd))
+        return DOF_ERR_EYE_AT_LOOK_AT;
+    *depth = vdot(vsub(point, eye), fwd);
+    return DOF_OK;
+}
+
+dof_status dof_focus_on(dof_camera_desc *desc, dof_vec3 point)
+{
+    double d;
+    dof_status st;
+    if (!desc)
+        return DOF_ERR_NULL;
+    st = dof_axial_depth(desc->eye, desc->look_at, point, &d);
+    if (st != DOF_OK)
+        return st;
+    if (!(d > 0) || !isfinite(d))
+        return DOF_ERR_DEPTH;
+    desc->lens.focus_distance = d;
+    return DOF_OK;
+}

@@ -396,3 +396,41 @@ dof_status dof_depth_for_coc(const dof_lens *lens, double coc, int side,
         return DOF_ERR_OUT_OF_RANGE;
     return DOF_OK;
 }
+
+dof_status dof_focal_length_for_fov(const dof_lens *lens, double fov,
+                                    dof_fit axis, double *focal_length)
+{
+    dof_lens l;
+    double side, v, f;
+    if (!lens || !focal_length)
+        return DOF_ERR_NULL;
+    if (!(fov > 0) || !(fov < 3.14159265358979323846))
+        return DOF_ERR_OUT_OF_RANGE;
+    if ((unsigned)axis > (unsigned)DOF_FIT_HORIZONTAL)
+        return DOF_ERR_FIT;
+    l = *lens;
+    if (axis == DOF_FIT_VERTICAL)
+        side = l.film_height == 0 ? DEFAULT_FILM_HEIGHT : l.film_height;
+    else
+        side = l.film_width == 0 ? DEFAULT_FILM_WIDTH : l.film_width;
+    if (!(side > 0) || !isfinite(side))
+        return DOF_ERR_FILM;
+    /* The film distance that spans `side` at this angle; under breathing
+     * the focal length whose image distance at the focus is v:
+     * v = f d / (d - f)  <=>  f = v d / (v + d), written as v / (1 + v/d)
+     * so that it stays finite for d >> v and is exactly v at infinity. */
+    v = side / (2.0 * tan(0.5 * fov));
+    f = v;
+    if (l.fov_model == DOF_FOV_BREATHING && l.focus_distance != 0 &&
+        !isinf(l.focus_distance))
+        f = v / (1.0 + v / l.focus_distance);
+    l.focal_length = f;
+    {
+        /* the rest of the lens validated as any lens is */
+        dof_status st = dof_lens_resolve(&l, &l);
+        if (st != DOF_OK)
+            return st;
+    }
+    *focal_length = f;
+    return DOF_OK;
+}

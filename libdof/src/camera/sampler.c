@@ -202,3 +202,62 @@ void dof_sample_jittered(uint64_t seed, uint32_t x, uint32_t y, uint32_t index,
     dof_pixel_sampler_init(&ps, seed, x, y);
     dof_pixel_jittered(&ps, index, k, dim, out);
 }
+
+/* Stratified for any n: the k x k grid where n = k * k (through the
+ * jittered sampler, so the numbers are the same), else r = round(sqrt(n))
+ * rows of equal-area cells, the first n mod r rows one cell longer
+ * (docs/samplers.md). */
+void dof_pixel_stratified(const dof_pixel_sampler *ps, uint32_t index,
+                          uint32_t n, uint32_t dim, double out[2])
+{
+    uint32_t k, r, q, e, set, j, st, row, col, c, first;
+    double j2[2];
+    if (n == 0)
+        n = 1;
+    k = (uint32_t)sqrt((double)n);
+    while ((uint64_t)k * k > n)
+        k--;
+    while ((uint64_t)(k + 1) * (k + 1) <= n)
+        k++;
+    if ((uint64_t)k * k == n) {
+        dof__strata S;
+        dof__strata_init(&S, k);
+        jittered_k(ps, index, &S, dim, out);
+        return;
+    }
+    /* sqrt(n) >= k + 1/2 exactly when n > k^2 + k (n is an integer) */
+    r = n - k * k > k ? k + 1 : k;
+    q = n / r;
+    e = n - q * r;
+    set = index / n;
+    j = index - set * n;
+    st = permute(j, n, set == 0 && dim < 2 ? ps->strata_key[dim]
+                                           : strata_key(ps->key, dim, set));
+    uniform_pair(ps->key, index, dim, j2);
+    if (st < e * (q + 1)) {
+        row = st / (q + 1);
+        c = q + 1;
+        first = row * c;
+    } else {
+        row = e + (st - e * (q + 1)) / q;
+        c = q;
+        first = e * (q + 1) + (row - e) * q;
+    }
+    col = st - first;
+    /* row `row` spans [first, first + c) / n in y; its cells 1/c in x */
+    out[0] = ((double)col + j2[0]) / (double)c;
+    out[1] = ((double)first + (double)c * j2[1]) / (double)n;
+    if (out[0] >= 1)
+        out[0] = DOF_ONE_MINUS_ULP;
+    if (out[1] >= 1)
+        out[1] = DOF_ONE_MINUS_ULP;
+}
+
+void dof_sample_stratified(uint64_t seed, uint32_t x, uint32_t y,
+                           uint32_t index, uint32_t n, uint32_t dim,
+                           double out[2])
+{
+    dof_pixel_sampler ps;
+    dof_pixel_sampler_init(&ps, seed, x, y);
+    dof_pixel_stratified(&ps, index, n, dim, out);
+}
