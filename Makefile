@@ -35,7 +35,7 @@ LIB_OBJ := $(LIB_SRC:libdof/src/%.c=$(B)/obj/lib/%.o)
 LIB_A   := $(B)/lib/libdof.a
 LIB_SO  := $(B)/lib/libdof.so.$(VERSION)
 
-UNIT_SRC := tests/check.c tests/test_lens.c tests/test_camera.c tests/test_sampling.c \
+UNIT_SRC := tests/check.c tests/test_lens.c tests/test_camera.c tests/test_sampling.c tests/test_helpers.c \
             tests/test_errors.c tests/test_scene.c tests/test_identifiers.c tests/test_trace.c
 UNIT     := $(B)/tests/unit
 

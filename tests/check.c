@@ -48,6 +48,7 @@ void suite_errors(void);
 void suite_scene(void);
 void suite_identifiers(void);
 void suite_trace(void);
+void suite_helpers(void);
 
 int main(int argc, char **argv)
 {
@@ -55,6 +56,7 @@ int main(int argc, char **argv)
     suite_lens();
     suite_camera();
     suite_sampling();
+    suite_helpers();
     suite_errors();
     suite_scene();
     suite_identifiers();

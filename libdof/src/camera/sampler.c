@@ -211,6 +211,7 @@ void dof_pixel_stratified(const dof_pixel_sampler *ps, uint32_t index,
                           uint32_t n, uint32_t dim, double out[2])
 {
     uint32_t k, r, q, e, set, j, st, row, col, c, first;
+    uint64_t key;
     double j2[2];
     if (n == 0)
         n = 1;
@@ -231,8 +232,13 @@ void dof_pixel_stratified(const dof_pixel_sampler *ps, uint32_t index,
     e = n - q * r;
     set = index / n;
     j = index - set * n;
-    st = permute(j, n, set == 0 && dim < 2 ? ps->strata_key[dim]
-                                           : strata_key(ps->key, dim, set));
+    key = set == 0 && dim < 2 ? ps->strata_key[dim] : strata_key(ps->key, dim, set);
+    /* The keyed bijection alone favours some cells for a given index when n
+     * is not a power of two (docs/samplers.md); a rotation by a uniform
+     * offset from an independent hash of the key makes every index's cell
+     * uniform, and so the pixel and lens cells of a sample independent. */
+    st = permute(j, n, key) + (uint32_t)(((mix(key) >> 32) * n) >> 32);
+    st = st >= n ? st - n : st;
     uniform_pair(ps->key, index, dim, j2);
     if (st < e * (q + 1)) {
         row = st / (q + 1);
