@@ -3,7 +3,7 @@
 #   make compare   render the scenes in libdof and POV-Ray, write build/report/
 #   make check     build everything and run every test
 #   make lib       the library alone (needs only a C compiler)
-#   make all | install | bench | clean | check-sanitize | fuzz
+#   make all | install | dist | bench | clean | check-sanitize | fuzz
 #
 # Targets that need Debian packages install the missing ones first through
 # scripts/deps.sh (apt-get as root or through sudo; otherwise it prints the
@@ -55,7 +55,7 @@ PC_SRC     := $(wildcard povcompare/src/*.cpp povcompare/src/report/*.cpp)
 PC_OBJ     := $(PC_SRC:povcompare/src/%.cpp=$(B)/obj/pc/%.o)
 PC_HDR     := $(wildcard povcompare/src/*.hpp povcompare/src/report/*.hpp)
 
-.PHONY: calibration fuzz deps-fuzz clang-check stability compare all lib tools check check-sanitize test test-lib bench install uninstall clean deps-check deps-tools deps-compare
+.PHONY: dist calibration fuzz deps-fuzz clang-check stability compare all lib tools check check-sanitize test test-lib bench install uninstall clean deps-check deps-tools deps-compare
 
 all: lib tools
 
@@ -106,6 +106,20 @@ $(LIB_SO): $(LIB_OBJ)
 $(B)/lib/pkgconfig/%.pc: libdof/%.pc.in libdof/include/dof.h Makefile
 	@mkdir -p $(@D)
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' $< > $@
+
+# The camera as one file (build/dist/dof.h, stb-style: DOF_IMPLEMENTATION
+# in one translation unit), generated from dof.h and libdof/src/camera/,
+# never edited by hand.  make dist also writes a source tarball of the
+# committed tree when this is a git checkout.
+DIST_H := $(B)/dist/dof.h
+$(DIST_H): scripts/amalgamate.sh libdof/include/dof.h $(wildcard libdof/src/camera/*.c libdof/src/camera/*.h)
+	scripts/amalgamate.sh $@
+
+dist: $(DIST_H)
+	@if git rev-parse --git-dir >/dev/null 2>&1; then \
+	    git archive --format=tar.gz --prefix=libdof-$(VERSION)/ -o $(B)/dist/libdof-$(VERSION).tar.gz HEAD && \
+	    echo "make dist: $(DIST_H) and $(B)/dist/libdof-$(VERSION).tar.gz (HEAD)"; \
+	else echo "make dist: $(DIST_H)"; fi
 
 # ---------------------------------------------------------------- tools
 
@@ -194,10 +208,11 @@ TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator $(B)/tests/
              $(B)/tests/replay_scene $(B)/tests/replay_camera
 
 # Everything that needs only the library.
-test-lib: $(UNIT) $(B)/tests/header_cxx
+test-lib: $(UNIT) $(B)/tests/header_cxx $(DIST_H)
 	$(UNIT)
 	$(B)/tests/header_cxx
 	EXTRA="$(EXTRA)" tests/example.sh $(B)
+	EXTRA="$(EXTRA)" tests/integration.sh $(B)
 
 # The library must build clean with clang as well as gcc.
 clang-check:
@@ -211,10 +226,11 @@ ADAPTIVE_SCENES ?= $(wildcard scenes/bench/*.pov) scenes/seed-cornell.pov scenes
                    scenes/ladder-disk.pov scenes/ladder-square.pov scenes/ladder-wide.pov
 
 # The whole suite (needs the Debian packages: make check installs them).
-test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) clang-check
+test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) $(DIST_H) clang-check
 	$(UNIT)
 	$(B)/tests/header_cxx
 	EXTRA="$(EXTRA)" tests/example.sh $(B)
+	EXTRA="$(EXTRA)" tests/integration.sh $(B)
 	$(B)/tests/test_estimator
 	$(B)/tests/test_povray_blur
 	$(B)/tests/test_adaptive --reference-spp 2048 $(ADAPTIVE_SCENES)
@@ -296,9 +312,13 @@ stability: $(B)/tests/oracle
 
 # ---------------------------------------------------------------- install
 
-install: lib
-	install -d $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib/pkgconfig
+# PREFIX/include/libdof/dof.h is the single-file drop-in (the same
+# declarations and DOF_H guard as PREFIX/include/dof.h).  The closing note:
+# how a program finds libdof.so.0 at run time (README, "Linking").
+install: lib $(DIST_H)
+	install -d $(DESTDIR)$(PREFIX)/include/libdof $(DESTDIR)$(PREFIX)/lib/pkgconfig
 	install -m 644 libdof/include/dof.h libdof/include/dof_scene.h $(DESTDIR)$(PREFIX)/include/
+	install -m 644 $(DIST_H) $(DESTDIR)$(PREFIX)/include/libdof/dof.h
 	install -m 644 $(LIB_A) $(DESTDIR)$(PREFIX)/lib/libdof.a
 	install -m 755 $(LIB_SO) $(DESTDIR)$(PREFIX)/lib/libdof.so.$(VERSION)
 	ln -sf libdof.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libdof.so.$(SOMAJOR)
@@ -307,12 +327,17 @@ install: lib
 	    sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' libdof/$$pc.pc.in \
 	        > $(DESTDIR)$(PREFIX)/lib/pkgconfig/$$pc.pc || exit 1; \
 	done
+	@echo "libdof installed in $(DESTDIR)$(PREFIX).  A program linked with pkg-config's libdof finds"
+	@echo "libdof.so.$(SOMAJOR) at run time after 'ldconfig' (as root) under a system prefix, or, under"
+	@echo "any other, when linked with -Wl,-rpath,$(PREFIX)/lib; static links: README, \"Linking\"."
 
 uninstall:
 	rm -f $(DESTDIR)$(PREFIX)/include/dof.h $(DESTDIR)$(PREFIX)/include/dof_scene.h \
+	      $(DESTDIR)$(PREFIX)/include/libdof/dof.h \
 	      $(DESTDIR)$(PREFIX)/lib/libdof.a $(DESTDIR)$(PREFIX)/lib/libdof.so* \
 	      $(DESTDIR)$(PREFIX)/lib/pkgconfig/libdof.pc \
 	      $(DESTDIR)$(PREFIX)/lib/pkgconfig/libdof-scene.pc
+	-rmdir $(DESTDIR)$(PREFIX)/include/libdof 2>/dev/null
 
 clean:
 	rm -rf $(B)
