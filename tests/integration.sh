@@ -28,6 +28,11 @@ run() {
     sed "s|^|  $(basename "$1"): |" "$work/$1.out"
 }
 
+# The drop-in is generated deterministically: again from the same sources,
+# the same bytes.
+scripts/amalgamate.sh "$work/dof-again.h"
+cmp -s "$B/dist/dof.h" "$work/dof-again.h" || fail "$B/dist/dof.h differs from a fresh scripts/amalgamate.sh (stale or not deterministic)"
+
 # 1. nothing but the drop-in and the program in one directory
 cp "$B/dist/dof.h" tests/minirt.c "$work/dropin/"
 cp tests/minirt.c "$work/dropin/minirt.cpp"
@@ -84,6 +89,11 @@ grep -q "libdof.so.0" "$out/minirt-norpath.out" || { cat "$out/minirt-norpath.ou
 run installed/minirt-so
 [ $static_whole = no ] || run installed/minirt-static
 run installed/minirt-archive
+
+# One camera code, however it was linked: every build prints the same.
+for b in dropin/minirt-cxx installed/minirt-so installed/minirt-archive; do
+    cmp -s "$work/dropin/minirt-c.out" "$work/$b.out" || fail "$b printed other numbers than dropin/minirt-c"
+done
 
 # README's drop-in example: the user's lines, the drop-in, nothing else.
 awk '$0 == "<!-- example-dropin:begin -->" {f=1; next} $0 == "<!-- example-dropin:end -->" {f=0}
