@@ -148,6 +148,19 @@ static void axial_depth_rejects_bad_input(void)
     CHECK(d == 3);
     CHECK_INT(dof_axial_depth(o, z, point(5, 1), &d), DOF_OK);
     CHECK(d == point(5, 1).z);
+    {
+        /* point - eye overflows, the depth does not: rescaled exactly */
+        dof_vec3 e = {-1e308, 0, 0}, at = {-1e308, 0, 1}, p = {1e308, 0, 5};
+        CHECK_INT(dof_axial_depth(e, at, p, &d), DOF_OK);
+        CHECK(d == 5);
+        p.z = 1.5e308;   /* and where the depth itself is past DBL_MAX */
+        p.x = 0;
+        e.z = -1.5e308;
+        at.z = 0;
+        at.x = e.x = 0;
+        CHECK_INT(dof_axial_depth(e, at, p, &d), DOF_OK);
+        CHECK(d == INFINITY);
+    }
 }
 
 static void focus_on_makes_the_point_sharp(void)

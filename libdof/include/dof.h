@@ -371,7 +371,8 @@ void dof_camera_ray_f(const dof_camera *cam, double px, double py, double u,
 /* Axial depth of a world point for a camera at `eye` looking at `look_at`:
  * (point - eye) . unit(look_at - eye), the depth dof_camera_project gives
  * (bit for bit) without building a camera first.  Negative or 0 at and
- * behind the eye.  DOF_ERR_VECTOR for non-finite input,
+ * behind the eye; +-INFINITY only when the true depth is beyond DBL_MAX,
+ * never NaN.  DOF_ERR_VECTOR for non-finite input,
  * DOF_ERR_EYE_AT_LOOK_AT when eye and look_at coincide. */
 dof_status dof_axial_depth(dof_vec3 eye, dof_vec3 look_at, dof_vec3 point,
                            double *depth);

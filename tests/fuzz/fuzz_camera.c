@@ -21,7 +21,9 @@
  *   - warps: the square stays in [-1,1]^2, the disk in the unit disk, the
  *     polygon in its polygon (all with a few ulps of slack);
  *   - samplers: values in [0,1); dof_permute(i, n) < n;
- *   - dof_hit_*: a hit has a finite t > tmin.
+ *   - dof_hit_*: a hit has a finite t > tmin;
+ *   - the helpers (check_helpers): no NaN, valid results or untouched
+ *     outputs.
  */
 #include "dof_scene.h"   /* the camera, and the ray-primitive tests */
 
@@ -396,6 +398,49 @@ static void check_hits(in *s)
         FUZZ_CHECK(isfinite(t) && t > tmin);
 }
 
+/* The helpers for renderer authors, read after every other field so that
+ * older inputs keep their meaning: a focal length from a field of view is
+ * finite and positive and makes a valid lens; an axial depth is never NaN;
+ * dof_focus_on leaves a finite positive focus or the desc untouched; the
+ * stratified sampler stays in [0,1)^2. */
+static void check_helpers(in *s)
+{
+    dof_lens l;
+    dof_camera_desc d;
+    double f, fov, depth, before;
+    dof_vec3 eye = vec(s), at = vec(s), p = vec(s);
+    uint64_t seed = bytes(s, 8);
+    uint32_t idx = (uint32_t)bytes(s, 4), n = (uint32_t)bytes(s, 4), dim = (uint32_t)bytes(s, 1);
+    double o[2];
+    memset(&l, 0, sizeof l);
+    l.film_width = num(s);
+    l.film_height = num(s);
+    l.f_number = num(s);
+    l.focus_distance = num(s);
+    l.fov_model = (dof_fov_model)(byte(s) % 3);
+    fov = num(s);
+    if (dof_focal_length_for_fov(&l, fov, (dof_fit)(byte(s) % 3), &f) == DOF_OK) {
+        dof_lens r;
+        FUZZ_CHECK(f > 0 && isfinite(f));
+        l.focal_length = f;
+        FUZZ_CHECK(dof_lens_resolve(&l, &r) == DOF_OK);
+    }
+    if (dof_axial_depth(eye, at, p, &depth) == DOF_OK)
+        FUZZ_CHECK(!isnan(depth));
+    memset(&d, 0, sizeof d);
+    d.eye = eye;
+    d.look_at = at;
+    d.lens.focus_distance = before = 1.5;
+    if (dof_focus_on(&d, p) == DOF_OK)
+        FUZZ_CHECK(d.lens.focus_distance > 0 && isfinite(d.lens.focus_distance));
+    else
+        FUZZ_CHECK(d.lens.focus_distance == before);
+    if (byte(s) & 1)
+        n %= 300;   /* small counts: the common case */
+    dof_sample_stratified(seed, idx % 97, idx / 97, idx, n, dim, o);
+    FUZZ_CHECK(o[0] >= 0 && o[0] < 1 && o[1] >= 0 && o[1] < 1);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -407,5 +452,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     check_warps(&s);
     check_samplers(&s);
     check_hits(&s);
+    check_helpers(&s);
     return 0;
 }

@@ -407,7 +407,9 @@ void dof_camera_ray_f(const dof_camera *cam, double px, double py, double u,
 dof_status dof_axial_depth(dof_vec3 eye, dof_vec3 look_at, dof_vec3 point,
                            double *depth)
 {
-    dof_vec3 fwd;
+    dof_vec3 fwd, q;
+    double z;
+    int e = 0;
     if (!depth)
         return DOF_ERR_NULL;
     if (!finite3(eye) || !finite3(look_at) || !finite3(point))
@@ -416,10 +418,23 @@ dof_status dof_axial_depth(dof_vec3 eye, dof_vec3 look_at, dof_vec3 point,
     if (!finite3(fwd))
         return DOF_ERR_VECTOR;
     /* the same unit vector dof_camera_init stores as `forward`, and the
-     * same dot product dof_camera_project takes, so the depths agree */
+     * same arithmetic dof_camera_project does (with its exact power-of-two
+     * rescaling where point - eye or the dot product would overflow), so
+     * the depths agree bit for bit */
     if (!unit(fwd, &fwd))
         return DOF_ERR_EYE_AT_LOOK_AT;
-    *depth = vdot(vsub(point, eye), fwd);
+    q = vsub(point, eye);
+    if (!finite3(q)) {
+        q = vsub(vscale(point, 0.5), vscale(eye, 0.5));
+        e = 1;
+    }
+    z = vdot(q, fwd);
+    if (!isfinite(z)) {
+        q = vscale(q, 0.25);
+        e += 2;
+        z = vdot(q, fwd);
+    }
+    *depth = e ? ldexp(z, e) : z;   /* may overflow to +-INFINITY */
     return DOF_OK;
 }
 
