@@ -64,11 +64,14 @@ HEAD
     cat "$inc/dof.h"
     printf '\n#if defined(DOF_IMPLEMENTATION) && !defined(DOF_IMPLEMENTATION_INCLUDED)\n'
     printf '#define DOF_IMPLEMENTATION_INCLUDED\n'
+    # the system headers first, outside extern "C" (C++'s own versions of
+    # them must not get C linkage)
+    cat $files | grep '^#include <' | sort -u
     printf '#ifdef __cplusplus\nextern "C" {\n#endif\n'
     for f in $files; do
         printf '\n/* ---- %s */\n' "${f#"$src"/}"
-        # drop the project's own includes: the declarations are above
-        grep -v '^#include "' "$f"
+        # drop the includes: the declarations are above, the system headers too
+        grep -v '^#include ' "$f"
     done
     printf '\n#ifdef __cplusplus\n}\n#endif\n#endif /* DOF_IMPLEMENTATION */\n'
 } | awk -v names="$names" -v start="DOF_IMPLEMENTATION_INCLUDED" '

@@ -5,7 +5,9 @@
  * every disc is within 0.1 px + 1 % of the prediction.  Written in the
  * common subset of C99 and C++17; built against the single-file dof.h
  * (MINIRT_DROPIN: the implementation in this file) and against the
- * installed library (tests/integration.sh). */
+ * installed library (tests/integration.sh).  Its vector functions have
+ * the names of the library's private ones (v3, vsub, vdot): the drop-in
+ * renames those, so both live in this one translation unit. */
 #ifdef MINIRT_DROPIN
 #define DOF_IMPLEMENTATION
 #endif
@@ -14,9 +16,9 @@
 #include <stdio.h>
 
 typedef struct vec { float x, y, z; } vec;
-static vec mk(float x, float y, float z) { vec v; v.x = x; v.y = y; v.z = z; return v; }
-static vec sub(vec a, vec b) { return mk(a.x - b.x, a.y - b.y, a.z - b.z); }
-static float dot(vec a, vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static vec v3(float x, float y, float z) { vec v; v.x = x; v.y = y; v.z = z; return v; }
+static vec vsub(vec a, vec b) { return v3(a.x - b.x, a.y - b.y, a.z - b.z); }
+static float vdot(vec a, vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 static dof_vec3 to_dof(vec a) { dof_vec3 d; d.x = a.x; d.y = a.y; d.z = a.z; return d; }
 
 enum { W = 192, H = 128, SPP = 120, NS = 3, ND = 2 };
@@ -32,8 +34,8 @@ static int trace(vec o, vec d, float *t_hit)
     int k, best = -1;
     float tb = INFINITY;
     for (k = 0; k < NS; k++) {
-        vec f = sub(o, mk(sphere[k][0], sphere[k][1], sphere[k][2]));
-        float b = dot(f, d), c = dot(f, f) - sphere[k][3] * sphere[k][3], h = b * b - c;
+        vec f = vsub(o, v3(sphere[k][0], sphere[k][1], sphere[k][2]));
+        float b = vdot(f, d), c = vdot(f, f) - sphere[k][3] * sphere[k][3], h = b * b - c;
         if (h >= 0 && -b - sqrtf(h) > 0 && -b - sqrtf(h) < tb) {
             tb = -b - sqrtf(h);
             best = k;
@@ -78,7 +80,7 @@ int main(void)
     dof_camera cam;
     dof_camera_desc desc;
     dof_vec3 right = {1, 0, -1};  /* look_at + this renderer's right (+x) */
-    vec light = mk(0.48f, 0.64f, 0.6f);
+    vec light = v3(0.48f, 0.64f, 0.6f);
     double px, cx, cy, depth;
     int i, j, s, k, fails = 0;
     desc.lens.focal_length = 0;   /* every field set: C and C++ alike */
@@ -91,13 +93,13 @@ int main(void)
     desc.lens.fit = DOF_FIT_VERTICAL;
     desc.width = W;
     desc.height = H;
-    desc.eye = desc.up = desc.look_at = to_dof(mk(0, 0, 0));
+    desc.eye = desc.up = desc.look_at = to_dof(v3(0, 0, 0));
     desc.look_at.z = -1;
     desc.up.y = 1;
     desc.handedness = DOF_RIGHT_HANDED;
     if (dof_focal_length_for_fov(&desc.lens, 30 * 3.14159265358979 / 180, DOF_FIT_VERTICAL,
                                  &desc.lens.focal_length) != DOF_OK ||
-        dof_focus_on(&desc, to_dof(mk(sphere[0][0], sphere[0][1], sphere[0][2]))) != DOF_OK ||
+        dof_focus_on(&desc, to_dof(v3(sphere[0][0], sphere[0][1], sphere[0][2]))) != DOF_OK ||
         dof_camera_init(&cam, &desc) != DOF_OK)
         return fprintf(stderr, "minirt: camera rejected\n"), 1;
     /* handedness, in one line: a point right of the view axis lands right of centre */
@@ -114,19 +116,19 @@ int main(void)
                 dof_pixel_stratified(&ps, (uint32_t)s, SPP, DOF_DIM_PIXEL, p);
                 dof_pixel_stratified(&ps, (uint32_t)s, SPP, DOF_DIM_LENS, l);
                 dof_camera_ray_f(&cam, i + p[0], j + p[1], l[0], l[1], o, d);
-                hit = trace(mk(o[0], o[1], o[2]), mk(d[0], d[1], d[2]), &t);
+                hit = trace(v3(o[0], o[1], o[2]), v3(d[0], d[1], d[2]), &t);
                 if (hit >= NS) {
                     image[j][i] += 1.0f / SPP;
                     cover[hit - NS][j][i] += 1.0f / SPP;
                 } else if (hit >= 0) {   /* Lambert under a distant light */
-                    vec n = sub(mk(o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]),
-                                mk(sphere[hit][0], sphere[hit][1], sphere[hit][2]));
-                    image[j][i] += fmaxf(0, dot(n, light) / sphere[hit][3]) / SPP;
+                    vec n = vsub(v3(o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]),
+                                v3(sphere[hit][0], sphere[hit][1], sphere[hit][2]));
+                    image[j][i] += fmaxf(0, vdot(n, light) / sphere[hit][3]) / SPP;
                 }
             }
         }
     for (k = 0; k < ND; k++) {
-        dof_vec3 c = to_dof(mk(disc[k][0], disc[k][1], disc[k][2])), e = c;
+        dof_vec3 c = to_dof(v3(disc[k][0], disc[k][1], disc[k][2])), e = c;
         double want, got, a;
         e.x += disc[k][3];
         dof_camera_project(&cam, c, &cx, &cy, &depth);
