@@ -39,7 +39,7 @@ while [ "$i" -lt "$N" ]; do
     printf 'calibration: %s seed %d of %d\r' "$name" $((i + 1)) "$N" >&2
     "$B/bin/doftrace" "$scene" -o "$out/seed$i.exr" -q -s "$SPP" --seed "$i"
     # exit 1 means a card was off tolerance: that is what is being counted
-    "$B/bin/povcompare" measure "$scene" "$out/seed$i.exr" --out "$out/seed$i" > /dev/null || [ $? -eq 1 ]
+    "$B/bin/povcompare" measure "$scene" "$out/seed$i.exr" --renderer libdof --out "$out/seed$i" > /dev/null || [ $? -eq 1 ]
     rm -f "$out/seed$i.exr"
     i=$((i + 1))
 done
@@ -47,7 +47,14 @@ echo >&2
 for i in $(seq 0 $((N - 1))); do tail -n +2 "$out/seed$i/table.csv"; done > "$out/all.csv"
 head -n 1 "$out/seed0/table.csv" > "$out/header.csv"
 awk -F, -v A="$A" -v B="$BR" -v check="$CHECK" -v scene="$name" -v spp="$SPP" '
-NR == FNR { for (k = 1; k <= NF; k++) col[$k] = k; next }
+NR == FNR {
+    for (k = 1; k <= NF; k++) col[$k] = k
+    if (!("libdof_coc_px" in col) || !("libdof_z" in col) || !("predicted_coc_px" in col)) {
+        print "calibration: the table has no libdof_coc_px, libdof_z or predicted_coc_px column" > "/dev/stderr"
+        exit 2
+    }
+    next
+}
 {
     t = $col["target"]; p = $col["predicted_coc_px"] + 0
     if (!(t in n)) { order[++cards] = t; pred[t] = p }
