@@ -101,6 +101,26 @@ Aff plane_square(const Frame &f, const ExportObject &o, double half)
 }
 
 // The plane's half-side: far beyond everything else in the scene.
+// The world-space vertices of a box (its eight corners, bit b of the index
+// choosing the max side of axis b) or of a plane's square (four corners),
+// as the pbrt and Cycles meshes index them.
+std::vector<Vec3> mesh_vertices(const Frame &f, const ExportObject &o, double half)
+{
+    std::vector<Vec3> v;
+    if (o.kind == "box") {
+        Vec3 cen, h;
+        box_centre(f, o, cen, h);
+        Aff m = mul(f.object(o), diag(h[0], h[1], h[2], cen));
+        for (int b = 0; b < 8; b++)
+            v.push_back(point(m, {b & 1 ? 1.0 : -1.0, b & 2 ? 1.0 : -1.0, b & 4 ? 1.0 : -1.0}));
+    } else {
+        Aff m = plane_square(f, o, half);
+        for (int b = 0; b < 4; b++)
+            v.push_back(point(m, {b & 1 ? 1.0 : -1.0, b & 2 ? 1.0 : -1.0, 0}));
+    }
+    return v;
+}
+
 double plane_half(const ExportScene &e)
 {
     double far = std::isfinite(e.camera.focus_distance_m) ? e.camera.focus_distance_m : 1;
@@ -206,21 +226,9 @@ std::string export_pbrt(const ExportScene &e, const std::string &image)
                     s << " " << (i < 3 ? g(m[i][j]) : (j == 3 ? "1" : "0"));
             s << " ]\n  Shape \"sphere\" \"float radius\" [ 1 ]\n";
         } else {
-            std::vector<Vec3> v;
-            std::string idx;
-            if (o.kind == "box") {
-                Vec3 cen, h;
-                box_centre(f, o, cen, h);
-                Aff m = mul(f.object(o), diag(h[0], h[1], h[2], cen));
-                for (int b = 0; b < 8; b++)
-                    v.push_back(point(m, {b & 1 ? 1.0 : -1.0, b & 2 ? 1.0 : -1.0, b & 4 ? 1.0 : -1.0}));
-                idx = "0 2 3 0 3 1  4 5 7 4 7 6  0 1 5 0 5 4  2 6 7 2 7 3  0 4 6 0 6 2  1 3 7 1 7 5";
-            } else {
-                Aff m = plane_square(f, o, half);
-                for (int b = 0; b < 4; b++)
-                    v.push_back(point(m, {b & 1 ? 1.0 : -1.0, b & 2 ? 1.0 : -1.0, 0}));
-                idx = "0 1 3 0 3 2";
-            }
+            const std::vector<Vec3> v = mesh_vertices(f, o, half);
+            const char *idx = o.kind == "box" ? "0 2 3 0 3 1  4 5 7 4 7 6  0 1 5 0 5 4  2 6 7 2 7 3  0 4 6 0 6 2  1 3 7 1 7 5"
+                                              : "0 1 3 0 3 2";
             s << "  Shape \"trianglemesh\" \"integer indices\" [ " << idx << " ]\n    \"point3 P\" [";
             for (auto &p : v)
                 s << " " << g3(p);
@@ -435,21 +443,10 @@ std::string export_cycles(const ExportScene &e, const std::string &image)
               << ", m)\n";
             continue;
         }
-        std::vector<Vec3> v;
-        std::string faces;
-        if (o.kind == "box") {
-            Vec3 cen, h;
-            box_centre(f, o, cen, h);
-            Aff m = mul(f.object(o), diag(h[0], h[1], h[2], cen));
-            for (int b = 0; b < 8; b++)
-                v.push_back(point(m, {b & 1 ? 1.0 : -1.0, b & 2 ? 1.0 : -1.0, b & 4 ? 1.0 : -1.0}));
-            faces = "[(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]";
-        } else {
-            Aff m = plane_square(f, o, half);
-            for (int b = 0; b < 4; b++)
-                v.push_back(point(m, {b & 1 ? 1.0 : -1.0, b & 2 ? 1.0 : -1.0, 0}));
-            faces = "[(0, 1, 3, 2)]";
-        }
+        const std::vector<Vec3> v = mesh_vertices(f, o, half);
+        const char *faces = o.kind == "box"
+                                ? "[(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]"
+                                : "[(0, 1, 3, 2)]";
         s << "mesh('" << name << "', [";
         for (size_t i = 0; i < v.size(); i++)
             s << (i ? ", " : "") << "(" << g3(v[i], ", ") << ")";
