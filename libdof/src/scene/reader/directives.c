@@ -1,9 +1,17 @@
 /* The reader's token layer, between the lexer and the parser: directives
- * (#version, #ifdef, #ifndef, #else, #end, #include), the files they open,
- * and the symbol table.  Like POV-Ray's, directives may appear between any
- * two tokens.  #declare, #default and the camera include have bodies that
- * belong to the layers above; those are reached through the parser's hooks,
- * so that no call goes up. */
+ * (#version, #if, #ifdef, #ifndef, #elseif, #else, #end, #while, #for,
+ * #switch, #case, #range, #break, #macro, #undef, #include), the files
+ * they open, macro calls, and the symbol table with its scopes.  Like
+ * POV-Ray's, directives may appear between any two tokens.  #declare,
+ * #local, #default, the camera include and the expressions of conditions
+ * and macro arguments belong to the layers above; those are reached
+ * through the parser's hooks, so that no call goes up.
+ *
+ * Loops and macros replay their text: a #while keeps where its condition
+ * starts, a #for where its body starts, a macro where its body starts (in
+ * its file's text, which the parser keeps to the end), and the lexer is
+ * sent back there.  Nothing is recorded as tokens, so a scene without
+ * loops or macros is read exactly as before, at the same speed. */
 #include "reader.h"
 
 /* Length of the directory part of a path, with its final '/'. */
@@ -163,7 +171,8 @@ static size_t name_hash(const char *s, size_t n)
     return (size_t)(h ^ (h >> 29));
 }
 
-long sym_find(const parser *P, const char *s, size_t n)
+/* The global table's slot of a name, declared or #undef'd; -1 if none. */
+static long sym_slot(const parser *P, const char *s, size_t n)
 {
     size_t i, mask;
     if (!P->hcap)
@@ -178,10 +187,31 @@ long sym_find(const parser *P, const char *s, size_t n)
     }
 }
 
+long sym_find(const parser *P, const char *s, size_t n)
+{
+    long i = sym_slot(P, s, n);
+    return i >= 0 && P->sx[i].kind != V_NONE ? i : -1;
+}
+
+/* Locals first, innermost scope first (POV-Ray's scoping is dynamic: a
+ * macro sees its caller's locals), then the global table. */
+rval *lookup(parser *P, const char *s, size_t n)
+{
+    long g;
+    if (P->nlocals) {
+        size_t i = P->nlocals;
+        while (i-- > 0)
+            if (P->locals[i].frame >= 0 && name_is(P->locals[i].name, s, n))
+                return &P->locals[i].v;
+    }
+    g = sym_find(P, s, n);
+    return g >= 0 ? &P->sx[g] : NULL;
+}
+
 const dof_value *sym_get(const parser *P, const char *name)
 {
-    long i = sym_find(P, name, strlen(name));
-    return i < 0 ? NULL : &P->syms[i].value;
+    const rval *r = lookup((parser *)P, name, strlen(name));
+    return r && r->kind == V_NUM ? &r->num : NULL;
 }
 
 static void hash_insert(size_t *tab, size_t cap, const char *name, size_t idx)
@@ -192,13 +222,12 @@ static void hash_insert(size_t *tab, size_t cap, const char *name, size_t idx)
     tab[i] = idx + 1;
 }
 
-void sym_set(parser *P, const char *s, size_t n, const dof_value *v)
+/* The global slot of a name, made if new (V_NONE). */
+static long sym_make(parser *P, const char *s, size_t n)
 {
-    long f = sym_find(P, s, n);
-    if (f >= 0) {
-        P->syms[f].value = *v;     /* redeclaration replaces the value */
-        return;
-    }
+    long f = sym_slot(P, s, n);
+    if (f >= 0)
+        return f;
     if (2 * (P->nsyms + 1) > P->hcap) {
         size_t nc = P->hcap ? P->hcap * 2 : 64, i, *tab;
         if (nc > SIZE_MAX / 4 / sizeof *tab)
@@ -213,17 +242,143 @@ void sym_set(parser *P, const char *s, size_t n, const dof_value *v)
         P->hcap = nc;
     }
     P->syms = grow(P, P->syms, &P->capsyms, P->nsyms + 1, sizeof *P->syms, SIZE_MAX);
+    P->sx = grow(P, P->sx, &P->capsx, P->nsyms + 1, sizeof *P->sx, SIZE_MAX);
+    P->sx[P->nsyms].kind = V_NONE;
+    P->sx[P->nsyms].p = NULL;
+    memset(&P->syms[P->nsyms].value, 0, sizeof P->syms[P->nsyms].value);
     P->syms[P->nsyms].name = xstrndup(P, s, n);
-    P->syms[P->nsyms].value = *v;
     hash_insert(P->hash, P->hcap, P->syms[P->nsyms].name, P->nsyms);
-    P->nsyms++;
+    return (long)P->nsyms++;
+}
+
+/* Moves v into the global slot i (v is left empty). */
+static void sym_put(parser *P, long i, rval *v)
+{
+    rval_free(&P->sx[i]);
+    P->sx[i] = *v;
+    if (v->kind == V_NUM)
+        P->syms[i].value = v->num;
+    v->kind = V_NONE;
+    v->p = NULL;
+}
+
+void sym_set(parser *P, const char *s, size_t n, const dof_value *v)
+{
+    rval r;
+    long i = sym_make(P, s, n);
+    r.kind = V_NUM;
+    r.num = *v;
+    r.p = NULL;
+    sym_put(P, i, &r);
+}
+
+/* Binds a name to v, moving it (v is left empty).  #local (local = 1)
+ * binds in the innermost scope (the scene file's own scope is the global
+ * table); #declare changes the innermost existing binding of the name
+ * (POV-Ray: a #declare in a macro of a name #local there changes the
+ * local), or makes a global one. */
+void bind(parser *P, const char *s, size_t n, rval *v, int local)
+{
+    size_t i;
+    rlocal *l;
+    if (local && P->frame > 0) {
+        i = P->nlocals;
+        while (i-- > 0 && P->locals[i].frame >= P->frame)
+            if (P->locals[i].frame == P->frame && name_is(P->locals[i].name, s, n)) {
+                rval_free(&P->locals[i].v);
+                P->locals[i].v = *v;
+                v->kind = V_NONE;
+                v->p = NULL;
+                return;
+            }
+        P->locals = grow(P, P->locals, &P->caplocals, P->nlocals + 1, sizeof *P->locals,
+                         SIZE_MAX);
+        l = &P->locals[P->nlocals];
+        l->name = xstrndup(P, s, n);
+        l->frame = P->frame;
+        l->v = *v;
+        P->nlocals++;
+        v->kind = V_NONE;
+        v->p = NULL;
+        return;
+    }
+    if (!local) {
+        i = P->nlocals;
+        while (i-- > 0)
+            if (P->locals[i].frame >= 0 && name_is(P->locals[i].name, s, n)) {
+                rval_free(&P->locals[i].v);
+                P->locals[i].v = *v;
+                v->kind = V_NONE;
+                v->p = NULL;
+                return;
+            }
+    }
+    sym_put(P, sym_make(P, s, n), v);
+}
+
+/* #undef: removes the innermost binding; 0 if there was none. */
+int unbind(parser *P, const char *s, size_t n)
+{
+    size_t i = P->nlocals;
+    long g;
+    while (i-- > 0)
+        if (P->locals[i].frame >= 0 && name_is(P->locals[i].name, s, n)) {
+            rval_free(&P->locals[i].v);
+            free(P->locals[i].name);
+            memmove(&P->locals[i], &P->locals[i + 1],
+                    (P->nlocals - i - 1) * sizeof *P->locals);
+            P->nlocals--;
+            return 1;
+        }
+    g = sym_find(P, s, n);
+    if (g < 0)
+        return 0;
+    rval_free(&P->sx[g]);
+    P->sx[g].kind = V_NONE;
+    return 1;
+}
+
+/* Closes the innermost scope: its locals go. */
+void frame_pop(parser *P)
+{
+    size_t i, k = 0;
+    for (i = 0; i < P->nlocals; i++) {
+        if (P->locals[i].frame == P->frame) {
+            rval_free(&P->locals[i].v);
+            free(P->locals[i].name);
+        } else {
+            P->locals[k++] = P->locals[i];
+        }
+    }
+    P->nlocals = k;
+    P->frame--;
+}
+
+struct wslot *work_push(parser *P, pos at)
+{
+    struct wslot *w;
+    if (P->nwork >= RD_MAX_WORK)
+        fail(P, DOF_ERR_LIMIT, at,
+             "declarations and groups nested deeper than %d", RD_MAX_WORK);
+    w = &P->work[P->nwork++];
+    w->v.kind = V_NONE;
+    w->v.p = NULL;
+    w->name = NULL;
+    return w;
+}
+
+void work_pop(parser *P)
+{
+    struct wslot *w = &P->work[--P->nwork];
+    rval_free(&w->v);
+    free(w->name);
+    w->name = NULL;
 }
 
 /* Directive names POV-Ray has and the subset does not. */
 static const char *const pov_directives[] = {
-    "append", "break", "case", "debug", "elseif", "error", "fclose", "fopen",
-    "for", "if", "local", "macro", "range", "read", "render", "statistics",
-    "switch", "undef", "version", "warning", "while", "write"
+    "append", "debug", "error", "fclose", "fopen", "read", "render",
+    "statistics", "warning", "write"
 };
 
 void nest_in(parser *P, pos at)
@@ -244,49 +399,87 @@ static int opens_block(const tok *t)
 
 static const char *cond_name(const cond *c)
 {
-    return c->negate ? "#ifndef" : "#ifdef";
+    switch (c->kind) {
+    case C_IF: return "#if";
+    case C_WHILE: return "#while";
+    case C_FOR: return "#for";
+    case C_SWITCH: return "#switch";
+    default: return c->negate ? "#ifndef" : "#ifdef";
+    }
 }
 
-/* Skips the tokens of a branch not taken, up to the #else (if allowed) or
- * #end of the innermost open conditional; returns K_ELSE or K_END. */
-static int skip_branch(parser *P, int allow_else)
+static src *cur_src(parser *P) { return &P->srcs[P->nsrc - 1]; }
+
+/* One more loop iteration or macro call: the parse's budget. */
+static void step_budget(parser *P, pos at, const char *what)
 {
-    const cond *c = &P->conds[P->nconds - 1];
-    long depth = 0;
+    if (++P->steps > RD_MAX_STEPS)
+        fail(P, DOF_ERR_LIMIT, at,
+             "more than %ld loop iterations and macro calls in one scene (%s here): "
+             "an endless loop or runaway recursion?", RD_MAX_STEPS, what);
+}
+
+/* What skip_tokens stopped at. */
+enum { SK_END = 1, SK_ELSE = 2, SK_ELSEIF = 4, SK_CASE = 8, SK_RANGE = 16 };
+
+/* Skips tokens not taken up to the #end that closes `depth` blocks (0:
+ * the innermost), or a directive of `stops` at depth 0; returns which.
+ * `what` and `at` name the block for a message when the file ends. */
+static int skip_tokens(parser *P, long depth, int stops, const char *what, pos at,
+                       pos *hash_at)
+{
     tok t;
     for (;;) {
         pos hash;
         lex_raw(P, &t);
         if (t.type == T_EOF)
-            fail(P, DOF_ERR_SYNTAX, c->at,
-                 "unterminated %s: the file ends before its #end", cond_name(c));
+            fail(P, DOF_ERR_SYNTAX, at, "unterminated %s: the %s ends before its #end",
+                 what, cur_src(P)->is_macro ? "macro" : "file");
         if (t.type != T_HASH)
             continue;
         hash = t.at;
         lex_raw(P, &t);
         if (t.type == T_EOF)
-            fail(P, DOF_ERR_SYNTAX, c->at,
-                 "unterminated %s: the file ends before its #end", cond_name(c));
+            fail(P, DOF_ERR_SYNTAX, at, "unterminated %s: the %s ends before its #end",
+                 what, cur_src(P)->is_macro ? "macro" : "file");
         if (t.type != T_IDENT)
             continue;
+        *hash_at = hash;
         if (opens_block(&t))
             depth++;
         else if (t.kw == K_END) {
             if (depth == 0)
-                return K_END;
+                return SK_END;
             depth--;
-        } else if (depth == 0 && t.kw == K_ELSE) {
-            if (!allow_else)
-                fail(P, DOF_ERR_SYNTAX, hash,
-                     "a second #else for the %s at line %d, column %d",
-                     cond_name(c), c->at.line, c->at.col);
-            return K_ELSE;
-        } else if (depth == 0 && tok_is(&t, "elseif")) {
-            fail(P, DOF_ERR_UNSUPPORTED, hash,
-                 "#elseif is not supported; supported conditionals: #ifdef, "
-                 "#ifndef, #else, #end");
-        }
+        } else if (depth == 0 && t.kw == K_ELSE && (stops & SK_ELSE))
+            return SK_ELSE;
+        else if (depth == 0 && tok_is(&t, "elseif") && (stops & SK_ELSEIF))
+            return SK_ELSEIF;
+        else if (depth == 0 && tok_is(&t, "case") && (stops & SK_CASE))
+            return SK_CASE;
+        else if (depth == 0 && tok_is(&t, "range") && (stops & SK_RANGE))
+            return SK_RANGE;
     }
+}
+
+static cond *cond_push(parser *P, pos at, int kind)
+{
+    cond *c;
+    if (P->nconds >= DOF_MAX_NESTING)
+        fail(P, DOF_ERR_LIMIT, at,
+             "conditionals nested deeper than %d (DOF_MAX_NESTING)", DOF_MAX_NESTING);
+    c = &P->conds[P->nconds++];
+    memset(c, 0, sizeof *c);
+    c->at = at;
+    c->kind = kind;
+    c->srcidx = P->nsrc - 1;
+    return c;
+}
+
+/* The open block of the current file, or NULL. */
+static cond *cond_top(parser *P)
+{
+    return P->nconds > cur_src(P)->cond_base ? &P->conds[P->nconds - 1] : NULL;
 }
 
 static void cond_open(parser *P, pos at, int negate)
@@ -294,6 +487,8 @@ static void cond_open(parser *P, pos at, int negate)
     const char *what = negate ? "#ifndef" : "#ifdef";
     tok t;
     int defined, taken;
+    pos h;
+    cond *c;
     FOUND_BUF;
     lex_raw(P, &t);
     if (!is_punct(&t, '('))
@@ -304,49 +499,442 @@ static void cond_open(parser *P, pos at, int negate)
              what, FOUND(&t));
     /* image_width and image_height are predeclared in POV-Ray; a reserved
      * word is never declared. */
-    defined = sym_find(P, t.s, t.len) >= 0 || t.kw == K_IMAGE_WIDTH ||
+    defined = lookup(P, t.s, t.len) != NULL || t.kw == K_IMAGE_WIDTH ||
               t.kw == K_IMAGE_HEIGHT;
     lex_raw(P, &t);
     if (!is_punct(&t, ')'))
         fail(P, DOF_ERR_SYNTAX, t.at,
              "expected ')' after the identifier in %s, found %s", what, FOUND(&t));
-    if (P->nconds >= DOF_MAX_NESTING)
-        fail(P, DOF_ERR_LIMIT, at,
-             "conditionals nested deeper than %d (DOF_MAX_NESTING)", DOF_MAX_NESTING);
-    P->conds[P->nconds].at = at;
-    P->conds[P->nconds].in_else = 0;
-    P->conds[P->nconds].negate = negate;
-    P->nconds++;
+    c = cond_push(P, at, C_IFDEF);
+    c->negate = negate;
     taken = negate ? !defined : defined;
     if (!taken) {
-        if (skip_branch(P, 1) == K_ELSE)
-            P->conds[P->nconds - 1].in_else = 1;
+        if (skip_tokens(P, 0, SK_ELSE, what, at, &h) == SK_ELSE)
+            c->in_else = 1;
         else
             P->nconds--;
     }
 }
 
-static void cond_else(parser *P, pos at)
+/* #if (F) ... [#elseif (F) ...] [#else ...] #end: a branch is taken when
+ * its float is not 0 (POV-Ray's truth; |F| < 1e-10 counts as 0 there too,
+ * see docs/language.md). */
+static int truth(double v) { return fabs(v) >= 1e-10; }
+
+static void do_if(parser *P, pos at)
 {
-    const src *s = &P->srcs[P->nsrc - 1];
-    cond *c;
-    if (P->nconds <= s->cond_base)
-        fail(P, DOF_ERR_SYNTAX, at, "#else without an open #ifdef or #ifndef");
-    c = &P->conds[P->nconds - 1];
+    pos fat, h;
+    cond *c = cond_push(P, at, C_IF);
+    int r;
+    if (truth(P->paren_float(P, "#if", &fat)))
+        return;
+    for (;;) {
+        r = skip_tokens(P, 0, SK_ELSE | SK_ELSEIF, "#if", at, &h);
+        if (r == SK_END) {
+            P->nconds--;
+            return;
+        }
+        if (r == SK_ELSE) {
+            c->in_else = 1;
+            return;
+        }
+        if (truth(P->paren_float(P, "#elseif", &fat)))
+            return;
+    }
+}
+
+static void cond_else(parser *P, pos at, int elseif)
+{
+    cond *c = cond_top(P);
+    pos h;
+    if (c && c->kind == C_SWITCH) {
+        /* a clause being read falls through an #else (POV-Ray) */
+        return;
+    }
+    if (!c || (c->kind != C_IF && c->kind != C_IFDEF))
+        fail(P, DOF_ERR_SYNTAX, at, "%s without an open #if, #ifdef or #ifndef",
+             elseif ? "#elseif" : "#else");
+    if (elseif && c->kind == C_IFDEF)
+        fail(P, DOF_ERR_SYNTAX, at, "#elseif in the %s at line %d, column %d: #elseif "
+             "belongs to #if", cond_name(c), c->at.line, c->at.col);
     if (c->in_else)
-        fail(P, DOF_ERR_SYNTAX, at, "a second #else for the %s at line %d, column %d",
+        fail(P, DOF_ERR_SYNTAX, at, "%s after the #else of the %s at line %d, column %d",
+             elseif ? "#elseif" : "a second #else", cond_name(c), c->at.line, c->at.col);
+    /* the branch taken ends here: skip the others */
+    if (skip_tokens(P, 0, c->kind == C_IFDEF ? SK_ELSE : 0, cond_name(c), c->at, &h) ==
+        SK_ELSE)
+        fail(P, DOF_ERR_SYNTAX, h, "a second #else for the %s at line %d, column %d",
              cond_name(c), c->at.line, c->at.col);
-    /* the branch taken ends here: skip the other one */
-    skip_branch(P, 0);
     P->nconds--;
+}
+
+static void seek(src *s, size_t p, int line, int col)
+{
+    s->pos = p;
+    s->line = line;
+    s->col = col;
+}
+
+static void do_while(parser *P, pos at)
+{
+    src *s = cur_src(P);
+    cond *c = cond_push(P, at, C_WHILE);
+    pos fat, h;
+    c->rpos = s->pos;
+    c->rline = s->line;
+    c->rcol = s->col;
+    if (!truth(P->paren_float(P, "#while", &fat))) {
+        skip_tokens(P, 0, 0, "#while", at, &h);
+        P->nconds--;
+    }
+}
+
+/* #for (I, START, END [, STEP]): I from START while I <= END (STEP > 0)
+ * or I >= END (STEP < 0); I keeps its last value + STEP afterwards, as in
+ * POV-Ray. */
+static int for_test(const cond *c, double v)
+{
+    return c->step > 0 ? v <= c->end : v >= c->end;
+}
+
+static void expect_punct(parser *P, int ch, const char *after)
+{
+    const tok *t = peek(P);
+    FOUND_BUF;
+    if (!is_punct(t, ch))
+        fail(P, DOF_ERR_SYNTAX, t->at, "expected '%c' %s, found %s", ch, after, FOUND(t));
+    advance(P);
+}
+
+static void do_for(parser *P, pos at)
+{
+    const tok *t;
+    cond *c;
+    pos vat, fat, h;
+    double start;
+    rval v;
+    src *s;
+    char b[32];
+    FOUND_BUF;
+    expect_punct(P, '(', "after #for");
+    t = peek(P);
+    if (t->type != T_IDENT || t->kw != K_NONE)
+        fail(P, DOF_ERR_SYNTAX, t->at, "expected an identifier after '#for (', found %s",
+             FOUND(t));
+    c = cond_push(P, at, C_FOR);
+    c->var = t->s;
+    c->varlen = t->len;
+    vat = t->at;
+    advance(P);
+    expect_punct(P, ',', "after the #for identifier");
+    start = P->paren_float(P, NULL, &fat);
+    expect_punct(P, ',', "after the #for start value");
+    c->end = P->paren_float(P, NULL, &fat);
+    c->step = 1;
+    t = peek(P);
+    if (is_punct(t, ',')) {
+        advance(P);
+        c->step = P->paren_float(P, NULL, &fat);
+        if (c->step == 0)
+            fail(P, DOF_ERR_SCENE, fat, "the #for step must not be 0 (the loop would "
+                 "not end), got %s", num_str(c->step, b, sizeof b));
+    }
+    t = peek(P);
+    if (!is_punct(t, ')'))
+        fail(P, DOF_ERR_SYNTAX, t->at,
+             "expected ')' after #for (I, START, END [, STEP]), found %s", FOUND(t));
+    /* the ')' is consumed without reading further: the body starts here */
+    advance(P);
+    s = cur_src(P);
+    c->rpos = s->pos;
+    c->rline = s->line;
+    c->rcol = s->col;
+    (void)vat;
+    v.kind = V_NUM;
+    set_float(&v.num, start);
+    v.p = NULL;
+    bind(P, c->var, c->varlen, &v, 1);
+    if (!for_test(c, start)) {
+        skip_tokens(P, 0, 0, "#for", at, &h);
+        P->nconds--;
+    }
+}
+
+/* #switch (F) { #case (F) | #range (LO, HI) | #else } ... #end: reading
+ * starts at the first clause that matches and goes on, through later
+ * #case, #range and #else lines, up to #break or #end (POV-Ray falls
+ * through them; checked by rendering). */
+static int clause_matches(parser *P, int which, double v)
+{
+    pos fat;
+    double a, b;
+    if (which == SK_ELSE)
+        return 1;
+    if (which == SK_CASE)
+        return P->paren_float(P, "#case", &fat) == v;
+    expect_punct(P, '(', "after #range");
+    a = P->paren_float(P, NULL, &fat);
+    expect_punct(P, ',', "after #range's low value");
+    b = P->paren_float(P, NULL, &fat);
+    expect_punct(P, ')', "after #range (LOW, HIGH)");
+    return v >= a && v <= b;
+}
+
+static void do_switch(parser *P, pos at)
+{
+    pos fat, h;
+    cond *c;
+    double v = P->paren_float(P, "#switch", &fat);
+    c = cond_push(P, at, C_SWITCH);
+    c->end = v;
+    for (;;) {
+        int r = skip_tokens(P, 0, SK_CASE | SK_RANGE | SK_ELSE, "#switch", at, &h);
+        if (r == SK_END) {
+            P->nconds--;
+            return;
+        }
+        if (clause_matches(P, r, v))
+            return;
+    }
+}
+
+/* #case or #range inside a clause being read: its value is read and the
+ * clause goes on. */
+static void fall_through(parser *P, pos at, int which)
+{
+    cond *c = cond_top(P);
+    if (!c || c->kind != C_SWITCH)
+        fail(P, DOF_ERR_SYNTAX, at, "%s outside a #switch",
+             which == SK_CASE ? "#case" : "#range");
+    clause_matches(P, which, 0);
+}
+
+static void do_break(parser *P, pos at)
+{
+    int i, base = cur_src(P)->cond_base;
+    pos h;
+    for (i = P->nconds - 1; i >= base; i--)
+        if (P->conds[i].kind == C_SWITCH || P->conds[i].kind == C_WHILE ||
+            P->conds[i].kind == C_FOR)
+            break;
+    if (i < base)
+        fail(P, DOF_ERR_SYNTAX, at, "#break outside a #switch, #while or #for");
+    skip_tokens(P, P->nconds - 1 - i, 0, cond_name(&P->conds[i]), P->conds[i].at, &h);
+    P->nconds = i;
+}
+
+static void leave_src(parser *P)
+{
+    src *s = cur_src(P);
+    if (s->buf) {
+        P->kept = grow(P, P->kept, &P->capkept, P->nkept + 1, sizeof *P->kept, SIZE_MAX);
+        P->kept[P->nkept++] = s->buf;
+        s->buf = NULL;
+    }
+    if (s->frame)
+        frame_pop(P);
+    if (!s->is_macro)
+        P->nincl--;
+    pop_src(P);
 }
 
 static void cond_end(parser *P, pos at)
 {
-    const src *s = &P->srcs[P->nsrc - 1];
-    if (P->nconds <= s->cond_base)
-        fail(P, DOF_ERR_SYNTAX, at, "#end without an open #ifdef or #ifndef");
+    src *s = cur_src(P);
+    cond *c = cond_top(P);
+    pos fat, h;
+    size_t epos;
+    int eline, ecol;
+    if (!c) {
+        if (s->is_macro) {
+            leave_src(P);
+            return;
+        }
+        fail(P, DOF_ERR_SYNTAX, at, "#end without an open #if, #ifdef, #ifndef, "
+             "#while, #for, #switch or #macro");
+    }
+    if (c->kind != C_WHILE && c->kind != C_FOR) {
+        P->nconds--;
+        return;
+    }
+    step_budget(P, c->at, cond_name(c));
+    epos = s->pos;
+    eline = s->line;
+    ecol = s->col;
+    if (c->kind == C_WHILE) {
+        seek(s, c->rpos, c->rline, c->rcol);
+        if (truth(P->paren_float(P, "#while", &fat)))
+            return;
+    } else {
+        rval *r = lookup(P, c->var, c->varlen);
+        rval v;
+        double x;
+        if (!r || r->kind != V_NUM || r->num.n != 1)
+            fail(P, DOF_ERR_SCENE, at, "the #for identifier '%.*s' is no longer a float "
+                 "at the loop's #end", (int)(c->varlen > 40 ? 40 : c->varlen), c->var);
+        x = r->num.v[0] + c->step;
+        if (!isfinite(x))
+            fail(P, DOF_ERR_SCENE, at, "the #for identifier overflows");
+        v.kind = V_NUM;
+        set_float(&v.num, x);
+        v.p = NULL;
+        bind(P, c->var, c->varlen, &v, 1);
+        if (for_test(c, x)) {
+            seek(s, c->rpos, c->rline, c->rcol);
+            return;
+        }
+    }
+    seek(s, epos, eline, ecol);
+    (void)h;
     P->nconds--;
+}
+
+/* #macro NAME (P1, ...) BODY #end: the body is skipped (its directives
+ * balanced) and kept as a place in the file. */
+static void do_macro(parser *P, pos at)
+{
+    tok t;
+    struct wslot *w;
+    rmacro *m;
+    src *s;
+    pos h;
+    FOUND_BUF;
+    lex_raw(P, &t);
+    if (t.type != T_IDENT)
+        fail(P, DOF_ERR_SYNTAX, t.at, "expected a macro name after #macro, found %s",
+             FOUND(&t));
+    if (t.kw != K_NONE)
+        fail(P, DOF_ERR_SYNTAX, t.at, "cannot name a macro %s: it is a POV-Ray reserved "
+             "word", FOUND(&t));
+    w = work_push(P, at);
+    w->name = xstrndup(P, t.s, t.len);
+    m = xrealloc(P, NULL, sizeof *m);
+    memset(m, 0, sizeof *m);
+    w->v.kind = V_MACRO;
+    w->v.p = m;
+    m->at = at;
+    lex_raw(P, &t);
+    if (!is_punct(&t, '('))
+        fail(P, DOF_ERR_SYNTAX, t.at, "expected '(' after '#macro %s', found %s", w->name,
+             FOUND(&t));
+    lex_raw(P, &t);
+    while (!is_punct(&t, ')')) {
+        if (t.type != T_IDENT || t.kw != K_NONE)
+            fail(P, DOF_ERR_SYNTAX, t.at, "expected a parameter name or ')' in '#macro "
+                 "%s (', found %s", w->name, FOUND(&t));
+        if (m->nparams >= 64)
+            fail(P, DOF_ERR_LIMIT, t.at, "a macro takes at most 64 parameters");
+        m->params = xrealloc(P, m->params, (size_t)(m->nparams + 1) * sizeof *m->params);
+        m->params[m->nparams++] = xstrndup(P, t.s, t.len);
+        lex_raw(P, &t);
+        if (is_punct(&t, ','))
+            lex_raw(P, &t);
+        else if (!is_punct(&t, ')'))
+            fail(P, DOF_ERR_SYNTAX, t.at, "expected ',' or ')' after the parameter in "
+                 "'#macro %s (', found %s", w->name, FOUND(&t));
+    }
+    s = cur_src(P);
+    m->text = s->text;
+    m->len = s->len;
+    m->pos = s->pos;
+    m->line = s->line;
+    m->col = s->col;
+    m->at.file = s->file;
+    skip_tokens(P, 0, 0, "#macro", at, &h);
+    P->nmacros++;
+    bind(P, w->name, strlen(w->name), &w->v, 0);
+    work_pop(P);
+}
+
+/* A macro's name met as a token: its arguments are read (in the caller's
+ * scope), bound as locals of a new scope, and the lexer continues in the
+ * body; the body's #end comes back (cond_end). */
+static void call_macro(parser *P, const tok *name, rmacro *m)
+{
+    const tok *t;
+    size_t base = P->nlocals, i;
+    int k, np = m->nparams;
+    pos open;
+    const char *text = m->text;
+    size_t len = m->len, bpos = m->pos;
+    int line = m->line, col = m->col, file = m->at.file;
+    char nm[48];
+    src *s;
+    FOUND_BUF;
+    snprintf(nm, sizeof nm, "%.*s", (int)(name->len > 40 ? 40 : name->len), name->s);
+    step_budget(P, name->at, "a macro call");
+    if (P->frame >= RD_MAX_CALL_DEPTH || P->nsrc >= (int)(sizeof P->srcs / sizeof P->srcs[0]))
+        fail(P, DOF_ERR_LIMIT, name->at,
+             "macro calls and include files nested deeper than %d (runaway "
+             "recursion?)", RD_MAX_CALL_DEPTH);
+    /* the locals are made first, invisible (frame -1) until the call */
+    for (k = 0; k < np; k++) {
+        rlocal *l;
+        P->locals = grow(P, P->locals, &P->caplocals, P->nlocals + 1, sizeof *P->locals,
+                         SIZE_MAX);
+        l = &P->locals[P->nlocals];
+        l->name = NULL;
+        l->v.kind = V_NONE;
+        l->v.p = NULL;
+        l->frame = -1;
+        P->nlocals++;
+        l->name = xstrndup(P, m->params[k], strlen(m->params[k]));
+    }
+    t = peek(P);
+    if (!is_punct(t, '('))
+        fail(P, DOF_ERR_SYNTAX, t->at, "expected '(' after the macro name '%s', found %s",
+             nm, FOUND(t));
+    open = t->at;
+    nest_in(P, open);
+    advance(P);
+    t = peek(P);
+    for (k = 0; !is_punct(t, ')'); k++) {
+        rval v;
+        if (t->type == T_EOF)
+            fail(P, DOF_ERR_SYNTAX, open, "unterminated call of macro '%s': no ')'", nm);
+        if (k >= np)
+            fail(P, DOF_ERR_SYNTAX, t->at, "too many arguments: macro '%s' takes %d", nm,
+                 np);
+        P->parse_value(P, &v);
+        P->locals[base + (size_t)k].v = v;
+        t = peek(P);
+        if (is_punct(t, ','))
+            advance(P), t = peek(P);
+        else if (!is_punct(t, ')'))
+            fail(P, DOF_ERR_SYNTAX, t->at, "expected ',' or ')' in the arguments of macro "
+                 "'%s', found %s", nm, FOUND(t));
+    }
+    if (k < np)
+        fail(P, DOF_ERR_SYNTAX, t->at, "too few arguments: macro '%s' takes %d, got %d", nm,
+             np, k);
+    advance(P);
+    P->depth--;
+    P->frame++;
+    for (i = base; i < P->nlocals; i++)
+        if (P->locals[i].frame < 0)
+            P->locals[i].frame = P->frame;
+    s = &P->srcs[P->nsrc++];
+    s->buf = NULL;
+    s->text = text;
+    s->len = len;
+    s->pos = bpos;
+    s->line = line;
+    s->col = col;
+    s->file = file;
+    s->cond_base = P->nconds;
+    s->is_macro = 1;
+    s->frame = P->frame;
+}
+
+static void do_undef(parser *P)
+{
+    tok t;
+    FOUND_BUF;
+    lex_raw(P, &t);
+    if (t.type != T_IDENT || t.kw != K_NONE)
+        fail(P, DOF_ERR_SYNTAX, t.at, "expected an identifier after #undef, found %s",
+             FOUND(&t));
+    unbind(P, t.s, t.len);   /* POV-Ray only warns about an undeclared one */
 }
 
 static void do_version(parser *P)
@@ -475,7 +1063,7 @@ static void do_include(parser *P, pos at)
         if (same_path(P->files[P->srcs[i].file], P->path))
             fail(P, DOF_ERR_LIMIT, at,
                  "include recursion: \"%s\" is already being read", P->path);
-    if (P->nsrc > DOF_MAX_INCLUDE_DEPTH)
+    if (P->nincl >= DOF_MAX_INCLUDE_DEPTH)
         fail(P, DOF_ERR_LIMIT, at,
              "includes nested deeper than %d files (DOF_MAX_INCLUDE_DEPTH)",
              DOF_MAX_INCLUDE_DEPTH);
@@ -491,7 +1079,16 @@ static void do_include(parser *P, pos at)
              errno_text(eno));
     /* the buffer belongs to the source stack from here; file_add may fail,
      * so it goes there first */
+    if (P->frame >= RD_MAX_CALL_DEPTH || P->nsrc >= (int)(sizeof P->srcs / sizeof P->srcs[0])) {
+        free(buf);
+        fail(P, DOF_ERR_LIMIT, at, "macro calls and include files nested deeper than %d",
+             RD_MAX_CALL_DEPTH);
+    }
     push_src(P, buf, buf, len, P->srcs[P->nsrc - 1].file);
+    P->nincl++;
+    /* an include file is a scope of its own for #local (POV-Ray) */
+    P->frame++;
+    P->srcs[P->nsrc - 1].frame = P->frame;
     file = file_add(P, P->path);
     P->srcs[P->nsrc - 1].file = file;
 }
@@ -500,59 +1097,100 @@ static void directive(parser *P, const tok *hash)
 {
     tok name;
     size_t i;
+    pos at = hash->at;
     FOUND_BUF;
     lex_raw(P, &name);
     if (name.type != T_IDENT)
         fail(P, DOF_ERR_SYNTAX, name.at,
              "expected a directive name after '#', found %s", FOUND(&name));
     switch (name.kw) {
-    case K_IFDEF: cond_open(P, hash->at, 0); return;
-    case K_IFNDEF: cond_open(P, hash->at, 1); return;
-    case K_ELSE: cond_else(P, hash->at); return;
-    case K_END: cond_end(P, hash->at); return;
+    case K_IFDEF: cond_open(P, at, 0); return;
+    case K_IFNDEF: cond_open(P, at, 1); return;
+    case K_ELSE: cond_else(P, at, 0); return;
+    case K_END: cond_end(P, at); return;
     case K_VERSION: do_version(P); return;
-    case K_DECLARE: P->declare(P, hash->at); return;
-    case K_INCLUDE: do_include(P, hash->at); return;
-    case K_DEFAULT: P->set_default(P, hash->at); return;
+    case K_DECLARE: P->declare(P, at, 0); return;
+    case K_INCLUDE: do_include(P, at); return;
+    case K_DEFAULT: P->set_default(P, at); return;
+    case K_OTHER:
+        if (tok_is(&name, "if")) { do_if(P, at); return; }
+        if (tok_is(&name, "elseif")) { cond_else(P, at, 1); return; }
+        if (tok_is(&name, "while")) { do_while(P, at); return; }
+        if (tok_is(&name, "for")) { do_for(P, at); return; }
+        if (tok_is(&name, "switch")) { do_switch(P, at); return; }
+        if (tok_is(&name, "case")) { fall_through(P, at, SK_CASE); return; }
+        if (tok_is(&name, "range")) { fall_through(P, at, SK_RANGE); return; }
+        if (tok_is(&name, "break")) { do_break(P, at); return; }
+        if (tok_is(&name, "local")) { P->declare(P, at, 1); return; }
+        if (tok_is(&name, "macro")) { do_macro(P, at); return; }
+        if (tok_is(&name, "undef")) { do_undef(P); return; }
+        break;
     default: break;
     }
     for (i = 0; i < sizeof pov_directives / sizeof pov_directives[0]; i++)
         if (tok_is(&name, pov_directives[i]))
-            fail(P, DOF_ERR_UNSUPPORTED, hash->at,
-                 "unsupported directive '#%s'; supported: #version, #declare, "
-                 "#ifdef, #ifndef, #else, #end, #include, #default",
+            fail(P, DOF_ERR_UNSUPPORTED, at,
+                 "unsupported directive '#%s'; supported: #version, #declare, #local, "
+                 "#undef, #if, #ifdef, #ifndef, #elseif, #else, #end, #while, #for, "
+                 "#switch, #case, #range, #break, #macro, #include, #default",
                  pov_directives[i]);
-    fail(P, DOF_ERR_SYNTAX, hash->at, "unknown directive '#%.*s'",
+    fail(P, DOF_ERR_SYNTAX, at, "unknown directive '#%.*s'",
          (int)(name.len > 40 ? 40 : name.len), name.s);
 }
 
-/* The next token for the parser: directives are carried out, included
- * files entered and left. */
+/* The next token for the parser: directives are carried out, macros
+ * called, included files entered and left. */
 static void fetch(parser *P, tok *t)
 {
+    int have = 0;
     for (;;) {
-        lex_raw(P, t);
+        if (!have)
+            lex_raw(P, t);
+        have = 0;
         if (t->type == T_EOF) {
             const src *s = &P->srcs[P->nsrc - 1];
             if (P->nconds > s->cond_base) {
                 const cond *c = &P->conds[P->nconds - 1];
                 fail(P, DOF_ERR_SYNTAX, c->at,
-                     "unterminated %s: the file ends before its #end", cond_name(c));
+                     "unterminated %s: the %s ends before its #end", cond_name(c),
+                     s->is_macro ? "macro" : "file");
             }
+            if (s->is_macro)
+                fail(P, DOF_ERR_SYNTAX, t->at, "the macro's body ends without its #end");
             if (P->nsrc > 1) {
-                pop_src(P);
+                leave_src(P);
                 continue;
             }
             return;
         }
         if (t->type == T_HASH) {
             directive(P, t);
+            /* a directive that ends without a closing token (a declared
+             * object, an array) has read the token after it */
+            if (P->has_la) {
+                *t = P->la;
+                P->has_la = 0;
+                return;
+            }
+            if (P->semi_ok) {
+                /* the optional ';' after a declared item */
+                P->semi_ok = 0;
+                lex_raw(P, t);
+                have = !is_punct(t, ';');
+            }
             continue;
+        }
+        if (t->type == T_IDENT && t->kw == K_NONE && P->nmacros) {
+            rval *r = lookup(P, t->s, t->len);
+            if (r && r->kind == V_MACRO) {
+                tok name = *t;
+                call_macro(P, &name, r->p);
+                continue;
+            }
         }
         return;
     }
 }
-
 const tok *peek(parser *P)
 {
     if (!P->has_la) {

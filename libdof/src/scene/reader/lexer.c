@@ -420,6 +420,8 @@ void push_src(parser *P, char *buf, const char *text, size_t len, int file)
     s->col = 1;
     s->file = file;
     s->cond_base = P->nconds;
+    s->is_macro = 0;
+    s->frame = 0;
     /* a UTF-8 byte order mark at the start (POV-Ray skips it too) */
     if (len >= 3 && (unsigned char)text[0] == 0xEF &&
         (unsigned char)text[1] == 0xBB && (unsigned char)text[2] == 0xBF)

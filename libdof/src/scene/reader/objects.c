@@ -60,7 +60,7 @@ static NORETURN void bad_item(parser *P, const tok *t, const char *what,
     if (t->type == T_IDENT && t->kw != K_NONE)
         fail(P, DOF_ERR_SYNTAX, t->at, "unexpected keyword %s in %s; expected %s or '}'",
              FOUND(t), what, supported);
-    if (t->type == T_IDENT && sym_find(P, t->s, t->len) < 0)
+    if (t->type == T_IDENT && !lookup(P, t->s, t->len))
         fail(P, DOF_ERR_SYNTAX, t->at,
              "undeclared identifier %s in %s; expected %s or '}'", FOUND(t), what,
              supported);
@@ -72,7 +72,19 @@ static void parse_finish(parser *P, dof_finish *f)
 {
     static const char items[] = "ambient, emission, diffuse, reflection";
     pos open = open_block(P, "finish"), at;
+    const tok *t0 = peek(P);
     FOUND_BUF;
+    if (t0->type == T_IDENT && t0->kw == K_NONE) {
+        /* finish { F ... }: a declared finish, then changes to it */
+        rval *r = lookup(P, t0->s, t0->len);
+        if (r && r->kind == V_FINISH) {
+            *f = ((rtex *)r->p)->finish;
+            advance(P);
+        } else if (r) {
+            fail(P, DOF_ERR_SYNTAX, t0->at, "%s is %s, not a finish", FOUND(t0),
+                 kind_name(r->kind));
+        }
+    }
     while (!close_block(P, "finish", open)) {
         const tok *t = peek(P);
         int kw = t->type == T_IDENT ? t->kw : -1;
@@ -128,7 +140,7 @@ static void parse_finish(parser *P, dof_finish *f)
     }
 }
 
-static void parse_pigment(parser *P, dof_object *o)
+static void parse_pigment(parser *P, rtex *x)
 {
     pos open = open_block(P, "pigment"), at;
     const tok *t = peek(P);
@@ -140,17 +152,37 @@ static void parse_pigment(parser *P, dof_object *o)
     if (t->type == T_EOF)
         fail(P, DOF_ERR_SYNTAX, open,
              "unterminated pigment: the '{' opened here has no matching '}'");
+    if (t->type == T_IDENT && t->kw == K_NONE) {
+        /* pigment { P }: a declared pigment */
+        rval *r = lookup(P, t->s, t->len);
+        if (r && r->kind == V_PIGMENT) {
+            const rtex *d = r->p;
+            x->pigment = d->pigment;
+            x->filter = d->filter;
+            x->transmit = d->transmit;
+            x->has_pigment = 1;
+            advance(P);
+            if (!close_block(P, "pigment", open))
+                fail(P, DOF_ERR_SYNTAX, peek(P)->at, "expected '}' after the declared "
+                     "pigment %s, found %s", "", FOUND(peek(P)));
+            return;
+        }
+        if (r && r->kind != V_NUM)
+            fail(P, DOF_ERR_SYNTAX, t->at, "%s is %s, not a pigment", FOUND(t),
+                 kind_name(r->kind));
+    }
     c = colour_arg(P, "the pigment", &at);
-    o->pigment = rgb_of(&c);
-    check_rgb(P, o->pigment, "the pigment colour", at);
+    x->pigment = rgb_of(&c);
+    check_rgb(P, x->pigment, "the pigment colour", at);
     if (!(c.c[3] >= 0 && c.c[3] <= 1 && c.c[4] >= 0 && c.c[4] <= 1)) {
         char a[32], b[32];
         fail(P, DOF_ERR_SCENE, at,
              "the pigment's filter and transmit must be between 0 and 1, got %s and %s",
              num_str(c.c[3], a, sizeof a), num_str(c.c[4], b, sizeof b));
     }
-    o->filter = c.c[3];
-    o->transmit = c.c[4];
+    x->filter = c.c[3];
+    x->transmit = c.c[4];
+    x->has_pigment = 1;
     if (!close_block(P, "pigment", open)) {
         t = peek(P);
         if (t->type == T_IDENT && t->kw == K_OTHER)
@@ -159,6 +191,47 @@ static void parse_pigment(parser *P, dof_object *o)
                  "supported there", FOUND(t));
         fail(P, DOF_ERR_SYNTAX, t->at, "expected '}' after the pigment's colour, found %s",
              FOUND(t));
+    }
+}
+
+/* A texture's start: black (POV-Ray's default pigment) and the #default
+ * finish of the moment. */
+static void tex_default(parser *P, rtex *x)
+{
+    memset(x, 0, sizeof *x);
+    x->finish = P->deffinish;
+}
+
+/* texture { [T] pigment {...} finish {...} } */
+static void parse_texture(parser *P, rtex *x)
+{
+    static const char items[] = "a declared texture, pigment, finish";
+    pos open = open_block(P, "texture");
+    const tok *t = peek(P);
+    FOUND_BUF;
+    tex_default(P, x);
+    if (t->type == T_IDENT && t->kw == K_NONE) {
+        rval *r = lookup(P, t->s, t->len);
+        if (!r)
+            fail(P, DOF_ERR_SYNTAX, t->at, "undeclared identifier %s in texture; expected "
+                 "a declared texture, pigment { }, finish { } or '}'", FOUND(t));
+        if (r->kind != V_TEXTURE)
+            fail(P, DOF_ERR_SYNTAX, t->at, "%s is %s, not a texture", FOUND(t),
+                 kind_name(r->kind));
+        *x = *(const rtex *)r->p;
+        advance(P);
+    }
+    while (!close_block(P, "texture", open)) {
+        t = peek(P);
+        if (t->type == T_IDENT && t->kw == K_PIGMENT) {
+            advance(P);
+            parse_pigment(P, x);
+        } else if (t->type == T_IDENT && t->kw == K_FINISH) {
+            advance(P);
+            parse_finish(P, &x->finish);
+        } else {
+            bad_item(P, t, "texture", items);
+        }
     }
 }
 
@@ -180,19 +253,6 @@ static void parse_interior(parser *P, dof_object *o)
         } else {
             bad_item(P, t, "interior", "ior");
         }
-    }
-}
-
-/* x -> m x + t, and its inverse x -> mi x + ti, built step by step. */
-typedef struct xform_b { double m[3][3], t[3], mi[3][3], ti[3]; } xform_b;
-
-static void xb_identity(xform_b *x)
-{
-    int i, j;
-    for (i = 0; i < 3; i++) {
-        for (j = 0; j < 3; j++)
-            x->m[i][j] = x->mi[i][j] = i == j;
-        x->t[i] = x->ti[i] = 0;
     }
 }
 
@@ -229,33 +289,52 @@ static void xb_then(parser *P, xform_b *x, double a[3][3], const double ta[3],
             fail(P, DOF_ERR_SCENE, at,
                  "the transform is not finite (a scale or translation overflows)");
     }
-    memcpy(x->m, m, sizeof m);
-    memcpy(x->t, t, sizeof t);
-    memcpy(x->mi, mi, sizeof mi);
-    memcpy(x->ti, ti, sizeof ti);
+    for (i = 0; i < 3; i++) {
+        for (j = 0; j < 3; j++) {
+            x->m[i][j] = m[i][j];
+            x->mi[i][j] = mi[i][j];
+        }
+        x->t[i] = t[i];
+        x->ti[i] = ti[i];
+    }
 }
 
-static void xb_translate(parser *P, xform_b *x, dof_vec3 v, pos at)
+/* The transforms apply to every object of a list (a shape, or the members
+ * of a group), each step to each object in turn, so that a group's
+ * transform gives exactly what the same steps written in each member give. */
+typedef struct targets { robj *v; size_t n; } targets;
+
+static void tg_then(parser *P, targets g, double a[3][3], const double ta[3],
+                    double ai[3][3], const double tai[3], pos at)
+{
+    size_t i;
+    for (i = 0; i < g.n; i++) {
+        xb_then(P, &g.v[i].xb, a, ta, ai, tai, at);
+        g.v[i].o.transformed = 1;
+    }
+}
+
+static void xb_translate(parser *P, targets g, dof_vec3 v, pos at)
 {
     double id[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     double t[3], ti[3];
     t[0] = v.x; t[1] = v.y; t[2] = v.z;
     ti[0] = -v.x; ti[1] = -v.y; ti[2] = -v.z;
-    xb_then(P, x, id, t, id, ti, at);
+    tg_then(P, g, id, t, id, ti, at);
 }
 
-static void xb_scale(parser *P, xform_b *x, dof_vec3 v, pos at)
+static void xb_scale(parser *P, targets g, dof_vec3 v, pos at)
 {
     static const double zero[3] = {0, 0, 0};
     double s[3][3] = {{0}}, si[3][3] = {{0}};
     s[0][0] = v.x; s[1][1] = v.y; s[2][2] = v.z;
     si[0][0] = 1 / v.x; si[1][1] = 1 / v.y; si[2][2] = 1 / v.z;
-    xb_then(P, x, s, zero, si, zero, at);
+    tg_then(P, g, s, zero, si, zero, at);
 }
 
 /* The rotation by `deg` degrees about axis 0 (x), 1 (y) or 2 (z): the
  * right-hand-rule matrix at the top of this file. */
-static void xb_rotate_axis(parser *P, xform_b *x, int axis, double deg, pos at)
+static void xb_rotate_axis(parser *P, targets g, int axis, double deg, pos at)
 {
     static const double zero[3] = {0, 0, 0};
     double r[3][3] = {{0}}, ri[3][3];
@@ -269,12 +348,12 @@ static void xb_rotate_axis(parser *P, xform_b *x, int axis, double deg, pos at)
     for (p = 0; p < 3; p++)
         for (q = 0; q < 3; q++)
             ri[p][q] = r[q][p];
-    xb_then(P, x, r, zero, ri, zero, at);
+    tg_then(P, g, r, zero, ri, zero, at);
 }
 
 /* translate V | rotate V | scale V (the keyword is the next token); returns
  * 1 if it was a transform. */
-static int parse_transform(parser *P, xform_b *x)
+static int parse_transform(parser *P, targets g)
 {
     const tok *t = peek(P);
     pos kat = t->at, at;
@@ -285,14 +364,14 @@ static int parse_transform(parser *P, xform_b *x)
     case K_TRANSLATE:
         advance(P);
         v = vector_arg(P, "translate", &at);
-        xb_translate(P, x, v, kat);
+        xb_translate(P, g, v, kat);
         return 1;
     case K_ROTATE:
         advance(P);
         v = vector_arg(P, "rotate", &at);
-        xb_rotate_axis(P, x, 0, v.x, kat);
-        xb_rotate_axis(P, x, 1, v.y, kat);
-        xb_rotate_axis(P, x, 2, v.z, kat);
+        xb_rotate_axis(P, g, 0, v.x, kat);
+        xb_rotate_axis(P, g, 1, v.y, kat);
+        xb_rotate_axis(P, g, 2, v.z, kat);
         return 1;
     case K_SCALE:
         advance(P);
@@ -301,7 +380,7 @@ static int parse_transform(parser *P, xform_b *x)
             fail(P, DOF_ERR_SCENE, at,
                  "scale by 0 (in %s) makes the transform singular; every scale "
                  "component must be non-zero", v.x == 0 ? "x" : v.y == 0 ? "y" : "z");
-        xb_scale(P, x, v, kat);
+        xb_scale(P, g, v, kat);
         return 1;
     default:
         return 0;
@@ -345,17 +424,113 @@ static double vmax3(dof_vec3 v)
     return a > b ? (a > c ? a : c) : (b > c ? b : c);
 }
 
-static void parse_object(parser *P, int kind)
+
+static const char group_mods[] =
+    "pigment, finish, texture, interior, translate, rotate, scale";
+
+/* The modifiers of the objects [first, l->n) of l, up to the '}': of one
+ * shape (group = 0: its own pigment, finish, texture, interior), or of a
+ * group, whose texture and interior go to the members that have none of
+ * their own (POV-Ray's rule; a member's own always wins). */
+static void parse_mods(parser *P, robjs *l, size_t first, int group, const char *what,
+                       pos open)
 {
-    static const char mods[] = "pigment, finish, interior, translate, rotate, scale";
+    rtex gt, x;
+    int gtex = 0, gint = 0, ntex = 0;
+    double gior = 1;
+    size_t i;
+    tex_default(P, &gt);
+    while (!close_block(P, what, open)) {
+        const tok *t = peek(P);
+        targets tg;
+        dof_object *o = group ? NULL : &l->v[first].o;
+        tg.v = l->v + first;
+        tg.n = l->n - first;
+        if (t->type == T_IDENT && (t->kw == K_PIGMENT || t->kw == K_FINISH ||
+                                   tok_is(t, "texture"))) {
+            int kw = t->kw;
+            if (kw == K_OTHER) {
+                if (++ntex > 1)
+                    fail(P, DOF_ERR_UNSUPPORTED, t->at, "a second texture in one %s "
+                         "(layered textures) is not supported", what);
+            }
+            advance(P);
+            if (group) {
+                x = gt;
+            } else {
+                x.pigment = o->pigment;
+                x.filter = o->filter;
+                x.transmit = o->transmit;
+                x.finish = o->finish;
+            }
+            if (kw == K_PIGMENT)
+                parse_pigment(P, &x);
+            else if (kw == K_FINISH)
+                parse_finish(P, &x.finish);
+            else
+                parse_texture(P, &x);
+            if (group) {
+                gt = x;
+                gtex = 1;
+            } else {
+                o = &l->v[first].o;
+                o->pigment = x.pigment;
+                o->filter = x.filter;
+                o->transmit = x.transmit;
+                o->finish = x.finish;
+                l->v[first].has_tex = 1;
+            }
+        } else if (t->type == T_IDENT && t->kw == K_INTERIOR) {
+            dof_object tmp;
+            advance(P);
+            tmp.ior = group ? gior : o->ior;
+            parse_interior(P, &tmp);
+            if (group) {
+                gior = tmp.ior;
+                gint = 1;
+            } else {
+                l->v[first].o.ior = tmp.ior;
+                l->v[first].has_interior = 1;
+            }
+        } else if (!parse_transform(P, tg)) {
+            if (group && t->type == T_IDENT &&
+                (t->kw == K_SPHERE || t->kw == K_BOX || t->kw == K_PLANE ||
+                 tok_is(t, "union") || tok_is(t, "merge") || tok_is(t, "object")))
+                fail(P, DOF_ERR_SYNTAX, t->at, "an object after the %s's modifiers: write "
+                     "the members first, then pigment, texture, transforms", what);
+            bad_item(P, t, what, group ? group_mods :
+                     "pigment, finish, texture, interior, translate, rotate, scale");
+        }
+    }
+    for (i = first; group && i < l->n; i++) {
+        robj *r = &l->v[i];
+        if (gtex && !r->has_tex) {
+            r->o.pigment = gt.pigment;
+            r->o.filter = gt.filter;
+            r->o.transmit = gt.transmit;
+            r->o.finish = gt.finish;
+            r->has_tex = 1;
+        }
+        if (gint && !r->has_interior) {
+            r->o.ior = gior;
+            r->has_interior = 1;
+        }
+    }
+}
+
+static void parse_mods(parser *P, robjs *l, size_t first, int group, const char *what,
+                       pos open);
+
+/* sphere, box or plane, appended to l. */
+static void parse_shape(parser *P, int kind, robjs *l)
+{
     const char *what = kind == DOF_SPHERE ? "sphere" : kind == DOF_BOX ? "box" : "plane";
     const tok *t = peek(P);
     pos kat = t->at, open, at, at2;
     dof_object o;
-    xform_b xb;
-    int transformed = 0;
+    robj *ro;
     char b1[32], b2[32], b3[32];
-    if (P->nobjs >= DOF_MAX_OBJECTS)
+    if (P->nobjs + l->n >= DOF_MAX_OBJECTS)
         fail(P, DOF_ERR_LIMIT, kat, "more than %d objects (DOF_MAX_OBJECTS)",
              DOF_MAX_OBJECTS);
     advance(P);
@@ -366,7 +541,6 @@ static void parse_object(parser *P, int kind)
     o.file = kat.file;
     o.line = kat.line;
     o.column = kat.col;
-    xb_identity(&xb);
     open = open_block(P, what);
     if (kind == DOF_SPHERE) {
         o.p = vector_arg(P, "the sphere's centre", &at);
@@ -416,28 +590,181 @@ static void parse_object(parser *P, int kind)
         len = sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
         o.p.x = n.x / len; o.p.y = n.y / len; o.p.z = n.z / len;
     }
-    while (!close_block(P, what, open)) {
-        t = peek(P);
-        if (t->type == T_IDENT && t->kw == K_PIGMENT) {
-            advance(P);
-            parse_pigment(P, &o);
-        } else if (t->type == T_IDENT && t->kw == K_FINISH) {
-            advance(P);
-            parse_finish(P, &o.finish);
-        } else if (t->type == T_IDENT && t->kw == K_INTERIOR) {
-            advance(P);
-            parse_interior(P, &o);
-        } else if (parse_transform(P, &xb)) {
-            transformed = 1;
-        } else {
-            bad_item(P, t, what, mods);
-        }
+    ro = robjs_push(P, l);
+    ro->o = o;
+    xb_identity(&ro->xb);
+    ro->has_tex = ro->has_interior = 0;
+    parse_mods(P, l, l->n - 1, 0, what, open);
+}
+
+static const char supported_objects[] =
+    "sphere, box, plane, union, merge, object";
+
+static NORETURN void csg_unsupported(parser *P, const tok *t)
+{
+    FOUND_BUF;
+    fail(P, DOF_ERR_UNSUPPORTED, t->at, "%s is not supported (only groups of whole "
+         "objects are); supported objects: %s, light_source", FOUND(t), supported_objects);
+}
+
+static int parse_any(parser *P, robjs *l, int in_group);
+
+/* union { OBJECTS MODIFIERS } and merge { ... }: merge is union for opaque
+ * members (it removes inner surfaces, which only transparent members
+ * show), so it refuses transparent ones. */
+static void parse_group(parser *P, robjs *l, int merge)
+{
+    const char *what = merge ? "merge" : "union";
+    pos kat = peek(P)->at, open;
+    size_t first = l->n, i;
+    advance(P);
+    open = open_block(P, what);
+    while (parse_any(P, l, 1))
+        ;
+    if (l->n == first) {
+        const tok *t = peek(P);
+        FOUND_BUF;
+        fail(P, DOF_ERR_SYNTAX, t->at, "expected an object (%s) in the %s, found %s",
+             supported_objects, what, FOUND(t));
     }
-    o.transformed = transformed;
-    xform_store(&xb, &o.to_world, &o.to_object);
-    P->objs = grow(P, P->objs, &P->capobjs, P->nobjs + 1, sizeof *P->objs,
-                   DOF_MAX_OBJECTS);
-    P->objs[P->nobjs++] = o;
+    parse_mods(P, l, first, 1, what, open);
+    for (i = first; merge && i < l->n; i++)
+        if (l->v[i].o.filter > 0 || l->v[i].o.transmit > 0)
+            fail(P, DOF_ERR_UNSUPPORTED, kat, "merge of transparent objects is not "
+                 "supported (merge removes the inner surfaces a union shows through "
+                 "them); the member at line %d, column %d is transparent: use union",
+                 l->v[i].o.line, l->v[i].o.column);
+}
+
+/* object { O MODIFIERS } with O a declared object (or an object written
+ * in place): a copy, modified as POV-Ray modifies it (a single shape as if
+ * the modifiers were written in it, a group as a group). */
+static int parse_objref(parser *P, robjs *l)
+{
+    pos open;
+    const tok *t;
+    size_t first = l->n, i;
+    int group;
+    FOUND_BUF;
+    advance(P);
+    open = open_block(P, "object");
+    t = peek(P);
+    if (t->type == T_IDENT && t->kw == K_NONE) {
+        tok name = *t;
+        rval *r = lookup(P, t->s, t->len);
+        const robjs *src;
+        if (!r)
+            fail(P, DOF_ERR_SYNTAX, t->at, "undeclared identifier %s in object { }; "
+                 "expected a declared object", FOUND(t));
+        advance(P);
+        if (r->kind == V_ARRAY && is_punct(peek(P), '['))
+            r = index_ref(P, &name, name.at);
+        if (r->kind != V_OBJECT)
+            fail(P, DOF_ERR_SYNTAX, name.at, "%s is %s, not an object", FOUND(&name),
+                 kind_name(r->kind));
+        src = r->p;
+        if (P->nobjs + l->n + src->n > DOF_MAX_OBJECTS)
+            fail(P, DOF_ERR_LIMIT, name.at, "more than %d objects (DOF_MAX_OBJECTS)",
+                 DOF_MAX_OBJECTS);
+        group = src->group;
+        for (i = 0; i < src->n; i++) {
+            robj *d = robjs_push(P, l);
+            *d = ((const robjs *)r->p)->v[i];
+        }
+    } else {
+        group = 0;
+        if (!parse_any(P, l, 1))
+            fail(P, DOF_ERR_SYNTAX, t->at, "expected a declared object or an object (%s) "
+                 "in object { }, found %s", supported_objects, FOUND(t));
+        group = l->n - first > 1 || tok_is(t, "union");
+    }
+    parse_mods(P, l, first, group, "object", open);
+    return group;
+}
+
+/* An object at the next token, appended to l: 1, or 0 if the token starts
+ * none. */
+static int parse_any(parser *P, robjs *l, int in_group)
+{
+    const tok *t = peek(P);
+    if (t->type != T_IDENT)
+        return 0;
+    switch (t->kw) {
+    case K_SPHERE: parse_shape(P, DOF_SPHERE, l); return 1;
+    case K_BOX: parse_shape(P, DOF_BOX, l); return 1;
+    case K_PLANE: parse_shape(P, DOF_PLANE, l); return 1;
+    case K_LIGHT_SOURCE:
+        if (in_group)
+            fail(P, DOF_ERR_UNSUPPORTED, t->at, "a light_source in a union or object is "
+                 "not supported; write it at the top level");
+        return 0;
+    case K_OTHER:
+        if (tok_is(t, "union")) { parse_group(P, l, 0); return 1; }
+        if (tok_is(t, "merge")) { parse_group(P, l, 1); return 1; }
+        if (tok_is(t, "object")) { parse_objref(P, l); return 1; }
+        if (tok_is(t, "intersection") || tok_is(t, "difference"))
+            csg_unsupported(P, t);
+        return 0;
+    case K_NONE:
+        if (in_group) {
+            rval *r = lookup(P, t->s, t->len);
+            FOUND_BUF;
+            if (r && r->kind == V_OBJECT)
+                fail(P, DOF_ERR_SYNTAX, t->at, "%s is a declared object: write "
+                     "object { %.*s }", FOUND(t), (int)(t->len > 40 ? 40 : t->len), t->s);
+        }
+        return 0;
+    default:
+        return 0;
+    }
+}
+
+/* The items of declarations: texture, pigment, finish and objects (the
+ * expression layer asks here first).  1 if the next token started one. */
+int read_item(parser *P, rval *out)
+{
+    const tok *t = peek(P);
+    rtex *x;
+    robjs *l;
+    FOUND_BUF;
+    if (t->type != T_IDENT)
+        return 0;
+    if (t->kw == K_PIGMENT || t->kw == K_FINISH || tok_is(t, "texture")) {
+        int kw = t->kw;
+        x = xrealloc(P, NULL, sizeof *x);
+        tex_default(P, x);
+        out->p = x;
+        out->kind = kw == K_PIGMENT ? V_PIGMENT : kw == K_FINISH ? V_FINISH : V_TEXTURE;
+        advance(P);
+        if (kw == K_PIGMENT)
+            parse_pigment(P, x);
+        else if (kw == K_FINISH)
+            parse_finish(P, &x->finish);
+        else
+            parse_texture(P, x);
+        return 1;
+    }
+    if (t->kw == K_LIGHT_SOURCE)
+        fail(P, DOF_ERR_UNSUPPORTED, t->at, "declaring a light_source is not supported; "
+             "write it at the top level");
+    if (t->kw == K_INTERIOR || t->kw == K_BACKGROUND || t->kw == K_GLOBAL_SETTINGS)
+        fail(P, DOF_ERR_UNSUPPORTED, t->at, "declaring %s is not supported; a declaration "
+             "takes a float, vector, texture, pigment, finish, object or array", FOUND(t));
+    if (t->kw != K_SPHERE && t->kw != K_BOX && t->kw != K_PLANE && t->kw != K_OTHER)
+        return 0;
+    l = xrealloc(P, NULL, sizeof *l);
+    memset(l, 0, sizeof *l);
+    out->p = l;
+    out->kind = V_OBJECT;
+    l->group = tok_is(t, "union") || tok_is(t, "merge");
+    if (tok_is(t, "object")) {
+        l->group = parse_objref(P, l);
+        return 1;
+    }
+    if (parse_any(P, l, 0))
+        return 1;
+    rval_free(out);
+    return 0;
 }
 
 static void parse_light(parser *P)
@@ -535,12 +862,32 @@ static void parse_background(parser *P)
     }
 }
 
+/* An object statement: its objects, built, go to the scene. */
+static void parse_top_object(parser *P)
+{
+    robjs *l = &P->top;
+    size_t i;
+    l->n = 0;
+    parse_any(P, l, 0);
+    if (P->nobjs + l->n > DOF_MAX_OBJECTS)
+        fail(P, DOF_ERR_LIMIT, peek(P)->at, "more than %d objects (DOF_MAX_OBJECTS)",
+             DOF_MAX_OBJECTS);
+    P->objs = grow(P, P->objs, &P->capobjs, P->nobjs + l->n, sizeof *P->objs,
+                   DOF_MAX_OBJECTS);
+    for (i = 0; i < l->n; i++) {
+        dof_object *o = &P->objs[P->nobjs++];
+        *o = l->v[i].o;
+        xform_store(&l->v[i].xb, &o->to_world, &o->to_object);
+    }
+    l->n = 0;
+}
+
 /* The statements of the scene, up to the end of the scene file. */
 void parse_scene(parser *P)
 {
     static const char expect[] =
-        "an object (sphere, box, plane, light_source), global_settings, background "
-        "or a directive";
+        "an object (sphere, box, plane, union, merge, object, light_source), "
+        "global_settings, background or a directive";
     for (;;) {
         const tok *t = peek(P);
         FOUND_BUF;
@@ -548,27 +895,36 @@ void parse_scene(parser *P)
             return;
         if (t->type == T_IDENT) {
             switch (t->kw) {
-            case K_SPHERE: parse_object(P, DOF_SPHERE); continue;
-            case K_BOX: parse_object(P, DOF_BOX); continue;
-            case K_PLANE: parse_object(P, DOF_PLANE); continue;
+            case K_SPHERE: case K_BOX: case K_PLANE: parse_top_object(P); continue;
             case K_LIGHT_SOURCE: parse_light(P); continue;
             case K_GLOBAL_SETTINGS: parse_global(P); continue;
             case K_BACKGROUND: parse_background(P); continue;
             case K_OTHER:
+                if (tok_is(t, "union") || tok_is(t, "merge") || tok_is(t, "object") ||
+                    tok_is(t, "intersection") || tok_is(t, "difference")) {
+                    parse_top_object(P);
+                    continue;
+                }
                 if (tok_is(t, "camera"))
                     fail(P, DOF_ERR_UNSUPPORTED, t->at,
                          "unsupported keyword 'camera'; declare the camera with the "
                          "DOF_ identifiers and #include \"libdof.inc\"");
                 fail(P, DOF_ERR_UNSUPPORTED, t->at,
                      "unsupported keyword %s; objects supported here: sphere, box, "
-                     "plane, light_source", FOUND(t));
-            case K_NONE:
-                if (sym_find(P, t->s, t->len) < 0)
+                     "plane, union, merge, object, light_source", FOUND(t));
+            case K_NONE: {
+                const rval *r = lookup(P, t->s, t->len);
+                if (!r)
                     fail(P, DOF_ERR_SYNTAX, t->at, "undeclared identifier %s; expected %s",
                          FOUND(t), expect);
-                fail(P, DOF_ERR_SYNTAX, t->at,
-                     "%s is a declared float or vector, not an object; expected %s",
-                     FOUND(t), expect);
+                if (r->kind == V_OBJECT)
+                    fail(P, DOF_ERR_SYNTAX, t->at, "%s is a declared object: write "
+                         "object { %.*s }", FOUND(t), (int)(t->len > 40 ? 40 : t->len),
+                         t->s);
+                fail(P, DOF_ERR_SYNTAX, t->at, "%s is %s, not an object; expected %s",
+                     FOUND(t), r->kind == V_NUM ? "a declared float or vector" :
+                     kind_name(r->kind), expect);
+            }
             default:
                 fail(P, DOF_ERR_SYNTAX, t->at, "%s is not allowed here; expected %s",
                      FOUND(t), expect);

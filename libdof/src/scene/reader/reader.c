@@ -59,11 +59,24 @@ static void parser_free(parser *P)
     size_t i;
     while (P->nsrc > 0)
         pop_src(P);
-    for (i = 0; i < P->nsyms; i++)
+    for (i = 0; i < P->nsyms; i++) {
         free(P->syms[i].name);
+        rval_free(&P->sx[i]);
+    }
     free(P->syms);
+    free(P->sx);
     free(P->hash);
-    free(P->pending);
+    for (i = 0; i < P->nlocals; i++) {
+        free(P->locals[i].name);
+        rval_free(&P->locals[i].v);
+    }
+    free(P->locals);
+    while (P->nwork > 0)
+        work_pop(P);
+    for (i = 0; i < P->nkept; i++)
+        free(P->kept[i]);
+    free(P->kept);
+    free(P->top.v);
     free(P->incname);
     free(P->path);
     for (i = 0; i < P->nfiles; i++)
@@ -139,6 +152,7 @@ static int apply_options_and_parse(parser *P, const dof_scene_options *opt,
 dof_status dof__read_scene(const char *name, const char *text, size_t len, int load,
                            const dof_scene_options *opt, dof_scene *sc, dof_error *err)
 {
+    size_t i;
     parser *P = calloc(1, sizeof *P);
     if (!P) {
         err->status = DOF_ERR_NO_MEMORY;
@@ -154,6 +168,9 @@ dof_status dof__read_scene(const char *name, const char *text, size_t len, int l
     P->max_trace_level = 5;
     default_finish(&P->deffinish);
     P->declare = read_declare;
+    P->parse_item = read_item;
+    P->parse_value = parse_rvalue;
+    P->paren_float = cond_float;
     P->set_default = read_default;
     P->include_camera = read_libdof_camera;
     if (apply_options_and_parse(P, opt, name, text, len, load)) {
@@ -171,6 +188,20 @@ dof_status dof__read_scene(const char *name, const char *text, size_t len, int l
     sc->max_trace_level = P->max_trace_level;
     sc->camera = P->camera;
     sc->built = P->built;
+    /* the scene's symbols are its floats and vectors, in declaration order
+     * (textures, objects, arrays, macros and #undef'd names stay here) */
+    {
+        size_t k = 0;
+        for (i = 0; i < P->nsyms; i++) {
+            if (P->sx[i].kind == V_NUM) {
+                P->syms[i].value = P->sx[i].num;
+                P->syms[k++] = P->syms[i];
+            } else {
+                free(P->syms[i].name);
+            }
+        }
+        P->nsyms = k;
+    }
     sc->symbols = P->syms;
     sc->n_symbols = P->nsyms;
     sc->files = P->files;

@@ -133,18 +133,104 @@ typedef struct tok {
     pos at;
 } tok;
 
-/* One file being read (the scene, or an include). */
+/* One file being read (the scene, or an include), or the body of a macro
+ * being expanded (a window on its file's text, which the parser keeps until
+ * the end: a macro outlives the include that defined it). */
 typedef struct src {
-    char *buf;          /* owned text (NULL for dof_scene_parse's) */
+    char *buf;          /* owned text (NULL for dof_scene_parse's and macros) */
     const char *text;
     size_t len, pos;
     int line, col;
     int file;           /* index into parser.files */
     int cond_base;      /* conditionals open when the file was entered */
+    int is_macro;       /* 1: a macro body; its #end returns to the caller */
+    int frame;          /* the scope opened with it (0: none) */
 } src;
 
-/* An open #ifdef / #ifndef. */
-typedef struct cond { pos at; int in_else, negate; } cond;
+/* Kinds of open blocks of directives. */
+enum { C_IFDEF, C_IF, C_WHILE, C_FOR, C_SWITCH };
+
+/* An open #ifdef, #ifndef, #if, #while, #for or #switch.  Loops keep where
+ * to resume in their file (the #while's condition, the #for's body). */
+typedef struct cond {
+    pos at;
+    int kind;           /* C_* */
+    int in_else, negate;
+    int srcidx;         /* the src the block is in */
+    size_t rpos;        /* the resume position, its line and column */
+    int rline, rcol;
+    double end, step;   /* #for */
+    const char *var;    /* #for's identifier, in its file's (kept) text */
+    size_t varlen;
+} cond;
+
+/* The limits of the language (docs/language.md): nested macro calls and
+ * include files together (POV-Ray stops at 98 nested macro calls, "Too many
+ * nested symbol tables"), and the loop iterations and macro calls of one
+ * parse, so that an endless #while or a runaway recursion ends with an
+ * error instead of a hang; array elements. */
+#define RD_MAX_CALL_DEPTH 98
+#define RD_MAX_STEPS 10000000L
+#define RD_MAX_ARRAY 1000000L
+#define RD_MAX_WORK 64
+
+/* Values an identifier can hold. */
+enum { V_NONE, V_NUM, V_TEXTURE, V_PIGMENT, V_FINISH, V_OBJECT, V_ARRAY, V_MACRO };
+
+/* A texture, pigment or finish value: a pigment (colour, filter, transmit)
+ * and a complete finish. */
+typedef struct rtex {
+    dof_rgb pigment;
+    double filter, transmit;
+    int has_pigment;
+    dof_finish finish;
+} rtex;
+
+/* x -> m x + t, and its inverse x -> mi x + ti, built step by step. */
+typedef struct xform_b { double m[3][3], t[3], mi[3][3], ti[3]; } xform_b;
+
+/* An object being built: its transform so far, and whether it has a
+ * texture (pigment, finish or texture) or interior of its own, which a
+ * group's do not replace. */
+typedef struct robj {
+    dof_object o;
+    xform_b xb;
+    int has_tex, has_interior;
+} robj;
+
+typedef struct robjs { robj *v; size_t n, cap; int group; } robjs;
+
+struct rval;
+typedef struct rarray {
+    int ndim;
+    size_t dims[5];
+    size_t n;
+    struct rval *el;    /* V_NONE: not initialised */
+} rarray;
+
+typedef struct rmacro {
+    pos at;
+    const char *text;   /* the defining file's (kept) text */
+    size_t len, pos;    /* the body starts at pos */
+    int line, col;
+    int nparams;
+    char **params;
+} rmacro;
+
+/* An identifier's value: a float or vector in num, or an owned p (rtex,
+ * robjs, rarray, rmacro) by kind. */
+typedef struct rval {
+    int kind;
+    dof_value num;
+    void *p;
+} rval;
+
+/* A #local: visible while its frame (a macro call or include) is open. */
+typedef struct rlocal {
+    char *name;
+    rval v;
+    int frame;          /* -1: a macro argument not yet bound */
+} rlocal;
 
 #define FILE_CMDLINE (-1)
 #define FILE_OPTIONS (-2)
@@ -154,12 +240,31 @@ typedef struct parser {
     jmp_buf jb;
     dof_error *err;
 
-    src srcs[DOF_MAX_INCLUDE_DEPTH + 1];
+    src srcs[DOF_MAX_INCLUDE_DEPTH + 1 + RD_MAX_CALL_DEPTH];
     int nsrc;
+    int nincl;          /* of which include files (the scene is not one) */
+    int frame;          /* scopes open: macro calls and include files */
+    long steps;         /* loop iterations and macro calls so far */
+    size_t nmacros;     /* macros declared (0: identifiers need no look-up) */
+    char **kept;        /* texts of files left, kept for macros and loops */
+    size_t nkept, capkept;
+    rval *sx;           /* the value of each symbol (syms[i].value mirrors
+                           a V_NUM's); V_NONE: #undef'd */
+    size_t capsx;
+    rlocal *locals;
+    size_t nlocals, caplocals;
+    /* values being built (a declaration, a group, a macro's arguments),
+     * owned here until they are bound, so that an error frees them */
+    struct wslot { rval v; char *name; } work[RD_MAX_WORK];
+    int nwork;
+    int nogt;           /* >0: '>' ends a vector, not a comparison */
+    rval *item_slot;    /* where an expression may leave an item it names */
+    int semi_ok;        /* a ';' may follow (after a declared item) */
+    robjs top;          /* the objects of the statement being read */
     tok la;             /* the parser's lookahead */
     int has_la;
     int depth;          /* braces, parentheses and vector brackets */
-    int in_directive;   /* inside #declare or #default (no nesting of those) */
+    int in_directive;   /* inside #default (no nesting of it) */
     cond conds[DOF_MAX_NESTING];
     int nconds;
 
@@ -167,7 +272,6 @@ typedef struct parser {
     size_t nsyms, capsyms;
     size_t *hash;       /* open addressing: symbol index + 1, 0 = empty */
     size_t hcap;
-    char *pending;      /* the name of the #declare being read */
     char *incname;      /* the file name of the #include being read */
     char *path;         /* a candidate path being tried */
 
@@ -194,7 +298,12 @@ typedef struct parser {
     /* Directives whose bodies belong to the layers above the token layer:
      * #declare (expr.c), #default (objects.c) and #include "libdof.inc"
      * (libdof_inc.c). */
-    void (*declare)(struct parser *P, pos at);
+    void (*declare)(struct parser *P, pos at, int local);
+    /* the value of a non-numeric declaration (texture, pigment, finish,
+     * object; objects.c), and of an expression or identifier (expr.c) */
+    int (*parse_item)(struct parser *P, rval *out);
+    void (*parse_value)(struct parser *P, rval *out);
+    double (*paren_float)(struct parser *P, const char *what, pos *at);
     void (*set_default)(struct parser *P, pos at);
     void (*include_camera)(struct parser *P, pos at);
 } parser;
@@ -246,7 +355,22 @@ typedef struct colour { double c[5]; } colour;   /* r g b filter transmit */
 #define default_finish dof__rd_default_finish
 #define parse_scene dof__rd_parse_scene
 #define read_default dof__rd_read_default
+#define read_item dof__rd_read_item
 #define read_libdof_camera dof__rd_read_libdof_camera
+#define lookup dof__rd_lookup
+#define bind dof__rd_bind
+#define unbind dof__rd_unbind
+#define rval_free dof__rd_rval_free
+#define rval_copy dof__rd_rval_copy
+#define frame_pop dof__rd_frame_pop
+#define work_push dof__rd_work_push
+#define work_pop dof__rd_work_pop
+#define kind_name dof__rd_kind_name
+#define parse_rvalue dof__rd_parse_rvalue
+#define index_ref dof__rd_index_ref
+#define cond_float dof__rd_cond_float
+#define robjs_push dof__rd_robjs_push
+#define xb_identity dof__rd_xb_identity
 
 /* errors.c.  fail records the error and unwinds to the entry point; oom is
  * fail for a lack of memory; the allocators fail instead of returning
@@ -287,13 +411,29 @@ int file_add(parser *P, const char *path);
 int read_whole(const char *path, char **out, size_t *outlen, int *eno);
 const char *errno_text(int eno);
 long sym_find(const parser *P, const char *s, size_t n);
+rval *lookup(parser *P, const char *s, size_t n);
+void bind(parser *P, const char *s, size_t n, rval *v, int local);
+int unbind(parser *P, const char *s, size_t n);
+void frame_pop(parser *P);
+struct wslot *work_push(parser *P, pos at);
+void work_pop(parser *P);
 const dof_value *sym_get(const parser *P, const char *name);
 void sym_set(parser *P, const char *s, size_t n, const dof_value *v);
 void nest_in(parser *P, pos at);
 const tok *peek(parser *P);
 void advance(parser *P);
 
+/* values.c.  Values own what they point to: rval_free frees it, rval_copy
+ * makes a deep copy; kind_name names a kind for messages. */
+void rval_free(rval *v);
+void rval_copy(parser *P, rval *dst, const rval *src);
+const char *kind_name(int kind);
+robj *robjs_push(parser *P, robjs *l);
+void xb_identity(xform_b *x);
+
 /* expr.c */
+void parse_rvalue(parser *P, rval *out);
+rval *index_ref(parser *P, const tok *name, pos at);
 void set_float(dof_value *v, double f);
 void parse_expr(parser *P, dof_value *v);
 double float_arg(parser *P, const char *what, pos *at);
@@ -304,12 +444,14 @@ dof_rgb rgb_of(const colour *c);
 void check_rgb(parser *P, dof_rgb c, const char *what, pos at);
 colour colour_arg(parser *P, const char *what, pos *at);
 dof_rgb colour_or_float(parser *P, const char *what, pos *at);
-void read_declare(parser *P, pos at);
+void read_declare(parser *P, pos at, int local);
+double cond_float(parser *P, const char *what, pos *at);
 
 /* objects.c */
 void default_finish(dof_finish *f);
 void parse_scene(parser *P);
 void read_default(parser *P, pos at);
+int read_item(parser *P, rval *out);
 
 /* libdof_inc.c */
 void read_libdof_camera(parser *P, pos at);
