@@ -15,7 +15,10 @@ DT=$B/bin/doftrace
 [ -x "$DT" ] || { echo "lang.sh: $DT not found: build it first" >&2; exit 2; }
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/lang.XXXXXX") || exit 2
 trap 'rm -rf "$TMP"' EXIT INT TERM
-cp tests/lang/camera.inc "$TMP/"
+# the scenes' own layout, so that camera.inc finds ../../scenes/libdof.inc
+mkdir -p "$TMP/tests/lang" "$TMP/scenes"
+cp tests/lang/camera.inc "$TMP/tests/lang/"
+cp scenes/libdof.inc "$TMP/scenes/"
 digest() {
     python3 -c '
 import hashlib, sys
@@ -26,10 +29,10 @@ if k >= 0:
     b[k + len(key):k + len(key) + 8] = bytes(8)
 print(hashlib.sha256(b).hexdigest())' "$1"
 }
-# render FILE: the digest of FILE rendered as $TMP/scene.pov
+# render FILE: the digest of FILE rendered as $TMP/tests/lang/scene.pov
 render() {
-    cp "$1" "$TMP/scene.pov"
-    if ! "$DT" "$TMP/scene.pov" -o "$TMP/out.exr" -W 160 -H 120 -s 4 -q -L scenes \
+    cp "$1" "$TMP/tests/lang/scene.pov"
+    if ! "$DT" "$TMP/tests/lang/scene.pov" -o "$TMP/out.exr" -W 160 -H 120 -s 4 -q \
         2> "$TMP/err"; then
         echo "error"
         sed 's/^/    /' "$TMP/err" >&2

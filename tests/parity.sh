@@ -69,6 +69,30 @@ neg() { # name, expected stdout pattern, command...
 neg no-pixels "no pixels compared" "$PC" parity scenes/seed-cornell.pov --size 4x3 --min-psnr 65 --out "$out"
 neg min-fraction "min-fraction 0.99" "$PC" parity scenes/ladder-disk.pov --size 320x240 --min-psnr 65 \
     --min-fraction 0.99 --out "$out"
+# The language scenes (tests/lang, docs/language.md): each structured scene
+# against POV-Ray, and POV-Ray's own render of it pixel-identical to its
+# flat twin's (so the twins doftrace renders bit-identically say what
+# POV-Ray means; 8-bit PPM pinhole renders, their comment lines dropped).
+lang=""
+for f in tests/lang/*.pov; do
+    case $f in *-flat.pov) ;; *) lang="$lang $f" ;; esac
+done
+# shellcheck disable=SC2086
+"$PC" parity $lang --size 320x240 --min-psnr 65 --out "$out" > "$out/lang.md" || status=1
+cat "$out/lang.md"
+ppm_pixels() { grep -av '^#' "$1" | md5sum | cut -d' ' -f1; }
+for f in $lang; do
+    n=$(basename "$f" .pov)
+    for v in "$n" "$n-flat"; do
+        (cd tests/lang && povray "+I$v.pov" "+O$out/$v.ppm" +FP +W160 +H120 -D -GA \
+            Declare=DOF_Pinhole=1) > "$out/$v.log" 2>&1 || { echo "FAIL: POV-Ray on $v.pov"; status=1; }
+    done
+    if [ -s "$out/$n.ppm" ] && [ "$(ppm_pixels "$out/$n.ppm")" = "$(ppm_pixels "$out/$n-flat.ppm")" ]; then
+        echo "ok   parity.lang.$n (POV-Ray renders it pixel-identical to $n-flat.pov)"
+    else
+        echo "FAIL parity.lang.$n: POV-Ray renders $n.pov and $n-flat.pov differently"; status=1
+    fi
+done
 "$PC" parity --blur --spp 256 --size 320x240 --mean-tolerance 0.001 --blur-tolerance 4,0.01 \
     --out "$out" scenes/ladder-disk.pov scenes/ladder-square.pov > "$out/blur.md" || status=1
 cat "$out/blur.md"

@@ -5,4 +5,4 @@
 #declare DOF_Focus = 2.0;
 #declare DOF_Eye = <0, 0, 0>;
 #declare DOF_LookAt = <0, 0, 1>;
-#include "libdof.inc"
+#include "../../scenes/libdof.inc"
