@@ -236,6 +236,49 @@ run "scene past 64 MiB (sparse file)" doftrace 1 '^doftrace: [^ ]*/huge\.pov: th
     '"$DT" "$G/huge.pov" $S -o "$W/out.exr"'
 run "include past 64 MiB" doftrace 1 '^doftrace: [^ ]*/huge-include\.pov:1:1: include file .* is larger than 67108864 bytes' \
     '"$DT" "$G/huge-include.pov" $S -o "$W/out.exr"'
+# the language (docs/language.md): every construct's bad forms
+run "unterminated #if" doftrace 1 "^doftrace: tests/bad/lang-unterminated-if\\.pov:3:1: unterminated #if: the file ends before its #end" \
+    '"$DT" tests/bad/lang-unterminated-if.pov $S -o "$W/out.exr"'
+run "unterminated #while" doftrace 1 "^doftrace: tests/bad/lang-unterminated-while\\.pov:3:1: unterminated #while: the file ends before its #end" \
+    '"$DT" tests/bad/lang-unterminated-while.pov $S -o "$W/out.exr"'
+run "unterminated #macro" doftrace 1 "^doftrace: tests/bad/lang-unterminated-macro\\.pov:2:1: unterminated #macro: the file ends before its #end" \
+    '"$DT" tests/bad/lang-unterminated-macro.pov $S -o "$W/out.exr"'
+run "macro: too few arguments" doftrace 1 "^doftrace: tests/bad/lang-macro-args\\.pov:5:15: too few arguments: macro 'Card' takes 2, got 1" \
+    '"$DT" tests/bad/lang-macro-args.pov $S -o "$W/out.exr"'
+run "macro: too many arguments" doftrace 1 "^doftrace: tests/bad/lang-macro-too-many\\.pov:5:17: too many arguments: macro 'Card' takes 1" \
+    '"$DT" tests/bad/lang-macro-too-many.pov $S -o "$W/out.exr"'
+run "runaway recursion (98 nested calls)" doftrace 1 "^doftrace: tests/bad/lang-recursion\\.pov:3:3: macro calls and include files nested deeper than 98" \
+    '"$DT" tests/bad/lang-recursion.pov $S -o "$W/out.exr"'
+run "endless #while (1000000 iterations)" doftrace 1 "^doftrace: tests/bad/lang-endless-while\\.pov:4:1: more than 1000000 loop iterations and macro calls" \
+    '"$DT" tests/bad/lang-endless-while.pov $S -o "$W/out.exr"'
+run "#for with step 0" doftrace 1 "^doftrace: tests/bad/lang-for-step\\.pov:2:17: the #for step must not be 0" \
+    '"$DT" tests/bad/lang-for-step.pov $S -o "$W/out.exr"'
+run "#break outside #switch" doftrace 1 "^doftrace: tests/bad/lang-break\\.pov:4:3: #break outside a #switch, #while or #for" \
+    '"$DT" tests/bad/lang-break.pov $S -o "$W/out.exr"'
+run "#case outside #switch" doftrace 1 "^doftrace: tests/bad/lang-case\\.pov:2:1: #case outside a #switch" \
+    '"$DT" tests/bad/lang-case.pov $S -o "$W/out.exr"'
+run "#elseif after #else" doftrace 1 "^doftrace: tests/bad/lang-elseif\\.pov:3:3: #elseif after the #else of the #if at line 2, column 1" \
+    '"$DT" tests/bad/lang-elseif.pov $S -o "$W/out.exr"'
+run "array index out of range" doftrace 1 "^doftrace: tests/bad/lang-array-index\\.pov:5:17: array index 3 is out of range for 'Pos': dimension 1 has 3 elements \\(0 to 2\\)" \
+    '"$DT" tests/bad/lang-array-index.pov $S -o "$W/out.exr"'
+run "array element not initialised" doftrace 1 "^doftrace: tests/bad/lang-array-uninit\\.pov:4:11: this element of array 'Pos' is not initialised" \
+    '"$DT" tests/bad/lang-array-uninit.pov $S -o "$W/out.exr"'
+run "array initialiser too long" doftrace 1 "^doftrace: tests/bad/lang-array-init\\.pov:2:33: the array's initialiser has more than the 2 elements" \
+    '"$DT" tests/bad/lang-array-init.pov $S -o "$W/out.exr"'
+run "difference" doftrace 1 "^doftrace: tests/bad/lang-difference\\.pov:2:1: 'difference' is not supported .*supported objects: sphere, box, plane, union, merge, object, light_source" \
+    '"$DT" tests/bad/lang-difference.pov $S -o "$W/out.exr"'
+run "intersection in a #declare" doftrace 1 "^doftrace: tests/bad/lang-intersection\\.pov:2:17: 'intersection' is not supported" \
+    '"$DT" tests/bad/lang-intersection.pov $S -o "$W/out.exr"'
+run "cylinder in a union" doftrace 1 "^doftrace: tests/bad/lang-cylinder\\.pov:4:3: unsupported object 'cylinder'; supported objects: sphere, box, plane, union, merge, object" \
+    '"$DT" tests/bad/lang-cylinder.pov $S -o "$W/out.exr"'
+run "merge of transparent objects" doftrace 1 "^doftrace: tests/bad/lang-merge-glass\\.pov:2:1: merge of transparent objects is not supported" \
+    '"$DT" tests/bad/lang-merge-glass.pov $S -o "$W/out.exr"'
+run "undeclared texture { T }" doftrace 1 "^doftrace: tests/bad/lang-texture-ident\\.pov:3:13: undeclared identifier 'Chrome_Metal' in texture" \
+    '"$DT" tests/bad/lang-texture-ident.pov $S -o "$W/out.exr"'
+run "object { FLOAT }" doftrace 1 "^doftrace: tests/bad/lang-object-float\\.pov:3:10: 'R' is a float or vector, not an object" \
+    '"$DT" tests/bad/lang-object-float.pov $S -o "$W/out.exr"'
+run "sqrt of a negative number" doftrace 1 "^doftrace: tests/bad/lang-sqrt\\.pov:2:19: sqrt needs a value of at least 0, got -1" \
+    '"$DT" tests/bad/lang-sqrt.pov $S -o "$W/out.exr"'
 run "1025 lights" doftrace 1 '^doftrace: [^ ]*/lights\.pov:1025:1: more than 1024 lights \(DOF_MAX_LIGHTS\)' \
     '"$DT" "$G/lights.pov" $S -o "$W/out.exr"'
 run "1000001 objects" doftrace 1 '^doftrace: [^ ]*/objects\.pov:1000001:1: more than 1000000 objects \(DOF_MAX_OBJECTS\)' \

@@ -3,21 +3,21 @@
 #include "reader.h"
 
 /* The subset's keywords (K_*), and its directive names. */
-static const struct { const char *name; int kw; } subset_keywords[] = {
-    {"sphere", K_SPHERE}, {"box", K_BOX}, {"plane", K_PLANE},
-    {"light_source", K_LIGHT_SOURCE}, {"global_settings", K_GLOBAL_SETTINGS},
-    {"background", K_BACKGROUND}, {"pigment", K_PIGMENT}, {"finish", K_FINISH},
-    {"interior", K_INTERIOR}, {"translate", K_TRANSLATE}, {"rotate", K_ROTATE},
-    {"scale", K_SCALE}, {"ambient", K_AMBIENT}, {"emission", K_EMISSION},
-    {"diffuse", K_DIFFUSE}, {"reflection", K_REFLECTION}, {"ior", K_IOR},
-    {"assumed_gamma", K_ASSUMED_GAMMA}, {"ambient_light", K_AMBIENT_LIGHT},
-    {"max_trace_level", K_MAX_TRACE_LEVEL}, {"rgb", K_RGB}, {"rgbf", K_RGBF},
-    {"color", K_COLOR}, {"colour", K_COLOUR}, {"x", K_X}, {"y", K_Y},
-    {"z", K_Z}, {"image_width", K_IMAGE_WIDTH},
-    {"image_height", K_IMAGE_HEIGHT}, {"version", K_VERSION},
-    {"declare", K_DECLARE}, {"ifdef", K_IFDEF}, {"ifndef", K_IFNDEF},
-    {"else", K_ELSE}, {"end", K_END}, {"include", K_INCLUDE},
-    {"default", K_DEFAULT}
+/* Sorted by bytes, as cmp_keyword compares (bsearch). */
+static const struct kwent { const char *name; int kw; } subset_keywords[] = {
+    {"ambient", K_AMBIENT}, {"ambient_light", K_AMBIENT_LIGHT},
+    {"assumed_gamma", K_ASSUMED_GAMMA}, {"background", K_BACKGROUND}, {"box", K_BOX},
+    {"color", K_COLOR}, {"colour", K_COLOUR}, {"declare", K_DECLARE},
+    {"default", K_DEFAULT}, {"diffuse", K_DIFFUSE}, {"else", K_ELSE},
+    {"emission", K_EMISSION}, {"end", K_END}, {"finish", K_FINISH},
+    {"global_settings", K_GLOBAL_SETTINGS}, {"ifdef", K_IFDEF}, {"ifndef", K_IFNDEF},
+    {"image_height", K_IMAGE_HEIGHT}, {"image_width", K_IMAGE_WIDTH},
+    {"include", K_INCLUDE}, {"interior", K_INTERIOR}, {"ior", K_IOR},
+    {"light_source", K_LIGHT_SOURCE}, {"max_trace_level", K_MAX_TRACE_LEVEL},
+    {"pigment", K_PIGMENT}, {"plane", K_PLANE}, {"reflection", K_REFLECTION},
+    {"rgb", K_RGB}, {"rgbf", K_RGBF}, {"rotate", K_ROTATE}, {"scale", K_SCALE},
+    {"sphere", K_SPHERE}, {"translate", K_TRANSLATE}, {"version", K_VERSION},
+    {"x", K_X}, {"y", K_Y}, {"z", K_Z}
 };
 
 /* POV-Ray 3.7's reserved words (sorted for bsearch in the C locale), so that
@@ -210,12 +210,13 @@ static int cmp_keyword(const void *key, const void *elem)
 
 int keyword_of(const tok *t)
 {
-    size_t i;
+    const struct kwent *e;
     if (t->len > 24 || !(t->s[0] >= 'a' && t->s[0] <= 'z'))
         return K_NONE;               /* POV-Ray keywords are lower case */
-    for (i = 0; i < sizeof subset_keywords / sizeof subset_keywords[0]; i++)
-        if (name_is(subset_keywords[i].name, t->s, t->len))
-            return subset_keywords[i].kw;
+    e = bsearch(t, subset_keywords, sizeof subset_keywords / sizeof subset_keywords[0],
+                sizeof subset_keywords[0], cmp_keyword);
+    if (e)
+        return e->kw;
     if (bsearch(t, pov_keywords, sizeof pov_keywords / sizeof pov_keywords[0],
                 sizeof pov_keywords[0], cmp_keyword))
         return K_OTHER;

@@ -609,6 +609,23 @@ static NORETURN void csg_unsupported(parser *P, const tok *t)
 
 static int parse_any(parser *P, robjs *l, int in_group);
 
+/* POV-Ray's other finite and infinite primitives. */
+static int is_primitive(const tok *t)
+{
+    static const char *const names[] = {
+        "bicubic_patch", "blob", "cone", "cubic", "cylinder", "disc", "height_field",
+        "isosurface", "julia_fractal", "lathe", "lemon", "mesh", "mesh2", "ovus",
+        "parametric", "poly", "polygon", "polynomial", "prism", "quadric", "quartic",
+        "smooth_triangle", "sor", "sphere_sweep", "superellipsoid", "text", "torus",
+        "triangle"
+    };
+    size_t i;
+    for (i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (tok_is(t, names[i]))
+            return 1;
+    return 0;
+}
+
 /* union { OBJECTS MODIFIERS } and merge { ... }: merge is union for opaque
  * members (it removes inner surfaces, which only transparent members
  * show), so it refuses transparent ones. */
@@ -704,6 +721,11 @@ static int parse_any(parser *P, robjs *l, int in_group)
         if (tok_is(t, "object")) { parse_objref(P, l); return 1; }
         if (tok_is(t, "intersection") || tok_is(t, "difference"))
             csg_unsupported(P, t);
+        if (is_primitive(t)) {
+            FOUND_BUF;
+            fail(P, DOF_ERR_UNSUPPORTED, t->at, "unsupported object %s; supported "
+                 "objects: %s", FOUND(t), supported_objects);
+        }
         return 0;
     case K_NONE:
         if (in_group) {

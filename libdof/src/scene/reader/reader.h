@@ -170,7 +170,7 @@ typedef struct cond {
  * parse, so that an endless #while or a runaway recursion ends with an
  * error instead of a hang; array elements. */
 #define RD_MAX_CALL_DEPTH 98
-#define RD_MAX_STEPS 10000000L
+#define RD_MAX_STEPS 1000000L
 #define RD_MAX_ARRAY 1000000L
 #define RD_MAX_WORK 64
 

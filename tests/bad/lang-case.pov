@@ -1,0 +1,2 @@
+#version 3.7;
+#case (1)

@@ -1,0 +1,3 @@
+#version 3.7;
+#declare R = 1;
+object { R translate x }

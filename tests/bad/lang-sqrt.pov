@@ -1,0 +1,2 @@
+#version 3.7;
+#declare A = sqrt(1 - 2);
