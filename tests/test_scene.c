@@ -382,6 +382,51 @@ static void transforms_compose_in_the_order_written(void)
     dof_scene_free(s);
 }
 
+/* The language (docs/language.md), each rule as POV-Ray 3.7 reads it:
+ * scoping, macro results, operators, #switch falling through, arrays and
+ * what the scene's symbol table keeps. */
+static void language_reads_as_povray_does(void)
+{
+    dof_scene *s = parse(
+        "#declare G = 1;\n"
+        "#macro M(A) #local G = 5; #declare H = G; #declare G = 6; #end\n"
+        "M(0)\n"                                     /* H 5; the local G changed */
+        "#macro Sq(A) (A * A) #end\n"
+        "#declare Q = Sq(3) + 1;\n"                  /* a macro as a number: 10 */
+        "#declare P = (1 | 0 & 0) + 2 * (0 < 1 < 0.5) + 4 * (2 >= 2) + 8 * !0;\n"
+        "#declare T = (1 ? 4 : 5) + mod(-7, 3) + int(-2.5) + log(100) + vdot(x, y);\n"
+        "#declare S = 0;\n"
+        "#switch (1) #case (1) #declare S = S + 1; #case (2) #declare S = S + 2; #break "
+        "#case (1) #declare S = S + 4; #end\n"       /* falls through to 2: S 3 */
+        "#declare A = array[2][3] { {1, 2, 3}, {4, 5, 6} };\n"
+        "#declare E = A[1][2] + dimension_size(A, 2);\n"
+        "#for (J, 1, 3) #end\n"                      /* J is 4 afterwards */
+        "#declare Tex = texture { pigment { rgb 1 } }\n"
+        "#declare U = union { sphere { 0, 1 } sphere { x, 1 pigment { rgb 0.5 } } "
+        "texture { Tex } translate z }\n"
+        "object { U }\n"
+        "#undef Q\n");
+    if (!s)
+        return;
+    CHECK_NEAR(sym(s, "G", 0), 1, 0);
+    CHECK_NEAR(sym(s, "H", 0), 5, 0);
+    CHECK_NEAR(sym(s, "P", 0), 0 + 0 + 4 + 8, 0);
+    CHECK_NEAR(sym(s, "T", 0), 4 - 1 - 2 + 2 + 0, 1e-15);
+    CHECK_NEAR(sym(s, "S", 0), 3, 0);
+    CHECK_NEAR(sym(s, "E", 0), 9, 0);
+    CHECK_NEAR(sym(s, "J", 0), 4, 0);
+    CHECK(dof_scene_symbol(s, "Q") == NULL);     /* #undef'd */
+    CHECK(dof_scene_symbol(s, "A") == NULL);     /* arrays, textures, objects and */
+    CHECK(dof_scene_symbol(s, "Tex") == NULL);   /* macros are not floats or vectors */
+    CHECK(dof_scene_symbol(s, "M") == NULL);
+    CHECK_INT(dof_scene_object_count(s), 2);
+    CHECK_NEAR(obj(s, 0)->pigment.r, 1, 0);      /* the group's texture fills it */
+    CHECK_NEAR(obj(s, 1)->pigment.r, 0.5, 0);    /* its own pigment wins */
+    CHECK_INT(obj(s, 1)->transformed, 1);
+    CHECK_NEAR(obj(s, 1)->to_world.m[2][3], 1, 0);
+    dof_scene_free(s);
+}
+
 static void comments_nest_and_directives_work_anywhere(void)
 {
     dof_scene *s = parse(
@@ -782,7 +827,7 @@ static void bad_inputs_are_reported_where_they_are(void)
         {"t.pov", "#declare A = 2e+;", DOF_ERR_SYNTAX, 1, 14, "exponent"},
         /* grammar */
         {"ladder.pov", "sphere { 0, 1 }\n\n    cylinder { 0, y, 1 }", DOF_ERR_UNSUPPORTED, 3, 5,
-         "objects supported here: sphere, box, plane, light_source"},
+         "objects supported here: sphere, box, plane, union, merge, object, light_source"},
         {"t.pov", "sphere { <0, 0, 3> 2.5 }", DOF_ERR_SYNTAX, 1, 20,
          "expected ',' after the sphere's centre, found '2.5'"},
         {"t.pov", "box { <0, 0, 0>, <1, 1, 1>\n pigment { rgb 1 }\n", DOF_ERR_SYNTAX, 1, 5,
@@ -791,7 +836,8 @@ static void bad_inputs_are_reported_where_they_are(void)
         {"t.pov", "sphere { 0, 1 } }", DOF_ERR_SYNTAX, 1, 17, "unexpected '}'"},
         {"t.pov", "sphere { 0, Radius }", DOF_ERR_SYNTAX, 1, 13, "undeclared identifier 'Radius'"},
         {"t.pov", "Thing { 0, 1 }", DOF_ERR_SYNTAX, 1, 1, "undeclared identifier 'Thing'"},
-        {"t.pov", "sphere { 0, 1 texture { } }", DOF_ERR_UNSUPPORTED, 1, 15, "'texture'"},
+        {"t.pov", "sphere { 0, 1 texture { normal { bumps } } }", DOF_ERR_UNSUPPORTED, 1, 25,
+         "'normal'"},
         {"t.pov", "sphere { 0, 1 scale 2x }", DOF_ERR_SYNTAX, 1, 22, "unexpected keyword 'x'"},
         {"t.pov", "sphere { 0, 1 pigment { Colour } }", DOF_ERR_SYNTAX, 1, 25,
          "undeclared identifier 'Colour'"},
@@ -806,7 +852,7 @@ static void bad_inputs_are_reported_where_they_are(void)
          "rgb"},
         {"t.pov", "global_settings { radiosity { } }", DOF_ERR_UNSUPPORTED, 1, 19,
          "'radiosity'"},
-        {"t.pov", "sphere { 0, sin(1) }", DOF_ERR_UNSUPPORTED, 1, 13, "'sin'"},
+        {"t.pov", "sphere { 0, rand(1) }", DOF_ERR_UNSUPPORTED, 1, 13, "'rand'"},
         {"t.pov", "camera { location 0 }", DOF_ERR_UNSUPPORTED, 1, 1, "libdof.inc"},
         {"t.pov", "light_source { <0, 0, 0> rgb 1 spotlight }", DOF_ERR_UNSUPPORTED, 1, 32,
          "'spotlight'"},
@@ -821,7 +867,7 @@ static void bad_inputs_are_reported_where_they_are(void)
         {"t.pov", "#declare x = 1;", DOF_ERR_SYNTAX, 1, 10, "reserved"},
         {"t.pov", "#declare C = rgb <1, 0, 0>;", DOF_ERR_UNSUPPORTED, 1, 14, "colour"},
         {"t.pov", "#declare A = V.x;", DOF_ERR_SYNTAX, 1, 14, "undeclared"},
-        {"t.pov", "#declare V = x; #declare A = V.x;", DOF_ERR_UNSUPPORTED, 1, 31, "'.'"},
+        {"t.pov", "#declare V = 1; #declare A = V.x;", DOF_ERR_SYNTAX, 1, 31, "'.'"},
         /* directives */
         {"t.pov", "#version 3.6;", DOF_ERR_UNSUPPORTED, 1, 10, "3.7"},
         {"t.pov", "#version 3.7\nsphere { 0, 1 }", DOF_ERR_SYNTAX, 2, 1, "';'"},
@@ -829,7 +875,7 @@ static void bad_inputs_are_reported_where_they_are(void)
         {"t.pov", "#ifdef A #end", DOF_ERR_SYNTAX, 1, 8, "'('"},
         {"t.pov", "#ifndef (A) #else #else #end", DOF_ERR_SYNTAX, 1, 19, "second #else"},
         {"t.pov", "sphere { 0, 1 }\n#end", DOF_ERR_SYNTAX, 2, 1, "#end without"},
-        {"t.pov", "#while (1) #end", DOF_ERR_UNSUPPORTED, 1, 1, "#while"},
+        {"t.pov", "#debug \"x\"", DOF_ERR_UNSUPPORTED, 1, 1, "#debug"},
         {"t.pov", "#frobnicate", DOF_ERR_SYNTAX, 1, 1, "unknown directive"},
         {"t.pov", "#include \"missing.inc\"", DOF_ERR_IO, 1, 1, "missing.inc"},
         {"t.pov", "#default { pigment { rgb 1 } }", DOF_ERR_UNSUPPORTED, 1, 12, "finish"},
@@ -998,7 +1044,7 @@ static void errors_format_as_file_line_column(void)
               DOF_ERR_UNSUPPORTED);
     dof_error_format(&e, buf, sizeof buf);
     CHECK(strcmp(buf, "ladder.pov:4:3: unsupported keyword 'cylinder'; objects supported "
-                      "here: sphere, box, plane, light_source") == 0);
+                      "here: sphere, box, plane, union, merge, object, light_source") == 0);
     dof_error_format(&e, small, sizeof small);
     CHECK(strcmp(small, "ladder.pov:4:3:") == 0);     /* truncated, terminated */
     memset(&e, 0, sizeof e);
@@ -1028,6 +1074,7 @@ void suite_scene(void)
                 T(float_literals_are_correctly_rounded),
                 T(transforms_compose_in_the_order_written),
                 T(comments_nest_and_directives_work_anywhere),
+                T(language_reads_as_povray_does),
                 T(command_line_declarations_override_ifndef_defaults),
                 T(the_libdof_inc_camera),
                 T(the_camera_defaults_to_a_pinhole),
