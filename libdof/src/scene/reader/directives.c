@@ -517,9 +517,8 @@ static void cond_open(parser *P, pos at, int negate)
 }
 
 /* #if (F) ... [#elseif (F) ...] [#else ...] #end: a branch is taken when
- * its float is not 0 (POV-Ray's truth; |F| < 1e-10 counts as 0 there too,
- * see docs/language.md). */
-static int truth(double v) { return fabs(v) >= 1e-10; }
+ * its float is true (rd_true: |F| > 1e-10, POV-Ray's rule). */
+static int truth(double v) { return rd_true(v); }
 
 static void do_if(parser *P, pos at)
 {
@@ -663,7 +662,8 @@ static void do_for(parser *P, pos at)
 /* #switch (F) { #case (F) | #range (LO, HI) | #else } ... #end: reading
  * starts at the first clause that matches and goes on, through later
  * #case, #range and #else lines, up to #break or #end (POV-Ray falls
- * through them; checked by rendering). */
+ * through them; checked by rendering).  #case matches within 1e-10,
+ * #range exactly (POV-Ray's, checked with #debug). */
 static int clause_matches(parser *P, int which, double v)
 {
     pos fat;
@@ -671,7 +671,7 @@ static int clause_matches(parser *P, int which, double v)
     if (which == SK_ELSE)
         return 1;
     if (which == SK_CASE)
-        return P->paren_float(P, "#case", &fat) == v;
+        return fabs(P->paren_float(P, "#case", &fat) - v) < RD_EPSILON;
     expect_punct(P, '(', "after #range");
     a = P->paren_float(P, NULL, &fat);
     expect_punct(P, ',', "after #range's low value");

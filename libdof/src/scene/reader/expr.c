@@ -126,13 +126,14 @@ rval *index_ref(parser *P, const tok *name, pos at)
         if (!r || r->kind != V_ARRAY || ((rarray *)r->p)->ndim != nd)
             fail(P, DOF_ERR_SCENE, at, "'%.*s' is no longer the array it was", nl, name->s);
         a = r->p;
-        /* POV-Ray truncates an index toward 0 */
-        if (!(f > -1 && f < (double)a->dims[k]))
+        /* POV-Ray truncates an index (A[1.7] is A[1]); a negative one is
+         * its "Negative subscript" error */
+        if (!(f >= 0 && f < (double)a->dims[k]))
             fail(P, DOF_ERR_SCENE, iat, "array index %s is out of range for '%.*s': "
                  "dimension %d has %lu elements (0 to %lu)", num_str(f, b, sizeof b), nl,
                  name->s, k + 1, (unsigned long)a->dims[k],
                  (unsigned long)(a->dims[k] - 1));
-        idx[k] = f < 0 ? 0 : (size_t)f;
+        idx[k] = (size_t)f;
     }
     if (is_punct(peek(P), '['))
         fail(P, DOF_ERR_SYNTAX, peek(P)->at, "array '%.*s' has %d dimension%s", nl, name->s,
@@ -557,7 +558,7 @@ static void parse_unary(parser *P, dof_value *v)
             if (v->n != 1)
                 fail(P, DOF_ERR_SYNTAX, at, "'!' needs a float, found a %d-component vector",
                      v->n);
-            set_float(v, v->v[0] == 0 ? 1 : 0);
+            set_float(v, rd_true(v->v[0]) ? 0 : 1);
         }
     }
 }
@@ -647,13 +648,16 @@ static void parse_relation(parser *P, dof_value *v)
         a = as_float(P, v, at0, "a comparison");
         parse_sum(P, &r);
         b = as_float(P, &r, at, "a comparison");
+        /* POV-Ray's: = and != within 1e-10, <= and >= allow 1e-10, < and >
+         * are exact (1 = 1 + 0.9e-10 is 1, 1 + 1e-12 <= 1 is 1, 1 < 1 + 1e-12
+         * is 1; checked with #debug) */
         switch (op) {
-        case '=': c = a == b; break;
-        case 'n': c = a != b; break;
+        case '=': c = fabs(a - b) < RD_EPSILON; break;
+        case 'n': c = !(fabs(a - b) < RD_EPSILON); break;
         case '<': c = a < b; break;
-        case 'l': c = a <= b; break;
+        case 'l': c = a <= b + RD_EPSILON; break;
         case '>': c = a > b; break;
-        default: c = a >= b; break;
+        default: c = a >= b - RD_EPSILON; break;
         }
         set_float(v, c);
     }
@@ -676,7 +680,7 @@ static void parse_logical(parser *P, dof_value *v)
         a = as_float(P, v, at0, op == '&' ? "'&'" : "'|'");
         parse_relation(P, &r);
         b = as_float(P, &r, at, op == '&' ? "'&'" : "'|'");
-        set_float(v, op == '&' ? (a != 0 && b != 0) : (a != 0 || b != 0));
+        set_float(v, op == '&' ? (rd_true(a) && rd_true(b)) : (rd_true(a) || rd_true(b)));
     }
 }
 
@@ -702,7 +706,7 @@ static void parse_ternary(parser *P, dof_value *v)
     parse_ternary(P, &b);
     if (a.n == 0 || b.n == 0)
         not_number(P, at);
-    *v = c != 0 ? a : b;
+    *v = rd_true(c) ? a : b;
 }
 
 void parse_expr(parser *P, dof_value *v)

@@ -13,7 +13,9 @@
  *                bytes are errors even inside comments (binary data).
  *   directives   #version 3.7;  #declare NAME = EXPR;  (the ';' is required in
  *                3.7 for floats and vectors)  #ifdef (NAME)  #ifndef (NAME)
- *                #else  #end  #include "FILE"  #default { finish { ... } }.
+ *                #else  #end  #include "FILE"  #default { finish { ... } },
+ *                and the language of docs/language.md: #if #elseif #while
+ *                #for #switch #case #range #break #local #undef #macro.
  *                Directives are handled between the lexer and the parser, so
  *                like POV-Ray's they may appear between any two tokens
  *                (e.g. inside an object).  A false branch is skipped as
@@ -24,7 +26,11 @@
  *                promoted to that vector's size: <1,2> + 1 = <2,3> in POV-Ray;
  *                vectors of different sizes combine with missing components
  *                0), declared identifiers, x y z, image_width image_height,
- *                + - * / (component-wise on vectors) and unary + -.
+ *                + - * / (component-wise on vectors) and unary + -; the
+ *                comparisons, logic, functions, array elements and vector
+ *                components of docs/language.md.
+ *   groups       textures, pigments, finishes and objects declared and used
+ *                by name, union, merge and object { } (docs/language.md).
  *   colours      rgb E (3 components; a float fills r g b), rgbf E (a float
  *                fills r g b f), color/colour rgb E, color/colour rgbf E, and
  *                bare color/colour E, which POV-Ray reads as a colour
@@ -60,8 +66,10 @@
  *
  * Robustness: the lexer is bounds-checked on a (pointer, length) buffer and
  * never needs a terminator; nothing recurses without the DOF_MAX_NESTING
- * counter (parentheses, vector brackets and braces); includes are a stack of
- * at most DOF_MAX_INCLUDE_DEPTH files, not recursion; errors unwind with
+ * counter (parentheses, vector brackets and braces) or RD_MAX_WORK (values
+ * being built); includes and macro calls are a stack of sources (at most
+ * DOF_MAX_INCLUDE_DEPTH files, RD_MAX_CALL_DEPTH together), not recursion,
+ * and loops and calls share the budget RD_MAX_STEPS; errors unwind with
  * longjmp to one place that frees everything the parser owns, and the
  * parser owns every allocation from the moment it is made.
  *
@@ -77,8 +85,11 @@
  *                 background, #default
  *   libdof_inc.c  the camera of #include "libdof.inc", from the DOF_*
  *                 identifiers of identifiers.c
- *   expr.c        expressions, colours, #declare
- *   directives.c  the token layer: directives, include files, symbols
+ *   expr.c        expressions, colours, arrays, #declare and #local
+ *   directives.c  the token layer: directives, include files, macro calls,
+ *                 symbols and their scopes
+ *   values.c      the values beyond floats and vectors (textures, objects,
+ *                 arrays, macros): copying and freeing
  *   lexer.c       keywords, numbers, tokens
  *   errors.c      failing with a position, and memory
  */
@@ -173,6 +184,11 @@ typedef struct cond {
 #define RD_MAX_STEPS 1000000L
 #define RD_MAX_ARRAY 1000000L
 #define RD_MAX_WORK 64
+
+/* POV-Ray's tolerance in conditions and comparisons: a float is true when
+ * |F| > 1e-10, = holds within it (docs/language.md). */
+#define RD_EPSILON 1e-10
+static inline int rd_true(double v) { return fabs(v) > RD_EPSILON; }
 
 /* Values an identifier can hold. */
 enum { V_NONE, V_NUM, V_TEXTURE, V_PIGMENT, V_FINISH, V_OBJECT, V_ARRAY, V_MACRO };
