@@ -68,6 +68,26 @@ static NORETURN void bad_item(parser *P, const tok *t, const char *what,
          what, FOUND(t));
 }
 
+/* A declared value named at the next token (an identifier, with indices
+ * when it is an array): it is read and the value returned; NULL, nothing
+ * read, when the name is undeclared. */
+static rval *named_value(parser *P)
+{
+    const tok *t = peek(P);
+    tok name = *t;
+    rval *r = lookup(P, t->s, t->len);
+    if (!r)
+        return NULL;
+    advance(P);
+    if (r->kind == V_ARRAY && is_punct(peek(P), '[')) {
+        r = index_ref(P, &name, name.at);
+        if (r->kind == V_NONE)
+            fail(P, DOF_ERR_SCENE, name.at, "this element of array '%.*s' is not "
+                 "initialised", (int)(name.len > 40 ? 40 : name.len), name.s);
+    }
+    return r;
+}
+
 static void parse_finish(parser *P, dof_finish *f)
 {
     static const char items[] = "ambient, emission, diffuse, reflection";
@@ -76,14 +96,13 @@ static void parse_finish(parser *P, dof_finish *f)
     FOUND_BUF;
     if (t0->type == T_IDENT && t0->kw == K_NONE) {
         /* finish { F ... }: a declared finish, then changes to it */
-        rval *r = lookup(P, t0->s, t0->len);
-        if (r && r->kind == V_FINISH) {
+        tok name = *t0;
+        rval *r = named_value(P);
+        if (r && r->kind == V_FINISH)
             *f = ((rtex *)r->p)->finish;
-            advance(P);
-        } else if (r) {
-            fail(P, DOF_ERR_SYNTAX, t0->at, "%s is %s, not a finish", FOUND(t0),
+        else if (r)
+            fail(P, DOF_ERR_SYNTAX, name.at, "%s is %s, not a finish", FOUND(&name),
                  kind_name(r->kind));
-        }
     }
     while (!close_block(P, "finish", open)) {
         const tok *t = peek(P);
@@ -152,24 +171,24 @@ static void parse_pigment(parser *P, rtex *x)
     if (t->type == T_EOF)
         fail(P, DOF_ERR_SYNTAX, open,
              "unterminated pigment: the '{' opened here has no matching '}'");
-    if (t->type == T_IDENT && t->kw == K_NONE) {
+    if (t->type == T_IDENT && t->kw == K_NONE && lookup(P, t->s, t->len) &&
+        lookup(P, t->s, t->len)->kind != V_NUM) {
         /* pigment { P }: a declared pigment */
-        rval *r = lookup(P, t->s, t->len);
-        if (r && r->kind == V_PIGMENT) {
+        tok name = *t;
+        rval *r = named_value(P);
+        if (r->kind == V_PIGMENT) {
             const rtex *d = r->p;
             x->pigment = d->pigment;
             x->filter = d->filter;
             x->transmit = d->transmit;
             x->has_pigment = 1;
-            advance(P);
             if (!close_block(P, "pigment", open))
                 fail(P, DOF_ERR_SYNTAX, peek(P)->at, "expected '}' after the declared "
                      "pigment %s, found %s", "", FOUND(peek(P)));
             return;
         }
-        if (r && r->kind != V_NUM)
-            fail(P, DOF_ERR_SYNTAX, t->at, "%s is %s, not a pigment", FOUND(t),
-                 kind_name(r->kind));
+        fail(P, DOF_ERR_SYNTAX, name.at, "%s is %s, not a pigment", FOUND(&name),
+             kind_name(r->kind));
     }
     c = colour_arg(P, "the pigment", &at);
     x->pigment = rgb_of(&c);
@@ -211,15 +230,16 @@ static void parse_texture(parser *P, rtex *x)
     FOUND_BUF;
     tex_default(P, x);
     if (t->type == T_IDENT && t->kw == K_NONE) {
-        rval *r = lookup(P, t->s, t->len);
+        tok name = *t;
+        rval *r = named_value(P);
         if (!r)
-            fail(P, DOF_ERR_SYNTAX, t->at, "undeclared identifier %s in texture; expected "
-                 "a declared texture, pigment { }, finish { } or '}'", FOUND(t));
+            fail(P, DOF_ERR_SYNTAX, name.at, "undeclared identifier %s in texture; "
+                 "expected a declared texture, pigment { }, finish { } or '}'",
+                 FOUND(&name));
         if (r->kind != V_TEXTURE)
-            fail(P, DOF_ERR_SYNTAX, t->at, "%s is %s, not a texture", FOUND(t),
+            fail(P, DOF_ERR_SYNTAX, name.at, "%s is %s, not a texture", FOUND(&name),
                  kind_name(r->kind));
         *x = *(const rtex *)r->p;
-        advance(P);
     }
     while (!close_block(P, "texture", open)) {
         t = peek(P);
@@ -668,14 +688,11 @@ static int parse_objref(parser *P, robjs *l)
     t = peek(P);
     if (t->type == T_IDENT && t->kw == K_NONE) {
         tok name = *t;
-        rval *r = lookup(P, t->s, t->len);
+        rval *r = named_value(P);
         const robjs *src;
         if (!r)
-            fail(P, DOF_ERR_SYNTAX, t->at, "undeclared identifier %s in object { }; "
-                 "expected a declared object", FOUND(t));
-        advance(P);
-        if (r->kind == V_ARRAY && is_punct(peek(P), '['))
-            r = index_ref(P, &name, name.at);
+            fail(P, DOF_ERR_SYNTAX, name.at, "undeclared identifier %s in object { }; "
+                 "expected a declared object", FOUND(&name));
         if (r->kind != V_OBJECT)
             fail(P, DOF_ERR_SYNTAX, name.at, "%s is %s, not an object", FOUND(&name),
                  kind_name(r->kind));

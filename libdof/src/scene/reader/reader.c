@@ -199,6 +199,7 @@ dof_status dof__read_scene(const char *name, const char *text, size_t len, int l
             } else {
                 free(P->syms[i].name);
             }
+            rval_free(&P->sx[i]);
         }
         P->nsyms = k;
     }
