@@ -1191,18 +1191,11 @@ static void fetch(parser *P, tok *t)
         return;
     }
 }
-const tok *peek(parser *P)
+const tok *peek_fetch(parser *P)
 {
-    if (!P->has_la) {
-        tok t;
-        fetch(P, &t);
-        P->la = t;
-        P->has_la = 1;
-    }
+    tok t;
+    fetch(P, &t);
+    P->la = t;
+    P->has_la = 1;
     return &P->la;
-}
-
-void advance(parser *P)
-{
-    P->has_la = 0;
 }

@@ -228,10 +228,6 @@ int tok_is(const tok *t, const char *word)
     return t->type == T_IDENT && name_is(word, t->s, t->len);
 }
 
-int is_punct(const tok *t, int c)
-{
-    return t->type == T_PUNCT && t->c == c;
-}
 
 static pos src_pos(const src *s)
 {

@@ -459,7 +459,8 @@ static void parse_mods(parser *P, robjs *l, size_t first, int group, const char 
     int gtex = 0, gint = 0, ntex = 0;
     double gior = 1;
     size_t i;
-    tex_default(P, &gt);
+    if (group)
+        tex_default(P, &gt);
     while (!close_block(P, what, open)) {
         const tok *t = peek(P);
         targets tg;

@@ -343,7 +343,6 @@ typedef struct colour { double c[5]; } colour;   /* r g b filter transmit */
 #define number_value dof__rd_number_value
 #define keyword_of dof__rd_keyword_of
 #define tok_is dof__rd_tok_is
-#define is_punct dof__rd_is_punct
 #define lex_raw dof__rd_lex_raw
 #define push_src dof__rd_push_src
 #define pop_src dof__rd_pop_src
@@ -355,8 +354,7 @@ typedef struct colour { double c[5]; } colour;   /* r g b filter transmit */
 #define sym_get dof__rd_sym_get
 #define sym_set dof__rd_sym_set
 #define nest_in dof__rd_nest_in
-#define peek dof__rd_peek
-#define advance dof__rd_advance
+#define peek_fetch dof__rd_peek_fetch
 #define set_float dof__rd_set_float
 #define parse_expr dof__rd_parse_expr
 #define float_arg dof__rd_float_arg
@@ -412,7 +410,7 @@ size_t scan_number(const char *s, size_t n, int *bad_exp);
 double number_value(const char *s, size_t n);
 int keyword_of(const tok *t);
 int tok_is(const tok *t, const char *word);
-int is_punct(const tok *t, int c);
+static inline int is_punct(const tok *t, int c) { return t->type == T_PUNCT && t->c == c; }
 void lex_raw(parser *P, tok *t);
 void push_src(parser *P, char *buf, const char *text, size_t len, int file);
 void pop_src(parser *P);
@@ -436,8 +434,14 @@ void work_pop(parser *P);
 const dof_value *sym_get(const parser *P, const char *name);
 void sym_set(parser *P, const char *s, size_t n, const dof_value *v);
 void nest_in(parser *P, pos at);
-const tok *peek(parser *P);
-void advance(parser *P);
+const tok *peek_fetch(parser *P);
+/* The lookahead, fetched when there is none (inline: the parser asks for it
+ * after every expression term). */
+static inline const tok *peek(parser *P)
+{
+    return P->has_la ? &P->la : peek_fetch(P);
+}
+static inline void advance(parser *P) { P->has_la = 0; }
 
 /* values.c.  Values own what they point to: rval_free frees it, rval_copy
  * makes a deep copy; kind_name names a kind for messages. */
