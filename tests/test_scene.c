@@ -405,7 +405,10 @@ static void language_reads_as_povray_does(void)
         "#declare U = union { sphere { 0, 1 } sphere { x, 1 pigment { rgb 0.5 } } "
         "texture { Tex } translate z }\n"
         "object { U }\n"
-        "#undef Q\n");
+        "#undef Q\n"
+        "#declare R = 1; #declare R2 = 1;\n"
+        "#macro N(A) #declare A = 9; #end\n"
+        "N( R ) N(R2 + 0)\n");                       /* R by reference: 9 */
     if (!s)
         return;
     CHECK_NEAR(sym(s, "G", 0), 1, 0);
@@ -416,6 +419,8 @@ static void language_reads_as_povray_does(void)
     CHECK_NEAR(sym(s, "E", 0), 9, 0);
     CHECK_NEAR(sym(s, "J", 0), 4, 0);
     CHECK(dof_scene_symbol(s, "Q") == NULL);     /* #undef'd */
+    CHECK_NEAR(sym(s, "R", 0), 9, 0);
+    CHECK_NEAR(sym(s, "R2", 0), 1, 0);
     CHECK(dof_scene_symbol(s, "A") == NULL);     /* arrays, textures, objects and */
     CHECK(dof_scene_symbol(s, "Tex") == NULL);   /* macros are not floats or vectors */
     CHECK(dof_scene_symbol(s, "M") == NULL);

@@ -272,6 +272,34 @@ void sym_set(parser *P, const char *s, size_t n, const dof_value *v)
     sym_put(P, i, &r);
 }
 
+/* A #declare of a macro parameter given a bare identifier: POV-Ray binds
+ * the parameter to the caller's identifier, so the caller's binding (the
+ * innermost below the parameter's scope, or the global) takes a copy of v
+ * too ("#macro M(A) #declare A = 7; #end M(G)" sets G; checked with
+ * #debug). */
+static void bind_alias(parser *P, size_t li, const rval *v)
+{
+    const char *a = P->locals[li].alias;
+    size_t n = strlen(a), j = li;
+    int fr = P->locals[li].frame;
+    struct wslot *w = work_push(P, nopos());
+    long g;
+    rval_copy(P, &w->v, v);
+    while (j-- > 0)
+        if (P->locals[j].frame >= 0 && P->locals[j].frame < fr &&
+            name_is(P->locals[j].name, a, n)) {
+            rval_free(&P->locals[j].v);
+            P->locals[j].v = w->v;
+            w->v.kind = V_NONE;
+            w->v.p = NULL;
+            work_pop(P);
+            return;
+        }
+    g = sym_make(P, a, n);
+    sym_put(P, g, &w->v);
+    work_pop(P);
+}
+
 /* Binds a name to v, moving it (v is left empty).  #local (local = 1)
  * binds in the innermost scope (the scene file's own scope is the global
  * table); #declare changes the innermost existing binding of the name
@@ -295,6 +323,7 @@ void bind(parser *P, const char *s, size_t n, rval *v, int local)
                          SIZE_MAX);
         l = &P->locals[P->nlocals];
         l->name = xstrndup(P, s, n);
+        l->alias = NULL;
         l->frame = P->frame;
         l->v = *v;
         P->nlocals++;
@@ -306,6 +335,8 @@ void bind(parser *P, const char *s, size_t n, rval *v, int local)
         i = P->nlocals;
         while (i-- > 0)
             if (P->locals[i].frame >= 0 && name_is(P->locals[i].name, s, n)) {
+                if (P->locals[i].alias)
+                    bind_alias(P, i, v);
                 rval_free(&P->locals[i].v);
                 P->locals[i].v = *v;
                 v->kind = V_NONE;
@@ -325,6 +356,7 @@ int unbind(parser *P, const char *s, size_t n)
         if (P->locals[i].frame >= 0 && name_is(P->locals[i].name, s, n)) {
             rval_free(&P->locals[i].v);
             free(P->locals[i].name);
+            free(P->locals[i].alias);
             memmove(&P->locals[i], &P->locals[i + 1],
                     (P->nlocals - i - 1) * sizeof *P->locals);
             P->nlocals--;
@@ -346,6 +378,7 @@ void frame_pop(parser *P)
         if (P->locals[i].frame == P->frame) {
             rval_free(&P->locals[i].v);
             free(P->locals[i].name);
+            free(P->locals[i].alias);
         } else {
             P->locals[k++] = P->locals[i];
         }
@@ -874,6 +907,7 @@ static void call_macro(parser *P, const tok *name, rmacro *m)
                          SIZE_MAX);
         l = &P->locals[P->nlocals];
         l->name = NULL;
+        l->alias = NULL;
         l->v.kind = V_NONE;
         l->v.p = NULL;
         l->frame = -1;
@@ -890,14 +924,22 @@ static void call_macro(parser *P, const tok *name, rmacro *m)
     t = peek(P);
     for (k = 0; !is_punct(t, ')'); k++) {
         rval v;
+        tok first;
+        unsigned long ntok;
         if (t->type == T_EOF)
             fail(P, DOF_ERR_SYNTAX, open, "unterminated call of macro '%s': no ')'", nm);
         if (k >= np)
             fail(P, DOF_ERR_SYNTAX, t->at, "too many arguments: macro '%s' takes %d", nm,
                  np);
+        first = *t;
+        ntok = P->ntok;
         P->parse_value(P, &v);
         P->locals[base + (size_t)k].v = v;
         t = peek(P);
+        /* a bare identifier (one token, then ',' or ')'): by reference */
+        if (first.type == T_IDENT && first.kw == K_NONE && P->ntok == ntok + 1 &&
+            (is_punct(t, ',') || is_punct(t, ')')))
+            P->locals[base + (size_t)k].alias = xstrndup(P, first.s, first.len);
         if (is_punct(t, ','))
             advance(P), t = peek(P);
         else if (!is_punct(t, ')'))
@@ -1197,5 +1239,6 @@ const tok *peek_fetch(parser *P)
     fetch(P, &t);
     P->la = t;
     P->has_la = 1;
+    P->ntok++;
     return &P->la;
 }

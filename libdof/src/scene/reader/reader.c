@@ -68,6 +68,7 @@ static void parser_free(parser *P)
     free(P->hash);
     for (i = 0; i < P->nlocals; i++) {
         free(P->locals[i].name);
+        free(P->locals[i].alias);
         rval_free(&P->locals[i].v);
     }
     free(P->locals);

@@ -246,6 +246,8 @@ typedef struct rlocal {
     char *name;
     rval v;
     int frame;          /* -1: a macro argument not yet bound */
+    char *alias;        /* a parameter given a bare identifier: that name,
+                           which a #declare of the parameter changes too */
 } rlocal;
 
 #define FILE_CMDLINE (-1)
@@ -278,6 +280,7 @@ typedef struct parser {
     int semi_ok;        /* a ';' may follow (after a declared item) */
     robjs top;          /* the objects of the statement being read */
     tok la;             /* the parser's lookahead */
+    unsigned long ntok; /* lookaheads fetched (counts a macro argument's tokens) */
     int has_la;
     int depth;          /* braces, parentheses and vector brackets */
     int in_directive;   /* inside #default (no nesting of it) */
