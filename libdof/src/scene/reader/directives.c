@@ -450,6 +450,10 @@ static void step_budget(parser *P, pos at, const char *what)
         fail(P, DOF_ERR_LIMIT, at,
              "more than %ld loop iterations and macro calls in one scene (%s here): "
              "an endless loop or runaway recursion?", RD_MAX_STEPS, what);
+    if (P->rtok > (unsigned long)RD_MAX_REPLAY)
+        fail(P, DOF_ERR_LIMIT, at,
+             "more than %ld tokens read in loops and macros in one scene (%s here): "
+             "an endless loop or runaway recursion?", RD_MAX_REPLAY, what);
 }
 
 /* What skip_tokens stopped at. */
@@ -618,7 +622,9 @@ static void do_while(parser *P, pos at)
     if (!truth(P->paren_float(P, "#while", &fat))) {
         skip_tokens(P, 0, 0, "#while", at, &h);
         P->nconds--;
+        return;
     }
+    P->replay++;
 }
 
 /* #for (I, START, END [, STEP]): I from START while I <= END (STEP > 0)
@@ -689,7 +695,9 @@ static void do_for(parser *P, pos at)
     if (!for_test(c, start)) {
         skip_tokens(P, 0, 0, "#for", at, &h);
         P->nconds--;
+        return;
     }
+    P->replay++;
 }
 
 /* #switch (F) { #case (F) | #range (LO, HI) | #else } ... #end: reading
@@ -753,7 +761,11 @@ static void do_break(parser *P, pos at)
     if (i < base)
         fail(P, DOF_ERR_SYNTAX, at, "#break outside a #switch, #while or #for");
     skip_tokens(P, P->nconds - 1 - i, 0, cond_name(&P->conds[i]), P->conds[i].at, &h);
-    P->nconds = i;
+    while (P->nconds > i) {
+        int k = P->conds[--P->nconds].kind;
+        if (k == C_WHILE || k == C_FOR)
+            P->replay--;
+    }
 }
 
 static void leave_src(parser *P)
@@ -768,6 +780,8 @@ static void leave_src(parser *P)
         frame_pop(P);
     if (!s->is_macro)
         P->nincl--;
+    else
+        P->replay--;
     pop_src(P);
 }
 
@@ -820,6 +834,7 @@ static void cond_end(parser *P, pos at)
     seek(s, epos, eline, ecol);
     (void)h;
     P->nconds--;
+    P->replay--;
 }
 
 /* #macro NAME (P1, ...) BODY #end: the body is skipped (its directives
@@ -966,6 +981,7 @@ static void call_macro(parser *P, const tok *name, rmacro *m)
     s->cond_base = P->nconds;
     s->is_macro = 1;
     s->frame = P->frame;
+    P->replay++;
 }
 
 static void do_undef(parser *P)

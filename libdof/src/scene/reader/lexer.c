@@ -404,6 +404,7 @@ void lex_raw(parser *P, tok *t)
     }
     s->pos += t->len;
     s->col += (int)t->len;
+    P->rtok += P->replay > 0;
 }
 
 void push_src(parser *P, char *buf, const char *text, size_t len, int file)

@@ -178,10 +178,12 @@ typedef struct cond {
 /* The limits of the language (docs/language.md): nested macro calls and
  * include files together (POV-Ray stops at 98 nested macro calls, "Too many
  * nested symbol tables"), and the loop iterations and macro calls of one
- * parse, so that an endless #while or a runaway recursion ends with an
- * error instead of a hang; array elements. */
+ * parse and the tokens read inside loops and macro bodies, so that an
+ * endless #while or a runaway recursion ends with an error in about a
+ * second instead of a hang; array elements. */
 #define RD_MAX_CALL_DEPTH 98
 #define RD_MAX_STEPS 1000000L
+#define RD_MAX_REPLAY 2000000L
 #define RD_MAX_ARRAY 1000000L
 #define RD_MAX_WORK 64
 
@@ -263,6 +265,8 @@ typedef struct parser {
     int nincl;          /* of which include files (the scene is not one) */
     int frame;          /* scopes open: macro calls and include files */
     long steps;         /* loop iterations and macro calls so far */
+    int replay;         /* loops and macro calls open: their tokens count */
+    unsigned long rtok; /* tokens read inside loops and macro bodies */
     size_t nmacros;     /* macros declared (0: identifiers need no look-up) */
     char **kept;        /* texts of files left, kept for macros and loops */
     size_t nkept, capkept;
