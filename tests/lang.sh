@@ -17,7 +17,7 @@ TMP=$(mktemp -d "${TMPDIR:-/tmp}/lang.XXXXXX") || exit 2
 trap 'rm -rf "$TMP"' EXIT INT TERM
 # the scenes' own layout, so that camera.inc finds ../../scenes/libdof.inc
 mkdir -p "$TMP/tests/lang" "$TMP/scenes"
-cp tests/lang/camera.inc "$TMP/tests/lang/"
+cp tests/lang/*.inc "$TMP/tests/lang/"
 cp scenes/libdof.inc "$TMP/scenes/"
 digest() {
     python3 -c '
