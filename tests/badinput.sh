@@ -249,7 +249,7 @@ run "macro: too many arguments" doftrace 1 "^doftrace: tests/bad/lang-macro-too-
     '"$DT" tests/bad/lang-macro-too-many.pov $S -o "$W/out.exr"'
 run "runaway recursion (98 nested calls)" doftrace 1 "^doftrace: tests/bad/lang-recursion\\.pov:3:3: macro calls and include files nested deeper than 98" \
     '"$DT" tests/bad/lang-recursion.pov $S -o "$W/out.exr"'
-run "endless #while (2000000 tokens)" doftrace 1 "^doftrace: tests/bad/lang-endless-while\\.pov:4:1: more than 2000000 tokens read in loops and macros" \
+run "endless #while (1000000 tokens)" doftrace 1 "^doftrace: tests/bad/lang-endless-while\\.pov:4:1: more than 1000000 tokens read in loops and macros" \
     '"$DT" tests/bad/lang-endless-while.pov $S -o "$W/out.exr"'
 run "#for with step 0" doftrace 1 "^doftrace: tests/bad/lang-for-step\\.pov:2:17: the #for step must not be 0" \
     '"$DT" tests/bad/lang-for-step.pov $S -o "$W/out.exr"'

@@ -183,7 +183,7 @@ typedef struct cond {
  * second instead of a hang; array elements. */
 #define RD_MAX_CALL_DEPTH 98
 #define RD_MAX_STEPS 1000000L
-#define RD_MAX_REPLAY 2000000L
+#define RD_MAX_REPLAY 1000000L
 #define RD_MAX_ARRAY 1000000L
 #define RD_MAX_WORK 64
 
