@@ -648,7 +648,7 @@ static void do_for(parser *P, pos at)
 {
     const tok *t;
     cond *c;
-    pos vat, fat, h;
+    pos fat, h;
     double start;
     rval v;
     src *s;
@@ -662,7 +662,6 @@ static void do_for(parser *P, pos at)
     c = cond_push(P, at, C_FOR);
     c->var = t->s;
     c->varlen = t->len;
-    vat = t->at;
     advance(P);
     expect_punct(P, ',', "after the #for identifier");
     start = P->paren_float(P, NULL, &fat);
@@ -687,7 +686,6 @@ static void do_for(parser *P, pos at)
     c->rpos = s->pos;
     c->rline = s->line;
     c->rcol = s->col;
-    (void)vat;
     v.kind = V_NUM;
     set_float(&v.num, start);
     v.p = NULL;
@@ -789,7 +787,7 @@ static void cond_end(parser *P, pos at)
 {
     src *s = cur_src(P);
     cond *c = cond_top(P);
-    pos fat, h;
+    pos fat;
     size_t epos;
     int eline, ecol;
     if (!c) {
@@ -832,7 +830,6 @@ static void cond_end(parser *P, pos at)
         }
     }
     seek(s, epos, eline, ecol);
-    (void)h;
     P->nconds--;
     P->replay--;
 }

@@ -202,6 +202,7 @@ static void call_function(parser *P, const struct fn *f, dof_value *v, pos at)
             fail(P, DOF_ERR_SYNTAX, t->at, "dimension_size expects an array identifier");
         n = ((rarray *)ar->p)->ndim;
         {
+            /* a copy: the dimension's expression may declare things */
             size_t dims[5];
             memcpy(dims, ((rarray *)ar->p)->dims, sizeof dims);
             advance(P);
@@ -211,8 +212,7 @@ static void call_function(parser *P, const struct fn *f, dof_value *v, pos at)
             advance(P);
             x = float_arg(P, "dimension_size's dimension", &aat[0]);
             /* POV-Ray gives 0 for a dimension the array does not have */
-            i = (int)x;
-            r = x >= 1 && i <= n ? (double)dims[i - 1] : 0;
+            r = x >= 1 && x < n + 1 ? (double)dims[(int)x - 1] : 0;
         }
         t = peek(P);
         if (!is_punct(t, ')'))
@@ -713,14 +713,12 @@ void parse_expr(parser *P, dof_value *v)
 {
     rval *slot = P->item_slot;
     const tok *t;
-    pos at = peek(P)->at;
     P->item_slot = NULL;
     parse_ternary(P, v);
     P->item_slot = slot;
     t = peek(P);
     if (is_punct(t, '['))
         fail(P, DOF_ERR_SYNTAX, t->at, "'[' indexes an array, and this is not one");
-    (void)at;
 }
 
 /* A value of any kind for a macro argument, an array element or a
