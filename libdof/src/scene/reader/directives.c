@@ -935,7 +935,7 @@ static void call_macro(parser *P, const tok *name, rmacro *m)
     advance(P);
     t = peek(P);
     for (k = 0; !is_punct(t, ')'); k++) {
-        rval v;
+        struct wslot *w;
         tok first;
         unsigned long ntok;
         if (t->type == T_EOF)
@@ -945,8 +945,14 @@ static void call_macro(parser *P, const tok *name, rmacro *m)
                  np);
         first = *t;
         ntok = P->ntok;
-        P->parse_value(P, &v);
-        P->locals[base + (size_t)k].v = v;
+        /* built in a work slot (the locals may move while it is read, and
+         * an error must find what it holds) */
+        w = work_push(P, first.at);
+        P->parse_value(P, &w->v);
+        P->locals[base + (size_t)k].v = w->v;
+        w->v.kind = V_NONE;
+        w->v.p = NULL;
+        work_pop(P);
         t = peek(P);
         /* a bare identifier (one token, then ',' or ')'): by reference */
         if (first.type == T_IDENT && first.kw == K_NONE && P->ntok == ntok + 1 &&
