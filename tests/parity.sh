@@ -81,10 +81,11 @@ done
 "$PC" parity $lang --size 320x240 --min-psnr 65 --out "$out" > "$out/lang.md" || status=1
 cat "$out/lang.md"
 ppm_pixels() { grep -av '^#' "$1" | md5sum | cut -d' ' -f1; }
+absout=$(cd "$out" && pwd)
 for f in $lang; do
     n=$(basename "$f" .pov)
     for v in "$n" "$n-flat"; do
-        (cd tests/lang && povray "+I$v.pov" "+O$out/$v.ppm" +FP +W160 +H120 -D -GA \
+        (cd tests/lang && povray "+I$v.pov" "+O$absout/$v.ppm" +FP +W160 +H120 -D -GA \
             Declare=DOF_Pinhole=1) > "$out/$v.log" 2>&1 || { echo "FAIL: POV-Ray on $v.pov"; status=1; }
     done
     if [ -s "$out/$n.ppm" ] && [ "$(ppm_pixels "$out/$n.ppm")" = "$(ppm_pixels "$out/$n-flat.ppm")" ]; then
