@@ -330,6 +330,46 @@ static void float_literals_are_correctly_rounded(void)
     CHECK(sym(s, "F", 0) == 4.9e-324);
     CHECK(sym(s, "G", 0) == 0);
     dof_scene_free(s);
+    /* The reader's short path (up to 15 digits, exponents within 22) and
+     * its strtod path agree with strtod on 2000 literals of either kind
+     * from a fixed-seed generator, 1 to 17 digits, exponents -30 to 30. */
+    {
+        enum { N = 2000 };
+        static char text[N * 48], lit[N][32];
+        size_t used = 0;
+        uint64_t st = 12345;
+        int i, bad = 0;
+        for (i = 0; i < N; i++) {
+            int nd, k, pt, e;
+            char *q = lit[i];
+            st = st * 6364136223846793005u + 1442695040888963407u;
+            nd = 1 + (int)((st >> 33) % 17);
+            pt = (int)((st >> 40) % (unsigned)(nd + 1));
+            e = (int)((st >> 50) % 61) - 30;
+            for (k = 0; k < nd; k++) {
+                st = st * 6364136223846793005u + 1442695040888963407u;
+                if (k == pt)
+                    *q++ = '.';
+                *q++ = (char)('0' + (st >> 59) % 10);
+            }
+            if (pt == nd)
+                *q++ = '.', *q++ = '5';
+            sprintf(q, "e%d", e);
+            used += (size_t)sprintf(text + used, "#declare L%d = %s;\n", i, lit[i]);
+        }
+        s = parse(text);
+        if (!s)
+            return;
+        for (i = 0; i < N; i++) {
+            char name[16];
+            sprintf(name, "L%d", i);
+            if (sym(s, name, 0) != strtod(lit[i], NULL) && bad++ < 5)
+                check_fail(__FILE__, __LINE__, "%s reads as %.17g, strtod gives %.17g",
+                           lit[i], sym(s, name, 0), strtod(lit[i], NULL));
+        }
+        CHECK_INT(bad, 0);
+        dof_scene_free(s);
+    }
 }
 
 static void transforms_compose_in_the_order_written(void)

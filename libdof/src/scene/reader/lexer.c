@@ -2,6 +2,8 @@
  * time.  Directives are not interpreted here (directives.c does that). */
 #include "reader.h"
 
+#include <float.h>
+
 /* The subset's keywords (K_*), and its directive names. */
 /* Sorted by bytes, as cmp_keyword compares (bsearch). */
 static const struct kwent { const char *name; int kw; } subset_keywords[] = {
@@ -191,6 +193,24 @@ double number_value(const char *s, size_t n)
         dropped--;
     }
     e10 = esign * e10 - (long long)frac + (long long)dropped;
+    /* The common case without strtod: at most 15 digits (an integer below
+     * 2^53, exact in a double) and |e10| <= 22 (10^22 is exact too), so one
+     * multiplication or division of two exact doubles, which IEEE rounds
+     * correctly: the same double strtod gives (where doubles are evaluated
+     * as doubles, FLT_EVAL_METHOD 0; x87 arithmetic takes strtod). */
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0
+    if (nd <= 15 && e10 >= -22 && e10 <= 22) {
+        static const double p10[23] = {
+            1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+            1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22
+        };
+        uint64_t m = 0;
+        size_t k;
+        for (k = 0; k < nd; k++)
+            m = m * 10 + (uint64_t)(buf[k] - '0');
+        return e10 < 0 ? (double)m / p10[-e10] : (double)m * p10[e10];
+    }
+#endif
     snprintf(buf + nd, sizeof buf - nd, "e%lld", e10);
     return strtod(buf, NULL);
 }
