@@ -332,7 +332,8 @@ static void float_literals_are_correctly_rounded(void)
     dof_scene_free(s);
     /* The reader's short path (up to 15 digits, exponents within 22) and
      * its strtod path agree with strtod on 2000 literals of either kind
-     * from a fixed-seed generator, 1 to 17 digits, exponents -30 to 30. */
+     * from a fixed linear congruential generator, 1 to 17 digits, exponents
+     * -30 to 30. */
     {
         enum { N = 2000 };
         static char text[N * 48], lit[N][32];
