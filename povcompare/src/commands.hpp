@@ -11,6 +11,7 @@ int cmd_compare(int argc, char **argv);   // compare.cpp
 int cmd_corpus(int argc, char **argv);    // corpus.cpp
 int cmd_export(int argc, char **argv);    // export.cpp
 int cmd_measure(int argc, char **argv);   // measure.cpp
+int cmd_merge(int argc, char **argv);     // merge.cpp
 int cmd_parity(int argc, char **argv);    // parity.cpp
 int cmd_report(int argc, char **argv);    // report/report.cpp
 int cmd_sweep(int argc, char **argv);     // sweep.cpp
@@ -21,7 +22,8 @@ struct Command {
 };
 
 inline constexpr Command commands[] = {
-    {"compare", cmd_compare}, {"corpus", cmd_corpus}, {"export", cmd_export}, {"measure", cmd_measure}, {"parity", cmd_parity},
+    {"compare", cmd_compare}, {"corpus", cmd_corpus}, {"export", cmd_export}, {"measure", cmd_measure}, {"merge", cmd_merge},
+    {"parity", cmd_parity},
     {"report", cmd_report},   {"sweep", cmd_sweep},
 };
 

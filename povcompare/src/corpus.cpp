@@ -17,6 +17,8 @@
 #include "commands.hpp"
 #include "exr_channels.hpp"
 #include "fronts.hpp"
+#include "card_rows.hpp"
+#include "jobs.hpp"
 #include "reference.hpp"
 #include "run.hpp"
 #include "scene_info.hpp"
@@ -310,10 +312,354 @@ struct Summary {
     std::string povray_setting, libdof_setting;
 };
 
+// What every job of a corpus run shares.
+struct CorpusSettings {
+    std::vector<std::string> include_dirs;
+    std::string doftrace, pov, img_dir;
+    std::vector<int> counts, adaptive_counts, pov_counts;
+    std::vector<Setting> settings;
+    int threads = 2, repeat = 1, ref_spp = 0;
+    bool quiet = false, keep = false;
+};
+
+struct CorpusJob {
+    std::vector<Point> points;
+    Summary summary;
+};
+
+std::string base_name(const std::string &scene)
+{
+    std::string n = scene.substr(scene.find_last_of('/') + 1);
+    if (n.size() > 4 && n.compare(n.size() - 4, 4, ".pov") == 0)
+        n.resize(n.size() - 4);
+    return n;
+}
+
+// One job: a scene at one size, every render of both renderers, its start-up
+// renders and its reference (so that every time ratio of its summary row
+// compares renders of one host); its points and its summary row.
+CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, int h)
+{
+    const std::string &doftrace = o.doftrace, &pov = o.pov, &img_dir = o.img_dir;
+    const std::vector<int> &counts = o.counts, &adaptive_counts = o.adaptive_counts, &pov_counts = o.pov_counts;
+    const std::vector<Setting> &settings = o.settings;
+    const int threads = o.threads, repeat = o.repeat, ref_spp = o.ref_spp;
+    const bool keep = o.keep;
+    auto say = [&](const std::string &m) {
+        if (!o.quiet)
+            std::cerr << "povcompare: corpus: " << m << "\n";
+    };
+    auto drop = [&](const std::string &path) {
+        if (!keep)
+            unlink(path.c_str());
+    };
+    make_dirs(img_dir);
+    std::vector<Point> points;
+    std::vector<std::string> incs = o.include_dirs;
+    incs.push_back(scene.find('/') == std::string::npos ? "." : scene.substr(0, scene.find_last_of('/')));
+    std::string sname = base_name(scene);
+    try {
+    std::string size = std::to_string(w) + "x" + std::to_string(h);
+    std::string tag = sname + " " + size;
+    auto t_scene = std::chrono::steady_clock::now();
+    std::unique_ptr<SceneInfo> info = load_scene(scene, w, h, {}, incs);
+    RenderSpec base;
+    base.scene = scene;
+    base.width = w;
+    base.height = h;
+    base.threads = threads;
+    base.include_dirs = incs;
+    std::string stem = img_dir + "/" + sname + "-" + size;
+
+    // start-up: cheap, so never fewer than 3 runs
+    int startup_repeat = std::max(3, repeat);
+    RenderSpec tiny = base;
+    tiny.width = kStartupW;
+    tiny.height = kStartupH;
+    tiny.spp = 1;
+    tiny.out_exr = stem + "-startup-libdof.exr";
+    say(tag + ": start-up, doftrace at 8x6, 1 spp");
+    double su_lib = timed([&] { return render_libdof(doftrace, tiny); }, startup_repeat,
+                          "doftrace (start-up render)").wall_s;
+    unlink(tiny.out_exr.c_str());
+    tiny.out_exr = stem + "-startup-povray.exr";
+    say(tag + ": start-up, POV-Ray at 8x6, 1 spp");
+    double su_pov = timed([&] { return render_povray(pov, tiny); }, startup_repeat,
+                          "POV-Ray (start-up render)").wall_s;
+    unlink(tiny.out_exr.c_str());
+
+    // the reference
+    cv::Mat ref;
+    double noise = 0, ref_wall = 0;
+    std::string ref_kind;
+    if (has_exact_reference(*info)) {
+        say(tag + ": reference, exact (emissive cards only)");
+        ref = exact_reference(*info);
+        ref_kind = "exact";
+    } else {
+        cv::Mat half[2];
+        for (int k = 0; k < 2; k++) {
+            RenderSpec rs = base;
+            rs.spp = ref_spp / 2;
+            rs.extra = "--sampler jittered --seed " + std::to_string(kReferenceSeed + k);
+            rs.out_exr = stem + "-reference-" + std::to_string(k + 1) + ".exr";
+            say(tag + ": reference half " + std::to_string(k + 1) + ", libdof uniform at " +
+                std::to_string(rs.spp) + " spp");
+            ref_wall += timed([&] { return render_libdof(doftrace, rs); }, 1, "doftrace (reference)").wall_s;
+            half[k] = read_luminance(rs.out_exr, w, h);
+            drop(rs.out_exr);
+        }
+        // two independent halves of per-pixel noise variance s2 each:
+        // their mean has s2 / 2, their difference 2 s2
+        noise = rmse(half[0], half[1]) / 2;
+        ref = (half[0] + half[1]) * 0.5;
+        ref_kind = "libdof uniform " + std::to_string(ref_spp) + " spp, two halves at seeds " +
+                   std::to_string(kReferenceSeed) + " and " + std::to_string(kReferenceSeed + 1);
+    }
+
+    auto score = [&](Point p, const RunResult &r, const std::string &exr) {
+        p.scene = sname;
+        p.size = size;
+        p.wall = r.wall_s;
+        p.cpu = r.cpu_s;
+        p.startup = p.renderer == "libdof" ? su_lib : su_pov;
+        p.wall_ns = p.wall - p.startup > 0 ? p.wall - p.startup : NAN;
+        cv::Mat img = read_luminance(exr, w, h);
+        p.rmse = rmse(img, ref);
+        p.ref_noise = noise;
+        p.rmse_corr = std::sqrt(std::max(0.0, p.rmse * p.rmse - noise * noise));
+        if (!std::isfinite(p.rmse))
+            throw std::runtime_error(exr + ": the RMSE is not finite");
+        drop(exr);
+        points.push_back(p);
+    };
+    for (int adaptive = 0; adaptive < 2; adaptive++)
+        for (int n : adaptive ? adaptive_counts : counts) {
+            Point p;
+            p.renderer = "libdof";
+            p.method = adaptive ? "adaptive" : "uniform";
+            p.setting = "libdof " + p.method + " " + std::to_string(n) + " spp";
+            p.spp = n;
+            RenderSpec rs = base;
+            rs.spp = n;
+            rs.extra = adaptive ? "--sampler jittered --adaptive" : "--sampler jittered";
+            rs.out_exr = stem + "-libdof-" + p.method + "-" + std::to_string(n) + ".exr";
+            say(tag + ": libdof " + p.method + " at " + std::to_string(n) + " spp");
+            RunResult r = timed([&] { return render_libdof(doftrace, rs); }, repeat,
+                                "doftrace (" + p.setting + ")");
+            p.rays = read_exr_double_attr(rs.out_exr, "libdofCameraRays");
+            score(p, r, rs.out_exr);
+        }
+    bool pov_rays_trusted = true;
+    auto povray_point = [&](Point p, RenderSpec rs) {
+        rs.povray_stats = rs.out_exr.substr(rs.out_exr.find_last_of('/') + 1) + ".stats.txt";
+        std::string stats = img_dir + "/" + rs.povray_stats;
+        say(tag + ": POV-Ray " + p.setting);
+        RunResult r = timed([&] { return render_povray(pov, rs); }, repeat, "POV-Ray (" + p.setting + ")");
+        p.rays = povray_camera_rays(stats);
+        unlink(stats.c_str());
+        score(p, r, rs.out_exr);
+    };
+    for (int n : pov_counts) {
+        Point p;
+        p.renderer = "povray";
+        p.method = "uniform";
+        p.setting = "blur_samples " + std::to_string(n) + "," + std::to_string(n);
+        p.spp = n;
+        RenderSpec rs = base;
+        rs.spp = n;
+        rs.out_exr = stem + "-povray-uniform-" + std::to_string(n) + ".exr";
+        povray_point(p, rs);
+        // at N,N the count is known: a statistics reading that
+        // misses it is not trusted for any render
+        Point &q = points.back();
+        if (std::isfinite(q.rays) && q.rays != (double)w * h * n) {
+            std::cerr << "povcompare: corpus: " << tag << ": POV-Ray's statistics give " << q.rays
+                      << " camera rays at " << q.setting << ", not " << (double)w * h * n
+                      << ": its counts are left empty\n";
+            pov_rays_trusted = false;
+        }
+    }
+    for (auto &g : settings) {
+        Point p;
+        p.renderer = "povray";
+        p.method = "adaptive";
+        p.setting = setting_name(g);
+        p.spp = g.max;
+        p.grid = g;
+        RenderSpec rs = base;
+        rs.spp = g.max;
+        rs.declares = {"DOF_MinSamples=" + std::to_string(g.min), "DOF_Confidence=" + decimal(g.conf),
+                       "DOF_Variance=" + decimal(g.var)};
+        rs.out_exr = stem + "-povray-adaptive-" + std::to_string(g.min) + "-" + std::to_string(g.max) +
+                     "-" + short_num(g.conf) + "-" + short_num(g.var) + ".exr";
+        povray_point(p, rs);
+    }
+
+    if (!pov_rays_trusted)
+        for (auto &p : points)
+            if (p.scene == sname && p.size == size && p.renderer == "povray")
+                p.rays = NAN;
+
+    // fronts and the summary row
+    std::vector<Point *> lib, povp;
+    for (auto &p : points)
+        if (p.scene == sname && p.size == size)
+            (p.renderer == "libdof" ? lib : povp).push_back(&p);
+    auto cview = [](const std::vector<Point *> &v) {
+        return std::vector<const Point *>(v.begin(), v.end());
+    };
+    for (auto *set : {&lib, &povp}) {
+        auto c = wall_curve(cview(*set), true);
+        for (size_t i : pareto_front(c))
+            (*set)[i]->on_front = true;
+    }
+    Summary s;
+    s.scene = sname;
+    s.ref_kind = ref_kind;
+    s.ref_noise = noise;
+    s.startup_libdof = su_lib;
+    s.startup_povray = su_pov;
+    s.ref_wall = ref_wall;
+    s.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_scene).count();
+    std::vector<const Point *> adaptive;
+    for (auto *p : lib) {
+        if (p->method == "uniform" && p->spp == kSummarySpp) {
+            s.target = p->rmse;
+            s.target_corr = p->rmse_corr;
+            s.uniform_rays = p->rays;
+        }
+        if (p->method == "adaptive")
+            adaptive.push_back(p);
+    }
+    s.adaptive_rays = read_at(rays_curve(adaptive), s.target, false);
+    s.ray_ratio = s.uniform_rays / s.adaptive_rays.v;
+    s.libdof_s = read_at(wall_curve(cview(lib), true), s.target, true);
+    s.povray_s = read_at(wall_curve(cview(povp), true), s.target, true);
+    s.libdof_ns = read_at(wall_curve(cview(lib), false), s.target, true);
+    s.povray_ns = read_at(wall_curve(cview(povp), false), s.target, true);
+    s.time_ratio = s.povray_s.v / s.libdof_s.v;
+    s.time_ratio_ns = s.povray_ns.v / s.libdof_ns.v;
+    size_t k = front_nearest(wall_curve(cview(povp), true), s.target);
+    if (k < povp.size())
+        s.povray_setting = povp[k]->setting;
+    k = front_nearest(wall_curve(cview(lib), true), s.target);
+    if (k < lib.size())
+        s.libdof_setting = lib[k]->setting;
+    return {points, s};
+    } catch (const Failed &f) {
+        throw JobFailed(f.what + " failed:\n" + f.log);
+    }
+}
+
+Json reading_json(const Reading &r)
+{
+    return {{"value", jval(r.v)},
+            {"reach", r.reach == Reach::exact ? "exact" : r.reach == Reach::bound ? "bound" : "unreached"}};
+}
+
+Reading reading_of(const Json &j)
+{
+    Reading r;
+    r.v = jnum(j, "value");
+    std::string k = jstr(j, "reach");
+    if (k != "exact" && k != "bound" && k != "unreached")
+        throw std::runtime_error("expected reach exact, bound or unreached, got '" + k + "'");
+    r.reach = k == "exact" ? Reach::exact : k == "bound" ? Reach::bound : Reach::unreached;
+    return r;
+}
+
+Json point_json(const Point &p)
+{
+    return {{"scene", p.scene},       {"size", p.size},         {"renderer", p.renderer},
+            {"method", p.method},     {"setting", p.setting},   {"spp", p.spp},
+            {"min_samples", p.grid.min}, {"max_samples", p.grid.max}, {"confidence", jval(p.grid.conf)},
+            {"variance", jval(p.grid.var)}, {"camera_rays", jval(p.rays)}, {"wall_s", jval(p.wall)},
+            {"wall_s_without_startup", jval(p.wall_ns)}, {"cpu_s", jval(p.cpu)}, {"startup_s", jval(p.startup)},
+            {"rmse", jval(p.rmse)},   {"rmse_corrected", jval(p.rmse_corr)}, {"ref_noise", jval(p.ref_noise)},
+            {"on_front", p.on_front}};
+}
+
+Point point_of(const Json &j)
+{
+    Point p;
+    p.scene = jstr(j, "scene");
+    p.size = jstr(j, "size");
+    p.renderer = jstr(j, "renderer");
+    p.method = jstr(j, "method");
+    p.setting = jstr(j, "setting");
+    p.spp = jint(j, "spp");
+    p.grid.min = jint(j, "min_samples");
+    p.grid.max = jint(j, "max_samples");
+    p.grid.conf = jnum(j, "confidence");
+    p.grid.var = jnum(j, "variance");
+    p.rays = jnum(j, "camera_rays");
+    p.wall = jnum(j, "wall_s");
+    p.wall_ns = jnum(j, "wall_s_without_startup");
+    p.cpu = jnum(j, "cpu_s");
+    p.startup = jnum(j, "startup_s");
+    p.rmse = jnum(j, "rmse");
+    p.rmse_corr = jnum(j, "rmse_corrected");
+    p.ref_noise = jnum(j, "ref_noise");
+    p.on_front = jbool(j, "on_front");
+    return p;
+}
+
+Json summary_json(const Summary &s)
+{
+    return {{"scene", s.scene},
+            {"ref_kind", s.ref_kind},
+            {"target", jval(s.target)},
+            {"target_corrected", jval(s.target_corr)},
+            {"ref_noise", jval(s.ref_noise)},
+            {"uniform_rays", jval(s.uniform_rays)},
+            {"startup_libdof", jval(s.startup_libdof)},
+            {"startup_povray", jval(s.startup_povray)},
+            {"ref_wall", jval(s.ref_wall)},
+            {"elapsed", jval(s.elapsed)},
+            {"adaptive_rays", reading_json(s.adaptive_rays)},
+            {"libdof_s", reading_json(s.libdof_s)},
+            {"povray_s", reading_json(s.povray_s)},
+            {"libdof_ns", reading_json(s.libdof_ns)},
+            {"povray_ns", reading_json(s.povray_ns)},
+            {"ray_ratio", jval(s.ray_ratio)},
+            {"time_ratio", jval(s.time_ratio)},
+            {"time_ratio_ns", jval(s.time_ratio_ns)},
+            {"povray_setting", s.povray_setting},
+            {"libdof_setting", s.libdof_setting}};
+}
+
+Summary summary_of(const Json &j)
+{
+    Summary s;
+    s.scene = jstr(j, "scene");
+    s.ref_kind = jstr(j, "ref_kind");
+    s.target = jnum(j, "target");
+    s.target_corr = jnum(j, "target_corrected");
+    s.ref_noise = jnum(j, "ref_noise");
+    s.uniform_rays = jnum(j, "uniform_rays");
+    s.startup_libdof = jnum(j, "startup_libdof");
+    s.startup_povray = jnum(j, "startup_povray");
+    s.ref_wall = jnum(j, "ref_wall");
+    s.elapsed = jnum(j, "elapsed");
+    s.adaptive_rays = reading_of(jobj(j, "adaptive_rays"));
+    s.libdof_s = reading_of(jobj(j, "libdof_s"));
+    s.povray_s = reading_of(jobj(j, "povray_s"));
+    s.libdof_ns = reading_of(jobj(j, "libdof_ns"));
+    s.povray_ns = reading_of(jobj(j, "povray_ns"));
+    s.ray_ratio = jnum(j, "ray_ratio");
+    s.time_ratio = jnum(j, "time_ratio");
+    s.time_ratio_ns = jnum(j, "time_ratio_ns");
+    s.povray_setting = jstr(j, "povray_setting");
+    s.libdof_setting = jstr(j, "libdof_setting");
+    return s;
+}
+
 } // namespace
 
 int cmd_corpus(int argc, char **argv)
 {
+    JobOptions jo = take_job_options(argc, argv);
     std::vector<std::string> scenes, include_dirs;
     std::vector<std::pair<int, int>> sizes;
     std::vector<std::vector<std::string>> size_only;   // per size: its scenes, or empty for all
@@ -409,12 +755,6 @@ int cmd_corpus(int argc, char **argv)
     }
     // a size's scenes must be scenes of the run: a misspelt name would
     // otherwise drop out without a word
-    auto base_name = [](const std::string &scene) {
-        std::string n = scene.substr(scene.find_last_of('/') + 1);
-        if (n.size() > 4 && n.compare(n.size() - 4, 4, ".pov") == 0)
-            n.resize(n.size() - 4);
-        return n;
-    };
     for (size_t i = 0; i < scenes.size(); i++)
         for (size_t j = 0; j < i; j++)
             if (base_name(scenes[i]) == base_name(scenes[j]))
@@ -424,236 +764,114 @@ int cmd_corpus(int argc, char **argv)
         for (auto &n : only)
             if (std::none_of(scenes.begin(), scenes.end(), [&](const std::string &sc) { return base_name(sc) == n; }))
                 usage_error("corpus: --size names scene '" + n + "', which is not among the scenes given");
-    std::vector<Setting> settings = settings_of(grid);
-    // DIR and its parents, as mkdir -p
-    for (size_t i = out.find('/', 1); i != std::string::npos; i = out.find('/', i + 1))
-        mkdir(out.substr(0, i).c_str(), 0777);
-    mkdir(out.c_str(), 0777);
-    std::string img_dir = out + "/images";
-    mkdir(img_dir.c_str(), 0777);
-    struct stat st;
-    if (stat(img_dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
-        std::cerr << "povcompare: corpus: cannot create " << img_dir << "\n";
-        return 2;
-    }
-    auto say = [&](const std::string &m) {
-        if (!quiet)
-            std::cerr << "povcompare: corpus: " << m << "\n";
-    };
-    auto drop = [&](const std::string &path) {
-        if (!keep)
-            unlink(path.c_str());
-    };
+    CorpusSettings o;
+    o.include_dirs = include_dirs;
+    o.doftrace = doftrace;
+    o.pov = pov;
+    o.img_dir = out + "/images";
+    o.counts = counts;
+    o.adaptive_counts = adaptive_counts;
+    o.pov_counts = pov_counts;
+    o.settings = settings_of(grid);
+    o.threads = threads;
+    o.repeat = repeat;
+    o.ref_spp = ref_spp;
+    o.quiet = quiet;
+    o.keep = keep;
 
+    // the plan: one job a scene and size
+    Plan plan;
+    plan.command = "corpus";
+    plan.out = out;
+    plan.quiet = quiet;
+    Json jsizes = Json::array(), jonly = Json::array();
+    for (size_t si = 0; si < sizes.size(); si++) {
+        jsizes.push_back({sizes[si].first, sizes[si].second});
+        jonly.push_back(size_only[si]);
+    }
+    plan.settings = {{"sizes", jsizes},
+                     {"size_scenes", jonly},
+                     {"spp", counts},
+                     {"adaptive_spp", adaptive_counts},
+                     {"povray_spp", pov_counts},
+                     {"povray_grid", {{"min", grid.mins}, {"max", grid.maxs}, {"conf", grid.confs}, {"var", grid.vars}}},
+                     {"reference_spp", ref_spp},
+                     {"repeat", repeat},
+                     {"threads", threads},
+                     {"include_dirs", include_dirs},
+                     {"keep_images", keep},
+                     {"notes", notes_text}};
+    for (auto &scene : scenes) {
+        std::string sname = base_name(scene);
+        for (size_t si = 0; si < sizes.size(); si++) {
+            auto &only = size_only[si];
+            if (!only.empty() && std::find(only.begin(), only.end(), sname) == only.end())
+                continue;
+            std::string size = std::to_string(sizes[si].first) + "x" + std::to_string(sizes[si].second);
+            plan.jobs.push_back({job_id(plan.jobs.size(), sname + "-" + size),
+                                 {{"scene", scene}, {"size_index", si}, {"size", {sizes[si].first, sizes[si].second}}}});
+        }
+    }
+    return run_plan(plan, jo, argc, argv, tool_versions(doftrace, pov), [&](const JobSpec &job) {
+        const Json &sz = jarr(job.what, "size");
+        CorpusJob cj = corpus_job(o, jstr(job.what, "scene"), sz.at(0).get<int>(), sz.at(1).get<int>());
+        Json pts = Json::array();
+        for (auto &p : cj.points)
+            pts.push_back(point_json(p));
+        return Json{{"points", pts}, {"summary", summary_json(cj.summary)}};
+    });
+}
+
+// points.csv, the summaries, summary.md and the plots, from every job's
+// points and summary row.
+int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
+{
+    const std::string &out = plan.out;
+    const Json &st = plan.settings;
+    std::vector<std::pair<int, int>> sizes;
+    std::vector<int> counts, adaptive_counts, pov_counts;
+    Grid grid;
+    int threads = 0, repeat = 0, ref_spp = 0;
+    bool keep = false, quiet = plan.quiet;
+    std::vector<std::string> notes_text;
+    try {
+        for (auto &sz : jarr(st, "sizes"))
+            sizes.push_back({sz.at(0).get<int>(), sz.at(1).get<int>()});
+        counts = jarr(st, "spp").get<std::vector<int>>();
+        adaptive_counts = jarr(st, "adaptive_spp").get<std::vector<int>>();
+        pov_counts = jarr(st, "povray_spp").get<std::vector<int>>();
+        const Json &g = jobj(st, "povray_grid");
+        grid.mins = jarr(g, "min").get<std::vector<int>>();
+        grid.maxs = jarr(g, "max").get<std::vector<int>>();
+        grid.confs = jarr(g, "conf").get<std::vector<double>>();
+        grid.vars = jarr(g, "var").get<std::vector<double>>();
+        threads = jint(st, "threads");
+        repeat = jint(st, "repeat");
+        ref_spp = jint(st, "reference_spp");
+        keep = jbool(st, "keep_images");
+        notes_text = jarr(st, "notes").get<std::vector<std::string>>();
+    } catch (const std::exception &e) {
+        throw std::runtime_error(out + "/jobs/plan.json: settings: " + e.what());
+    }
+    std::vector<Setting> settings = settings_of(grid);
     std::vector<Point> points;
     std::vector<std::vector<Summary>> summaries(sizes.size());
     std::vector<std::string> names;
-    try {
-        for (auto &scene : scenes) {
-            std::vector<std::string> incs = include_dirs;
-            incs.push_back(scene.find('/') == std::string::npos ? "." : scene.substr(0, scene.find_last_of('/')));
-            std::string sname = base_name(scene);
-            names.push_back(sname);
-            for (size_t si = 0; si < sizes.size(); si++) {
-                auto &only = size_only[si];
-                if (!only.empty() && std::find(only.begin(), only.end(), sname) == only.end())
-                    continue;
-                int w = sizes[si].first, h = sizes[si].second;
-                std::string size = std::to_string(w) + "x" + std::to_string(h);
-                std::string tag = sname + " " + size;
-                auto t_scene = std::chrono::steady_clock::now();
-                std::unique_ptr<SceneInfo> info = load_scene(scene, w, h, {}, incs);
-                RenderSpec base;
-                base.scene = scene;
-                base.width = w;
-                base.height = h;
-                base.threads = threads;
-                base.include_dirs = incs;
-                std::string stem = img_dir + "/" + sname + "-" + size;
-
-                // start-up: cheap, so never fewer than 3 runs
-                int startup_repeat = std::max(3, repeat);
-                RenderSpec tiny = base;
-                tiny.width = kStartupW;
-                tiny.height = kStartupH;
-                tiny.spp = 1;
-                tiny.out_exr = stem + "-startup-libdof.exr";
-                say(tag + ": start-up, doftrace at 8x6, 1 spp");
-                double su_lib = timed([&] { return render_libdof(doftrace, tiny); }, startup_repeat,
-                                      "doftrace (start-up render)").wall_s;
-                unlink(tiny.out_exr.c_str());
-                tiny.out_exr = stem + "-startup-povray.exr";
-                say(tag + ": start-up, POV-Ray at 8x6, 1 spp");
-                double su_pov = timed([&] { return render_povray(pov, tiny); }, startup_repeat,
-                                      "POV-Ray (start-up render)").wall_s;
-                unlink(tiny.out_exr.c_str());
-
-                // the reference
-                cv::Mat ref;
-                double noise = 0, ref_wall = 0;
-                std::string ref_kind;
-                if (has_exact_reference(*info)) {
-                    say(tag + ": reference, exact (emissive cards only)");
-                    ref = exact_reference(*info);
-                    ref_kind = "exact";
-                } else {
-                    cv::Mat half[2];
-                    for (int k = 0; k < 2; k++) {
-                        RenderSpec rs = base;
-                        rs.spp = ref_spp / 2;
-                        rs.extra = "--sampler jittered --seed " + std::to_string(kReferenceSeed + k);
-                        rs.out_exr = stem + "-reference-" + std::to_string(k + 1) + ".exr";
-                        say(tag + ": reference half " + std::to_string(k + 1) + ", libdof uniform at " +
-                            std::to_string(rs.spp) + " spp");
-                        ref_wall += timed([&] { return render_libdof(doftrace, rs); }, 1, "doftrace (reference)").wall_s;
-                        half[k] = read_luminance(rs.out_exr, w, h);
-                        drop(rs.out_exr);
-                    }
-                    // two independent halves of per-pixel noise variance s2 each:
-                    // their mean has s2 / 2, their difference 2 s2
-                    noise = rmse(half[0], half[1]) / 2;
-                    ref = (half[0] + half[1]) * 0.5;
-                    ref_kind = "libdof uniform " + std::to_string(ref_spp) + " spp, two halves at seeds " +
-                               std::to_string(kReferenceSeed) + " and " + std::to_string(kReferenceSeed + 1);
-                }
-
-                auto score = [&](Point p, const RunResult &r, const std::string &exr) {
-                    p.scene = sname;
-                    p.size = size;
-                    p.wall = r.wall_s;
-                    p.cpu = r.cpu_s;
-                    p.startup = p.renderer == "libdof" ? su_lib : su_pov;
-                    p.wall_ns = p.wall - p.startup > 0 ? p.wall - p.startup : NAN;
-                    cv::Mat img = read_luminance(exr, w, h);
-                    p.rmse = rmse(img, ref);
-                    p.ref_noise = noise;
-                    p.rmse_corr = std::sqrt(std::max(0.0, p.rmse * p.rmse - noise * noise));
-                    if (!std::isfinite(p.rmse))
-                        throw std::runtime_error(exr + ": the RMSE is not finite");
-                    drop(exr);
-                    points.push_back(p);
-                };
-                for (int adaptive = 0; adaptive < 2; adaptive++)
-                    for (int n : adaptive ? adaptive_counts : counts) {
-                        Point p;
-                        p.renderer = "libdof";
-                        p.method = adaptive ? "adaptive" : "uniform";
-                        p.setting = "libdof " + p.method + " " + std::to_string(n) + " spp";
-                        p.spp = n;
-                        RenderSpec rs = base;
-                        rs.spp = n;
-                        rs.extra = adaptive ? "--sampler jittered --adaptive" : "--sampler jittered";
-                        rs.out_exr = stem + "-libdof-" + p.method + "-" + std::to_string(n) + ".exr";
-                        say(tag + ": libdof " + p.method + " at " + std::to_string(n) + " spp");
-                        RunResult r = timed([&] { return render_libdof(doftrace, rs); }, repeat,
-                                            "doftrace (" + p.setting + ")");
-                        p.rays = read_exr_double_attr(rs.out_exr, "libdofCameraRays");
-                        score(p, r, rs.out_exr);
-                    }
-                bool pov_rays_trusted = true;
-                auto povray_point = [&](Point p, RenderSpec rs) {
-                    rs.povray_stats = rs.out_exr.substr(rs.out_exr.find_last_of('/') + 1) + ".stats.txt";
-                    std::string stats = img_dir + "/" + rs.povray_stats;
-                    say(tag + ": POV-Ray " + p.setting);
-                    RunResult r = timed([&] { return render_povray(pov, rs); }, repeat, "POV-Ray (" + p.setting + ")");
-                    p.rays = povray_camera_rays(stats);
-                    unlink(stats.c_str());
-                    score(p, r, rs.out_exr);
-                };
-                for (int n : pov_counts) {
-                    Point p;
-                    p.renderer = "povray";
-                    p.method = "uniform";
-                    p.setting = "blur_samples " + std::to_string(n) + "," + std::to_string(n);
-                    p.spp = n;
-                    RenderSpec rs = base;
-                    rs.spp = n;
-                    rs.out_exr = stem + "-povray-uniform-" + std::to_string(n) + ".exr";
-                    povray_point(p, rs);
-                    // at N,N the count is known: a statistics reading that
-                    // misses it is not trusted for any render
-                    Point &q = points.back();
-                    if (std::isfinite(q.rays) && q.rays != (double)w * h * n) {
-                        std::cerr << "povcompare: corpus: " << tag << ": POV-Ray's statistics give " << q.rays
-                                  << " camera rays at " << q.setting << ", not " << (double)w * h * n
-                                  << ": its counts are left empty\n";
-                        pov_rays_trusted = false;
-                    }
-                }
-                for (auto &g : settings) {
-                    Point p;
-                    p.renderer = "povray";
-                    p.method = "adaptive";
-                    p.setting = setting_name(g);
-                    p.spp = g.max;
-                    p.grid = g;
-                    RenderSpec rs = base;
-                    rs.spp = g.max;
-                    rs.declares = {"DOF_MinSamples=" + std::to_string(g.min), "DOF_Confidence=" + decimal(g.conf),
-                                   "DOF_Variance=" + decimal(g.var)};
-                    rs.out_exr = stem + "-povray-adaptive-" + std::to_string(g.min) + "-" + std::to_string(g.max) +
-                                 "-" + short_num(g.conf) + "-" + short_num(g.var) + ".exr";
-                    povray_point(p, rs);
-                }
-
-                if (!pov_rays_trusted)
-                    for (auto &p : points)
-                        if (p.scene == sname && p.size == size && p.renderer == "povray")
-                            p.rays = NAN;
-
-                // fronts and the summary row
-                std::vector<Point *> lib, povp;
-                for (auto &p : points)
-                    if (p.scene == sname && p.size == size)
-                        (p.renderer == "libdof" ? lib : povp).push_back(&p);
-                auto cview = [](const std::vector<Point *> &v) {
-                    return std::vector<const Point *>(v.begin(), v.end());
-                };
-                for (auto *set : {&lib, &povp}) {
-                    auto c = wall_curve(cview(*set), true);
-                    for (size_t i : pareto_front(c))
-                        (*set)[i]->on_front = true;
-                }
-                Summary s;
-                s.scene = sname;
-                s.ref_kind = ref_kind;
-                s.ref_noise = noise;
-                s.startup_libdof = su_lib;
-                s.startup_povray = su_pov;
-                s.ref_wall = ref_wall;
-                s.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_scene).count();
-                std::vector<const Point *> adaptive;
-                for (auto *p : lib) {
-                    if (p->method == "uniform" && p->spp == kSummarySpp) {
-                        s.target = p->rmse;
-                        s.target_corr = p->rmse_corr;
-                        s.uniform_rays = p->rays;
-                    }
-                    if (p->method == "adaptive")
-                        adaptive.push_back(p);
-                }
-                s.adaptive_rays = read_at(rays_curve(adaptive), s.target, false);
-                s.ray_ratio = s.uniform_rays / s.adaptive_rays.v;
-                s.libdof_s = read_at(wall_curve(cview(lib), true), s.target, true);
-                s.povray_s = read_at(wall_curve(cview(povp), true), s.target, true);
-                s.libdof_ns = read_at(wall_curve(cview(lib), false), s.target, true);
-                s.povray_ns = read_at(wall_curve(cview(povp), false), s.target, true);
-                s.time_ratio = s.povray_s.v / s.libdof_s.v;
-                s.time_ratio_ns = s.povray_ns.v / s.libdof_ns.v;
-                size_t k = front_nearest(wall_curve(cview(povp), true), s.target);
-                if (k < povp.size())
-                    s.povray_setting = povp[k]->setting;
-                k = front_nearest(wall_curve(cview(lib), true), s.target);
-                if (k < lib.size())
-                    s.libdof_setting = lib[k]->setting;
-                summaries[si].push_back(s);
-            }
+    for (size_t i = 0; i < results.size(); i++)
+        try {
+            size_t si = (size_t)jint(plan.jobs[i].what, "size_index");
+            if (si >= sizes.size())
+                throw std::runtime_error("size_index " + std::to_string(si) + " out of range");
+            std::string sname = base_name(jstr(plan.jobs[i].what, "scene"));
+            if (std::find(names.begin(), names.end(), sname) == names.end())
+                names.push_back(sname);
+            for (auto &p : jarr(results[i], "points"))
+                points.push_back(point_of(p));
+            summaries[si].push_back(summary_of(jobj(results[i], "summary")));
+        } catch (const std::exception &e) {
+            throw std::runtime_error(out + "/jobs/" + plan.jobs[i].id + ".json: result: " + e.what());
         }
-    } catch (const Failed &f) {
-        std::cerr << "povcompare: corpus: " << f.what << " failed:\n" << f.log << "\n";
-        return 2;
-    }
-
+    std::string img_dir = out + "/images";
     if (!keep)
         rmdir(img_dir.c_str());   // every render was scored and dropped
 
