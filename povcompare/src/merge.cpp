@@ -9,6 +9,7 @@
 
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <sys/stat.h>
 
 namespace pc {
@@ -96,8 +97,12 @@ int merge_dir(const std::string &dir, bool quiet)
             try {
                 Json f = parse_json(fp);
                 std::string m = json_text(f, "message");
-                if (!m.empty())
-                    why += ": " + m.substr(0, m.find('\n'));
+                // its first lines: what failed and the start of the log
+                std::stringstream ms(m);
+                std::string line;
+                for (int k = 0; k < 4 && std::getline(ms, line);)
+                    if (!line.empty())
+                        why += (k++ ? "\n      " : ": ") + line;
             } catch (const std::exception &) {
                 why += " (its failure record " + fp + " is unreadable)";
             }

@@ -1,0 +1,183 @@
+#!/bin/sh
+# Job lists and merge (docs/jobs.md): a tiny sweep (two ladders at 160x120,
+# libdof at 4 and 16 spp, POV-Ray at 4) run serially, then as a job list
+# through GNU Parallel (-j 2), through the Slurm wrapper run locally for
+# each line, and through Parallel's --sshloginfile with a stand-in for ssh;
+# each merged table must equal the serial run's in every column but the
+# times.  A job whose render fails and a job killed halfway must be named
+# by merge (exit 2) until --resume-failed (or the line run again) has rerun
+# them; corrupt, foreign and mismatched result files must get a clear error.
+# Usage: tests/jobs_check.sh [BUILD_DIR]
+set -u
+B=${1:-build}
+PC=$(cd "$B/bin" && pwd)/povcompare
+REAL_DOFTRACE=$(cd "$B/bin" && pwd)/doftrace
+HERE=$(cd "$(dirname "$0")/.." && pwd)
+cd "$HERE" || exit 2
+T=$(mktemp -d "${TMPDIR:-/tmp}/jobs_check.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+fails=0
+ok() { echo "jobs: ok: $*"; }
+bad() { echo "jobs: FAIL: $*"; fails=$((fails + 1)); }
+
+command -v parallel > /dev/null || { echo "jobs: GNU Parallel not found (scripts/deps.sh check)"; exit 2; }
+
+# doftrace behind a wrapper the test can break: with $T/break present the
+# ladder-f22 renders fail; with $T/hang present every render waits (it is
+# then killed).
+cat > "$T/doftrace" <<EOF
+#!/bin/sh
+case " \$* " in *" --version "*) exec "$REAL_DOFTRACE" "\$@" ;; esac
+case " \$* " in *ladder-f22*) [ -e "$T/break" ] && { echo "doftrace: broken on purpose" >&2; exit 1; } ;; esac
+[ -e "$T/hang" ] && { touch "$T/hanging"; sleep 60; }
+exec "$REAL_DOFTRACE" "\$@"
+EOF
+chmod +x "$T/doftrace"
+
+ARGS="scenes/ladder-disk.pov scenes/ladder-f22.pov --size 160x120 --spp 4,16 --povray-spp 4
+      --methods libdof-disk-jittered,povray-disk --repeat 1 --quiet --doftrace $T/doftrace"
+
+# the tables without their times: sweep.csv without wall_s and cpu_s
+# (columns 5, 6), sweep.md without its "wall s" and "CPU s" columns
+strip() {
+    cut -d, -f1-4,7- "$1/sweep.csv"
+    sed -E 's/^((\| [^|]* ){4})\| [^|]* \| [^|]* /\1/' "$1/sweep.md"
+}
+same_as_serial() {   # DIR WHAT
+    if [ -s "$1/sweep.csv" ] && [ -s "$1/sweep.svg" ] && strip "$1" | cmp -s - "$T/serial.txt"; then
+        ok "$2: merged tables equal the serial run's but for times"
+    else
+        bad "$2: merged tables differ from the serial run's"
+        strip "$1" | diff - "$T/serial.txt" | head -20
+    fi
+}
+
+# 1. the serial run: every job, then the merge
+# shellcheck disable=SC2086
+"$PC" sweep $ARGS --out "$T/serial" > "$T/serial.out" || { bad "the serial sweep failed"; exit 1; }
+strip "$T/serial" > "$T/serial.txt"
+rows=$(tail -n +2 "$T/serial/sweep.csv" | wc -l)
+cards=$(tail -n +2 "$T/serial/sweep.csv" | awk -F, '$10 > 0' | wc -l)
+[ "$rows" -eq 6 ] && [ "$cards" -eq 6 ] && ok "serial sweep: 6 rows, each with measured cards" ||
+    bad "serial sweep: $rows rows, $cards with measured cards (expected 6 and 6)"
+
+# 2. the job list: deterministic, one line a scene
+emit() {   # DIR LIST
+    # shellcheck disable=SC2086
+    "$PC" sweep $ARGS --out "$1" --emit-jobs "$2" 2> /dev/null
+}
+emit "$T/par" "$T/jobs.txt" && emit "$T/par" "$T/jobs2.txt"
+if [ "$(wc -l < "$T/jobs.txt")" -eq 2 ] && cmp -s "$T/jobs.txt" "$T/jobs2.txt" && [ ! -e "$T/par/sweep.csv" ]; then
+    ok "--emit-jobs: 2 lines, the same twice, nothing rendered"
+else
+    bad "--emit-jobs: $(wc -l < "$T/jobs.txt") lines, or not deterministic, or it rendered"
+fi
+
+# 3. GNU Parallel, two local job slots
+parallel -j 2 --joblog "$T/par.log" < "$T/jobs.txt" || bad "parallel -j 2: a job failed"
+"$PC" merge "$T/par" > /dev/null || bad "merge after parallel -j 2 failed"
+same_as_serial "$T/par" "parallel -j 2"
+# a job run twice changes nothing
+sh -c "$(sed -n 1p "$T/jobs.txt")" && "$PC" merge "$T/par" > /dev/null && same_as_serial "$T/par" "a job run twice"
+
+# 4. the Slurm wrapper, run locally for each line
+emit "$T/slurm" "$T/slurm.txt"
+n=$(wc -l < "$T/slurm.txt")
+i=1
+while [ "$i" -le "$n" ]; do
+    SLURM_ARRAY_TASK_ID=$i scripts/slurm-array.sh "$T/slurm.txt" 2> /dev/null || bad "slurm-array.sh task $i failed"
+    i=$((i + 1))
+done
+"$PC" merge "$T/slurm" > /dev/null || bad "merge after the Slurm tasks failed"
+same_as_serial "$T/slurm" "Slurm wrapper"
+SLURM_ARRAY_TASK_ID=$((n + 1)) scripts/slurm-array.sh "$T/slurm.txt" 2> "$T/err" &&
+    bad "slurm-array.sh ran task $((n + 1)) of $n" || { grep -q "lines 1-$n" "$T/err" && ok "slurm-array.sh refuses task $((n + 1))" || bad "slurm-array.sh: $(cat "$T/err")"; }
+
+# 5. --sshloginfile, each "host" one slot, ssh replaced by a local stand-in
+emit "$T/ssh" "$T/ssh.txt"
+printf '1/node-a\n1/node-b\n' > "$T/logins"
+JOBS_SSH_LOG=$T/ssh.hosts parallel --ssh "$HERE/tests/jobs_ssh.sh" --sshloginfile "$T/logins" \
+    --joblog "$T/ssh.log" < "$T/ssh.txt" || bad "parallel --sshloginfile: a job failed"
+"$PC" merge "$T/ssh" > /dev/null || bad "merge after parallel --sshloginfile failed"
+same_as_serial "$T/ssh" "parallel --sshloginfile"
+hosts=$(awk 'NR > 1 { print $2 }' "$T/ssh.log" | sort -u | tr '\n' ' ')
+[ "$hosts" = "node-a node-b " ] && ok "--sshloginfile: the jobs went to $hosts" || bad "--sshloginfile: joblog hosts '$hosts'"
+
+# 6. a job whose render fails: merge names it; --resume-failed reruns it alone
+emit "$T/fail" "$T/fail.txt"
+touch "$T/break"
+parallel -j 2 --joblog "$T/fail.log" < "$T/fail.txt" 2> /dev/null && bad "parallel: the broken job did not fail"
+"$PC" merge "$T/fail" > /dev/null 2> "$T/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "0002-ladder-f22: failed: libdof-disk-jittered failed" "$T/err" && [ ! -e "$T/fail/sweep.csv" ]; then
+    ok "merge names the failed job (exit 2) and writes no table"
+else
+    bad "merge of a run with a failed job: exit $rc: $(cat "$T/err")"
+fi
+rm -f "$T/break"
+parallel -j 2 --joblog "$T/fail.log" --resume-failed < "$T/fail.txt" || bad "parallel --resume-failed failed"
+[ "$(grep -c 0001-ladder-disk "$T/fail.log")" -eq 1 ] && [ "$(grep -c 0002-ladder-f22 "$T/fail.log")" -eq 2 ] &&
+    ok "--resume-failed reran the failed job only" || bad "--resume-failed: $(cat "$T/fail.log")"
+"$PC" merge "$T/fail" > /dev/null || bad "merge after --resume-failed failed"
+same_as_serial "$T/fail" "after --resume-failed"
+
+# 7. a job killed halfway leaves no result that looks complete
+emit "$T/kill" "$T/kill.txt"
+sh -c "$(sed -n 2p "$T/kill.txt")" || bad "job 2 failed"
+touch "$T/hang"
+setsid sh -c "$(sed -n 1p "$T/kill.txt")" > /dev/null 2>&1 &
+job=$!
+k=0
+while [ ! -e "$T/hanging" ] && [ $k -lt 100 ]; do sleep 0.1; k=$((k + 1)); done
+kill -9 "-$job" 2> /dev/null
+wait "$job" 2> /dev/null
+rm -f "$T/hang"
+"$PC" merge "$T/kill" > /dev/null 2> "$T/err"
+rc=$?
+if [ -e "$T/hanging" ] && [ $rc -eq 2 ] && grep -q "0001-ladder-disk: missing" "$T/err" && [ ! -e "$T/kill/jobs/0001-ladder-disk.json" ]; then
+    ok "a killed job: no result, and merge names it missing (exit 2)"
+else
+    bad "killed job: exit $rc: $(cat "$T/err")"
+fi
+sh -c "$(sed -n 1p "$T/kill.txt")" && "$PC" merge "$T/kill" > /dev/null && same_as_serial "$T/kill" "the killed job run again"
+
+# 8. corrupt, foreign and mismatched result files: a clear error, exit 2
+R=$T/par/jobs/0001-ladder-disk.json
+cp "$R" "$T/good.json"
+refused() {   # WHAT PATTERN
+    "$PC" merge "$T/par" > /dev/null 2> "$T/err"
+    rc=$?
+    if [ $rc -eq 2 ] && grep -q -- "$2" "$T/err"; then
+        ok "$1: exit 2, \"$(head -1 "$T/err" | cut -c1-110)\""
+    else
+        bad "$1: exit $rc: $(cat "$T/err")"
+    fi
+    cp "$T/good.json" "$R"
+}
+head -c 700 "$T/good.json" > "$R"
+refused "a truncated result" "0001-ladder-disk.json: invalid JSON at byte"
+sed 's/"version": 1,/"version": 2,/' "$T/good.json" > "$R"
+refused "a result of another format version" "0001-ladder-disk.json: format version 2; this povcompare reads version 1"
+sed 's/"format": "povcompare job result"/"format": "something else"/' "$T/good.json" > "$R"
+refused "a file that is not a result" "0001-ladder-disk.json: not a povcompare job result"
+sed 's/"threads": 2/"threads": 3/' "$T/good.json" > "$R"
+refused "a result with other settings" "0001-ladder-disk: other settings than the plan's (threads: 2 against 3)"
+sed 's/"doftrace": "doftrace (libdof) /"doftrace": "doftrace (libdof) 0.0-other /' "$T/good.json" > "$R"
+refused "a result from another doftrace" "different tool versions"
+sed 's/"spp": 16,/"spp": "16",/' "$T/good.json" > "$R"
+refused "a result with a field of the wrong type" "0001-ladder-disk.json: result: expected an integer 'spp'"
+printf '{}' > "$R"
+refused "an empty object" "0001-ladder-disk.json: not a povcompare job result"
+"$PC" merge "$T/par" > /dev/null || bad "merge of the restored results failed"
+
+"$PC" merge "$T/nothing" 2> "$T/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "plan.json not found" "$T/err" && ok "merge of a directory without a plan: exit 2" || bad "merge of no plan: exit $rc"
+# shellcheck disable=SC2086
+"$PC" sweep $ARGS --out "$T/par" --job 0009-nothing 2> "$T/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "plans no job '0009-nothing'" "$T/err" && ok "--job with an unknown id: exit 2" || bad "--job unknown: exit $rc"
+
+if [ $fails -ne 0 ]; then
+    echo "jobs: $fails checks failed"
+    exit 1
+fi
+echo "jobs: all checks passed"
