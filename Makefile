@@ -61,11 +61,33 @@ all: lib tools
 
 # The main job: every scene (and each variant its header lists) in libdof and
 # POV-Ray, measured, tabled, plotted, and checked in a headless browser.
+#
+# JOBS=parallel (here and in make bench) runs the command as a job list
+# through GNU Parallel, then merges (README, "Benchmark"): PARALLEL_JOBS
+# job slots, PARALLEL_FLAGS for more of Parallel's options, e.g.
+# "--sshloginfile FILE" (hosts that share this file system) or
+# "--resume-failed" to finish an interrupted run from its joblog
+# (DIR/jobs/joblog.txt).  Each job renders both renderers, so each ratio
+# is of one host.
 COMPARE_SCENES ?= $(wildcard scenes/*.pov)
 COMPARE_SIZE   ?= 720x480
+JOBS           ?= serial
+PARALLEL_JOBS  ?= 2
+PARALLEL_FLAGS ?=
+ifeq ($(filter serial parallel,$(JOBS)),)
+$(error JOBS is serial or parallel, not '$(JOBS)')
+endif
+# $(call run_jobs,COMMAND LINE,DIR): the command, serially or as a job list
+ifeq ($(JOBS),parallel)
+run_jobs = $(1) --emit-jobs $(2)/jobs/list.txt && \
+	{ parallel -j $(PARALLEL_JOBS) --joblog $(2)/jobs/joblog.txt $(PARALLEL_FLAGS) < $(2)/jobs/list.txt; \
+	  $(POVCOMPARE) merge $(2); }
+else
+run_jobs = $(1)
+endif
 compare: deps-compare
 	$(MAKE) tools
-	$(POVCOMPARE) compare $(COMPARE_SCENES) --out $(B)/report --size $(COMPARE_SIZE)
+	$(call run_jobs,$(POVCOMPARE) compare $(COMPARE_SCENES) --out $(B)/report --size $(COMPARE_SIZE),$(B)/report)
 	$(POVCOMPARE) report $(B)/report --title "libdof and POV-Ray 3.7: depth of field compared"
 	tests/report_check.sh $(B)/report
 	@echo "make compare: the report is $(B)/report/index.html"
@@ -283,6 +305,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) $(DIST_H) clang-check
 	tests/parity.sh $(B)
 	tests/calibration.sh -b $(B) -n 16 --check scenes/ladder-disk.pov
 	tests/corpus_check.sh $(B)
+	tests/jobs_check.sh $(B)
 	$(POVCOMPARE) compare scenes/ladder-disk.pov scenes/ladder-square.pov --out $(B)/tests/report \
 	    --size 640x480 --spp 16 --quiet > /dev/null
 	$(POVCOMPARE) report $(B)/tests/report
@@ -354,8 +377,8 @@ bench: deps-compare $(B)/bench/bench_camera
 	$(MAKE) tools $(B)/bench/bench_edge_model
 	$(B)/bench/bench_camera | tee $(B)/bench/camera.md
 	$(B)/bench/bench_edge_model | tee $(B)/bench/edge_model.md
-	$(POVCOMPARE) corpus $(CORPUS_SCENES) --out $(B)/bench/corpus -L scenes \
-	    --size 640x480 --size 1280x960:$(CORPUS_LARGE) $(CORPUS_FLAGS) --note '$(CORPUS_NOTE)'
+	$(call run_jobs,$(POVCOMPARE) corpus $(CORPUS_SCENES) --out $(B)/bench/corpus -L scenes \
+	    --size 640x480 --size 1280x960:$(CORPUS_LARGE) $(CORPUS_FLAGS) --note '$(CORPUS_NOTE)',$(B)/bench/corpus)
 	libdof/bench/throughput.sh $(B) | tee $(B)/bench/throughput.md
 
 # The accuracy promise over 32 seeds of three ladders at 64 spp (README, "The
