@@ -548,7 +548,7 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
         s.libdof_setting = lib[k]->setting;
     return {points, s};
     } catch (const Failed &f) {
-        throw JobFailed(f.what + " failed:\n" + f.log);
+        throw JobFailed("corpus: " + f.what + " failed:\n" + f.log);
     }
 }
 

@@ -82,8 +82,11 @@ std::string version_line(const std::string &exe, const std::string &key)
 std::string result_path(const Plan &p, const std::string &id) { return p.out + "/jobs/" + id + ".json"; }
 std::string failed_path(const Plan &p, const std::string &id) { return p.out + "/jobs/" + id + ".failed.json"; }
 
-// Runs one job and writes its result, or its failure; true on success.
-bool run_one(const Plan &p, const JobSpec &job, const Json &tools, const RunJob &run)
+// Runs one job and writes its result; true on success.  A failure is
+// reported on stderr; a job run from a list (`listed`) also leaves its
+// failure record for merge, while the serial run, which stops at the
+// failure, leaves nothing but the complete results of the jobs before it.
+bool run_one(const Plan &p, const JobSpec &job, const Json &tools, const RunJob &run, bool listed)
 {
     auto t0 = std::chrono::steady_clock::now();
     std::string started = utc_now();
@@ -110,11 +113,17 @@ bool run_one(const Plan &p, const JobSpec &job, const Json &tools, const RunJob 
         r["message"] = failure;
         // a failure replaces an earlier result: the job's last run decides
         std::remove(result_path(p, job.id).c_str());
-        write_file(failed_path(p, job.id), r.dump(1) + "\n");
-        std::cerr << "povcompare: job " << job.id << " failed: " << failure << std::endl;
+        if (listed) {
+            make_dirs(p.out + "/jobs");
+            write_file(failed_path(p, job.id), r.dump(1) + "\n");
+            std::cerr << "povcompare: job " << job.id << " failed: " << failure << std::endl;
+        } else {
+            std::cerr << "povcompare: " << failure << std::endl;
+        }
         return false;
     }
     r["result"] = payload;
+    make_dirs(p.out + "/jobs");
     // written whole under a temporary name, then renamed (write_file): a
     // job killed before this line leaves no result
     write_file(result_path(p, job.id), r.dump(1) + "\n");
@@ -197,20 +206,19 @@ int run_plan(const Plan &plan, const JobOptions &jo, int argc, char **argv, cons
                   << "; run them, then: povcompare merge " << plan.out << std::endl;
         return 0;
     }
-    make_dirs(plan.out + "/jobs");
     if (!jo.job.empty()) {
         for (auto &job : plan.jobs)
             if (job.id == jo.job)
-                return run_one(plan, job, tools, run) ? 0 : 2;
+                return run_one(plan, job, tools, run, true) ? 0 : 2;
         std::string ids;
         for (auto &job : plan.jobs)
             ids += " " + job.id;
         usage_error("--job: this command line plans no job '" + jo.job + "'; its jobs are" + ids);
     }
-    write_plan(plan);
     for (auto &job : plan.jobs)
-        if (!run_one(plan, job, tools, run))
+        if (!run_one(plan, job, tools, run, false))
             return 2;
+    write_plan(plan);
     return merge_dir(plan.out, plan.quiet);
 }
 
