@@ -123,7 +123,7 @@ same_as_serial "$T/fail" "after --resume-failed"
 
 # 7. a job killed halfway leaves no result that looks complete
 emit "$T/kill" "$T/kill.txt"
-sh -c "$(sed -n 2p "$T/kill.txt")" || bad "job 2 failed"
+cp "$T/par/jobs/0002-ladder-f22.json" "$T/kill/jobs/"   # job 2, as it ran above
 touch "$T/hang"
 setsid sh -c "$(sed -n 1p "$T/kill.txt")" > /dev/null 2>&1 &
 job=$!
@@ -175,6 +175,48 @@ refused "an empty object" "0001-ladder-disk.json: not a povcompare job result"
 # shellcheck disable=SC2086
 "$PC" sweep $ARGS --out "$T/par" --job 0009-nothing 2> "$T/err"; rc=$?
 [ $rc -eq 2 ] && grep -q "plans no job '0009-nothing'" "$T/err" && ok "--job with an unknown id: exit 2" || bad "--job unknown: exit $rc"
+
+# 9. compare and corpus as job lists through GNU Parallel: the same tables
+# as their serial runs but for the times (compare: the render seconds;
+# corpus: the times, the fronts and what is read off them, which follow
+# from the times)
+dropcols() {   # FILE COLUMN... : the CSV without those columns
+    python3 - "$@" <<'PY'
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1], newline='')))
+keep = [i for i, h in enumerate(rows[0]) if h not in sys.argv[2:]]
+w = csv.writer(sys.stdout, lineterminator='\n')
+for r in rows:
+    w.writerow([r[i] for i in keep])
+PY
+}
+CMP="scenes/ladder-disk.pov scenes/ladder-square.pov --size 640x480 --spp 4 --quiet"
+COR="scenes/seed-spheres.pov scenes/ladder-disk.pov --size 80x60 --spp 4,64 --povray-spp 16 --povray-grid none
+     --reference-spp 128 --quiet"
+for cmd in compare corpus; do
+    if [ $cmd = compare ]; then a=$CMP; else a=$COR; fi
+    # shellcheck disable=SC2086
+    "$PC" $cmd $a --out "$T/$cmd-serial" > /dev/null || bad "serial $cmd failed"
+    # shellcheck disable=SC2086
+    "$PC" $cmd $a --out "$T/$cmd-par" --emit-jobs "$T/$cmd.txt" 2> /dev/null &&
+        parallel -j 2 --joblog "$T/$cmd.log" < "$T/$cmd.txt" && "$PC" merge "$T/$cmd-par" > /dev/null ||
+        bad "$cmd through parallel -j 2 failed"
+done
+for d in compare-serial compare-par; do
+    dropcols "$T/$d/table.csv" libdof_s povray_s libdof_cpu_s povray_cpu_s > "$T/$d.txt"
+    cat "$T/$d/scenes.json" >> "$T/$d.txt"
+done
+[ "$(wc -l < "$T/compare-par/table.csv")" -eq 25 ] && cmp -s "$T/compare-serial.txt" "$T/compare-par.txt" &&
+    ok "compare through parallel -j 2: table.csv (24 cards) and scenes.json equal the serial run's but for times" ||
+    bad "compare through parallel: the tables differ from the serial run's"
+for d in corpus-serial corpus-par; do
+    dropcols "$T/$d/points.csv" wall_s wall_s_without_startup cpu_s startup_s on_front > "$T/$d.txt"
+    dropcols "$T/$d/summary.csv" libdof_s povray_s povray_best_time_ratio povray_best_setting >> "$T/$d.txt"
+done
+[ "$(wc -l < "$T/corpus-par/points.csv")" -eq 11 ] && [ -s "$T/corpus-par/summary.md" ] &&
+    [ -s "$T/corpus-par/seed-spheres-80x60.svg" ] && cmp -s "$T/corpus-serial.txt" "$T/corpus-par.txt" &&
+    ok "corpus through parallel -j 2: points.csv (10 renders) and summary.csv equal the serial run's but for times" ||
+    bad "corpus through parallel: the tables differ from the serial run's"
 
 if [ $fails -ne 0 ]; then
     echo "jobs: $fails checks failed"

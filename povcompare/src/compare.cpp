@@ -239,7 +239,7 @@ int cmd_compare(int argc, char **argv)
             what.push_back({scene, var});
         }
     }
-    Json tools = tool_versions(o.run_libdof ? t.doftrace : "", o.run_povray ? t.povray : "");
+    auto tools = [&] { return tool_versions(o.run_libdof ? t.doftrace : "", o.run_povray ? t.povray : ""); };
     return run_plan(plan, jo, argc, argv, tools, [&](const JobSpec &job) {
         size_t k = 0;
         while (plan.jobs[k].id != job.id)

@@ -812,7 +812,8 @@ int cmd_corpus(int argc, char **argv)
                                  {{"scene", scene}, {"size_index", si}, {"size", {sizes[si].first, sizes[si].second}}}});
         }
     }
-    return run_plan(plan, jo, argc, argv, tool_versions(doftrace, pov), [&](const JobSpec &job) {
+    auto tools = [&] { return tool_versions(doftrace, pov); };
+    return run_plan(plan, jo, argc, argv, tools, [&](const JobSpec &job) {
         const Json &sz = jarr(job.what, "size");
         CorpusJob cj = corpus_job(o, jstr(job.what, "scene"), sz.at(0).get<int>(), sz.at(1).get<int>());
         Json pts = Json::array();

@@ -189,7 +189,8 @@ Json tool_versions(const std::string &doftrace, const std::string &povray)
     return t;
 }
 
-int run_plan(const Plan &plan, const JobOptions &jo, int argc, char **argv, const Json &tools, const RunJob &run)
+int run_plan(const Plan &plan, const JobOptions &jo, int argc, char **argv, const std::function<Json()> &versions,
+             const RunJob &run)
 {
     if (!jo.emit_file.empty()) {
         // cd to where the command ran, so relative paths mean what they
@@ -206,6 +207,7 @@ int run_plan(const Plan &plan, const JobOptions &jo, int argc, char **argv, cons
                   << "; run them, then: povcompare merge " << plan.out << std::endl;
         return 0;
     }
+    Json tools = versions();
     if (!jo.job.empty()) {
         for (auto &job : plan.jobs)
             if (job.id == jo.job)

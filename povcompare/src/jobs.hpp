@@ -69,9 +69,10 @@ struct JobFailed : std::runtime_error {
 using RunJob = std::function<Json(const JobSpec &)>;
 
 // What a command does once it has planned (see the top of this file).
-// argc/argv: the command line without the job options; `tools`: the
-// versions a result records.  Returns the exit status.
-int run_plan(const Plan &plan, const JobOptions &jo, int argc, char **argv, const Json &tools,
+// argc/argv: the command line without the job options; `tools` gives the
+// versions a result records (tool_versions; called only when a job runs).
+// Returns the exit status.
+int run_plan(const Plan &plan, const JobOptions &jo, int argc, char **argv, const std::function<Json()> &tools,
              const RunJob &run);
 
 // Reads DIR/jobs/plan.json and every job's result, checks them (docs/jobs.md)

@@ -329,7 +329,7 @@ int cmd_sweep(int argc, char **argv)
     for (size_t i = 0; i < scenes.size(); i++)
         plan.jobs.push_back({job_id(i, scene_name(scenes[i])), {{"scene", scenes[i]}}});
     bool need_pov = std::any_of(methods.begin(), methods.end(), [](const Method &m) { return m.povray; });
-    Json tools = tool_versions(doftrace, need_pov ? pov : "");
+    auto tools = [&] { return tool_versions(doftrace, need_pov ? pov : ""); };
     return run_plan(plan, jo, argc, argv, tools, [&](const JobSpec &job) {
         Json pts = Json::array();
         for (auto &p : sweep_scene(o, jstr(job.what, "scene"), out))
