@@ -359,194 +359,194 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
     incs.push_back(scene.find('/') == std::string::npos ? "." : scene.substr(0, scene.find_last_of('/')));
     std::string sname = base_name(scene);
     try {
-    std::string size = std::to_string(w) + "x" + std::to_string(h);
-    std::string tag = sname + " " + size;
-    auto t_scene = std::chrono::steady_clock::now();
-    std::unique_ptr<SceneInfo> info = load_scene(scene, w, h, {}, incs);
-    RenderSpec base;
-    base.scene = scene;
-    base.width = w;
-    base.height = h;
-    base.threads = threads;
-    base.include_dirs = incs;
-    std::string stem = img_dir + "/" + sname + "-" + size;
+        std::string size = std::to_string(w) + "x" + std::to_string(h);
+        std::string tag = sname + " " + size;
+        auto t_scene = std::chrono::steady_clock::now();
+        std::unique_ptr<SceneInfo> info = load_scene(scene, w, h, {}, incs);
+        RenderSpec base;
+        base.scene = scene;
+        base.width = w;
+        base.height = h;
+        base.threads = threads;
+        base.include_dirs = incs;
+        std::string stem = img_dir + "/" + sname + "-" + size;
 
-    // start-up: cheap, so never fewer than 3 runs
-    int startup_repeat = std::max(3, repeat);
-    RenderSpec tiny = base;
-    tiny.width = kStartupW;
-    tiny.height = kStartupH;
-    tiny.spp = 1;
-    tiny.out_exr = stem + "-startup-libdof.exr";
-    say(tag + ": start-up, doftrace at 8x6, 1 spp");
-    double su_lib = timed([&] { return render_libdof(doftrace, tiny); }, startup_repeat,
-                          "doftrace (start-up render)").wall_s;
-    unlink(tiny.out_exr.c_str());
-    tiny.out_exr = stem + "-startup-povray.exr";
-    say(tag + ": start-up, POV-Ray at 8x6, 1 spp");
-    double su_pov = timed([&] { return render_povray(pov, tiny); }, startup_repeat,
-                          "POV-Ray (start-up render)").wall_s;
-    unlink(tiny.out_exr.c_str());
+        // start-up: cheap, so never fewer than 3 runs
+        int startup_repeat = std::max(3, repeat);
+        RenderSpec tiny = base;
+        tiny.width = kStartupW;
+        tiny.height = kStartupH;
+        tiny.spp = 1;
+        tiny.out_exr = stem + "-startup-libdof.exr";
+        say(tag + ": start-up, doftrace at 8x6, 1 spp");
+        double su_lib = timed([&] { return render_libdof(doftrace, tiny); }, startup_repeat,
+                              "doftrace (start-up render)").wall_s;
+        unlink(tiny.out_exr.c_str());
+        tiny.out_exr = stem + "-startup-povray.exr";
+        say(tag + ": start-up, POV-Ray at 8x6, 1 spp");
+        double su_pov = timed([&] { return render_povray(pov, tiny); }, startup_repeat,
+                              "POV-Ray (start-up render)").wall_s;
+        unlink(tiny.out_exr.c_str());
 
-    // the reference
-    cv::Mat ref;
-    double noise = 0, ref_wall = 0;
-    std::string ref_kind;
-    if (has_exact_reference(*info)) {
-        say(tag + ": reference, exact (emissive cards only)");
-        ref = exact_reference(*info);
-        ref_kind = "exact";
-    } else {
-        cv::Mat half[2];
-        for (int k = 0; k < 2; k++) {
-            RenderSpec rs = base;
-            rs.spp = ref_spp / 2;
-            rs.extra = "--sampler jittered --seed " + std::to_string(kReferenceSeed + k);
-            rs.out_exr = stem + "-reference-" + std::to_string(k + 1) + ".exr";
-            say(tag + ": reference half " + std::to_string(k + 1) + ", libdof uniform at " +
-                std::to_string(rs.spp) + " spp");
-            ref_wall += timed([&] { return render_libdof(doftrace, rs); }, 1, "doftrace (reference)").wall_s;
-            half[k] = read_luminance(rs.out_exr, w, h);
-            drop(rs.out_exr);
+        // the reference
+        cv::Mat ref;
+        double noise = 0, ref_wall = 0;
+        std::string ref_kind;
+        if (has_exact_reference(*info)) {
+            say(tag + ": reference, exact (emissive cards only)");
+            ref = exact_reference(*info);
+            ref_kind = "exact";
+        } else {
+            cv::Mat half[2];
+            for (int k = 0; k < 2; k++) {
+                RenderSpec rs = base;
+                rs.spp = ref_spp / 2;
+                rs.extra = "--sampler jittered --seed " + std::to_string(kReferenceSeed + k);
+                rs.out_exr = stem + "-reference-" + std::to_string(k + 1) + ".exr";
+                say(tag + ": reference half " + std::to_string(k + 1) + ", libdof uniform at " +
+                    std::to_string(rs.spp) + " spp");
+                ref_wall += timed([&] { return render_libdof(doftrace, rs); }, 1, "doftrace (reference)").wall_s;
+                half[k] = read_luminance(rs.out_exr, w, h);
+                drop(rs.out_exr);
+            }
+            // two independent halves of per-pixel noise variance s2 each:
+            // their mean has s2 / 2, their difference 2 s2
+            noise = rmse(half[0], half[1]) / 2;
+            ref = (half[0] + half[1]) * 0.5;
+            ref_kind = "libdof uniform " + std::to_string(ref_spp) + " spp, two halves at seeds " +
+                       std::to_string(kReferenceSeed) + " and " + std::to_string(kReferenceSeed + 1);
         }
-        // two independent halves of per-pixel noise variance s2 each:
-        // their mean has s2 / 2, their difference 2 s2
-        noise = rmse(half[0], half[1]) / 2;
-        ref = (half[0] + half[1]) * 0.5;
-        ref_kind = "libdof uniform " + std::to_string(ref_spp) + " spp, two halves at seeds " +
-                   std::to_string(kReferenceSeed) + " and " + std::to_string(kReferenceSeed + 1);
-    }
 
-    auto score = [&](Point p, const RunResult &r, const std::string &exr) {
-        p.scene = sname;
-        p.size = size;
-        p.wall = r.wall_s;
-        p.cpu = r.cpu_s;
-        p.startup = p.renderer == "libdof" ? su_lib : su_pov;
-        p.wall_ns = p.wall - p.startup > 0 ? p.wall - p.startup : NAN;
-        cv::Mat img = read_luminance(exr, w, h);
-        p.rmse = rmse(img, ref);
-        p.ref_noise = noise;
-        p.rmse_corr = std::sqrt(std::max(0.0, p.rmse * p.rmse - noise * noise));
-        if (!std::isfinite(p.rmse))
-            throw std::runtime_error(exr + ": the RMSE is not finite");
-        drop(exr);
-        points.push_back(p);
-    };
-    for (int adaptive = 0; adaptive < 2; adaptive++)
-        for (int n : adaptive ? adaptive_counts : counts) {
+        auto score = [&](Point p, const RunResult &r, const std::string &exr) {
+            p.scene = sname;
+            p.size = size;
+            p.wall = r.wall_s;
+            p.cpu = r.cpu_s;
+            p.startup = p.renderer == "libdof" ? su_lib : su_pov;
+            p.wall_ns = p.wall - p.startup > 0 ? p.wall - p.startup : NAN;
+            cv::Mat img = read_luminance(exr, w, h);
+            p.rmse = rmse(img, ref);
+            p.ref_noise = noise;
+            p.rmse_corr = std::sqrt(std::max(0.0, p.rmse * p.rmse - noise * noise));
+            if (!std::isfinite(p.rmse))
+                throw std::runtime_error(exr + ": the RMSE is not finite");
+            drop(exr);
+            points.push_back(p);
+        };
+        for (int adaptive = 0; adaptive < 2; adaptive++)
+            for (int n : adaptive ? adaptive_counts : counts) {
+                Point p;
+                p.renderer = "libdof";
+                p.method = adaptive ? "adaptive" : "uniform";
+                p.setting = "libdof " + p.method + " " + std::to_string(n) + " spp";
+                p.spp = n;
+                RenderSpec rs = base;
+                rs.spp = n;
+                rs.extra = adaptive ? "--sampler jittered --adaptive" : "--sampler jittered";
+                rs.out_exr = stem + "-libdof-" + p.method + "-" + std::to_string(n) + ".exr";
+                say(tag + ": libdof " + p.method + " at " + std::to_string(n) + " spp");
+                RunResult r = timed([&] { return render_libdof(doftrace, rs); }, repeat,
+                                    "doftrace (" + p.setting + ")");
+                p.rays = read_exr_double_attr(rs.out_exr, "libdofCameraRays");
+                score(p, r, rs.out_exr);
+            }
+        bool pov_rays_trusted = true;
+        auto povray_point = [&](Point p, RenderSpec rs) {
+            rs.povray_stats = rs.out_exr.substr(rs.out_exr.find_last_of('/') + 1) + ".stats.txt";
+            std::string stats = img_dir + "/" + rs.povray_stats;
+            say(tag + ": POV-Ray " + p.setting);
+            RunResult r = timed([&] { return render_povray(pov, rs); }, repeat, "POV-Ray (" + p.setting + ")");
+            p.rays = povray_camera_rays(stats);
+            unlink(stats.c_str());
+            score(p, r, rs.out_exr);
+        };
+        for (int n : pov_counts) {
             Point p;
-            p.renderer = "libdof";
-            p.method = adaptive ? "adaptive" : "uniform";
-            p.setting = "libdof " + p.method + " " + std::to_string(n) + " spp";
+            p.renderer = "povray";
+            p.method = "uniform";
+            p.setting = "blur_samples " + std::to_string(n) + "," + std::to_string(n);
             p.spp = n;
             RenderSpec rs = base;
             rs.spp = n;
-            rs.extra = adaptive ? "--sampler jittered --adaptive" : "--sampler jittered";
-            rs.out_exr = stem + "-libdof-" + p.method + "-" + std::to_string(n) + ".exr";
-            say(tag + ": libdof " + p.method + " at " + std::to_string(n) + " spp");
-            RunResult r = timed([&] { return render_libdof(doftrace, rs); }, repeat,
-                                "doftrace (" + p.setting + ")");
-            p.rays = read_exr_double_attr(rs.out_exr, "libdofCameraRays");
-            score(p, r, rs.out_exr);
+            rs.out_exr = stem + "-povray-uniform-" + std::to_string(n) + ".exr";
+            povray_point(p, rs);
+            // at N,N the count is known: a statistics reading that
+            // misses it is not trusted for any render
+            Point &q = points.back();
+            if (std::isfinite(q.rays) && q.rays != (double)w * h * n) {
+                std::cerr << "povcompare: corpus: " << tag << ": POV-Ray's statistics give " << q.rays
+                          << " camera rays at " << q.setting << ", not " << (double)w * h * n
+                          << ": its counts are left empty\n";
+                pov_rays_trusted = false;
+            }
         }
-    bool pov_rays_trusted = true;
-    auto povray_point = [&](Point p, RenderSpec rs) {
-        rs.povray_stats = rs.out_exr.substr(rs.out_exr.find_last_of('/') + 1) + ".stats.txt";
-        std::string stats = img_dir + "/" + rs.povray_stats;
-        say(tag + ": POV-Ray " + p.setting);
-        RunResult r = timed([&] { return render_povray(pov, rs); }, repeat, "POV-Ray (" + p.setting + ")");
-        p.rays = povray_camera_rays(stats);
-        unlink(stats.c_str());
-        score(p, r, rs.out_exr);
-    };
-    for (int n : pov_counts) {
-        Point p;
-        p.renderer = "povray";
-        p.method = "uniform";
-        p.setting = "blur_samples " + std::to_string(n) + "," + std::to_string(n);
-        p.spp = n;
-        RenderSpec rs = base;
-        rs.spp = n;
-        rs.out_exr = stem + "-povray-uniform-" + std::to_string(n) + ".exr";
-        povray_point(p, rs);
-        // at N,N the count is known: a statistics reading that
-        // misses it is not trusted for any render
-        Point &q = points.back();
-        if (std::isfinite(q.rays) && q.rays != (double)w * h * n) {
-            std::cerr << "povcompare: corpus: " << tag << ": POV-Ray's statistics give " << q.rays
-                      << " camera rays at " << q.setting << ", not " << (double)w * h * n
-                      << ": its counts are left empty\n";
-            pov_rays_trusted = false;
+        for (auto &g : settings) {
+            Point p;
+            p.renderer = "povray";
+            p.method = "adaptive";
+            p.setting = setting_name(g);
+            p.spp = g.max;
+            p.grid = g;
+            RenderSpec rs = base;
+            rs.spp = g.max;
+            rs.declares = {"DOF_MinSamples=" + std::to_string(g.min), "DOF_Confidence=" + decimal(g.conf),
+                           "DOF_Variance=" + decimal(g.var)};
+            rs.out_exr = stem + "-povray-adaptive-" + std::to_string(g.min) + "-" + std::to_string(g.max) +
+                         "-" + short_num(g.conf) + "-" + short_num(g.var) + ".exr";
+            povray_point(p, rs);
         }
-    }
-    for (auto &g : settings) {
-        Point p;
-        p.renderer = "povray";
-        p.method = "adaptive";
-        p.setting = setting_name(g);
-        p.spp = g.max;
-        p.grid = g;
-        RenderSpec rs = base;
-        rs.spp = g.max;
-        rs.declares = {"DOF_MinSamples=" + std::to_string(g.min), "DOF_Confidence=" + decimal(g.conf),
-                       "DOF_Variance=" + decimal(g.var)};
-        rs.out_exr = stem + "-povray-adaptive-" + std::to_string(g.min) + "-" + std::to_string(g.max) +
-                     "-" + short_num(g.conf) + "-" + short_num(g.var) + ".exr";
-        povray_point(p, rs);
-    }
 
-    if (!pov_rays_trusted)
+        if (!pov_rays_trusted)
+            for (auto &p : points)
+                if (p.scene == sname && p.size == size && p.renderer == "povray")
+                    p.rays = NAN;
+
+        // fronts and the summary row
+        std::vector<Point *> lib, povp;
         for (auto &p : points)
-            if (p.scene == sname && p.size == size && p.renderer == "povray")
-                p.rays = NAN;
-
-    // fronts and the summary row
-    std::vector<Point *> lib, povp;
-    for (auto &p : points)
-        if (p.scene == sname && p.size == size)
-            (p.renderer == "libdof" ? lib : povp).push_back(&p);
-    auto cview = [](const std::vector<Point *> &v) {
-        return std::vector<const Point *>(v.begin(), v.end());
-    };
-    for (auto *set : {&lib, &povp}) {
-        auto c = wall_curve(cview(*set), true);
-        for (size_t i : pareto_front(c))
-            (*set)[i]->on_front = true;
-    }
-    Summary s;
-    s.scene = sname;
-    s.ref_kind = ref_kind;
-    s.ref_noise = noise;
-    s.startup_libdof = su_lib;
-    s.startup_povray = su_pov;
-    s.ref_wall = ref_wall;
-    s.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_scene).count();
-    std::vector<const Point *> adaptive;
-    for (auto *p : lib) {
-        if (p->method == "uniform" && p->spp == kSummarySpp) {
-            s.target = p->rmse;
-            s.target_corr = p->rmse_corr;
-            s.uniform_rays = p->rays;
+            if (p.scene == sname && p.size == size)
+                (p.renderer == "libdof" ? lib : povp).push_back(&p);
+        auto cview = [](const std::vector<Point *> &v) {
+            return std::vector<const Point *>(v.begin(), v.end());
+        };
+        for (auto *set : {&lib, &povp}) {
+            auto c = wall_curve(cview(*set), true);
+            for (size_t i : pareto_front(c))
+                (*set)[i]->on_front = true;
         }
-        if (p->method == "adaptive")
-            adaptive.push_back(p);
-    }
-    s.adaptive_rays = read_at(rays_curve(adaptive), s.target, false);
-    s.ray_ratio = s.uniform_rays / s.adaptive_rays.v;
-    s.libdof_s = read_at(wall_curve(cview(lib), true), s.target, true);
-    s.povray_s = read_at(wall_curve(cview(povp), true), s.target, true);
-    s.libdof_ns = read_at(wall_curve(cview(lib), false), s.target, true);
-    s.povray_ns = read_at(wall_curve(cview(povp), false), s.target, true);
-    s.time_ratio = s.povray_s.v / s.libdof_s.v;
-    s.time_ratio_ns = s.povray_ns.v / s.libdof_ns.v;
-    size_t k = front_nearest(wall_curve(cview(povp), true), s.target);
-    if (k < povp.size())
-        s.povray_setting = povp[k]->setting;
-    k = front_nearest(wall_curve(cview(lib), true), s.target);
-    if (k < lib.size())
-        s.libdof_setting = lib[k]->setting;
-    return {points, s};
+        Summary s;
+        s.scene = sname;
+        s.ref_kind = ref_kind;
+        s.ref_noise = noise;
+        s.startup_libdof = su_lib;
+        s.startup_povray = su_pov;
+        s.ref_wall = ref_wall;
+        s.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_scene).count();
+        std::vector<const Point *> adaptive;
+        for (auto *p : lib) {
+            if (p->method == "uniform" && p->spp == kSummarySpp) {
+                s.target = p->rmse;
+                s.target_corr = p->rmse_corr;
+                s.uniform_rays = p->rays;
+            }
+            if (p->method == "adaptive")
+                adaptive.push_back(p);
+        }
+        s.adaptive_rays = read_at(rays_curve(adaptive), s.target, false);
+        s.ray_ratio = s.uniform_rays / s.adaptive_rays.v;
+        s.libdof_s = read_at(wall_curve(cview(lib), true), s.target, true);
+        s.povray_s = read_at(wall_curve(cview(povp), true), s.target, true);
+        s.libdof_ns = read_at(wall_curve(cview(lib), false), s.target, true);
+        s.povray_ns = read_at(wall_curve(cview(povp), false), s.target, true);
+        s.time_ratio = s.povray_s.v / s.libdof_s.v;
+        s.time_ratio_ns = s.povray_ns.v / s.libdof_ns.v;
+        size_t k = front_nearest(wall_curve(cview(povp), true), s.target);
+        if (k < povp.size())
+            s.povray_setting = povp[k]->setting;
+        k = front_nearest(wall_curve(cview(lib), true), s.target);
+        if (k < lib.size())
+            s.libdof_setting = lib[k]->setting;
+        return {points, s};
     } catch (const Failed &f) {
         throw JobFailed("corpus: " + f.what + " failed:\n" + f.log);
     }

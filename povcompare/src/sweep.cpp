@@ -114,107 +114,105 @@ std::vector<SweepPoint> sweep_scene(const SweepSettings &o, const std::string &s
     const std::string &doftrace = o.doftrace, &pov = o.povray;
     make_dirs(out + "/images");
     std::vector<SweepPoint> points;
-    {
-        std::vector<std::string> incs = o.include_dirs;
-        std::string dir = scene.find('/') == std::string::npos ? "." : scene.substr(0, scene.find_last_of('/'));
-        incs.push_back(dir);
-        std::string sname = scene_name(scene);
-        std::map<std::string, cv::Mat> refs;   // by aperture
-        for (auto &m : o.methods) {
-            if (m.povray && pov.empty()) {
-                std::cerr << "povcompare: POV-Ray not found; skipping " << m.name << "\n";
-                continue;
-            }
-            std::vector<std::string> decl;
-            if (m.aperture == "square")
-                decl.push_back("DOF_Aperture=1");
-            else if (m.aperture == "disk")
-                decl.push_back("DOF_Aperture=0");
-            std::unique_ptr<SceneInfo> s = load_scene(scene, w, h, decl, incs);
-            // what every render of this method shares
-            RenderSpec base;
-            base.scene = scene;
-            base.width = w;
-            base.height = h;
-            base.threads = o.threads;
-            base.declares = decl;
-            base.include_dirs = incs;
-            if (!refs.count(m.aperture)) {
-                if (ref_spp > 0) {
-                    RenderSpec rs = base;
-                    rs.out_exr = out + "/images/" + sname + "-" + m.aperture + "-reference.exr";
-                    rs.spp = ref_spp;
-                    // Another seed than the renders it scores (seed 0): at the
-                    // same seed the reference's first samples are theirs, so
-                    // it would share their noise and flatter their RMSE.
-                    rs.extra = "--seed " + std::to_string(kReferenceSeed);
-                    if (!quiet)
-                        std::cerr << "povcompare: " << sname << ": reference, libdof at " << ref_spp << " spp\n";
-                    RunResult r = render_libdof(doftrace, rs);
-                    if (r.status != 0)
-                        throw JobFailed("doftrace failed:\n" + r.log);
-                    refs[m.aperture] = read_luminance(rs.out_exr, w, h);
-                } else {
-                    if (s->targets.empty())
-                        throw JobFailed(scene + ": no cards for an exact reference; use --reference-spp");
-                    refs[m.aperture] = exact_reference(*s);
-                }
-            }
-            const cv::Mat &ref = refs[m.aperture];
-            if (m.povray_adaptive) {
-                // POV-Ray's own adaptive stop: at least 4 rays, at most n,
-                // its default confidence 0.9 and variance 1/10000.
-                base.declares.push_back("DOF_MinSamples=4");
-                base.declares.push_back("DOF_Confidence=0.9");
-                base.declares.push_back("DOF_Variance=0.0001");
-            }
-            if (!m.povray)
-                base.extra = m.libdof_args;
-            for (int n : m.povray ? o.pov_counts : o.counts) {
+    std::vector<std::string> incs = o.include_dirs;
+    std::string dir = scene.find('/') == std::string::npos ? "." : scene.substr(0, scene.find_last_of('/'));
+    incs.push_back(dir);
+    std::string sname = scene_name(scene);
+    std::map<std::string, cv::Mat> refs;   // by aperture
+    for (auto &m : o.methods) {
+        if (m.povray && pov.empty()) {
+            std::cerr << "povcompare: POV-Ray not found; skipping " << m.name << "\n";
+            continue;
+        }
+        std::vector<std::string> decl;
+        if (m.aperture == "square")
+            decl.push_back("DOF_Aperture=1");
+        else if (m.aperture == "disk")
+            decl.push_back("DOF_Aperture=0");
+        std::unique_ptr<SceneInfo> s = load_scene(scene, w, h, decl, incs);
+        // what every render of this method shares
+        RenderSpec base;
+        base.scene = scene;
+        base.width = w;
+        base.height = h;
+        base.threads = o.threads;
+        base.declares = decl;
+        base.include_dirs = incs;
+        if (!refs.count(m.aperture)) {
+            if (ref_spp > 0) {
                 RenderSpec rs = base;
-                rs.spp = n;
-                rs.out_exr = out + "/images/" + sname + "-" + m.name + "-" + std::to_string(n) + ".exr";
+                rs.out_exr = out + "/images/" + sname + "-" + m.aperture + "-reference.exr";
+                rs.spp = ref_spp;
+                // Another seed than the renders it scores (seed 0): at the
+                // same seed the reference's first samples are theirs, so
+                // it would share their noise and flatter their RMSE.
+                rs.extra = "--seed " + std::to_string(kReferenceSeed);
                 if (!quiet)
-                    std::cerr << "povcompare: " << sname << ": " << m.name << " at " << n << " spp\n";
-                // each render `repeat` times: the median wall time (and its
-                // run's CPU time); the images are the same bits every time
-                std::vector<RunResult> runs;
-                RunResult r;
-                for (int rep = 0; rep < o.repeat; rep++) {
-                    r = m.povray ? render_povray(pov, rs) : render_libdof(doftrace, rs);
-                    if (r.status != 0)
-                        throw JobFailed(m.name + " failed:\n" + r.log);
-                    runs.push_back(r);
-                }
-                std::sort(runs.begin(), runs.end(),
-                          [](const RunResult &x, const RunResult &y) { return x.wall_s < y.wall_s; });
-                r = runs[runs.size() / 2];
-                cv::Mat img = read_luminance(rs.out_exr, w, h);
-                SweepPoint p;
-                p.method = m.name;
-                p.scene = sname;
-                p.spp = n;
-                p.wall = r.wall_s;
-                p.cpu = r.cpu_s;
-                double rays = m.povray ? NAN : read_exr_double_attr(rs.out_exr, "libdofCameraRays");
-                p.rays = std::isfinite(rays) ? rays : (double)w * h * n;
-                p.rmse = rmse(img, ref);
-                auto ms = measure_image(*s, img, PixelFilter::box());
-                double sum = 0, mx = 0;
-                int k = 0;
-                for (size_t i = 0; i < ms.size(); i++) {
-                    if (!ms[i].ok)
-                        continue;
-                    double e = std::fabs(ms[i].coc_px - s->targets[i].predicted_coc_px);
-                    sum += e;
-                    mx = std::max(mx, e);
-                    k++;
-                }
-                p.cards = k;
-                p.coc_mean = k ? sum / k : NAN;
-                p.coc_max = k ? mx : NAN;
-                points.push_back(p);
+                    std::cerr << "povcompare: " << sname << ": reference, libdof at " << ref_spp << " spp\n";
+                RunResult r = render_libdof(doftrace, rs);
+                if (r.status != 0)
+                    throw JobFailed("doftrace failed:\n" + r.log);
+                refs[m.aperture] = read_luminance(rs.out_exr, w, h);
+            } else {
+                if (s->targets.empty())
+                    throw JobFailed(scene + ": no cards for an exact reference; use --reference-spp");
+                refs[m.aperture] = exact_reference(*s);
             }
+        }
+        const cv::Mat &ref = refs[m.aperture];
+        if (m.povray_adaptive) {
+            // POV-Ray's own adaptive stop: at least 4 rays, at most n,
+            // its default confidence 0.9 and variance 1/10000.
+            base.declares.push_back("DOF_MinSamples=4");
+            base.declares.push_back("DOF_Confidence=0.9");
+            base.declares.push_back("DOF_Variance=0.0001");
+        }
+        if (!m.povray)
+            base.extra = m.libdof_args;
+        for (int n : m.povray ? o.pov_counts : o.counts) {
+            RenderSpec rs = base;
+            rs.spp = n;
+            rs.out_exr = out + "/images/" + sname + "-" + m.name + "-" + std::to_string(n) + ".exr";
+            if (!quiet)
+                std::cerr << "povcompare: " << sname << ": " << m.name << " at " << n << " spp\n";
+            // each render `repeat` times: the median wall time (and its
+            // run's CPU time); the images are the same bits every time
+            std::vector<RunResult> runs;
+            RunResult r;
+            for (int rep = 0; rep < o.repeat; rep++) {
+                r = m.povray ? render_povray(pov, rs) : render_libdof(doftrace, rs);
+                if (r.status != 0)
+                    throw JobFailed(m.name + " failed:\n" + r.log);
+                runs.push_back(r);
+            }
+            std::sort(runs.begin(), runs.end(),
+                      [](const RunResult &x, const RunResult &y) { return x.wall_s < y.wall_s; });
+            r = runs[runs.size() / 2];
+            cv::Mat img = read_luminance(rs.out_exr, w, h);
+            SweepPoint p;
+            p.method = m.name;
+            p.scene = sname;
+            p.spp = n;
+            p.wall = r.wall_s;
+            p.cpu = r.cpu_s;
+            double rays = m.povray ? NAN : read_exr_double_attr(rs.out_exr, "libdofCameraRays");
+            p.rays = std::isfinite(rays) ? rays : (double)w * h * n;
+            p.rmse = rmse(img, ref);
+            auto ms = measure_image(*s, img, PixelFilter::box());
+            double sum = 0, mx = 0;
+            int k = 0;
+            for (size_t i = 0; i < ms.size(); i++) {
+                if (!ms[i].ok)
+                    continue;
+                double e = std::fabs(ms[i].coc_px - s->targets[i].predicted_coc_px);
+                sum += e;
+                mx = std::max(mx, e);
+                k++;
+            }
+            p.cards = k;
+            p.coc_mean = k ? sum / k : NAN;
+            p.coc_max = k ? mx : NAN;
+            points.push_back(p);
         }
     }
     return points;
