@@ -62,6 +62,8 @@ struct Setting {
     double conf = NAN, var = NAN;
 };
 
+// One render.  A job's result carries every field (point_json, point_of):
+// a new column is a field here, there and in corpus_tabulate's writer.
 struct Point {
     std::string scene, size, renderer, method, setting;
     int spp = 0;              // samples per pixel (POV-Ray adaptive: its maximum)
@@ -302,6 +304,8 @@ std::string md_ratio(const Reading &a, const Reading &b, double ratio, int digit
     return (a_bound ? "≤ " : b_bound ? "≥ " : "") + fmt(ratio, digits);
 }
 
+// A scene's summary row, formed within its job (summary_json, summary_of
+// carry it to the merge).
 struct Summary {
     std::string scene, ref_kind;
     double target = NAN, target_corr = NAN, ref_noise = 0;

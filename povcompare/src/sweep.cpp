@@ -47,6 +47,8 @@ struct Method {
     bool povray_adaptive = false;
 };
 
+// One render's row; a job's result carries every field (point_json,
+// point_from).
 struct SweepPoint {
     std::string method, scene;
     int spp = 0;
