@@ -165,6 +165,11 @@ $(B)/tests/test_adaptive: tests/test_adaptive.c $(LIB_HDR) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) -std=c99 -D_POSIX_C_SOURCE=200809L $(WARN) $(OPT) -Ilibdof/include $(EXTRA) $(CFLAGS) $< $(LIB_A) -lpthread -lm -o $@
 
+# The reconstruction's promises (README, "Reconstruction").
+$(B)/tests/test_reconstruct: tests/test_reconstruct.c $(LIB_HDR) $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) $(TEST_CFLAGS) $< $(LIB_A) $(EXTRA) -lm -o $@
+
 # The public headers must compile as C++ too.
 $(B)/tests/header_cxx: tests/header_cxx.cpp $(wildcard libdof/include/*.h) $(LIB_A)
 	@mkdir -p $(@D)
@@ -241,6 +246,7 @@ $(B)/tests/replay_scene $(B)/tests/replay_camera: $(B)/tests/replay_%: tests/fuz
 	$(CC) $(TEST_CFLAGS) tests/fuzz/replay.c tests/fuzz/fuzz_$*.c $(LIB_A) $(EXTRA) -lm -o $@
 
 TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator $(B)/tests/test_measure $(B)/tests/test_adaptive \
+             $(B)/tests/test_reconstruct \
              $(B)/tests/test_povray_blur $(B)/tests/test_fronts $(B)/tests/oracle \
              $(B)/tests/replay_scene $(B)/tests/replay_camera $(B)/tests/json_render
 
@@ -272,6 +278,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) $(DIST_H) clang-check
 	$(B)/tests/test_measure
 	$(B)/tests/test_povray_blur
 	$(B)/tests/test_adaptive --reference-spp 2048 $(ADAPTIVE_SCENES)
+	$(B)/tests/test_reconstruct
 	$(B)/tests/test_fronts
 	$(B)/tests/oracle > $(B)/tests/oracle.md
 	$(B)/tests/replay_scene tests/fuzz/seeds/scene tests/fuzz/regressions/fuzz_scene < /dev/null

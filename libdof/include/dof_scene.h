@@ -248,6 +248,11 @@ typedef struct dof_render_options {
      * pinhole ray hits (0 for nothing): edges between surfaces are where it
      * changes.  NULL: not written. */
     float *ids;
+    /* Optional output for dof_reconstruct_rows: cam->width x cam->height x
+     * spp samples, sample s of pixel (x, y) at ((y width + x) spp + s), each
+     * as traced (dof_lf_sample).  Uniform sampling only (adaptive must be 0,
+     * else DOF_ERR_OUT_OF_RANGE).  NULL: not written. */
+    struct dof_lf_sample *samples;
 } dof_render_options;
 
 /*
@@ -333,6 +338,67 @@ dof_rgb dof_trace(const dof_scene *scene, const dof_ray *ray);
 dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                            const dof_render_options *opt, int x0, int y0,
                            int x1, int y1, float *rgbz, size_t stride);
+
+/*
+ * Reconstruction: every traced sample reused by every pixel that sees it.
+ * Under focal-plane targeting a sample traced through image position p from
+ * lens point l whose first hit lies at axial depth z is seen from any other
+ * lens point l' at image position
+ *     p' = p + c(z) (l_x - l'_x, l'_y - l_y),   c(z) = (1/z - 1/F) / pitch,
+ * with lens points in metres in the lens plane's (right, up) coordinates, F
+ * the focus distance and pitch the change of the pinhole direction per
+ * pixel (|cam->dpx|); c is 0 on the plane of focus, and a point at depth z
+ * blurs over a disk of radius |c(z)| lens_radius pixels: dof_coc_px / 2
+ * (docs/reconstruction.md).  The reconstruction picks `views` lens points
+ * l'_j, stratified over the aperture and shared by the whole image, moves
+ * every sample into every view, keeps in each sub-pixel cell of each view
+ * the front-most surface (samples within depth_tolerance of the nearest
+ * depth, relative, averaged) and gives each pixel the mean over views of
+ * its cells.  Samples that cannot move (their first hit reflects or
+ * transmits: what they show lies at another depth) count only at their own
+ * pixel: a pixel with such a sample, or whose front in some view is one,
+ * keeps the mean of its own samples (a fallback pixel).  A pixel no sample
+ * reaches in some view leaves that view out; in no view at all, it keeps its
+ * own mean too.
+ */
+typedef struct dof_lf_sample {
+    float px, py;             /* image position, pixels */
+    float lx, ly;             /* lens point, m, (right, up): dof_camera_lens_point */
+    float z;                  /* axial depth of the first hit, m, > 0; INFINITY: none */
+    float r, g, b;            /* radiance */
+    uint32_t fixed;           /* 1: cannot move (the first hit reflects or transmits) */
+} dof_lf_sample;
+
+typedef struct dof_reconstruct_options {
+    int views;                /* virtual lens points, 1 .. 4096; 0 -> 64 */
+    int cells;                /* depth-buffer cells per pixel side, 1 .. 4; 0 -> 1 */
+    double depth_tolerance;   /* relative depth within which samples are one
+                                 surface, 0 .. 0.5; 0 -> 0.02 */
+    uint64_t seed;            /* picks the views' lens points */
+} dof_reconstruct_options;
+
+typedef struct dof_reconstruct_stats {
+    size_t pixels;            /* pixels written */
+    size_t fallback_pixels;   /* of those, kept their own samples' mean */
+    size_t empty_views;       /* (pixel, view) pairs no sample reached */
+} dof_reconstruct_stats;
+
+/* Reconstructs rows [y0, y1) of the camera's image from `samples` (spp per
+ * pixel, laid out as dof_render_options.samples writes them) into the R, G,
+ * B floats of `rgbz` (four floats a pixel, Z left as it is), whose first
+ * pixel is (0, y0), row stride `stride` pixels.  Each pixel depends only on
+ * the samples and the options, not on the rows asked for: bands may be
+ * reconstructed on any threads in any order, bit-identically.  Allocates
+ * its work buffers (DOF_ERR_NO_MEMORY); DOF_ERR_OUT_OF_RANGE for a sample
+ * with a non-finite position, a depth not > 0 or a NaN radiance, or options
+ * out of range.  `stats` (may be NULL) is added to, not cleared. */
+dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samples, int spp,
+                                const dof_reconstruct_options *opt, int y0, int y1, float *rgbz,
+                                size_t stride, dof_reconstruct_stats *stats);
+
+/* The image shift of a sample at axial depth z per metre of lens offset,
+ * c(z) above, in pixels per metre (0 on the plane of focus). */
+double dof_reconstruct_shift(const dof_camera *cam, double z);
 
 #ifdef __cplusplus
 }

@@ -9,6 +9,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -53,6 +54,14 @@ static const char *usage_text =
     "                        error of a uniform render at spp, with fewer rays\n"
     "                        (one sample where nothing varies; see README)\n"
     "      --max-spp N       cap for --adaptive (default 4 x spp)\n"
+    "      --reconstruct     reuse every traced sample in every pixel that sees it:\n"
+    "                        spp samples are traced per pixel, then moved by the\n"
+    "                        thin-lens rule into --views virtual lens points and\n"
+    "                        depth-buffered (see README); pixels whose samples\n"
+    "                        reflect or transmit keep their own mean.  The\n"
+    "                        reconstruction's time is printed separately\n"
+    "      --views N         virtual lens points for --reconstruct (default 64,\n"
+    "                        at most 4096)\n"
     "  -L, --include DIR     also search DIR for #include files (POV-Ray: +LDIR);\n"
     "                        after the scene's directory and every -L comes\n"
     "                        " DOF_SHARE_DIR "\n"
@@ -195,9 +204,9 @@ typedef struct options {
     const char *scene_path, *out_path;
     const char **declares, **incs;
     size_t n_decl, n_inc;
-    long width, height, spp, threads, max_spp;
+    long width, height, spp, threads, max_spp, views;
     unsigned long long seed;
-    int quiet, adaptive, no_accel;
+    int quiet, adaptive, no_accel, reconstruct;
     dof_sampler sampler;
     dof_pixel_filter filter;
 } options;
@@ -263,6 +272,11 @@ static void parse_args(int argc, char **argv, options *o)
             i++;
         } else if (!strcmp(a, "--adaptive")) {
             o->adaptive = 1;
+        } else if (!strcmp(a, "--reconstruct")) {
+            o->reconstruct = 1;
+        } else if (!strcmp(a, "--views")) {
+            o->views = parse_int(a, next, 1, 4096);
+            i++;
         } else if (!strcmp(a, "--sampler")) {
             if (!next)
                 die(2, "--sampler needs a name: jittered or random");
@@ -311,6 +325,11 @@ static void parse_args(int argc, char **argv, options *o)
         die(2, "no scene file given (see --help)");
     if (!o->out_path)
         die(2, "no output file given: use -o OUT.exr");
+    if (o->reconstruct && o->adaptive)
+        die(2, "--reconstruct and --adaptive cannot be combined: the reconstruction needs "
+            "every pixel's spp samples");
+    if (o->views && !o->reconstruct)
+        die(2, "--views is for --reconstruct");
     if (o->width * o->height > MAX_PIXELS)
         die(2, "an image of %ld x %ld pixels exceeds the limit of %ld pixels", o->width,
             o->height, MAX_PIXELS);
@@ -323,7 +342,9 @@ typedef struct render {
     job j;
     float *ids;               /* the id channel (what each pixel's centre sees) */
     uint32_t *spp_map;        /* --adaptive: samples per pixel */
-    double camera_rays, seconds;
+    dof_lf_sample *samples;   /* --reconstruct: every traced sample */
+    dof_reconstruct_stats rstats;
+    double camera_rays, seconds, recon_seconds;
 } render;
 
 static void release(render *r)
@@ -331,6 +352,7 @@ static void release(render *r)
     free(r->j.pixels);
     free(r->ids);
     free(r->spp_map);
+    free(r->samples);
     dof_scene_free(r->scene);
 }
 
@@ -401,6 +423,17 @@ static int prepare(const options *o, render *r)
     /* the render writes what each pixel-centre pinhole ray hits, so tools
      * can tell the edges between surfaces */
     j->opt.ids = r->ids;
+    if (o->reconstruct) {
+        double bytes = (double)npx * (double)j->opt.spp * (double)sizeof *r->samples;
+        r->samples = bytes <= (double)SIZE_MAX ? malloc((size_t)bytes) : NULL;
+        if (!r->samples) {
+            fprintf(stderr, "%s: out of memory: --reconstruct keeps every sample, %.2f GiB "
+                    "for %ld x %ld at %d spp\n", prog, bytes / (1024.0 * 1024 * 1024), o->width,
+                    o->height, j->opt.spp);
+            return 1;
+        }
+        j->opt.samples = r->samples;
+    }
     if (!o->adaptive) {
         r->camera_rays = (double)o->width * (double)o->height * j->opt.spp;
         return 0;
@@ -484,6 +517,64 @@ static int render_tiles(const options *o, render *r)
     return 0;
 }
 
+/* One band of rows of the reconstruction, on a thread of its own. */
+typedef struct band {
+    const render *r;
+    dof_reconstruct_options opt;
+    int y0, y1;
+    dof_reconstruct_stats stats;
+    dof_status status;
+} band;
+
+static void *band_worker(void *arg)
+{
+    band *b = arg;
+    const render *r = b->r;
+    b->status = dof_reconstruct_rows(&r->cam, r->samples, r->j.opt.spp, &b->opt, b->y0, b->y1,
+                                     r->j.pixels + 4 * (size_t)b->y0 * (size_t)r->cam.width,
+                                     (size_t)r->cam.width, &b->stats);
+    return NULL;
+}
+
+/* --reconstruct: the image again from every traced sample, in bands of
+ * rows, one a thread (each pixel depends only on the samples, so the image
+ * is the same for any number of bands).  Returns the exit status. */
+static int reconstruct(const options *o, render *r)
+{
+    band bands[MAX_THREADS];
+    pthread_t tids[MAX_THREADS];
+    int started[MAX_THREADS];
+    int n = o->threads ? (int)o->threads : default_threads(), i, status = 0;
+    double t0 = now();
+    if (n > r->cam.height)
+        n = r->cam.height;
+    for (i = 0; i < n; i++) {
+        memset(&bands[i], 0, sizeof bands[i]);
+        bands[i].r = r;
+        bands[i].opt.views = (int)o->views;
+        bands[i].opt.seed = o->seed;
+        bands[i].y0 = (int)((long)r->cam.height * i / n);
+        bands[i].y1 = (int)((long)r->cam.height * (i + 1) / n);
+        started[i] = pthread_create(&tids[i], NULL, band_worker, &bands[i]) == 0;
+        if (!started[i])
+            band_worker(&bands[i]);
+    }
+    for (i = 0; i < n; i++) {
+        if (started[i])
+            pthread_join(tids[i], NULL);
+        if (bands[i].status != DOF_OK && status == 0) {
+            fprintf(stderr, "%s: reconstruction failed: %s\n", prog,
+                    dof_status_string(bands[i].status));
+            status = 1;
+        }
+        r->rstats.pixels += bands[i].stats.pixels;
+        r->rstats.fallback_pixels += bands[i].stats.fallback_pixels;
+        r->rstats.empty_views += bands[i].stats.empty_views;
+    }
+    r->recon_seconds = now() - t0;
+    return status;
+}
+
 /* The image, its id channel and the camera as header attributes.  Returns
  * the exit status. */
 static int write_image(const options *o, const render *r)
@@ -499,7 +590,12 @@ static int write_image(const options *o, const render *r)
         fprintf(stderr, "%s: %ld x %ld, %.0f camera rays (%.2f per pixel, %s), %.2f s\n",
                 prog, o->width, o->height, r->camera_rays,
                 r->camera_rays / ((double)o->width * o->height),
-                o->adaptive ? "adaptive" : "uniform", r->seconds);
+                o->adaptive ? "adaptive" : o->reconstruct ? "reconstruct" : "uniform", r->seconds);
+    if (!o->quiet && o->reconstruct)
+        fprintf(stderr, "%s: reconstruction %.2f s (%d views; %zu of %zu pixels kept their own "
+                "samples' mean; %zu pixel views empty)\n", prog, r->recon_seconds,
+                o->views ? (int)o->views : 64, r->rstats.fallback_pixels, r->rstats.pixels,
+                r->rstats.empty_views);
 #define NUM(nm, v) (meta[n].name = (nm), meta[n].is_string = 0, meta[n].number = (v), n++)
 #define STR(nm, v) (meta[n].name = (nm), meta[n].is_string = 1, meta[n].text = (v), n++)
     STR("software", "doftrace (libdof) " DOF_VERSION_STRING);
@@ -522,7 +618,12 @@ static int write_image(const options *o, const render *r)
     NUM("libdofLookAtZ", declared->look_at.z);
     NUM("libdofSamplesPerPixel", r->j.opt.spp);
     NUM("libdofCameraRays", r->camera_rays);
-    STR("libdofSampling", o->adaptive ? "adaptive" : "uniform");
+    STR("libdofSampling", o->adaptive ? "adaptive" : o->reconstruct ? "reconstruct" : "uniform");
+    if (o->reconstruct) {
+        NUM("libdofReconstructSeconds", r->recon_seconds);
+        NUM("libdofReconstructViews", o->views ? (double)o->views : 64);
+        NUM("libdofReconstructFallbackPixels", (double)r->rstats.fallback_pixels);
+    }
     STR("libdofSampler", o->sampler == DOF_SAMPLER_RANDOM ? "random" : "jittered");
     NUM("libdofSeed", (double)o->seed);
     NUM("libdofRenderSeconds", r->seconds);
@@ -555,6 +656,8 @@ int main(int argc, char **argv)
         status = prepare(&o, &r);
     if (status == 0)
         status = render_tiles(&o, &r);
+    if (status == 0 && o.reconstruct)
+        status = reconstruct(&o, &r);
     if (status == 0)
         status = write_image(&o, &r);
     release(&r);

@@ -118,13 +118,15 @@ int cmd_sweep(int argc, char **argv)
         {"libdof-disk-jittered", false, "disk", "--sampler jittered", false},
         {"libdof-disk-adaptive", false, "disk", "--sampler jittered --adaptive", false},
         {"libdof-square-adaptive", false, "square", "--sampler jittered --adaptive", false},
+        {"libdof-disk-reconstruct", false, "disk", "--sampler jittered --reconstruct", false},
         {"povray-disk", true, "disk", "", false},
         {"povray-disk-adaptive", true, "disk", "", true},
         {"povray-square", true, "square", "", false},
     };
     if (adaptive_goal)
         methods = {{"libdof-uniform", false, "", "--sampler jittered", false},
-                   {"libdof-adaptive", false, "", "--sampler jittered --adaptive", false}};
+                   {"libdof-adaptive", false, "", "--sampler jittered --adaptive", false},
+                   {"libdof-reconstruct", false, "", "--sampler jittered --reconstruct", false}};
     if (!only.empty()) {
         // every name must be a method of this sweep: a misspelt one would
         // otherwise drop out without a word

@@ -12,6 +12,39 @@ static float to_float(double v)
     return v > FLT_MAX ? FLT_MAX : v < -FLT_MAX ? -FLT_MAX : (float)v;
 }
 
+/* A camera ray traced for the reconstruction: its radiance, and the sample
+ * as dof_lf_sample records it (smp: image position and lens sample).  A
+ * first hit that reflects or transmits shows light from elsewhere, at
+ * another depth and blur, so that sample cannot move. */
+static dof_rgb lf_trace(const dof_scene *scene, const dof_camera *cam, const dof_ray *ray,
+                        const double *smp, int transparency, const uint32_t *cand, int ncand,
+                        dof_lf_sample *ls)
+{
+    dof_hit_info hit;
+    double l[2];
+    dof_rgb c = dof__trace_camera_hit(scene, ray, transparency, cand, ncand, &hit);
+    dof_camera_lens_point(cam, smp[2], smp[3], l);
+    ls->px = (float)smp[0];
+    ls->py = (float)smp[1];
+    ls->lx = (float)l[0];
+    ls->ly = (float)l[1];
+    ls->r = to_float(c.r);
+    ls->g = to_float(c.g);
+    ls->b = to_float(c.b);
+    ls->fixed = 0;
+    if (hit.t < INFINITY) {
+        const dof_object *ob = &scene->objects[hit.object];
+        double z = hit.t * vdot(ray->dir, cam->forward);
+        /* a grazing hit at the lens plane still needs a depth > 0 */
+        ls->z = z > FLT_MIN ? to_float(z) : FLT_MIN;
+        ls->fixed = ob->filter != 0 || ob->transmit != 0 || ob->finish.reflection.r != 0 ||
+                    ob->finish.reflection.g != 0 || ob->finish.reflection.b != 0;
+    } else {
+        ls->z = INFINITY;
+    }
+    return c;
+}
+
 /* Samples whose camera rays are made together. */
 #define CHUNK 32
 
@@ -34,6 +67,8 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
         return DOF_ERR_OUT_OF_RANGE;
     if (o.adaptive && !o.spp_map)
         return DOF_ERR_NULL;
+    if (o.adaptive && o.samples)
+        return DOF_ERR_OUT_OF_RANGE;
     if ((unsigned)o.sampler > (unsigned)DOF_SAMPLER_RANDOM ||
         (unsigned)o.filter > (unsigned)DOF_FILTER_POINT)
         return DOF_ERR_OUT_OF_RANGE;
@@ -88,7 +123,15 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                 }
                 dof_camera_rays(cam, (size_t)m, smp, rays);
                 for (i = 0; i < m; i++) {
-                    dof_rgb c = dof__trace_camera(scene, &rays[i], transparency, cand, ncand);
+                    dof_rgb c;
+                    if (o.samples) {
+                        dof_lf_sample *ls = o.samples + ((size_t)y * (size_t)cam->width +
+                                                         (size_t)x) * (size_t)spp + (size_t)(s + i);
+                        c = lf_trace(scene, cam, &rays[i], smp + 4 * i, transparency, cand,
+                                     ncand, ls);
+                    } else {
+                        c = dof__trace_camera(scene, &rays[i], transparency, cand, ncand);
+                    }
                     sr += c.r;
                     sg += c.g;
                     sb += c.b;

@@ -81,6 +81,11 @@ int dof__scene_has_transparency(const dof_scene *scene);
 dof_rgb dof__trace(const dof_scene *scene, const dof_ray *ray, int transparency);
 dof_rgb dof__trace_camera(const dof_scene *scene, const dof_ray *ray, int transparency,
                           const uint32_t *cand, int n);
+/* The same radiance as dof__trace_camera, and the camera ray's first hit
+ * (t = INFINITY when nothing is hit): the reconstruction's per-sample
+ * depth. */
+dof_rgb dof__trace_camera_hit(const dof_scene *scene, const dof_ray *ray, int transparency,
+                              const uint32_t *cand, int n, dof_hit_info *hit);
 /* Which point lights reach a hit at distance t along `ray` on object obj's
  * `face`, and how: for each light, behind the surface or blocked (code 1),
  * tinted by transparent blockers (2), or fully (3), two bits a light for

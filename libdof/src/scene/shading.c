@@ -318,6 +318,24 @@ dof_rgb dof__trace_camera(const dof_scene *scene, const dof_ray *ray, int transp
     return saturate(shade(&tr, ray, hit.t, hit.object, hit.face, 1, 1.0, &in));
 }
 
+dof_rgb dof__trace_camera_hit(const dof_scene *scene, const dof_ray *ray, int transparency,
+                              const uint32_t *cand, int n, dof_hit_info *hit)
+{
+    tracer tr;
+    interiors in;
+    int found;
+    camera_start(scene, ray, transparency, &tr, &in);
+    /* trace_ray's first step at level 0, weight 1: the same radiance as
+     * dof__trace_camera, with the first hit kept */
+    found = n < 0 ? dof__scene_nearest(scene, ray, 0.0, INFINITY, &hit->object, &hit->face, &hit->t)
+                  : dof__nearest_among(scene, ray, cand, n, hit);
+    if (!found) {
+        hit->t = INFINITY;
+        return scene->background;
+    }
+    return saturate(shade(&tr, ray, hit->t, hit->object, hit->face, 1, 1.0, &in));
+}
+
 dof_rgb dof_trace(const dof_scene *scene, const dof_ray *ray)
 {
     return dof__trace(scene, ray, dof__scene_has_transparency(scene));

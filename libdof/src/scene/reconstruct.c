@@ -1,0 +1,329 @@
+/* Reconstruction: the traced samples forward-warped into a set of virtual
+ * lens points by the thin-lens rule, depth-buffered per sub-pixel cell, and
+ * averaged over the views (dof_scene.h; docs/reconstruction.md has the
+ * derivation and the choices). */
+#include "scene_internal.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+
+#define DEFAULT_VIEWS 64
+#define MAX_VIEWS 4096
+#define MAX_CELLS 4
+#define DEFAULT_TOLERANCE 0.02
+
+double dof_reconstruct_shift(const dof_camera *cam, double z)
+{
+    /* |dpx| is the pinhole direction's change per pixel at unit depth (its
+     * forward component is 1), so a lens offset o (m) seen at depth z moves
+     * the image by o (1/z - 1/F) / |dpx| pixels: dof_coc_px / 2 at o =
+     * lens_radius. */
+    double pitch = sqrt(vdot(cam->dpx, cam->dpx));
+    return (1.0 / z - cam->inv_focus) / pitch;
+}
+
+/* A surface in one cell of one view: its nearest depth, its radiance
+ * summed over its samples, and how many (FIXED_BIT: one of them cannot
+ * move). */
+typedef struct layer {
+    float z;
+    float r, g, b;
+    uint32_t n;
+} layer;
+
+/* One sub-pixel cell of one view: the front-most surface and the one
+ * behind it (the front's edge shows it where the front does not cover the
+ * whole cell). */
+typedef struct cell {
+    layer f, b;
+} cell;
+
+#define FIXED_BIT 0x80000000u
+#define COUNT(l) ((l).n & ~FIXED_BIT)
+
+/* a front over alpha and what lies behind over the rest; radiance summed
+ * into floats may have saturated to infinity, which must not become NaN */
+static double mix(double a, double front, double behind)
+{
+    double v = a == 1.0 ? front : a * front + (1 - a) * behind;
+    return isnan(v) ? front : v;
+}
+
+/* a pixel's radiance into a float: never negative (alpha above 1 may
+ * overshoot), saturated at the float range */
+static float to_pixel(double v)
+{
+    return v > FLT_MAX ? FLT_MAX : v > 0 ? (float)v : 0.0f;
+}
+
+static int sample_ok(const dof_lf_sample *s)
+{
+    return isfinite(s->px) && isfinite(s->py) && isfinite(s->lx) && isfinite(s->ly) &&
+           s->z > 0 && !isnan(s->r) && !isnan(s->g) && !isnan(s->b);
+}
+
+static void layer_set(layer *l, const dof_lf_sample *s)
+{
+    l->z = s->z;
+    l->r = s->r;
+    l->g = s->g;
+    l->b = s->b;
+    l->n = 1 | (s->fixed ? FIXED_BIT : 0);
+}
+
+/* Joins a sample to a layer if it is the same surface (within the
+ * tolerance); 1 if it did. */
+static int layer_join(layer *l, const dof_lf_sample *s, double tol)
+{
+    if (s->z > l->z * (1.0 + tol))
+        return 0;
+    if (s->z < l->z)
+        l->z = s->z;
+    l->r += s->r;
+    l->g += s->g;
+    l->b += s->b;
+    l->n = (l->n + 1) | (s->fixed ? FIXED_BIT : 0);
+    return 1;
+}
+
+/* Adds a sample to a cell: a nearer surface (beyond the tolerance) becomes
+ * the front and the old front the layer behind; the front's surface joins
+ * it; behind it, the nearest surface is kept and farther ones are hidden. */
+static void cell_add(cell *c, const dof_lf_sample *s, double tol)
+{
+    if (!COUNT(c->f)) {
+        layer_set(&c->f, s);
+    } else if (s->z < c->f.z * (1.0 - tol)) {
+        c->b = c->f;
+        layer_set(&c->f, s);
+    } else if (layer_join(&c->f, s, tol)) {
+        return;
+    } else if (!COUNT(c->b) || s->z < c->b.z * (1.0 - tol)) {
+        layer_set(&c->b, s);
+    } else {
+        layer_join(&c->b, s, tol);
+    }
+}
+
+/* For every cell of the cw x ch grid, out gets the farthest surface among
+ * its eight neighbours (n = 0 when they are all empty): what a cell's
+ * uncovered part shows when no sample behind its front reached it. */
+static void farthest_around(const cell *in, size_t cw, size_t ch, layer *out)
+{
+    size_t x, y;
+    for (y = 0; y < ch; y++)
+        for (x = 0; x < cw; x++) {
+            const layer *best = NULL;
+            size_t ya = y > 0 ? y - 1 : y, yb = y + 1 < ch ? y + 1 : y;
+            size_t xa = x > 0 ? x - 1 : x, xb = x + 1 < cw ? x + 1 : x, u, v;
+            for (v = ya; v <= yb; v++)
+                for (u = xa; u <= xb; u++) {
+                    const cell *c = &in[v * cw + u];
+                    const layer *l = COUNT(c->b) ? &c->b : &c->f;
+                    if ((v != y || u != x) && COUNT(*l) && (!best || l->z > best->z))
+                        best = l;
+                }
+            if (best)
+                out[y * cw + x] = *best;
+            else
+                out[y * cw + x].n = 0;
+        }
+}
+
+dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samples, int spp,
+                                const dof_reconstruct_options *opt, int y0, int y1, float *rgbz,
+                                size_t stride, dof_reconstruct_stats *stats)
+{
+    dof_reconstruct_options o = {0};
+    size_t npx, ns, i, bh, w, nc;
+    int views, cells, j, x, y, sy0, sy1;
+    double tol, cmax = 0, reach, pitch;
+    double (*acc)[3];
+    int *nviews;
+    unsigned char *fallback;
+    float *shift;
+    cell *buf;
+    layer *around;
+    double expect;
+    if (!cam || !samples || !rgbz)
+        return DOF_ERR_NULL;
+    if (opt)
+        o = *opt;
+    if (spp < 1 || spp > DOF_MAX_SAMPLES || o.views < 0 || o.views > MAX_VIEWS || o.cells < 0 ||
+        o.cells > MAX_CELLS || !(o.depth_tolerance >= 0 && o.depth_tolerance <= 0.5) ||
+        y0 < 0 || y1 > cam->height || y0 > y1 || stride < (size_t)cam->width)
+        return DOF_ERR_OUT_OF_RANGE;
+    if (y0 == y1)
+        return DOF_OK;
+    views = o.views ? o.views : DEFAULT_VIEWS;
+    cells = o.cells ? o.cells : 1;
+    tol = o.depth_tolerance > 0 ? o.depth_tolerance : DEFAULT_TOLERANCE;
+    expect = (double)spp / (cells * cells);
+    w = (size_t)cam->width;
+    npx = w * (size_t)cam->height;
+    ns = npx * (size_t)spp;
+    pitch = sqrt(vdot(cam->dpx, cam->dpx));
+    /* Every sample's shift per metre of lens offset, and the largest: how
+     * far (pixels) any sample can move, which bounds the source rows that
+     * can reach [y0, y1).  A lens point lies within sqrt 2 lens radii of the
+     * centre (a square's corner), so two differ by at most 2 sqrt 2 radii. */
+    shift = malloc(ns * sizeof *shift);
+    if (!shift)
+        return DOF_ERR_NO_MEMORY;
+    for (i = 0; i < ns; i++) {
+        const dof_lf_sample *s = &samples[i];
+        double c;
+        if (!sample_ok(s)) {
+            free(shift);
+            return DOF_ERR_OUT_OF_RANGE;
+        }
+        c = (1.0 / (double)s->z - cam->inv_focus) / pitch;
+        shift[i] = s->fixed ? 0.0f : (float)c;
+        if (fabs(c) > cmax && !s->fixed)
+            cmax = fabs(c);
+    }
+    reach = cmax * 2.0 * sqrt(2.0) * cam->lens_radius + 2.0;
+    sy0 = reach >= y0 ? 0 : (int)floor(y0 - reach);
+    sy1 = reach >= cam->height - y1 ? cam->height : (int)ceil(y1 + reach);
+    if (sy1 > cam->height)
+        sy1 = cam->height;
+    bh = (size_t)(y1 - y0);
+    /* the band's cells and a ring of one cell around it, so that hole
+     * filling sees the same neighbours whatever the band */
+    nc = (bh * (size_t)cells + 2) * (w * (size_t)cells + 2);
+    buf = malloc(nc * sizeof *buf);
+    around = malloc(nc * sizeof *around);
+    acc = calloc(bh * w, sizeof *acc);
+    nviews = calloc(bh * w, sizeof *nviews);
+    fallback = calloc(bh * w, 1);
+    if (!buf || !around || !acc || !nviews || !fallback) {
+        free(shift);
+        free(buf);
+        free(around);
+        free(acc);
+        free(nviews);
+        free(fallback);
+        return DOF_ERR_NO_MEMORY;
+    }
+    /* A pixel with a sample that cannot move keeps its own samples. */
+    for (y = y0; y < y1; y++)
+        for (x = 0; x < cam->width; x++) {
+            const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
+            int k;
+            for (k = 0; k < spp; k++)
+                if (s[k].fixed)
+                    fallback[(size_t)(y - y0) * w + (size_t)x] = 1;
+        }
+    for (j = 0; j < views; j++) {
+        double uv[2], lv[2];
+        size_t first = (size_t)sy0 * w * (size_t)spp, last = (size_t)sy1 * w * (size_t)spp;
+        double cx0 = -1, cy0 = (double)y0 * cells - 1;
+        double cw = (double)w * cells + 2, ch = (double)bh * cells + 2;
+        dof_sample_stratified(o.seed, 0, 0, (uint32_t)j, (uint32_t)views, DOF_DIM_LENS, uv);
+        dof_camera_lens_point(cam, uv[0], uv[1], lv);
+        for (i = 0; i < nc; i++)
+            buf[i].f.n = buf[i].b.n = 0;
+        for (i = first; i < last; i++) {
+            const dof_lf_sample *s = &samples[i];
+            double c = shift[i];
+            /* the sample's image position seen from lens point lv, in cells */
+            double qx = ((double)s->px + ((double)s->lx - lv[0]) * c) * cells - cx0;
+            double qy = ((double)s->py + (lv[1] - (double)s->ly) * c) * cells - cy0;
+            size_t ix, iy;
+            if (!(qx >= 0 && qx < cw && qy >= 0 && qy < ch))
+                continue;
+            ix = (size_t)qx;
+            iy = (size_t)qy;
+            cell_add(&buf[iy * (size_t)cw + ix], s, tol);
+        }
+        farthest_around(buf, (size_t)cw, (size_t)ch, around);
+        /* Each pixel's value in this view: the mean over its cells of the
+         * front surface over the cell's coverage alpha and what lies behind
+         * it over the rest.  An unoccluded surface reaches a cell with
+         * expect = spp / cells^2 samples on average in every view (moving
+         * samples by depth keeps their density), so alpha = n / expect: for
+         * a front that does not move, the same stratified coverage a
+         * uniform render gives, and unbiased where it moves (not clamped at
+         * 1: that would bias every full cell towards what lies behind).
+         * Behind: the cell's second surface, else the farthest one around
+         * (a hole behind a nearer edge shows what lies behind that edge),
+         * else the front itself. */
+        for (y = 0; y < (int)bh; y++)
+            for (x = 0; x < cam->width; x++) {
+                size_t p = (size_t)y * w + (size_t)x;
+                double r = 0, g = 0, b = 0;
+                int cy, cx, got = 0;
+                for (cy = 0; cy < cells; cy++)
+                    for (cx = 0; cx < cells; cx++) {
+                        size_t ci = ((size_t)y * cells + cy + 1) * (size_t)cw + (size_t)x * cells + cx + 1;
+                        const cell *c = &buf[ci];
+                        const layer *f = &c->f, *bk;
+                        double a, nf = COUNT(*f);
+                        if (!nf) {
+                            /* nothing reached the cell: what lies around */
+                            f = &around[ci];
+                            nf = COUNT(*f);
+                            if (!nf)
+                                continue;
+                            bk = f;
+                        } else {
+                            bk = COUNT(c->b) ? &c->b : COUNT(around[ci]) ? &around[ci] : f;
+                        }
+                        if ((f->n | bk->n) & FIXED_BIT)
+                            fallback[p] = 1;
+                        a = f == bk ? 1.0 : nf / expect;
+                        r += mix(a, f->r / nf, bk->r / COUNT(*bk));
+                        g += mix(a, f->g / nf, bk->g / COUNT(*bk));
+                        b += mix(a, f->b / nf, bk->b / COUNT(*bk));
+                        got++;
+                    }
+                if (!got) {
+                    if (stats)
+                        stats->empty_views++;
+                    continue;
+                }
+                acc[p][0] += r / got;
+                acc[p][1] += g / got;
+                acc[p][2] += b / got;
+                nviews[p]++;
+            }
+    }
+    for (y = y0; y < y1; y++)
+        for (x = 0; x < cam->width; x++) {
+            size_t p = (size_t)(y - y0) * w + (size_t)x;
+            float *out = rgbz + 4 * ((size_t)(y - y0) * stride + (size_t)x);
+            double r, g, b;
+            if (fallback[p] || nviews[p] == 0) {
+                const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
+                int k;
+                r = g = b = 0;
+                for (k = 0; k < spp; k++) {
+                    r += s[k].r;
+                    g += s[k].g;
+                    b += s[k].b;
+                }
+                r /= spp;
+                g /= spp;
+                b /= spp;
+                if (stats)
+                    stats->fallback_pixels++;
+            } else {
+                r = acc[p][0] / nviews[p];
+                g = acc[p][1] / nviews[p];
+                b = acc[p][2] / nviews[p];
+            }
+            out[0] = to_pixel(r);
+            out[1] = to_pixel(g);
+            out[2] = to_pixel(b);
+        }
+    if (stats)
+        stats->pixels += bh * w;
+    free(shift);
+    free(buf);
+    free(around);
+    free(acc);
+    free(nviews);
+    free(fallback);
+    return DOF_OK;
+}

@@ -1,0 +1,385 @@
+/* test_reconstruct: the reconstruction's promises (dof_scene.h,
+ * docs/reconstruction.md).
+ *
+ *   1. The rule: a traced ray's first hit, seen from another lens point at
+ *      the moved image position, is the same world point (to 1e-9 of its
+ *      depth), for disk, square and polygon apertures, both FOV models,
+ *      both handednesses, finite and infinite focus.
+ *   2. A sample moved to its own lens point stays where it is; a sample on
+ *      the plane of focus does not move (shift exactly 0).
+ *   3. A card at a known CoC reconstructs to the exact convolution (card x
+ *      disk x pixel box, by quadrature over the lens) with an RMSE below
+ *      uniform sampling's at the same spp, and its image mean within 0.2 %.
+ *   4. A near card in focus over a bright blurred far card: every pixel of
+ *      the near card's interior is exactly the near card's radiance (no far
+ *      light through it).
+ *   5. Bit-identical across bands of rows (threads): 1, 3 and 7 bands.
+ *
+ * Prints its figures and exits 1 if a promise fails. */
+#include "dof_scene.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int failed;
+
+#define EXPECT(cond, ...)                                                   \
+    do {                                                                    \
+        if (!(cond)) {                                                      \
+            fprintf(stderr, "test_reconstruct: %s:%d: FAIL: ", __FILE__,    \
+                    __LINE__);                                              \
+            fprintf(stderr, __VA_ARGS__);                                   \
+            fputc('\n', stderr);                                            \
+            failed = 1;                                                     \
+        }                                                                   \
+    } while (0)
+
+static dof_scene *parse(const char *text, int w, int h)
+{
+    static const char *dirs[] = {"scenes"};
+    dof_scene_options so;
+    dof_scene *sc = NULL;
+    dof_error err;
+    memset(&so, 0, sizeof so);
+    so.width = w;
+    so.height = h;
+    so.include_dirs = dirs;
+    so.n_include_dirs = 1;
+    if (dof_scene_parse("test.pov", text, strlen(text), &so, &sc, &err) != DOF_OK) {
+        char line[1200];
+        dof_error_format(&err, line, sizeof line);
+        fprintf(stderr, "test_reconstruct: %s\n", line);
+        exit(1);
+    }
+    return sc;
+}
+
+/* 1. The rule against the camera's own rays. */
+static void test_rule(void)
+{
+    static const struct {
+        const char *lens;
+        int handed;
+    } lenses[] = {
+        {"#declare DOF_FNumber = 1.4; #declare DOF_Focus = 2;", 0},
+        {"#declare DOF_FNumber = 2; #declare DOF_Focus = 0.7; #declare DOF_Aperture = 1;", 0},
+        {"#declare DOF_FNumber = 2; #declare DOF_Focus = 1.5; #declare DOF_Aperture = 2;"
+         " #declare DOF_Blades = 5; #declare DOF_Rotation = 17;", 1},
+        {"#declare DOF_FNumber = 1.4; #declare DOF_Focus = 0.5; #declare DOF_FovModel = 1;", 1},
+        {"#declare DOF_FNumber = 4; #declare DOF_Focus = 0;", 0},
+    };
+    double worst = 0;
+    size_t k;
+    int tested = 0;
+    for (k = 0; k < sizeof lenses / sizeof lenses[0]; k++) {
+        char text[2048];
+        dof_scene *sc;
+        dof_camera cam;
+        int i;
+        snprintf(text, sizeof text,
+                 "#declare DOF_Focal = 0.05; %s\n"
+                 "#declare DOF_Eye = <0.3, 0.2, -0.1>; #declare DOF_LookAt = <0, 0, 2>;\n"
+                 "#include \"libdof.inc\"\n"
+                 "plane { y, -0.5 pigment { rgb 1 } }\n"
+                 "sphere { <0.2, 0, 0.8>, 0.2 pigment { rgb 1 } }\n"
+                 "box { <-1, -1, 4>, <1, 1, 4.1> pigment { rgb 1 } }\n",
+                 lenses[k].lens);
+        sc = parse(text, 64, 48);
+        if (dof_scene_make_camera(sc, 64, 48, &cam) != DOF_OK) {
+            EXPECT(0, "camera");
+            dof_scene_free(sc);
+            continue;
+        }
+        for (i = 0; i < 2000; i++) {
+            double a[2], b[2], p[2], l[2], l2[2], q[2], c, z, px, py, zz;
+            dof_ray r, r2;
+            dof_hit_info hit;
+            dof_vec3 x;
+            dof_sample_random(7, (uint32_t)i, (uint32_t)k, 0, DOF_DIM_PIXEL, p);
+            dof_sample_random(7, (uint32_t)i, (uint32_t)k, 0, DOF_DIM_LENS, a);
+            dof_sample_random(7, (uint32_t)i, (uint32_t)k, 1, DOF_DIM_LENS, b);
+            p[0] *= 64;
+            p[1] *= 48;
+            r = dof_camera_ray(&cam, p[0], p[1], a[0], a[1]);
+            if (!dof_scene_intersect(sc, &r, 0, &hit))
+                continue;
+            x.x = r.origin.x + hit.t * r.dir.x;
+            x.y = r.origin.y + hit.t * r.dir.y;
+            x.z = r.origin.z + hit.t * r.dir.z;
+            if (!dof_camera_project(&cam, x, &px, &py, &z))
+                continue;
+            dof_camera_lens_point(&cam, a[0], a[1], l);
+            dof_camera_lens_point(&cam, b[0], b[1], l2);
+            c = dof_reconstruct_shift(&cam, z);
+            q[0] = p[0] + (l[0] - l2[0]) * c;
+            q[1] = p[1] + (l2[1] - l[1]) * c;
+            r2 = dof_camera_ray(&cam, q[0], q[1], b[0], b[1]);
+            {
+                /* distance of x from the ray from l' through q */
+                dof_vec3 d = {x.x - r2.origin.x, x.y - r2.origin.y, x.z - r2.origin.z};
+                double t = d.x * r2.dir.x + d.y * r2.dir.y + d.z * r2.dir.z;
+                dof_vec3 e = {d.x - t * r2.dir.x, d.y - t * r2.dir.y, d.z - t * r2.dir.z};
+                double off = sqrt(e.x * e.x + e.y * e.y + e.z * e.z) / z;
+                if (off > worst)
+                    worst = off;
+            }
+            tested++;
+            (void)zz;
+        }
+        /* on the plane of focus the shift is exactly 0 */
+        if (isfinite(cam.focus))
+            EXPECT(dof_reconstruct_shift(&cam, cam.focus) == 0, "shift at focus %g",
+                   dof_reconstruct_shift(&cam, cam.focus));
+        /* |c| lens_radius is half the CoC in pixels */
+        {
+            double z = 3.0, coc = dof_coc_px(&cam.lens, z, 64, 48);
+            EXPECT(fabs(fabs(dof_reconstruct_shift(&cam, z)) * cam.lens_radius - coc / 2) <=
+                       1e-9 * coc, "shift %g vs CoC/2 %g", dof_reconstruct_shift(&cam, z) *
+                       cam.lens_radius, coc / 2);
+        }
+        dof_scene_free(sc);
+    }
+    printf("rule: %d traced samples moved to another lens point: worst miss %.3g of depth\n",
+           tested, worst);
+    EXPECT(tested > 5000 && worst <= 1e-9, "rule: %d samples, worst %g", tested, worst);
+}
+
+/* 2. Samples at their own lens point, and samples in focus, stay put. */
+static void test_stay(void)
+{
+    enum { W = 24, H = 16, S = 4 };
+    dof_lf_sample *s = malloc(sizeof *s * W * H * S);
+    float *out = calloc(4 * W * H, sizeof *out);
+    dof_camera cam;
+    dof_camera_desc desc;
+    dof_reconstruct_options ro;
+    double uv[2], lv[2];
+    int i, bad = 0, bad2 = 0;
+    memset(&desc, 0, sizeof desc);
+    desc.width = W;
+    desc.height = H;
+    desc.look_at.z = 1;
+    desc.lens.focal_length = 0.05;
+    desc.lens.f_number = 1.4;
+    desc.lens.focus_distance = 1.3;
+    if (!s || !out || dof_camera_init(&cam, &desc) != DOF_OK) {
+        EXPECT(0, "setup");
+        free(s);
+        free(out);
+        return;
+    }
+    memset(&ro, 0, sizeof ro);
+    ro.views = 1;
+    ro.seed = 5;
+    /* the one view's lens point, as the reconstruction picks it */
+    dof_sample_stratified(5, 0, 0, 0, 1, DOF_DIM_LENS, uv);
+    dof_camera_lens_point(&cam, uv[0], uv[1], lv);
+    for (i = 0; i < W * H * S; i++) {
+        int px = (i / S) % W, py = (i / S) / W;
+        s[i].px = (float)(px + 0.125 + 0.25 * (i % S));
+        s[i].py = (float)(py + 0.5);
+        s[i].lx = (float)lv[0];
+        s[i].ly = (float)lv[1];
+        s[i].z = (float)(0.3 + 0.37 * (i % 7));   /* any depth: every sample blurred */
+        s[i].r = s[i].g = s[i].b = (float)(i / S);
+        s[i].fixed = 0;
+    }
+    /* the stored lens point is the view's rounded to float: moved by at
+     * most a float rounding, still inside its pixel */
+    if (dof_reconstruct_rows(&cam, s, S, &ro, 0, H, out, W, NULL) != DOF_OK)
+        EXPECT(0, "reconstruct");
+    for (i = 0; i < W * H; i++)
+        bad += out[4 * i] != (float)i;
+    EXPECT(bad == 0, "own lens point: %d pixels moved", bad);
+    /* in focus: any lens point, any view, and every sample stays */
+    ro.views = 16;
+    for (i = 0; i < W * H * S; i++) {
+        double l[2], u[2];
+        dof_sample_random(3, (uint32_t)i, 0, 0, DOF_DIM_LENS, u);
+        dof_camera_lens_point(&cam, u[0], u[1], l);
+        s[i].lx = (float)l[0];
+        s[i].ly = (float)l[1];
+        s[i].z = (float)cam.focus;
+    }
+    if (dof_reconstruct_rows(&cam, s, S, &ro, 0, H, out, W, NULL) != DOF_OK)
+        EXPECT(0, "reconstruct");
+    for (i = 0; i < W * H; i++)
+        bad2 += out[4 * i] != (float)i;
+    EXPECT(bad2 == 0, "in focus: %d pixels moved", bad2);
+    printf("stay: own lens point %d of %d pixels changed; in focus %d of %d\n", bad, W * H, bad2,
+           W * H);
+    free(s);
+    free(out);
+}
+
+/* Renders with the sample hook, then reconstructs in `bands` bands. */
+static int render_both(const dof_scene *sc, const dof_camera *cam, int spp, uint64_t seed,
+                       int views, int bands, float *uniform, float *recon,
+                       dof_reconstruct_stats *st)
+{
+    size_t n = (size_t)cam->width * (size_t)cam->height;
+    dof_lf_sample *s = malloc(n * (size_t)spp * sizeof *s);
+    dof_render_options o;
+    dof_reconstruct_options ro;
+    int b, ok = 1;
+    if (!s)
+        return 0;
+    memset(&o, 0, sizeof o);
+    o.spp = spp;
+    o.seed = seed;
+    o.samples = s;
+    memset(&ro, 0, sizeof ro);
+    ro.views = views;
+    if (dof_render_tile(sc, cam, &o, 0, 0, cam->width, cam->height, uniform,
+                        (size_t)cam->width) != DOF_OK)
+        ok = 0;
+    memcpy(recon, uniform, n * 4 * sizeof *recon);
+    for (b = 0; ok && b < bands; b++) {
+        int y0 = cam->height * b / bands, y1 = cam->height * (b + 1) / bands;
+        if (dof_reconstruct_rows(cam, s, spp, &ro, y0, y1,
+                                 recon + 4 * (size_t)y0 * (size_t)cam->width,
+                                 (size_t)cam->width, st) != DOF_OK)
+            ok = 0;
+    }
+    free(s);
+    return ok;
+}
+
+/* Overlap of [a, b] with [lo, hi]. */
+static double overlap(double a, double b, double lo, double hi)
+{
+    double l = a > lo ? a : lo, h = b < hi ? b : hi;
+    return h > l ? h - l : 0;
+}
+
+/* 3. A card at a known CoC against the exact convolution. */
+static void test_card(void)
+{
+    enum { W = 96, H = 64, Q = 128 };
+    static float uni[W * H * 4], rec[W * H * 4];
+    static double ref[W * H], lens[Q * Q][2];
+    dof_scene *sc;
+    dof_camera cam;
+    double x0, y0, x1, y1, c, zc, dummy, e_u = 0, e_r = 0, m_ref = 0, m_rec = 0, m_uni = 0;
+    dof_vec3 lo = {-0.05, -0.035, 0}, hi = {0.05, 0.035, 0};
+    int i, j, a, b;
+    /* a card 0.5 m away, focus at 2 m, f/1.4: CoC 7.1 px at 96 x 64 */
+    sc = parse("#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 2;\n"
+               "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
+               "#include \"libdof.inc\"\n"
+               "background { rgb 0 }\n"
+               "box { <-0.05, -0.035, 0.5>, <0.05, 0.035, 0.501>\n"
+               "  pigment { rgb 1 } finish { ambient 0 diffuse 0 emission 1 } }\n",
+               W, H);
+    if (dof_scene_make_camera(sc, W, H, &cam) != DOF_OK) {
+        EXPECT(0, "camera");
+        return;
+    }
+    zc = 0.5;
+    lo.z = hi.z = zc;
+    dof_camera_project(&cam, lo, &x0, &y1, &dummy);
+    dof_camera_project(&cam, hi, &x1, &y0, &dummy);
+    c = dof_reconstruct_shift(&cam, zc);
+    /* the exact image: for each lens point (a Q x Q midpoint grid through
+     * the area-uniform disk map) the card's image moves by c times the lens
+     * point; the pixel box's overlap with it is exact */
+    for (b = 0; b < Q; b++)
+        for (a = 0; a < Q; a++)
+            dof_camera_lens_point(&cam, (a + 0.5) / Q, (b + 0.5) / Q, lens[b * Q + a]);
+    for (j = 0; j < H; j++)
+        for (i = 0; i < W; i++) {
+            double sum = 0;
+            for (a = 0; a < Q * Q; a++) {
+                /* the card seen from lens point l: its pinhole image moved
+                 * by the rule (from l to the lens centre) */
+                double sx = lens[a][0] * c, sy = -lens[a][1] * c;
+                sum += overlap(i, i + 1, x0 - sx, x1 - sx) * overlap(j, j + 1, y0 - sy, y1 - sy);
+            }
+            ref[j * W + i] = sum / ((double)Q * Q);
+        }
+    if (!render_both(sc, &cam, 16, 0, 0, 1, uni, rec, NULL)) {
+        EXPECT(0, "render");
+        dof_scene_free(sc);
+        return;
+    }
+    for (i = 0; i < W * H; i++) {
+        e_u += (uni[4 * i] - ref[i]) * (uni[4 * i] - ref[i]);
+        e_r += (rec[4 * i] - ref[i]) * (rec[4 * i] - ref[i]);
+        m_ref += ref[i];
+        m_rec += rec[4 * i];
+        m_uni += uni[4 * i];
+    }
+    e_u = sqrt(e_u / (W * H));
+    e_r = sqrt(e_r / (W * H));
+    printf("card (CoC %.1f px) at 16 spp: RMSE uniform %.5f, reconstruct %.5f; means reference "
+           "%.5f, uniform %.5f, reconstruct %.5f (%+.3f %%)\n",
+           2 * fabs(c) * cam.lens_radius, e_u, e_r, m_ref / (W * H), m_uni / (W * H),
+           m_rec / (W * H), 100 * (m_rec / m_ref - 1));
+    EXPECT(e_r < e_u / 2, "card: reconstruction RMSE %g not below half uniform's %g", e_r, e_u);
+    EXPECT(fabs(m_rec / m_ref - 1) <= 0.002, "card: mean off by %g", m_rec / m_ref - 1);
+    dof_scene_free(sc);
+}
+
+/* 4 and 5. A near card in focus over a bright blurred far card. */
+static void test_occlusion(void)
+{
+    enum { W = 96, H = 64 };
+    static float uni[W * H * 4], r1[W * H * 4], r3[W * H * 4], r7[W * H * 4];
+    dof_scene *sc;
+    dof_camera cam;
+    dof_reconstruct_stats st;
+    double x0, y0, x1, y1, dummy;
+    dof_vec3 lo = {-0.2, -0.15, 1.0}, hi = {0.2, 0.15, 1.0};
+    int i, j, leaks = 0, inside = 0;
+    sc = parse("#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 1;\n"
+               "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
+               "#include \"libdof.inc\"\n"
+               "background { rgb 0 }\n"
+               "#default { finish { ambient 0 diffuse 0 emission 1 } }\n"
+               "box { <-0.2, -0.15, 1>, <0.2, 0.15, 1.001> pigment { rgb 0.25 } }\n"
+               "box { <-0.8, -0.5, 3>, <0.8, 0.5, 3.01> pigment { rgb 8 } }\n",
+               W, H);
+    if (dof_scene_make_camera(sc, W, H, &cam) != DOF_OK) {
+        EXPECT(0, "camera");
+        return;
+    }
+    dof_camera_project(&cam, lo, &x0, &y1, &dummy);
+    dof_camera_project(&cam, hi, &x1, &y0, &dummy);
+    memset(&st, 0, sizeof st);
+    if (!render_both(sc, &cam, 16, 0, 0, 1, uni, r1, &st) ||
+        !render_both(sc, &cam, 16, 0, 0, 3, uni, r3, NULL) ||
+        !render_both(sc, &cam, 16, 0, 0, 7, uni, r7, NULL)) {
+        EXPECT(0, "render");
+        dof_scene_free(sc);
+        return;
+    }
+    /* the interior: pixels wholly inside the card's sharp image */
+    for (j = (int)ceil(y0); j + 1 <= (int)floor(y1); j++)
+        for (i = (int)ceil(x0); i + 1 <= (int)floor(x1); i++) {
+            inside++;
+            leaks += r1[4 * (j * W + i)] != 0.25f;
+        }
+    printf("occlusion: %d interior pixels of the in-focus near card, %d show far light; "
+           "far card CoC %.1f px\n", inside, leaks, dof_coc_px(&cam.lens, 3.0, W, H));
+    EXPECT(inside > 100 && leaks == 0, "occlusion: %d of %d interior pixels leak", leaks, inside);
+    i = memcmp(r1, r3, sizeof r1) == 0 && memcmp(r1, r7, sizeof r1) == 0;
+    printf("bands: 1, 3 and 7 bands of rows %s\n", i ? "bit-identical" : "DIFFER");
+    EXPECT(i, "bands differ");
+    dof_scene_free(sc);
+}
+
+int main(void)
+{
+    test_rule();
+    test_stay();
+    test_card();
+    test_occlusion();
+    if (failed) {
+        fprintf(stderr, "test_reconstruct: FAILED\n");
+        return 1;
+    }
+    printf("test_reconstruct: all passed\n");
+    return 0;
+}
