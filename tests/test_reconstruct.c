@@ -173,6 +173,7 @@ static void test_stay(void)
     memset(&ro, 0, sizeof ro);
     ro.views = 1;
     ro.seed = 5;
+    ro.sharp_px = 1e-12;   /* every pixel through the moving path */
     /* the one view's lens point, as the reconstruction picks it */
     dof_sample_stratified(5, 0, 0, 0, 1, DOF_DIM_LENS, uv);
     dof_camera_lens_point(&cam, uv[0], uv[1], lv);

@@ -357,7 +357,8 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
  * its cells.  Samples that cannot move (their first hit reflects or
  * transmits: what they show lies at another depth) count only at their own
  * pixel: a pixel with such a sample, or whose front in some view is one,
- * keeps the mean of its own samples (a fallback pixel).  A pixel no sample
+ * keeps the mean of its own samples (a fallback pixel), and so does a
+ * sharp pixel, whose samples all move less than sharp_px.  A pixel no sample
  * reaches in some view leaves that view out; in no view at all, it keeps its
  * own mean too.
  */
@@ -374,12 +375,16 @@ typedef struct dof_reconstruct_options {
     int cells;                /* depth-buffer cells per pixel side, 1 .. 4; 0 -> 1 */
     double depth_tolerance;   /* relative depth within which samples are one
                                  surface, 0 .. 0.5; 0 -> 0.02 */
+    double sharp_px;          /* a pixel whose every sample moves less than this
+                                 (px) in any view keeps its own mean; 0 -> 1 */
     uint64_t seed;            /* picks the views' lens points */
 } dof_reconstruct_options;
 
 typedef struct dof_reconstruct_stats {
     size_t pixels;            /* pixels written */
-    size_t fallback_pixels;   /* of those, kept their own samples' mean */
+    size_t fallback_pixels;   /* of those, kept their own samples' mean: a sample
+                                 of theirs (or their front in a view) cannot move */
+    size_t sharp_pixels;      /* kept their own mean: sharp (see sharp_px) */
     size_t empty_views;       /* (pixel, view) pairs no sample reached */
 } dof_reconstruct_stats;
 

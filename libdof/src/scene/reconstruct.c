@@ -12,6 +12,7 @@
 #define MAX_VIEWS 4096
 #define MAX_CELLS 4
 #define DEFAULT_TOLERANCE 0.02
+#define DEFAULT_SHARP_PX 1.0
 
 double dof_reconstruct_shift(const dof_camera *cam, double z)
 {
@@ -55,6 +56,27 @@ static double mix(double a, double front, double behind)
 static float to_pixel(double v)
 {
     return v > FLT_MAX ? FLT_MAX : v > 0 ? (float)v : 0.0f;
+}
+
+/* The share of a pixel's own samples (their depths sorted, n of them) at
+ * or before depth z. */
+static double own_cover(const float *z_sorted, int n, double z)
+{
+    int lo = 0, hi = n;
+    while (lo < hi) {
+        int mid = (lo + hi) / 2;
+        if (z_sorted[mid] <= z)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return (double)lo / n;
+}
+
+static int cmp_float(const void *a, const void *b)
+{
+    float x = *(const float *)a, y = *(const float *)b;
+    return x < y ? -1 : x > y;
 }
 
 static int sample_ok(const dof_lf_sample *s)
@@ -138,11 +160,11 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     dof_reconstruct_options o = {0};
     size_t npx, ns, i, bh, w, nc;
     int views, cells, j, x, y, sy0, sy1;
-    double tol, cmax = 0, reach, pitch;
+    double tol, cmax = 0, reach, pitch, sharp_px, lmax;
     double (*acc)[3];
     int *nviews;
     unsigned char *fallback;
-    float *shift;
+    float *shift, *own;
     cell *buf;
     layer *around;
     double expect;
@@ -152,6 +174,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
         o = *opt;
     if (spp < 1 || spp > DOF_MAX_SAMPLES || o.views < 0 || o.views > MAX_VIEWS || o.cells < 0 ||
         o.cells > MAX_CELLS || !(o.depth_tolerance >= 0 && o.depth_tolerance <= 0.5) ||
+        !(o.sharp_px >= 0 && o.sharp_px <= 1e6) ||
         y0 < 0 || y1 > cam->height || y0 > y1 || stride < (size_t)cam->width)
         return DOF_ERR_OUT_OF_RANGE;
     if (y0 == y1)
@@ -159,6 +182,9 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     views = o.views ? o.views : DEFAULT_VIEWS;
     cells = o.cells ? o.cells : 1;
     tol = o.depth_tolerance > 0 ? o.depth_tolerance : DEFAULT_TOLERANCE;
+    sharp_px = o.sharp_px > 0 ? o.sharp_px : DEFAULT_SHARP_PX;
+    /* the farthest a lens point lies from the centre: a square's corner */
+    lmax = cam->lens_radius * (cam->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0);
     expect = (double)spp / (cells * cells);
     w = (size_t)cam->width;
     npx = w * (size_t)cam->height;
@@ -193,27 +219,44 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
      * filling sees the same neighbours whatever the band */
     nc = (bh * (size_t)cells + 2) * (w * (size_t)cells + 2);
     buf = malloc(nc * sizeof *buf);
+    own = malloc(bh * w * (size_t)spp * sizeof *own);
     around = malloc(nc * sizeof *around);
     acc = calloc(bh * w, sizeof *acc);
     nviews = calloc(bh * w, sizeof *nviews);
     fallback = calloc(bh * w, 1);
-    if (!buf || !around || !acc || !nviews || !fallback) {
+    if (!buf || !around || !own || !acc || !nviews || !fallback) {
         free(shift);
         free(buf);
         free(around);
+        free(own);
         free(acc);
         free(nviews);
         free(fallback);
         return DOF_ERR_NO_MEMORY;
     }
-    /* A pixel with a sample that cannot move keeps its own samples. */
+    /* A pixel with a sample that cannot move keeps its own samples; so does
+     * a sharp pixel, whose every sample moves less than sharp_px in any
+     * view: other pixels' samples tell it nothing its own do not, and the
+     * coverage of a front that barely moves is better counted among its
+     * own stratified samples than among the few that cross its border. */
     for (y = y0; y < y1; y++)
         for (x = 0; x < cam->width; x++) {
             const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
-            int k;
-            for (k = 0; k < spp; k++)
+            size_t p = (size_t)(y - y0) * w + (size_t)x;
+            int k, sharp = 1;
+            for (k = 0; k < spp; k++) {
+                double move = fabs(shift[(size_t)(s - samples) + (size_t)k]) *
+                              (sqrt((double)s[k].lx * s[k].lx + (double)s[k].ly * s[k].ly) + lmax);
                 if (s[k].fixed)
-                    fallback[(size_t)(y - y0) * w + (size_t)x] = 1;
+                    fallback[p] = 1;
+                if (!(move < sharp_px))
+                    sharp = 0;
+            }
+            if (sharp && !fallback[p])
+                fallback[p] = 2;
+            for (k = 0; k < spp; k++)
+                own[p * (size_t)spp + (size_t)k] = s[k].z;
+            qsort(own + p * (size_t)spp, (size_t)spp, sizeof *own, cmp_float);
         }
     for (j = 0; j < views; j++) {
         double uv[2], lv[2];
@@ -272,7 +315,12 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                         }
                         if ((f->n | bk->n) & FIXED_BIT)
                             fallback[p] = 1;
-                        a = f == bk ? 1.0 : nf / expect;
+                        if (f == bk)
+                            a = 1.0;
+                        else if (fabs((1.0 / f->z - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px)
+                            a = own_cover(own + p * (size_t)spp, spp, f->z * (1.0 + tol));
+                        else
+                            a = nf / expect;
                         r += mix(a, f->r / nf, bk->r / COUNT(*bk));
                         g += mix(a, f->g / nf, bk->g / COUNT(*bk));
                         b += mix(a, f->b / nf, bk->b / COUNT(*bk));
@@ -306,7 +354,9 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                 r /= spp;
                 g /= spp;
                 b /= spp;
-                if (stats)
+                if (stats && fallback[p] == 2)
+                    stats->sharp_pixels++;
+                else if (stats)
                     stats->fallback_pixels++;
             } else {
                 r = acc[p][0] / nviews[p];
@@ -322,6 +372,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     free(shift);
     free(buf);
     free(around);
+    free(own);
     free(acc);
     free(nviews);
     free(fallback);
