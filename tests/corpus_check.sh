@@ -1,7 +1,7 @@
 #!/bin/sh
 # One small run of `povcompare corpus` end to end (seed-spheres at 80 x 60:
 # a rendered reference in two halves, libdof uniform and adaptive, POV-Ray
-# uniform and one adaptive setting): summary.csv must have exactly the
+# uniform and one adaptive setting, libdof reconstruct): summary.csv must have exactly the
 # summary's columns and one row whose numbers are finite (a cell may be
 # empty only where a front or curve does not reach the RMSE), points.csv a
 # row a render with on_front 0/1, and the plot must be drawn.  A --spp list
@@ -16,7 +16,7 @@ fail() { echo "FAIL corpus: $*"; status=1; }
 "$PC" corpus scenes/seed-spheres.pov --out "$out" --size 80x60 --spp 4,64 --povray-spp 16,256 \
     --povray-grid min=4:max=64:conf=0.9:var=1e-3 --reference-spp 256 --quiet > /dev/null \
     || fail "povcompare corpus exited $?"
-want="scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,povray_best_setting"
+want="scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,povray_best_setting,reconstruct_ray_ratio"
 [ -f "$out/summary.csv" ] || fail "no summary.csv"
 if [ -f "$out/summary.csv" ]; then
     [ "$(head -n 1 "$out/summary.csv")" = "$want" ] || fail "summary.csv header: $(head -n 1 "$out/summary.csv")"
@@ -34,9 +34,10 @@ if [ -f "$out/summary.csv" ]; then
           if ($9 == "") { print "no POV-Ray setting"; bad = 1 } }
         END { exit bad }' || fail "summary.csv row: $(tail -n 1 "$out/summary.csv")"
 fi
-# 2 libdof methods x 2 spp + 2 POV-Ray uniform + 1 adaptive setting
+# 3 libdof methods (uniform, adaptive, reconstruct) x 2 spp + 2 POV-Ray
+# uniform + 1 adaptive setting
 rows=$(($(wc -l < "$out/points.csv") - 1))
-[ "$rows" -eq 7 ] || fail "points.csv has $rows renders, want 7"
+[ "$rows" -eq 9 ] || fail "points.csv has $rows renders, want 9"
 awk -F, 'NR > 1 && $NF !~ /^[0-9.]+$/ { bad = 1 } END { exit bad }' "$out/points.csv" || fail "points.csv: a row without start-up"
 grep -q 'on_front' "$out/points.csv" || fail "points.csv has no on_front column"
 grep -q "^## 80 × 60" "$out/summary.md" || fail "summary.md has no table for 80 x 60"

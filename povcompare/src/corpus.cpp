@@ -305,8 +305,8 @@ struct Summary {
     double target = NAN, target_corr = NAN, ref_noise = 0;
     double uniform_rays = NAN, startup_libdof = NAN, startup_povray = NAN;
     double ref_wall = 0, elapsed = 0;   // s: the reference's renders; everything for the scene
-    Reading adaptive_rays, libdof_s, povray_s, libdof_ns, povray_ns;
-    double ray_ratio = NAN, time_ratio = NAN, time_ratio_ns = NAN;
+    Reading adaptive_rays, reconstruct_rays, libdof_s, povray_s, libdof_ns, povray_ns;
+    double ray_ratio = NAN, reconstruct_ratio = NAN, time_ratio = NAN, time_ratio_ns = NAN;
     std::string povray_setting, libdof_setting;
 };
 
@@ -320,6 +320,7 @@ int cmd_corpus(int argc, char **argv)
     std::string out, povray = "povray", doftrace = program_dir() + "/doftrace";
     std::vector<int> counts = {4, 16, 64, 256}, pov_counts = {4, 16, 64, 100, 256};
     std::vector<int> adaptive_counts;   // empty: the --spp list
+    std::vector<int> reconstruct_counts;   // empty: the --spp list
     Grid grid;
     int threads = 2, repeat = 1, ref_spp = 0;   // ref_spp 0: 16 x the largest --spp
     bool quiet = false, keep = false;
@@ -350,6 +351,8 @@ int cmd_corpus(int argc, char **argv)
             counts = a.integers(1, DOF_MAX_SAMPLES);
         else if (a.is("--adaptive-spp"))
             adaptive_counts = a.integers(1, DOF_MAX_SAMPLES);
+        else if (a.is("--reconstruct-spp"))
+            reconstruct_counts = a.integers(1, DOF_MAX_SAMPLES);
         else if (a.is("--povray-spp"))
             pov_counts = a.integers(1, DOF_MAX_SAMPLES);
         else if (a.is("--povray-grid"))
@@ -394,6 +397,11 @@ int cmd_corpus(int argc, char **argv)
     counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
     if (adaptive_counts.empty())
         adaptive_counts = counts;
+    if (reconstruct_counts.empty())
+        reconstruct_counts = counts;
+    std::sort(reconstruct_counts.begin(), reconstruct_counts.end());
+    reconstruct_counts.erase(std::unique(reconstruct_counts.begin(), reconstruct_counts.end()),
+                             reconstruct_counts.end());
     std::sort(adaptive_counts.begin(), adaptive_counts.end());
     adaptive_counts.erase(std::unique(adaptive_counts.begin(), adaptive_counts.end()), adaptive_counts.end());
     std::sort(pov_counts.begin(), pov_counts.end());
@@ -533,16 +541,21 @@ int cmd_corpus(int argc, char **argv)
                     drop(exr);
                     points.push_back(p);
                 };
-                for (int adaptive = 0; adaptive < 2; adaptive++)
-                    for (int n : adaptive ? adaptive_counts : counts) {
+                // uniform, adaptive and reconstruct (every sample reused by
+                // every pixel that sees it), each at its spp list
+                for (int method = 0; method < 3; method++)
+                    for (int n : method == 1 ? adaptive_counts : method == 2 ? reconstruct_counts : counts) {
+                        static const char *const names[] = {"uniform", "adaptive", "reconstruct"};
+                        static const char *const flags[] = {"--sampler jittered", "--sampler jittered --adaptive",
+                                                            "--sampler jittered --reconstruct"};
                         Point p;
                         p.renderer = "libdof";
-                        p.method = adaptive ? "adaptive" : "uniform";
+                        p.method = names[method];
                         p.setting = "libdof " + p.method + " " + std::to_string(n) + " spp";
                         p.spp = n;
                         RenderSpec rs = base;
                         rs.spp = n;
-                        rs.extra = adaptive ? "--sampler jittered --adaptive" : "--sampler jittered";
+                        rs.extra = flags[method];
                         rs.out_exr = stem + "-libdof-" + p.method + "-" + std::to_string(n) + ".exr";
                         say(tag + ": libdof " + p.method + " at " + std::to_string(n) + " spp");
                         RunResult r = timed([&] { return render_libdof(doftrace, rs); }, repeat,
@@ -622,7 +635,7 @@ int cmd_corpus(int argc, char **argv)
                 s.startup_povray = su_pov;
                 s.ref_wall = ref_wall;
                 s.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_scene).count();
-                std::vector<const Point *> adaptive;
+                std::vector<const Point *> adaptive, reconstruct;
                 for (auto *p : lib) {
                     if (p->method == "uniform" && p->spp == kSummarySpp) {
                         s.target = p->rmse;
@@ -631,7 +644,11 @@ int cmd_corpus(int argc, char **argv)
                     }
                     if (p->method == "adaptive")
                         adaptive.push_back(p);
+                    if (p->method == "reconstruct")
+                        reconstruct.push_back(p);
                 }
+                s.reconstruct_rays = read_at(rays_curve(reconstruct), s.target, false);
+                s.reconstruct_ratio = s.uniform_rays / s.reconstruct_rays.v;
                 s.adaptive_rays = read_at(rays_curve(adaptive), s.target, false);
                 s.ray_ratio = s.uniform_rays / s.adaptive_rays.v;
                 s.libdof_s = read_at(wall_curve(cview(lib), true), s.target, true);
@@ -708,7 +725,7 @@ int cmd_corpus(int argc, char **argv)
         std::string size = std::to_string(sizes[si].first) + "x" + std::to_string(sizes[si].second);
         std::ostringstream sc;
         sc << "scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,"
-              "povray_best_setting\n";
+              "povray_best_setting,reconstruct_ray_ratio\n";
         md << "## " << sizes[si].first << " × " << sizes[si].second << "\n\n"
            << "At the RMSE uniform libdof reaches at " << kSummarySpp << " spp"
            << (si == 0 ? " (`summary.csv`)" : " (`summary-" + size + ".csv`)") << ":\n\n"
@@ -720,7 +737,7 @@ int cmd_corpus(int argc, char **argv)
            << "| scene | libdof start-up s | POV-Ray start-up s | libdof s | POV-Ray s | POV-Ray / libdof time | "
               "reference renders s | the scene's whole run s |\n"
            << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-        std::vector<double> ray_ratios, time_ratios, time_ratios_ns;
+        std::vector<double> ray_ratios, time_ratios, time_ratios_ns, recon_ratios;
         bool every_ray_ratio = true;
         for (auto &s : summaries[si]) {
             bool pov_ok = s.povray_s.reach != Reach::unreached && s.libdof_s.reach != Reach::unreached;
@@ -729,7 +746,8 @@ int cmd_corpus(int argc, char **argv)
                << (ad_ok ? fmt(s.adaptive_rays.v, 0) : "") << "," << (ad_ok ? sig(s.ray_ratio, 4) : "") << ","
                << (s.libdof_s.reach != Reach::unreached ? sig(s.libdof_s.v, 4) : "") << ","
                << (s.povray_s.reach != Reach::unreached ? sig(s.povray_s.v, 4) : "") << ","
-               << (pov_ok ? sig(s.time_ratio, 4) : "") << "," << csv_field(s.povray_setting) << "\n";
+               << (pov_ok ? sig(s.time_ratio, 4) : "") << "," << csv_field(s.povray_setting) << ","
+               << (s.reconstruct_rays.reach != Reach::unreached ? sig(s.reconstruct_ratio, 4) : "") << "\n";
             md << "| " << s.scene << " | " << sig(s.target, 4) << " | " << sig(s.ref_noise, 3) << " | "
                << sig(s.target_corr, 4) << " | " << fmt(s.uniform_rays, 0) << " | "
                << (s.adaptive_rays.reach == Reach::bound ? "≤ " : "") << (ad_ok ? fmt(s.adaptive_rays.v, 0) : "not reached")
@@ -743,6 +761,8 @@ int cmd_corpus(int argc, char **argv)
                << fmt(s.elapsed, 1) << " |\n";
             if (ad_ok)
                 ray_ratios.push_back(s.ray_ratio);
+            if (s.reconstruct_rays.reach != Reach::unreached)
+                recon_ratios.push_back(s.reconstruct_ratio);
             if (!ad_ok || !(s.ray_ratio >= 1))
                 every_ray_ratio = false;
             if (pov_ok)
@@ -768,7 +788,9 @@ int cmd_corpus(int argc, char **argv)
         double gm_ray = geometric_mean(ray_ratios), gm_time = geometric_mean(time_ratios);
         md << "\nGeometric means: adaptive ray ratio " << fmt(gm_ray, 2) << " over " << ray_ratios.size()
            << " of " << summaries[si].size() << " scenes; POV-Ray / libdof time " << fmt(gm_time, 2) << " over "
-           << time_ratios.size() << " of " << summaries[si].size() << " scenes.\n\n"
+           << time_ratios.size() << " of " << summaries[si].size() << " scenes; reconstruct ray ratio "
+           << fmt(geometric_mean(recon_ratios), 2) << " over " << recon_ratios.size() << " of "
+           << summaries[si].size() << " scenes (`reconstruct_ray_ratio` in the CSV).\n\n"
            << ns.str() << "\nGeometric mean of POV-Ray / libdof time without start-up: "
            << fmt(geometric_mean(time_ratios_ns), 2) << " over " << time_ratios_ns.size() << " of "
            << summaries[si].size() << " scenes.\n\n";
