@@ -358,7 +358,9 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
  * transmits: what they show lies at another depth) count only at their own
  * pixel: a pixel with such a sample, or whose front in some view is one,
  * keeps the mean of its own samples (a fallback pixel), and so does a
- * sharp pixel, whose samples all move less than sharp_px.  A pixel no sample
+ * sharp pixel, whose samples all move less than sharp_px, and a pixel
+ * whose samples move as far as the image border (some views would show
+ * what lies outside the image, where nothing was traced).  A pixel no sample
  * reaches in some view leaves that view out; in no view at all, it keeps its
  * own mean too.
  */
@@ -385,6 +387,8 @@ typedef struct dof_reconstruct_stats {
     size_t fallback_pixels;   /* of those, kept their own samples' mean: a sample
                                  of theirs (or their front in a view) cannot move */
     size_t sharp_pixels;      /* kept their own mean: sharp (see sharp_px) */
+    size_t border_pixels;     /* kept their own mean: their samples move as far as
+                                 the image border, past which nothing was traced */
     size_t empty_views;       /* (pixel, view) pairs no sample reached */
 } dof_reconstruct_stats;
 

@@ -244,6 +244,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
             size_t p = (size_t)(y - y0) * w + (size_t)x;
             int k, sharp = 1;
+            double most = 0, edge;
             for (k = 0; k < spp; k++) {
                 double move = fabs(shift[(size_t)(s - samples) + (size_t)k]) *
                               (sqrt((double)s[k].lx * s[k].lx + (double)s[k].ly * s[k].ly) + lmax);
@@ -251,9 +252,21 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                     fallback[p] = 1;
                 if (!(move < sharp_px))
                     sharp = 0;
+                if (move > most)
+                    most = move;
             }
+            /* Near the border some views would show what lies outside the
+             * image, where nothing was traced: a pixel whose own samples
+             * move as far as the border keeps its own mean. */
+            edge = x < y ? x : y;
+            if (cam->width - 1 - x < edge)
+                edge = cam->width - 1 - x;
+            if (cam->height - 1 - y < edge)
+                edge = cam->height - 1 - y;
             if (sharp && !fallback[p])
                 fallback[p] = 2;
+            else if (most >= edge && !fallback[p])
+                fallback[p] = 3;
             for (k = 0; k < spp; k++)
                 own[p * (size_t)spp + (size_t)k] = s[k].z;
             qsort(own + p * (size_t)spp, (size_t)spp, sizeof *own, cmp_float);
@@ -327,9 +340,19 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                         got++;
                     }
                 if (!got) {
+                    /* no sample reached the pixel in this view: its own
+                     * samples' mean, an unbiased estimate of the whole
+                     * lens, stands in for the view */
+                    const dof_lf_sample *o = samples + ((size_t)(y + y0) * w + (size_t)x) * (size_t)spp;
+                    int k;
+                    for (k = 0; k < spp; k++) {
+                        r += o[k].r;
+                        g += o[k].g;
+                        b += o[k].b;
+                    }
+                    got = spp;
                     if (stats)
                         stats->empty_views++;
-                    continue;
                 }
                 acc[p][0] += r / got;
                 acc[p][1] += g / got;
@@ -356,6 +379,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                 b /= spp;
                 if (stats && fallback[p] == 2)
                     stats->sharp_pixels++;
+                else if (stats && fallback[p] == 3)
+                    stats->border_pixels++;
                 else if (stats)
                     stats->fallback_pixels++;
             } else {
