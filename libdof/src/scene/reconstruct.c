@@ -310,6 +310,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                 size_t p = (size_t)y * w + (size_t)x;
                 double r = 0, g = 0, b = 0;
                 int cy, cx, got = 0;
+                if (fallback[p])
+                    continue;   /* it keeps its own mean whatever the views show */
                 for (cy = 0; cy < cells; cy++)
                     for (cx = 0; cx < cells; cx++) {
                         size_t ci = ((size_t)y * cells + cy + 1) * (size_t)cw + (size_t)x * cells + cx + 1;
