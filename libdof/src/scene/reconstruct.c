@@ -94,11 +94,29 @@ static void layer_set(layer *l, const dof_lf_sample *s)
     l->n = 1 | (s->fixed ? FIXED_BIT : 0);
 }
 
-/* Joins a sample to a layer if it is the same surface (within the
- * tolerance); 1 if it did. */
-static int layer_join(layer *l, const dof_lf_sample *s, double tol)
+/* When two depths are one surface: within a relative tolerance, or
+ * moving alike, their shifts over any two lens points differing by less
+ * than MERGE_PX pixels (|1/z1 - 1/z2| k < MERGE_PX, k = the lens's widest
+ * span over pitch).  Surfaces that move alike keep in every view the
+ * relation they have in their own, so neither hides more of the other
+ * than the traced rays saw: merging them keeps a slanted or curved
+ * surface, whose depth changes across a cell, one layer. */
+typedef struct same_rule {
+    double tol, k;
+} same_rule;
+
+#define MERGE_PX 0.5
+
+static int same_surface(const same_rule *m, double z1, double z2)
 {
-    if (s->z > l->z * (1.0 + tol))
+    return (z1 <= z2 * (1.0 + m->tol) && z1 >= z2 * (1.0 - m->tol)) ||
+           fabs(1.0 / z1 - 1.0 / z2) * m->k < MERGE_PX;
+}
+
+/* Joins a sample to a layer if it is the same surface; 1 if it did. */
+static int layer_join(layer *l, const dof_lf_sample *s, const same_rule *m)
+{
+    if (!same_surface(m, s->z, l->z))
         return 0;
     if (s->z < l->z)
         l->z = s->z;
@@ -109,22 +127,22 @@ static int layer_join(layer *l, const dof_lf_sample *s, double tol)
     return 1;
 }
 
-/* Adds a sample to a cell: a nearer surface (beyond the tolerance) becomes
- * the front and the old front the layer behind; the front's surface joins
- * it; behind it, the nearest surface is kept and farther ones are hidden. */
-static void cell_add(cell *c, const dof_lf_sample *s, double tol)
+/* Adds a sample to a cell: the front's surface joins it; a nearer surface
+ * becomes the front and the old front the layer behind; behind it, the
+ * nearest surface is kept and farther ones are hidden. */
+static void cell_add(cell *c, const dof_lf_sample *s, const same_rule *m)
 {
     if (!COUNT(c->f)) {
         layer_set(&c->f, s);
-    } else if (s->z < c->f.z * (1.0 - tol)) {
+    } else if (layer_join(&c->f, s, m)) {
+        return;
+    } else if (s->z < c->f.z) {
         c->b = c->f;
         layer_set(&c->f, s);
-    } else if (layer_join(&c->f, s, tol)) {
-        return;
-    } else if (!COUNT(c->b) || s->z < c->b.z * (1.0 - tol)) {
+    } else if (!COUNT(c->b) || (s->z < c->b.z && !same_surface(m, s->z, c->b.z))) {
         layer_set(&c->b, s);
     } else {
-        layer_join(&c->b, s, tol);
+        layer_join(&c->b, s, m);
     }
 }
 
@@ -161,6 +179,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     size_t npx, ns, i, bh, w, nc;
     int views, cells, j, x, y, sy0, sy1;
     double tol, cmax = 0, reach, pitch, sharp_px, lmax;
+    same_rule rule;
     double (*acc)[3];
     int *nviews;
     unsigned char *fallback;
@@ -185,6 +204,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     sharp_px = o.sharp_px > 0 ? o.sharp_px : DEFAULT_SHARP_PX;
     /* the farthest a lens point lies from the centre: a square's corner */
     lmax = cam->lens_radius * (cam->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0);
+    rule.tol = tol;
+    rule.k = 2.0 * lmax / sqrt(vdot(cam->dpx, cam->dpx));
     expect = (double)spp / (cells * cells);
     w = (size_t)cam->width;
     npx = w * (size_t)cam->height;
@@ -291,7 +312,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                 continue;
             ix = (size_t)qx;
             iy = (size_t)qy;
-            cell_add(&buf[iy * (size_t)cw + ix], s, tol);
+            cell_add(&buf[iy * (size_t)cw + ix], s, &rule);
         }
         farthest_around(buf, (size_t)cw, (size_t)ch, around);
         /* Each pixel's value in this view: the mean over its cells of the
