@@ -360,7 +360,8 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
  * keeps the mean of its own samples (a fallback pixel), and so does a
  * sharp pixel, whose samples all move less than sharp_px, and a pixel
  * whose samples move as far as the image border (some views would show
- * what lies outside the image, where nothing was traced).  A pixel no sample
+ * what lies outside the image, where nothing was traced), and a pixel whose
+ * own samples see more than two surfaces (a cell keeps two).  A pixel no sample
  * reaches in some view leaves that view out; in no view at all, it keeps its
  * own mean too.
  */
@@ -389,6 +390,8 @@ typedef struct dof_reconstruct_stats {
     size_t sharp_pixels;      /* kept their own mean: sharp (see sharp_px) */
     size_t border_pixels;     /* kept their own mean: their samples move as far as
                                  the image border, past which nothing was traced */
+    size_t complex_pixels;    /* kept their own mean: their samples see more than
+                                 two surfaces (a cell keeps two layers) */
     size_t empty_views;       /* (pixel, view) pairs no sample reached */
 } dof_reconstruct_stats;
 

@@ -28,7 +28,7 @@ double dof_reconstruct_shift(const dof_camera *cam, double z)
  * summed over its samples, and how many (FIXED_BIT: one of them cannot
  * move). */
 typedef struct layer {
-    float z;
+    float z, zfar;            /* its nearest and farthest depths */
     float r, g, b;
     uint32_t n;
 } layer;
@@ -58,21 +58,6 @@ static float to_pixel(double v)
     return v > FLT_MAX ? FLT_MAX : v > 0 ? (float)v : 0.0f;
 }
 
-/* The share of a pixel's own samples (their depths sorted, n of them) at
- * or before depth z. */
-static double own_cover(const float *z_sorted, int n, double z)
-{
-    int lo = 0, hi = n;
-    while (lo < hi) {
-        int mid = (lo + hi) / 2;
-        if (z_sorted[mid] <= z)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    return (double)lo / n;
-}
-
 static int cmp_float(const void *a, const void *b)
 {
     float x = *(const float *)a, y = *(const float *)b;
@@ -87,7 +72,7 @@ static int sample_ok(const dof_lf_sample *s)
 
 static void layer_set(layer *l, const dof_lf_sample *s)
 {
-    l->z = s->z;
+    l->z = l->zfar = s->z;
     l->r = s->r;
     l->g = s->g;
     l->b = s->b;
@@ -116,10 +101,14 @@ static int same_surface(const same_rule *m, double z1, double z2)
 /* Joins a sample to a layer if it is the same surface; 1 if it did. */
 static int layer_join(layer *l, const dof_lf_sample *s, const same_rule *m)
 {
-    if (!same_surface(m, s->z, l->z))
+    /* a slanted surface grows the layer from either end */
+    if (!(s->z >= l->z && s->z <= l->zfar) && !same_surface(m, s->z, l->z) &&
+        !same_surface(m, s->z, l->zfar))
         return 0;
     if (s->z < l->z)
         l->z = s->z;
+    if (s->z > l->zfar)
+        l->zfar = s->z;
     l->r += s->r;
     l->g += s->g;
     l->b += s->b;
@@ -144,6 +133,22 @@ static void cell_add(cell *c, const dof_lf_sample *s, const same_rule *m)
     } else {
         layer_join(&c->b, s, m);
     }
+}
+
+/* The share of a pixel's own samples (their depths sorted, n of them) at
+ * or before the surface at depth z: nearer, or the same surface (which,
+ * beyond z, holds for a prefix of the farther depths). */
+static double own_cover(const float *z_sorted, int n, double z, const same_rule *m)
+{
+    int lo = 0, hi = n;
+    while (lo < hi) {
+        int mid = (lo + hi) / 2;
+        if (z_sorted[mid] <= z || same_surface(m, z_sorted[mid], z))
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return (double)lo / n;
 }
 
 /* For every cell of the cw x ch grid, out gets the farthest surface among
@@ -291,6 +296,17 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             for (k = 0; k < spp; k++)
                 own[p * (size_t)spp + (size_t)k] = s[k].z;
             qsort(own + p * (size_t)spp, (size_t)spp, sizeof *own, cmp_float);
+            /* A pixel whose own samples see more than two surfaces: a cell
+             * keeps two layers, so a third would be lost in every view. */
+            if (!fallback[p]) {
+                const float *z = own + p * (size_t)spp;
+                int surfaces = 1;
+                for (k = 1; k < spp; k++)
+                    if (!same_surface(&rule, z[k], z[k - 1]))
+                        surfaces++;
+                if (surfaces > 2)
+                    fallback[p] = 4;
+            }
         }
     for (j = 0; j < views; j++) {
         double uv[2], lv[2];
@@ -354,7 +370,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                         if (f == bk)
                             a = 1.0;
                         else if (fabs((1.0 / f->z - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px)
-                            a = own_cover(own + p * (size_t)spp, spp, f->z * (1.0 + tol));
+                            a = own_cover(own + p * (size_t)spp, spp, f->zfar, &rule);
                         else
                             a = nf / expect;
                         r += mix(a, f->r / nf, bk->r / COUNT(*bk));
@@ -404,6 +420,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                     stats->sharp_pixels++;
                 else if (stats && fallback[p] == 3)
                     stats->border_pixels++;
+                else if (stats && fallback[p] == 4)
+                    stats->complex_pixels++;
                 else if (stats)
                     stats->fallback_pixels++;
             } else {
