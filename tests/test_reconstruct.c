@@ -155,7 +155,7 @@ static void test_stay(void)
     dof_camera cam;
     dof_camera_desc desc;
     dof_reconstruct_options ro;
-    double uv[2], lv[2];
+    double lv[2];
     int i, bad = 0, bad2 = 0;
     memset(&desc, 0, sizeof desc);
     desc.width = W;
@@ -174,9 +174,9 @@ static void test_stay(void)
     ro.views = 1;
     ro.seed = 5;
     ro.sharp_px = 1e-12;   /* every pixel through the moving path */
-    /* the one view's lens point, as the reconstruction picks it */
-    dof_sample_stratified(5, 0, 0, 0, 1, DOF_DIM_LENS, uv);
-    dof_camera_lens_point(&cam, uv[0], uv[1], lv);
+    /* the one view's lens point: the views are centred on the lens
+     * centre, so a single view is the centre itself */
+    lv[0] = lv[1] = 0;
     for (i = 0; i < W * H * S; i++) {
         int px = (i / S) % W, py = (i / S) / W;
         s[i].px = (float)(px + 0.125 + 0.25 * (i % S));
@@ -187,8 +187,6 @@ static void test_stay(void)
         s[i].r = s[i].g = s[i].b = (float)(i / S);
         s[i].fixed = 0;
     }
-    /* the stored lens point is the view's rounded to float: moved by at
-     * most a float rounding, still inside its pixel */
     if (dof_reconstruct_rows(&cam, s, S, &ro, 0, H, out, W, NULL) != DOF_OK)
         EXPECT(0, "reconstruct");
     for (i = 0; i < W * H; i++)

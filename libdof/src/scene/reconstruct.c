@@ -41,6 +41,16 @@ typedef struct cell {
 } cell;
 
 #define FIXED_BIT 0x80000000u
+
+/* A pixel's own nearest surface when it is sharp (it moves less than
+ * sharp_px in any view): its depth range, the share of the pixel's own
+ * samples on it and their mean radiance, and the mean of the others. */
+typedef struct own_front {
+    int sharp;
+    float z, zfar;
+    double a, f[3], rest[3];
+    int has_rest;
+} own_front;
 #define COUNT(l) ((l).n & ~FIXED_BIT)
 
 /* a front over alpha and what lies behind over the rest; radiance summed
@@ -56,6 +66,40 @@ static double mix(double a, double front, double behind)
 static float to_pixel(double v)
 {
     return v > FLT_MAX ? FLT_MAX : v > 0 ? (float)v : 0.0f;
+}
+
+/* The views' lens points: stratified over the unit square and mapped to
+ * the aperture, then centred and scaled so that their mean is the lens
+ * centre and their mean squared distance from it the aperture's (a 128 x
+ * 128 midpoint quadrature of the area-uniform map).  Every pixel shares
+ * these points, so their own scatter would otherwise shift every blur and
+ * scale its second moment alike (by about 1 % at 64 views). */
+static void view_points(const dof_camera *cam, int views, uint64_t seed, double *out)
+{
+    enum { Q = 128 };
+    double mx = 0, my = 0, m2 = 0, e2 = 0, k;
+    int j, a, b;
+    for (j = 0; j < views; j++) {
+        double uv[2];
+        dof_sample_stratified(seed, 0, 0, (uint32_t)j, (uint32_t)views, DOF_DIM_LENS, uv);
+        dof_camera_lens_point(cam, uv[0], uv[1], out + 2 * j);
+        mx += out[2 * j] / views;
+        my += out[2 * j + 1] / views;
+    }
+    for (j = 0; j < views; j++) {
+        out[2 * j] -= mx;
+        out[2 * j + 1] -= my;
+        m2 += (out[2 * j] * out[2 * j] + out[2 * j + 1] * out[2 * j + 1]) / views;
+    }
+    for (b = 0; b < Q; b++)
+        for (a = 0; a < Q; a++) {
+            double l[2];
+            dof_camera_lens_point(cam, (a + 0.5) / Q, (b + 0.5) / Q, l);
+            e2 += (l[0] * l[0] + l[1] * l[1]) / ((double)Q * Q);
+        }
+    k = m2 > 0 ? sqrt(e2 / m2) : 1.0;
+    for (j = 0; j < 2 * views; j++)
+        out[j] *= k;
 }
 
 static int cmp_float(const void *a, const void *b)
@@ -189,6 +233,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     int *nviews;
     unsigned char *fallback;
     float *shift, *own;
+    double *vlens;
+    own_front *ofr;
     cell *buf;
     layer *around;
     double expect;
@@ -247,14 +293,18 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     buf = malloc(nc * sizeof *buf);
     own = malloc(bh * w * (size_t)spp * sizeof *own);
     around = malloc(nc * sizeof *around);
+    vlens = malloc(2 * (size_t)views * sizeof *vlens);
+    ofr = calloc(bh * w, sizeof *ofr);
     acc = calloc(bh * w, sizeof *acc);
     nviews = calloc(bh * w, sizeof *nviews);
     fallback = calloc(bh * w, 1);
-    if (!buf || !around || !own || !acc || !nviews || !fallback) {
+    if (!buf || !around || !own || !vlens || !ofr || !acc || !nviews || !fallback) {
         free(shift);
         free(buf);
         free(around);
         free(own);
+        free(vlens);
+        free(ofr);
         free(acc);
         free(nviews);
         free(fallback);
@@ -307,14 +357,43 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                 if (surfaces > 2)
                     fallback[p] = 4;
             }
+            if (!fallback[p]) {
+                const float *z = own + p * (size_t)spp;
+                own_front *of = &ofr[p];
+                double zfar = z[0];
+                int m = 1, nr = 0;
+                for (; m < spp; m++) {
+                    if (!(z[m] <= zfar || same_surface(&rule, z[m], zfar)))
+                        break;
+                    zfar = z[m];
+                }
+                of->z = z[0];
+                of->zfar = (float)zfar;
+                of->sharp = fabs((1.0 / z[0] - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px &&
+                            fabs((1.0 / zfar - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px;
+                of->a = (double)m / spp;
+                for (k = 0; k < spp; k++) {
+                    double *t = s[k].z <= of->zfar ? of->f : of->rest;
+                    t[0] += s[k].r;
+                    t[1] += s[k].g;
+                    t[2] += s[k].b;
+                    nr += s[k].z > of->zfar;
+                }
+                for (k = 0; k < 3; k++) {
+                    of->f[k] /= spp - nr;
+                    of->rest[k] = nr ? of->rest[k] / nr : 0;
+                }
+                of->has_rest = nr > 0;
+            }
         }
+    view_points(cam, views, o.seed, vlens);
     for (j = 0; j < views; j++) {
-        double uv[2], lv[2];
+        double lv[2];
         size_t first = (size_t)sy0 * w * (size_t)spp, last = (size_t)sy1 * w * (size_t)spp;
         double cx0 = -1, cy0 = (double)y0 * cells - 1;
         double cw = (double)w * cells + 2, ch = (double)bh * cells + 2;
-        dof_sample_stratified(o.seed, 0, 0, (uint32_t)j, (uint32_t)views, DOF_DIM_LENS, uv);
-        dof_camera_lens_point(cam, uv[0], uv[1], lv);
+        lv[0] = vlens[2 * j];
+        lv[1] = vlens[2 * j + 1];
         for (i = 0; i < nc; i++)
             buf[i].f.n = buf[i].b.n = 0;
         for (i = first; i < last; i++) {
@@ -355,6 +434,39 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                         const cell *c = &buf[ci];
                         const layer *f = &c->f, *bk;
                         double a, nf = COUNT(*f);
+                        const own_front *of = &ofr[p];
+                        if (of->sharp && !(nf && f->z < of->z && !same_surface(&rule, f->z, of->z))) {
+                            /* The pixel's own nearest surface is sharp and
+                             * nothing nearer reached it in this view: that
+                             * surface's coverage and radiance are its own
+                             * samples' (they barely move), and the view
+                             * gives what lies behind it: the first layer
+                             * farther than that surface, else the pixel's
+                             * own samples behind it. */
+                            const layer *cand[3], *beh = NULL;
+                            double v[3];
+                            int q;
+                            cand[0] = &c->f;
+                            cand[1] = &c->b;
+                            cand[2] = &around[ci];
+                            for (q = 0; q < 3 && !beh; q++)
+                                if (COUNT(*cand[q]) && cand[q]->z > of->zfar &&
+                                    !same_surface(&rule, cand[q]->z, of->zfar))
+                                    beh = cand[q];
+                            if (beh && (beh->n & FIXED_BIT))
+                                fallback[p] = 1;
+                            for (q = 0; q < 3; q++) {
+                                double back = beh ? (q == 0 ? beh->r : q == 1 ? beh->g : beh->b) /
+                                                        COUNT(*beh)
+                                                  : of->has_rest ? of->rest[q] : of->f[q];
+                                v[q] = mix(of->a, of->f[q], back);
+                            }
+                            r += v[0];
+                            g += v[1];
+                            b += v[2];
+                            got++;
+                            continue;
+                        }
                         if (!nf) {
                             /* nothing reached the cell: what lies around */
                             f = &around[ci];
@@ -439,6 +551,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     free(buf);
     free(around);
     free(own);
+    free(vlens);
+    free(ofr);
     free(acc);
     free(nviews);
     free(fallback);
