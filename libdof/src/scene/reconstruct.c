@@ -475,7 +475,14 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                                 continue;
                             bk = f;
                         } else {
-                            bk = COUNT(c->b) ? &c->b : COUNT(around[ci]) ? &around[ci] : f;
+                            /* what lies around counts only if it is
+                             * another surface, behind the front: on one
+                             * surface alone the front covers the cell */
+                            const layer *ar = &around[ci];
+                            bk = COUNT(c->b) ? &c->b
+                                 : COUNT(*ar) && ar->z > f->zfar && !same_surface(&rule, ar->z, f->zfar)
+                                     ? ar
+                                     : f;
                         }
                         if ((f->n | bk->n) & FIXED_BIT)
                             fallback[p] = 1;
