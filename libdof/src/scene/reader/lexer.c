@@ -2,22 +2,24 @@
  * time.  Directives are not interpreted here (directives.c does that). */
 #include "reader.h"
 
+#include <float.h>
+
 /* The subset's keywords (K_*), and its directive names. */
-static const struct { const char *name; int kw; } subset_keywords[] = {
-    {"sphere", K_SPHERE}, {"box", K_BOX}, {"plane", K_PLANE},
-    {"light_source", K_LIGHT_SOURCE}, {"global_settings", K_GLOBAL_SETTINGS},
-    {"background", K_BACKGROUND}, {"pigment", K_PIGMENT}, {"finish", K_FINISH},
-    {"interior", K_INTERIOR}, {"translate", K_TRANSLATE}, {"rotate", K_ROTATE},
-    {"scale", K_SCALE}, {"ambient", K_AMBIENT}, {"emission", K_EMISSION},
-    {"diffuse", K_DIFFUSE}, {"reflection", K_REFLECTION}, {"ior", K_IOR},
-    {"assumed_gamma", K_ASSUMED_GAMMA}, {"ambient_light", K_AMBIENT_LIGHT},
-    {"max_trace_level", K_MAX_TRACE_LEVEL}, {"rgb", K_RGB}, {"rgbf", K_RGBF},
-    {"color", K_COLOR}, {"colour", K_COLOUR}, {"x", K_X}, {"y", K_Y},
-    {"z", K_Z}, {"image_width", K_IMAGE_WIDTH},
-    {"image_height", K_IMAGE_HEIGHT}, {"version", K_VERSION},
-    {"declare", K_DECLARE}, {"ifdef", K_IFDEF}, {"ifndef", K_IFNDEF},
-    {"else", K_ELSE}, {"end", K_END}, {"include", K_INCLUDE},
-    {"default", K_DEFAULT}
+/* Sorted by bytes, as cmp_keyword compares (bsearch). */
+static const struct kwent { const char *name; int kw; } subset_keywords[] = {
+    {"ambient", K_AMBIENT}, {"ambient_light", K_AMBIENT_LIGHT},
+    {"assumed_gamma", K_ASSUMED_GAMMA}, {"background", K_BACKGROUND}, {"box", K_BOX},
+    {"color", K_COLOR}, {"colour", K_COLOUR}, {"declare", K_DECLARE},
+    {"default", K_DEFAULT}, {"diffuse", K_DIFFUSE}, {"else", K_ELSE},
+    {"emission", K_EMISSION}, {"end", K_END}, {"finish", K_FINISH},
+    {"global_settings", K_GLOBAL_SETTINGS}, {"ifdef", K_IFDEF}, {"ifndef", K_IFNDEF},
+    {"image_height", K_IMAGE_HEIGHT}, {"image_width", K_IMAGE_WIDTH},
+    {"include", K_INCLUDE}, {"interior", K_INTERIOR}, {"ior", K_IOR},
+    {"light_source", K_LIGHT_SOURCE}, {"max_trace_level", K_MAX_TRACE_LEVEL},
+    {"pigment", K_PIGMENT}, {"plane", K_PLANE}, {"reflection", K_REFLECTION},
+    {"rgb", K_RGB}, {"rgbf", K_RGBF}, {"rotate", K_ROTATE}, {"scale", K_SCALE},
+    {"sphere", K_SPHERE}, {"translate", K_TRANSLATE}, {"version", K_VERSION},
+    {"x", K_X}, {"y", K_Y}, {"z", K_Z}
 };
 
 /* POV-Ray 3.7's reserved words (sorted for bsearch in the C locale), so that
@@ -191,6 +193,24 @@ double number_value(const char *s, size_t n)
         dropped--;
     }
     e10 = esign * e10 - (long long)frac + (long long)dropped;
+    /* The common case without strtod: at most 15 digits (an integer below
+     * 2^53, exact in a double) and |e10| <= 22 (10^22 is exact too), so one
+     * multiplication or division of two exact doubles, which IEEE rounds
+     * correctly: the same double strtod gives (where doubles are evaluated
+     * as doubles, FLT_EVAL_METHOD 0; x87 arithmetic takes strtod). */
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0
+    if (nd <= 15 && e10 >= -22 && e10 <= 22) {
+        static const double p10[23] = {
+            1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+            1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22
+        };
+        uint64_t m = 0;
+        size_t k;
+        for (k = 0; k < nd; k++)
+            m = m * 10 + (uint64_t)(buf[k] - '0');
+        return e10 < 0 ? (double)m / p10[-e10] : (double)m * p10[e10];
+    }
+#endif
     snprintf(buf + nd, sizeof buf - nd, "e%lld", e10);
     return strtod(buf, NULL);
 }
@@ -210,12 +230,13 @@ static int cmp_keyword(const void *key, const void *elem)
 
 int keyword_of(const tok *t)
 {
-    size_t i;
+    const struct kwent *e;
     if (t->len > 24 || !(t->s[0] >= 'a' && t->s[0] <= 'z'))
         return K_NONE;               /* POV-Ray keywords are lower case */
-    for (i = 0; i < sizeof subset_keywords / sizeof subset_keywords[0]; i++)
-        if (name_is(subset_keywords[i].name, t->s, t->len))
-            return subset_keywords[i].kw;
+    e = bsearch(t, subset_keywords, sizeof subset_keywords / sizeof subset_keywords[0],
+                sizeof subset_keywords[0], cmp_keyword);
+    if (e)
+        return e->kw;
     if (bsearch(t, pov_keywords, sizeof pov_keywords / sizeof pov_keywords[0],
                 sizeof pov_keywords[0], cmp_keyword))
         return K_OTHER;
@@ -227,10 +248,6 @@ int tok_is(const tok *t, const char *word)
     return t->type == T_IDENT && name_is(word, t->s, t->len);
 }
 
-int is_punct(const tok *t, int c)
-{
-    return t->type == T_PUNCT && t->c == c;
-}
 
 static pos src_pos(const src *s)
 {
@@ -407,6 +424,7 @@ void lex_raw(parser *P, tok *t)
     }
     s->pos += t->len;
     s->col += (int)t->len;
+    P->rtok += P->replay > 0;
 }
 
 void push_src(parser *P, char *buf, const char *text, size_t len, int file)
@@ -420,6 +438,8 @@ void push_src(parser *P, char *buf, const char *text, size_t len, int file)
     s->col = 1;
     s->file = file;
     s->cond_base = P->nconds;
+    s->is_macro = 0;
+    s->frame = 0;
     /* a UTF-8 byte order mark at the start (POV-Ray skips it too) */
     if (len >= 3 && (unsigned char)text[0] == 0xEF &&
         (unsigned char)text[1] == 0xBB && (unsigned char)text[2] == 0xBF)
