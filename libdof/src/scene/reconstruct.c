@@ -232,7 +232,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     double (*acc)[3];
     int *nviews;
     unsigned char *fallback;
-    float *shift, *own;
+    float *shift, *own, *rowmax;
+    unsigned char *needed;
     double *vlens;
     own_front *ofr;
     cell *buf;
@@ -267,17 +268,24 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
      * can reach [y0, y1).  A lens point lies within sqrt 2 lens radii of the
      * centre (a square's corner), so two differ by at most 2 sqrt 2 radii. */
     shift = malloc(ns * sizeof *shift);
-    if (!shift)
+    rowmax = calloc((size_t)cam->height, sizeof *rowmax);
+    if (!shift || !rowmax) {
+        free(shift);
+        free(rowmax);
         return DOF_ERR_NO_MEMORY;
+    }
     for (i = 0; i < ns; i++) {
         const dof_lf_sample *s = &samples[i];
         double c;
         if (!sample_ok(s)) {
             free(shift);
+            free(rowmax);
             return DOF_ERR_OUT_OF_RANGE;
         }
         c = (1.0 / (double)s->z - cam->inv_focus) / pitch;
         shift[i] = s->fixed ? 0.0f : (float)c;
+        if (fabs(shift[i]) > rowmax[i / (w * (size_t)spp)])
+            rowmax[i / (w * (size_t)spp)] = fabsf(shift[i]);
         if (fabs(c) > cmax && !s->fixed)
             cmax = fabs(c);
     }
@@ -298,8 +306,11 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     acc = calloc(bh * w, sizeof *acc);
     nviews = calloc(bh * w, sizeof *nviews);
     fallback = calloc(bh * w, 1);
-    if (!buf || !around || !own || !vlens || !ofr || !acc || !nviews || !fallback) {
+    needed = calloc(nc, 1);
+    if (!buf || !around || !own || !vlens || !ofr || !acc || !nviews || !fallback || !needed) {
         free(shift);
+        free(rowmax);
+        free(needed);
         free(buf);
         free(around);
         free(own);
@@ -386,28 +397,55 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                 of->has_rest = nr > 0;
             }
         }
+    /* The cells a view must fill: those of the pixels that are resolved
+     * (not kept at their own mean) and, for the surface around a cell, a
+     * ring of one cell around them.  Samples landing elsewhere are never
+     * read, so dropping them changes no bit. */
+    {
+        size_t cwi = w * (size_t)cells + 2, ci;
+        for (y = 0; y < (int)bh; y++)
+            for (x = 0; x < cam->width; x++) {
+                int cy, cx;
+                if (fallback[(size_t)y * w + (size_t)x])
+                    continue;
+                for (cy = 0; cy <= cells + 1; cy++)
+                    for (cx = 0; cx <= cells + 1; cx++) {
+                        ci = ((size_t)y * cells + (size_t)cy) * cwi + (size_t)x * cells + (size_t)cx;
+                        needed[ci] = 1;
+                    }
+            }
+    }
     view_points(cam, views, o.seed, vlens);
     for (j = 0; j < views; j++) {
         double lv[2];
-        size_t first = (size_t)sy0 * w * (size_t)spp, last = (size_t)sy1 * w * (size_t)spp;
+        size_t row;
         double cx0 = -1, cy0 = (double)y0 * cells - 1;
         double cw = (double)w * cells + 2, ch = (double)bh * cells + 2;
         lv[0] = vlens[2 * j];
         lv[1] = vlens[2 * j + 1];
         for (i = 0; i < nc; i++)
             buf[i].f.n = buf[i].b.n = 0;
-        for (i = first; i < last; i++) {
-            const dof_lf_sample *s = &samples[i];
-            double c = shift[i];
-            /* the sample's image position seen from lens point lv, in cells */
-            double qx = ((double)s->px + ((double)s->lx - lv[0]) * c) * cells - cx0;
-            double qy = ((double)s->py + (lv[1] - (double)s->ly) * c) * cells - cy0;
-            size_t ix, iy;
-            if (!(qx >= 0 && qx < cw && qy >= 0 && qy < ch))
+        for (row = (size_t)sy0; row < (size_t)sy1; row++) {
+            /* a source row whose samples all move less than its distance
+             * from the band (with the bound the band's reach uses) lands
+             * nothing in it */
+            double rr = rowmax[row] * 2.0 * sqrt(2.0) * cam->lens_radius + 2.0;
+            size_t last = (row + 1) * w * (size_t)spp;
+            if ((double)row + rr < y0 || (double)row - rr > y1)
                 continue;
-            ix = (size_t)qx;
-            iy = (size_t)qy;
-            cell_add(&buf[iy * (size_t)cw + ix], s, &rule);
+            for (i = row * w * (size_t)spp; i < last; i++) {
+                const dof_lf_sample *s = &samples[i];
+                double c = shift[i];
+                /* the sample's image position seen from lens point lv, in cells */
+                double qx = ((double)s->px + ((double)s->lx - lv[0]) * c) * cells - cx0;
+                double qy = ((double)s->py + (lv[1] - (double)s->ly) * c) * cells - cy0;
+                size_t ci;
+                if (!(qx >= 0 && qx < cw && qy >= 0 && qy < ch))
+                    continue;
+                ci = (size_t)qy * (size_t)cw + (size_t)qx;
+                if (needed[ci])
+                    cell_add(&buf[ci], s, &rule);
+            }
         }
         farthest_around(buf, (size_t)cw, (size_t)ch, around);
         /* Each pixel's value in this view: the mean over its cells of the
@@ -555,6 +593,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     if (stats)
         stats->pixels += bh * w;
     free(shift);
+    free(rowmax);
+    free(needed);
     free(buf);
     free(around);
     free(own);
