@@ -195,6 +195,27 @@ static double own_cover(const float *z_sorted, int n, double z, const same_rule 
     return (double)lo / n;
 }
 
+/* 1 when the cell's front surface is also the front of its eight
+ * neighbours: the cell lies inside that surface's image in this view (a
+ * view is a pinhole image, its edges are sharp), so the surface covers all
+ * of it.  Its sample count then only adds noise to a coverage that is 1;
+ * a cell on the surface's edge has a neighbour without it. */
+static int front_inside(const cell *buf, size_t ci, size_t cw, const layer *f, const same_rule *m)
+{
+    const ptrdiff_t w = (ptrdiff_t)cw;
+    const ptrdiff_t d[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+    int k;
+    for (k = 0; k < 8; k++) {
+        const layer *g = &buf[(ptrdiff_t)ci + d[k]].f;
+        if (!COUNT(*g))
+            return 0;
+        if (!(g->z <= f->zfar && g->zfar >= f->z) && !same_surface(m, g->z, f->z) &&
+            !same_surface(m, g->zfar, f->zfar))
+            return 0;
+    }
+    return 1;
+}
+
 /* For every cell of the cw x ch grid, out gets the farthest surface among
  * its eight neighbours (n = 0 when they are all empty): what a cell's
  * uncovered part shows when no sample behind its front reached it. */
@@ -528,6 +549,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                             a = 1.0;
                         else if (fabs((1.0 / f->z - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px)
                             a = own_cover(own + p * (size_t)spp, spp, f->zfar, &rule);
+                        else if (front_inside(buf, ci, (size_t)cw, f, &rule))
+                            a = 1.0;
                         else
                             a = nf / expect;
                         r += mix(a, f->r / nf, bk->r / COUNT(*bk));
