@@ -216,15 +216,18 @@ static int front_inside(const cell *buf, size_t ci, size_t cw, const layer *f, c
     return 1;
 }
 
-/* For every cell of the cw x ch grid, out gets the farthest surface among
- * its eight neighbours (n = 0 when they are all empty): what a cell's
- * uncovered part shows when no sample behind its front reached it. */
-static void farthest_around(const cell *in, size_t cw, size_t ch, layer *out)
+/* For every cell of the cw x ch grid that a resolved pixel reads (want
+ * 2), out gets the farthest surface among its eight neighbours (n = 0 when
+ * they are all empty): what a cell's uncovered part shows when no sample
+ * behind its front reached it. */
+static void farthest_around(const cell *in, size_t cw, size_t ch, const unsigned char *want, layer *out)
 {
     size_t x, y;
     for (y = 0; y < ch; y++)
         for (x = 0; x < cw; x++) {
             const layer *best = NULL;
+            if (want[y * cw + x] != 2)
+                continue;
             size_t ya = y > 0 ? y - 1 : y, yb = y + 1 < ch ? y + 1 : y;
             size_t xa = x > 0 ? x - 1 : x, xb = x + 1 < cw ? x + 1 : x, u, v;
             for (v = ya; v <= yb; v++)
@@ -419,9 +422,9 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             }
         }
     /* The cells a view must fill: those of the pixels that are resolved
-     * (not kept at their own mean) and, for the surface around a cell, a
-     * ring of one cell around them.  Samples landing elsewhere are never
-     * read, so dropping them changes no bit. */
+     * (not kept at their own mean; marked 2) and, for the surface around a
+     * cell, a ring of one cell around them (1).  Samples landing elsewhere
+     * are never read, so dropping them changes no bit. */
     {
         size_t cwi = w * (size_t)cells + 2, ci;
         for (y = 0; y < (int)bh; y++)
@@ -431,8 +434,12 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                     continue;
                 for (cy = 0; cy <= cells + 1; cy++)
                     for (cx = 0; cx <= cells + 1; cx++) {
+                        int own_cell = cy >= 1 && cy <= cells && cx >= 1 && cx <= cells;
                         ci = ((size_t)y * cells + (size_t)cy) * cwi + (size_t)x * cells + (size_t)cx;
-                        needed[ci] = 1;
+                        if (own_cell)
+                            needed[ci] = 2;
+                        else if (!needed[ci])
+                            needed[ci] = 1;
                     }
             }
     }
@@ -468,7 +475,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                     cell_add(&buf[ci], s, &rule);
             }
         }
-        farthest_around(buf, (size_t)cw, (size_t)ch, around);
+        farthest_around(buf, (size_t)cw, (size_t)ch, needed, around);
         /* Each pixel's value in this view: the mean over its cells of the
          * front surface over the cell's coverage alpha and what lies behind
          * it over the rest.  An unoccluded surface reaches a cell with
