@@ -187,6 +187,11 @@ $(B)/tests/test_adaptive: tests/test_adaptive.c $(LIB_HDR) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) -std=c99 -D_POSIX_C_SOURCE=200809L $(WARN) $(OPT) -Ilibdof/include $(EXTRA) $(CFLAGS) $< $(LIB_A) -lpthread -lm -o $@
 
+# The reconstruction's promises (README, "Reconstruction").
+$(B)/tests/test_reconstruct: tests/test_reconstruct.c $(LIB_HDR) $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) $(TEST_CFLAGS) $< $(LIB_A) $(EXTRA) -lm -o $@
+
 # The public headers must compile as C++ too.
 $(B)/tests/header_cxx: tests/header_cxx.cpp $(wildcard libdof/include/*.h) $(LIB_A)
 	@mkdir -p $(@D)
@@ -263,6 +268,7 @@ $(B)/tests/replay_scene $(B)/tests/replay_camera: $(B)/tests/replay_%: tests/fuz
 	$(CC) $(TEST_CFLAGS) tests/fuzz/replay.c tests/fuzz/fuzz_$*.c $(LIB_A) $(EXTRA) -lm -o $@
 
 TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator $(B)/tests/test_measure $(B)/tests/test_adaptive \
+             $(B)/tests/test_reconstruct \
              $(B)/tests/test_povray_blur $(B)/tests/test_fronts $(B)/tests/oracle \
              $(B)/tests/replay_scene $(B)/tests/replay_camera $(B)/tests/json_render
 
@@ -294,6 +300,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) $(DIST_H) clang-check
 	$(B)/tests/test_measure
 	$(B)/tests/test_povray_blur
 	$(B)/tests/test_adaptive --reference-spp 2048 $(ADAPTIVE_SCENES)
+	$(B)/tests/test_reconstruct
 	$(B)/tests/test_fronts
 	$(B)/tests/oracle > $(B)/tests/oracle.md
 	$(B)/tests/replay_scene tests/fuzz/seeds/scene tests/fuzz/regressions/fuzz_scene < /dev/null
@@ -366,12 +373,13 @@ $(B)/bench/bench_edge_model: povcompare/bench/bench_edge_model.cpp $(B)/obj/pc/k
 CORPUS_SCENES ?= scenes/seed-spheres.pov scenes/seed-cornell.pov scenes/ladder-disk.pov \
                  $(wildcard scenes/bench/*.pov)
 CORPUS_LARGE  ?= seed-spheres
-CORPUS_FLAGS  ?= --spp 4,16,64 --adaptive-spp 4,16,64,256 --povray-spp 16,64,144 \
+CORPUS_FLAGS  ?= --spp 4,16,64 --adaptive-spp 4,16,64,256 --reconstruct-spp 1,4,16 --povray-spp 16,64,144 \
                  --povray-grid min=4:max=64,256:conf=0.9:var=1e-3,1e-4 \
                  --reference-spp 512 --repeat 1 --threads 2
 CORPUS_NOTE   ?= make bench trims this run to fit its budget of about 40 minutes on 2 cores \
                  (Makefile, CORPUS_FLAGS): libdof uniform at 4, 16 and 64 spp and adaptive at 4 to 256 \
-                 (its RMSE at 64 is about that of uniform, so reading it there needs a point beyond), POV-Ray at N = 16, 64, 144 \
+                 (its RMSE at 64 is about that of uniform, so reading it there needs a point beyond), reconstruct at 1, 4 \
+                 and 16 (it keeps every sample: 36 bytes each, 0.7 GB at 1280 x 960 and 16 spp), POV-Ray at N = 16, 64, 144 \
                  and 4 of the 24 adaptive settings, one run per time, references at 512 spp, \
                  1280 x 960 for $(CORPUS_LARGE) only.
 bench: deps-compare $(B)/bench/bench_camera

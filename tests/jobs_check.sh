@@ -213,9 +213,10 @@ for d in corpus-serial corpus-par; do
     dropcols "$T/$d/points.csv" wall_s wall_s_without_startup cpu_s startup_s on_front > "$T/$d.txt"
     dropcols "$T/$d/summary.csv" libdof_s povray_s povray_best_time_ratio povray_best_setting >> "$T/$d.txt"
 done
-[ "$(wc -l < "$T/corpus-par/points.csv")" -eq 11 ] && [ -s "$T/corpus-par/summary.md" ] &&
+# 2 scenes x (libdof uniform, adaptive and reconstruct at 4 and 64 spp, POV-Ray at 16)
+[ "$(wc -l < "$T/corpus-par/points.csv")" -eq 15 ] && [ -s "$T/corpus-par/summary.md" ] &&
     [ -s "$T/corpus-par/seed-spheres-80x60.svg" ] && cmp -s "$T/corpus-serial.txt" "$T/corpus-par.txt" &&
-    ok "corpus through parallel -j 2: points.csv (10 renders) and summary.csv equal the serial run's but for times" ||
+    ok "corpus through parallel -j 2: points.csv (14 renders) and summary.csv equal the serial run's but for times" ||
     bad "corpus through parallel: the tables differ from the serial run's"
 
 if [ $fails -ne 0 ]; then

@@ -311,8 +311,8 @@ struct Summary {
     double target = NAN, target_corr = NAN, ref_noise = 0;
     double uniform_rays = NAN, startup_libdof = NAN, startup_povray = NAN;
     double ref_wall = 0, elapsed = 0;   // s: the reference's renders; everything for the scene
-    Reading adaptive_rays, libdof_s, povray_s, libdof_ns, povray_ns;
-    double ray_ratio = NAN, time_ratio = NAN, time_ratio_ns = NAN;
+    Reading adaptive_rays, reconstruct_rays, libdof_s, povray_s, libdof_ns, povray_ns;
+    double ray_ratio = NAN, reconstruct_ratio = NAN, time_ratio = NAN, time_ratio_ns = NAN;
     std::string povray_setting, libdof_setting;
 };
 
@@ -320,7 +320,7 @@ struct Summary {
 struct CorpusSettings {
     std::vector<std::string> include_dirs;
     std::string doftrace, pov, img_dir;
-    std::vector<int> counts, adaptive_counts, pov_counts;
+    std::vector<int> counts, adaptive_counts, reconstruct_counts, pov_counts;
     std::vector<Setting> settings;
     int threads = 2, repeat = 1, ref_spp = 0;
     bool quiet = false, keep = false;
@@ -345,7 +345,8 @@ std::string base_name(const std::string &scene)
 CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, int h)
 {
     const std::string &doftrace = o.doftrace, &pov = o.pov, &img_dir = o.img_dir;
-    const std::vector<int> &counts = o.counts, &adaptive_counts = o.adaptive_counts, &pov_counts = o.pov_counts;
+    const std::vector<int> &counts = o.counts, &adaptive_counts = o.adaptive_counts,
+                           &reconstruct_counts = o.reconstruct_counts, &pov_counts = o.pov_counts;
     const std::vector<Setting> &settings = o.settings;
     const int threads = o.threads, repeat = o.repeat, ref_spp = o.ref_spp;
     const bool keep = o.keep;
@@ -437,16 +438,21 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
             drop(exr);
             points.push_back(p);
         };
-        for (int adaptive = 0; adaptive < 2; adaptive++)
-            for (int n : adaptive ? adaptive_counts : counts) {
+        // uniform, adaptive and reconstruct (every sample reused by every
+        // pixel that sees it), each at its spp list
+        for (int method = 0; method < 3; method++)
+            for (int n : method == 1 ? adaptive_counts : method == 2 ? reconstruct_counts : counts) {
+                static const char *const names[] = {"uniform", "adaptive", "reconstruct"};
+                static const char *const flags[] = {"--sampler jittered", "--sampler jittered --adaptive",
+                                                    "--sampler jittered --reconstruct"};
                 Point p;
                 p.renderer = "libdof";
-                p.method = adaptive ? "adaptive" : "uniform";
+                p.method = names[method];
                 p.setting = "libdof " + p.method + " " + std::to_string(n) + " spp";
                 p.spp = n;
                 RenderSpec rs = base;
                 rs.spp = n;
-                rs.extra = adaptive ? "--sampler jittered --adaptive" : "--sampler jittered";
+                rs.extra = flags[method];
                 rs.out_exr = stem + "-libdof-" + p.method + "-" + std::to_string(n) + ".exr";
                 say(tag + ": libdof " + p.method + " at " + std::to_string(n) + " spp");
                 RunResult r = timed([&] { return render_libdof(doftrace, rs); }, repeat,
@@ -526,7 +532,7 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
         s.startup_povray = su_pov;
         s.ref_wall = ref_wall;
         s.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_scene).count();
-        std::vector<const Point *> adaptive;
+        std::vector<const Point *> adaptive, reconstruct;
         for (auto *p : lib) {
             if (p->method == "uniform" && p->spp == kSummarySpp) {
                 s.target = p->rmse;
@@ -535,7 +541,11 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
             }
             if (p->method == "adaptive")
                 adaptive.push_back(p);
+            if (p->method == "reconstruct")
+                reconstruct.push_back(p);
         }
+        s.reconstruct_rays = read_at(rays_curve(reconstruct), s.target, false);
+        s.reconstruct_ratio = s.uniform_rays / s.reconstruct_rays.v;
         s.adaptive_rays = read_at(rays_curve(adaptive), s.target, false);
         s.ray_ratio = s.uniform_rays / s.adaptive_rays.v;
         s.libdof_s = read_at(wall_curve(cview(lib), true), s.target, true);
@@ -622,11 +632,13 @@ Json summary_json(const Summary &s)
             {"ref_wall", jval(s.ref_wall)},
             {"elapsed", jval(s.elapsed)},
             {"adaptive_rays", reading_json(s.adaptive_rays)},
+            {"reconstruct_rays", reading_json(s.reconstruct_rays)},
             {"libdof_s", reading_json(s.libdof_s)},
             {"povray_s", reading_json(s.povray_s)},
             {"libdof_ns", reading_json(s.libdof_ns)},
             {"povray_ns", reading_json(s.povray_ns)},
             {"ray_ratio", jval(s.ray_ratio)},
+            {"reconstruct_ratio", jval(s.reconstruct_ratio)},
             {"time_ratio", jval(s.time_ratio)},
             {"time_ratio_ns", jval(s.time_ratio_ns)},
             {"povray_setting", s.povray_setting},
@@ -647,11 +659,13 @@ Summary summary_of(const Json &j)
     s.ref_wall = jnum(j, "ref_wall");
     s.elapsed = jnum(j, "elapsed");
     s.adaptive_rays = reading_of(jobj(j, "adaptive_rays"));
+    s.reconstruct_rays = reading_of(jobj(j, "reconstruct_rays"));
     s.libdof_s = reading_of(jobj(j, "libdof_s"));
     s.povray_s = reading_of(jobj(j, "povray_s"));
     s.libdof_ns = reading_of(jobj(j, "libdof_ns"));
     s.povray_ns = reading_of(jobj(j, "povray_ns"));
     s.ray_ratio = jnum(j, "ray_ratio");
+    s.reconstruct_ratio = jnum(j, "reconstruct_ratio");
     s.time_ratio = jnum(j, "time_ratio");
     s.time_ratio_ns = jnum(j, "time_ratio_ns");
     s.povray_setting = jstr(j, "povray_setting");
@@ -670,6 +684,7 @@ int cmd_corpus(int argc, char **argv)
     std::string out, povray = "povray", doftrace = program_dir() + "/doftrace";
     std::vector<int> counts = {4, 16, 64, 256}, pov_counts = {4, 16, 64, 100, 256};
     std::vector<int> adaptive_counts;   // empty: the --spp list
+    std::vector<int> reconstruct_counts;   // empty: the --spp list
     Grid grid;
     int threads = 2, repeat = 1, ref_spp = 0;   // ref_spp 0: 16 x the largest --spp
     bool quiet = false, keep = false;
@@ -700,6 +715,8 @@ int cmd_corpus(int argc, char **argv)
             counts = a.integers(1, DOF_MAX_SAMPLES);
         else if (a.is("--adaptive-spp"))
             adaptive_counts = a.integers(1, DOF_MAX_SAMPLES);
+        else if (a.is("--reconstruct-spp"))
+            reconstruct_counts = a.integers(1, DOF_MAX_SAMPLES);
         else if (a.is("--povray-spp"))
             pov_counts = a.integers(1, DOF_MAX_SAMPLES);
         else if (a.is("--povray-grid"))
@@ -744,6 +761,11 @@ int cmd_corpus(int argc, char **argv)
     counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
     if (adaptive_counts.empty())
         adaptive_counts = counts;
+    if (reconstruct_counts.empty())
+        reconstruct_counts = counts;
+    std::sort(reconstruct_counts.begin(), reconstruct_counts.end());
+    reconstruct_counts.erase(std::unique(reconstruct_counts.begin(), reconstruct_counts.end()),
+                             reconstruct_counts.end());
     std::sort(adaptive_counts.begin(), adaptive_counts.end());
     adaptive_counts.erase(std::unique(adaptive_counts.begin(), adaptive_counts.end()), adaptive_counts.end());
     std::sort(pov_counts.begin(), pov_counts.end());
@@ -775,6 +797,7 @@ int cmd_corpus(int argc, char **argv)
     o.img_dir = out + "/images";
     o.counts = counts;
     o.adaptive_counts = adaptive_counts;
+    o.reconstruct_counts = reconstruct_counts;
     o.pov_counts = pov_counts;
     o.settings = settings_of(grid);
     o.threads = threads;
@@ -797,6 +820,7 @@ int cmd_corpus(int argc, char **argv)
                      {"size_scenes", jonly},
                      {"spp", counts},
                      {"adaptive_spp", adaptive_counts},
+                     {"reconstruct_spp", reconstruct_counts},
                      {"povray_spp", pov_counts},
                      {"povray_grid", {{"min", grid.mins}, {"max", grid.maxs}, {"conf", grid.confs}, {"var", grid.vars}}},
                      {"reference_spp", ref_spp},
@@ -834,7 +858,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
     const std::string &out = plan.out;
     const Json &st = plan.settings;
     std::vector<std::pair<int, int>> sizes;
-    std::vector<int> counts, adaptive_counts, pov_counts;
+    std::vector<int> counts, adaptive_counts, reconstruct_counts, pov_counts;
     Grid grid;
     int threads = 0, repeat = 0, ref_spp = 0;
     bool keep = false, quiet = plan.quiet;
@@ -844,6 +868,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
             sizes.push_back({sz.at(0).get<int>(), sz.at(1).get<int>()});
         counts = jarr(st, "spp").get<std::vector<int>>();
         adaptive_counts = jarr(st, "adaptive_spp").get<std::vector<int>>();
+        reconstruct_counts = jarr(st, "reconstruct_spp").get<std::vector<int>>();
         pov_counts = jarr(st, "povray_spp").get<std::vector<int>>();
         const Json &g = jobj(st, "povray_grid");
         grid.mins = jarr(g, "min").get<std::vector<int>>();
@@ -905,8 +930,11 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
        << "- libdof: `--sampler jittered`, uniform at";
     for (int n : counts)
         md << " " << n;
-    md << " spp and `--adaptive` at";
+    md << " spp, `--adaptive` at";
     for (int n : adaptive_counts)
+        md << " " << n;
+    md << " spp and `--reconstruct` at";
+    for (int n : reconstruct_counts)
         md << " " << n;
     md << " spp.\n- POV-Ray: `blur_samples N,N` for N =";
     for (int n : pov_counts)
@@ -931,7 +959,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
         std::string size = std::to_string(sizes[si].first) + "x" + std::to_string(sizes[si].second);
         std::ostringstream sc;
         sc << "scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,"
-              "povray_best_setting\n";
+              "povray_best_setting,reconstruct_ray_ratio\n";
         md << "## " << sizes[si].first << " × " << sizes[si].second << "\n\n"
            << "At the RMSE uniform libdof reaches at " << kSummarySpp << " spp"
            << (si == 0 ? " (`summary.csv`)" : " (`summary-" + size + ".csv`)") << ":\n\n"
@@ -943,7 +971,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
            << "| scene | libdof start-up s | POV-Ray start-up s | libdof s | POV-Ray s | POV-Ray / libdof time | "
               "reference renders s | the scene's whole run s |\n"
            << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-        std::vector<double> ray_ratios, time_ratios, time_ratios_ns;
+        std::vector<double> ray_ratios, time_ratios, time_ratios_ns, recon_ratios;
         bool every_ray_ratio = true;
         for (auto &s : summaries[si]) {
             bool pov_ok = s.povray_s.reach != Reach::unreached && s.libdof_s.reach != Reach::unreached;
@@ -952,7 +980,8 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                << (ad_ok ? fmt(s.adaptive_rays.v, 0) : "") << "," << (ad_ok ? sig(s.ray_ratio, 4) : "") << ","
                << (s.libdof_s.reach != Reach::unreached ? sig(s.libdof_s.v, 4) : "") << ","
                << (s.povray_s.reach != Reach::unreached ? sig(s.povray_s.v, 4) : "") << ","
-               << (pov_ok ? sig(s.time_ratio, 4) : "") << "," << csv_field(s.povray_setting) << "\n";
+               << (pov_ok ? sig(s.time_ratio, 4) : "") << "," << csv_field(s.povray_setting) << ","
+               << (s.reconstruct_rays.reach != Reach::unreached ? sig(s.reconstruct_ratio, 4) : "") << "\n";
             md << "| " << s.scene << " | " << sig(s.target, 4) << " | " << sig(s.ref_noise, 3) << " | "
                << sig(s.target_corr, 4) << " | " << fmt(s.uniform_rays, 0) << " | "
                << (s.adaptive_rays.reach == Reach::bound ? "≤ " : "") << (ad_ok ? fmt(s.adaptive_rays.v, 0) : "not reached")
@@ -966,6 +995,8 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                << fmt(s.elapsed, 1) << " |\n";
             if (ad_ok)
                 ray_ratios.push_back(s.ray_ratio);
+            if (s.reconstruct_rays.reach != Reach::unreached)
+                recon_ratios.push_back(s.reconstruct_ratio);
             if (!ad_ok || !(s.ray_ratio >= 1))
                 every_ray_ratio = false;
             if (pov_ok)
@@ -991,7 +1022,9 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
         double gm_ray = geometric_mean(ray_ratios), gm_time = geometric_mean(time_ratios);
         md << "\nGeometric means: adaptive ray ratio " << fmt(gm_ray, 2) << " over " << ray_ratios.size()
            << " of " << summaries[si].size() << " scenes; POV-Ray / libdof time " << fmt(gm_time, 2) << " over "
-           << time_ratios.size() << " of " << summaries[si].size() << " scenes.\n\n"
+           << time_ratios.size() << " of " << summaries[si].size() << " scenes; reconstruct ray ratio "
+           << fmt(geometric_mean(recon_ratios), 2) << " over " << recon_ratios.size() << " of "
+           << summaries[si].size() << " scenes (`reconstruct_ray_ratio` in the CSV).\n\n"
            << ns.str() << "\nGeometric mean of POV-Ray / libdof time without start-up: "
            << fmt(geometric_mean(time_ratios_ns), 2) << " over " << time_ratios_ns.size() << " of "
            << summaries[si].size() << " scenes.\n\n";
@@ -1067,6 +1100,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                 add(select("povray", ""), rays, true, "POV-Ray front", "with lines lw 2 lc rgb '#d62728'", plots);
                 add(select("libdof", "uniform"), rays, false, "libdof uniform", "with points pt 7 lc rgb '#1f77b4'", plots);
                 add(select("libdof", "adaptive"), rays, false, "libdof adaptive", "with points pt 5 lc rgb '#17becf'", plots);
+                add(select("libdof", "reconstruct"), rays, false, "libdof reconstruct", "with points pt 13 lc rgb '#2ca02c'", plots);
                 add(select("povray", "uniform"), rays, false, "POV-Ray blur\\_samples N,N", "with points pt 9 lc rgb '#d62728'", plots);
                 add(select("povray", "adaptive"), rays, false, "POV-Ray adaptive grid", "with points pt 6 lc rgb '#ff7f0e'", plots);
             }

@@ -1,0 +1,637 @@
+/* Reconstruction: the traced samples forward-warped into a set of virtual
+ * lens points by the thin-lens rule, depth-buffered per sub-pixel cell, and
+ * averaged over the views (dof_scene.h; docs/reconstruction.md has the
+ * derivation and the choices). */
+#include "scene_internal.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+
+#define DEFAULT_VIEWS 64
+#define MAX_VIEWS 4096
+#define MAX_CELLS 4
+#define DEFAULT_TOLERANCE 0.02
+#define DEFAULT_SHARP_PX 1.0
+
+double dof_reconstruct_shift(const dof_camera *cam, double z)
+{
+    /* |dpx| is the pinhole direction's change per pixel at unit depth (its
+     * forward component is 1), so a lens offset o (m) seen at depth z moves
+     * the image by o (1/z - 1/F) / |dpx| pixels: dof_coc_px / 2 at o =
+     * lens_radius. */
+    double pitch = sqrt(vdot(cam->dpx, cam->dpx));
+    return (1.0 / z - cam->inv_focus) / pitch;
+}
+
+/* A surface in one cell of one view: its nearest depth, its radiance
+ * summed over its samples, and how many (FIXED_BIT: one of them cannot
+ * move). */
+typedef struct layer {
+    float z, zfar;            /* its nearest and farthest depths */
+    float r, g, b;
+    uint32_t n;
+} layer;
+
+/* One sub-pixel cell of one view: the front-most surface and the one
+ * behind it (the front's edge shows it where the front does not cover the
+ * whole cell). */
+typedef struct cell {
+    layer f, b;
+} cell;
+
+#define FIXED_BIT 0x80000000u
+
+/* A pixel's own nearest surface when it is sharp (it moves less than
+ * sharp_px in any view): its depth range, the share of the pixel's own
+ * samples on it and their mean radiance, and the mean of the others. */
+typedef struct own_front {
+    int sharp;
+    float z, zfar;
+    double a, f[3], rest[3];
+    int has_rest;
+} own_front;
+#define COUNT(l) ((l).n & ~FIXED_BIT)
+
+/* a front over alpha and what lies behind over the rest; radiance summed
+ * into floats may have saturated to infinity, which must not become NaN */
+static double mix(double a, double front, double behind)
+{
+    double v = a == 1.0 ? front : a * front + (1 - a) * behind;
+    return isnan(v) ? front : v;
+}
+
+/* a pixel's radiance into a float: never negative (alpha above 1 may
+ * overshoot), saturated at the float range */
+static float to_pixel(double v)
+{
+    return v > FLT_MAX ? FLT_MAX : v > 0 ? (float)v : 0.0f;
+}
+
+/* The views' lens points: stratified over the unit square and mapped to
+ * the aperture, then centred and scaled so that their mean is the lens
+ * centre and their mean squared distance from it the aperture's (a 128 x
+ * 128 midpoint quadrature of the area-uniform map).  Every pixel shares
+ * these points, so their own scatter would otherwise shift every blur and
+ * scale its second moment alike (by about 1 % at 64 views). */
+static void view_points(const dof_camera *cam, int views, uint64_t seed, double *out)
+{
+    enum { Q = 128 };
+    double mx = 0, my = 0, m2 = 0, e2 = 0, k;
+    int j, a, b;
+    for (j = 0; j < views; j++) {
+        double uv[2];
+        dof_sample_stratified(seed, 0, 0, (uint32_t)j, (uint32_t)views, DOF_DIM_LENS, uv);
+        dof_camera_lens_point(cam, uv[0], uv[1], out + 2 * j);
+        mx += out[2 * j] / views;
+        my += out[2 * j + 1] / views;
+    }
+    for (j = 0; j < views; j++) {
+        out[2 * j] -= mx;
+        out[2 * j + 1] -= my;
+        m2 += (out[2 * j] * out[2 * j] + out[2 * j + 1] * out[2 * j + 1]) / views;
+    }
+    for (b = 0; b < Q; b++)
+        for (a = 0; a < Q; a++) {
+            double l[2];
+            dof_camera_lens_point(cam, (a + 0.5) / Q, (b + 0.5) / Q, l);
+            e2 += (l[0] * l[0] + l[1] * l[1]) / ((double)Q * Q);
+        }
+    k = m2 > 0 ? sqrt(e2 / m2) : 1.0;
+    for (j = 0; j < 2 * views; j++)
+        out[j] *= k;
+}
+
+static int cmp_float(const void *a, const void *b)
+{
+    float x = *(const float *)a, y = *(const float *)b;
+    return x < y ? -1 : x > y;
+}
+
+static int sample_ok(const dof_lf_sample *s)
+{
+    return isfinite(s->px) && isfinite(s->py) && isfinite(s->lx) && isfinite(s->ly) &&
+           s->z > 0 && !isnan(s->r) && !isnan(s->g) && !isnan(s->b);
+}
+
+static void layer_set(layer *l, const dof_lf_sample *s)
+{
+    l->z = l->zfar = s->z;
+    l->r = s->r;
+    l->g = s->g;
+    l->b = s->b;
+    l->n = 1 | (s->fixed ? FIXED_BIT : 0);
+}
+
+/* When two depths are one surface: within a relative tolerance, or
+ * moving alike, their shifts over any two lens points differing by less
+ * than MERGE_PX pixels (|1/z1 - 1/z2| k < MERGE_PX, k = the lens's widest
+ * span over pitch).  Surfaces that move alike keep in every view the
+ * relation they have in their own, so neither hides more of the other
+ * than the traced rays saw: merging them keeps a slanted or curved
+ * surface, whose depth changes across a cell, one layer. */
+typedef struct same_rule {
+    double tol, k;
+} same_rule;
+
+#define MERGE_PX 0.5
+
+static int same_surface(const same_rule *m, double z1, double z2)
+{
+    return (z1 <= z2 * (1.0 + m->tol) && z1 >= z2 * (1.0 - m->tol)) ||
+           fabs(1.0 / z1 - 1.0 / z2) * m->k < MERGE_PX;
+}
+
+/* Joins a sample to a layer if it is the same surface; 1 if it did. */
+static int layer_join(layer *l, const dof_lf_sample *s, const same_rule *m)
+{
+    /* a slanted surface grows the layer from either end */
+    if (!(s->z >= l->z && s->z <= l->zfar) && !same_surface(m, s->z, l->z) &&
+        !same_surface(m, s->z, l->zfar))
+        return 0;
+    if (s->z < l->z)
+        l->z = s->z;
+    if (s->z > l->zfar)
+        l->zfar = s->z;
+    l->r += s->r;
+    l->g += s->g;
+    l->b += s->b;
+    l->n = (l->n + 1) | (s->fixed ? FIXED_BIT : 0);
+    return 1;
+}
+
+/* Adds a sample to a cell: the front's surface joins it; a nearer surface
+ * becomes the front and the old front the layer behind; behind it, the
+ * nearest surface is kept and farther ones are hidden. */
+static void cell_add(cell *c, const dof_lf_sample *s, const same_rule *m)
+{
+    if (!COUNT(c->f)) {
+        layer_set(&c->f, s);
+    } else if (layer_join(&c->f, s, m)) {
+        return;
+    } else if (s->z < c->f.z) {
+        c->b = c->f;
+        layer_set(&c->f, s);
+    } else if (!COUNT(c->b) || (s->z < c->b.z && !same_surface(m, s->z, c->b.z))) {
+        layer_set(&c->b, s);
+    } else {
+        layer_join(&c->b, s, m);
+    }
+}
+
+/* The share of a pixel's own samples (their depths sorted, n of them) at
+ * or before the surface at depth z: nearer, or the same surface (which,
+ * beyond z, holds for a prefix of the farther depths). */
+static double own_cover(const float *z_sorted, int n, double z, const same_rule *m)
+{
+    int lo = 0, hi = n;
+    while (lo < hi) {
+        int mid = (lo + hi) / 2;
+        if (z_sorted[mid] <= z || same_surface(m, z_sorted[mid], z))
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return (double)lo / n;
+}
+
+/* 1 when the cell's front surface is also the front of its eight
+ * neighbours: the cell lies inside that surface's image in this view (a
+ * view is a pinhole image, its edges are sharp), so the surface covers all
+ * of it.  Its sample count then only adds noise to a coverage that is 1;
+ * a cell on the surface's edge has a neighbour without it. */
+static int front_inside(const cell *buf, size_t ci, size_t cw, const layer *f, const same_rule *m)
+{
+    const ptrdiff_t w = (ptrdiff_t)cw;
+    const ptrdiff_t d[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+    int k;
+    for (k = 0; k < 8; k++) {
+        const layer *g = &buf[(ptrdiff_t)ci + d[k]].f;
+        if (!COUNT(*g))
+            return 0;
+        if (!(g->z <= f->zfar && g->zfar >= f->z) && !same_surface(m, g->z, f->z) &&
+            !same_surface(m, g->zfar, f->zfar))
+            return 0;
+    }
+    return 1;
+}
+
+/* For every cell of the cw x ch grid that a resolved pixel reads (want
+ * 2), out gets the farthest surface among its eight neighbours (n = 0 when
+ * they are all empty): what a cell's uncovered part shows when no sample
+ * behind its front reached it. */
+static void farthest_around(const cell *in, size_t cw, size_t ch, const unsigned char *want, layer *out)
+{
+    size_t x, y;
+    for (y = 0; y < ch; y++)
+        for (x = 0; x < cw; x++) {
+            const layer *best = NULL;
+            if (want[y * cw + x] != 2)
+                continue;
+            size_t ya = y > 0 ? y - 1 : y, yb = y + 1 < ch ? y + 1 : y;
+            size_t xa = x > 0 ? x - 1 : x, xb = x + 1 < cw ? x + 1 : x, u, v;
+            for (v = ya; v <= yb; v++)
+                for (u = xa; u <= xb; u++) {
+                    const cell *c = &in[v * cw + u];
+                    const layer *l = COUNT(c->b) ? &c->b : &c->f;
+                    if ((v != y || u != x) && COUNT(*l) && (!best || l->z > best->z))
+                        best = l;
+                }
+            if (best)
+                out[y * cw + x] = *best;
+            else
+                out[y * cw + x].n = 0;
+        }
+}
+
+dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samples, int spp,
+                                const dof_reconstruct_options *opt, int y0, int y1, float *rgbz,
+                                size_t stride, dof_reconstruct_stats *stats)
+{
+    dof_reconstruct_options o = {0};
+    size_t npx, ns, i, bh, w, nc;
+    int views, cells, j, x, y, sy0, sy1;
+    double tol, cmax = 0, reach, pitch, sharp_px, lmax;
+    same_rule rule;
+    double (*acc)[3];
+    int *nviews;
+    unsigned char *fallback;
+    float *shift, *own, *rowmax;
+    unsigned char *needed;
+    double *vlens;
+    own_front *ofr;
+    cell *buf;
+    layer *around;
+    double expect;
+    if (!cam || !samples || !rgbz)
+        return DOF_ERR_NULL;
+    if (opt)
+        o = *opt;
+    if (spp < 1 || spp > DOF_MAX_SAMPLES || o.views < 0 || o.views > MAX_VIEWS || o.cells < 0 ||
+        o.cells > MAX_CELLS || !(o.depth_tolerance >= 0 && o.depth_tolerance <= 0.5) ||
+        !(o.sharp_px >= 0 && o.sharp_px <= 1e6) ||
+        y0 < 0 || y1 > cam->height || y0 > y1 || stride < (size_t)cam->width)
+        return DOF_ERR_OUT_OF_RANGE;
+    if (y0 == y1)
+        return DOF_OK;
+    views = o.views ? o.views : DEFAULT_VIEWS;
+    cells = o.cells ? o.cells : 1;
+    tol = o.depth_tolerance > 0 ? o.depth_tolerance : DEFAULT_TOLERANCE;
+    sharp_px = o.sharp_px > 0 ? o.sharp_px : DEFAULT_SHARP_PX;
+    /* the farthest a lens point lies from the centre: a square's corner */
+    lmax = cam->lens_radius * (cam->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0);
+    rule.tol = tol;
+    rule.k = 2.0 * lmax / sqrt(vdot(cam->dpx, cam->dpx));
+    expect = (double)spp / (cells * cells);
+    w = (size_t)cam->width;
+    npx = w * (size_t)cam->height;
+    ns = npx * (size_t)spp;
+    pitch = sqrt(vdot(cam->dpx, cam->dpx));
+    /* Every sample's shift per metre of lens offset, and the largest: how
+     * far (pixels) any sample can move, which bounds the source rows that
+     * can reach [y0, y1).  A lens point lies within sqrt 2 lens radii of the
+     * centre (a square's corner), so two differ by at most 2 sqrt 2 radii. */
+    shift = malloc(ns * sizeof *shift);
+    rowmax = calloc((size_t)cam->height, sizeof *rowmax);
+    if (!shift || !rowmax) {
+        free(shift);
+        free(rowmax);
+        return DOF_ERR_NO_MEMORY;
+    }
+    for (i = 0; i < ns; i++) {
+        const dof_lf_sample *s = &samples[i];
+        double c;
+        if (!sample_ok(s)) {
+            free(shift);
+            free(rowmax);
+            return DOF_ERR_OUT_OF_RANGE;
+        }
+        c = (1.0 / (double)s->z - cam->inv_focus) / pitch;
+        shift[i] = s->fixed ? 0.0f : (float)c;
+        if (fabs(shift[i]) > rowmax[i / (w * (size_t)spp)])
+            rowmax[i / (w * (size_t)spp)] = fabsf(shift[i]);
+        if (fabs(c) > cmax && !s->fixed)
+            cmax = fabs(c);
+    }
+    reach = cmax * 2.0 * sqrt(2.0) * cam->lens_radius + 2.0;
+    sy0 = reach >= y0 ? 0 : (int)floor(y0 - reach);
+    sy1 = reach >= cam->height - y1 ? cam->height : (int)ceil(y1 + reach);
+    if (sy1 > cam->height)
+        sy1 = cam->height;
+    bh = (size_t)(y1 - y0);
+    /* the band's cells and a ring of one cell around it, so that hole
+     * filling sees the same neighbours whatever the band */
+    nc = (bh * (size_t)cells + 2) * (w * (size_t)cells + 2);
+    buf = malloc(nc * sizeof *buf);
+    own = malloc(bh * w * (size_t)spp * sizeof *own);
+    around = malloc(nc * sizeof *around);
+    vlens = malloc(2 * (size_t)views * sizeof *vlens);
+    ofr = calloc(bh * w, sizeof *ofr);
+    acc = calloc(bh * w, sizeof *acc);
+    nviews = calloc(bh * w, sizeof *nviews);
+    fallback = calloc(bh * w, 1);
+    needed = calloc(nc, 1);
+    if (!buf || !around || !own || !vlens || !ofr || !acc || !nviews || !fallback || !needed) {
+        free(shift);
+        free(rowmax);
+        free(needed);
+        free(buf);
+        free(around);
+        free(own);
+        free(vlens);
+        free(ofr);
+        free(acc);
+        free(nviews);
+        free(fallback);
+        return DOF_ERR_NO_MEMORY;
+    }
+    /* A pixel with a sample that cannot move keeps its own samples; so does
+     * a sharp pixel, whose every sample moves less than sharp_px in any
+     * view: other pixels' samples tell it nothing its own do not, and the
+     * coverage of a front that barely moves is better counted among its
+     * own stratified samples than among the few that cross its border. */
+    for (y = y0; y < y1; y++)
+        for (x = 0; x < cam->width; x++) {
+            const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
+            size_t p = (size_t)(y - y0) * w + (size_t)x;
+            int k, sharp = 1;
+            double most = 0, edge;
+            for (k = 0; k < spp; k++) {
+                double move = fabs(shift[(size_t)(s - samples) + (size_t)k]) *
+                              (sqrt((double)s[k].lx * s[k].lx + (double)s[k].ly * s[k].ly) + lmax);
+                if (s[k].fixed)
+                    fallback[p] = 1;
+                if (!(move < sharp_px))
+                    sharp = 0;
+                if (move > most)
+                    most = move;
+            }
+            /* Near the border some views would show what lies outside the
+             * image, where nothing was traced: a pixel whose own samples
+             * move as far as the border keeps its own mean. */
+            edge = x < y ? x : y;
+            if (cam->width - 1 - x < edge)
+                edge = cam->width - 1 - x;
+            if (cam->height - 1 - y < edge)
+                edge = cam->height - 1 - y;
+            if (sharp && !fallback[p])
+                fallback[p] = 2;
+            else if (most >= edge && !fallback[p])
+                fallback[p] = 3;
+            for (k = 0; k < spp; k++)
+                own[p * (size_t)spp + (size_t)k] = s[k].z;
+            qsort(own + p * (size_t)spp, (size_t)spp, sizeof *own, cmp_float);
+            /* A pixel whose own samples see more than two surfaces: a cell
+             * keeps two layers, so a third would be lost in every view. */
+            if (!fallback[p]) {
+                const float *z = own + p * (size_t)spp;
+                int surfaces = 1;
+                for (k = 1; k < spp; k++)
+                    if (!same_surface(&rule, z[k], z[k - 1]))
+                        surfaces++;
+                if (surfaces > 2)
+                    fallback[p] = 4;
+            }
+            if (!fallback[p]) {
+                const float *z = own + p * (size_t)spp;
+                own_front *of = &ofr[p];
+                double zfar = z[0];
+                int m = 1, nr = 0;
+                for (; m < spp; m++) {
+                    if (!(z[m] <= zfar || same_surface(&rule, z[m], zfar)))
+                        break;
+                    zfar = z[m];
+                }
+                of->z = z[0];
+                of->zfar = (float)zfar;
+                of->sharp = fabs((1.0 / z[0] - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px &&
+                            fabs((1.0 / zfar - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px;
+                of->a = (double)m / spp;
+                for (k = 0; k < spp; k++) {
+                    double *t = s[k].z <= of->zfar ? of->f : of->rest;
+                    t[0] += s[k].r;
+                    t[1] += s[k].g;
+                    t[2] += s[k].b;
+                    nr += s[k].z > of->zfar;
+                }
+                for (k = 0; k < 3; k++) {
+                    of->f[k] /= spp - nr;
+                    of->rest[k] = nr ? of->rest[k] / nr : 0;
+                }
+                of->has_rest = nr > 0;
+            }
+        }
+    /* The cells a view must fill: those of the pixels that are resolved
+     * (not kept at their own mean; marked 2) and, for the surface around a
+     * cell, a ring of one cell around them (1).  Samples landing elsewhere
+     * are never read, so dropping them changes no bit. */
+    {
+        size_t cwi = w * (size_t)cells + 2, ci;
+        for (y = 0; y < (int)bh; y++)
+            for (x = 0; x < cam->width; x++) {
+                int cy, cx;
+                if (fallback[(size_t)y * w + (size_t)x])
+                    continue;
+                for (cy = 0; cy <= cells + 1; cy++)
+                    for (cx = 0; cx <= cells + 1; cx++) {
+                        int own_cell = cy >= 1 && cy <= cells && cx >= 1 && cx <= cells;
+                        ci = ((size_t)y * cells + (size_t)cy) * cwi + (size_t)x * cells + (size_t)cx;
+                        if (own_cell)
+                            needed[ci] = 2;
+                        else if (!needed[ci])
+                            needed[ci] = 1;
+                    }
+            }
+    }
+    view_points(cam, views, o.seed, vlens);
+    for (j = 0; j < views; j++) {
+        double lv[2];
+        size_t row;
+        double cx0 = -1, cy0 = (double)y0 * cells - 1;
+        double cw = (double)w * cells + 2, ch = (double)bh * cells + 2;
+        lv[0] = vlens[2 * j];
+        lv[1] = vlens[2 * j + 1];
+        for (i = 0; i < nc; i++)
+            buf[i].f.n = buf[i].b.n = 0;
+        for (row = (size_t)sy0; row < (size_t)sy1; row++) {
+            /* a source row whose samples all move less than its distance
+             * from the band (with the bound the band's reach uses) lands
+             * nothing in it */
+            double rr = rowmax[row] * 2.0 * sqrt(2.0) * cam->lens_radius + 2.0;
+            size_t last = (row + 1) * w * (size_t)spp;
+            if ((double)row + rr < y0 || (double)row - rr > y1)
+                continue;
+            for (i = row * w * (size_t)spp; i < last; i++) {
+                const dof_lf_sample *s = &samples[i];
+                double c = shift[i];
+                /* the sample's image position seen from lens point lv, in cells */
+                double qx = ((double)s->px + ((double)s->lx - lv[0]) * c) * cells - cx0;
+                double qy = ((double)s->py + (lv[1] - (double)s->ly) * c) * cells - cy0;
+                size_t ci;
+                if (!(qx >= 0 && qx < cw && qy >= 0 && qy < ch))
+                    continue;
+                ci = (size_t)qy * (size_t)cw + (size_t)qx;
+                if (needed[ci])
+                    cell_add(&buf[ci], s, &rule);
+            }
+        }
+        farthest_around(buf, (size_t)cw, (size_t)ch, needed, around);
+        /* Each pixel's value in this view: the mean over its cells of the
+         * front surface over the cell's coverage alpha and what lies behind
+         * it over the rest.  An unoccluded surface reaches a cell with
+         * expect = spp / cells^2 samples on average in every view (moving
+         * samples by depth keeps their density), so alpha = n / expect: for
+         * a front that does not move, the same stratified coverage a
+         * uniform render gives, and unbiased where it moves (not clamped at
+         * 1: that would bias every full cell towards what lies behind).
+         * Behind: the cell's second surface, else the farthest one around
+         * (a hole behind a nearer edge shows what lies behind that edge),
+         * else the front itself. */
+        for (y = 0; y < (int)bh; y++)
+            for (x = 0; x < cam->width; x++) {
+                size_t p = (size_t)y * w + (size_t)x;
+                double r = 0, g = 0, b = 0;
+                int cy, cx, got = 0;
+                if (fallback[p])
+                    continue;   /* it keeps its own mean whatever the views show */
+                for (cy = 0; cy < cells; cy++)
+                    for (cx = 0; cx < cells; cx++) {
+                        size_t ci = ((size_t)y * cells + cy + 1) * (size_t)cw + (size_t)x * cells + cx + 1;
+                        const cell *c = &buf[ci];
+                        const layer *f = &c->f, *bk;
+                        double a, nf = COUNT(*f);
+                        const own_front *of = &ofr[p];
+                        if (of->sharp && !(nf && f->z < of->z && !same_surface(&rule, f->z, of->z))) {
+                            /* The pixel's own nearest surface is sharp and
+                             * nothing nearer reached it in this view: that
+                             * surface's coverage and radiance are its own
+                             * samples' (they barely move), and the view
+                             * gives what lies behind it: the first layer
+                             * farther than that surface, else the pixel's
+                             * own samples behind it. */
+                            const layer *cand[3], *beh = NULL;
+                            double v[3];
+                            int q;
+                            cand[0] = &c->f;
+                            cand[1] = &c->b;
+                            cand[2] = &around[ci];
+                            for (q = 0; q < 3 && !beh; q++)
+                                if (COUNT(*cand[q]) && cand[q]->z > of->zfar &&
+                                    !same_surface(&rule, cand[q]->z, of->zfar))
+                                    beh = cand[q];
+                            if (beh && (beh->n & FIXED_BIT))
+                                fallback[p] = 1;
+                            for (q = 0; q < 3; q++) {
+                                double back = beh ? (q == 0 ? beh->r : q == 1 ? beh->g : beh->b) /
+                                                        COUNT(*beh)
+                                                  : of->has_rest ? of->rest[q] : of->f[q];
+                                v[q] = mix(of->a, of->f[q], back);
+                            }
+                            r += v[0];
+                            g += v[1];
+                            b += v[2];
+                            got++;
+                            continue;
+                        }
+                        if (!nf) {
+                            /* nothing reached the cell: what lies around */
+                            f = &around[ci];
+                            nf = COUNT(*f);
+                            if (!nf)
+                                continue;
+                            bk = f;
+                        } else {
+                            /* what lies around counts only if it is
+                             * another surface, behind the front: on one
+                             * surface alone the front covers the cell */
+                            const layer *ar = &around[ci];
+                            bk = COUNT(c->b) ? &c->b
+                                 : COUNT(*ar) && ar->z > f->zfar && !same_surface(&rule, ar->z, f->zfar)
+                                     ? ar
+                                     : f;
+                        }
+                        if ((f->n | bk->n) & FIXED_BIT)
+                            fallback[p] = 1;
+                        if (f == bk)
+                            a = 1.0;
+                        else if (fabs((1.0 / f->z - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px)
+                            a = own_cover(own + p * (size_t)spp, spp, f->zfar, &rule);
+                        else if (front_inside(buf, ci, (size_t)cw, f, &rule))
+                            a = 1.0;
+                        else
+                            a = nf / expect;
+                        r += mix(a, f->r / nf, bk->r / COUNT(*bk));
+                        g += mix(a, f->g / nf, bk->g / COUNT(*bk));
+                        b += mix(a, f->b / nf, bk->b / COUNT(*bk));
+                        got++;
+                    }
+                if (!got) {
+                    /* no sample reached the pixel in this view: its own
+                     * samples' mean, an unbiased estimate of the whole
+                     * lens, stands in for the view */
+                    const dof_lf_sample *o = samples + ((size_t)(y + y0) * w + (size_t)x) * (size_t)spp;
+                    int k;
+                    for (k = 0; k < spp; k++) {
+                        r += o[k].r;
+                        g += o[k].g;
+                        b += o[k].b;
+                    }
+                    got = spp;
+                    if (stats)
+                        stats->empty_views++;
+                }
+                acc[p][0] += r / got;
+                acc[p][1] += g / got;
+                acc[p][2] += b / got;
+                nviews[p]++;
+            }
+    }
+    for (y = y0; y < y1; y++)
+        for (x = 0; x < cam->width; x++) {
+            size_t p = (size_t)(y - y0) * w + (size_t)x;
+            float *out = rgbz + 4 * ((size_t)(y - y0) * stride + (size_t)x);
+            double r, g, b;
+            if (fallback[p] || nviews[p] == 0) {
+                const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
+                int k;
+                r = g = b = 0;
+                for (k = 0; k < spp; k++) {
+                    r += s[k].r;
+                    g += s[k].g;
+                    b += s[k].b;
+                }
+                r /= spp;
+                g /= spp;
+                b /= spp;
+                if (stats && fallback[p] == 2)
+                    stats->sharp_pixels++;
+                else if (stats && fallback[p] == 3)
+                    stats->border_pixels++;
+                else if (stats && fallback[p] == 4)
+                    stats->complex_pixels++;
+                else if (stats)
+                    stats->fallback_pixels++;
+            } else {
+                r = acc[p][0] / nviews[p];
+                g = acc[p][1] / nviews[p];
+                b = acc[p][2] / nviews[p];
+            }
+            out[0] = to_pixel(r);
+            out[1] = to_pixel(g);
+            out[2] = to_pixel(b);
+        }
+    if (stats)
+        stats->pixels += bh * w;
+    free(shift);
+    free(rowmax);
+    free(needed);
+    free(buf);
+    free(around);
+    free(own);
+    free(vlens);
+    free(ofr);
+    free(acc);
+    free(nviews);
+    free(fallback);
+    return DOF_OK;
+}
