@@ -9,8 +9,8 @@ pkgs=""
 for group in "$@"; do
     case "$group" in
     tools)    pkgs="$pkgs pkg-config libopenexr-dev libopencv-dev nlohmann-json3-dev" ;;
-    compare)  pkgs="$pkgs pkg-config libopenexr-dev libopencv-dev nlohmann-json3-dev povray gnuplot-nox" ;;
-    check)    pkgs="$pkgs pkg-config libopenexr-dev libopencv-dev nlohmann-json3-dev povray gnuplot-nox libcgal-dev libgmp-dev libmpfr-dev clang python3 binutils" ;;
+    compare)  pkgs="$pkgs pkg-config libopenexr-dev libopencv-dev nlohmann-json3-dev povray povray-includes gnuplot-nox" ;;
+    check)    pkgs="$pkgs pkg-config libopenexr-dev libopencv-dev nlohmann-json3-dev povray povray-includes gnuplot-nox libcgal-dev libgmp-dev libmpfr-dev clang python3 binutils" ;;
     sanitize) pkgs="$pkgs clang libclang-rt-14-dev" ;;
     fuzz)     pkgs="$pkgs clang libclang-rt-14-dev" ;;
     browser)  pkgs="$pkgs chromium" ;;
