@@ -124,21 +124,24 @@ dist: $(DIST_H)
 # ---------------------------------------------------------------- tools
 
 # The installed tools find libdof.inc and ladder.inc in $(SHARE_DIR), fixed
-# at build time; the stamp holds it, so that another PREFIX rebuilds what
-# uses it (doftrace and share_dir.o).
+# at build time, and then POV-Ray's standard includes (colors.inc, ...) in
+# $(POVRAY_INC_DIR), where Debian's povray-includes puts them; the stamp holds
+# both, so that another PREFIX rebuilds what uses them (doftrace and share_dir.o).
 SHARE_DIR   = $(PREFIX)/share/libdof
+POVRAY_INC_DIR = /usr/share/povray-3.7/include
+SEARCH_DEFS = -DDOF_SHARE_DIR='"$(SHARE_DIR)"' -DDOF_POVRAY_INCLUDE_DIR='"$(POVRAY_INC_DIR)"'
 SHARE_STAMP = $(B)/share-dir.txt
 SHARE_FILES = scenes/libdof.inc scenes/ladder.inc $(wildcard scenes/ladder-*.pov)
 $(SHARE_STAMP): FORCE
 	@mkdir -p $(@D)
-	@echo '$(SHARE_DIR)' | cmp -s - $@ || echo '$(SHARE_DIR)' > $@
+	@echo '$(SHARE_DIR) $(POVRAY_INC_DIR)' | cmp -s - $@ || echo '$(SHARE_DIR) $(POVRAY_INC_DIR)' > $@
 FORCE:
 .PHONY: FORCE
 
 $(DOFTRACE): libdof/tools/doftrace.c libdof/tools/exr_write.c libdof/tools/exr_write.h \
              $(wildcard libdof/include/*.h) $(LIB_A) $(SHARE_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(TOOL_CFLAGS) -DDOF_SHARE_DIR='"$(SHARE_DIR)"' $(PKG_EXR) libdof/tools/doftrace.c libdof/tools/exr_write.c \
+	$(CC) $(TOOL_CFLAGS) $(SEARCH_DEFS) $(PKG_EXR) libdof/tools/doftrace.c libdof/tools/exr_write.c \
 	    $(LIB_A) $(LIBS_EXR) -lpthread -lm $(EXTRA) -o $@
 
 $(B)/obj/pc/%.o: povcompare/src/%.cpp $(PC_HDR) $(wildcard libdof/include/*.h)
@@ -147,7 +150,7 @@ $(B)/obj/pc/%.o: povcompare/src/%.cpp $(PC_HDR) $(wildcard libdof/include/*.h)
 
 $(B)/obj/pc/share_dir.o: povcompare/src/share_dir.cpp povcompare/src/share_dir.hpp $(SHARE_STAMP)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_PC) -DDOF_SHARE_DIR='"$(SHARE_DIR)"' -c $< -o $@
+	$(CXX) $(CXXFLAGS_PC) $(SEARCH_DEFS) -c $< -o $@
 
 $(POVCOMPARE): $(PC_OBJ) $(LIB_A)
 	@mkdir -p $(@D)

@@ -20,6 +20,10 @@
 #ifndef DOF_SHARE_DIR
 #define DOF_SHARE_DIR "/usr/local/share/libdof"
 #endif
+/* POV-Ray's standard includes (colors.inc, ...), searched after DOF_SHARE_DIR. */
+#ifndef DOF_POVRAY_INCLUDE_DIR
+#define DOF_POVRAY_INCLUDE_DIR "/usr/share/povray-3.7/include"
+#endif
 
 /* Caps checked before allocating: 16 bytes a pixel, so 2^28 pixels is 4 GiB. */
 #define MAX_PIXELS (1L << 28)
@@ -55,7 +59,8 @@ static const char *usage_text =
     "      --max-spp N       cap for --adaptive (default 4 x spp)\n"
     "  -L, --include DIR     also search DIR for #include files (POV-Ray: +LDIR);\n"
     "                        after the scene's directory and every -L comes\n"
-    "                        " DOF_SHARE_DIR "\n"
+    "                        " DOF_SHARE_DIR ", then POV-Ray's\n"
+    "                        " DOF_POVRAY_INCLUDE_DIR "\n"
     "      --no-accel        test every object for every ray (no bounding-volume\n"
     "                        hierarchy, no camera-ray culling): for benchmarks\n"
     "  -q, --quiet           no progress bar (it is shown only on a terminal)\n"
@@ -225,7 +230,7 @@ static void parse_args(int argc, char **argv, options *o)
     o->sampler = DOF_SAMPLER_JITTERED;
     o->filter = DOF_FILTER_BOX;
     o->declares = arg_declares = calloc((size_t)argc + 1, sizeof *o->declares);
-    o->incs = arg_incs = calloc((size_t)argc + 1, sizeof *o->incs);
+    o->incs = arg_incs = calloc((size_t)argc + 2, sizeof *o->incs);
     atexit(free_args);
     if (!o->declares || !o->incs)
         die(1, "out of memory");
@@ -304,9 +309,11 @@ static void parse_args(int argc, char **argv, options *o)
             die(2, "more than one scene given ('%s' and '%s')", o->scene_path, a);
         }
     }
-    /* The installed libdof.inc and ladder.inc, last: the array has argc + 1
-     * slots and every -L took at least one argument. */
+    /* The installed libdof.inc and ladder.inc, then POV-Ray's colors.inc and
+     * the rest of its library, last: the array has argc + 2 slots and every
+     * -L took at least one argument. */
     o->incs[o->n_inc++] = DOF_SHARE_DIR;
+    o->incs[o->n_inc++] = DOF_POVRAY_INCLUDE_DIR;
     if (!o->scene_path)
         die(2, "no scene file given (see --help)");
     if (!o->out_path)

@@ -3,6 +3,9 @@
 #ifndef DOF_SHARE_DIR
 #define DOF_SHARE_DIR "/usr/local/share/libdof"
 #endif
+#ifndef DOF_POVRAY_INCLUDE_DIR
+#define DOF_POVRAY_INCLUDE_DIR "/usr/share/povray-3.7/include"
+#endif
 
 namespace pc {
 
@@ -10,10 +13,15 @@ const char *share_dir() { return DOF_SHARE_DIR; }
 
 std::vector<std::string> with_share_dir(std::vector<std::string> dirs)
 {
-    for (auto &d : dirs)
-        if (d == DOF_SHARE_DIR)
-            return dirs;
-    dirs.push_back(DOF_SHARE_DIR);
+    bool share = false, povray = false;
+    for (auto &d : dirs) {
+        share = share || d == DOF_SHARE_DIR;
+        povray = povray || d == DOF_POVRAY_INCLUDE_DIR;
+    }
+    if (!share)
+        dirs.push_back(DOF_SHARE_DIR);
+    if (!povray)
+        dirs.push_back(DOF_POVRAY_INCLUDE_DIR);
     return dirs;
 }
 

@@ -410,8 +410,7 @@ void work_pop(parser *P)
 
 /* Directive names POV-Ray has and the subset does not. */
 static const char *const pov_directives[] = {
-    "append", "debug", "error", "fclose", "fopen", "read", "render",
-    "statistics", "warning", "write"
+    "append", "fclose", "fopen", "read", "render", "statistics", "write"
 };
 
 void nest_in(parser *P, pos at)
@@ -998,26 +997,86 @@ static void do_undef(parser *P)
     unbind(P, t.s, t.len);   /* POV-Ray only warns about an undeclared one */
 }
 
-static void do_version(parser *P)
+/* #version F; -- F any float expression (#version Colors_Inc_Temp; restores
+ * what the include saved with #declare Colors_Inc_Temp = version;).  The
+ * scene file itself must say 3.7: the subset has 3.7's semantics.  An
+ * include file may set 3.5 to 3.7 (POV-Ray's standard includes set 3.5 or
+ * 3.6 while they declare colours, finishes and macros, and restore the
+ * caller's version at their end); the version in force when an object,
+ * light or camera is read is the scene's, since each standard include
+ * restores it. */
+static void do_version(parser *P, pos at)
+{
+    const tok *t;
+    double v;
+    pos vat;
+    char b[32];
+    FOUND_BUF;
+    v = float_arg(P, "#version", &vat);
+    if (P->nsrc <= 1 && !(fabs(v - 3.7) < 1e-9))
+        fail(P, DOF_ERR_UNSUPPORTED, vat,
+             "#version %s is not supported in the scene file; libdof reads POV-Ray 3.7 "
+             "scenes (#version 3.7;)", num_str(v, b, sizeof b));
+    if (!(v >= 3.5 - 1e-9 && v <= 3.7 + 1e-9))
+        fail(P, DOF_ERR_UNSUPPORTED, vat,
+             "#version %s is not supported; an include file may set 3.5 to 3.7",
+             num_str(v, b, sizeof b));
+    P->version = v;
+    t = peek(P);
+    if (!is_punct(t, ';'))
+        fail(P, DOF_ERR_SYNTAX, t->at, "expected ';' after '#version %s', found %s",
+             num_str(v, b, sizeof b), FOUND(t));
+    (void)at;
+    advance(P);
+}
+
+/* The text of a string token with POV-Ray's escapes decoded (\n \t \r \\
+ * \" \' \a \b \f \v), into buf (cut at size - 1 bytes). */
+static void decode_string(parser *P, const tok *t, char *buf, size_t size)
+{
+    size_t i, o = 0;
+    for (i = 1; i + 1 < t->len; i++) {
+        char c = t->s[i];
+        if (c == '\\') {
+            const char *esc = "n\nt\tr\ra\ab\bf\fv\v\\\\\"\"''";
+            size_t k;
+            pos at = t->at;
+            char e = t->s[++i];
+            for (k = 0; esc[k] && esc[k] != e; k += 2)
+                ;
+            at.col += (int)i - 1;
+            if (!esc[k])
+                fail(P, DOF_ERR_SYNTAX, at, "unknown escape sequence '\\%c' in a string "
+                     "(\\n \\t \\r \\a \\b \\f \\v \\\\ \\\" \\' are known)", e);
+            c = esc[k + 1];
+        }
+        if (o + 1 < size)
+            buf[o++] = c;
+    }
+    buf[o] = '\0';
+}
+
+/* #debug "TEXT", #warning "TEXT", #error "TEXT": a string literal (string
+ * expressions -- concat, str -- are not supported).  #debug prints TEXT to
+ * stderr as POV-Ray's debug stream shows it (no newline added); #warning
+ * prints FILE:LINE:COL: warning: TEXT; #error stops the reading there. */
+static void do_message(parser *P, pos at, const char *what)
 {
     tok t;
-    double v;
+    char text[768];
     FOUND_BUF;
     lex_raw(P, &t);
-    if (t.type != T_NUM)
-        fail(P, DOF_ERR_SYNTAX, t.at,
-             "expected a version number after #version, found %s", FOUND(&t));
-    v = t.num;
-    if (v != 3.7) {
-        char b[32];
-        fail(P, DOF_ERR_UNSUPPORTED, t.at,
-             "#version %s is not supported; libdof reads POV-Ray 3.7 scenes "
-             "(#version 3.7;)", num_str(v, b, sizeof b));
-    }
-    lex_raw(P, &t);
-    if (!is_punct(&t, ';'))
-        fail(P, DOF_ERR_SYNTAX, t.at, "expected ';' after '#version 3.7', found %s",
-             FOUND(&t));
+    if (t.type != T_STR)
+        fail(P, DOF_ERR_SYNTAX, t.at, "expected a string in double quotes after #%s, "
+             "found %s%s", what, FOUND(&t),
+             t.type == T_IDENT ? " (string expressions are not supported)" : "");
+    decode_string(P, &t, text, sizeof text);
+    if (what[0] == 'e')
+        fail(P, DOF_ERR_SCENE, at, "#error: %s", text);
+    if (what[0] == 'd')
+        fputs(text, stderr);
+    else
+        fprintf(stderr, "%s:%d:%d: warning: %s\n", P->files[at.file], at.line, at.col, text);
 }
 
 /* Appends "'dir'" for the search-path list of a message. */
@@ -1107,6 +1166,10 @@ static void do_include(parser *P, pos at)
              FOUND(&t));
     if (t.len <= 2)
         fail(P, DOF_ERR_SYNTAX, t.at, "empty file name after #include");
+    if (memchr(t.s, '\\', t.len))
+        fail(P, DOF_ERR_UNSUPPORTED, t.at,
+             "escape sequences ('\\') in file names are not supported; write file names "
+             "with '/'");
     set_owned(P, &P->incname, t.s + 1, t.len - 2);
     if (is_camera_include(P->incname)) {
         if (P->camera.present)
@@ -1169,7 +1232,7 @@ static void directive(parser *P, const tok *hash)
     case K_IFNDEF: cond_open(P, at, 1); return;
     case K_ELSE: cond_else(P, at, 0); return;
     case K_END: cond_end(P, at); return;
-    case K_VERSION: do_version(P); return;
+    case K_VERSION: do_version(P, at); return;
     case K_DECLARE: P->declare(P, at, 0); return;
     case K_INCLUDE: do_include(P, at); return;
     case K_DEFAULT: P->set_default(P, at); return;
@@ -1185,6 +1248,9 @@ static void directive(parser *P, const tok *hash)
         if (tok_is(&name, "local")) { P->declare(P, at, 1); return; }
         if (tok_is(&name, "macro")) { do_macro(P, at); return; }
         if (tok_is(&name, "undef")) { do_undef(P); return; }
+        if (tok_is(&name, "debug")) { do_message(P, at, "debug"); return; }
+        if (tok_is(&name, "warning")) { do_message(P, at, "warning"); return; }
+        if (tok_is(&name, "error")) { do_message(P, at, "error"); return; }
         break;
     default: break;
     }
@@ -1193,7 +1259,8 @@ static void directive(parser *P, const tok *hash)
             fail(P, DOF_ERR_UNSUPPORTED, at,
                  "unsupported directive '#%s'; supported: #version, #declare, #local, "
                  "#undef, #if, #ifdef, #ifndef, #elseif, #else, #end, #while, #for, "
-                 "#switch, #case, #range, #break, #macro, #include, #default",
+                 "#switch, #case, #range, #break, #macro, #include, #default, #debug, "
+                 "#warning, #error",
                  pov_directives[i]);
     fail(P, DOF_ERR_SYNTAX, at, "unknown directive '#%.*s'",
          (int)(name.len > 40 ? 40 : name.len), name.s);

@@ -424,6 +424,17 @@ static void parse_primary(parser *P, dof_value *v)
         size_t i;
         switch (t->kw) {
         case K_X: set_vec(v, 1, 0, 0); advance(P); return;
+        case K_VERSION: set_float(v, P->version); advance(P); return;
+        case K_RGB: case K_RGBF: case K_RGBT: case K_RGBFT: case K_COLOR: case K_COLOUR: {
+            /* a colour in an expression is a 5-component vector (r g b
+             * filter transmit), as POV-Ray's colour arithmetic has it */
+            colour col = parse_colour(P, &at);
+            memset(v, 0, sizeof *v);
+            v->n = 5;
+            for (i = 0; i < 5; i++)
+                v->v[i] = col.c[i];
+            return;
+        }
         case K_Y: set_vec(v, 0, 1, 0); advance(P); return;
         case K_Z: set_vec(v, 0, 0, 1); advance(P); return;
         case K_IMAGE_WIDTH:
@@ -785,56 +796,109 @@ dof_vec3 vector_arg(parser *P, const char *what, pos *at)
 
 int is_colour_kw(const tok *t)
 {
-    return t->type == T_IDENT && (t->kw == K_RGB || t->kw == K_RGBF ||
-                                  t->kw == K_COLOR || t->kw == K_COLOUR);
+    return t->type == T_IDENT && (t->kw == K_RGB || t->kw == K_RGBF || t->kw == K_RGBT ||
+                                  t->kw == K_RGBFT || t->kw == K_COLOR || t->kw == K_COLOUR);
 }
 
-/* rgb E | rgbf E | color rgb E | color rgbf E | color E (the next token is
- * one of the colour keywords). */
+/* The component a colour item sets: red green blue filter transmit (0-4),
+ * or -1. */
+static int colour_item(const tok *t)
+{
+    static const char *const names[] = {"red", "green", "blue", "filter", "transmit"};
+    int i;
+    if (t->type != T_IDENT || t->kw != K_OTHER)
+        return -1;
+    for (i = 0; i < 5; i++)
+        if (tok_is(t, names[i]))
+            return i;
+    return -1;
+}
+
+/* One of rgb rgbf rgbt rgbft E: sets the components the keyword names.  A
+ * float fills them all; a vector must have exactly as many components or
+ * fewer (POV-Ray pads with 0, and warns about more). */
+static void colour_keyword(parser *P, int kw, colour *col)
+{
+    static const struct { int kw, n; const char *name; int slot[4]; } forms[] = {
+        {K_RGB, 3, "rgb", {0, 1, 2, -1}}, {K_RGBF, 4, "rgbf", {0, 1, 2, 3}},
+        {K_RGBT, 4, "rgbt", {0, 1, 2, 4}}, {K_RGBFT, 5, "rgbft", {0, 1, 2, 3}},
+    };
+    dof_value v;
+    pos eat = peek(P)->at;
+    int f = 0, i;
+    while (forms[f].kw != kw)
+        f++;
+    parse_expr(P, &v);
+    if (v.n == 0)
+        fail(P, DOF_ERR_SYNTAX, eat, "%s needs a float or vector", forms[f].name);
+    if (v.n > forms[f].n)
+        fail(P, DOF_ERR_UNSUPPORTED, eat,
+             "%s takes %d components, found %d (POV-Ray ignores the rest with a "
+             "warning)%s", forms[f].name, forms[f].n, v.n,
+             kw == K_RGB ? "; write rgbf <r, g, b, f> for a filter" : "");
+    memset(col, 0, sizeof *col);
+    for (i = 0; i < forms[f].n; i++) {
+        int k = i < 4 ? forms[f].slot[i] : 4;
+        col->c[k] = v.n == 1 ? v.v[0] : i < v.n ? v.v[i] : 0.0;
+    }
+}
+
+/* A colour as POV-Ray 3.7 reads one: a sequence of items, each changing the
+ * colour so far -- rgb / rgbf / rgbt / rgbft E (all the components the
+ * keyword names, the others 0), red / green / blue / filter / transmit F
+ * (one component), and after color / colour a colour expression first
+ * (color White * 0.8, color C filter 0.5; a float fills all five
+ * channels, a 3-vector leaves filter and transmit 0).  The next token is
+ * one of the colour keywords. */
 colour parse_colour(parser *P, pos *at)
 {
     const tok *t = peek(P);
-    int kw = t->kw, i;
     colour col;
-    dof_value v;
-    pos eat;
-    FOUND_BUF;
+    int first = 1, i, k;
+    memset(&col, 0, sizeof col);
     *at = t->at;
-    advance(P);
-    if (kw == K_COLOR || kw == K_COLOUR) {
+    if (t->kw == K_COLOR || t->kw == K_COLOUR) {
+        advance(P);
         t = peek(P);
-        if (t->type == T_IDENT && (t->kw == K_RGB || t->kw == K_RGBF)) {
-            kw = t->kw;
-            advance(P);
-        } else if (t->type == T_IDENT && t->kw == K_OTHER) {
-            fail(P, DOF_ERR_UNSUPPORTED, t->at,
-                 "unsupported keyword %s in a colour; write color rgb <r, g, b> "
-                 "or color rgbf <r, g, b, f>", FOUND(t));
+        if (!is_colour_kw(t) && colour_item(t) < 0) {
+            dof_value v;
+            pos eat = t->at;
+            FOUND_BUF;
+            if (t->type == T_IDENT && t->kw == K_OTHER && !tok_is(t, "version"))
+                fail(P, DOF_ERR_UNSUPPORTED, t->at,
+                     "unsupported keyword %s in a colour; write color rgb <r, g, b>, "
+                     "color red R green G blue B or color NAME", FOUND(t));
+            parse_expr(P, &v);
+            if (v.n == 0)
+                fail(P, DOF_ERR_SYNTAX, eat, "expected a colour after color, found a "
+                     "texture, object or array");
+            for (i = 0; i < 5; i++)
+                col.c[i] = v.n == 1 ? v.v[0] : i < v.n ? v.v[i] : 0.0;
+            first = 0;
         }
     }
-    eat = peek(P)->at;
-    parse_expr(P, &v);
-    memset(&col, 0, sizeof col);
-    if (kw == K_RGB) {
-        if (v.n > 3)
-            fail(P, DOF_ERR_UNSUPPORTED, eat,
-                 "rgb takes 3 components, found %d (POV-Ray ignores the rest with "
-                 "a warning); write rgbf <r, g, b, f> for a filter", v.n);
-        for (i = 0; i < 3; i++)
-            col.c[i] = v.n == 1 ? v.v[0] : v.v[i];
-    } else if (kw == K_RGBF) {
-        if (v.n > 4)
-            fail(P, DOF_ERR_UNSUPPORTED, eat,
-                 "rgbf takes 4 components, found %d (POV-Ray ignores the rest with "
-                 "a warning)", v.n);
-        for (i = 0; i < 4; i++)
-            col.c[i] = v.n == 1 ? v.v[0] : v.v[i];
-    } else {
-        /* a bare colour expression: a float fills all five channels */
-        for (i = 0; i < 5; i++)
-            col.c[i] = v.n == 1 ? v.v[0] : v.v[i];
+    for (;;) {
+        t = peek(P);
+        if (t->type == T_IDENT && (t->kw == K_RGB || t->kw == K_RGBF || t->kw == K_RGBT ||
+                                   t->kw == K_RGBFT)) {
+            colour c;
+            int kw = t->kw;
+            advance(P);
+            colour_keyword(P, kw, &c);
+            col = c;
+        } else if ((k = colour_item(t)) >= 0) {
+            pos fat;
+            char what[16];
+            snprintf(what, sizeof what, "%.*s", (int)t->len, t->s);
+            advance(P);
+            col.c[k] = float_arg(P, what, &fat);
+        } else {
+            if (first)
+                fail(P, DOF_ERR_SYNTAX, t->at, "expected a colour after color");
+            return col;
+        }
+        first = 0;
     }
-    return col;
 }
 
 dof_rgb rgb_of(const colour *c)
@@ -863,26 +927,62 @@ void check_rgb(parser *P, dof_rgb c, const char *what, pos at)
              num_str(c.b, d, sizeof d));
 }
 
-/* A colour keyword form, required (pigment, background, light_source). */
+/* A colour (pigment, background, light_source): a colour keyword form, or
+ * a colour expression without one, as POV-Ray takes it (pigment { Red },
+ * pigment { White * 0.5 }, light_source { P, Gray50 }); a float fills all
+ * five channels, a vector gives the components it has. */
 colour colour_arg(parser *P, const char *what, pos *at)
 {
     const tok *t = peek(P);
+    colour col;
+    dof_value v;
+    int i;
     FOUND_BUF;
-    if (is_colour_kw(t))
+    if (is_colour_kw(t) || colour_item(t) >= 0)
         return parse_colour(P, at);
-    if (t->type == T_IDENT && t->kw == K_OTHER)
+    if (t->type == T_IDENT && t->kw == K_OTHER && !tok_is(t, "version"))
         fail(P, DOF_ERR_UNSUPPORTED, t->at,
-             "unsupported keyword %s in %s; a colour is rgb, rgbf, color or colour "
-             "followed by an expression", FOUND(t), what);
+             "unsupported keyword %s in %s; a colour is rgb, rgbf, rgbt, rgbft, color "
+             "or colour followed by an expression, or a declared colour", FOUND(t), what);
     if (t->type == T_IDENT && t->kw == K_NONE && !lookup(P, t->s, t->len))
-        fail(P, DOF_ERR_SYNTAX, t->at, "undeclared identifier %s in %s", FOUND(t), what);
-    if (t->type == T_NUM || (t->type == T_IDENT && t->kw == K_NONE) || is_punct(t, '<') ||
-        is_punct(t, '(') || is_punct(t, '-') || is_punct(t, '+'))
-        fail(P, DOF_ERR_UNSUPPORTED, t->at,
-             "a colour without a keyword is not supported in %s (found %s); "
-             "write rgb <r, g, b>", what, FOUND(t));
-    fail(P, DOF_ERR_SYNTAX, t->at,
-         "expected a colour (rgb, rgbf, color or colour) in %s, found %s", what, FOUND(t));
+        fail(P, DOF_ERR_SYNTAX, t->at, "undeclared identifier %s in %s (a colour name "
+             "from colors.inc needs #include \"colors.inc\")", FOUND(t), what);
+    if (!(t->type == T_NUM || t->type == T_IDENT || is_punct(t, '<') ||
+          is_punct(t, '(') || is_punct(t, '-') || is_punct(t, '+')))
+        fail(P, DOF_ERR_SYNTAX, t->at,
+             "expected a colour (rgb, rgbf, color, colour or a declared colour) in %s, "
+             "found %s", what, FOUND(t));
+    *at = t->at;
+    parse_expr(P, &v);
+    if (v.n == 0)
+        fail(P, DOF_ERR_SYNTAX, *at, "expected a colour in %s, found a texture, object "
+             "or array", what);
+    for (i = 0; i < 5; i++)
+        col.c[i] = v.n == 1 ? v.v[0] : i < v.n ? v.v[i] : 0.0;
+    /* filter and transmit of a bare colour: more items may follow
+     * (pigment { Red filter 0.5 }) */
+    t = peek(P);
+    if (colour_item(t) >= 0 || is_colour_kw(t)) {
+        for (;;) {
+            int k;
+            t = peek(P);
+            if (is_colour_kw(t) && t->kw != K_COLOR && t->kw != K_COLOUR) {
+                pos a2;
+                col = parse_colour(P, &a2);
+                continue;
+            }
+            if ((k = colour_item(t)) < 0)
+                break;
+            {
+                pos fat;
+                char w[16];
+                snprintf(w, sizeof w, "%.*s", (int)t->len, t->s);
+                advance(P);
+                col.c[k] = float_arg(P, w, &fat);
+            }
+        }
+    }
+    return col;
 }
 
 /* F | COLOUR (finish items, ambient_light): a float is grey. */
@@ -1034,16 +1134,6 @@ void read_declare(parser *P, pos at, int local)
         fail(P, DOF_ERR_UNSUPPORTED, t->at,
              "string declarations are not supported; %s takes a float, vector, texture, "
              "pigment, finish, object or array", dname);
-    if (t->type == T_IDENT) {
-        switch (t->kw) {
-        case K_RGB: case K_RGBF: case K_COLOR: case K_COLOUR:
-            fail(P, DOF_ERR_UNSUPPORTED, t->at,
-                 "colour declarations are not supported; declare a vector "
-                 "(%s %s = <r, g, b>;) and write rgb %s", dname, w->name, w->name);
-        default:
-            break;
-        }
-    }
     parse_rvalue(P, &w->v);
     if (w->v.kind == V_NUM) {
         t = peek(P);

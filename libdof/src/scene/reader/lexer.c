@@ -17,7 +17,7 @@ static const struct kwent { const char *name; int kw; } subset_keywords[] = {
     {"include", K_INCLUDE}, {"interior", K_INTERIOR}, {"ior", K_IOR},
     {"light_source", K_LIGHT_SOURCE}, {"max_trace_level", K_MAX_TRACE_LEVEL},
     {"pigment", K_PIGMENT}, {"plane", K_PLANE}, {"reflection", K_REFLECTION},
-    {"rgb", K_RGB}, {"rgbf", K_RGBF}, {"rotate", K_ROTATE}, {"scale", K_SCALE},
+    {"rgb", K_RGB}, {"rgbf", K_RGBF}, {"rgbft", K_RGBFT}, {"rgbt", K_RGBT}, {"rotate", K_ROTATE}, {"scale", K_SCALE},
     {"sphere", K_SPHERE}, {"translate", K_TRANSLATE}, {"version", K_VERSION},
     {"x", K_X}, {"y", K_Y}, {"z", K_Z}
 };
@@ -392,11 +392,13 @@ void lex_raw(parser *P, tok *t)
             if (ch == '"')
                 break;
             if (ch == '\\') {
-                pos at = t->at;
-                at.col += (int)k;
-                fail(P, DOF_ERR_UNSUPPORTED, at,
-                     "escape sequences ('\\') in strings are not supported; "
-                     "write file names with '/'");
+                /* an escape (\n, \"): the escaped character does not end
+                 * the string; directives.c decodes it where a string is
+                 * printed */
+                int e = i + k + 1 < n ? (unsigned char)p[i + k + 1] : -1;
+                if (e >= 0 && e != '\n' && e != '\r' && !is_control(e))
+                    k++;
+                continue;
             }
             if (is_control(ch)) {
                 s->col += (int)k;

@@ -163,6 +163,7 @@ dof_status dof__read_scene(const char *name, const char *text, size_t len, int l
     }
     P->err = err;
     P->width = 640;
+    P->version = 3.7;
     P->height = 480;
     P->ambient_light.r = P->ambient_light.g = P->ambient_light.b = 1;
     P->assumed_gamma = 1;

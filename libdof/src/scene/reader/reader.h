@@ -124,7 +124,7 @@ enum {
     K_PIGMENT, K_FINISH, K_INTERIOR, K_TRANSLATE, K_ROTATE, K_SCALE,
     K_AMBIENT, K_EMISSION, K_DIFFUSE, K_REFLECTION, K_IOR,
     K_ASSUMED_GAMMA, K_AMBIENT_LIGHT, K_MAX_TRACE_LEVEL,
-    K_RGB, K_RGBF, K_COLOR, K_COLOUR,
+    K_RGB, K_RGBF, K_RGBT, K_RGBFT, K_COLOR, K_COLOUR,
     K_X, K_Y, K_Z, K_IMAGE_WIDTH, K_IMAGE_HEIGHT,
     K_VERSION, K_DECLARE, K_IFDEF, K_IFNDEF, K_ELSE, K_END, K_INCLUDE, K_DEFAULT
 };
@@ -282,6 +282,7 @@ typedef struct parser {
     int nogt;           /* >0: '>' ends a vector, not a comparison */
     rval *item_slot;    /* where an expression may leave an item it names */
     int semi_ok;        /* a ';' may follow (after a declared item) */
+    double version;     /* the language version #version set (3.7 at the start) */
     robjs top;          /* the objects of the statement being read */
     tok la;             /* the parser's lookahead */
     unsigned long ntok; /* lookaheads fetched (counts a macro argument's tokens) */
