@@ -279,6 +279,20 @@ run "object { FLOAT }" doftrace 1 "^doftrace: tests/bad/lang-object-float\\.pov:
     '"$DT" tests/bad/lang-object-float.pov $S -o "$W/out.exr"'
 run "sqrt of a negative number" doftrace 1 "^doftrace: tests/bad/lang-sqrt\\.pov:2:19: sqrt needs a value of at least 0, got -1" \
     '"$DT" tests/bad/lang-sqrt.pov $S -o "$W/out.exr"'
+run "#error" doftrace 1 "^doftrace: tests/bad/lang-error\\.pov:4:3: #error: N must be at most 2$" \
+    '"$DT" tests/bad/lang-error.pov $S -o "$W/out.exr"'
+run "unknown colour name" doftrace 1 "^doftrace: tests/bad/lang-colour-name\\.pov:3:41: undeclared identifier 'Redd' in a colour" \
+    '"$DT" tests/bad/lang-colour-name.pov $S -o "$W/out.exr"'
+run "#ifdef without parentheses" doftrace 1 "^doftrace: tests/bad/lang-ifdef-parens\\.pov:2:8: expected '\\(' after #ifdef, found 'Red'" \
+    '"$DT" tests/bad/lang-ifdef-parens.pov $S -o "$W/out.exr"'
+run "a string for a number" doftrace 1 "^doftrace: tests/bad/lang-string-number\\.pov:3:21: expected an expression .*found the string \"R\"" \
+    '"$DT" tests/bad/lang-string-number.pov $S -o "$W/out.exr"'
+run "rgb with 4 components" doftrace 1 "^doftrace: tests/bad/lang-rgb-four\\.pov:2:18: rgb takes 3 components, found 4" \
+    '"$DT" tests/bad/lang-rgb-four.pov $S -o "$W/out.exr"'
+run "#version 3.5 in the scene file" doftrace 1 "^doftrace: tests/bad/lang-version\\.pov:1:10: #version 3.5 is not supported in the scene file" \
+    '"$DT" tests/bad/lang-version.pov $S -o "$W/out.exr"'
+run "#debug of a string expression" doftrace 1 "^doftrace: tests/bad/lang-debug-expr\\.pov:2:8: expected a string in double quotes after #debug, found 'concat'" \
+    '"$DT" tests/bad/lang-debug-expr.pov $S -o "$W/out.exr"'
 run "1025 lights" doftrace 1 '^doftrace: [^ ]*/lights\.pov:1025:1: more than 1024 lights \(DOF_MAX_LIGHTS\)' \
     '"$DT" "$G/lights.pov" $S -o "$W/out.exr"'
 run "1000001 objects" doftrace 1 '^doftrace: [^ ]*/objects\.pov:1000001:1: more than 1000000 objects \(DOF_MAX_OBJECTS\)' \

@@ -1,0 +1,3 @@
+#version 3.7;
+#ifdef Red
+#end
