@@ -216,6 +216,54 @@ static void colours_and_their_promotions(void)
     dof_scene_free(s);
 }
 
+/* Colours as values, as POV-Ray 3.7 reads them (each checked against
+ * povray's #debug of the components): a colour is r g b filter transmit,
+ * arithmetic is per component, and the colour items change it in order. */
+static void colour_values_and_items(void)
+{
+    dof_scene *s = parse(
+        "#declare W = rgb 1;\n"
+        "#declare R = rgb <1, 0, 0>;\n"
+        "#declare B = color red 0 green 0 blue 1;\n"
+        "#declare Clear = rgbf 1;\n"
+        "#declare V = version;\n"
+        "#if (V != 3.7) #error \"version\" #end\n"
+        "#ifndef (W) #error \"W\" #end\n"
+        "background { W * 0.25 }\n"
+        "light_source { <0, 5, 0>, R + B }\n"
+        "light_source { <0, 5, 0> color W * 0.5 filter 1 }\n"
+        "sphere { 0, 1 pigment { R } }\n"                          /* 0 */
+        "sphere { 0, 1 pigment { color W * 0.5 } }\n"              /* 1 */
+        "sphere { 0, 1 pigment { Clear * 0.5 } }\n"                /* 2: filter 0.5 */
+        "sphere { 0, 1 pigment { rgbt <0.1, 0.2, 0.3, 0.4> } }\n"  /* 3 */
+        "sphere { 0, 1 pigment { rgbft <0.1, 0.2, 0.3, 0.4, 0.5> } }\n" /* 4 */
+        "sphere { 0, 1 pigment { color R green 0.5 transmit 0.25 } }\n" /* 5 */
+        "sphere { 0, 1 pigment { rgb <1, 1, 0> * 0.5 } }\n"        /* 6 */
+        "sphere { 0, 1 pigment { R filter 0.5 } }\n"               /* 7 */
+        "sphere { 0, 1 pigment { rgb (R + B).blue } }\n");         /* 8 */
+    if (!s)
+        return;
+    CHECK_RGB(dof_scene_background(s), 0.25, 0.25, 0.25);
+    CHECK_RGB(light(s, 0)->color, 1, 0, 1);
+    CHECK_RGB(light(s, 1)->color, 0.5, 0.5, 0.5);
+    CHECK_RGB(obj(s, 0)->pigment, 1, 0, 0);
+    CHECK(obj(s, 0)->filter == 0 && obj(s, 0)->transmit == 0);
+    CHECK_RGB(obj(s, 1)->pigment, 0.5, 0.5, 0.5);
+    CHECK(obj(s, 1)->filter == 0 && obj(s, 1)->transmit == 0);
+    CHECK_RGB(obj(s, 2)->pigment, 0.5, 0.5, 0.5);
+    CHECK(obj(s, 2)->filter == 0.5 && obj(s, 2)->transmit == 0);
+    CHECK_RGB(obj(s, 3)->pigment, 0.1, 0.2, 0.3);
+    CHECK(obj(s, 3)->filter == 0 && obj(s, 3)->transmit == 0.4);
+    CHECK(obj(s, 4)->filter == 0.4 && obj(s, 4)->transmit == 0.5);
+    CHECK_RGB(obj(s, 5)->pigment, 1, 0.5, 0);
+    CHECK(obj(s, 5)->filter == 0 && obj(s, 5)->transmit == 0.25);
+    CHECK_RGB(obj(s, 6)->pigment, 0.5, 0.5, 0);
+    CHECK_RGB(obj(s, 7)->pigment, 1, 0, 0);
+    CHECK(obj(s, 7)->filter == 0.5);
+    CHECK_RGB(obj(s, 8)->pigment, 1, 1, 1);
+    dof_scene_free(s);
+}
+
 static void finish_defaults_default_directive_and_interior(void)
 {
     dof_scene *s = parse(
@@ -902,7 +950,7 @@ static void bad_inputs_are_reported_where_they_are(void)
         {"t.pov", "camera { location 0 }", DOF_ERR_UNSUPPORTED, 1, 1, "libdof.inc"},
         {"t.pov", "light_source { <0, 0, 0> rgb 1 spotlight }", DOF_ERR_UNSUPPORTED, 1, 32,
          "'spotlight'"},
-        {"t.pov", "background { <1, 0, 0> }", DOF_ERR_UNSUPPORTED, 1, 14, "rgb"},
+        {"t.pov", "background { Redd }", DOF_ERR_SYNTAX, 1, 14, "colors.inc"},
         {"t.pov", "sphere { 0, 1 pigment { rgb <1, 1, 1, 0.5> } }", DOF_ERR_UNSUPPORTED, 1, 29,
          "rgbf"},
         {"t.pov", "sphere { <1, 2, 3, 4>, 1 }", DOF_ERR_SYNTAX, 1, 10, "4-component"},
@@ -911,7 +959,9 @@ static void bad_inputs_are_reported_where_they_are(void)
         {"t.pov", "#declare A = <1, 2, 3, 4, 5, 6>;", DOF_ERR_SYNTAX, 1, 28, "at most 5"},
         {"t.pov", "#declare A = 1\nsphere { 0, 1 }", DOF_ERR_SYNTAX, 2, 1, "';'"},
         {"t.pov", "#declare x = 1;", DOF_ERR_SYNTAX, 1, 10, "reserved"},
-        {"t.pov", "#declare C = rgb <1, 0, 0>;", DOF_ERR_UNSUPPORTED, 1, 14, "colour"},
+        {"t.pov", "#declare C = rgbt <1, 0, 0, 0, 1>;", DOF_ERR_UNSUPPORTED, 1, 19,
+         "rgbt takes 4"},
+        {"t.pov", "#declare C = color red 1 green;", DOF_ERR_SYNTAX, 1, 31, "expression"},
         {"t.pov", "#declare A = V.x;", DOF_ERR_SYNTAX, 1, 14, "undeclared"},
         {"t.pov", "#declare V = 1; #declare A = V.x;", DOF_ERR_SYNTAX, 1, 31, "'.'"},
         /* directives */
@@ -921,7 +971,10 @@ static void bad_inputs_are_reported_where_they_are(void)
         {"t.pov", "#ifdef A #end", DOF_ERR_SYNTAX, 1, 8, "'('"},
         {"t.pov", "#ifndef (A) #else #else #end", DOF_ERR_SYNTAX, 1, 19, "second #else"},
         {"t.pov", "sphere { 0, 1 }\n#end", DOF_ERR_SYNTAX, 2, 1, "#end without"},
-        {"t.pov", "#debug \"x\"", DOF_ERR_UNSUPPORTED, 1, 1, "#debug"},
+        {"t.pov", "#error \"x\"", DOF_ERR_SCENE, 1, 1, "#error: x"},
+        {"t.pov", "#debug \"a\\qb\"", DOF_ERR_SYNTAX, 1, 10, "escape"},
+        {"t.pov", "#include \"a\\b.inc\"", DOF_ERR_UNSUPPORTED, 1, 10, "'/'"},
+        {"t.pov", "#version 3.4;", DOF_ERR_UNSUPPORTED, 1, 10, "3.7"},
         {"t.pov", "#frobnicate", DOF_ERR_SYNTAX, 1, 1, "unknown directive"},
         {"t.pov", "#include \"missing.inc\"", DOF_ERR_IO, 1, 1, "missing.inc"},
         {"t.pov", "#default { pigment { rgb 1 } }", DOF_ERR_UNSUPPORTED, 1, 12, "finish"},
@@ -1115,6 +1168,7 @@ void suite_scene(void)
     CHECK_CASES(T(objects_parse_to_their_values),
                 T(a_non_unit_plane_normal_is_normalized_for_any_scale),
                 T(colours_and_their_promotions),
+                T(colour_values_and_items),
                 T(finish_defaults_default_directive_and_interior),
                 T(arithmetic_has_povray_precedence_and_promotion),
                 T(float_literals_are_correctly_rounded),
