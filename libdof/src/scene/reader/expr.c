@@ -868,6 +868,10 @@ colour parse_colour(parser *P, pos *at)
                 fail(P, DOF_ERR_UNSUPPORTED, t->at,
                      "unsupported keyword %s in a colour; write color rgb <r, g, b>, "
                      "color red R green G blue B or color NAME", FOUND(t));
+            if (t->type == T_IDENT && t->kw == K_NONE && !lookup(P, t->s, t->len))
+                fail(P, DOF_ERR_SYNTAX, t->at, "undeclared identifier %s in a colour (a "
+                     "colour name from colors.inc needs #include \"colors.inc\")",
+                     FOUND(t));
             parse_expr(P, &v);
             if (v.n == 0)
                 fail(P, DOF_ERR_SYNTAX, eat, "expected a colour after color, found a "

@@ -11,11 +11,13 @@
  *   comments     // to the end of the line; / * ... * / nest (POV-Ray accepts
  *                "/ * a / * b * / c * /" and reports an unclosed one).  Control
  *                bytes are errors even inside comments (binary data).
- *   directives   #version 3.7;  #declare NAME = EXPR;  (the ';' is required in
+ *   directives   #version 3.7; (an include file may set 3.5 to 3.7 and restore
+ *                it: #version Colors_Inc_Temp;)  #declare NAME = EXPR;  (the ';' is required in
  *                3.7 for floats and vectors)  #ifdef (NAME)  #ifndef (NAME)
  *                #else  #end  #include "FILE"  #default { finish { ... } },
  *                and the language of docs/language.md: #if #elseif #while
- *                #for #switch #case #range #break #local #undef #macro.
+ *                #for #switch #case #range #break #local #undef #macro
+ *                #debug #warning #error "TEXT" (a string literal).
  *                Directives are handled between the lexer and the parser, so
  *                like POV-Ray's they may appear between any two tokens
  *                (e.g. inside an object).  A false branch is skipped as
@@ -31,8 +33,12 @@
  *                components of docs/language.md.
  *   groups       textures, pigments, finishes and objects declared and used
  *                by name, union, merge and object { } (docs/language.md).
- *   colours      rgb E (3 components; a float fills r g b), rgbf E (a float
- *                fills r g b f), color/colour rgb E, color/colour rgbf E, and
+ *   colours      values of 5 components (r g b filter transmit), so declared
+ *                and combined like vectors (#declare C = White * 0.5;, Red +
+ *                Blue); rgb E (3 components; a float fills r g b), rgbf E (a
+ *                float fills r g b f), rgbt E (r g b t), rgbft E, each item
+ *                red / green / blue / filter / transmit F changing one
+ *                component, a declared colour alone (pigment { Red }), and
  *                bare color/colour E, which POV-Ray reads as a colour
  *                expression: a float fills all five channels (color 0.5 is
  *                half filter and half transmit: a render shows the background
@@ -57,7 +63,7 @@
  * Stricter than POV-Ray, on purpose: the comma between an object's
  * arguments is required (POV-Ray makes it optional, so there
  * "sphere { <0,0,3> -1 }" silently means a centre of <0,0,3> - 1; the comma
- * after a light's position stays optional); #version must be 3.7; division
+ * after a light's position stays optional); the scene file's #version must be 3.7; division
  * by zero, a zero scale (POV-Ray warns and uses 1), a negative radius, a
  * degenerate box, ior <= 0 and negative colours or finish values are errors;
  * rgb with 4 or 5 components (POV-Ray warns and drops them) is refused; and
