@@ -5,7 +5,7 @@
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 #include "camera.inc"
-#include "shapes.inc"
+#include "card-macros.inc"
 background { rgb 0 }
 light_source { <1, 1, -1> color rgb 1 }
 

@@ -1,4 +1,4 @@
-// shapes.inc: macros for tests/lang/macros.pov, defined in an include file
+// card-macros.inc: macros for tests/lang/macros.pov, defined in an include file
 // and called after it has been read.
 #macro Post(X, Z, H)
   box { <X - 0.015625, -0.25, Z - 0.015625>, <X + 0.015625, -0.25 + H, Z + 0.015625>
