@@ -951,6 +951,12 @@ static void bad_inputs_are_reported_where_they_are(void)
         {"t.pov", "light_source { <0, 0, 0> rgb 1 spotlight }", DOF_ERR_UNSUPPORTED, 1, 32,
          "'spotlight'"},
         {"t.pov", "background { Redd }", DOF_ERR_SYNTAX, 1, 14, "colors.inc"},
+        /* POV-Ray's parse errors too: a pigment's colour without a keyword
+         * must start with a colour identifier */
+        {"t.pov", "#declare V = <1, 0, 0>; sphere { 0, 1 pigment { V } }", DOF_ERR_SYNTAX, 1,
+         49, "write rgb"},
+        {"t.pov", "sphere { 0, 1 pigment { <1, 0, 0> } }", DOF_ERR_SYNTAX, 1, 25, "'<'"},
+        {"t.pov", "sphere { 0, 1 pigment { 0.5 } }", DOF_ERR_SYNTAX, 1, 25, "'0.5'"},
         {"t.pov", "sphere { 0, 1 pigment { rgb <1, 1, 1, 0.5> } }", DOF_ERR_UNSUPPORTED, 1, 29,
          "rgbf"},
         {"t.pov", "sphere { <1, 2, 3, 4>, 1 }", DOF_ERR_SYNTAX, 1, 10, "4-component"},

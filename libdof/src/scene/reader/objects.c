@@ -190,6 +190,27 @@ static void parse_pigment(parser *P, rtex *x)
         fail(P, DOF_ERR_SYNTAX, name.at, "%s is %s, not a pigment", FOUND(&name),
              kind_name(r->kind));
     }
+    /* POV-Ray takes a colour without a keyword in a pigment only when it
+     * starts with a colour identifier: pigment { Red * 0.5 } reads, while
+     * pigment { V } of a vector V, pigment { <1, 0, 0> }, pigment { 0.5 }
+     * and pigment { (Red) } are its parse errors.  A colour is a value of
+     * five components here (a vector has at most three unless written
+     * with five). */
+    if (!is_colour_kw(t) && !(t->type == T_IDENT && t->kw == K_NONE &&
+                              lookup(P, t->s, t->len) &&
+                              lookup(P, t->s, t->len)->num.n == 5) &&
+        !(t->type == T_IDENT && t->kw == K_NONE && !lookup(P, t->s, t->len))) {
+        if (t->type == T_IDENT && t->kw == K_OTHER)
+            fail(P, DOF_ERR_UNSUPPORTED, t->at,
+                 "unsupported keyword %s in the pigment (patterned pigments are not "
+                 "supported); a colour is rgb, rgbf, rgbt, rgbft, color, colour or a "
+                 "declared colour", FOUND(t));
+        fail(P, DOF_ERR_SYNTAX, t->at,
+             "expected a colour in the pigment (rgb, rgbf, rgbt, rgbft, color, colour or "
+             "a declared colour), found %s%s", FOUND(t),
+             t->type == T_IDENT && t->kw == K_NONE ? " (a vector or float: write rgb before it)"
+             : "");
+    }
     c = colour_arg(P, "the pigment", &at);
     x->pigment = rgb_of(&c);
     check_rgb(P, x->pigment, "the pigment colour", at);
