@@ -951,6 +951,9 @@ static void bad_inputs_are_reported_where_they_are(void)
         {"t.pov", "light_source { <0, 0, 0> rgb 1 spotlight }", DOF_ERR_UNSUPPORTED, 1, 32,
          "'spotlight'"},
         {"t.pov", "background { Redd }", DOF_ERR_SYNTAX, 1, 14, "colors.inc"},
+        {"t.pov", "background { rgbt <0.2, 0.3, 0.4, 0.5> }", DOF_ERR_UNSUPPORTED, 1, 14,
+         "transmit"},
+        {"t.pov", "background { 0.5 }", DOF_ERR_UNSUPPORTED, 1, 14, "transmit"},
         /* POV-Ray's parse errors too: a pigment's colour without a keyword
          * must start with a colour identifier */
         {"t.pov", "#declare V = <1, 0, 0>; sphere { 0, 1 pigment { V } }", DOF_ERR_SYNTAX, 1,

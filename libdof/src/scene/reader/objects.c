@@ -914,6 +914,15 @@ static void parse_background(parser *P)
         fail(P, DOF_ERR_SYNTAX, open,
              "unterminated background: the '{' opened here has no matching '}'");
     c = colour_arg(P, "the background", &at);
+    /* POV-Ray ignores a background's filter, but its transmit darkens the
+     * colour a render shows (rgbt <0.2, 0.3, 0.4, 0.5> renders as 0.1, 0.15,
+     * 0.2; checked in a PPM), which the tracer does not model */
+    if (c.c[4] != 0) {
+        char a[32];
+        fail(P, DOF_ERR_UNSUPPORTED, at,
+             "a background with transmit (%s here) is not supported; POV-Ray darkens "
+             "the colour by it: write the darkened rgb", num_str(c.c[4], a, sizeof a));
+    }
     P->background = rgb_of(&c);
     check_rgb(P, P->background, "the background colour", at);
     if (!close_block(P, "background", open)) {
