@@ -981,6 +981,9 @@ static void bad_inputs_are_reported_where_they_are(void)
         {"t.pov", "#ifndef (A) #else #else #end", DOF_ERR_SYNTAX, 1, 19, "second #else"},
         {"t.pov", "sphere { 0, 1 }\n#end", DOF_ERR_SYNTAX, 2, 1, "#end without"},
         {"t.pov", "#error \"x\"", DOF_ERR_SCENE, 1, 1, "#error: x"},
+        /* found by fuzz_scene: a directive where the '(' belongs was carried
+         * out, and each #end read it again one level deeper */
+        {"t.pov", "#while #declare A = 1; #end", DOF_ERR_SYNTAX, 1, 8, "'(' after #while"},
         {"t.pov", "#debug \"a\\qb\"", DOF_ERR_SYNTAX, 1, 10, "escape"},
         {"t.pov", "#include \"a\\b.inc\"", DOF_ERR_UNSUPPORTED, 1, 10, "'/'"},
         {"t.pov", "#version 3.4;", DOF_ERR_UNSUPPORTED, 1, 10, "3.7"},

@@ -1180,12 +1180,26 @@ double cond_float(parser *P, const char *what, pos *at)
     FOUND_BUF;
     if (!what)
         return float_arg(P, "the directive", at);
-    t = peek(P);
-    if (!is_punct(t, '('))
-        fail(P, DOF_ERR_SYNTAX, t->at, "expected '(' after %s, found %s", what, FOUND(t));
-    open = t->at;
+    if (P->has_la) {
+        t = peek(P);
+        if (!is_punct(t, '('))
+            fail(P, DOF_ERR_SYNTAX, t->at, "expected '(' after %s, found %s", what,
+                 FOUND(t));
+        open = t->at;
+        advance(P);
+    } else {
+        /* the '(' is read raw, as POV-Ray requires it right after the
+         * directive: a directive there (#while #declare ...) would be
+         * carried out first, and a #while's #end would read the condition,
+         * and so the directive, again, one level deeper each time */
+        tok r;
+        lex_raw(P, &r);
+        if (!is_punct(&r, '('))
+            fail(P, DOF_ERR_SYNTAX, r.at, "expected '(' after %s, found %s", what,
+                 FOUND(&r));
+        open = r.at;
+    }
     nest_in(P, open);
-    advance(P);
     P->nogt = 0;
     v = float_arg(P, what, at);
     P->nogt = save;
