@@ -814,6 +814,20 @@ static int colour_item(const tok *t)
     return -1;
 }
 
+/* Whether a keyword outside the subset starts an expression (a function or
+ * a constant: color max(A, B), rgb pi / 4). */
+static int starts_expression(const tok *t)
+{
+    double c;
+    size_t i;
+    if (constant(t, &c))
+        return 1;
+    for (i = 0; i < sizeof functions / sizeof functions[0]; i++)
+        if (tok_is(t, functions[i].name))
+            return 1;
+    return 0;
+}
+
 /* One of rgb rgbf rgbt rgbft E: sets the components the keyword names.  A
  * float fills them all; a vector must have exactly as many components or
  * fewer (POV-Ray pads with 0, and warns about more). */
@@ -864,7 +878,7 @@ colour parse_colour(parser *P, pos *at)
             dof_value v;
             pos eat = t->at;
             FOUND_BUF;
-            if (t->type == T_IDENT && t->kw == K_OTHER && !tok_is(t, "version"))
+            if (t->type == T_IDENT && t->kw == K_OTHER && !starts_expression(t))
                 fail(P, DOF_ERR_UNSUPPORTED, t->at,
                      "unsupported keyword %s in a colour; write color rgb <r, g, b>, "
                      "color red R green G blue B or color NAME", FOUND(t));
@@ -944,7 +958,7 @@ colour colour_arg(parser *P, const char *what, pos *at)
     FOUND_BUF;
     if (is_colour_kw(t) || colour_item(t) >= 0)
         return parse_colour(P, at);
-    if (t->type == T_IDENT && t->kw == K_OTHER && !tok_is(t, "version"))
+    if (t->type == T_IDENT && t->kw == K_OTHER && !starts_expression(t))
         fail(P, DOF_ERR_UNSUPPORTED, t->at,
              "unsupported keyword %s in %s; a colour is rgb, rgbf, rgbt, rgbft, color "
              "or colour followed by an expression, or a declared colour", FOUND(t), what);
