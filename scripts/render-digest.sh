@@ -2,21 +2,14 @@
 # Renders every scene in scenes/ (and each variant its header lists) with
 # doftrace at its defaults (640 x 480, the scene's samples, uniform sampling,
 # seed 0) and prints one line per render: the SHA-256 of the EXR file with its
-# libdofRenderSeconds attribute zeroed (the one value that changes from run to
+# time attributes zeroed (scripts/exr-digest.py: the values that change from run to
 # run), and the render's name.  Two builds whose digests agree write
 # bit-identical files: the same pixels and the same header.  Needs python3.
 #   scripts/render-digest.sh [BUILD_DIR] > digests.txt
 set -eu
 B=${1:-build}
 digest() {
-    python3 -c '
-import hashlib, sys
-b = bytearray(open(sys.argv[1], "rb").read())
-key = b"libdofRenderSeconds\0double\0\x08\0\0\0"
-k = b.find(key)
-if k >= 0:
-    b[k + len(key):k + len(key) + 8] = bytes(8)
-print(hashlib.sha256(b).hexdigest())' "$1"
+    python3 scripts/exr-digest.py "$1"
 }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT

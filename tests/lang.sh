@@ -20,14 +20,7 @@ mkdir -p "$TMP/tests/lang" "$TMP/scenes"
 cp tests/lang/*.inc "$TMP/tests/lang/"
 cp scenes/libdof.inc "$TMP/scenes/"
 digest() {
-    python3 -c '
-import hashlib, sys
-b = bytearray(open(sys.argv[1], "rb").read())
-key = b"libdofRenderSeconds\0double\0\x08\0\0\0"
-k = b.find(key)
-if k >= 0:
-    b[k + len(key):k + len(key) + 8] = bytes(8)
-print(hashlib.sha256(b).hexdigest())' "$1"
+    python3 scripts/exr-digest.py "$1"
 }
 # render FILE: the digest of FILE rendered as $TMP/tests/lang/scene.pov
 render() {

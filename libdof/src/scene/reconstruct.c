@@ -253,16 +253,18 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     int views, cells, j, x, y, sy0, sy1;
     double tol, cmax = 0, reach, pitch, sharp_px, lmax;
     same_rule rule;
-    double (*acc)[3];
-    int *nviews;
-    unsigned char *fallback;
-    float *shift, *own, *rowmax;
-    unsigned char *needed;
-    double *vlens;
-    own_front *ofr;
-    cell *buf;
-    layer *around;
+    /* every buffer, freed at the one exit (NULL until allocated) */
+    double (*acc)[3] = NULL;
+    int *nviews = NULL;
+    unsigned char *fallback = NULL;
+    float *shift = NULL, *own = NULL, *rowmax = NULL;
+    unsigned char *needed = NULL;
+    double *vlens = NULL;
+    own_front *ofr = NULL;
+    cell *buf = NULL;
+    layer *around = NULL;
     double expect;
+    dof_status status = DOF_OK;
     if (!cam || !samples || !rgbz)
         return DOF_ERR_NULL;
     if (opt)
@@ -294,17 +296,15 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     shift = malloc(ns * sizeof *shift);
     rowmax = calloc((size_t)cam->height, sizeof *rowmax);
     if (!shift || !rowmax) {
-        free(shift);
-        free(rowmax);
-        return DOF_ERR_NO_MEMORY;
+        status = DOF_ERR_NO_MEMORY;
+        goto done;
     }
     for (i = 0; i < ns; i++) {
         const dof_lf_sample *s = &samples[i];
         double c;
         if (!sample_ok(s)) {
-            free(shift);
-            free(rowmax);
-            return DOF_ERR_OUT_OF_RANGE;
+            status = DOF_ERR_OUT_OF_RANGE;
+            goto done;
         }
         c = (1.0 / (double)s->z - cam->inv_focus) / pitch;
         shift[i] = s->fixed ? 0.0f : (float)c;
@@ -332,18 +332,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     fallback = calloc(bh * w, 1);
     needed = calloc(nc, 1);
     if (!buf || !around || !own || !vlens || !ofr || !acc || !nviews || !fallback || !needed) {
-        free(shift);
-        free(rowmax);
-        free(needed);
-        free(buf);
-        free(around);
-        free(own);
-        free(vlens);
-        free(ofr);
-        free(acc);
-        free(nviews);
-        free(fallback);
-        return DOF_ERR_NO_MEMORY;
+        status = DOF_ERR_NO_MEMORY;
+        goto done;
     }
     /* A pixel with a sample that cannot move keeps its own samples; so does
      * a sharp pixel, whose every sample moves less than sharp_px in any
@@ -622,6 +612,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
         }
     if (stats)
         stats->pixels += bh * w;
+done:
     free(shift);
     free(rowmax);
     free(needed);
@@ -633,5 +624,5 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     free(acc);
     free(nviews);
     free(fallback);
-    return DOF_OK;
+    return status;
 }
