@@ -972,15 +972,12 @@ static void call_macro(parser *P, const tok *name, rmacro *m)
     for (i = base; i < P->nlocals; i++)
         if (P->locals[i].frame < 0)
             P->locals[i].frame = P->frame;
-    s = &P->srcs[P->nsrc++];
-    s->buf = NULL;
-    s->text = text;
-    s->len = len;
+    /* the macro's body, read from where it starts in its file's text */
+    push_src(P, NULL, text, len, file);
+    s = &P->srcs[P->nsrc - 1];
     s->pos = bpos;
     s->line = line;
     s->col = col;
-    s->file = file;
-    s->cond_base = P->nconds;
     s->is_macro = 1;
     s->frame = P->frame;
     P->replay++;
