@@ -96,7 +96,9 @@ SLURM_ARRAY_TASK_ID=$((n + 1)) scripts/slurm-array.sh "$T/slurm.txt" 2> "$T/err"
 # 5. --sshloginfile, each "host" one slot, ssh replaced by a local stand-in
 emit "$T/ssh" "$T/ssh.txt"
 printf '1/node-a\n1/node-b\n' > "$T/logins"
-JOBS_SSH_LOG=$T/ssh.hosts parallel --ssh "$HERE/tests/jobs_ssh.sh" --sshloginfile "$T/logins" \
+# SHELL unset here, as in a service's environment: the stand-in must set it
+# as sshd does, or GNU Parallel's remote wrapper runs nothing and exits 0
+JOBS_SSH_LOG=$T/ssh.hosts env -u SHELL parallel --ssh "$HERE/tests/jobs_ssh.sh" --sshloginfile "$T/logins" \
     --joblog "$T/ssh.log" < "$T/ssh.txt" || bad "parallel --sshloginfile: a job failed"
 "$PC" merge "$T/ssh" > /dev/null || bad "merge after parallel --sshloginfile failed"
 same_as_serial "$T/ssh" "parallel --sshloginfile"
