@@ -253,30 +253,47 @@ static double overlap(double a, double b, double lo, double hi)
     return h > l ? h - l : 0;
 }
 
-/* 3. A card at a known CoC against the exact convolution. */
-static void test_card(void)
+/* 3. A card at a known CoC against the exact convolution: a bright card
+ * in the middle of the image, and a black one across its left border in
+ * front of a bright card in focus.  Near the border a pixel's views that
+ * would show what lies past it (where nothing was traced: the part of the
+ * black card that hides the bright one there) take their share of the
+ * lens from the pixel's own samples; with those views resolved, the
+ * bright card's traced samples would show through where the black card
+ * should hide it.  The card is cx0..cx1 (m) wide at 0.5 m; `band` > 0
+ * scores only the pixels within band px of the border, over `seeds`
+ * renders. */
+static void card_case(double cx0, double cx1, int band, int seeds)
 {
     enum { W = 96, H = 64, Q = 128 };
     static float uni[W * H * 4], rec[W * H * 4];
     static double ref[W * H], lens[Q * Q][2];
+    char text[1024];
     dof_scene *sc;
     dof_camera cam;
+    dof_reconstruct_stats st;
     double x0, y0, x1, y1, c, zc, dummy, e_u = 0, e_r = 0, m_ref = 0, m_rec = 0, m_uni = 0;
-    dof_vec3 lo = {-0.05, -0.035, 0}, hi = {0.05, 0.035, 0};
-    int i, j, a, b;
-    /* a card 0.5 m away, focus at 2 m, f/1.4: CoC 7.1 px at 96 x 64 */
-    sc = parse("#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 2;\n"
-               "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
-               "#include \"libdof.inc\"\n"
-               "background { rgb 0 }\n"
-               "box { <-0.05, -0.035, 0.5>, <0.05, 0.035, 0.501>\n"
-               "  pigment { rgb 1 } finish { ambient 0 diffuse 0 emission 1 } }\n",
-               W, H);
+    dof_vec3 lo = {0, -0.035, 0}, hi = {0, 0.035, 0};
+    int i, j, a, b, k, n = 0;
+    /* focus at 2 m, f/1.4: the card's CoC is 7.1 px at 96 x 64 */
+    snprintf(text, sizeof text,
+             "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 2;\n"
+             "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
+             "#include \"libdof.inc\"\n"
+             "background { rgb 0 }\n"
+             "#default { finish { ambient 0 diffuse 0 emission 1 } }\n"
+             "box { <%.4f, -0.035, 0.5>, <%.4f, 0.035, 0.501> pigment { rgb %d } }\n"
+             "%s\n",
+             cx0, cx1, band > 0 ? 0 : 1,
+             band > 0 ? "box { <-2, -1.5, 2>, <2, 1.5, 2.01> pigment { rgb 1 } }" : "");
+    sc = parse(text, W, H);
     if (dof_scene_make_camera(sc, W, H, &cam) != DOF_OK) {
         EXPECT(0, "camera");
         return;
     }
     zc = 0.5;
+    lo.x = cx0;
+    hi.x = cx1;
     lo.z = hi.z = zc;
     dof_camera_project(&cam, lo, &x0, &y1, &dummy);
     dof_camera_project(&cam, hi, &x1, &y0, &dummy);
@@ -297,28 +314,70 @@ static void test_card(void)
                 sum += overlap(i, i + 1, x0 - sx, x1 - sx) * overlap(j, j + 1, y0 - sy, y1 - sy);
             }
             ref[j * W + i] = sum / ((double)Q * Q);
+            if (band > 0)   /* the bright card, in focus, where the black one does not hide it */
+                ref[j * W + i] = 1 - ref[j * W + i];
         }
-    if (!render_both(sc, &cam, 16, 0, 0, 1, uni, rec, NULL)) {
-        EXPECT(0, "render");
-        dof_scene_free(sc);
-        return;
+    memset(&st, 0, sizeof st);
+    for (k = 0; k < seeds; k++) {
+        if (!render_both(sc, &cam, 16, (uint64_t)k, 0, 1, uni, rec, &st)) {
+            EXPECT(0, "render");
+            dof_scene_free(sc);
+            return;
+        }
+        for (j = 0; j < H; j++)
+            for (i = 0; i < W; i++) {
+                int e = i < j ? i : j, p = j * W + i;
+                e = W - 1 - i < e ? W - 1 - i : e;
+                e = H - 1 - j < e ? H - 1 - j : e;
+                /* the border case: the band's pixels the black card darkens */
+                if (band > 0 && (e >= band || ref[p] > 1 - 1e-9))
+                    continue;
+                e_u += (uni[4 * p] - ref[p]) * (uni[4 * p] - ref[p]);
+                e_r += (rec[4 * p] - ref[p]) * (rec[4 * p] - ref[p]);
+                m_ref += ref[p];
+                m_rec += rec[4 * p];
+                m_uni += uni[4 * p];
+                n++;
+            }
     }
-    for (i = 0; i < W * H; i++) {
-        e_u += (uni[4 * i] - ref[i]) * (uni[4 * i] - ref[i]);
-        e_r += (rec[4 * i] - ref[i]) * (rec[4 * i] - ref[i]);
-        m_ref += ref[i];
-        m_rec += rec[4 * i];
-        m_uni += uni[4 * i];
+    e_u = sqrt(e_u / n);
+    e_r = sqrt(e_r / n);
+    if (band > 0) {
+        printf("black card across the border over a bright one (CoC %.1f px), its pixels within %d px of the border, %d seeds at 16 spp: "
+               "RMSE uniform %.5f, reconstruct %.5f; means reference %.5f, uniform %.5f, "
+               "reconstruct %.5f (%+.3f %%); %zu pixels took part of the lens from their own "
+               "samples, %zu kept their own mean\n",
+               2 * fabs(c) * cam.lens_radius, band, seeds, e_u, e_r, m_ref / n, m_uni / n,
+               m_rec / n, 100 * (m_rec / m_ref - 1), st.partial_pixels / seeds,
+               st.border_pixels / seeds);
+        EXPECT(st.partial_pixels > 0, "border card: no pixel took part of the lens from its own samples");
+        /* Tolerances: a pixel right at the border takes about half its
+         * lens from its own 8 or so samples there, so its error is about
+         * uniform's; over these pixels the RMSE must be below 0.8 of
+         * uniform's (measured 0.70).  Their mean to 0.5 %: uniform's is off
+         * by -0.33 % over these 8 seeds, reconstruction's by +0.13 %;
+         * resolving every view instead lets the bright card through, +3.4 %,
+         * and taking the mirrored views as the ones that see past the
+         * border gives +0.71 %. */
+        EXPECT(e_r < 0.8 * e_u, "border card: reconstruction RMSE %g not below 0.8 of uniform's %g",
+               e_r, e_u);
+        EXPECT(fabs(m_rec / m_ref - 1) <= 0.005, "border card: mean off by %g", m_rec / m_ref - 1);
+    } else {
+        printf("card (CoC %.1f px) at 16 spp: RMSE uniform %.5f, reconstruct %.5f; means "
+               "reference %.5f, uniform %.5f, reconstruct %.5f (%+.3f %%)\n",
+               2 * fabs(c) * cam.lens_radius, e_u, e_r, m_ref / n, m_uni / n, m_rec / n,
+               100 * (m_rec / m_ref - 1));
+        EXPECT(e_r < e_u / 2, "card: reconstruction RMSE %g not below half uniform's %g", e_r, e_u);
+        EXPECT(fabs(m_rec / m_ref - 1) <= 0.002, "card: mean off by %g", m_rec / m_ref - 1);
     }
-    e_u = sqrt(e_u / (W * H));
-    e_r = sqrt(e_r / (W * H));
-    printf("card (CoC %.1f px) at 16 spp: RMSE uniform %.5f, reconstruct %.5f; means reference "
-           "%.5f, uniform %.5f, reconstruct %.5f (%+.3f %%)\n",
-           2 * fabs(c) * cam.lens_radius, e_u, e_r, m_ref / (W * H), m_uni / (W * H),
-           m_rec / (W * H), 100 * (m_rec / m_ref - 1));
-    EXPECT(e_r < e_u / 2, "card: reconstruction RMSE %g not below half uniform's %g", e_r, e_u);
-    EXPECT(fabs(m_rec / m_ref - 1) <= 0.002, "card: mean off by %g", m_rec / m_ref - 1);
     dof_scene_free(sc);
+}
+
+static void test_card(void)
+{
+    card_case(-0.05, 0.05, 0, 1);
+    /* the frame's left edge is at x = -0.18 at 0.5 m */
+    card_case(-0.3, -0.08, 12, 8);
 }
 
 /* 4 and 5. A near card in focus over a bright blurred far card. */

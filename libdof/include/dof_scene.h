@@ -389,11 +389,15 @@ typedef struct dof_reconstruct_stats {
     size_t fallback_pixels;   /* of those, kept their own samples' mean: a sample
                                  of theirs (or their front in a view) cannot move */
     size_t sharp_pixels;      /* kept their own mean: sharp (see sharp_px) */
-    size_t border_pixels;     /* kept their own mean: their samples move as far as
-                                 the image border, past which nothing was traced */
+    size_t border_pixels;     /* kept their own mean: every view of theirs would
+                                 show what lies past the image border, where
+                                 nothing was traced */
     size_t complex_pixels;    /* kept their own mean: their samples see more than
                                  two surfaces (a cell keeps two layers) */
     size_t empty_views;       /* (pixel, view) pairs no sample reached */
+    size_t partial_pixels;    /* resolved from the views that show only traced
+                                 content, the rest of the lens from their own
+                                 samples (near the image border) */
 } dof_reconstruct_stats;
 
 /* Reconstructs rows [y0, y1) of the camera's image from `samples` (spp per

@@ -580,6 +580,7 @@ static int reconstruct(const options *o, render *r)
         r->rstats.border_pixels += bands[i].stats.border_pixels;
         r->rstats.complex_pixels += bands[i].stats.complex_pixels;
         r->rstats.empty_views += bands[i].stats.empty_views;
+        r->rstats.partial_pixels += bands[i].stats.partial_pixels;
     }
     r->recon_seconds = now() - t0;
     return status;
@@ -604,10 +605,11 @@ static int write_image(const options *o, const render *r)
     if (!o->quiet && o->reconstruct)
         fprintf(stderr, "%s: reconstruction %.2f s (%d views; of %zu pixels %zu kept their own "
                 "samples' mean as sharp, %zu as seeing a mirror or glass, %zu as blurred up to "
-                "the border, %zu as seeing more than two surfaces; %zu pixel views empty)\n",
+                "the border, %zu as seeing more than two surfaces; %zu near the border took part of "
+                "the lens from their own samples; %zu pixel views empty)\n",
                 prog, r->recon_seconds, o->views ? (int)o->views : 64, r->rstats.pixels,
                 r->rstats.sharp_pixels, r->rstats.fallback_pixels, r->rstats.border_pixels,
-                r->rstats.complex_pixels, r->rstats.empty_views);
+                r->rstats.complex_pixels, r->rstats.partial_pixels, r->rstats.empty_views);
 #define NUM(nm, v) (meta[n].name = (nm), meta[n].is_string = 0, meta[n].number = (v), n++)
 #define STR(nm, v) (meta[n].name = (nm), meta[n].is_string = 1, meta[n].text = (v), n++)
     STR("software", "doftrace (libdof) " DOF_VERSION_STRING);

@@ -102,6 +102,34 @@ static void view_points(const dof_camera *cam, int views, uint64_t seed, double 
         out[j] *= k;
 }
 
+/* What a pixel sees near the image border.  Seen from lens point l', a
+ * surface whose shift is c shows at image position p what was traced
+ * within |c| lmax of p + (c l'_x, -c l'_y) (the rule above, solved for
+ * the traced position over every lens point of the aperture).  The
+ * pixel's own samples span shifts [c0, c1]; for every c between them that
+ * disk lies within the hull of the two ends' disks, so l' shows only
+ * traced content when both ends' disks, grown by BORDER_SLACK for the
+ * pixel's own extent, lie inside the image.  Each condition is linear in
+ * l'. */
+typedef struct border_test {
+    double px, py, c[2], rad[2], w, h;
+} border_test;
+
+#define BORDER_SLACK 1.0
+#define BORDER_Q 32
+
+static int sees_traced(const border_test *t, double lx, double ly)
+{
+    int k;
+    for (k = 0; k < 2; k++) {
+        double cx = t->px + t->c[k] * lx, cy = t->py - t->c[k] * ly;
+        if (!(cx - t->rad[k] >= 0 && cx + t->rad[k] <= t->w && cy - t->rad[k] >= 0 &&
+              cy + t->rad[k] <= t->h))
+            return 0;
+    }
+    return 1;
+}
+
 static int cmp_float(const void *a, const void *b)
 {
     float x = *(const float *)a, y = *(const float *)b;
@@ -261,6 +289,10 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     unsigned char *needed = NULL;
     double *vlens = NULL;
     own_front *ofr = NULL;
+    border_test *bt = NULL;
+    double *qlens = NULL;   /* BORDER_Q^2 area-uniform lens points */
+    double *vpart = NULL;   /* a pixel near the border: the share of the lens
+                               whose view shows only traced content */
     cell *buf = NULL;
     layer *around = NULL;
     double expect;
@@ -331,7 +363,11 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     nviews = calloc(bh * w, sizeof *nviews);
     fallback = calloc(bh * w, 1);
     needed = calloc(nc, 1);
-    if (!buf || !around || !own || !vlens || !ofr || !acc || !nviews || !fallback || !needed) {
+    bt = calloc(bh * w, sizeof *bt);
+    vpart = calloc(bh * w, sizeof *vpart);
+    qlens = malloc(2 * BORDER_Q * BORDER_Q * sizeof *qlens);
+    if (!buf || !around || !own || !vlens || !ofr || !acc || !nviews || !fallback || !needed || !bt ||
+        !vpart || !qlens) {
         status = DOF_ERR_NO_MEMORY;
         goto done;
     }
@@ -345,8 +381,11 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
             size_t p = (size_t)(y - y0) * w + (size_t)x;
             int k, sharp = 1;
-            double most = 0, edge;
+            double most = 0, edge, c0 = INFINITY, c1 = -INFINITY;
             for (k = 0; k < spp; k++) {
+                double c = shift[(size_t)(s - samples) + (size_t)k];
+                c0 = c < c0 ? c : c0;
+                c1 = c > c1 ? c : c1;
                 double move = fabs(shift[(size_t)(s - samples) + (size_t)k]) *
                               (sqrt((double)s[k].lx * s[k].lx + (double)s[k].ly * s[k].ly) + lmax);
                 if (s[k].fixed)
@@ -357,17 +396,24 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                     most = move;
             }
             /* Near the border some views would show what lies outside the
-             * image, where nothing was traced: a pixel whose own samples
-             * move as far as the border keeps its own mean. */
+             * image, where nothing was traced: such a pixel takes those
+             * views' share of the lens from its own samples (below). */
             edge = x < y ? x : y;
             if (cam->width - 1 - x < edge)
                 edge = cam->width - 1 - x;
             if (cam->height - 1 - y < edge)
                 edge = cam->height - 1 - y;
+            bt[p].px = x + 0.5;
+            bt[p].py = y + 0.5;
+            bt[p].c[0] = c0;
+            bt[p].c[1] = c1;
+            bt[p].rad[0] = fabs(c0) * lmax + BORDER_SLACK;
+            bt[p].rad[1] = fabs(c1) * lmax + BORDER_SLACK;
+            bt[p].w = cam->width;
+            bt[p].h = cam->height;
+            (void)most;
             if (sharp && !fallback[p])
                 fallback[p] = 2;
-            else if (most >= edge && !fallback[p])
-                fallback[p] = 3;
             for (k = 0; k < spp; k++)
                 own[p * (size_t)spp + (size_t)k] = s[k].z;
             qsort(own + p * (size_t)spp, (size_t)spp, sizeof *own, cmp_float);
@@ -434,6 +480,44 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             }
     }
     view_points(cam, views, o.seed, vlens);
+    /* The pixels near the border: one whose every view (and every lens
+     * point: the views' farthest, vreach, from the centre) shows only
+     * traced content is resolved as any other; else the share of the lens
+     * whose view does, fV, is measured on a BORDER_Q^2 midpoint grid of
+     * the area-uniform map, and a pixel with none keeps its own mean. */
+    {
+        double vreach = lmax;
+        int a, b;
+        for (j = 0; j < views; j++) {
+            double d = sqrt(vlens[2 * j] * vlens[2 * j] + vlens[2 * j + 1] * vlens[2 * j + 1]);
+            vreach = d > vreach ? d : vreach;
+        }
+        for (b = 0; b < BORDER_Q; b++)
+            for (a = 0; a < BORDER_Q; a++)
+                dof_camera_lens_point(cam, (a + 0.5) / BORDER_Q, (b + 0.5) / BORDER_Q,
+                                      qlens + 2 * (b * BORDER_Q + a));
+        for (y = 0; y < (int)bh; y++)
+            for (x = 0; x < cam->width; x++) {
+                size_t p = (size_t)y * w + (size_t)x;
+                const border_test *t = &bt[p];
+                double room = t->px < t->py ? t->px : t->py, need;
+                int in = 0, q;
+                if (t->w - t->px < room)
+                    room = t->w - t->px;
+                if (t->h - t->py < room)
+                    room = t->h - t->py;
+                need = (fabs(t->c[0]) > fabs(t->c[1]) ? fabs(t->c[0]) : fabs(t->c[1])) * (vreach + lmax) +
+                       BORDER_SLACK;
+                vpart[p] = 1.0;
+                if (fallback[p] || need <= room)
+                    continue;
+                for (q = 0; q < BORDER_Q * BORDER_Q; q++)
+                    in += sees_traced(t, qlens[2 * q], qlens[2 * q + 1]);
+                vpart[p] = (double)in / (BORDER_Q * BORDER_Q);
+                if (in == 0)
+                    fallback[p] = 3;
+            }
+    }
     for (j = 0; j < views; j++) {
         double lv[2];
         size_t row;
@@ -484,6 +568,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                 int cy, cx, got = 0;
                 if (fallback[p])
                     continue;   /* it keeps its own mean whatever the views show */
+                if (vpart[p] < 1.0 && !sees_traced(&bt[p], lv[0], lv[1]))
+                    continue;   /* this view would show what was not traced */
                 for (cy = 0; cy < cells; cy++)
                     for (cx = 0; cx < cells; cx++) {
                         size_t ci = ((size_t)y * cells + cy + 1) * (size_t)cw + (size_t)x * cells + cx + 1;
@@ -601,6 +687,33 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                     stats->complex_pixels++;
                 else if (stats)
                     stats->fallback_pixels++;
+            } else if (vpart[p] < 1.0) {
+                /* near the border: the views that show only traced
+                 * content over their share of the lens, fV, and the
+                 * pixel's own samples whose lens points lie in the rest
+                 * over 1 - fV (all of its own samples if none does) */
+                const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
+                double ro = 0, go = 0, bo = 0, fv = vpart[p];
+                int k, n = 0;
+                for (k = 0; k < spp; k++)
+                    if (!sees_traced(&bt[p], s[k].lx, s[k].ly)) {
+                        ro += s[k].r;
+                        go += s[k].g;
+                        bo += s[k].b;
+                        n++;
+                    }
+                if (!n)
+                    for (k = 0; k < spp; k++) {
+                        ro += s[k].r;
+                        go += s[k].g;
+                        bo += s[k].b;
+                        n++;
+                    }
+                r = fv * acc[p][0] / nviews[p] + (1 - fv) * ro / n;
+                g = fv * acc[p][1] / nviews[p] + (1 - fv) * go / n;
+                b = fv * acc[p][2] / nviews[p] + (1 - fv) * bo / n;
+                if (stats)
+                    stats->partial_pixels++;
             } else {
                 r = acc[p][0] / nviews[p];
                 g = acc[p][1] / nviews[p];
@@ -624,5 +737,8 @@ done:
     free(acc);
     free(nviews);
     free(fallback);
+    free(bt);
+    free(vpart);
+    free(qlens);
     return status;
 }
