@@ -360,11 +360,13 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
  * pixel: a pixel with such a sample, or whose front in some view is one,
  * keeps the mean of its own samples (a fallback pixel), and so does a
  * sharp pixel, whose samples all move less than sharp_px, and a pixel
- * whose samples move as far as the image border (some views would show
- * what lies outside the image, where nothing was traced), and a pixel whose
- * own samples see more than two surfaces (a cell keeps two).  A pixel no sample
- * reaches in some view leaves that view out; in no view at all, it keeps its
- * own mean too.
+ * whose own samples see more than two surfaces (a cell keeps two).  Near
+ * the image border some views of a pixel would show what lies outside the
+ * image, where nothing was traced: the pixel takes the views that show
+ * only traced content over their share of the lens, and its own samples
+ * whose lens points lie in the rest over the rest (a pixel with no such
+ * view keeps its own mean).  A view no sample reaches takes the pixel's
+ * own mean.
  */
 typedef struct dof_lf_sample {
     float px, py;             /* image position, pixels */
