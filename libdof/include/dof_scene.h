@@ -350,8 +350,9 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
  * pixel (|cam->dpx|); c is 0 on the plane of focus, and a point at depth z
  * blurs over a disk of radius |c(z)| lens_radius pixels: dof_coc_px / 2
  * (docs/reconstruction.md).  The reconstruction picks `views` lens points
- * l'_j, stratified over the aperture and shared by the whole image (centred
- * on the lens centre and scaled to the aperture's second moment), moves
+ * l'_j, a lattice mapped to the aperture and shared by the whole image
+ * (centred on the lens centre and transformed to the aperture's second
+ * moments), moves
  * every sample into every view, keeps in each sub-pixel cell of each view
  * the front-most surface (samples within depth_tolerance of the nearest
  * depth, relative, averaged) and gives each pixel the mean over views of
