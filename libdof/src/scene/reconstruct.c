@@ -42,6 +42,14 @@ typedef struct cell {
 
 #define FIXED_BIT 0x80000000u
 
+/* What a layer keeps of a sample, packed for the splat (which reads the
+ * sample's position, lens point and shift from arrays of their own, so
+ * that the cells of a view are computed in vector registers). */
+typedef struct splat {
+    float z, r, g, b;
+    uint32_t fixed;           /* FIXED_BIT or 0 */
+} splat;
+
 /* A pixel's own nearest surface when it is sharp (it moves less than
  * sharp_px in any view): its depth range, the share of the pixel's own
  * samples on it and their mean radiance, and the mean of the others. */
@@ -114,13 +122,13 @@ static int sample_ok(const dof_lf_sample *s)
            s->z > 0 && !isnan(s->r) && !isnan(s->g) && !isnan(s->b);
 }
 
-static void layer_set(layer *l, const dof_lf_sample *s)
+static void layer_set(layer *l, const splat *s)
 {
     l->z = l->zfar = s->z;
     l->r = s->r;
     l->g = s->g;
     l->b = s->b;
-    l->n = 1 | (s->fixed ? FIXED_BIT : 0);
+    l->n = 1 | s->fixed;
 }
 
 /* When two depths are one surface: within a relative tolerance, or
@@ -143,7 +151,7 @@ static int same_surface(const same_rule *m, double z1, double z2)
 }
 
 /* Joins a sample to a layer if it is the same surface; 1 if it did. */
-static int layer_join(layer *l, const dof_lf_sample *s, const same_rule *m)
+static int layer_join(layer *l, const splat *s, const same_rule *m)
 {
     /* a slanted surface grows the layer from either end */
     if (!(s->z >= l->z && s->z <= l->zfar) && !same_surface(m, s->z, l->z) &&
@@ -156,16 +164,23 @@ static int layer_join(layer *l, const dof_lf_sample *s, const same_rule *m)
     l->r += s->r;
     l->g += s->g;
     l->b += s->b;
-    l->n = (l->n + 1) | (s->fixed ? FIXED_BIT : 0);
+    l->n = (l->n + 1) | s->fixed;
     return 1;
 }
 
 /* Adds a sample to a cell: the front's surface joins it; a nearer surface
  * becomes the front and the old front the layer behind; behind it, the
  * nearest surface is kept and farther ones are hidden. */
-static void cell_add(cell *c, const dof_lf_sample *s, const same_rule *m)
+static void cell_add(cell *c, const splat *s, const same_rule *m)
 {
-    if (!COUNT(c->f)) {
+    if (COUNT(c->f) && s->z >= c->f.z && s->z <= c->f.zfar) {
+        /* within the front's depth range: layer_join's first case, the
+         * common one, without the call */
+        c->f.r += s->r;
+        c->f.g += s->g;
+        c->f.b += s->b;
+        c->f.n = (c->f.n + 1) | s->fixed;
+    } else if (!COUNT(c->f)) {
         layer_set(&c->f, s);
     } else if (layer_join(&c->f, s, m)) {
         return;
@@ -216,32 +231,28 @@ static int front_inside(const cell *buf, size_t ci, size_t cw, const layer *f, c
     return 1;
 }
 
-/* For every cell of the cw x ch grid that a resolved pixel reads (want
- * 2), out gets the farthest surface among its eight neighbours (n = 0 when
- * they are all empty): what a cell's uncovered part shows when no sample
- * behind its front reached it. */
-static void farthest_around(const cell *in, size_t cw, size_t ch, const unsigned char *want, layer *out)
+/* No surface: what farthest_around gives where its eight neighbours are
+ * all empty. */
+static const layer no_layer = {0, 0, 0, 0, 0, 0};
+
+/* The farthest surface among the eight neighbours of cell ci (a cell that
+ * a resolved pixel reads: never on the grid's outer ring, so all eight
+ * exist), the first of equals in row order: what a cell's uncovered part
+ * shows when no sample behind its front reached it.  Asked for only where
+ * the pixel's value reads it. */
+static const layer *farthest_around(const cell *in, size_t ci, size_t cw)
 {
-    size_t x, y;
-    for (y = 0; y < ch; y++)
-        for (x = 0; x < cw; x++) {
-            const layer *best = NULL;
-            if (want[y * cw + x] != 2)
-                continue;
-            size_t ya = y > 0 ? y - 1 : y, yb = y + 1 < ch ? y + 1 : y;
-            size_t xa = x > 0 ? x - 1 : x, xb = x + 1 < cw ? x + 1 : x, u, v;
-            for (v = ya; v <= yb; v++)
-                for (u = xa; u <= xb; u++) {
-                    const cell *c = &in[v * cw + u];
-                    const layer *l = COUNT(c->b) ? &c->b : &c->f;
-                    if ((v != y || u != x) && COUNT(*l) && (!best || l->z > best->z))
-                        best = l;
-                }
-            if (best)
-                out[y * cw + x] = *best;
-            else
-                out[y * cw + x].n = 0;
-        }
+    const ptrdiff_t w = (ptrdiff_t)cw;
+    const ptrdiff_t d[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+    const layer *best = &no_layer;
+    int k;
+    for (k = 0; k < 8; k++) {
+        const cell *c = &in[(ptrdiff_t)ci + d[k]];
+        const layer *l = COUNT(c->b) ? &c->b : &c->f;
+        if (COUNT(*l) && (!COUNT(*best) || l->z > best->z))
+            best = l;
+    }
+    return best;
 }
 
 dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samples, int spp,
@@ -249,7 +260,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                                 size_t stride, dof_reconstruct_stats *stats)
 {
     dof_reconstruct_options o = {0};
-    size_t npx, ns, i, bh, w, nc;
+    size_t npx, ns, i, bh, w, nc, nmax = 0;
     int views, cells, j, x, y, sy0, sy1;
     double tol, cmax = 0, reach, pitch, sharp_px, lmax;
     same_rule rule;
@@ -262,7 +273,11 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     double *vlens = NULL;
     own_front *ofr = NULL;
     cell *buf = NULL;
-    layer *around = NULL;
+    int32_t *sat = NULL, *cidx = NULL;
+    uint32_t *hits = NULL;
+    splat *sp = NULL;
+    float *spx = NULL;        /* 5 arrays of the splat list: px, py, lx, ly, c */
+    size_t nsp = 0;
     double expect;
     dof_status status = DOF_OK;
     if (!cam || !samples || !rgbz)
@@ -322,16 +337,21 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     /* the band's cells and a ring of one cell around it, so that hole
      * filling sees the same neighbours whatever the band */
     nc = (bh * (size_t)cells + 2) * (w * (size_t)cells + 2);
+    /* the splat indexes cells and samples with 32 bits: a band past that
+     * would need more than 100 GB of cells or samples anyway */
+    if (nc >= (size_t)INT32_MAX || (size_t)(sy1 - sy0) * w * (size_t)spp >= (size_t)UINT32_MAX) {
+        status = DOF_ERR_NO_MEMORY;
+        goto done;
+    }
     buf = malloc(nc * sizeof *buf);
     own = malloc(bh * w * (size_t)spp * sizeof *own);
-    around = malloc(nc * sizeof *around);
     vlens = malloc(2 * (size_t)views * sizeof *vlens);
     ofr = calloc(bh * w, sizeof *ofr);
     acc = calloc(bh * w, sizeof *acc);
     nviews = calloc(bh * w, sizeof *nviews);
     fallback = calloc(bh * w, 1);
-    needed = calloc(nc, 1);
-    if (!buf || !around || !own || !vlens || !ofr || !acc || !nviews || !fallback || !needed) {
+    needed = calloc(nc + 1, 1);   /* and the dump cell, never needed */
+    if (!buf || !own || !vlens || !ofr || !acc || !nviews || !fallback || !needed) {
         status = DOF_ERR_NO_MEMORY;
         goto done;
     }
@@ -434,15 +454,39 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             }
     }
     view_points(cam, views, o.seed, vlens);
-    for (j = 0; j < views; j++) {
-        double lv[2];
-        size_t row;
-        double cx0 = -1, cy0 = (double)y0 * cells - 1;
-        double cw = (double)w * cells + 2, ch = (double)bh * cells + 2;
-        lv[0] = vlens[2 * j];
-        lv[1] = vlens[2 * j + 1];
-        for (i = 0; i < nc; i++)
-            buf[i].f.n = buf[i].b.n = 0;
+    /* The band's splat list: every sample that lands in a needed cell in at
+     * least one view, in the samples' order (a cell's layers depend on the
+     * order its samples arrive in), with what the splat reads of it.  A
+     * sample's cell coordinate is a monotone function of the view's lens
+     * coordinate (each rounded operation is monotone), so over all views it
+     * lies between its values at the views' extreme lens coordinates; a
+     * sample whose box of cells holds no needed cell (a summed-area table
+     * of them) lands nothing any view reads. */
+    {
+        const size_t cwi = w * (size_t)cells + 2, chi = bh * (size_t)cells + 2;
+        const double cx0 = -1, cy0 = (double)y0 * cells - 1;
+        const double cw = (double)cwi, ch = (double)chi;
+        double lxa = vlens[0], lxb = vlens[0], lya = vlens[1], lyb = vlens[1];
+        size_t row, u, v;
+        nmax = (size_t)(sy1 - sy0) * w * (size_t)spp;
+        for (j = 1; j < views; j++) {
+            lxa = vlens[2 * j] < lxa ? vlens[2 * j] : lxa;
+            lxb = vlens[2 * j] > lxb ? vlens[2 * j] : lxb;
+            lya = vlens[2 * j + 1] < lya ? vlens[2 * j + 1] : lya;
+            lyb = vlens[2 * j + 1] > lyb ? vlens[2 * j + 1] : lyb;
+        }
+        sat = calloc((cwi + 1) * (chi + 1), sizeof *sat);
+        sp = malloc((size_t)(sy1 - sy0) * w * (size_t)spp * sizeof *sp);
+        spx = malloc(5 * (size_t)(sy1 - sy0) * w * (size_t)spp * sizeof *spx);
+        if (!sat || !sp || !spx) {
+            status = DOF_ERR_NO_MEMORY;
+            goto done;
+        }
+        for (v = 0; v < chi; v++)
+            for (u = 0; u < cwi; u++)
+                sat[(v + 1) * (cwi + 1) + u + 1] = sat[v * (cwi + 1) + u + 1] +
+                                                   sat[(v + 1) * (cwi + 1) + u] -
+                                                   sat[v * (cwi + 1) + u] + (needed[v * cwi + u] != 0);
         for (row = (size_t)sy0; row < (size_t)sy1; row++) {
             /* a source row whose samples all move less than its distance
              * from the band (with the bound the band's reach uses) lands
@@ -454,18 +498,79 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             for (i = row * w * (size_t)spp; i < last; i++) {
                 const dof_lf_sample *s = &samples[i];
                 double c = shift[i];
-                /* the sample's image position seen from lens point lv, in cells */
-                double qx = ((double)s->px + ((double)s->lx - lv[0]) * c) * cells - cx0;
-                double qy = ((double)s->py + (lv[1] - (double)s->ly) * c) * cells - cy0;
-                size_t ci;
-                if (!(qx >= 0 && qx < cw && qy >= 0 && qy < ch))
+                /* the same expressions as the splat's, at the extremes */
+                double qa = ((double)s->px + ((double)s->lx - lxa) * c) * cells - cx0;
+                double qb = ((double)s->px + ((double)s->lx - lxb) * c) * cells - cx0;
+                double ra = ((double)s->py + (lya - (double)s->ly) * c) * cells - cy0;
+                double rb = ((double)s->py + (lyb - (double)s->ly) * c) * cells - cy0;
+                double xlo = qa < qb ? qa : qb, xhi = qa < qb ? qb : qa;
+                double ylo = ra < rb ? ra : rb, yhi = ra < rb ? rb : ra;
+                size_t x0c, x1c, y0c, y1c;
+                splat *t;
+                if (!(xhi >= 0 && xlo < cw && yhi >= 0 && ylo < ch))
                     continue;
-                ci = (size_t)qy * (size_t)cw + (size_t)qx;
-                if (needed[ci])
-                    cell_add(&buf[ci], s, &rule);
+                x0c = xlo < 0 ? 0 : (size_t)xlo;
+                x1c = xhi >= cw ? cwi - 1 : (size_t)xhi;
+                y0c = ylo < 0 ? 0 : (size_t)ylo;
+                y1c = yhi >= ch ? chi - 1 : (size_t)yhi;
+                if (sat[(y1c + 1) * (cwi + 1) + x1c + 1] - sat[y0c * (cwi + 1) + x1c + 1] -
+                        sat[(y1c + 1) * (cwi + 1) + x0c] + sat[y0c * (cwi + 1) + x0c] ==
+                    0)
+                    continue;
+                spx[nsp] = s->px;
+                spx[nsp + nmax] = s->py;
+                spx[nsp + 2 * nmax] = s->lx;
+                spx[nsp + 3 * nmax] = s->ly;
+                spx[nsp + 4 * nmax] = shift[i];
+                t = &sp[nsp++];
+                t->z = s->z;
+                t->r = s->r;
+                t->g = s->g;
+                t->b = s->b;
+                t->fixed = s->fixed ? FIXED_BIT : 0;
             }
         }
-        farthest_around(buf, (size_t)cw, (size_t)ch, needed, around);
+        free(sat);
+        sat = NULL;
+        cidx = malloc((nsp ? nsp : 1) * sizeof *cidx);
+        hits = malloc((nsp ? nsp : 1) * sizeof *hits);
+        if (!cidx || !hits) {
+            status = DOF_ERR_NO_MEMORY;
+            goto done;
+        }
+    }
+    for (j = 0; j < views; j++) {
+        double lv[2];
+        const double cx0 = -1, cy0 = (double)y0 * cells - 1;
+        const double cw = (double)w * cells + 2, ch = (double)bh * cells + 2;
+        const int32_t cwn = (int32_t)cw, dump = (int32_t)nc;
+        size_t nh = 0;
+        lv[0] = vlens[2 * j];
+        lv[1] = vlens[2 * j + 1];
+        for (i = 0; i < nc; i++)
+            buf[i].f.n = buf[i].b.n = 0;
+        /* each sample's cell in this view (dump, a cell nobody needs, when
+         * it lands outside the grid), without branches ... */
+        const float *restrict px = spx, *restrict py = spx + nmax, *restrict lx = spx + 2 * nmax,
+                          *restrict ly = spx + 3 * nmax, *restrict sc = spx + 4 * nmax;
+        int32_t *restrict cid = cidx;
+        for (i = 0; i < nsp; i++) {
+            double c = sc[i];
+            /* the sample's image position seen from lens point lv, in cells */
+            double qx = ((double)px[i] + ((double)lx[i] - lv[0]) * c) * cells - cx0;
+            double qy = ((double)py[i] + (lv[1] - (double)ly[i]) * c) * cells - cy0;
+            int in = (qx >= 0) & (qx < cw) & (qy >= 0) & (qy < ch);
+            int32_t xi = (int32_t)(in ? qx : 0.0), yi = (int32_t)(in ? qy : 0.0);
+            cid[i] = in ? yi * cwn + xi : dump;
+        }
+        /* ... the ones landing in a needed cell, in order ... */
+        for (i = 0; i < nsp; i++) {
+            hits[nh] = (uint32_t)i;
+            nh += needed[cidx[i]] != 0;
+        }
+        /* ... and their layers */
+        for (i = 0; i < nh; i++)
+            cell_add(&buf[cidx[hits[i]]], &sp[hits[i]], &rule);
         /* Each pixel's value in this view: the mean over its cells of the
          * front surface over the cell's coverage alpha and what lies behind
          * it over the rest.  An unoccluded surface reaches a cell with
@@ -504,11 +609,13 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                             int q;
                             cand[0] = &c->f;
                             cand[1] = &c->b;
-                            cand[2] = &around[ci];
-                            for (q = 0; q < 3 && !beh; q++)
+                            for (q = 0; q < 3 && !beh; q++) {
+                                if (q == 2)
+                                    cand[2] = farthest_around(buf, ci, (size_t)cw);
                                 if (COUNT(*cand[q]) && cand[q]->z > of->zfar &&
                                     !same_surface(&rule, cand[q]->z, of->zfar))
                                     beh = cand[q];
+                            }
                             if (beh && (beh->n & FIXED_BIT))
                                 fallback[p] = 1;
                             for (q = 0; q < 3; q++) {
@@ -525,7 +632,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                         }
                         if (!nf) {
                             /* nothing reached the cell: what lies around */
-                            f = &around[ci];
+                            f = farthest_around(buf, ci, (size_t)cw);
                             nf = COUNT(*f);
                             if (!nf)
                                 continue;
@@ -534,7 +641,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                             /* what lies around counts only if it is
                              * another surface, behind the front: on one
                              * surface alone the front covers the cell */
-                            const layer *ar = &around[ci];
+                            const layer *ar = COUNT(c->b) ? &c->b : farthest_around(buf, ci, (size_t)cw);
                             bk = COUNT(c->b) ? &c->b
                                  : COUNT(*ar) && ar->z > f->zfar && !same_surface(&rule, ar->z, f->zfar)
                                      ? ar
@@ -613,11 +720,15 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     if (stats)
         stats->pixels += bh * w;
 done:
+    free(sat);
+    free(cidx);
+    free(hits);
+    free(sp);
+    free(spx);
     free(shift);
     free(rowmax);
     free(needed);
     free(buf);
-    free(around);
     free(own);
     free(vlens);
     free(ofr);
