@@ -116,6 +116,24 @@ static int cmp_float(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
+/* Sorts n depths ascending: by insertion for a pixel's usual few (the
+ * depths are > 0 and not NaN, so equal ones are alike and any order of
+ * them gives the same array as qsort's). */
+static void sort_floats(float *z, int n)
+{
+    int k, q;
+    if (n > 32) {
+        qsort(z, (size_t)n, sizeof *z, cmp_float);
+        return;
+    }
+    for (k = 1; k < n; k++) {
+        float v = z[k];
+        for (q = k; q > 0 && z[q - 1] > v; q--)
+            z[q] = z[q - 1];
+        z[q] = v;
+    }
+}
+
 static int sample_ok(const dof_lf_sample *s)
 {
     return isfinite(s->px) && isfinite(s->py) && isfinite(s->lx) && isfinite(s->ly) &&
@@ -255,6 +273,72 @@ static const layer *farthest_around(const cell *in, size_t ci, size_t cw)
     return best;
 }
 
+/* The cell of each of the n samples of the splat list (arrays px, py, lx,
+ * ly, c at strides of nmax floats in spx) seen from lens point (lv0, lv1),
+ * into cid: the cell of a grid cw cells wide and ch high whose corner is at
+ * image position (cx0, cy0) cells, or dump where it lands outside.  Without
+ * branches, so that it runs in vector registers. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ALWAYS_INLINE __inline__ __attribute__((always_inline))
+#else
+#define ALWAYS_INLINE inline
+#endif
+
+/* (inlined into both builds below, each in its own instruction set) */
+static ALWAYS_INLINE void splat_cells_loop(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
+                             int cells, double cx0, double cy0, double cw, double ch, int32_t cwn,
+                             int32_t dump, int32_t *cid)
+{
+    const float *restrict px = spx, *restrict py = spx + nmax, *restrict lx = spx + 2 * nmax,
+                      *restrict ly = spx + 3 * nmax, *restrict sc = spx + 4 * nmax;
+    int32_t *restrict out = cid;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        double c = sc[i];
+        /* the sample's image position seen from lens point lv, in cells */
+        double qx = ((double)px[i] + ((double)lx[i] - lv0) * c) * cells - cx0;
+        double qy = ((double)py[i] + (lv1 - (double)ly[i]) * c) * cells - cy0;
+        int in = (qx >= 0) & (qx < cw) & (qy >= 0) & (qy < ch);
+        int32_t xi = (int32_t)(in ? qx : 0.0), yi = (int32_t)(in ? qy : 0.0);
+        out[i] = in ? yi * cwn + xi : dump;
+    }
+}
+
+/* The loop compiled for the baseline instruction set and, where the
+ * camera's rays are (camera_internal.h), for AVX2 too, picked at run time.
+ * Neither contracts a*b+c into a fused multiply-add (ISO C mode; AVX2 does
+ * not include FMA) and conversions are correctly rounded in both, so the
+ * two give the same cells. */
+static void splat_cells_generic(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
+                                int cells, double cx0, double cy0, double cw, double ch,
+                                int32_t cwn, int32_t dump, int32_t *cid)
+{
+    splat_cells_loop(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
+}
+
+#if DOF__AVX2_DISPATCH
+__attribute__((target("avx2")))
+static void splat_cells_avx2(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
+                             int cells, double cx0, double cy0, double cw, double ch, int32_t cwn,
+                             int32_t dump, int32_t *cid)
+{
+    splat_cells_loop(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
+}
+#endif
+
+static void splat_cells(size_t n, size_t nmax, const float *spx, double lv0, double lv1, int cells,
+                        double cx0, double cy0, double cw, double ch, int32_t cwn, int32_t dump,
+                        int32_t *cid)
+{
+#if DOF__AVX2_DISPATCH
+    if (dof__cpu_has_avx2()) {
+        splat_cells_avx2(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
+        return;
+    }
+#endif
+    splat_cells_generic(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
+}
+
 dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samples, int spp,
                                 const dof_reconstruct_options *opt, int y0, int y1, float *rgbz,
                                 size_t stride, dof_reconstruct_stats *stats)
@@ -390,7 +474,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                 fallback[p] = 3;
             for (k = 0; k < spp; k++)
                 own[p * (size_t)spp + (size_t)k] = s[k].z;
-            qsort(own + p * (size_t)spp, (size_t)spp, sizeof *own, cmp_float);
+            sort_floats(own + p * (size_t)spp, spp);
             /* A pixel whose own samples see more than two surfaces: a cell
              * keeps two layers, so a third would be lost in every view. */
             if (!fallback[p]) {
@@ -549,20 +633,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
         lv[1] = vlens[2 * j + 1];
         for (i = 0; i < nc; i++)
             buf[i].f.n = buf[i].b.n = 0;
-        /* each sample's cell in this view (dump, a cell nobody needs, when
-         * it lands outside the grid), without branches ... */
-        const float *restrict px = spx, *restrict py = spx + nmax, *restrict lx = spx + 2 * nmax,
-                          *restrict ly = spx + 3 * nmax, *restrict sc = spx + 4 * nmax;
-        int32_t *restrict cid = cidx;
-        for (i = 0; i < nsp; i++) {
-            double c = sc[i];
-            /* the sample's image position seen from lens point lv, in cells */
-            double qx = ((double)px[i] + ((double)lx[i] - lv[0]) * c) * cells - cx0;
-            double qy = ((double)py[i] + (lv[1] - (double)ly[i]) * c) * cells - cy0;
-            int in = (qx >= 0) & (qx < cw) & (qy >= 0) & (qy < ch);
-            int32_t xi = (int32_t)(in ? qx : 0.0), yi = (int32_t)(in ? qy : 0.0);
-            cid[i] = in ? yi * cwn + xi : dump;
-        }
+        /* each sample's cell in this view, without branches ... */
+        splat_cells(nsp, nmax, spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
         /* ... the ones landing in a needed cell, in order ... */
         for (i = 0; i < nsp; i++) {
             hits[nh] = (uint32_t)i;
