@@ -358,7 +358,6 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     own_front *ofr = NULL;
     cell *buf = NULL;
     int32_t *sat = NULL, *cidx = NULL;
-    uint32_t *hits = NULL;
     splat *sp = NULL;
     float *spx = NULL;        /* 5 arrays of the splat list: px, py, lx, ly, c */
     size_t nsp = 0;
@@ -617,8 +616,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
         free(sat);
         sat = NULL;
         cidx = malloc((nsp ? nsp : 1) * sizeof *cidx);
-        hits = malloc((nsp ? nsp : 1) * sizeof *hits);
-        if (!cidx || !hits) {
+        if (!cidx) {
             status = DOF_ERR_NO_MEMORY;
             goto done;
         }
@@ -628,21 +626,18 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
         const double cx0 = -1, cy0 = (double)y0 * cells - 1;
         const double cw = (double)w * cells + 2, ch = (double)bh * cells + 2;
         const int32_t cwn = (int32_t)cw, dump = (int32_t)nc;
-        size_t nh = 0;
         lv[0] = vlens[2 * j];
         lv[1] = vlens[2 * j + 1];
         for (i = 0; i < nc; i++)
             buf[i].f.n = buf[i].b.n = 0;
-        /* each sample's cell in this view, without branches ... */
+        /* each sample's cell in this view, without branches, then the
+         * samples landing in needed cells join their layers (a list of
+         * those first, without a branch, cost more than the branch: about
+         * nine in ten land in a needed cell) */
         splat_cells(nsp, nmax, spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
-        /* ... the ones landing in a needed cell, in order ... */
-        for (i = 0; i < nsp; i++) {
-            hits[nh] = (uint32_t)i;
-            nh += needed[cidx[i]] != 0;
-        }
-        /* ... and their layers */
-        for (i = 0; i < nh; i++)
-            cell_add(&buf[cidx[hits[i]]], &sp[hits[i]], &rule);
+        for (i = 0; i < nsp; i++)
+            if (needed[cidx[i]])
+                cell_add(&buf[cidx[i]], &sp[i], &rule);
         /* Each pixel's value in this view: the mean over its cells of the
          * front surface over the cell's coverage alpha and what lies behind
          * it over the rest.  An unoccluded surface reaches a cell with
@@ -794,7 +789,6 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
 done:
     free(sat);
     free(cidx);
-    free(hits);
     free(sp);
     free(spx);
     free(shift);
