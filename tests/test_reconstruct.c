@@ -13,7 +13,8 @@
  *   4. A near card in focus over a bright blurred far card: every pixel of
  *      the near card's interior is exactly the near card's radiance (no far
  *      light through it).
- *   5. Bit-identical across bands of rows (threads): 1, 3 and 7 bands.
+ *   5. Bit-identical across bands of rows (threads): 1, 3 and 7 bands; 1
+ *      and 7 with 3 x 3 cells a pixel.
  *
  * Prints its figures and exits 1 if a promise fails. */
 #include "dof_scene.h"
@@ -215,7 +216,7 @@ static void test_stay(void)
 
 /* Renders with the sample hook, then reconstructs in `bands` bands. */
 static int render_both(const dof_scene *sc, const dof_camera *cam, int spp, uint64_t seed,
-                       int views, int bands, float *uniform, float *recon,
+                       int views, int cells, int bands, float *uniform, float *recon,
                        dof_reconstruct_stats *st)
 {
     size_t n = (size_t)cam->width * (size_t)cam->height;
@@ -231,6 +232,7 @@ static int render_both(const dof_scene *sc, const dof_camera *cam, int spp, uint
     o.samples = s;
     memset(&ro, 0, sizeof ro);
     ro.views = views;
+    ro.cells = cells;
     if (dof_render_tile(sc, cam, &o, 0, 0, cam->width, cam->height, uniform,
                         (size_t)cam->width) != DOF_OK)
         ok = 0;
@@ -298,7 +300,7 @@ static void test_card(void)
             }
             ref[j * W + i] = sum / ((double)Q * Q);
         }
-    if (!render_both(sc, &cam, 16, 0, 0, 1, uni, rec, NULL)) {
+    if (!render_both(sc, &cam, 16, 0, 0, 0, 1, uni, rec, NULL)) {
         EXPECT(0, "render");
         dof_scene_free(sc);
         return;
@@ -347,9 +349,9 @@ static void test_occlusion(void)
     dof_camera_project(&cam, lo, &x0, &y1, &dummy);
     dof_camera_project(&cam, hi, &x1, &y0, &dummy);
     memset(&st, 0, sizeof st);
-    if (!render_both(sc, &cam, 16, 0, 0, 1, uni, r1, &st) ||
-        !render_both(sc, &cam, 16, 0, 0, 3, uni, r3, NULL) ||
-        !render_both(sc, &cam, 16, 0, 0, 7, uni, r7, NULL)) {
+    if (!render_both(sc, &cam, 16, 0, 0, 0, 1, uni, r1, &st) ||
+        !render_both(sc, &cam, 16, 0, 0, 0, 3, uni, r3, NULL) ||
+        !render_both(sc, &cam, 16, 0, 0, 0, 7, uni, r7, NULL)) {
         EXPECT(0, "render");
         dof_scene_free(sc);
         return;
@@ -366,6 +368,17 @@ static void test_occlusion(void)
     i = memcmp(r1, r3, sizeof r1) == 0 && memcmp(r1, r7, sizeof r1) == 0;
     printf("bands: 1, 3 and 7 bands of rows %s\n", i ? "bit-identical" : "DIFFER");
     EXPECT(i, "bands differ");
+    /* the same with 3 x 3 cells a pixel, whose grid the splat indexes
+     * differently: 1 and 7 bands, 16 views */
+    if (!render_both(sc, &cam, 16, 0, 16, 3, 1, uni, r1, NULL) ||
+        !render_both(sc, &cam, 16, 0, 16, 3, 7, uni, r7, NULL)) {
+        EXPECT(0, "render");
+        dof_scene_free(sc);
+        return;
+    }
+    i = memcmp(r1, r7, sizeof r1) == 0;
+    printf("bands: 3 x 3 cells a pixel, 1 and 7 bands %s\n", i ? "bit-identical" : "DIFFER");
+    EXPECT(i, "bands differ with 3 x 3 cells");
     dof_scene_free(sc);
 }
 
