@@ -273,24 +273,25 @@ static const layer *farthest_around(const cell *in, size_t ci, size_t cw)
     return best;
 }
 
-/* The cell of each of the n samples of the splat list (arrays px, py, lx,
- * ly, c at strides of nmax floats in spx) seen from lens point (lv0, lv1),
- * into cid: the cell of a grid cw cells wide and ch high whose corner is at
- * image position (cx0, cy0) cells, or dump where it lands outside.  Without
- * branches, so that it runs in vector registers. */
 #if defined(__GNUC__) || defined(__clang__)
 #define ALWAYS_INLINE __inline__ __attribute__((always_inline))
 #else
 #define ALWAYS_INLINE inline
 #endif
 
-/* (inlined into both builds below, each in its own instruction set) */
-static ALWAYS_INLINE void splat_cells_loop(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
-                             int cells, double cx0, double cy0, double cw, double ch, int32_t cwn,
-                             int32_t dump, int32_t *cid)
+/* The cell of each of the n samples of the splat list (arrays px, py, lx,
+ * ly, c at strides of nmax floats in spx) seen from lens point (lv0, lv1),
+ * into cid: the cell of a grid cw cells wide and ch high whose corner is at
+ * image position (cx0, cy0) cells, or dump where it lands outside.  Without
+ * branches, so that it runs in vector registers; inlined into both builds
+ * below, each in its own instruction set. */
+static ALWAYS_INLINE void splat_cells_loop(size_t n, size_t nmax, const float *spx, double lv0,
+                                           double lv1, int cells, double cx0, double cy0,
+                                           double cw, double ch, int32_t cwn, int32_t dump,
+                                           int32_t *cid)
 {
     const float *restrict px = spx, *restrict py = spx + nmax, *restrict lx = spx + 2 * nmax,
-                      *restrict ly = spx + 3 * nmax, *restrict sc = spx + 4 * nmax;
+                          *restrict ly = spx + 3 * nmax, *restrict sc = spx + 4 * nmax;
     int32_t *restrict out = cid;
     size_t i;
     for (i = 0; i < n; i++) {
@@ -559,8 +560,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             lyb = vlens[2 * j + 1] > lyb ? vlens[2 * j + 1] : lyb;
         }
         sat = calloc((cwi + 1) * (chi + 1), sizeof *sat);
-        sp = malloc((size_t)(sy1 - sy0) * w * (size_t)spp * sizeof *sp);
-        spx = malloc(5 * (size_t)(sy1 - sy0) * w * (size_t)spp * sizeof *spx);
+        sp = malloc((nmax ? nmax : 1) * sizeof *sp);
+        spx = malloc(5 * (nmax ? nmax : 1) * sizeof *spx);
         if (!sat || !sp || !spx) {
             status = DOF_ERR_NO_MEMORY;
             goto done;
