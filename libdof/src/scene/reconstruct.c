@@ -281,35 +281,27 @@ static const layer *farthest_around(const cell *in, size_t ci, size_t cw)
 
 /* The cell of each of the n samples of the splat list (arrays px, py, lx,
  * ly, c at strides of nmax floats in spx) seen from lens point (lv0, lv1),
- * into cid: the cell of the band's grid, cw cells wide and ch high, or dump
- * where it lands outside.  Single precision, so that twice as many samples
- * share a vector register: its rounding moves a sample by a few units in
- * the 24th bit of its coordinate, 0.0005 px at 4096 px.
- * The coordinate is computed in the whole image's cells plus one (the
- * band's ring starts one cell before its first row), the same in every
- * band, and only then compared with the band's rows, so that a sample lands
- * in the same cell whatever the band.  Without branches, so that it runs in
- * vector registers; inlined into both builds below, each in its own
- * instruction set. */
+ * into cid: the cell of a grid cw cells wide and ch high whose corner is at
+ * image position (cx0, cy0) cells, or dump where it lands outside.  Without
+ * branches, so that it runs in vector registers; inlined into both builds
+ * below, each in its own instruction set. */
 static ALWAYS_INLINE void splat_cells_loop(size_t n, size_t nmax, const float *spx, double lv0,
-                                           double lv1, int cells, int32_t row0, int32_t cw,
-                                           int32_t ch, int32_t dump, int32_t *cid)
+                                           double lv1, int cells, double cx0, double cy0,
+                                           double cw, double ch, int32_t cwn, int32_t dump,
+                                           int32_t *cid)
 {
     const float *restrict px = spx, *restrict py = spx + nmax, *restrict lx = spx + 2 * nmax,
                           *restrict ly = spx + 3 * nmax, *restrict sc = spx + 4 * nmax;
-    const float l0 = (float)lv0, l1 = (float)lv1, k = (float)cells, wf = (float)cw,
-                ya = (float)row0, yb = (float)(row0 + ch);
     int32_t *restrict out = cid;
     size_t i;
     for (i = 0; i < n; i++) {
-        float c = sc[i];
-        /* the sample's image position seen from lens point lv, in cells,
-         * plus one */
-        float qx = (px[i] + (lx[i] - l0) * c) * k + 1.0f;
-        float qy = (py[i] + (l1 - ly[i]) * c) * k + 1.0f;
-        int in = (qx >= 0) & (qx < wf) & (qy >= ya) & (qy < yb);
-        int32_t xi = (int32_t)(in ? qx : 0.0f), yi = (int32_t)(in ? qy : ya) - row0;
-        out[i] = in ? yi * cw + xi : dump;
+        double c = sc[i];
+        /* the sample's image position seen from lens point lv, in cells */
+        double qx = ((double)px[i] + ((double)lx[i] - lv0) * c) * cells - cx0;
+        double qy = ((double)py[i] + (lv1 - (double)ly[i]) * c) * cells - cy0;
+        int in = (qx >= 0) & (qx < cw) & (qy >= 0) & (qy < ch);
+        int32_t xi = (int32_t)(in ? qx : 0.0), yi = (int32_t)(in ? qy : 0.0);
+        out[i] = in ? yi * cwn + xi : dump;
     }
 }
 
@@ -319,32 +311,33 @@ static ALWAYS_INLINE void splat_cells_loop(size_t n, size_t nmax, const float *s
  * not include FMA) and conversions are correctly rounded in both, so the
  * two give the same cells. */
 static void splat_cells_generic(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
-                                int cells, int32_t row0, int32_t cw, int32_t ch, int32_t dump,
-                                int32_t *cid)
+                                int cells, double cx0, double cy0, double cw, double ch,
+                                int32_t cwn, int32_t dump, int32_t *cid)
 {
-    splat_cells_loop(n, nmax, spx, lv0, lv1, cells, row0, cw, ch, dump, cid);
+    splat_cells_loop(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
 }
 
 #if DOF__AVX2_DISPATCH
 __attribute__((target("avx2")))
 static void splat_cells_avx2(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
-                             int cells, int32_t row0, int32_t cw, int32_t ch, int32_t dump,
-                             int32_t *cid)
+                             int cells, double cx0, double cy0, double cw, double ch, int32_t cwn,
+                             int32_t dump, int32_t *cid)
 {
-    splat_cells_loop(n, nmax, spx, lv0, lv1, cells, row0, cw, ch, dump, cid);
+    splat_cells_loop(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
 }
 #endif
 
 static void splat_cells(size_t n, size_t nmax, const float *spx, double lv0, double lv1, int cells,
-                        int32_t row0, int32_t cw, int32_t ch, int32_t dump, int32_t *cid)
+                        double cx0, double cy0, double cw, double ch, int32_t cwn, int32_t dump,
+                        int32_t *cid)
 {
 #if DOF__AVX2_DISPATCH
     if (dof__cpu_has_avx2()) {
-        splat_cells_avx2(n, nmax, spx, lv0, lv1, cells, row0, cw, ch, dump, cid);
+        splat_cells_avx2(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
         return;
     }
 #endif
-    splat_cells_generic(n, nmax, spx, lv0, lv1, cells, row0, cw, ch, dump, cid);
+    splat_cells_generic(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
 }
 
 dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samples, int spp,
@@ -555,8 +548,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
      * of them) lands nothing any view reads. */
     {
         const size_t cwi = w * (size_t)cells + 2, chi = bh * (size_t)cells + 2;
-        const int32_t row0 = (int32_t)y0 * cells;   /* the band's ring row, in cells plus one */
-        const float wf = (float)cwi, ya = (float)row0, yb = (float)(row0 + (int32_t)chi);
+        const double cx0 = -1, cy0 = (double)y0 * cells - 1;
+        const double cw = (double)cwi, ch = (double)chi;
         double lxa = vlens[0], lxb = vlens[0], lya = vlens[1], lyb = vlens[1];
         size_t row, u, v;
         nmax = (size_t)(sy1 - sy0) * w * (size_t)spp;
@@ -588,22 +581,22 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                 continue;
             for (i = row * w * (size_t)spp; i < last; i++) {
                 const dof_lf_sample *s = &samples[i];
-                const float c = shift[i], k = (float)cells;
+                double c = shift[i];
                 /* the same expressions as the splat's, at the extremes */
-                float qa = (s->px + (s->lx - (float)lxa) * c) * k + 1.0f;
-                float qb = (s->px + (s->lx - (float)lxb) * c) * k + 1.0f;
-                float ra = (s->py + ((float)lya - s->ly) * c) * k + 1.0f;
-                float rb = (s->py + ((float)lyb - s->ly) * c) * k + 1.0f;
-                float xlo = qa < qb ? qa : qb, xhi = qa < qb ? qb : qa;
-                float ylo = ra < rb ? ra : rb, yhi = ra < rb ? rb : ra;
+                double qa = ((double)s->px + ((double)s->lx - lxa) * c) * cells - cx0;
+                double qb = ((double)s->px + ((double)s->lx - lxb) * c) * cells - cx0;
+                double ra = ((double)s->py + (lya - (double)s->ly) * c) * cells - cy0;
+                double rb = ((double)s->py + (lyb - (double)s->ly) * c) * cells - cy0;
+                double xlo = qa < qb ? qa : qb, xhi = qa < qb ? qb : qa;
+                double ylo = ra < rb ? ra : rb, yhi = ra < rb ? rb : ra;
                 size_t x0c, x1c, y0c, y1c;
                 splat *t;
-                if (!(xhi >= 0 && xlo < wf && yhi >= ya && ylo < yb))
+                if (!(xhi >= 0 && xlo < cw && yhi >= 0 && ylo < ch))
                     continue;
                 x0c = xlo < 0 ? 0 : (size_t)xlo;
-                x1c = xhi >= wf ? cwi - 1 : (size_t)xhi;
-                y0c = ylo < ya ? 0 : (size_t)((int32_t)ylo - row0);
-                y1c = yhi >= yb ? chi - 1 : (size_t)((int32_t)yhi - row0);
+                x1c = xhi >= cw ? cwi - 1 : (size_t)xhi;
+                y0c = ylo < 0 ? 0 : (size_t)ylo;
+                y1c = yhi >= ch ? chi - 1 : (size_t)yhi;
                 if (sat[(y1c + 1) * (cwi + 1) + x1c + 1] - sat[y0c * (cwi + 1) + x1c + 1] -
                         sat[(y1c + 1) * (cwi + 1) + x0c] + sat[y0c * (cwi + 1) + x0c] ==
                     0)
@@ -631,8 +624,9 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     }
     for (j = 0; j < views; j++) {
         double lv[2];
-        const double cw = (double)w * cells + 2;
-        const int32_t cwn = (int32_t)cw, chn = (int32_t)bh * cells + 2, dump = (int32_t)nc;
+        const double cx0 = -1, cy0 = (double)y0 * cells - 1;
+        const double cw = (double)w * cells + 2, ch = (double)bh * cells + 2;
+        const int32_t cwn = (int32_t)cw, dump = (int32_t)nc;
         lv[0] = vlens[2 * j];
         lv[1] = vlens[2 * j + 1];
         for (i = 0; i < nc; i++)
@@ -641,7 +635,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
          * samples landing in needed cells join their layers (a list of
          * those first, without a branch, cost more than the branch: about
          * nine in ten land in a needed cell) */
-        splat_cells(nsp, nmax, spx, lv[0], lv[1], cells, (int32_t)y0 * cells, cwn, chn, dump, cidx);
+        splat_cells(nsp, nmax, spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
         for (i = 0; i < nsp; i++)
             if (needed[cidx[i]])
                 cell_add(&buf[cidx[i]], &sp[i], &rule);
