@@ -13,7 +13,8 @@
  *   4. A near card in focus over a bright blurred far card: every pixel of
  *      the near card's interior is exactly the near card's radiance (no far
  *      light through it).
- *   5. Bit-identical across bands of rows (threads): 1, 3 and 7 bands.
+ *   5. Bit-identical across bands of rows (threads): 1, 3 and 7 bands; 1
+ *      and 7 with 3 x 3 cells a pixel.
  *
  * Prints its figures and exits 1 if a promise fails. */
 #include "dof_scene.h"
@@ -215,7 +216,7 @@ static void test_stay(void)
 
 /* Renders with the sample hook, then reconstructs in `bands` bands. */
 static int render_both(const dof_scene *sc, const dof_camera *cam, int spp, uint64_t seed,
-                       int views, int bands, float *uniform, float *recon,
+                       int views, int cells, int bands, float *uniform, float *recon,
                        dof_reconstruct_stats *st)
 {
     size_t n = (size_t)cam->width * (size_t)cam->height;
@@ -231,6 +232,7 @@ static int render_both(const dof_scene *sc, const dof_camera *cam, int spp, uint
     o.samples = s;
     memset(&ro, 0, sizeof ro);
     ro.views = views;
+    ro.cells = cells;
     if (dof_render_tile(sc, cam, &o, 0, 0, cam->width, cam->height, uniform,
                         (size_t)cam->width) != DOF_OK)
         ok = 0;
@@ -319,7 +321,7 @@ static void card_case(double cx0, double cx1, int band, int seeds)
         }
     memset(&st, 0, sizeof st);
     for (k = 0; k < seeds; k++) {
-        if (!render_both(sc, &cam, 16, (uint64_t)k, 0, 1, uni, rec, &st)) {
+        if (!render_both(sc, &cam, 16, (uint64_t)k, 0, 0, 1, uni, rec, &st)) {
             EXPECT(0, "render");
             dof_scene_free(sc);
             return;
@@ -354,8 +356,8 @@ static void card_case(double cx0, double cx1, int band, int seeds)
         /* Tolerances: a pixel right at the border takes about half its
          * lens from its own 8 or so samples there, so its error is about
          * uniform's; over these pixels the RMSE must be below 0.8 of
-         * uniform's (measured 0.70).  Their mean to 0.5 %: uniform's is off
-         * by -0.33 % over these 8 seeds, reconstruction's by +0.13 %;
+         * uniform's (measured 0.69).  Their mean to 0.5 %: uniform's is off
+         * by -0.33 % over these 8 seeds, reconstruction's by +0.11 %;
          * resolving every view instead lets the bright card through, +3.4 %,
          * and taking the mirrored views as the ones that see past the
          * border gives +0.71 %. */
@@ -406,9 +408,9 @@ static void test_occlusion(void)
     dof_camera_project(&cam, lo, &x0, &y1, &dummy);
     dof_camera_project(&cam, hi, &x1, &y0, &dummy);
     memset(&st, 0, sizeof st);
-    if (!render_both(sc, &cam, 16, 0, 0, 1, uni, r1, &st) ||
-        !render_both(sc, &cam, 16, 0, 0, 3, uni, r3, NULL) ||
-        !render_both(sc, &cam, 16, 0, 0, 7, uni, r7, NULL)) {
+    if (!render_both(sc, &cam, 16, 0, 0, 0, 1, uni, r1, &st) ||
+        !render_both(sc, &cam, 16, 0, 0, 0, 3, uni, r3, NULL) ||
+        !render_both(sc, &cam, 16, 0, 0, 0, 7, uni, r7, NULL)) {
         EXPECT(0, "render");
         dof_scene_free(sc);
         return;
@@ -425,6 +427,17 @@ static void test_occlusion(void)
     i = memcmp(r1, r3, sizeof r1) == 0 && memcmp(r1, r7, sizeof r1) == 0;
     printf("bands: 1, 3 and 7 bands of rows %s\n", i ? "bit-identical" : "DIFFER");
     EXPECT(i, "bands differ");
+    /* the same with 3 x 3 cells a pixel, whose grid the splat indexes
+     * differently: 1 and 7 bands, 16 views */
+    if (!render_both(sc, &cam, 16, 0, 16, 3, 1, uni, r1, NULL) ||
+        !render_both(sc, &cam, 16, 0, 16, 3, 7, uni, r7, NULL)) {
+        EXPECT(0, "render");
+        dof_scene_free(sc);
+        return;
+    }
+    i = memcmp(r1, r7, sizeof r1) == 0;
+    printf("bands: 3 x 3 cells a pixel, 1 and 7 bands %s\n", i ? "bit-identical" : "DIFFER");
+    EXPECT(i, "bands differ with 3 x 3 cells");
     dof_scene_free(sc);
 }
 
