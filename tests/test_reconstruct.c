@@ -358,9 +358,9 @@ static void card_case(double cx0, double cx1, int band, int seeds)
          * uniform's; over these pixels the RMSE must be below 0.8 of
          * uniform's (measured 0.69).  Their mean to 0.5 %: uniform's is off
          * by -0.33 % over these 8 seeds, reconstruction's by +0.11 %;
-         * resolving every view instead lets the bright card through, +3.4 %,
+         * resolving every view instead lets the bright card through, +3.3 %,
          * and taking the mirrored views as the ones that see past the
-         * border gives +0.71 %. */
+         * border gives +0.68 %. */
         EXPECT(e_r < 0.8 * e_u, "border card: reconstruction RMSE %g not below 0.8 of uniform's %g",
                e_r, e_u);
         EXPECT(fabs(m_rec / m_ref - 1) <= 0.005, "border card: mean off by %g", m_rec / m_ref - 1);
