@@ -185,6 +185,22 @@ static int sees_traced(const border_test *t, double lx, double ly)
     return 1;
 }
 
+/* The radiance of a pixel's spp samples summed into sum (added to it):
+ * all of them, or with t only those whose lens points would show what was
+ * not traced.  Returns how many were summed. */
+static int own_sum(const dof_lf_sample *s, int spp, const border_test *t, double sum[3])
+{
+    int k, n = 0;
+    for (k = 0; k < spp; k++)
+        if (!t || !sees_traced(t, s[k].lx, s[k].ly)) {
+            sum[0] += s[k].r;
+            sum[1] += s[k].g;
+            sum[2] += s[k].b;
+            n++;
+        }
+    return n;
+}
+
 static int cmp_float(const void *a, const void *b)
 {
     float x = *(const float *)a, y = *(const float *)b;
@@ -532,28 +548,20 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
             size_t p = (size_t)(y - y0) * w + (size_t)x;
             int k, sharp = 1;
-            double most = 0, edge, c0 = INFINITY, c1 = -INFINITY;
+            double c0 = INFINITY, c1 = -INFINITY;
             for (k = 0; k < spp; k++) {
                 double c = shift[(size_t)(s - samples) + (size_t)k];
+                double move = fabs(c) * (sqrt((double)s[k].lx * s[k].lx + (double)s[k].ly * s[k].ly) + lmax);
                 c0 = c < c0 ? c : c0;
                 c1 = c > c1 ? c : c1;
-                double move = fabs(shift[(size_t)(s - samples) + (size_t)k]) *
-                              (sqrt((double)s[k].lx * s[k].lx + (double)s[k].ly * s[k].ly) + lmax);
                 if (s[k].fixed)
                     fallback[p] = 1;
                 if (!(move < sharp_px))
                     sharp = 0;
-                if (move > most)
-                    most = move;
             }
             /* Near the border some views would show what lies outside the
              * image, where nothing was traced: such a pixel takes those
              * views' share of the lens from its own samples (below). */
-            edge = x < y ? x : y;
-            if (cam->width - 1 - x < edge)
-                edge = cam->width - 1 - x;
-            if (cam->height - 1 - y < edge)
-                edge = cam->height - 1 - y;
             bt[p].px = x + 0.5;
             bt[p].py = y + 0.5;
             bt[p].c[0] = c0;
@@ -562,7 +570,6 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             bt[p].rad[1] = fabs(c1) * lmax + BORDER_SLACK;
             bt[p].w = cam->width;
             bt[p].h = cam->height;
-            (void)most;
             if (sharp && !fallback[p])
                 fallback[p] = 2;
             for (k = 0; k < spp; k++)
@@ -867,14 +874,11 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                     /* no sample reached the pixel in this view: its own
                      * samples' mean, an unbiased estimate of the whole
                      * lens, stands in for the view */
-                    const dof_lf_sample *o = samples + ((size_t)(y + y0) * w + (size_t)x) * (size_t)spp;
-                    int k;
-                    for (k = 0; k < spp; k++) {
-                        r += o[k].r;
-                        g += o[k].g;
-                        b += o[k].b;
-                    }
-                    got = spp;
+                    double m[3] = {0, 0, 0};
+                    got = own_sum(samples + ((size_t)(y + y0) * w + (size_t)x) * (size_t)spp, spp, NULL, m);
+                    r = m[0];
+                    g = m[1];
+                    b = m[2];
                     if (stats)
                         stats->empty_views++;
                 }
@@ -889,18 +893,13 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             size_t p = (size_t)(y - y0) * w + (size_t)x;
             float *out = rgbz + 4 * ((size_t)(y - y0) * stride + (size_t)x);
             double r, g, b;
+            const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
             if (fallback[p] || nviews[p] == 0) {
-                const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
-                int k;
-                r = g = b = 0;
-                for (k = 0; k < spp; k++) {
-                    r += s[k].r;
-                    g += s[k].g;
-                    b += s[k].b;
-                }
-                r /= spp;
-                g /= spp;
-                b /= spp;
+                double m[3] = {0, 0, 0};
+                own_sum(s, spp, NULL, m);
+                r = m[0] / spp;
+                g = m[1] / spp;
+                b = m[2] / spp;
                 if (stats && fallback[p] == 2)
                     stats->sharp_pixels++;
                 else if (stats && fallback[p] == 3)
@@ -914,26 +913,13 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                  * content over their share of the lens, fV, and the
                  * pixel's own samples whose lens points lie in the rest
                  * over 1 - fV (all of its own samples if none does) */
-                const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
-                double ro = 0, go = 0, bo = 0, fv = vpart[p];
-                int k, n = 0;
-                for (k = 0; k < spp; k++)
-                    if (!sees_traced(&bt[p], s[k].lx, s[k].ly)) {
-                        ro += s[k].r;
-                        go += s[k].g;
-                        bo += s[k].b;
-                        n++;
-                    }
+                double m[3] = {0, 0, 0}, fv = vpart[p];
+                int n = own_sum(s, spp, &bt[p], m);
                 if (!n)
-                    for (k = 0; k < spp; k++) {
-                        ro += s[k].r;
-                        go += s[k].g;
-                        bo += s[k].b;
-                        n++;
-                    }
-                r = fv * acc[p][0] / nviews[p] + (1 - fv) * ro / n;
-                g = fv * acc[p][1] / nviews[p] + (1 - fv) * go / n;
-                b = fv * acc[p][2] / nviews[p] + (1 - fv) * bo / n;
+                    n = own_sum(s, spp, NULL, m);
+                r = fv * acc[p][0] / nviews[p] + (1 - fv) * m[0] / n;
+                g = fv * acc[p][1] / nviews[p] + (1 - fv) * m[1] / n;
+                b = fv * acc[p][2] / nviews[p] + (1 - fv) * m[2] / n;
                 if (stats)
                     stats->partial_pixels++;
             } else {
