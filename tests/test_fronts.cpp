@@ -99,6 +99,31 @@ void test_geomean()
     report(std::isnan(pc::geometric_mean({})), "geometric-mean-empty", "NaN");
 }
 
+// The reconstruction's cap on made-up squared errors of the kept pixels.
+void test_cap()
+{
+    bool ext = true;
+    // K falls as 1/M: 8, 2, 0.5 at 4, 16, 64 (K = 32 / M); the target 1 is K at 32 spp
+    double c = pc::reconstruct_cap({{4, 8}, {16, 2}, {64, 0.5}}, 1, 64, ext);
+    report(near(c, 2) && !ext, "cap-between", "K = 32 / M, target 1: %.12g (2, M* = 32), extended %d", c, ext);
+    // everything kept: K(64) is the target itself
+    c = pc::reconstruct_cap({{4, 16}, {16, 4}, {64, 1}}, 1, 64, ext);
+    report(near(c, 1) && !ext, "cap-all-kept", "%.12g (1)", c);
+    // below the list: K(4) = 0.5 under the target 1, slope 1 from 4 and 16
+    c = pc::reconstruct_cap({{4, 0.5}, {16, 0.125}, {64, 0.03125}}, 1, 64, ext);
+    report(near(c, 32) && ext, "cap-extended", "%.12g (32, M* = 2), extended %d", c, ext);
+    // nothing kept carries error: no cap
+    c = pc::reconstruct_cap({{4, 0}, {16, 0}, {64, 0}}, 1, 64, ext);
+    report(std::isnan(c), "cap-none", "%.12g (NaN)", c);
+    // K reaches 0 after crossing the target: M* is at least the spp before
+    c = pc::reconstruct_cap({{4, 8}, {16, 2}, {64, 0}}, 1, 64, ext);
+    report(near(c, 4) && !ext, "cap-zero-after", "%.12g (4: M* >= 16)", c);
+    report(std::isnan(pc::reconstruct_cap({{64, 1}}, 1, 64, ext)), "cap-one-spp", "NaN");
+    // everything kept, K at 64 a rounding above the target it equals
+    c = pc::reconstruct_cap({{4, 16}, {16, 4}, {64, 1 + 1e-15}}, 1, 64, ext);
+    report(near(c, 1) && !ext, "cap-all-kept-rounded", "%.12g (1), extended %d", c, ext);
+}
+
 } // namespace
 
 int main()
@@ -106,6 +131,7 @@ int main()
     test_curve();
     test_front();
     test_geomean();
+    test_cap();
     std::printf("fronts tests: %d passed, %d failed\n", g_passed, g_failed);
     return g_failed ? 1 : 0;
 }

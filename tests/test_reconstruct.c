@@ -15,6 +15,9 @@
  *      light through it).
  *   5. Bit-identical across bands of rows (threads): 1, 3 and 7 bands; 1
  *      and 7 with 3 x 3 cells a pixel.
+ *   6. The kinds output: the same for any bands, each kind counted in its
+ *      statistic, a kept pixel equal to its own samples' mean, and the
+ *      near card's in-focus interior kept as sharp.
  *
  * Prints its figures and exits 1 if a promise fails. */
 #include "dof_scene.h"
@@ -215,6 +218,9 @@ static void test_stay(void)
 }
 
 /* Renders with the sample hook, then reconstructs in `bands` bands. */
+/* kinds output of the next render_both, or NULL */
+static unsigned char *kinds_out;
+
 static int render_both(const dof_scene *sc, const dof_camera *cam, int spp, uint64_t seed,
                        int views, int cells, int bands, float *uniform, float *recon,
                        dof_reconstruct_stats *st)
@@ -239,6 +245,7 @@ static int render_both(const dof_scene *sc, const dof_camera *cam, int spp, uint
     memcpy(recon, uniform, n * 4 * sizeof *recon);
     for (b = 0; ok && b < bands; b++) {
         int y0 = cam->height * b / bands, y1 = cam->height * (b + 1) / bands;
+        ro.kinds = kinds_out ? kinds_out + (size_t)y0 * (size_t)cam->width : NULL;
         if (dof_reconstruct_rows(cam, s, spp, &ro, y0, y1,
                                  recon + 4 * (size_t)y0 * (size_t)cam->width,
                                  (size_t)cam->width, st) != DOF_OK)
@@ -383,6 +390,80 @@ static void test_card(void)
 }
 
 /* 4 and 5. A near card in focus over a bright blurred far card. */
+/* 6. The kinds output, on the occlusion scene (the near card's sharp
+ * image spans [x0, x1] x [y0, y1]). */
+static void test_kinds(const dof_scene *sc, const dof_camera *cam, double x0, double y0, double x1,
+                       double y1)
+{
+    enum { W = 96, H = 64, KINDS = 6 };
+    static float uni[W * H * 4], r1[W * H * 4], r3[W * H * 4];
+    static unsigned char k1[W * H], k3[W * H];
+    dof_reconstruct_stats st;
+    size_t count[KINDS] = {0}, stat[KINDS];
+    int i, j, bad_mean = 0, bad_kind = 0, sharp_inside = 0, inside = 0, k;
+    double worst = 0;
+    if (cam->width != W || cam->height != H) {
+        EXPECT(0, "kinds: a %d x %d camera", cam->width, cam->height);
+        return;
+    }
+    memset(&st, 0, sizeof st);
+    memset(k1, 0xff, sizeof k1);
+    memset(k3, 0xff, sizeof k3);
+    kinds_out = k1;
+    i = render_both(sc, cam, 16, 0, 0, 0, 1, uni, r1, &st);
+    kinds_out = k3;
+    i = i && render_both(sc, cam, 16, 0, 0, 0, 3, uni, r3, NULL);
+    kinds_out = NULL;
+    if (!i) {
+        EXPECT(0, "kinds: render");
+        return;
+    }
+    EXPECT(memcmp(k1, k3, sizeof k1) == 0, "kinds: 1 and 3 bands differ");
+    for (j = 0; j < H; j++)
+        for (i = 0; i < W; i++) {
+            size_t p = (size_t)j * W + (size_t)i;
+            k = k1[p];
+            if (k >= KINDS) {
+                bad_kind++;
+                continue;
+            }
+            count[k]++;
+            if (k >= DOF_RECON_FIXED && k <= DOF_RECON_COMPLEX) {
+                /* kept: its own 16 samples' mean, which the uniform render
+                 * of the same samples is (summed in another order) */
+                double d = fabs(r1[4 * p] - uni[4 * p]);
+                double rel = d / (uni[4 * p] > 1e-6f ? uni[4 * p] : 1e-6f);
+                worst = rel > worst ? rel : worst;
+                bad_mean += rel > 1e-6;
+            }
+            if (j >= (int)ceil(y0) && j + 1 <= (int)floor(y1) && i >= (int)ceil(x0) &&
+                i + 1 <= (int)floor(x1)) {
+                inside++;
+                sharp_inside += k == DOF_RECON_SHARP;
+            }
+        }
+    stat[DOF_RECON_RESOLVED] = st.pixels - st.fallback_pixels - st.sharp_pixels - st.border_pixels -
+                               st.complex_pixels - st.partial_pixels;
+    stat[DOF_RECON_FIXED] = st.fallback_pixels;
+    stat[DOF_RECON_SHARP] = st.sharp_pixels;
+    stat[DOF_RECON_BORDER] = st.border_pixels;
+    stat[DOF_RECON_COMPLEX] = st.complex_pixels;
+    stat[DOF_RECON_PARTIAL] = st.partial_pixels;
+    printf("kinds: resolved %zu, fixed %zu, sharp %zu, border %zu, complex %zu, partial %zu; "
+           "kept pixels off their own mean by at most %.2g (relative); %d of %d interior pixels "
+           "of the near card sharp\n",
+           count[0], count[1], count[2], count[3], count[4], count[5], worst, sharp_inside, inside);
+    EXPECT(bad_kind == 0, "kinds: %d pixels unwritten or out of range", bad_kind);
+    for (k = 0; k < KINDS; k++)
+        EXPECT(count[k] == stat[k], "kinds: kind %d on %zu pixels, its statistic %zu", k, count[k],
+               stat[k]);
+    EXPECT(bad_mean == 0, "kinds: %d kept pixels are not their own mean", bad_mean);
+    EXPECT(count[DOF_RECON_RESOLVED] > 0 && count[DOF_RECON_SHARP] > 0,
+           "kinds: want resolved and sharp pixels");
+    EXPECT(inside > 100 && sharp_inside == inside, "kinds: %d of %d interior pixels sharp",
+           sharp_inside, inside);
+}
+
 static void test_occlusion(void)
 {
     enum { W = 96, H = 64 };
@@ -438,6 +519,7 @@ static void test_occlusion(void)
     i = memcmp(r1, r7, sizeof r1) == 0;
     printf("bands: 3 x 3 cells a pixel, 1 and 7 bands %s\n", i ? "bit-identical" : "DIFFER");
     EXPECT(i, "bands differ with 3 x 3 cells");
+    test_kinds(sc, &cam, x0, y0, x1, y1);
     dof_scene_free(sc);
 }
 

@@ -385,7 +385,26 @@ typedef struct dof_reconstruct_options {
     double sharp_px;          /* a pixel whose every sample moves less than this
                                  (px) in any view keeps its own mean; 0 -> 1 */
     uint64_t seed;            /* picks the views' lens points */
+    unsigned char *kinds;     /* optional output (NULL: none): for each pixel of
+                                 rows [y0, y1), laid out as rgbz (first pixel
+                                 (0, y0), row stride `stride` pixels), how it
+                                 was formed: a dof_reconstruct_kind */
 } dof_reconstruct_options;
+
+/* How dof_reconstruct_rows formed a pixel (dof_reconstruct_options.kinds);
+ * each kept-mean kind is counted in the dof_reconstruct_stats field named
+ * beside it. */
+typedef enum dof_reconstruct_kind {
+    DOF_RECON_RESOLVED = 0,   /* from the views */
+    DOF_RECON_FIXED = 1,      /* its own mean: cannot move (fallback_pixels) */
+    DOF_RECON_SHARP = 2,      /* its own mean: sharp (sharp_pixels) */
+    DOF_RECON_BORDER = 3,     /* its own mean: every view looks past the border
+                                 (border_pixels) */
+    DOF_RECON_COMPLEX = 4,    /* its own mean: more than two surfaces
+                                 (complex_pixels) */
+    DOF_RECON_PARTIAL = 5     /* near the border: views and its own samples
+                                 (partial_pixels) */
+} dof_reconstruct_kind;
 
 typedef struct dof_reconstruct_stats {
     size_t pixels;            /* pixels written */

@@ -63,7 +63,11 @@ static const char *usage_text =
     "                        thin-lens rule into --views virtual lens points and\n"
     "                        depth-buffered (see README); pixels whose samples\n"
     "                        reflect or transmit keep their own mean.  The\n"
-    "                        reconstruction's time is printed separately\n"
+    "                        reconstruction's time is printed separately, and\n"
+    "                        the EXR gains a channel `kind`: how each pixel was\n"
+    "                        formed (0 from the views; its own mean: 1 mirror or\n"
+    "                        glass, 2 sharp, 3 blurred up to the border, 4 more\n"
+    "                        than two surfaces; 5 near the border, partly its own)\n"
     "      --views N         virtual lens points for --reconstruct (default 64,\n"
     "                        at most 4096)\n"
     "  -L, --include DIR     also search DIR for #include files (POV-Ray: +LDIR);\n"
@@ -350,6 +354,8 @@ typedef struct render {
     float *ids;               /* the id channel (what each pixel's centre sees) */
     uint32_t *spp_map;        /* --adaptive: samples per pixel */
     dof_lf_sample *samples;   /* --reconstruct: every traced sample */
+    unsigned char *kinds;     /* --reconstruct: how each pixel was formed */
+    float *kind_plane;        /* the same as the EXR channel `kind` */
     dof_reconstruct_stats rstats;
     double camera_rays, seconds, recon_seconds;
 } render;
@@ -360,6 +366,8 @@ static void release(render *r)
     free(r->ids);
     free(r->spp_map);
     free(r->samples);
+    free(r->kinds);
+    free(r->kind_plane);
     dof_scene_free(r->scene);
 }
 
@@ -440,6 +448,12 @@ static int prepare(const options *o, render *r)
             return 1;
         }
         j->opt.samples = r->samples;
+        r->kinds = malloc(npx);
+        r->kind_plane = malloc(npx * sizeof *r->kind_plane);
+        if (!r->kinds || !r->kind_plane) {
+            fprintf(stderr, "%s: out of memory\n", prog);
+            return 1;
+        }
     }
     if (!o->adaptive) {
         r->camera_rays = (double)o->width * (double)o->height * j->opt.spp;
@@ -562,6 +576,7 @@ static int reconstruct(const options *o, render *r)
         bands[i].opt.seed = o->seed;
         bands[i].y0 = (int)((long)r->cam.height * i / n);
         bands[i].y1 = (int)((long)r->cam.height * (i + 1) / n);
+        bands[i].opt.kinds = r->kinds + (size_t)bands[i].y0 * (size_t)r->cam.width;
         started[i] = pthread_create(&tids[i], NULL, band_worker, &bands[i]) == 0;
         if (!started[i])
             band_worker(&bands[i]);
@@ -583,6 +598,8 @@ static int reconstruct(const options *o, render *r)
         r->rstats.partial_pixels += bands[i].stats.partial_pixels;
     }
     r->recon_seconds = now() - t0;
+    for (i = 0; i < r->cam.width * r->cam.height; i++)
+        r->kind_plane[i] = r->kinds[i];
     return status;
 }
 
@@ -594,7 +611,7 @@ static int write_image(const options *o, const render *r)
     const dof_camera *cam = &r->cam;
     const dof_scene_camera *declared = dof_scene_declared_camera(r->scene);
     exr_meta meta[32];
-    exr_plane planes[5];
+    exr_plane planes[6];
     size_t n = 0;
     char msg[1024];
     if (!o->quiet)
@@ -649,7 +666,9 @@ static int write_image(const options *o, const render *r)
     planes[2].name = "B"; planes[2].base = r->j.pixels + 2; planes[2].stride = 4;
     planes[3].name = "Z"; planes[3].base = r->j.pixels + 3; planes[3].stride = 4;
     planes[4].name = "id"; planes[4].base = r->ids; planes[4].stride = 1;
-    if (exr_write_planes(o->out_path, (int)o->width, (int)o->height, planes, 5, meta, n, msg,
+    planes[5].name = "kind"; planes[5].base = r->kind_plane; planes[5].stride = 1;
+    if (exr_write_planes(o->out_path, (int)o->width, (int)o->height, planes,
+                         o->reconstruct ? 6 : 5, meta, n, msg,
                          sizeof msg) != 0) {
         fprintf(stderr, "%s: %s: %s\n", prog, o->out_path, msg);
         return 1;

@@ -313,8 +313,15 @@ struct Summary {
     double ref_wall = 0, elapsed = 0;   // s: the reference's renders; everything for the scene
     Reading adaptive_rays, reconstruct_rays, libdof_s, povray_s, libdof_ns, povray_ns;
     double ray_ratio = NAN, reconstruct_ratio = NAN, time_ratio = NAN, time_ratio_ns = NAN;
+    // reconstruction's cap (reconstruct_cap below): the share of uniform's
+    // squared error at kSummarySpp in the pixels reconstruction keeps as
+    // their own mean, the ray ratio that share allows, and whether that
+    // ratio lies beyond uniform's spp list (read on the extended line)
+    double kept_share = NAN, recon_cap = NAN;
+    bool cap_extended = false;
     std::string povray_setting, libdof_setting;
 };
+
 
 // What every job of a corpus run shares.
 struct CorpusSettings {
@@ -394,7 +401,7 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
         unlink(tiny.out_exr.c_str());
 
         // the reference
-        cv::Mat ref;
+        cv::Mat ref, noise2;   // noise2: the reference's noise variance per pixel (0 if exact)
         double noise = 0, ref_wall = 0;
         std::string ref_kind;
         if (has_exact_reference(*info)) {
@@ -418,10 +425,17 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
             // their mean has s2 / 2, their difference 2 s2
             noise = rmse(half[0], half[1]) / 2;
             ref = (half[0] + half[1]) * 0.5;
+            // per pixel: E[(h0 - h1)^2] / 4 is the variance of their mean
+            cv::Mat d;
+            cv::subtract(half[0], half[1], d, cv::noArray(), CV_64F);
+            noise2 = d.mul(d) * 0.25;
             ref_kind = "libdof uniform " + std::to_string(ref_spp) + " spp, two halves at seeds " +
                        std::to_string(kReferenceSeed) + " and " + std::to_string(kReferenceSeed + 1);
         }
 
+        // uniform's squared error per pixel at each spp, the reference's
+        // noise in it; the reconstruct render's `kind` channel at each spp
+        std::vector<std::pair<int, cv::Mat>> uniform_err2, recon_kinds;
         auto score = [&](Point p, const RunResult &r, const std::string &exr) {
             p.scene = sname;
             p.size = size;
@@ -431,6 +445,19 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
             p.wall_ns = p.wall - p.startup > 0 ? p.wall - p.startup : NAN;
             cv::Mat img = read_luminance(exr, w, h);
             p.rmse = rmse(img, ref);
+            if (p.renderer == "libdof" && p.method == "uniform") {
+                cv::Mat d;
+                cv::subtract(img, ref, d, cv::noArray(), CV_64F);
+                uniform_err2.push_back({p.spp, d.mul(d)});
+            }
+            if (p.renderer == "libdof" && p.method == "reconstruct") {
+                std::string why;
+                cv::Mat k = read_exr_channel(exr, "kind", why);
+                if (k.empty() || k.rows != h || k.cols != w)
+                    throw std::runtime_error(exr + ": no channel `kind` of " + std::to_string(w) + " x " +
+                                             std::to_string(h) + (why.empty() ? "" : ": " + why));
+                recon_kinds.push_back({p.spp, k});
+            }
             p.ref_noise = noise;
             p.rmse_corr = std::sqrt(std::max(0.0, p.rmse * p.rmse - noise * noise));
             if (!std::isfinite(p.rmse))
@@ -546,6 +573,40 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
         }
         s.reconstruct_rays = read_at(rays_curve(reconstruct), s.target, false);
         s.reconstruct_ratio = s.uniform_rays / s.reconstruct_rays.v;
+        {
+            // the kept pixels of the reconstruct render at the largest spp
+            // up to kSummarySpp (the sharp test depends on the samples)
+            const cv::Mat *kinds = nullptr;
+            int kinds_spp = 0;
+            for (auto &k : recon_kinds)
+                if (k.first <= kSummarySpp && k.first > kinds_spp) {
+                    kinds = &k.second;
+                    kinds_spp = k.first;
+                }
+            if (noise2.empty())
+                noise2 = cv::Mat::zeros(h, w, CV_64F);
+            if (kinds) {
+                cv::Mat kept = (*kinds >= DOF_RECON_FIXED) & (*kinds <= DOF_RECON_COMPLEX);
+                double nkept = cv::countNonZero(kept);
+                std::vector<std::pair<int, double>> ks;
+                double all = NAN;
+                std::sort(uniform_err2.begin(), uniform_err2.end(),
+                          [](const auto &a, const auto &b) { return a.first < b.first; });
+                for (auto &e : uniform_err2) {
+                    // the render's own squared error: the reference's
+                    // noise taken out pixel by pixel
+                    cv::Mat own = e.second - noise2;
+                    double in_kept = nkept > 0 ? cv::mean(own, kept)[0] * nkept : 0.0;
+                    ks.push_back({e.first, std::max(0.0, in_kept)});
+                    if (e.first == kSummarySpp)
+                        all = std::max(0.0, cv::sum(own)[0]);
+                }
+                for (auto &e : ks)
+                    if (e.first == kSummarySpp)
+                        s.kept_share = all > 0 ? e.second / all : NAN;
+                s.recon_cap = pc::reconstruct_cap(ks, all, kSummarySpp, s.cap_extended);
+            }
+        }
         s.adaptive_rays = read_at(rays_curve(adaptive), s.target, false);
         s.ray_ratio = s.uniform_rays / s.adaptive_rays.v;
         s.libdof_s = read_at(wall_curve(cview(lib), true), s.target, true);
@@ -639,6 +700,9 @@ Json summary_json(const Summary &s)
             {"povray_ns", reading_json(s.povray_ns)},
             {"ray_ratio", jval(s.ray_ratio)},
             {"reconstruct_ratio", jval(s.reconstruct_ratio)},
+            {"reconstruct_kept_share", jval(s.kept_share)},
+            {"reconstruct_cap", jval(s.recon_cap)},
+            {"reconstruct_cap_extended", s.cap_extended},
             {"time_ratio", jval(s.time_ratio)},
             {"time_ratio_ns", jval(s.time_ratio_ns)},
             {"povray_setting", s.povray_setting},
@@ -666,6 +730,9 @@ Summary summary_of(const Json &j)
     s.povray_ns = reading_of(jobj(j, "povray_ns"));
     s.ray_ratio = jnum(j, "ray_ratio");
     s.reconstruct_ratio = jnum(j, "reconstruct_ratio");
+    s.kept_share = jnum(j, "reconstruct_kept_share");
+    s.recon_cap = jnum(j, "reconstruct_cap");
+    s.cap_extended = jbool(j, "reconstruct_cap_extended");
     s.time_ratio = jnum(j, "time_ratio");
     s.time_ratio_ns = jnum(j, "time_ratio_ns");
     s.povray_setting = jstr(j, "povray_setting");
@@ -959,7 +1026,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
         std::string size = std::to_string(sizes[si].first) + "x" + std::to_string(sizes[si].second);
         std::ostringstream sc;
         sc << "scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,"
-              "povray_best_setting,reconstruct_ray_ratio\n";
+              "povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share\n";
         md << "## " << sizes[si].first << " × " << sizes[si].second << "\n\n"
            << "At the RMSE uniform libdof reaches at " << kSummarySpp << " spp"
            << (si == 0 ? " (`summary.csv`)" : " (`summary-" + size + ".csv`)") << ":\n\n"
@@ -971,7 +1038,16 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
            << "| scene | libdof start-up s | POV-Ray start-up s | libdof s | POV-Ray s | POV-Ray / libdof time | "
               "reference renders s | the scene's whole run s |\n"
            << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-        std::vector<double> ray_ratios, time_ratios, time_ratios_ns, recon_ratios;
+        std::vector<double> ray_ratios, time_ratios, time_ratios_ns, recon_ratios, recon_caps;
+        std::ostringstream rc;
+        rc << "Reconstruction (`--reconstruct`): uniform's camera rays over reconstruction's at that RMSE; the most "
+              "that ratio can be, from the pixels reconstruction keeps as their own mean (a mirror or glass, sharp, "
+              "blurred past the border, more than two surfaces: there it is uniform's estimator, so it carries "
+              "uniform's error at its spp; `reconstruct_ray_cap`); and those pixels' share of uniform's squared "
+              "error at " << kSummarySpp << " spp, the reference's noise taken out (`reconstruct_kept_share`). "
+              "\"extended\": the cap lies below uniform's spp list, read on the line through its two lowest.\n\n"
+           << "| scene | reconstruct ray ratio | at most | kept pixels' share of uniform's error |\n"
+           << "|---|---:|---:|---:|\n";
         bool every_ray_ratio = true;
         for (auto &s : summaries[si]) {
             bool pov_ok = s.povray_s.reach != Reach::unreached && s.libdof_s.reach != Reach::unreached;
@@ -981,7 +1057,15 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                << (s.libdof_s.reach != Reach::unreached ? sig(s.libdof_s.v, 4) : "") << ","
                << (s.povray_s.reach != Reach::unreached ? sig(s.povray_s.v, 4) : "") << ","
                << (pov_ok ? sig(s.time_ratio, 4) : "") << "," << csv_field(s.povray_setting) << ","
-               << (s.reconstruct_rays.reach != Reach::unreached ? sig(s.reconstruct_ratio, 4) : "") << "\n";
+               << (s.reconstruct_rays.reach != Reach::unreached ? sig(s.reconstruct_ratio, 4) : "") << ","
+               << (std::isfinite(s.recon_cap) ? sig(s.recon_cap, 4) : "") << ","
+               << (std::isfinite(s.kept_share) ? sig(s.kept_share, 4) : "") << "\n";
+            rc << "| " << s.scene << " | "
+               << (s.reconstruct_rays.reach != Reach::unreached ? md_ratio({s.uniform_rays, Reach::exact}, s.reconstruct_rays, s.reconstruct_ratio, 2) : "not reached")
+               << " | " << (std::isfinite(s.recon_cap) ? fmt(s.recon_cap, 2) + (s.cap_extended ? " (extended)" : "") : "—")
+               << " | " << (std::isfinite(s.kept_share) ? fmt(100 * s.kept_share, 1) + " %" : "—") << " |\n";
+            if (std::isfinite(s.recon_cap))
+                recon_caps.push_back(s.recon_cap);
             md << "| " << s.scene << " | " << sig(s.target, 4) << " | " << sig(s.ref_noise, 3) << " | "
                << sig(s.target_corr, 4) << " | " << fmt(s.uniform_rays, 0) << " | "
                << (s.adaptive_rays.reach == Reach::bound ? "≤ " : "") << (ad_ok ? fmt(s.adaptive_rays.v, 0) : "not reached")
@@ -1025,6 +1109,8 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
            << time_ratios.size() << " of " << summaries[si].size() << " scenes; reconstruct ray ratio "
            << fmt(geometric_mean(recon_ratios), 2) << " over " << recon_ratios.size() << " of "
            << summaries[si].size() << " scenes (`reconstruct_ray_ratio` in the CSV).\n\n"
+           << rc.str() << "\nGeometric mean of the reconstruct ray cap: " << fmt(geometric_mean(recon_caps), 2)
+           << " over " << recon_caps.size() << " of " << summaries[si].size() << " scenes.\n\n"
            << ns.str() << "\nGeometric mean of POV-Ray / libdof time without start-up: "
            << fmt(geometric_mean(time_ratios_ns), 2) << " over " << time_ratios_ns.size() << " of "
            << summaries[si].size() << " scenes.\n\n";

@@ -98,4 +98,40 @@ double geometric_mean(const std::vector<double> &v)
     return n ? std::exp(s / n) : NAN;
 }
 
+// See fronts.hpp.
+double reconstruct_cap(const std::vector<std::pair<int, double>> &kept, double target, int n,
+                       bool &extended)
+{
+    extended = false;
+    if (kept.size() < 2 || !(target > 0))
+        return NAN;
+    for (size_t i = 0; i + 1 < kept.size(); i++) {
+        double k0 = kept[i].second, k1 = kept[i + 1].second;
+        if (!(k0 >= target))
+            continue;
+        if (i == 0 && k0 == target)
+            return (double)n / kept[0].first;
+        if (k1 > target)
+            continue;
+        if (!(k1 > 0))
+            return (double)n / kept[i].first;   // K(M*) >= target at this spp: M* no lower
+        double t = std::log(k0 / target) / std::log(k0 / k1);
+        double m = std::exp(std::log((double)kept[i].first) +
+                            t * std::log((double)kept[i + 1].first / kept[i].first));
+        return (double)n / m;
+    }
+    // K at or above the target all along the list (everything kept, K at
+    // N the target itself, up to rounding): M* is no lower than its last
+    if (kept[0].second >= target)
+        return (double)n / kept.back().first;
+    // below the list: K already under the target at its lowest spp
+    double k0 = kept[0].second, k1 = kept[1].second;
+    if (!(k0 > 0) || !(k1 > 0) || !(k0 > k1))
+        return NAN;
+    extended = true;
+    double slope = std::log(k0 / k1) / std::log((double)kept[1].first / kept[0].first);
+    double m = kept[0].first * std::pow(k0 / target, 1.0 / slope);
+    return (double)n / m;
+}
+
 } // namespace pc

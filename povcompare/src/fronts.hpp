@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace pc {
@@ -41,5 +42,22 @@ size_t front_nearest(const std::vector<CostError> &pts, double target);
 
 // The geometric mean of the finite values > 0; NaN if there are none.
 double geometric_mean(const std::vector<double> &v);
+
+// The ray ratio reconstruction can reach at most on a scene, from what it
+// cannot help.  A pixel it keeps as its own mean (kinds 1-4 of the `kind`
+// channel: a mirror or glass, sharp, blurred past the border, more than two
+// surfaces) is the mean of its own spp samples, exactly uniform's estimator
+// at that spp, so reconstruction at M spp carries there at least uniform's
+// squared error at M over those pixels, K(M).  Reaching uniform's RMSE at
+// N (the corpus reads its summary at 64 spp) needs K(M) <= E(N), E(N) uniform's squared error over the
+// whole image: M >= M*, K(M*) = E(N), and the ray ratio N / M <= N / M*.
+// K is measured at uniform's spp list (its squared error summed over the
+// kept pixels, the reference's noise taken out) and read log-log between
+// the list's points, on the line through the two lowest below them.
+// `kept` is K at each spp, ascending.  Returns the cap (1 when everything
+// is kept; NAN when the kept pixels carry no error, or with fewer than two
+// spp) and sets extended when M* lies below the list.
+double reconstruct_cap(const std::vector<std::pair<int, double>> &kept, double target, int n,
+                       bool &extended);
 
 } // namespace pc

@@ -894,17 +894,24 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             float *out = rgbz + 4 * ((size_t)(y - y0) * stride + (size_t)x);
             double r, g, b;
             const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
+            unsigned char kind = DOF_RECON_RESOLVED;
             if (fallback[p] || nviews[p] == 0) {
                 double m[3] = {0, 0, 0};
                 own_sum(s, spp, NULL, m);
                 r = m[0] / spp;
                 g = m[1] / spp;
                 b = m[2] / spp;
-                if (stats && fallback[p] == 2)
+                /* no view at all (fallback 0): every view it would take
+                 * looks past the border, though some lens points do not */
+                kind = fallback[p] == 2   ? DOF_RECON_SHARP
+                       : fallback[p] == 3 || !fallback[p] ? DOF_RECON_BORDER
+                       : fallback[p] == 4 ? DOF_RECON_COMPLEX
+                                          : DOF_RECON_FIXED;
+                if (stats && kind == DOF_RECON_SHARP)
                     stats->sharp_pixels++;
-                else if (stats && fallback[p] == 3)
+                else if (stats && kind == DOF_RECON_BORDER)
                     stats->border_pixels++;
-                else if (stats && fallback[p] == 4)
+                else if (stats && kind == DOF_RECON_COMPLEX)
                     stats->complex_pixels++;
                 else if (stats)
                     stats->fallback_pixels++;
@@ -920,6 +927,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                 r = fv * acc[p][0] / nviews[p] + (1 - fv) * m[0] / n;
                 g = fv * acc[p][1] / nviews[p] + (1 - fv) * m[1] / n;
                 b = fv * acc[p][2] / nviews[p] + (1 - fv) * m[2] / n;
+                kind = DOF_RECON_PARTIAL;
                 if (stats)
                     stats->partial_pixels++;
             } else {
@@ -930,6 +938,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             out[0] = to_pixel(r);
             out[1] = to_pixel(g);
             out[2] = to_pixel(b);
+            if (o.kinds)
+                o.kinds[(size_t)(y - y0) * stride + (size_t)x] = kind;
         }
     if (stats)
         stats->pixels += bh * w;
