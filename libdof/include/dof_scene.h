@@ -389,6 +389,12 @@ typedef struct dof_reconstruct_options {
                                  rows [y0, y1), laid out as rgbz (first pixel
                                  (0, y0), row stride `stride` pixels), how it
                                  was formed: a dof_reconstruct_kind */
+    int max_views;            /* views for the largest blurs, views .. 4096; 0 ->
+                                 1024 when views is 0, else views.  A pixel
+                                 whose own samples see an edge blurred over D
+                                 px takes views x 4^t of them (at most this),
+                                 the fewest that sample the edge's motion at
+                                 most 1.5 px apart: D <= 1.5 sqrt(views) */
 } dof_reconstruct_options;
 
 /* How dof_reconstruct_rows formed a pixel (dof_reconstruct_options.kinds);

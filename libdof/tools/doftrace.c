@@ -573,6 +573,7 @@ static int reconstruct(const options *o, render *r)
         memset(&bands[i], 0, sizeof bands[i]);
         bands[i].r = r;
         bands[i].opt.views = (int)o->views;
+        if (getenv("XMAXV")) bands[i].opt.max_views = atoi(getenv("XMAXV"));
         bands[i].opt.seed = o->seed;
         bands[i].y0 = (int)((long)r->cam.height * i / n);
         bands[i].y1 = (int)((long)r->cam.height * (i + 1) / n);

@@ -11,6 +11,10 @@
 #define DEFAULT_VIEWS 64
 #define MAX_VIEWS 4096
 #define MAX_CELLS 4
+#define DEFAULT_MAX_VIEWS 1024
+#define MAX_TIERS 8
+/* a pixel takes views at most this far apart in its edge's motion (px) */
+#define TIER_PX 1.5
 #define DEFAULT_TOLERANCE 0.02
 #define DEFAULT_SHARP_PX 1.0
 
@@ -437,7 +441,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
 {
     dof_reconstruct_options o = {0};
     size_t npx, ns, i, bh, w, nc, nmax = 0;
-    int views, cells, j, x, y, sy0, sy1;
+    int views, maxv, cells, j, x, y, sy0, sy1, t, ntiers;
+    int tcount[MAX_TIERS], toff[MAX_TIERS];   /* each tier's views, and where they start */
     double tol, cmax = 0, reach, pitch, sharp_px, lmax;
     same_rule rule;
     /* every buffer, freed at the one exit (NULL until allocated) */
@@ -445,6 +450,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     int *nviews = NULL;
     unsigned char *fallback = NULL;
     float *shift = NULL, *own = NULL, *rowmax = NULL;
+    float *blur = NULL;             /* a pixel's edge blur, px over the lens (0: none) */
+    unsigned char *tier = NULL;
     unsigned char *needed = NULL;
     double *vlens = NULL;
     own_front *ofr = NULL;
@@ -463,7 +470,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
         return DOF_ERR_NULL;
     if (opt)
         o = *opt;
-    if (spp < 1 || spp > DOF_MAX_SAMPLES || o.views < 0 || o.views > MAX_VIEWS || o.cells < 0 ||
+    if (spp < 1 || spp > DOF_MAX_SAMPLES || o.views < 0 || o.views > MAX_VIEWS ||
+        o.max_views < 0 || o.max_views > MAX_VIEWS || o.cells < 0 ||
         o.cells > MAX_CELLS || !(o.depth_tolerance >= 0 && o.depth_tolerance <= 0.5) ||
         !(o.sharp_px >= 0 && o.sharp_px <= 1e6) ||
         y0 < 0 || y1 > cam->height || y0 > y1 || stride < (size_t)cam->width)
@@ -471,6 +479,9 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     if (y0 == y1)
         return DOF_OK;
     views = o.views ? o.views : DEFAULT_VIEWS;
+    maxv = o.max_views ? o.max_views : o.views ? views : DEFAULT_MAX_VIEWS;
+    if (maxv < views)
+        maxv = views;
     cells = o.cells ? o.cells : 1;
     tol = o.depth_tolerance > 0 ? o.depth_tolerance : DEFAULT_TOLERANCE;
     sharp_px = o.sharp_px > 0 ? o.sharp_px : DEFAULT_SHARP_PX;
@@ -524,8 +535,9 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     }
     buf = malloc(nc * sizeof *buf);
     own = malloc(bh * w * (size_t)spp * sizeof *own);
-    vlens = malloc(2 * (size_t)views * sizeof *vlens);
     ofr = calloc(bh * w, sizeof *ofr);
+    blur = calloc(bh * w, sizeof *blur);
+    tier = calloc(bh * w, 1);
     acc = calloc(bh * w, sizeof *acc);
     nviews = calloc(bh * w, sizeof *nviews);
     fallback = calloc(bh * w, 1);
@@ -533,7 +545,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     bt = calloc(bh * w, sizeof *bt);
     vpart = calloc(bh * w, sizeof *vpart);
     qlens = malloc(2 * BORDER_Q * BORDER_Q * sizeof *qlens);
-    if (!buf || !own || !vlens || !ofr || !acc || !nviews || !fallback || !needed || !bt || !vpart ||
+    if (!buf || !own || !blur || !tier || !ofr || !acc || !nviews || !fallback || !needed || !bt || !vpart ||
         !qlens) {
         status = DOF_ERR_NO_MEMORY;
         goto done;
@@ -613,31 +625,31 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                     of->rest[k] = nr ? of->rest[k] / nr : 0;
                 }
                 of->has_rest = nr > 0;
+                /* two surfaces: the front's edge moves between views */
+                if (nr > 0)
+                    blur[p] = (float)(fmax(fabs((1.0 / z[0] - cam->inv_focus) / pitch),
+                                           fabs((1.0 / zfar - cam->inv_focus) / pitch)) *
+                                      2.0 * lmax);
             }
         }
-    /* The cells a view must fill: those of the pixels that are resolved
-     * (not kept at their own mean; marked 2) and, for the surface around a
-     * cell, a ring of one cell around them (1).  Samples landing elsewhere
-     * are never read, so dropping them changes no bit. */
-    {
-        size_t cwi = w * (size_t)cells + 2, ci;
-        for (y = 0; y < (int)bh; y++)
-            for (x = 0; x < cam->width; x++) {
-                int cy, cx;
-                if (fallback[(size_t)y * w + (size_t)x])
-                    continue;
-                for (cy = 0; cy <= cells + 1; cy++)
-                    for (cx = 0; cx <= cells + 1; cx++) {
-                        int own_cell = cy >= 1 && cy <= cells && cx >= 1 && cx <= cells;
-                        ci = ((size_t)y * cells + (size_t)cy) * cwi + (size_t)x * cells + (size_t)cx;
-                        if (own_cell)
-                            needed[ci] = 2;
-                        else if (!needed[ci])
-                            needed[ci] = 1;
-                    }
-            }
+    /* The tiers' views: tier t has views x 4^t (at most max_views) of its
+     * own; a pixel takes the views of its tier (below). */
+    ntiers = 0;
+    for (j = views; ntiers < MAX_TIERS; j = j * 4 > maxv ? maxv : j * 4) {
+        tcount[ntiers] = j;
+        toff[ntiers] = ntiers ? toff[ntiers - 1] + tcount[ntiers - 1] : 0;
+        ntiers++;
+        if (j >= maxv)
+            break;
     }
-    view_points(cam, views, o.seed, vlens);
+    vlens = malloc(2 * (size_t)(toff[ntiers - 1] + tcount[ntiers - 1]) * sizeof *vlens);
+    if (!vlens) {
+        status = DOF_ERR_NO_MEMORY;
+        goto done;
+    }
+    for (t = 0; t < ntiers; t++)
+        view_points(cam, tcount[t], t ? dof_hash64(o.seed ^ (0x9e3779b97f4a7c15ull * (uint64_t)t)) : o.seed,
+                    vlens + 2 * (size_t)toff[t]);
     /* The pixels near the border: one whose every view (and every lens
      * point: the views' farthest, vreach, from the centre) shows only
      * traced content is resolved as any other; else the share of the lens
@@ -646,7 +658,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     {
         double vreach = lmax;
         int a, b;
-        for (j = 0; j < views; j++) {
+        for (j = 0; j < toff[ntiers - 1] + tcount[ntiers - 1]; j++) {
             double d = sqrt(vlens[2 * j] * vlens[2 * j] + vlens[2 * j + 1] * vlens[2 * j + 1]);
             vreach = d > vreach ? d : vreach;
         }
@@ -676,6 +688,59 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                     fallback[p] = 3;
             }
     }
+    /* Each pixel's tier: the views its blur needs.  A pixel whose own
+     * samples see two surfaces has an edge in its lens integral, which
+     * moves by the front's blur D (px, over the lens) between views; V
+     * views sample it D / sqrt V px apart, and its value is their mean: a
+     * sum of V shifted copies of a sharp edge, stepped where that spacing
+     * exceeds the pixel (docs/reconstruction.md, "Views for large blurs").
+     * So a pixel takes the first tier whose views are at most TIER_PX
+     * apart; one surface alone looks the same in every view. */
+    for (y = 0; y < (int)bh; y++)
+        for (x = 0; x < cam->width; x++) {
+            size_t p = (size_t)y * w + (size_t)x;
+            int k = 0;
+            while (k + 1 < ntiers && blur[p] > TIER_PX * sqrt((double)tcount[k]))
+                k++;
+            tier[p] = (unsigned char)k;
+        }
+    for (t = 0; t < ntiers; t++) {
+    const double *vl = vlens + 2 * (size_t)toff[t];
+    const int tv = tcount[t];
+    int any = 0;
+    memset(needed, 0, nc + 1);
+    free(cidx);
+    free(sp);
+    free(spx);
+    cidx = NULL;
+    sp = NULL;
+    spx = NULL;
+    nsp = 0;
+    /* The cells a view must fill: those of the pixels that are resolved
+     * (not kept at their own mean; marked 2) and, for the surface around a
+     * cell, a ring of one cell around them (1).  Samples landing elsewhere
+     * are never read, so dropping them changes no bit. */
+    {
+        size_t cwi = w * (size_t)cells + 2, ci;
+        for (y = 0; y < (int)bh; y++)
+            for (x = 0; x < cam->width; x++) {
+                int cy, cx;
+                if (fallback[(size_t)y * w + (size_t)x] || tier[(size_t)y * w + (size_t)x] != t)
+                    continue;
+                any = 1;
+                for (cy = 0; cy <= cells + 1; cy++)
+                    for (cx = 0; cx <= cells + 1; cx++) {
+                        int own_cell = cy >= 1 && cy <= cells && cx >= 1 && cx <= cells;
+                        ci = ((size_t)y * cells + (size_t)cy) * cwi + (size_t)x * cells + (size_t)cx;
+                        if (own_cell)
+                            needed[ci] = 2;
+                        else if (!needed[ci])
+                            needed[ci] = 1;
+                    }
+            }
+    }
+    if (!any)
+        continue;
     /* The band's splat list: every sample that lands in a needed cell in at
      * least one view, in the samples' order (a cell's layers depend on the
      * order its samples arrive in), with what the splat reads of it.  A
@@ -688,14 +753,14 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
         const size_t cwi = w * (size_t)cells + 2, chi = bh * (size_t)cells + 2;
         const double cx0 = -1, cy0 = (double)y0 * cells - 1;
         const double cw = (double)cwi, ch = (double)chi;
-        double lxa = vlens[0], lxb = vlens[0], lya = vlens[1], lyb = vlens[1];
+        double lxa = vl[0], lxb = vl[0], lya = vl[1], lyb = vl[1];
         size_t row, u, v;
         nmax = (size_t)(sy1 - sy0) * w * (size_t)spp;
-        for (j = 1; j < views; j++) {
-            lxa = vlens[2 * j] < lxa ? vlens[2 * j] : lxa;
-            lxb = vlens[2 * j] > lxb ? vlens[2 * j] : lxb;
-            lya = vlens[2 * j + 1] < lya ? vlens[2 * j + 1] : lya;
-            lyb = vlens[2 * j + 1] > lyb ? vlens[2 * j + 1] : lyb;
+        for (j = 1; j < tv; j++) {
+            lxa = vl[2 * j] < lxa ? vl[2 * j] : lxa;
+            lxb = vl[2 * j] > lxb ? vl[2 * j] : lxb;
+            lya = vl[2 * j + 1] < lya ? vl[2 * j + 1] : lya;
+            lyb = vl[2 * j + 1] > lyb ? vl[2 * j + 1] : lyb;
         }
         sat = calloc((cwi + 1) * (chi + 1), sizeof *sat);
         sp = malloc((nmax ? nmax : 1) * sizeof *sp);
@@ -760,13 +825,13 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             goto done;
         }
     }
-    for (j = 0; j < views; j++) {
+    for (j = 0; j < tv; j++) {
         double lv[2];
         const double cx0 = -1, cy0 = (double)y0 * cells - 1;
         const double cw = (double)w * cells + 2, ch = (double)bh * cells + 2;
         const int32_t cwn = (int32_t)cw, dump = (int32_t)nc;
-        lv[0] = vlens[2 * j];
-        lv[1] = vlens[2 * j + 1];
+        lv[0] = vl[2 * j];
+        lv[1] = vl[2 * j + 1];
         for (i = 0; i < nc; i++)
             buf[i].f.n = buf[i].b.n = 0;
         /* each sample's cell in this view, without branches, then the
@@ -793,8 +858,9 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                 size_t p = (size_t)y * w + (size_t)x;
                 double r = 0, g = 0, b = 0;
                 int cy, cx, got = 0;
-                if (fallback[p])
-                    continue;   /* it keeps its own mean whatever the views show */
+                if (fallback[p] || tier[p] != t)
+                    continue;   /* it keeps its own mean whatever the views show,
+                                   or takes another tier's views */
                 if (vpart[p] < 1.0 && !sees_traced(&bt[p], lv[0], lv[1]))
                     continue;   /* this view would show what was not traced */
                 for (cy = 0; cy < cells; cy++)
@@ -888,6 +954,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                 nviews[p]++;
             }
     }
+    }
     for (y = y0; y < y1; y++)
         for (x = 0; x < cam->width; x++) {
             size_t p = (size_t)(y - y0) * w + (size_t)x;
@@ -953,6 +1020,8 @@ done:
     free(needed);
     free(buf);
     free(own);
+    free(blur);
+    free(tier);
     free(vlens);
     free(ofr);
     free(acc);
