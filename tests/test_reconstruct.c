@@ -218,8 +218,9 @@ static void test_stay(void)
 }
 
 /* Renders with the sample hook, then reconstructs in `bands` bands. */
-/* kinds output of the next render_both, or NULL */
+/* kinds output of the next render_both, or NULL; its max_views */
 static unsigned char *kinds_out;
+static int max_views_opt;
 
 static int render_both(const dof_scene *sc, const dof_camera *cam, int spp, uint64_t seed,
                        int views, int cells, int bands, float *uniform, float *recon,
@@ -239,6 +240,7 @@ static int render_both(const dof_scene *sc, const dof_camera *cam, int spp, uint
     memset(&ro, 0, sizeof ro);
     ro.views = views;
     ro.cells = cells;
+    ro.max_views = max_views_opt;
     if (dof_render_tile(sc, cam, &o, 0, 0, cam->width, cam->height, uniform,
                         (size_t)cam->width) != DOF_OK)
         ok = 0;
@@ -272,7 +274,8 @@ static double overlap(double a, double b, double lo, double hi)
  * should hide it.  The card is cx0..cx1 (m) wide at 0.5 m; `band` > 0
  * scores only the pixels within band px of the border, over `seeds`
  * renders. */
-static void card_case(double cx0, double cx1, int band, int seeds)
+static double card_case(double cx0, double cx1, double hy, double zc, int band, int seeds,
+                        int check_mean)
 {
     enum { W = 96, H = 64, Q = 128 };
     static float uni[W * H * 4], rec[W * H * 4];
@@ -281,8 +284,8 @@ static void card_case(double cx0, double cx1, int band, int seeds)
     dof_scene *sc;
     dof_camera cam;
     dof_reconstruct_stats st;
-    double x0, y0, x1, y1, c, zc, dummy, e_u = 0, e_r = 0, m_ref = 0, m_rec = 0, m_uni = 0;
-    dof_vec3 lo = {0, -0.035, 0}, hi = {0, 0.035, 0};
+    double x0, y0, x1, y1, c, dummy, e_u = 0, e_r = 0, m_ref = 0, m_rec = 0, m_uni = 0;
+    dof_vec3 lo = {0, 0, 0}, hi = {0, 0, 0};
     int i, j, a, b, k, n = 0;
     /* focus at 2 m, f/1.4: the card's CoC is 7.1 px at 96 x 64 */
     snprintf(text, sizeof text,
@@ -291,16 +294,17 @@ static void card_case(double cx0, double cx1, int band, int seeds)
              "#include \"libdof.inc\"\n"
              "background { rgb 0 }\n"
              "#default { finish { ambient 0 diffuse 0 emission 1 } }\n"
-             "box { <%.4f, -0.035, 0.5>, <%.4f, 0.035, 0.501> pigment { rgb %d } }\n"
+             "box { <%.4f, %.4f, %.4f>, <%.4f, %.4f, %.4f> pigment { rgb %d } }\n"
              "%s\n",
-             cx0, cx1, band > 0 ? 0 : 1,
+             cx0, -hy, zc, cx1, hy, zc + 0.001, band > 0 ? 0 : 1,
              band > 0 ? "box { <-2, -1.5, 2>, <2, 1.5, 2.01> pigment { rgb 1 } }" : "");
     sc = parse(text, W, H);
     if (dof_scene_make_camera(sc, W, H, &cam) != DOF_OK) {
         EXPECT(0, "camera");
-        return;
+        return NAN;
     }
-    zc = 0.5;
+    lo.y = -hy;
+    hi.y = hy;
     lo.x = cx0;
     hi.x = cx1;
     lo.z = hi.z = zc;
@@ -331,7 +335,7 @@ static void card_case(double cx0, double cx1, int band, int seeds)
         if (!render_both(sc, &cam, 16, (uint64_t)k, 0, 0, 1, uni, rec, &st)) {
             EXPECT(0, "render");
             dof_scene_free(sc);
-            return;
+            return NAN;
         }
         for (j = 0; j < H; j++)
             for (i = 0; i < W; i++) {
@@ -348,6 +352,17 @@ static void card_case(double cx0, double cx1, int band, int seeds)
                 m_uni += uni[4 * p];
                 n++;
             }
+    }
+    if (!check_mean && !max_views_opt) {
+        /* with pixels on more views than others: 1 and 5 bands */
+        static float r5[W * H * 4];
+        int same = render_both(sc, &cam, 16, 0, 0, 0, 1, uni, rec, NULL) &&
+                   render_both(sc, &cam, 16, 0, 0, 0, 5, uni, r5, NULL) &&
+                   memcmp(rec, r5, sizeof r5) == 0;
+        printf("bands: 1 and 5 bands with the large blur's tiers %s (%zu pixels on more views, "
+               "%d seeds)\n", same ? "bit-identical" : "DIFFER", st.more_view_pixels, seeds);
+        EXPECT(same, "bands differ with tiers");
+        EXPECT(st.more_view_pixels > 0, "large blur: no pixel took more views");
     }
     e_u = sqrt(e_u / n);
     e_r = sqrt(e_r / n);
@@ -372,21 +387,39 @@ static void card_case(double cx0, double cx1, int band, int seeds)
                e_r, e_u);
         EXPECT(fabs(m_rec / m_ref - 1) <= 0.005, "border card: mean off by %g", m_rec / m_ref - 1);
     } else {
-        printf("card (CoC %.1f px) at 16 spp: RMSE uniform %.5f, reconstruct %.5f; means "
+        printf("card (CoC %.1f px) at 16 spp, %s: RMSE uniform %.5f, reconstruct %.5f; means "
                "reference %.5f, uniform %.5f, reconstruct %.5f (%+.3f %%)\n",
-               2 * fabs(c) * cam.lens_radius, e_u, e_r, m_ref / n, m_uni / n, m_rec / n,
-               100 * (m_rec / m_ref - 1));
+               2 * fabs(c) * cam.lens_radius, max_views_opt ? "64 views" : "default views", e_u,
+               e_r, m_ref / n, m_uni / n, m_rec / n, 100 * (m_rec / m_ref - 1));
         EXPECT(e_r < e_u / 2, "card: reconstruction RMSE %g not below half uniform's %g", e_r, e_u);
-        EXPECT(fabs(m_rec / m_ref - 1) <= 0.002, "card: mean off by %g", m_rec / m_ref - 1);
+        if (check_mean)
+            EXPECT(fabs(m_rec / m_ref - 1) <= 0.002, "card: mean off by %g", m_rec / m_ref - 1);
     }
     dof_scene_free(sc);
+    return e_r;
 }
 
 static void test_card(void)
 {
-    card_case(-0.05, 0.05, 0, 1);
+    double e64, et;
+    card_case(-0.05, 0.05, 0.035, 0.5, 0, 1, 1);
     /* the frame's left edge is at x = -0.18 at 0.5 m */
-    card_case(-0.3, -0.08, 12, 8);
+    card_case(-0.3, -0.08, 0.035, 0.5, 12, 8, 1);
+    /* A smaller card at 0.18 m (CoC 24 px; its blur ends 15 px from the
+     * border): its edge pixels take 256 views, 1.5 px apart in its edge's
+     * motion; with 64 they are 3 px apart and its blur is a sum of 64
+     * shifted sharp edges, stepped (docs/reconstruction.md, "Views for
+     * large blurs").  Its mean is printed, not held to 0.2 %: the card
+     * is 15 x 9 px, so its image mean is the count of a few thousand
+     * samples, whose noise reconstruction shares (uniform's mean is off by
+     * -0.47 % over these 8 seeds; docs/reconstruction.md). */
+    max_views_opt = 64;
+    e64 = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 0);
+    max_views_opt = 0;
+    et = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 0);
+    printf("large blur: RMSE with 64 views %.5f, with the default tiers %.5f (%.2f)\n", e64, et,
+           et / e64);
+    EXPECT(et < 0.8 * e64, "large blur: the tiers' RMSE %g not below 0.8 of 64 views' %g", et, e64);
 }
 
 /* 4 and 5. A near card in focus over a bright blurred far card. */

@@ -390,7 +390,7 @@ typedef struct dof_reconstruct_options {
                                  (0, y0), row stride `stride` pixels), how it
                                  was formed: a dof_reconstruct_kind */
     int max_views;            /* views for the largest blurs, views .. 4096; 0 ->
-                                 1024 when views is 0, else views.  A pixel
+                                 256 when views is 0, else views.  A pixel
                                  whose own samples see an edge blurred over D
                                  px takes views x 4^t of them (at most this),
                                  the fewest that sample the edge's motion at
@@ -426,6 +426,8 @@ typedef struct dof_reconstruct_stats {
     size_t partial_pixels;    /* resolved from the views that show only traced
                                  content, the rest of the lens from their own
                                  samples (near the image border) */
+    size_t more_view_pixels;  /* resolved from more than `views` views (an edge
+                                 blurred over more than 1.5 sqrt(views) px) */
 } dof_reconstruct_stats;
 
 /* Reconstructs rows [y0, y1) of the camera's image from `samples` (spp per

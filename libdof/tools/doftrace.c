@@ -70,6 +70,11 @@ static const char *usage_text =
     "                        than two surfaces; 5 near the border, partly its own)\n"
     "      --views N         virtual lens points for --reconstruct (default 64,\n"
     "                        at most 4096)\n"
+    "      --max-views N     views for the largest blurs: a pixel whose samples\n"
+    "                        see an edge blurred over D px takes views x 4^k of\n"
+    "                        them (at most N), the fewest that follow the edge\n"
+    "                        at most 1.5 px apart (default 256 with the default\n"
+    "                        views, else --views: one set for every pixel)\n"
     "  -L, --include DIR     also search DIR for #include files (POV-Ray: +LDIR);\n"
     "                        after the scene's directory and every -L comes\n"
     "                        " DOF_SHARE_DIR ", then POV-Ray's\n"
@@ -213,7 +218,7 @@ typedef struct options {
     const char *scene_path, *out_path;
     const char **declares, **incs;
     size_t n_decl, n_inc;
-    long width, height, spp, threads, max_spp, views;
+    long width, height, spp, threads, max_spp, views, max_views;
     unsigned long long seed;
     int quiet, adaptive, no_accel, reconstruct;
     dof_sampler sampler;
@@ -286,6 +291,9 @@ static void parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(a, "--views")) {
             o->views = parse_int(a, next, 1, 4096);
             i++;
+        } else if (!strcmp(a, "--max-views")) {
+            o->max_views = parse_int(a, next, 1, 4096);
+            i++;
         } else if (!strcmp(a, "--sampler")) {
             if (!next)
                 die(2, "--sampler needs a name: jittered or random");
@@ -339,8 +347,10 @@ static void parse_args(int argc, char **argv, options *o)
     if (o->reconstruct && o->adaptive)
         die(2, "--reconstruct and --adaptive cannot be combined: the reconstruction needs "
             "every pixel's spp samples");
-    if (o->views && !o->reconstruct)
-        die(2, "--views is for --reconstruct");
+    if ((o->views || o->max_views) && !o->reconstruct)
+        die(2, "--views and --max-views are for --reconstruct");
+    if (o->max_views && o->max_views < (o->views ? o->views : 64))
+        die(2, "--max-views %ld is below the views (%ld)", o->max_views, o->views ? o->views : 64L);
     if (o->width * o->height > MAX_PIXELS)
         die(2, "an image of %ld x %ld pixels exceeds the limit of %ld pixels", o->width,
             o->height, MAX_PIXELS);
@@ -538,6 +548,13 @@ static int render_tiles(const options *o, render *r)
     return 0;
 }
 
+/* The views for the largest blurs: dof_reconstruct_options.max_views's
+ * default (256 with the default views, else the views). */
+static int max_views(const options *o)
+{
+    return o->max_views ? (int)o->max_views : o->views ? (int)o->views : 256;
+}
+
 /* One band of rows of the reconstruction, on a thread of its own. */
 typedef struct band {
     const render *r;
@@ -573,7 +590,7 @@ static int reconstruct(const options *o, render *r)
         memset(&bands[i], 0, sizeof bands[i]);
         bands[i].r = r;
         bands[i].opt.views = (int)o->views;
-        if (getenv("XMAXV")) bands[i].opt.max_views = atoi(getenv("XMAXV"));
+        bands[i].opt.max_views = (int)o->max_views;
         bands[i].opt.seed = o->seed;
         bands[i].y0 = (int)((long)r->cam.height * i / n);
         bands[i].y1 = (int)((long)r->cam.height * (i + 1) / n);
@@ -597,6 +614,7 @@ static int reconstruct(const options *o, render *r)
         r->rstats.complex_pixels += bands[i].stats.complex_pixels;
         r->rstats.empty_views += bands[i].stats.empty_views;
         r->rstats.partial_pixels += bands[i].stats.partial_pixels;
+        r->rstats.more_view_pixels += bands[i].stats.more_view_pixels;
     }
     r->recon_seconds = now() - t0;
     for (i = 0; i < r->cam.width * r->cam.height; i++)
@@ -621,11 +639,13 @@ static int write_image(const options *o, const render *r)
                 r->camera_rays / ((double)o->width * o->height),
                 o->adaptive ? "adaptive" : o->reconstruct ? "reconstruct" : "uniform", r->seconds);
     if (!o->quiet && o->reconstruct)
-        fprintf(stderr, "%s: reconstruction %.2f s (%d views; of %zu pixels %zu kept their own "
+        fprintf(stderr, "%s: reconstruction %.2f s (%d views, up to %d where blurs are large: %zu "
+                "pixels; of %zu pixels %zu kept their own "
                 "samples' mean as sharp, %zu as seeing a mirror or glass, %zu as blurred up to "
                 "the border, %zu as seeing more than two surfaces; %zu near the border took part of "
                 "the lens from their own samples; %zu pixel views empty)\n",
-                prog, r->recon_seconds, o->views ? (int)o->views : 64, r->rstats.pixels,
+                prog, r->recon_seconds, o->views ? (int)o->views : 64, max_views(o),
+                r->rstats.more_view_pixels, r->rstats.pixels,
                 r->rstats.sharp_pixels, r->rstats.fallback_pixels, r->rstats.border_pixels,
                 r->rstats.complex_pixels, r->rstats.partial_pixels, r->rstats.empty_views);
 #define NUM(nm, v) (meta[n].name = (nm), meta[n].is_string = 0, meta[n].number = (v), n++)
@@ -654,6 +674,7 @@ static int write_image(const options *o, const render *r)
     if (o->reconstruct) {
         NUM("libdofReconstructSeconds", r->recon_seconds);
         NUM("libdofReconstructViews", o->views ? (double)o->views : 64);
+        NUM("libdofReconstructMaxViews", max_views(o));
         NUM("libdofReconstructFallbackPixels", (double)r->rstats.fallback_pixels);
     }
     STR("libdofSampler", o->sampler == DOF_SAMPLER_RANDOM ? "random" : "jittered");

@@ -11,7 +11,7 @@
 #define DEFAULT_VIEWS 64
 #define MAX_VIEWS 4096
 #define MAX_CELLS 4
-#define DEFAULT_MAX_VIEWS 1024
+#define DEFAULT_MAX_VIEWS 256
 #define MAX_TIERS 8
 /* a pixel takes views at most this far apart in its edge's motion (px) */
 #define TIER_PX 1.5
@@ -703,6 +703,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             while (k + 1 < ntiers && blur[p] > TIER_PX * sqrt((double)tcount[k]))
                 k++;
             tier[p] = (unsigned char)k;
+            if (stats && k > 0 && !fallback[p])
+                stats->more_view_pixels++;
         }
     for (t = 0; t < ntiers; t++) {
     const double *vl = vlens + 2 * (size_t)toff[t];
