@@ -352,7 +352,8 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
  * (docs/reconstruction.md).  The reconstruction picks `views` lens points
  * l'_j, a lattice mapped to the aperture and shared by the whole image
  * (centred on the lens centre and transformed to the aperture's second
- * moments), moves
+ * moments; a pixel whose own samples see an edge blurred over more than
+ * 1.5 sqrt(views) px takes a larger set, up to max_views), moves
  * every sample into every view, keeps in each sub-pixel cell of each view
  * the front-most surface (samples within depth_tolerance of the nearest
  * depth, relative, averaged) and gives each pixel the mean over views of
