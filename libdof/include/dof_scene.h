@@ -378,6 +378,10 @@ typedef struct dof_lf_sample {
     uint32_t fixed;           /* 1: cannot move (the first hit reflects or transmits) */
 } dof_lf_sample;
 
+/* dof_reconstruct_options' defaults for views and max_views (below) */
+#define DOF_RECONSTRUCT_DEFAULT_VIEWS 64
+#define DOF_RECONSTRUCT_DEFAULT_MAX_VIEWS 256
+
 typedef struct dof_reconstruct_options {
     int views;                /* virtual lens points, 1 .. 4096; 0 -> 64 */
     int cells;                /* depth-buffer cells per pixel side, 1 .. 4; 0 -> 1 */

@@ -225,6 +225,19 @@ typedef struct options {
     dof_pixel_filter filter;
 } options;
 
+/* The views, and the views for the largest blurs: dof_reconstruct_options'
+ * defaults (max_views: its default with the default views, else the
+ * views). */
+static int views(const options *o)
+{
+    return o->views ? (int)o->views : DOF_RECONSTRUCT_DEFAULT_VIEWS;
+}
+
+static int max_views(const options *o)
+{
+    return o->max_views ? (int)o->max_views : o->views ? (int)o->views : DOF_RECONSTRUCT_DEFAULT_MAX_VIEWS;
+}
+
 static const char **arg_declares, **arg_incs;
 static void free_args(void)
 {
@@ -349,8 +362,8 @@ static void parse_args(int argc, char **argv, options *o)
             "every pixel's spp samples");
     if ((o->views || o->max_views) && !o->reconstruct)
         die(2, "--views and --max-views are for --reconstruct");
-    if (o->max_views && o->max_views < (o->views ? o->views : 64))
-        die(2, "--max-views %ld is below the views (%ld)", o->max_views, o->views ? o->views : 64L);
+    if (o->max_views && max_views(o) < views(o))
+        die(2, "--max-views %d is below the views (%d)", max_views(o), views(o));
     if (o->width * o->height > MAX_PIXELS)
         die(2, "an image of %ld x %ld pixels exceeds the limit of %ld pixels", o->width,
             o->height, MAX_PIXELS);
@@ -548,13 +561,6 @@ static int render_tiles(const options *o, render *r)
     return 0;
 }
 
-/* The views for the largest blurs: dof_reconstruct_options.max_views's
- * default (256 with the default views, else the views). */
-static int max_views(const options *o)
-{
-    return o->max_views ? (int)o->max_views : o->views ? (int)o->views : 256;
-}
-
 /* One band of rows of the reconstruction, on a thread of its own. */
 typedef struct band {
     const render *r;
@@ -644,7 +650,7 @@ static int write_image(const options *o, const render *r)
                 "samples' mean as sharp, %zu as seeing a mirror or glass, %zu as blurred up to "
                 "the border, %zu as seeing more than two surfaces; %zu near the border took part of "
                 "the lens from their own samples; %zu pixel views empty)\n",
-                prog, r->recon_seconds, o->views ? (int)o->views : 64, max_views(o),
+                prog, r->recon_seconds, views(o), max_views(o),
                 r->rstats.more_view_pixels, r->rstats.pixels,
                 r->rstats.sharp_pixels, r->rstats.fallback_pixels, r->rstats.border_pixels,
                 r->rstats.complex_pixels, r->rstats.partial_pixels, r->rstats.empty_views);
@@ -673,7 +679,7 @@ static int write_image(const options *o, const render *r)
     STR("libdofSampling", o->adaptive ? "adaptive" : o->reconstruct ? "reconstruct" : "uniform");
     if (o->reconstruct) {
         NUM("libdofReconstructSeconds", r->recon_seconds);
-        NUM("libdofReconstructViews", o->views ? (double)o->views : 64);
+        NUM("libdofReconstructViews", views(o));
         NUM("libdofReconstructMaxViews", max_views(o));
         NUM("libdofReconstructFallbackPixels", (double)r->rstats.fallback_pixels);
     }

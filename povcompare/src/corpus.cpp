@@ -313,7 +313,7 @@ struct Summary {
     double ref_wall = 0, elapsed = 0;   // s: the reference's renders; everything for the scene
     Reading adaptive_rays, reconstruct_rays, libdof_s, povray_s, libdof_ns, povray_ns;
     double ray_ratio = NAN, reconstruct_ratio = NAN, time_ratio = NAN, time_ratio_ns = NAN;
-    // reconstruction's cap (reconstruct_cap below): the share of uniform's
+    // reconstruction's cap (pc::reconstruct_cap): the share of uniform's
     // squared error at kSummarySpp in the pixels reconstruction keeps as
     // their own mean, the ray ratio that share allows, and whether that
     // ratio lies beyond uniform's spp list (read on the extended line)
@@ -321,7 +321,6 @@ struct Summary {
     bool cap_extended = false;
     std::string povray_setting, libdof_setting;
 };
-
 
 // What every job of a corpus run shares.
 struct CorpusSettings {
@@ -426,9 +425,7 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
             noise = rmse(half[0], half[1]) / 2;
             ref = (half[0] + half[1]) * 0.5;
             // per pixel: E[(h0 - h1)^2] / 4 is the variance of their mean
-            cv::Mat d;
-            cv::subtract(half[0], half[1], d, cv::noArray(), CV_64F);
-            noise2 = d.mul(d) * 0.25;
+            noise2 = squared_error(half[0], half[1]) * 0.25;
             ref_kind = "libdof uniform " + std::to_string(ref_spp) + " spp, two halves at seeds " +
                        std::to_string(kReferenceSeed) + " and " + std::to_string(kReferenceSeed + 1);
         }
@@ -445,11 +442,8 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
             p.wall_ns = p.wall - p.startup > 0 ? p.wall - p.startup : NAN;
             cv::Mat img = read_luminance(exr, w, h);
             p.rmse = rmse(img, ref);
-            if (p.renderer == "libdof" && p.method == "uniform") {
-                cv::Mat d;
-                cv::subtract(img, ref, d, cv::noArray(), CV_64F);
-                uniform_err2.push_back({p.spp, d.mul(d)});
-            }
+            if (p.renderer == "libdof" && p.method == "uniform")
+                uniform_err2.push_back({p.spp, squared_error(img, ref)});
             if (p.renderer == "libdof" && p.method == "reconstruct") {
                 std::string why;
                 cv::Mat k = read_exr_channel(exr, "kind", why);
@@ -598,12 +592,11 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
                     cv::Mat own = e.second - noise2;
                     double in_kept = nkept > 0 ? cv::mean(own, kept)[0] * nkept : 0.0;
                     ks.push_back({e.first, std::max(0.0, in_kept)});
-                    if (e.first == kSummarySpp)
+                    if (e.first == kSummarySpp) {
                         all = std::max(0.0, cv::sum(own)[0]);
+                        s.kept_share = all > 0 ? ks.back().second / all : NAN;
+                    }
                 }
-                for (auto &e : ks)
-                    if (e.first == kSummarySpp)
-                        s.kept_share = all > 0 ? e.second / all : NAN;
                 s.recon_cap = pc::reconstruct_cap(ks, all, kSummarySpp, s.cap_extended);
             }
         }

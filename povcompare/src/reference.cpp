@@ -46,11 +46,16 @@ cv::Mat exact_reference(const SceneInfo &s)
     return ref;
 }
 
-double rmse(const cv::Mat &a, const cv::Mat &b)
+cv::Mat squared_error(const cv::Mat &a, const cv::Mat &b)
 {
     cv::Mat d;
     cv::subtract(a, b, d, cv::noArray(), CV_64F);
-    return std::sqrt(cv::mean(d.mul(d))[0]);
+    return d.mul(d);
+}
+
+double rmse(const cv::Mat &a, const cv::Mat &b)
+{
+    return std::sqrt(cv::mean(squared_error(a, b))[0]);
 }
 
 bool has_exact_reference(const SceneInfo &s)

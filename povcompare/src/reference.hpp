@@ -30,4 +30,7 @@ bool has_exact_reference(const SceneInfo &s);
 // The root-mean-square difference of two same-size single-channel images.
 double rmse(const cv::Mat &a, const cv::Mat &b);
 
+// (a - b)^2 per pixel, in doubles: what rmse averages.
+cv::Mat squared_error(const cv::Mat &a, const cv::Mat &b);
+
 } // namespace pc

@@ -8,10 +8,10 @@
 #include <math.h>
 #include <stdlib.h>
 
-#define DEFAULT_VIEWS 64
+#define DEFAULT_VIEWS DOF_RECONSTRUCT_DEFAULT_VIEWS
 #define MAX_VIEWS 4096
 #define MAX_CELLS 4
-#define DEFAULT_MAX_VIEWS 256
+#define DEFAULT_MAX_VIEWS DOF_RECONSTRUCT_DEFAULT_MAX_VIEWS
 #define MAX_TIERS 8
 /* a pixel takes views at most this far apart in its edge's motion (px) */
 #define TIER_PX 1.5
@@ -703,259 +703,257 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             while (k + 1 < ntiers && blur[p] > TIER_PX * sqrt((double)tcount[k]))
                 k++;
             tier[p] = (unsigned char)k;
-            if (stats && k > 0 && !fallback[p])
-                stats->more_view_pixels++;
         }
     for (t = 0; t < ntiers; t++) {
-    const double *vl = vlens + 2 * (size_t)toff[t];
-    const int tv = tcount[t];
-    int any = 0;
-    memset(needed, 0, nc + 1);
-    free(cidx);
-    free(sp);
-    free(spx);
-    cidx = NULL;
-    sp = NULL;
-    spx = NULL;
-    nsp = 0;
-    /* The cells a view must fill: those of the pixels that are resolved
-     * (not kept at their own mean; marked 2) and, for the surface around a
-     * cell, a ring of one cell around them (1).  Samples landing elsewhere
-     * are never read, so dropping them changes no bit. */
-    {
-        size_t cwi = w * (size_t)cells + 2, ci;
-        for (y = 0; y < (int)bh; y++)
-            for (x = 0; x < cam->width; x++) {
-                int cy, cx;
-                if (fallback[(size_t)y * w + (size_t)x] || tier[(size_t)y * w + (size_t)x] != t)
-                    continue;
-                any = 1;
-                for (cy = 0; cy <= cells + 1; cy++)
-                    for (cx = 0; cx <= cells + 1; cx++) {
-                        int own_cell = cy >= 1 && cy <= cells && cx >= 1 && cx <= cells;
-                        ci = ((size_t)y * cells + (size_t)cy) * cwi + (size_t)x * cells + (size_t)cx;
-                        if (own_cell)
-                            needed[ci] = 2;
-                        else if (!needed[ci])
-                            needed[ci] = 1;
-                    }
-            }
-    }
-    if (!any)
-        continue;
-    /* The band's splat list: every sample that lands in a needed cell in at
-     * least one view, in the samples' order (a cell's layers depend on the
-     * order its samples arrive in), with what the splat reads of it.  A
-     * sample's cell coordinate is a monotone function of the view's lens
-     * coordinate (each rounded operation is monotone), so over all views it
-     * lies between its values at the views' extreme lens coordinates; a
-     * sample whose box of cells holds no needed cell (a summed-area table
-     * of them) lands nothing any view reads. */
-    {
-        const size_t cwi = w * (size_t)cells + 2, chi = bh * (size_t)cells + 2;
-        const double cx0 = -1, cy0 = (double)y0 * cells - 1;
-        const double cw = (double)cwi, ch = (double)chi;
-        double lxa = vl[0], lxb = vl[0], lya = vl[1], lyb = vl[1];
-        size_t row, u, v;
-        nmax = (size_t)(sy1 - sy0) * w * (size_t)spp;
-        for (j = 1; j < tv; j++) {
-            lxa = vl[2 * j] < lxa ? vl[2 * j] : lxa;
-            lxb = vl[2 * j] > lxb ? vl[2 * j] : lxb;
-            lya = vl[2 * j + 1] < lya ? vl[2 * j + 1] : lya;
-            lyb = vl[2 * j + 1] > lyb ? vl[2 * j + 1] : lyb;
-        }
-        sat = calloc((cwi + 1) * (chi + 1), sizeof *sat);
-        sp = malloc((nmax ? nmax : 1) * sizeof *sp);
-        spx = malloc(5 * (nmax ? nmax : 1) * sizeof *spx);
-        if (!sat || !sp || !spx) {
-            status = DOF_ERR_NO_MEMORY;
-            goto done;
-        }
-        for (v = 0; v < chi; v++)
-            for (u = 0; u < cwi; u++)
-                sat[(v + 1) * (cwi + 1) + u + 1] = sat[v * (cwi + 1) + u + 1] +
-                                                   sat[(v + 1) * (cwi + 1) + u] -
-                                                   sat[v * (cwi + 1) + u] + (needed[v * cwi + u] != 0);
-        for (row = (size_t)sy0; row < (size_t)sy1; row++) {
-            /* a source row whose samples all move less than its distance
-             * from the band (with the bound the band's reach uses) lands
-             * nothing in it */
-            double rr = rowmax[row] * 2.0 * sqrt(2.0) * cam->lens_radius + 2.0;
-            size_t last = (row + 1) * w * (size_t)spp;
-            if ((double)row + rr < y0 || (double)row - rr > y1)
-                continue;
-            for (i = row * w * (size_t)spp; i < last; i++) {
-                const dof_lf_sample *s = &samples[i];
-                double c = shift[i];
-                /* the same expressions as the splat's, at the extremes */
-                double qa = ((double)s->px + ((double)s->lx - lxa) * c) * cells - cx0;
-                double qb = ((double)s->px + ((double)s->lx - lxb) * c) * cells - cx0;
-                double ra = ((double)s->py + (lya - (double)s->ly) * c) * cells - cy0;
-                double rb = ((double)s->py + (lyb - (double)s->ly) * c) * cells - cy0;
-                double xlo = qa < qb ? qa : qb, xhi = qa < qb ? qb : qa;
-                double ylo = ra < rb ? ra : rb, yhi = ra < rb ? rb : ra;
-                size_t x0c, x1c, y0c, y1c;
-                splat *t;
-                if (!(xhi >= 0 && xlo < cw && yhi >= 0 && ylo < ch))
-                    continue;
-                x0c = xlo < 0 ? 0 : (size_t)xlo;
-                x1c = xhi >= cw ? cwi - 1 : (size_t)xhi;
-                y0c = ylo < 0 ? 0 : (size_t)ylo;
-                y1c = yhi >= ch ? chi - 1 : (size_t)yhi;
-                if (sat[(y1c + 1) * (cwi + 1) + x1c + 1] - sat[y0c * (cwi + 1) + x1c + 1] -
-                        sat[(y1c + 1) * (cwi + 1) + x0c] + sat[y0c * (cwi + 1) + x0c] ==
-                    0)
-                    continue;
-                spx[nsp] = s->px;
-                spx[nsp + nmax] = s->py;
-                spx[nsp + 2 * nmax] = s->lx;
-                spx[nsp + 3 * nmax] = s->ly;
-                spx[nsp + 4 * nmax] = shift[i];
-                t = &sp[nsp++];
-                t->z = s->z;
-                t->r = s->r;
-                t->g = s->g;
-                t->b = s->b;
-                t->fixed = s->fixed ? FIXED_BIT : 0;
-            }
-        }
-        free(sat);
-        sat = NULL;
-        cidx = malloc((nsp ? nsp : 1) * sizeof *cidx);
-        if (!cidx) {
-            status = DOF_ERR_NO_MEMORY;
-            goto done;
-        }
-    }
-    for (j = 0; j < tv; j++) {
-        double lv[2];
-        const double cx0 = -1, cy0 = (double)y0 * cells - 1;
-        const double cw = (double)w * cells + 2, ch = (double)bh * cells + 2;
-        const int32_t cwn = (int32_t)cw, dump = (int32_t)nc;
-        lv[0] = vl[2 * j];
-        lv[1] = vl[2 * j + 1];
-        for (i = 0; i < nc; i++)
-            buf[i].f.n = buf[i].b.n = 0;
-        /* each sample's cell in this view, without branches, then the
-         * samples landing in needed cells join their layers (a list of
-         * those first, without a branch, cost more than the branch: about
-         * nine in ten land in a needed cell) */
-        splat_cells(nsp, nmax, spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
-        for (i = 0; i < nsp; i++)
-            if (needed[cidx[i]])
-                cell_add(&buf[cidx[i]], &sp[i], &rule);
-        /* Each pixel's value in this view: the mean over its cells of the
-         * front surface over the cell's coverage alpha and what lies behind
-         * it over the rest.  An unoccluded surface reaches a cell with
-         * expect = spp / cells^2 samples on average in every view (moving
-         * samples by depth keeps their density), so alpha = n / expect: for
-         * a front that does not move, the same stratified coverage a
-         * uniform render gives, and unbiased where it moves (not clamped at
-         * 1: that would bias every full cell towards what lies behind).
-         * Behind: the cell's second surface, else the farthest one around
-         * (a hole behind a nearer edge shows what lies behind that edge),
-         * else the front itself. */
-        for (y = 0; y < (int)bh; y++)
-            for (x = 0; x < cam->width; x++) {
-                size_t p = (size_t)y * w + (size_t)x;
-                double r = 0, g = 0, b = 0;
-                int cy, cx, got = 0;
-                if (fallback[p] || tier[p] != t)
-                    continue;   /* it keeps its own mean whatever the views show,
-                                   or takes another tier's views */
-                if (vpart[p] < 1.0 && !sees_traced(&bt[p], lv[0], lv[1]))
-                    continue;   /* this view would show what was not traced */
-                for (cy = 0; cy < cells; cy++)
-                    for (cx = 0; cx < cells; cx++) {
-                        size_t ci = ((size_t)y * cells + cy + 1) * (size_t)cw + (size_t)x * cells + cx + 1;
-                        const cell *c = &buf[ci];
-                        const layer *f = &c->f, *bk;
-                        double a, nf = COUNT(*f);
-                        const own_front *of = &ofr[p];
-                        if (of->sharp && !(nf && f->z < of->z && !same_surface(&rule, f->z, of->z))) {
-                            /* The pixel's own nearest surface is sharp and
-                             * nothing nearer reached it in this view: that
-                             * surface's coverage and radiance are its own
-                             * samples' (they barely move), and the view
-                             * gives what lies behind it: the first layer
-                             * farther than that surface, else the pixel's
-                             * own samples behind it. */
-                            const layer *cand[3], *beh = NULL;
-                            double v[3];
-                            int q;
-                            cand[0] = &c->f;
-                            cand[1] = &c->b;
-                            for (q = 0; q < 3 && !beh; q++) {
-                                if (q == 2)
-                                    cand[2] = farthest_around(buf, ci, (size_t)cw);
-                                if (COUNT(*cand[q]) && cand[q]->z > of->zfar &&
-                                    !same_surface(&rule, cand[q]->z, of->zfar))
-                                    beh = cand[q];
-                            }
-                            if (beh && (beh->n & FIXED_BIT))
-                                fallback[p] = 1;
-                            for (q = 0; q < 3; q++) {
-                                double back = beh ? (q == 0 ? beh->r : q == 1 ? beh->g : beh->b) /
-                                                        COUNT(*beh)
-                                                  : of->has_rest ? of->rest[q] : of->f[q];
-                                v[q] = mix(of->a, of->f[q], back);
-                            }
-                            r += v[0];
-                            g += v[1];
-                            b += v[2];
-                            got++;
-                            continue;
+        const double *vl = vlens + 2 * (size_t)toff[t];
+        const int tv = tcount[t];
+        int any = 0;
+        memset(needed, 0, nc + 1);
+        free(cidx);
+        free(sp);
+        free(spx);
+        cidx = NULL;
+        sp = NULL;
+        spx = NULL;
+        nsp = 0;
+        /* The cells a view must fill: those of the pixels that are resolved
+         * (not kept at their own mean; marked 2) and, for the surface around a
+         * cell, a ring of one cell around them (1).  Samples landing elsewhere
+         * are never read, so dropping them changes no bit. */
+        {
+            size_t cwi = w * (size_t)cells + 2, ci;
+            for (y = 0; y < (int)bh; y++)
+                for (x = 0; x < cam->width; x++) {
+                    int cy, cx;
+                    if (fallback[(size_t)y * w + (size_t)x] || tier[(size_t)y * w + (size_t)x] != t)
+                        continue;
+                    any = 1;
+                    for (cy = 0; cy <= cells + 1; cy++)
+                        for (cx = 0; cx <= cells + 1; cx++) {
+                            int own_cell = cy >= 1 && cy <= cells && cx >= 1 && cx <= cells;
+                            ci = ((size_t)y * cells + (size_t)cy) * cwi + (size_t)x * cells + (size_t)cx;
+                            if (own_cell)
+                                needed[ci] = 2;
+                            else if (!needed[ci])
+                                needed[ci] = 1;
                         }
-                        if (!nf) {
-                            /* nothing reached the cell: what lies around */
-                            f = farthest_around(buf, ci, (size_t)cw);
-                            nf = COUNT(*f);
-                            if (!nf)
-                                continue;
-                            bk = f;
-                        } else {
-                            /* what lies around counts only if it is
-                             * another surface, behind the front: on one
-                             * surface alone the front covers the cell */
-                            const layer *ar = COUNT(c->b) ? &c->b : farthest_around(buf, ci, (size_t)cw);
-                            bk = COUNT(c->b) ? &c->b
-                                 : COUNT(*ar) && ar->z > f->zfar && !same_surface(&rule, ar->z, f->zfar)
-                                     ? ar
-                                     : f;
-                        }
-                        if ((f->n | bk->n) & FIXED_BIT)
-                            fallback[p] = 1;
-                        if (f == bk)
-                            a = 1.0;
-                        else if (fabs((1.0 / f->z - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px)
-                            a = own_cover(own + p * (size_t)spp, spp, f->zfar, &rule);
-                        else if (front_inside(buf, ci, (size_t)cw, f, &rule))
-                            a = 1.0;
-                        else
-                            a = nf / expect;
-                        r += mix(a, f->r / nf, bk->r / COUNT(*bk));
-                        g += mix(a, f->g / nf, bk->g / COUNT(*bk));
-                        b += mix(a, f->b / nf, bk->b / COUNT(*bk));
-                        got++;
-                    }
-                if (!got) {
-                    /* no sample reached the pixel in this view: its own
-                     * samples' mean, an unbiased estimate of the whole
-                     * lens, stands in for the view */
-                    double m[3] = {0, 0, 0};
-                    got = own_sum(samples + ((size_t)(y + y0) * w + (size_t)x) * (size_t)spp, spp, NULL, m);
-                    r = m[0];
-                    g = m[1];
-                    b = m[2];
-                    if (stats)
-                        stats->empty_views++;
                 }
-                acc[p][0] += r / got;
-                acc[p][1] += g / got;
-                acc[p][2] += b / got;
-                nviews[p]++;
+        }
+        if (!any)
+            continue;
+        /* The band's splat list: every sample that lands in a needed cell in at
+         * least one view, in the samples' order (a cell's layers depend on the
+         * order its samples arrive in), with what the splat reads of it.  A
+         * sample's cell coordinate is a monotone function of the view's lens
+         * coordinate (each rounded operation is monotone), so over all views it
+         * lies between its values at the views' extreme lens coordinates; a
+         * sample whose box of cells holds no needed cell (a summed-area table
+         * of them) lands nothing any view reads. */
+        {
+            const size_t cwi = w * (size_t)cells + 2, chi = bh * (size_t)cells + 2;
+            const double cx0 = -1, cy0 = (double)y0 * cells - 1;
+            const double cw = (double)cwi, ch = (double)chi;
+            double lxa = vl[0], lxb = vl[0], lya = vl[1], lyb = vl[1];
+            size_t row, u, v;
+            nmax = (size_t)(sy1 - sy0) * w * (size_t)spp;
+            for (j = 1; j < tv; j++) {
+                lxa = vl[2 * j] < lxa ? vl[2 * j] : lxa;
+                lxb = vl[2 * j] > lxb ? vl[2 * j] : lxb;
+                lya = vl[2 * j + 1] < lya ? vl[2 * j + 1] : lya;
+                lyb = vl[2 * j + 1] > lyb ? vl[2 * j + 1] : lyb;
             }
-    }
+            sat = calloc((cwi + 1) * (chi + 1), sizeof *sat);
+            sp = malloc((nmax ? nmax : 1) * sizeof *sp);
+            spx = malloc(5 * (nmax ? nmax : 1) * sizeof *spx);
+            if (!sat || !sp || !spx) {
+                status = DOF_ERR_NO_MEMORY;
+                goto done;
+            }
+            for (v = 0; v < chi; v++)
+                for (u = 0; u < cwi; u++)
+                    sat[(v + 1) * (cwi + 1) + u + 1] = sat[v * (cwi + 1) + u + 1] +
+                                                       sat[(v + 1) * (cwi + 1) + u] -
+                                                       sat[v * (cwi + 1) + u] + (needed[v * cwi + u] != 0);
+            for (row = (size_t)sy0; row < (size_t)sy1; row++) {
+                /* a source row whose samples all move less than its distance
+                 * from the band (with the bound the band's reach uses) lands
+                 * nothing in it */
+                double rr = rowmax[row] * 2.0 * sqrt(2.0) * cam->lens_radius + 2.0;
+                size_t last = (row + 1) * w * (size_t)spp;
+                if ((double)row + rr < y0 || (double)row - rr > y1)
+                    continue;
+                for (i = row * w * (size_t)spp; i < last; i++) {
+                    const dof_lf_sample *s = &samples[i];
+                    double c = shift[i];
+                    /* the same expressions as the splat's, at the extremes */
+                    double qa = ((double)s->px + ((double)s->lx - lxa) * c) * cells - cx0;
+                    double qb = ((double)s->px + ((double)s->lx - lxb) * c) * cells - cx0;
+                    double ra = ((double)s->py + (lya - (double)s->ly) * c) * cells - cy0;
+                    double rb = ((double)s->py + (lyb - (double)s->ly) * c) * cells - cy0;
+                    double xlo = qa < qb ? qa : qb, xhi = qa < qb ? qb : qa;
+                    double ylo = ra < rb ? ra : rb, yhi = ra < rb ? rb : ra;
+                    size_t x0c, x1c, y0c, y1c;
+                    splat *t;
+                    if (!(xhi >= 0 && xlo < cw && yhi >= 0 && ylo < ch))
+                        continue;
+                    x0c = xlo < 0 ? 0 : (size_t)xlo;
+                    x1c = xhi >= cw ? cwi - 1 : (size_t)xhi;
+                    y0c = ylo < 0 ? 0 : (size_t)ylo;
+                    y1c = yhi >= ch ? chi - 1 : (size_t)yhi;
+                    if (sat[(y1c + 1) * (cwi + 1) + x1c + 1] - sat[y0c * (cwi + 1) + x1c + 1] -
+                            sat[(y1c + 1) * (cwi + 1) + x0c] + sat[y0c * (cwi + 1) + x0c] ==
+                        0)
+                        continue;
+                    spx[nsp] = s->px;
+                    spx[nsp + nmax] = s->py;
+                    spx[nsp + 2 * nmax] = s->lx;
+                    spx[nsp + 3 * nmax] = s->ly;
+                    spx[nsp + 4 * nmax] = shift[i];
+                    t = &sp[nsp++];
+                    t->z = s->z;
+                    t->r = s->r;
+                    t->g = s->g;
+                    t->b = s->b;
+                    t->fixed = s->fixed ? FIXED_BIT : 0;
+                }
+            }
+            free(sat);
+            sat = NULL;
+            cidx = malloc((nsp ? nsp : 1) * sizeof *cidx);
+            if (!cidx) {
+                status = DOF_ERR_NO_MEMORY;
+                goto done;
+            }
+        }
+        for (j = 0; j < tv; j++) {
+            double lv[2];
+            const double cx0 = -1, cy0 = (double)y0 * cells - 1;
+            const double cw = (double)w * cells + 2, ch = (double)bh * cells + 2;
+            const int32_t cwn = (int32_t)cw, dump = (int32_t)nc;
+            lv[0] = vl[2 * j];
+            lv[1] = vl[2 * j + 1];
+            for (i = 0; i < nc; i++)
+                buf[i].f.n = buf[i].b.n = 0;
+            /* each sample's cell in this view, without branches, then the
+             * samples landing in needed cells join their layers (a list of
+             * those first, without a branch, cost more than the branch: about
+             * nine in ten land in a needed cell) */
+            splat_cells(nsp, nmax, spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
+            for (i = 0; i < nsp; i++)
+                if (needed[cidx[i]])
+                    cell_add(&buf[cidx[i]], &sp[i], &rule);
+            /* Each pixel's value in this view: the mean over its cells of the
+             * front surface over the cell's coverage alpha and what lies behind
+             * it over the rest.  An unoccluded surface reaches a cell with
+             * expect = spp / cells^2 samples on average in every view (moving
+             * samples by depth keeps their density), so alpha = n / expect: for
+             * a front that does not move, the same stratified coverage a
+             * uniform render gives, and unbiased where it moves (not clamped at
+             * 1: that would bias every full cell towards what lies behind).
+             * Behind: the cell's second surface, else the farthest one around
+             * (a hole behind a nearer edge shows what lies behind that edge),
+             * else the front itself. */
+            for (y = 0; y < (int)bh; y++)
+                for (x = 0; x < cam->width; x++) {
+                    size_t p = (size_t)y * w + (size_t)x;
+                    double r = 0, g = 0, b = 0;
+                    int cy, cx, got = 0;
+                    if (fallback[p] || tier[p] != t)
+                        continue;   /* it keeps its own mean whatever the views show,
+                                       or takes another tier's views */
+                    if (vpart[p] < 1.0 && !sees_traced(&bt[p], lv[0], lv[1]))
+                        continue;   /* this view would show what was not traced */
+                    for (cy = 0; cy < cells; cy++)
+                        for (cx = 0; cx < cells; cx++) {
+                            size_t ci = ((size_t)y * cells + cy + 1) * (size_t)cw + (size_t)x * cells + cx + 1;
+                            const cell *c = &buf[ci];
+                            const layer *f = &c->f, *bk;
+                            double a, nf = COUNT(*f);
+                            const own_front *of = &ofr[p];
+                            if (of->sharp && !(nf && f->z < of->z && !same_surface(&rule, f->z, of->z))) {
+                                /* The pixel's own nearest surface is sharp and
+                                 * nothing nearer reached it in this view: that
+                                 * surface's coverage and radiance are its own
+                                 * samples' (they barely move), and the view
+                                 * gives what lies behind it: the first layer
+                                 * farther than that surface, else the pixel's
+                                 * own samples behind it. */
+                                const layer *cand[3], *beh = NULL;
+                                double v[3];
+                                int q;
+                                cand[0] = &c->f;
+                                cand[1] = &c->b;
+                                for (q = 0; q < 3 && !beh; q++) {
+                                    if (q == 2)
+                                        cand[2] = farthest_around(buf, ci, (size_t)cw);
+                                    if (COUNT(*cand[q]) && cand[q]->z > of->zfar &&
+                                        !same_surface(&rule, cand[q]->z, of->zfar))
+                                        beh = cand[q];
+                                }
+                                if (beh && (beh->n & FIXED_BIT))
+                                    fallback[p] = 1;
+                                for (q = 0; q < 3; q++) {
+                                    double back = beh ? (q == 0 ? beh->r : q == 1 ? beh->g : beh->b) /
+                                                            COUNT(*beh)
+                                                      : of->has_rest ? of->rest[q] : of->f[q];
+                                    v[q] = mix(of->a, of->f[q], back);
+                                }
+                                r += v[0];
+                                g += v[1];
+                                b += v[2];
+                                got++;
+                                continue;
+                            }
+                            if (!nf) {
+                                /* nothing reached the cell: what lies around */
+                                f = farthest_around(buf, ci, (size_t)cw);
+                                nf = COUNT(*f);
+                                if (!nf)
+                                    continue;
+                                bk = f;
+                            } else {
+                                /* what lies around counts only if it is
+                                 * another surface, behind the front: on one
+                                 * surface alone the front covers the cell */
+                                const layer *ar = COUNT(c->b) ? &c->b : farthest_around(buf, ci, (size_t)cw);
+                                bk = COUNT(c->b) ? &c->b
+                                     : COUNT(*ar) && ar->z > f->zfar && !same_surface(&rule, ar->z, f->zfar)
+                                         ? ar
+                                         : f;
+                            }
+                            if ((f->n | bk->n) & FIXED_BIT)
+                                fallback[p] = 1;
+                            if (f == bk)
+                                a = 1.0;
+                            else if (fabs((1.0 / f->z - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px)
+                                a = own_cover(own + p * (size_t)spp, spp, f->zfar, &rule);
+                            else if (front_inside(buf, ci, (size_t)cw, f, &rule))
+                                a = 1.0;
+                            else
+                                a = nf / expect;
+                            r += mix(a, f->r / nf, bk->r / COUNT(*bk));
+                            g += mix(a, f->g / nf, bk->g / COUNT(*bk));
+                            b += mix(a, f->b / nf, bk->b / COUNT(*bk));
+                            got++;
+                        }
+                    if (!got) {
+                        /* no sample reached the pixel in this view: its own
+                         * samples' mean, an unbiased estimate of the whole
+                         * lens, stands in for the view */
+                        double m[3] = {0, 0, 0};
+                        got = own_sum(samples + ((size_t)(y + y0) * w + (size_t)x) * (size_t)spp, spp, NULL, m);
+                        r = m[0];
+                        g = m[1];
+                        b = m[2];
+                        if (stats)
+                            stats->empty_views++;
+                    }
+                    acc[p][0] += r / got;
+                    acc[p][1] += g / got;
+                    acc[p][2] += b / got;
+                    nviews[p]++;
+                }
+        }
     }
     for (y = y0; y < y1; y++)
         for (x = 0; x < cam->width; x++) {
@@ -1007,6 +1005,11 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             out[0] = to_pixel(r);
             out[1] = to_pixel(g);
             out[2] = to_pixel(b);
+            /* counted here, not at the tier's choice: a pixel can still
+             * fall back while its views are resolved */
+            if (stats && tier[p] > 0 &&
+                (kind == DOF_RECON_RESOLVED || kind == DOF_RECON_PARTIAL))
+                stats->more_view_pixels++;
             if (o.kinds)
                 o.kinds[(size_t)(y - y0) * stride + (size_t)x] = kind;
         }
