@@ -275,7 +275,7 @@ static double overlap(double a, double b, double lo, double hi)
  * scores only the pixels within band px of the border, over `seeds`
  * renders. */
 static double card_case(double cx0, double cx1, double hy, double zc, int band, int seeds,
-                        int check_mean)
+                        int check_tiers)
 {
     enum { W = 96, H = 64, Q = 128 };
     static float uni[W * H * 4], rec[W * H * 4];
@@ -294,9 +294,9 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
              "#include \"libdof.inc\"\n"
              "background { rgb 0 }\n"
              "#default { finish { ambient 0 diffuse 0 emission 1 } }\n"
-             "box { <%.4f, %.4f, %.4f>, <%.4f, %.4f, %.4f> pigment { rgb %d } }\n"
+             "box { <%.4f, %.4f, %.7f>, <%.4f, %.4f, %.7f> pigment { rgb %d } }\n"
              "%s\n",
-             cx0, -hy, zc, cx1, hy, zc + 0.001, band > 0 ? 0 : 1,
+             cx0, -hy, zc, cx1, hy, zc + 1e-6, band > 0 ? 0 : 1,
              band > 0 ? "box { <-2, -1.5, 2>, <2, 1.5, 2.01> pigment { rgb 1 } }" : "");
     sc = parse(text, W, H);
     if (dof_scene_make_camera(sc, W, H, &cam) != DOF_OK) {
@@ -353,7 +353,7 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
                 n++;
             }
     }
-    if (!check_mean && !max_views_opt) {
+    if (check_tiers) {
         /* with pixels on more views than others: 1 and 5 bands */
         static float r5[W * H * 4];
         int same = render_both(sc, &cam, 16, 0, 0, 0, 1, uni, rec, NULL) &&
@@ -392,8 +392,7 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
                2 * fabs(c) * cam.lens_radius, max_views_opt ? "64 views" : "default views", e_u,
                e_r, m_ref / n, m_uni / n, m_rec / n, 100 * (m_rec / m_ref - 1));
         EXPECT(e_r < e_u / 2, "card: reconstruction RMSE %g not below half uniform's %g", e_r, e_u);
-        if (check_mean)
-            EXPECT(fabs(m_rec / m_ref - 1) <= 0.002, "card: mean off by %g", m_rec / m_ref - 1);
+        EXPECT(fabs(m_rec / m_ref - 1) <= 0.002, "card: mean off by %g", m_rec / m_ref - 1);
     }
     dof_scene_free(sc);
     return e_r;
@@ -402,21 +401,24 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
 static void test_card(void)
 {
     double e64, et;
-    card_case(-0.05, 0.05, 0.035, 0.5, 0, 1, 1);
+    card_case(-0.05, 0.05, 0.035, 0.5, 0, 1, 0);
     /* the frame's left edge is at x = -0.18 at 0.5 m */
-    card_case(-0.3, -0.08, 0.035, 0.5, 12, 8, 1);
+    card_case(-0.3, -0.08, 0.035, 0.5, 12, 8, 0);
     /* A smaller card at 0.18 m (CoC 24 px; its blur ends 15 px from the
      * border): its edge pixels take 256 views, 1.5 px apart in its edge's
      * motion; with 64 they are 3 px apart and its blur is a sum of 64
      * shifted sharp edges, stepped (docs/reconstruction.md, "Views for
-     * large blurs").  Its mean is printed, not held to 0.2 %: the card
-     * is 15 x 9 px, so its image mean is the count of a few thousand
-     * samples, whose noise reconstruction shares (uniform's mean is off by
-     * -0.47 % over these 8 seeds; docs/reconstruction.md). */
+     * large blurs").  Its mean within 0.2 % over these 8 seeds (measured
+     * +0.095 %, uniform -0.61 %): many of its pixels lie near enough to the
+     * border to take part of their lens from their own samples, and where
+     * none of those lies in that part, before the samples around them
+     * stood in for it, the mean was +0.44 %.  The cards are 1 um thick:
+     * a 1 mm card's edges, which the exact convolution leaves out, add
+     * about +0.15 % of light at this blur (docs/reconstruction.md). */
     max_views_opt = 64;
     e64 = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 0);
     max_views_opt = 0;
-    et = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 0);
+    et = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 1);
     printf("large blur: RMSE with 64 views %.5f, with the default tiers %.5f (%.2f)\n", e64, et,
            et / e64);
     EXPECT(et < 0.8 * e64, "large blur: the tiers' RMSE %g not below 0.8 of 64 views' %g", et, e64);

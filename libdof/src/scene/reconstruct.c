@@ -189,6 +189,34 @@ static int sees_traced(const border_test *t, double lx, double ly)
     return 1;
 }
 
+/* How far (pixels) around a pixel near the border its rest of the lens
+ * is looked for when none of its own samples lies there (below). */
+#define REST_RINGS 2
+
+/* The samples of the pixels at Chebyshev distance `ring` from (x, y)
+ * whose lens points would show, at the pixel of t, what was not traced,
+ * summed into sum (added to it).  Returns how many were summed. */
+static int ring_sum(const dof_lf_sample *samples, int w, int h, int spp, int x, int y, int ring,
+                    const border_test *t, double sum[3])
+{
+    int nx, ny, k, n = 0;
+    for (ny = y - ring; ny <= y + ring; ny++)
+        for (nx = x - ring; nx <= x + ring; nx++) {
+            const dof_lf_sample *s;
+            if (nx < 0 || ny < 0 || nx >= w || ny >= h || (abs(nx - x) != ring && abs(ny - y) != ring))
+                continue;
+            s = samples + ((size_t)ny * (size_t)w + (size_t)nx) * (size_t)spp;
+            for (k = 0; k < spp; k++)
+                if (!sees_traced(t, s[k].lx, s[k].ly)) {
+                    sum[0] += s[k].r;
+                    sum[1] += s[k].g;
+                    sum[2] += s[k].b;
+                    n++;
+                }
+        }
+    return n;
+}
+
 /* The radiance of a pixel's spp samples summed into sum (added to it):
  * all of them, or with t only those whose lens points would show what was
  * not traced.  Returns how many were summed. */
@@ -983,12 +1011,22 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                 else if (stats)
                     stats->fallback_pixels++;
             } else if (vpart[p] < 1.0) {
-                /* near the border: the views that show only traced
+                /* Near the border: the views that show only traced
                  * content over their share of the lens, fV, and the
                  * pixel's own samples whose lens points lie in the rest
-                 * over 1 - fV (all of its own samples if none does) */
+                 * over 1 - fV.  Where none of its own does (the rest is
+                 * smaller than a lens stratum), the samples of the pixels
+                 * around it whose lens points lie in its rest stand for
+                 * them: its own mean there would be that of the views'
+                 * part alone, biased towards what only that part sees (a
+                 * blurred card seen from one side of the lens: +0.5 % on
+                 * the test's 24-px card, docs/reconstruction.md); all of
+                 * its own samples only if no sample within REST_RINGS
+                 * pixels has its lens point there either. */
                 double m[3] = {0, 0, 0}, fv = vpart[p];
-                int n = own_sum(s, spp, &bt[p], m);
+                int n = own_sum(s, spp, &bt[p], m), ring;
+                for (ring = 1; !n && ring <= REST_RINGS; ring++)
+                    n = ring_sum(samples, cam->width, cam->height, spp, x, y, ring, &bt[p], m);
                 if (!n)
                     n = own_sum(s, spp, NULL, m);
                 r = fv * acc[p][0] / nviews[p] + (1 - fv) * m[0] / n;
