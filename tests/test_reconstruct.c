@@ -409,7 +409,7 @@ static void test_card(void)
      * motion; with 64 they are 3 px apart and its blur is a sum of 64
      * shifted sharp edges, stepped (docs/reconstruction.md, "Views for
      * large blurs").  Its mean within 0.2 % over these 8 seeds (measured
-     * +0.095 %, uniform -0.61 %): many of its pixels lie near enough to the
+     * +0.088 %, uniform -0.61 %): many of its pixels lie near enough to the
      * border to take part of their lens from their own samples, and where
      * none of those lies in that part, before the samples around them
      * stood in for it, the mean was +0.44 %.  The cards are 1 um thick:
