@@ -379,7 +379,7 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
          * lens from its own 8 or so samples there, so its error is about
          * uniform's; over these pixels the RMSE must be below 0.8 of
          * uniform's (measured 0.69).  Their mean to 0.5 %: uniform's is off
-         * by -0.33 % over these 8 seeds, reconstruction's by +0.11 %;
+         * by -0.33 % over these 8 seeds, reconstruction's by +0.10 %;
          * resolving every view instead lets the bright card through, +3.3 %,
          * and taking the mirrored views as the ones that see past the
          * border gives +0.68 %. */
