@@ -217,19 +217,17 @@ static void test_stay(void)
     free(out);
 }
 
-/* Renders with the sample hook, then reconstructs in `bands` bands. */
-/* kinds output of the next render_both, or NULL; its max_views */
-static unsigned char *kinds_out;
-static int max_views_opt;
-
+/* Renders with the sample hook, then reconstructs in `bands` bands with
+ * the options `ro` (NULL: the defaults; its kinds, if set, take the whole
+ * image's, each band writing its rows). */
 static int render_both(const dof_scene *sc, const dof_camera *cam, int spp, uint64_t seed,
-                       int views, int cells, int bands, float *uniform, float *recon,
+                       const dof_reconstruct_options *ro, int bands, float *uniform, float *recon,
                        dof_reconstruct_stats *st)
 {
     size_t n = (size_t)cam->width * (size_t)cam->height;
     dof_lf_sample *s = malloc(n * (size_t)spp * sizeof *s);
     dof_render_options o;
-    dof_reconstruct_options ro;
+    dof_reconstruct_options bo;
     int b, ok = 1;
     if (!s)
         return 0;
@@ -237,18 +235,18 @@ static int render_both(const dof_scene *sc, const dof_camera *cam, int spp, uint
     o.spp = spp;
     o.seed = seed;
     o.samples = s;
-    memset(&ro, 0, sizeof ro);
-    ro.views = views;
-    ro.cells = cells;
-    ro.max_views = max_views_opt;
+    if (ro)
+        bo = *ro;
+    else
+        memset(&bo, 0, sizeof bo);
     if (dof_render_tile(sc, cam, &o, 0, 0, cam->width, cam->height, uniform,
                         (size_t)cam->width) != DOF_OK)
         ok = 0;
     memcpy(recon, uniform, n * 4 * sizeof *recon);
     for (b = 0; ok && b < bands; b++) {
         int y0 = cam->height * b / bands, y1 = cam->height * (b + 1) / bands;
-        ro.kinds = kinds_out ? kinds_out + (size_t)y0 * (size_t)cam->width : NULL;
-        if (dof_reconstruct_rows(cam, s, spp, &ro, y0, y1,
+        bo.kinds = ro && ro->kinds ? ro->kinds + (size_t)y0 * (size_t)cam->width : NULL;
+        if (dof_reconstruct_rows(cam, s, spp, &bo, y0, y1,
                                  recon + 4 * (size_t)y0 * (size_t)cam->width,
                                  (size_t)cam->width, st) != DOF_OK)
             ok = 0;
@@ -275,7 +273,7 @@ static double overlap(double a, double b, double lo, double hi)
  * scores only the pixels within band px of the border, over `seeds`
  * renders. */
 static double card_case(double cx0, double cx1, double hy, double zc, int band, int seeds,
-                        int check_tiers)
+                        int max_views, int check_tiers)
 {
     enum { W = 96, H = 64, Q = 128 };
     static float uni[W * H * 4], rec[W * H * 4];
@@ -284,6 +282,7 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
     dof_scene *sc;
     dof_camera cam;
     dof_reconstruct_stats st;
+    dof_reconstruct_options ro;
     double x0, y0, x1, y1, c, dummy, e_u = 0, e_r = 0, m_ref = 0, m_rec = 0, m_uni = 0;
     dof_vec3 lo = {0, 0, 0}, hi = {0, 0, 0};
     int i, j, a, b, k, n = 0;
@@ -331,8 +330,10 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
                 ref[j * W + i] = 1 - ref[j * W + i];
         }
     memset(&st, 0, sizeof st);
+    memset(&ro, 0, sizeof ro);
+    ro.max_views = max_views;
     for (k = 0; k < seeds; k++) {
-        if (!render_both(sc, &cam, 16, (uint64_t)k, 0, 0, 1, uni, rec, &st)) {
+        if (!render_both(sc, &cam, 16, (uint64_t)k, &ro, 1, uni, rec, &st)) {
             EXPECT(0, "render");
             dof_scene_free(sc);
             return NAN;
@@ -356,8 +357,8 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
     if (check_tiers) {
         /* with pixels on more views than others: 1 and 5 bands */
         static float r5[W * H * 4];
-        int same = render_both(sc, &cam, 16, 0, 0, 0, 1, uni, rec, NULL) &&
-                   render_both(sc, &cam, 16, 0, 0, 0, 5, uni, r5, NULL) &&
+        int same = render_both(sc, &cam, 16, 0, &ro, 1, uni, rec, NULL) &&
+                   render_both(sc, &cam, 16, 0, &ro, 5, uni, r5, NULL) &&
                    memcmp(rec, r5, sizeof r5) == 0;
         printf("bands: 1 and 5 bands with the large blur's tiers %s (%zu pixels on more views, "
                "%d seeds)\n", same ? "bit-identical" : "DIFFER", st.more_view_pixels, seeds);
@@ -389,7 +390,7 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
     } else {
         printf("card (CoC %.1f px) at 16 spp, %s: RMSE uniform %.5f, reconstruct %.5f; means "
                "reference %.5f, uniform %.5f, reconstruct %.5f (%+.3f %%)\n",
-               2 * fabs(c) * cam.lens_radius, max_views_opt ? "64 views" : "default views", e_u,
+               2 * fabs(c) * cam.lens_radius, max_views ? "64 views" : "default views", e_u,
                e_r, m_ref / n, m_uni / n, m_rec / n, 100 * (m_rec / m_ref - 1));
         EXPECT(e_r < e_u / 2, "card: reconstruction RMSE %g not below half uniform's %g", e_r, e_u);
         EXPECT(fabs(m_rec / m_ref - 1) <= 0.002, "card: mean off by %g", m_rec / m_ref - 1);
@@ -401,9 +402,9 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
 static void test_card(void)
 {
     double e64, et;
-    card_case(-0.05, 0.05, 0.035, 0.5, 0, 1, 0);
+    card_case(-0.05, 0.05, 0.035, 0.5, 0, 1, 0, 0);
     /* the frame's left edge is at x = -0.18 at 0.5 m */
-    card_case(-0.3, -0.08, 0.035, 0.5, 12, 8, 0);
+    card_case(-0.3, -0.08, 0.035, 0.5, 12, 8, 0, 0);
     /* A smaller card at 0.18 m (CoC 24 px; its blur ends 15 px from the
      * border): its edge pixels take 256 views, 1.5 px apart in its edge's
      * motion; with 64 they are 3 px apart and its blur is a sum of 64
@@ -415,10 +416,8 @@ static void test_card(void)
      * stood in for it, the mean was +0.44 %.  The cards are 1 um thick:
      * a 1 mm card's edges, which the exact convolution leaves out, add
      * about +0.15 % of light at this blur (docs/reconstruction.md). */
-    max_views_opt = 64;
-    e64 = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 0);
-    max_views_opt = 0;
-    et = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 1);
+    e64 = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 64, 0);
+    et = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 0, 1);
     printf("large blur: RMSE with 64 views %.5f, with the default tiers %.5f (%.2f)\n", e64, et,
            et / e64);
     EXPECT(et < 0.8 * e64, "large blur: the tiers' RMSE %g not below 0.8 of 64 views' %g", et, e64);
@@ -434,6 +433,7 @@ static void test_kinds(const dof_scene *sc, const dof_camera *cam, double x0, do
     static float uni[W * H * 4], r1[W * H * 4], r3[W * H * 4];
     static unsigned char k1[W * H], k3[W * H];
     dof_reconstruct_stats st;
+    dof_reconstruct_options ro;
     size_t count[KINDS] = {0}, stat[KINDS];
     int i, j, bad_mean = 0, bad_kind = 0, sharp_inside = 0, inside = 0, k;
     double worst = 0;
@@ -444,11 +444,11 @@ static void test_kinds(const dof_scene *sc, const dof_camera *cam, double x0, do
     memset(&st, 0, sizeof st);
     memset(k1, 0xff, sizeof k1);
     memset(k3, 0xff, sizeof k3);
-    kinds_out = k1;
-    i = render_both(sc, cam, 16, 0, 0, 0, 1, uni, r1, &st);
-    kinds_out = k3;
-    i = i && render_both(sc, cam, 16, 0, 0, 0, 3, uni, r3, NULL);
-    kinds_out = NULL;
+    memset(&ro, 0, sizeof ro);
+    ro.kinds = k1;
+    i = render_both(sc, cam, 16, 0, &ro, 1, uni, r1, &st);
+    ro.kinds = k3;
+    i = i && render_both(sc, cam, 16, 0, &ro, 3, uni, r3, NULL);
     if (!i) {
         EXPECT(0, "kinds: render");
         return;
@@ -506,6 +506,7 @@ static void test_occlusion(void)
     dof_scene *sc;
     dof_camera cam;
     dof_reconstruct_stats st;
+    dof_reconstruct_options ro;
     double x0, y0, x1, y1, dummy;
     dof_vec3 lo = {-0.2, -0.15, 1.0}, hi = {0.2, 0.15, 1.0};
     int i, j, leaks = 0, inside = 0;
@@ -524,9 +525,9 @@ static void test_occlusion(void)
     dof_camera_project(&cam, lo, &x0, &y1, &dummy);
     dof_camera_project(&cam, hi, &x1, &y0, &dummy);
     memset(&st, 0, sizeof st);
-    if (!render_both(sc, &cam, 16, 0, 0, 0, 1, uni, r1, &st) ||
-        !render_both(sc, &cam, 16, 0, 0, 0, 3, uni, r3, NULL) ||
-        !render_both(sc, &cam, 16, 0, 0, 0, 7, uni, r7, NULL)) {
+    if (!render_both(sc, &cam, 16, 0, NULL, 1, uni, r1, &st) ||
+        !render_both(sc, &cam, 16, 0, NULL, 3, uni, r3, NULL) ||
+        !render_both(sc, &cam, 16, 0, NULL, 7, uni, r7, NULL)) {
         EXPECT(0, "render");
         dof_scene_free(sc);
         return;
@@ -545,8 +546,11 @@ static void test_occlusion(void)
     EXPECT(i, "bands differ");
     /* the same with 3 x 3 cells a pixel, whose grid the splat indexes
      * differently: 1 and 7 bands, 16 views */
-    if (!render_both(sc, &cam, 16, 0, 16, 3, 1, uni, r1, NULL) ||
-        !render_both(sc, &cam, 16, 0, 16, 3, 7, uni, r7, NULL)) {
+    memset(&ro, 0, sizeof ro);
+    ro.views = 16;
+    ro.cells = 3;
+    if (!render_both(sc, &cam, 16, 0, &ro, 1, uni, r1, NULL) ||
+        !render_both(sc, &cam, 16, 0, &ro, 7, uni, r7, NULL)) {
         EXPECT(0, "render");
         dof_scene_free(sc);
         return;
