@@ -379,8 +379,8 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
         /* Tolerances: a pixel right at the border takes about half its
          * lens from its own 8 or so samples there, so its error is about
          * uniform's; over these pixels the RMSE must be below 0.8 of
-         * uniform's (measured 0.69).  Their mean to 0.5 %: uniform's is off
-         * by -0.33 % over these 8 seeds, reconstruction's by +0.10 %;
+         * uniform's (measured 0.67).  Their mean to 0.5 %: uniform's is off
+         * by -0.33 % over these 8 seeds, reconstruction's by +0.19 %;
          * resolving every view instead lets the bright card through, +3.3 %,
          * and taking the mirrored views as the ones that see past the
          * border gives +0.68 %. */
@@ -410,7 +410,7 @@ static void test_card(void)
      * motion; with 64 they are 3 px apart and its blur is a sum of 64
      * shifted sharp edges, stepped (docs/reconstruction.md, "Views for
      * large blurs").  Its mean within 0.2 % over these 8 seeds (measured
-     * +0.088 %, uniform -0.61 %): many of its pixels lie near enough to the
+     * +0.095 %, uniform -0.61 %): many of its pixels lie near enough to the
      * border to take part of their lens from their own samples, and where
      * none of those lies in that part, before the samples around them
      * stood in for it, the mean was +0.44 %.  The cards are 1 um thick:

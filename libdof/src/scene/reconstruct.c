@@ -217,29 +217,32 @@ static int ring_sum(const dof_lf_sample *samples, int w, int h, int spp, int x, 
     return n;
 }
 
-/* The least and greatest shift among the samples of the (up to) eight
- * neighbours of pixel (x, y), into c0 and c1; left as they are if it has
- * none (a one-pixel image). */
+/* The means over the (up to) eight neighbours of pixel (x, y) of the
+ * least and of the greatest shift among each one's samples, into c0 and
+ * c1; left as they are if it has none (a one-pixel image). */
 static void neighbour_shifts(const float *shift, int w, int h, int spp, int x, int y, double *c0,
                              double *c1)
 {
-    double lo = INFINITY, hi = -INFINITY;
+    double lo = 0, hi = 0;
     int nx, ny, k, any = 0;
     for (ny = y - 1; ny <= y + 1; ny++)
         for (nx = x - 1; nx <= x + 1; nx++) {
             const float *c;
+            double a = INFINITY, b = -INFINITY;
             if ((nx == x && ny == y) || nx < 0 || ny < 0 || nx >= w || ny >= h)
                 continue;
             c = shift + ((size_t)ny * (size_t)w + (size_t)nx) * (size_t)spp;
             for (k = 0; k < spp; k++) {
-                lo = c[k] < lo ? c[k] : lo;
-                hi = c[k] > hi ? c[k] : hi;
+                a = c[k] < a ? c[k] : a;
+                b = c[k] > b ? c[k] : b;
             }
-            any = 1;
+            lo += a;
+            hi += b;
+            any++;
         }
     if (any) {
-        *c0 = lo;
-        *c1 = hi;
+        *c0 = lo / any;
+        *c1 = hi / any;
     }
 }
 
@@ -628,12 +631,13 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
             /* Near the border some views would show what lies outside the
              * image, where nothing was traced: such a pixel takes those
              * views' share of the lens from its own samples (below).
-             * Which views those are is judged by the shifts its eight
-             * neighbours' samples span, not its own: a pixel judged by
-             * its own samples and then given their mean is biased towards
-             * what they happened to see (a bright blurred card's sample
-             * makes its pixel look past the border and keep it: +0.056 %
-             * of ladder-square's light at 160 x 120, docs/reconstruction.md). */
+             * Which views those are is judged by the shift range of its
+             * eight neighbours' samples (the means of their ranges' ends),
+             * not its own: a pixel judged by its own samples and then given
+             * their mean is biased towards what they happened to see (a
+             * bright blurred card's sample makes its pixel look past the
+             * border and keep it: +0.056 % of ladder-square's light at 160
+             * x 120, docs/reconstruction.md). */
             neighbour_shifts(shift, cam->width, cam->height, spp, x, y, &c0, &c1);
             bt[p].px = x + 0.5;
             bt[p].py = y + 0.5;
