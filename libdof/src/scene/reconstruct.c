@@ -489,37 +489,808 @@ static void splat_cells(size_t n, size_t nmax, const float *spx, double lv0, dou
     splat_cells_generic(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
 }
 
+/* What dof_reconstruct_rows works on: its arguments, the parameters
+ * derived from them, and every work buffer (NULL until allocated, all of
+ * them freed by recon_free). */
+typedef struct recon {
+    const dof_camera *cam;
+    const dof_lf_sample *samples;
+    int spp, y0, y1;
+    float *rgbz;
+    size_t stride;
+    dof_reconstruct_stats *stats;
+    dof_reconstruct_options o;
+    size_t npx, ns, bh, w, nc, nmax;
+    int views, maxv, cells, sy0, sy1, ntiers;
+    int tcount[MAX_TIERS], toff[MAX_TIERS];   /* each tier's views, and where they start */
+    double tol, pitch, sharp_px, lmax;
+    same_rule rule;
+    double expect;
+    /* every buffer */
+    double (*acc)[3];
+    int *nviews;
+    unsigned char *fallback;
+    float *shift, *own, *rowmax;
+    float *blur;             /* a pixel's edge blur, px over the lens (0: none) */
+    unsigned char *tier;
+    unsigned char *needed;
+    double *vlens;
+    own_front *ofr;
+    border_test *bt;
+    double *qlens;   /* BORDER_Q^2 area-uniform lens points */
+    double *vpart;   /* a pixel near the border: the share of the lens
+                        whose view shows only traced content */
+    cell *buf;
+    int32_t *sat, *cidx;
+    splat *sp;
+    float *spx;        /* 5 arrays of the splat list: px, py, lx, ly, c */
+    size_t nsp;
+} recon;
+
+/* The parameters derived from the options and the camera. */
+static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *samples, int spp,
+                         const dof_reconstruct_options *o, int y0, int y1, float *rgbz, size_t stride,
+                         dof_reconstruct_stats *stats)
+{
+    rc->cam = cam;
+    rc->samples = samples;
+    rc->spp = spp;
+    rc->o = *o;
+    rc->y0 = y0;
+    rc->y1 = y1;
+    rc->rgbz = rgbz;
+    rc->stride = stride;
+    rc->stats = stats;
+    rc->views = o->views ? o->views : DEFAULT_VIEWS;
+    rc->maxv = o->max_views ? o->max_views : o->views ? rc->views : DEFAULT_MAX_VIEWS;
+    if (rc->maxv < rc->views)
+        rc->maxv = rc->views;
+    rc->cells = o->cells ? o->cells : 1;
+    rc->tol = o->depth_tolerance > 0 ? o->depth_tolerance : DEFAULT_TOLERANCE;
+    rc->sharp_px = o->sharp_px > 0 ? o->sharp_px : DEFAULT_SHARP_PX;
+    /* the farthest a lens point lies from the centre: a square's corner */
+    rc->lmax = cam->lens_radius * (cam->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0);
+    rc->rule.tol = rc->tol;
+    rc->rule.k = 2.0 * rc->lmax / sqrt(vdot(cam->dpx, cam->dpx));
+    rc->expect = (double)spp / (rc->cells * rc->cells);
+    rc->w = (size_t)cam->width;
+    rc->npx = rc->w * (size_t)cam->height;
+    rc->ns = rc->npx * (size_t)spp;
+    rc->pitch = sqrt(vdot(cam->dpx, cam->dpx));
+}
+
+/* Every sample's shift per metre of lens offset, and the largest: how
+ * far (pixels) any sample can move, which bounds the source rows that
+ * can reach [y0, y1).  A lens point lies within sqrt 2 lens radii of the
+ * centre (a square's corner), so two differ by at most 2 sqrt 2 radii.
+ * DOF_ERR_OUT_OF_RANGE for a sample that is not valid. */
+static dof_status sample_shifts(recon *rc)
+{
+    const dof_camera *cam = rc->cam;
+    const size_t w = rc->w;
+    const int spp = rc->spp, y0 = rc->y0, y1 = rc->y1;
+    float *shift, *rowmax;
+    double cmax = 0, reach;
+    size_t i;
+    shift = rc->shift = malloc(rc->ns * sizeof *rc->shift);
+    rowmax = rc->rowmax = calloc((size_t)cam->height, sizeof *rc->rowmax);
+    if (!shift || !rowmax)
+        return DOF_ERR_NO_MEMORY;
+    for (i = 0; i < rc->ns; i++) {
+        const dof_lf_sample *s = &rc->samples[i];
+        double c;
+        if (!sample_ok(s))
+            return DOF_ERR_OUT_OF_RANGE;
+        c = (1.0 / (double)s->z - cam->inv_focus) / rc->pitch;
+        shift[i] = s->fixed ? 0.0f : (float)c;
+        if (fabs(shift[i]) > rowmax[i / (w * (size_t)spp)])
+            rowmax[i / (w * (size_t)spp)] = fabsf(shift[i]);
+        if (fabs(c) > cmax && !s->fixed)
+            cmax = fabs(c);
+    }
+    reach = cmax * 2.0 * sqrt(2.0) * cam->lens_radius + 2.0;
+    rc->sy0 = reach >= y0 ? 0 : (int)floor(y0 - reach);
+    rc->sy1 = reach >= cam->height - y1 ? cam->height : (int)ceil(y1 + reach);
+    if (rc->sy1 > cam->height)
+        rc->sy1 = cam->height;
+    return DOF_OK;
+}
+
+/* The band's rows and cells, and the buffers kept for them. */
+static dof_status band_buffers(recon *rc)
+{
+    const size_t w = rc->w;
+    const int cells = rc->cells, spp = rc->spp;
+    size_t bh, nc;
+    bh = rc->bh = (size_t)(rc->y1 - rc->y0);
+    /* the band's cells and a ring of one cell around it, so that hole
+     * filling sees the same neighbours whatever the band */
+    nc = rc->nc = (bh * (size_t)cells + 2) * (w * (size_t)cells + 2);
+    /* the splat indexes cells and samples with 32 bits: a band past that
+     * would need more than 100 GB of cells or samples anyway */
+    if (nc >= (size_t)INT32_MAX || (size_t)(rc->sy1 - rc->sy0) * w * (size_t)spp >= (size_t)UINT32_MAX)
+        return DOF_ERR_NO_MEMORY;
+    rc->buf = malloc(nc * sizeof *rc->buf);
+    rc->own = malloc(bh * w * (size_t)spp * sizeof *rc->own);
+    rc->ofr = calloc(bh * w, sizeof *rc->ofr);
+    rc->blur = calloc(bh * w, sizeof *rc->blur);
+    rc->tier = calloc(bh * w, 1);
+    rc->acc = calloc(bh * w, sizeof *rc->acc);
+    rc->nviews = calloc(bh * w, sizeof *rc->nviews);
+    rc->fallback = calloc(bh * w, 1);
+    rc->needed = calloc(nc + 1, 1);   /* and the dump cell, never needed */
+    rc->bt = calloc(bh * w, sizeof *rc->bt);
+    rc->vpart = calloc(bh * w, sizeof *rc->vpart);
+    rc->qlens = malloc(2 * BORDER_Q * BORDER_Q * sizeof *rc->qlens);
+    if (!rc->buf || !rc->own || !rc->blur || !rc->tier || !rc->ofr || !rc->acc || !rc->nviews ||
+        !rc->fallback || !rc->needed || !rc->bt || !rc->vpart || !rc->qlens)
+        return DOF_ERR_NO_MEMORY;
+    return DOF_OK;
+}
+
+/* The nearest surface of pixel p, whose own samples s (their depths
+ * sorted in own) see at most two surfaces: its own_front, and its blur. */
+static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
+{
+    const dof_camera *cam = rc->cam;
+    const int spp = rc->spp;
+    const double pitch = rc->pitch, lmax = rc->lmax, sharp_px = rc->sharp_px;
+    const float *z = rc->own + p * (size_t)spp;
+    own_front *of = &rc->ofr[p];
+    double zfar = z[0];
+    int k, m = 1, nr = 0;
+    for (; m < spp; m++) {
+        if (!(z[m] <= zfar || same_surface(&rc->rule, z[m], zfar)))
+            break;
+        zfar = z[m];
+    }
+    of->z = z[0];
+    of->zfar = (float)zfar;
+    of->sharp = fabs((1.0 / z[0] - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px &&
+                fabs((1.0 / zfar - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px;
+    of->a = (double)m / spp;
+    for (k = 0; k < spp; k++) {
+        double *t = s[k].z <= of->zfar ? of->f : of->rest;
+        t[0] += s[k].r;
+        t[1] += s[k].g;
+        t[2] += s[k].b;
+        nr += s[k].z > of->zfar;
+    }
+    for (k = 0; k < 3; k++) {
+        of->f[k] /= spp - nr;
+        of->rest[k] = nr ? of->rest[k] / nr : 0;
+    }
+    of->has_rest = nr > 0;
+    /* two surfaces: the front's edge moves between views */
+    if (nr > 0)
+        rc->blur[p] = (float)(fmax(fabs((1.0 / z[0] - cam->inv_focus) / pitch),
+                                   fabs((1.0 / zfar - cam->inv_focus) / pitch)) *
+                              2.0 * lmax);
+}
+
+/* Pixel (x, y) of the image: whether it keeps its own samples (its
+ * fallback kind), its border_test, its own depths sorted, and its
+ * own_front.  A pixel with a sample that cannot move keeps its own
+ * samples; so does a sharp pixel, whose every sample moves less than
+ * sharp_px in any view: other pixels' samples tell it nothing its own do
+ * not, and the coverage of a front that barely moves is better counted
+ * among its own stratified samples than among the few that cross its
+ * border. */
+static void classify_pixel(recon *rc, int x, int y)
+{
+    const dof_camera *cam = rc->cam;
+    const dof_lf_sample *samples = rc->samples;
+    const size_t w = rc->w;
+    const int spp = rc->spp;
+    const double lmax = rc->lmax;
+    unsigned char *fallback = rc->fallback;
+    float *own = rc->own;
+    border_test *bt = rc->bt;
+    const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
+    size_t p = (size_t)(y - rc->y0) * w + (size_t)x;
+    int k, sharp = 1;
+    double c0 = INFINITY, c1 = -INFINITY;
+    for (k = 0; k < spp; k++) {
+        double c = rc->shift[(size_t)(s - samples) + (size_t)k];
+        double move = fabs(c) * (sqrt((double)s[k].lx * s[k].lx + (double)s[k].ly * s[k].ly) + lmax);
+        c0 = c < c0 ? c : c0;
+        c1 = c > c1 ? c : c1;
+        if (s[k].fixed)
+            fallback[p] = 1;
+        if (!(move < rc->sharp_px))
+            sharp = 0;
+    }
+    /* Near the border some views would show what lies outside the image,
+     * where nothing was traced: such a pixel takes those views' share of
+     * the lens from its own samples (border_shares, write_pixel).  Which
+     * views those are is judged by the shifts its eight neighbours'
+     * samples span, not its own: a pixel judged by its own samples and
+     * then given their mean is biased towards what they happened to see (a
+     * bright blurred card's sample makes its pixel look past the border and
+     * keep it: +0.056 % of ladder-square's light at 160 x 120,
+     * docs/reconstruction.md). */
+    neighbour_shifts(rc->shift, cam->width, cam->height, spp, x, y, &c0, &c1);
+    bt[p].px = x + 0.5;
+    bt[p].py = y + 0.5;
+    bt[p].c[0] = c0;
+    bt[p].c[1] = c1;
+    bt[p].rad[0] = fabs(c0) * lmax + BORDER_SLACK;
+    bt[p].rad[1] = fabs(c1) * lmax + BORDER_SLACK;
+    bt[p].w = cam->width;
+    bt[p].h = cam->height;
+    if (sharp && !fallback[p])
+        fallback[p] = 2;
+    for (k = 0; k < spp; k++)
+        own[p * (size_t)spp + (size_t)k] = s[k].z;
+    sort_floats(own + p * (size_t)spp, spp);
+    /* A pixel whose own samples see more than two surfaces: a cell
+     * keeps two layers, so a third would be lost in every view. */
+    if (!fallback[p]) {
+        const float *z = own + p * (size_t)spp;
+        int surfaces = 1;
+        for (k = 1; k < spp; k++)
+            if (!same_surface(&rc->rule, z[k], z[k - 1]))
+                surfaces++;
+        if (surfaces > 2)
+            fallback[p] = 4;
+    }
+    if (!fallback[p])
+        own_front_of(rc, p, s);
+}
+
+/* Every pixel of the band through classify_pixel. */
+static void classify_pixels(recon *rc)
+{
+    int x, y;
+    for (y = rc->y0; y < rc->y1; y++)
+        for (x = 0; x < rc->cam->width; x++)
+            classify_pixel(rc, x, y);
+}
+
+/* The tiers' views: tier t has views x 4^t (at most max_views) of its
+ * own; a pixel takes the views of its tier (choose_tiers). */
+static dof_status tier_views(recon *rc)
+{
+    int j, t, ntiers = 0;
+    for (j = rc->views; ntiers < MAX_TIERS; j = j * 4 > rc->maxv ? rc->maxv : j * 4) {
+        rc->tcount[ntiers] = j;
+        rc->toff[ntiers] = ntiers ? rc->toff[ntiers - 1] + rc->tcount[ntiers - 1] : 0;
+        ntiers++;
+        if (j >= rc->maxv)
+            break;
+    }
+    rc->ntiers = ntiers;
+    rc->vlens = malloc(2 * (size_t)(rc->toff[ntiers - 1] + rc->tcount[ntiers - 1]) * sizeof *rc->vlens);
+    if (!rc->vlens)
+        return DOF_ERR_NO_MEMORY;
+    for (t = 0; t < ntiers; t++)
+        view_points(rc->cam, rc->tcount[t],
+                    t ? dof_hash64(rc->o.seed ^ (0x9e3779b97f4a7c15ull * (uint64_t)t)) : rc->o.seed,
+                    rc->vlens + 2 * (size_t)rc->toff[t]);
+    return DOF_OK;
+}
+
+/* The pixels near the border: one whose every view (and every lens
+ * point: the views' farthest, vreach, from the centre) shows only
+ * traced content is resolved as any other; else the share of the lens
+ * whose view does, fV, is measured on a BORDER_Q^2 midpoint grid of
+ * the area-uniform map, and a pixel with none keeps its own mean. */
+static void border_shares(recon *rc)
+{
+    const double *vlens = rc->vlens;
+    double *qlens = rc->qlens;
+    const int last = rc->ntiers - 1;
+    double vreach = rc->lmax;
+    int a, b, j, x, y;
+    for (j = 0; j < rc->toff[last] + rc->tcount[last]; j++) {
+        double d = sqrt(vlens[2 * j] * vlens[2 * j] + vlens[2 * j + 1] * vlens[2 * j + 1]);
+        vreach = d > vreach ? d : vreach;
+    }
+    for (b = 0; b < BORDER_Q; b++)
+        for (a = 0; a < BORDER_Q; a++)
+            dof_camera_lens_point(rc->cam, (a + 0.5) / BORDER_Q, (b + 0.5) / BORDER_Q,
+                                  qlens + 2 * (b * BORDER_Q + a));
+    for (y = 0; y < (int)rc->bh; y++)
+        for (x = 0; x < rc->cam->width; x++) {
+            size_t p = (size_t)y * rc->w + (size_t)x;
+            const border_test *t = &rc->bt[p];
+            double room = t->px < t->py ? t->px : t->py, need;
+            int in = 0, q;
+            if (t->w - t->px < room)
+                room = t->w - t->px;
+            if (t->h - t->py < room)
+                room = t->h - t->py;
+            need = (fabs(t->c[0]) > fabs(t->c[1]) ? fabs(t->c[0]) : fabs(t->c[1])) * (vreach + rc->lmax) +
+                   BORDER_SLACK;
+            rc->vpart[p] = 1.0;
+            if (rc->fallback[p] || need <= room)
+                continue;
+            for (q = 0; q < BORDER_Q * BORDER_Q; q++)
+                in += sees_traced(t, qlens[2 * q], qlens[2 * q + 1]);
+            rc->vpart[p] = (double)in / (BORDER_Q * BORDER_Q);
+            if (in == 0)
+                rc->fallback[p] = 3;
+        }
+}
+
+/* Each pixel's tier: the views its blur needs.  A pixel whose own
+ * samples see two surfaces has an edge in its lens integral, which
+ * moves by the front's blur D (px, over the lens) between views; V
+ * views sample it D / sqrt V px apart, and its value is their mean: a
+ * sum of V shifted copies of a sharp edge, stepped where that spacing
+ * exceeds the pixel (docs/reconstruction.md, "Views for large blurs").
+ * So a pixel takes the first tier whose views are at most TIER_PX
+ * apart; one surface alone looks the same in every view. */
+static void choose_tiers(recon *rc)
+{
+    int x, y;
+    for (y = 0; y < (int)rc->bh; y++)
+        for (x = 0; x < rc->cam->width; x++) {
+            size_t p = (size_t)y * rc->w + (size_t)x;
+            int k = 0;
+            while (k + 1 < rc->ntiers && rc->blur[p] > TIER_PX * sqrt((double)rc->tcount[k]))
+                k++;
+            rc->tier[p] = (unsigned char)k;
+        }
+}
+
+/* The cells a view of tier t must fill: those of the pixels that are
+ * resolved (not kept at their own mean; marked 2) and, for the surface
+ * around a cell, a ring of one cell around them (1).  Samples landing
+ * elsewhere are never read, so dropping them changes no bit.  0 when the
+ * tier has no such pixel. */
+static int mark_needed(recon *rc, int t)
+{
+    const size_t w = rc->w;
+    const int cells = rc->cells;
+    const size_t cwi = w * (size_t)cells + 2;
+    unsigned char *needed = rc->needed;
+    size_t ci;
+    int x, y, any = 0;
+    for (y = 0; y < (int)rc->bh; y++)
+        for (x = 0; x < rc->cam->width; x++) {
+            int cy, cx;
+            if (rc->fallback[(size_t)y * w + (size_t)x] || rc->tier[(size_t)y * w + (size_t)x] != t)
+                continue;
+            any = 1;
+            for (cy = 0; cy <= cells + 1; cy++)
+                for (cx = 0; cx <= cells + 1; cx++) {
+                    int own_cell = cy >= 1 && cy <= cells && cx >= 1 && cx <= cells;
+                    ci = ((size_t)y * cells + (size_t)cy) * cwi + (size_t)x * cells + (size_t)cx;
+                    if (own_cell)
+                        needed[ci] = 2;
+                    else if (!needed[ci])
+                        needed[ci] = 1;
+                }
+        }
+    return any;
+}
+
+/* 1 when sample s, whose shift is c, may land in a needed cell in a view
+ * whose lens coordinates lie in [lxa, lxb] x [lya, lyb]: the box of cells
+ * it spans over them holds a needed one (the summed-area table sat). */
+static int lands_needed(const recon *rc, const dof_lf_sample *s, double c, double lxa, double lxb,
+                        double lya, double lyb)
+{
+    const int cells = rc->cells;
+    const size_t cwi = rc->w * (size_t)cells + 2, chi = rc->bh * (size_t)cells + 2;
+    const double cx0 = -1, cy0 = (double)rc->y0 * cells - 1;
+    const double cw = (double)cwi, ch = (double)chi;
+    const int32_t *sat = rc->sat;
+    /* the same expressions as the splat's, at the extremes */
+    double qa = ((double)s->px + ((double)s->lx - lxa) * c) * cells - cx0;
+    double qb = ((double)s->px + ((double)s->lx - lxb) * c) * cells - cx0;
+    double ra = ((double)s->py + (lya - (double)s->ly) * c) * cells - cy0;
+    double rb = ((double)s->py + (lyb - (double)s->ly) * c) * cells - cy0;
+    double xlo = qa < qb ? qa : qb, xhi = qa < qb ? qb : qa;
+    double ylo = ra < rb ? ra : rb, yhi = ra < rb ? rb : ra;
+    size_t x0c, x1c, y0c, y1c;
+    if (!(xhi >= 0 && xlo < cw && yhi >= 0 && ylo < ch))
+        return 0;
+    x0c = xlo < 0 ? 0 : (size_t)xlo;
+    x1c = xhi >= cw ? cwi - 1 : (size_t)xhi;
+    y0c = ylo < 0 ? 0 : (size_t)ylo;
+    y1c = yhi >= ch ? chi - 1 : (size_t)yhi;
+    return sat[(y1c + 1) * (cwi + 1) + x1c + 1] - sat[y0c * (cwi + 1) + x1c + 1] -
+           sat[(y1c + 1) * (cwi + 1) + x0c] + sat[y0c * (cwi + 1) + x0c] != 0;
+}
+
+/* Sample i appended to the splat list: what the splat reads of it. */
+static void splat_append(recon *rc, size_t i)
+{
+    const dof_lf_sample *s = &rc->samples[i];
+    const size_t nsp = rc->nsp, nmax = rc->nmax;
+    float *spx = rc->spx;
+    splat *t;
+    spx[nsp] = s->px;
+    spx[nsp + nmax] = s->py;
+    spx[nsp + 2 * nmax] = s->lx;
+    spx[nsp + 3 * nmax] = s->ly;
+    spx[nsp + 4 * nmax] = rc->shift[i];
+    t = &rc->sp[rc->nsp++];
+    t->z = s->z;
+    t->r = s->r;
+    t->g = s->g;
+    t->b = s->b;
+    t->fixed = s->fixed ? FIXED_BIT : 0;
+}
+
+/* The band's splat list for the tv views vl: every sample that lands in a
+ * needed cell in at least one view, in the samples' order (a cell's layers
+ * depend on the order its samples arrive in), with what the splat reads of
+ * it; and the cell index of each.  A sample's cell coordinate is a
+ * monotone function of the view's lens coordinate (each rounded operation
+ * is monotone), so over all views it lies between its values at the
+ * views' extreme lens coordinates; a sample whose box of cells holds no
+ * needed cell (a summed-area table of them) lands nothing any view
+ * reads. */
+static dof_status splat_list(recon *rc, const double *vl, int tv)
+{
+    const size_t w = rc->w, cwi = w * (size_t)rc->cells + 2, chi = rc->bh * (size_t)rc->cells + 2;
+    const int spp = rc->spp, y0 = rc->y0, y1 = rc->y1;
+    const unsigned char *needed = rc->needed;
+    double lxa = vl[0], lxb = vl[0], lya = vl[1], lyb = vl[1];
+    int32_t *sat;
+    size_t row, u, v, i;
+    int j;
+    rc->nmax = (size_t)(rc->sy1 - rc->sy0) * w * (size_t)spp;
+    for (j = 1; j < tv; j++) {
+        lxa = vl[2 * j] < lxa ? vl[2 * j] : lxa;
+        lxb = vl[2 * j] > lxb ? vl[2 * j] : lxb;
+        lya = vl[2 * j + 1] < lya ? vl[2 * j + 1] : lya;
+        lyb = vl[2 * j + 1] > lyb ? vl[2 * j + 1] : lyb;
+    }
+    sat = rc->sat = calloc((cwi + 1) * (chi + 1), sizeof *rc->sat);
+    rc->sp = malloc((rc->nmax ? rc->nmax : 1) * sizeof *rc->sp);
+    rc->spx = malloc(5 * (rc->nmax ? rc->nmax : 1) * sizeof *rc->spx);
+    if (!sat || !rc->sp || !rc->spx)
+        return DOF_ERR_NO_MEMORY;
+    for (v = 0; v < chi; v++)
+        for (u = 0; u < cwi; u++)
+            sat[(v + 1) * (cwi + 1) + u + 1] = sat[v * (cwi + 1) + u + 1] +
+                                               sat[(v + 1) * (cwi + 1) + u] -
+                                               sat[v * (cwi + 1) + u] + (needed[v * cwi + u] != 0);
+    for (row = (size_t)rc->sy0; row < (size_t)rc->sy1; row++) {
+        /* a source row whose samples all move less than its distance from
+         * the band (with the bound the band's reach uses) lands nothing in
+         * it */
+        double rr = rc->rowmax[row] * 2.0 * sqrt(2.0) * rc->cam->lens_radius + 2.0;
+        size_t last = (row + 1) * w * (size_t)spp;
+        if ((double)row + rr < y0 || (double)row - rr > y1)
+            continue;
+        for (i = row * w * (size_t)spp; i < last; i++)
+            if (lands_needed(rc, &rc->samples[i], rc->shift[i], lxa, lxb, lya, lyb))
+                splat_append(rc, i);
+    }
+    free(rc->sat);
+    rc->sat = NULL;
+    rc->cidx = malloc((rc->nsp ? rc->nsp : 1) * sizeof *rc->cidx);
+    if (!rc->cidx)
+        return DOF_ERR_NO_MEMORY;
+    return DOF_OK;
+}
+
+/* The cells of the view from lens point lv: each sample's cell in this
+ * view, without branches, then the samples landing in needed cells join
+ * their layers (a list of those first, without a branch, cost more than
+ * the branch: about nine in ten land in a needed cell). */
+static void view_splat(recon *rc, const double lv[2])
+{
+    const int cells = rc->cells;
+    const double cx0 = -1, cy0 = (double)rc->y0 * cells - 1;
+    const double cw = (double)rc->w * cells + 2, ch = (double)rc->bh * cells + 2;
+    const int32_t cwn = (int32_t)cw, dump = (int32_t)rc->nc;
+    const unsigned char *needed = rc->needed;
+    const int32_t *cidx = rc->cidx;
+    cell *buf = rc->buf;
+    size_t i;
+    for (i = 0; i < rc->nc; i++)
+        buf[i].f.n = buf[i].b.n = 0;
+    splat_cells(rc->nsp, rc->nmax, rc->spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, rc->cidx);
+    for (i = 0; i < rc->nsp; i++)
+        if (needed[cidx[i]])
+            cell_add(&buf[cidx[i]], &rc->sp[i], &rc->rule);
+}
+
+/* Cell ci (of a grid cw cells wide) of pixel p, whose own nearest surface
+ * is sharp and which nothing nearer reached in this view: that surface's
+ * coverage and radiance are its own samples' (they barely move), and the
+ * view gives what lies behind it: the first layer farther than that
+ * surface, else the pixel's own samples behind it.  Its value into v. */
+static void cell_behind_own(recon *rc, size_t p, size_t ci, size_t cw, double v[3])
+{
+    const cell *c = &rc->buf[ci];
+    const own_front *of = &rc->ofr[p];
+    const layer *cand[3], *beh = NULL;
+    int q;
+    cand[0] = &c->f;
+    cand[1] = &c->b;
+    for (q = 0; q < 3 && !beh; q++) {
+        if (q == 2)
+            cand[2] = farthest_around(rc->buf, ci, cw);
+        if (COUNT(*cand[q]) && cand[q]->z > of->zfar && !same_surface(&rc->rule, cand[q]->z, of->zfar))
+            beh = cand[q];
+    }
+    if (beh && (beh->n & FIXED_BIT))
+        rc->fallback[p] = 1;
+    for (q = 0; q < 3; q++) {
+        double back = beh ? (q == 0 ? beh->r : q == 1 ? beh->g : beh->b) / COUNT(*beh)
+                          : of->has_rest ? of->rest[q] : of->f[q];
+        v[q] = mix(of->a, of->f[q], back);
+    }
+}
+
+/* Cell ci (of a grid cw cells wide) of pixel p in this view: the front
+ * surface over the cell's coverage alpha and what lies behind it over the
+ * rest, into v.  0 when no sample reached the cell or lies around it. */
+static int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw, double v[3])
+{
+    const cell *c = &rc->buf[ci];
+    const layer *f = &c->f, *bk;
+    double a, nf = COUNT(*f);
+    const own_front *of = &rc->ofr[p];
+    const same_rule *rule = &rc->rule;
+    if (of->sharp && !(nf && f->z < of->z && !same_surface(rule, f->z, of->z))) {
+        cell_behind_own(rc, p, ci, cw, v);
+        return 1;
+    }
+    if (!nf) {
+        /* nothing reached the cell: what lies around */
+        f = farthest_around(rc->buf, ci, cw);
+        nf = COUNT(*f);
+        if (!nf)
+            return 0;
+        bk = f;
+    } else {
+        /* what lies around counts only if it is another surface, behind
+         * the front: on one surface alone the front covers the cell */
+        const layer *ar = COUNT(c->b) ? &c->b : farthest_around(rc->buf, ci, cw);
+        bk = COUNT(c->b) ? &c->b
+             : COUNT(*ar) && ar->z > f->zfar && !same_surface(rule, ar->z, f->zfar)
+                 ? ar
+                 : f;
+    }
+    if ((f->n | bk->n) & FIXED_BIT)
+        rc->fallback[p] = 1;
+    if (f == bk)
+        a = 1.0;
+    else if (fabs((1.0 / f->z - rc->cam->inv_focus) / rc->pitch) * 2.0 * rc->lmax < rc->sharp_px)
+        a = own_cover(rc->own + p * (size_t)rc->spp, rc->spp, f->zfar, rule);
+    else if (front_inside(rc->buf, ci, cw, f, rule))
+        a = 1.0;
+    else
+        a = nf / rc->expect;
+    v[0] = mix(a, f->r / nf, bk->r / COUNT(*bk));
+    v[1] = mix(a, f->g / nf, bk->g / COUNT(*bk));
+    v[2] = mix(a, f->b / nf, bk->b / COUNT(*bk));
+    return 1;
+}
+
+/* Pixel (x, y) of the band (of tier t) in the view from lens point lv,
+ * added to its sum over views: the mean over its cells of cell_in_view. */
+static void pixel_in_view(recon *rc, int t, const double lv[2], int x, int y)
+{
+    const int cells = rc->cells;
+    const double cw = (double)rc->w * cells + 2;
+    size_t p = (size_t)y * rc->w + (size_t)x;
+    double r = 0, g = 0, b = 0;
+    int cy, cx, got = 0;
+    if (rc->fallback[p] || rc->tier[p] != t)
+        return;   /* it keeps its own mean whatever the views show,
+                     or takes another tier's views */
+    if (rc->vpart[p] < 1.0 && !sees_traced(&rc->bt[p], lv[0], lv[1]))
+        return;   /* this view would show what was not traced */
+    for (cy = 0; cy < cells; cy++)
+        for (cx = 0; cx < cells; cx++) {
+            size_t ci = ((size_t)y * cells + cy + 1) * (size_t)cw + (size_t)x * cells + cx + 1;
+            double v[3];
+            if (!cell_in_view(rc, p, ci, (size_t)cw, v))
+                continue;
+            r += v[0];
+            g += v[1];
+            b += v[2];
+            got++;
+        }
+    if (!got) {
+        /* no sample reached the pixel in this view: its own samples'
+         * mean, an unbiased estimate of the whole lens, stands in for the
+         * view */
+        double m[3] = {0, 0, 0};
+        got = own_sum(rc->samples + ((size_t)(y + rc->y0) * rc->w + (size_t)x) * (size_t)rc->spp, rc->spp,
+                      NULL, m);
+        r = m[0];
+        g = m[1];
+        b = m[2];
+        if (rc->stats)
+            rc->stats->empty_views++;
+    }
+    rc->acc[p][0] += r / got;
+    rc->acc[p][1] += g / got;
+    rc->acc[p][2] += b / got;
+    rc->nviews[p]++;
+}
+
+/* Each pixel's value in the view from lens point lv (its pixels of tier
+ * t): the mean over its cells of the front surface over the cell's
+ * coverage alpha and what lies behind it over the rest.  An unoccluded
+ * surface reaches a cell with expect = spp / cells^2 samples on average
+ * in every view (moving samples by depth keeps their density), so alpha =
+ * n / expect: for a front that does not move, the same stratified
+ * coverage a uniform render gives, and unbiased where it moves (not
+ * clamped at 1: that would bias every full cell towards what lies
+ * behind).  Behind: the cell's second surface, else the farthest one
+ * around (a hole behind a nearer edge shows what lies behind that edge),
+ * else the front itself. */
+static void view_resolve(recon *rc, int t, const double lv[2])
+{
+    int x, y;
+    for (y = 0; y < (int)rc->bh; y++)
+        for (x = 0; x < rc->cam->width; x++)
+            pixel_in_view(rc, t, lv, x, y);
+}
+
+/* The pass of tier t: its needed cells, its splat list, and each of its
+ * views splatted and resolved into its pixels' sums. */
+static dof_status tier_pass(recon *rc, int t)
+{
+    const double *vl = rc->vlens + 2 * (size_t)rc->toff[t];
+    const int tv = rc->tcount[t];
+    dof_status status;
+    int j;
+    memset(rc->needed, 0, rc->nc + 1);
+    free(rc->cidx);
+    free(rc->sp);
+    free(rc->spx);
+    rc->cidx = NULL;
+    rc->sp = NULL;
+    rc->spx = NULL;
+    rc->nsp = 0;
+    if (!mark_needed(rc, t))
+        return DOF_OK;
+    status = splat_list(rc, vl, tv);
+    if (status != DOF_OK)
+        return status;
+    for (j = 0; j < tv; j++) {
+        double lv[2];
+        lv[0] = vl[2 * j];
+        lv[1] = vl[2 * j + 1];
+        view_splat(rc, lv);
+        view_resolve(rc, t, lv);
+    }
+    return DOF_OK;
+}
+
+/* A pixel that keeps its own samples' mean (s), into v; its kind, counted
+ * in the stats. */
+static unsigned char kept_mean(recon *rc, size_t p, const dof_lf_sample *s, double v[3])
+{
+    dof_reconstruct_stats *stats = rc->stats;
+    const unsigned char *fallback = rc->fallback;
+    const int spp = rc->spp;
+    double m[3] = {0, 0, 0};
+    unsigned char kind;
+    own_sum(s, spp, NULL, m);
+    v[0] = m[0] / spp;
+    v[1] = m[1] / spp;
+    v[2] = m[2] / spp;
+    /* no view at all (fallback 0): every view it would take looks past
+     * the border, though some lens points do not */
+    kind = fallback[p] == 2   ? DOF_RECON_SHARP
+           : fallback[p] == 3 || !fallback[p] ? DOF_RECON_BORDER
+           : fallback[p] == 4 ? DOF_RECON_COMPLEX
+                              : DOF_RECON_FIXED;
+    if (stats && kind == DOF_RECON_SHARP)
+        stats->sharp_pixels++;
+    else if (stats && kind == DOF_RECON_BORDER)
+        stats->border_pixels++;
+    else if (stats && kind == DOF_RECON_COMPLEX)
+        stats->complex_pixels++;
+    else if (stats)
+        stats->fallback_pixels++;
+    return kind;
+}
+
+/* Pixel p = (x, y) of the image near the border, its own samples s: the
+ * views that show only traced content over their share of the lens, fV,
+ * and the pixel's own samples whose lens points lie in the rest over 1 -
+ * fV, into v.  Where none of its own does (the rest is smaller than a
+ * lens stratum), the samples of the pixels around it whose lens points
+ * lie in its rest stand for them: its own mean there would be that of the
+ * views' part alone, biased towards what only that part sees (a blurred
+ * card seen from one side of the lens: +0.5 % on the test's 24-px card,
+ * docs/reconstruction.md); all of its own samples only if no sample
+ * within REST_RINGS pixels has its lens point there either. */
+static void partial_value(recon *rc, size_t p, int x, int y, const dof_lf_sample *s, double v[3])
+{
+    const int spp = rc->spp;
+    double m[3] = {0, 0, 0}, fv = rc->vpart[p];
+    int n = own_sum(s, spp, &rc->bt[p], m), ring;
+    for (ring = 1; !n && ring <= REST_RINGS; ring++)
+        n = ring_sum(rc->samples, rc->cam->width, rc->cam->height, spp, x, y, ring, &rc->bt[p], m);
+    if (!n)
+        n = own_sum(s, spp, NULL, m);
+    v[0] = fv * rc->acc[p][0] / rc->nviews[p] + (1 - fv) * m[0] / n;
+    v[1] = fv * rc->acc[p][1] / rc->nviews[p] + (1 - fv) * m[1] / n;
+    v[2] = fv * rc->acc[p][2] / rc->nviews[p] + (1 - fv) * m[2] / n;
+}
+
+/* Pixel (x, y) of the image into rgbz (and kinds), counted in the
+ * stats. */
+static void write_pixel(recon *rc, int x, int y)
+{
+    const size_t w = rc->w;
+    dof_reconstruct_stats *stats = rc->stats;
+    size_t p = (size_t)(y - rc->y0) * w + (size_t)x;
+    float *out = rc->rgbz + 4 * ((size_t)(y - rc->y0) * rc->stride + (size_t)x);
+    double v[3];
+    const dof_lf_sample *s = rc->samples + ((size_t)y * w + (size_t)x) * (size_t)rc->spp;
+    unsigned char kind = DOF_RECON_RESOLVED;
+    if (rc->fallback[p] || rc->nviews[p] == 0) {
+        kind = kept_mean(rc, p, s, v);
+    } else if (rc->vpart[p] < 1.0) {
+        partial_value(rc, p, x, y, s, v);
+        kind = DOF_RECON_PARTIAL;
+        if (stats)
+            stats->partial_pixels++;
+    } else {
+        v[0] = rc->acc[p][0] / rc->nviews[p];
+        v[1] = rc->acc[p][1] / rc->nviews[p];
+        v[2] = rc->acc[p][2] / rc->nviews[p];
+    }
+    out[0] = to_pixel(v[0]);
+    out[1] = to_pixel(v[1]);
+    out[2] = to_pixel(v[2]);
+    /* counted here, not at the tier's choice: a pixel can still fall back
+     * while its views are resolved */
+    if (stats && rc->tier[p] > 0 && (kind == DOF_RECON_RESOLVED || kind == DOF_RECON_PARTIAL))
+        stats->more_view_pixels++;
+    if (rc->o.kinds)
+        rc->o.kinds[(size_t)(y - rc->y0) * rc->stride + (size_t)x] = kind;
+}
+
+/* Every pixel of the band through write_pixel. */
+static void write_pixels(recon *rc)
+{
+    int x, y;
+    for (y = rc->y0; y < rc->y1; y++)
+        for (x = 0; x < rc->cam->width; x++)
+            write_pixel(rc, x, y);
+    if (rc->stats)
+        rc->stats->pixels += rc->bh * rc->w;
+}
+
+/* Frees every buffer of rc (allocated or NULL). */
+static void recon_free(recon *rc)
+{
+    free(rc->sat);
+    free(rc->cidx);
+    free(rc->sp);
+    free(rc->spx);
+    free(rc->shift);
+    free(rc->rowmax);
+    free(rc->needed);
+    free(rc->buf);
+    free(rc->own);
+    free(rc->blur);
+    free(rc->tier);
+    free(rc->vlens);
+    free(rc->ofr);
+    free(rc->acc);
+    free(rc->nviews);
+    free(rc->fallback);
+    free(rc->bt);
+    free(rc->vpart);
+    free(rc->qlens);
+}
+
 dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samples, int spp,
                                 const dof_reconstruct_options *opt, int y0, int y1, float *rgbz,
                                 size_t stride, dof_reconstruct_stats *stats)
 {
     dof_reconstruct_options o = {0};
-    size_t npx, ns, i, bh, w, nc, nmax = 0;
-    int views, maxv, cells, j, x, y, sy0, sy1, t, ntiers;
-    int tcount[MAX_TIERS], toff[MAX_TIERS];   /* each tier's views, and where they start */
-    double tol, cmax = 0, reach, pitch, sharp_px, lmax;
-    same_rule rule;
-    /* every buffer, freed at the one exit (NULL until allocated) */
-    double (*acc)[3] = NULL;
-    int *nviews = NULL;
-    unsigned char *fallback = NULL;
-    float *shift = NULL, *own = NULL, *rowmax = NULL;
-    float *blur = NULL;             /* a pixel's edge blur, px over the lens (0: none) */
-    unsigned char *tier = NULL;
-    unsigned char *needed = NULL;
-    double *vlens = NULL;
-    own_front *ofr = NULL;
-    border_test *bt = NULL;
-    double *qlens = NULL;   /* BORDER_Q^2 area-uniform lens points */
-    double *vpart = NULL;   /* a pixel near the border: the share of the lens
-                               whose view shows only traced content */
-    cell *buf = NULL;
-    int32_t *sat = NULL, *cidx = NULL;
-    splat *sp = NULL;
-    float *spx = NULL;        /* 5 arrays of the splat list: px, py, lx, ly, c */
-    size_t nsp = 0;
-    double expect;
-    dof_status status = DOF_OK;
+    recon rc = {0};
+    dof_status status;
+    int t;
     if (!cam || !samples || !rgbz)
         return DOF_ERR_NULL;
     if (opt)
@@ -532,579 +1303,22 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
         return DOF_ERR_OUT_OF_RANGE;
     if (y0 == y1)
         return DOF_OK;
-    views = o.views ? o.views : DEFAULT_VIEWS;
-    maxv = o.max_views ? o.max_views : o.views ? views : DEFAULT_MAX_VIEWS;
-    if (maxv < views)
-        maxv = views;
-    cells = o.cells ? o.cells : 1;
-    tol = o.depth_tolerance > 0 ? o.depth_tolerance : DEFAULT_TOLERANCE;
-    sharp_px = o.sharp_px > 0 ? o.sharp_px : DEFAULT_SHARP_PX;
-    /* the farthest a lens point lies from the centre: a square's corner */
-    lmax = cam->lens_radius * (cam->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0);
-    rule.tol = tol;
-    rule.k = 2.0 * lmax / sqrt(vdot(cam->dpx, cam->dpx));
-    expect = (double)spp / (cells * cells);
-    w = (size_t)cam->width;
-    npx = w * (size_t)cam->height;
-    ns = npx * (size_t)spp;
-    pitch = sqrt(vdot(cam->dpx, cam->dpx));
-    /* Every sample's shift per metre of lens offset, and the largest: how
-     * far (pixels) any sample can move, which bounds the source rows that
-     * can reach [y0, y1).  A lens point lies within sqrt 2 lens radii of the
-     * centre (a square's corner), so two differ by at most 2 sqrt 2 radii. */
-    shift = malloc(ns * sizeof *shift);
-    rowmax = calloc((size_t)cam->height, sizeof *rowmax);
-    if (!shift || !rowmax) {
-        status = DOF_ERR_NO_MEMORY;
-        goto done;
+    recon_params(&rc, cam, samples, spp, &o, y0, y1, rgbz, stride, stats);
+    status = sample_shifts(&rc);
+    if (status == DOF_OK)
+        status = band_buffers(&rc);
+    if (status == DOF_OK) {
+        classify_pixels(&rc);
+        status = tier_views(&rc);
     }
-    for (i = 0; i < ns; i++) {
-        const dof_lf_sample *s = &samples[i];
-        double c;
-        if (!sample_ok(s)) {
-            status = DOF_ERR_OUT_OF_RANGE;
-            goto done;
-        }
-        c = (1.0 / (double)s->z - cam->inv_focus) / pitch;
-        shift[i] = s->fixed ? 0.0f : (float)c;
-        if (fabs(shift[i]) > rowmax[i / (w * (size_t)spp)])
-            rowmax[i / (w * (size_t)spp)] = fabsf(shift[i]);
-        if (fabs(c) > cmax && !s->fixed)
-            cmax = fabs(c);
+    if (status == DOF_OK) {
+        border_shares(&rc);
+        choose_tiers(&rc);
+        for (t = 0; t < rc.ntiers && status == DOF_OK; t++)
+            status = tier_pass(&rc, t);
     }
-    reach = cmax * 2.0 * sqrt(2.0) * cam->lens_radius + 2.0;
-    sy0 = reach >= y0 ? 0 : (int)floor(y0 - reach);
-    sy1 = reach >= cam->height - y1 ? cam->height : (int)ceil(y1 + reach);
-    if (sy1 > cam->height)
-        sy1 = cam->height;
-    bh = (size_t)(y1 - y0);
-    /* the band's cells and a ring of one cell around it, so that hole
-     * filling sees the same neighbours whatever the band */
-    nc = (bh * (size_t)cells + 2) * (w * (size_t)cells + 2);
-    /* the splat indexes cells and samples with 32 bits: a band past that
-     * would need more than 100 GB of cells or samples anyway */
-    if (nc >= (size_t)INT32_MAX || (size_t)(sy1 - sy0) * w * (size_t)spp >= (size_t)UINT32_MAX) {
-        status = DOF_ERR_NO_MEMORY;
-        goto done;
-    }
-    buf = malloc(nc * sizeof *buf);
-    own = malloc(bh * w * (size_t)spp * sizeof *own);
-    ofr = calloc(bh * w, sizeof *ofr);
-    blur = calloc(bh * w, sizeof *blur);
-    tier = calloc(bh * w, 1);
-    acc = calloc(bh * w, sizeof *acc);
-    nviews = calloc(bh * w, sizeof *nviews);
-    fallback = calloc(bh * w, 1);
-    needed = calloc(nc + 1, 1);   /* and the dump cell, never needed */
-    bt = calloc(bh * w, sizeof *bt);
-    vpart = calloc(bh * w, sizeof *vpart);
-    qlens = malloc(2 * BORDER_Q * BORDER_Q * sizeof *qlens);
-    if (!buf || !own || !blur || !tier || !ofr || !acc || !nviews || !fallback || !needed || !bt || !vpart ||
-        !qlens) {
-        status = DOF_ERR_NO_MEMORY;
-        goto done;
-    }
-    /* A pixel with a sample that cannot move keeps its own samples; so does
-     * a sharp pixel, whose every sample moves less than sharp_px in any
-     * view: other pixels' samples tell it nothing its own do not, and the
-     * coverage of a front that barely moves is better counted among its
-     * own stratified samples than among the few that cross its border. */
-    for (y = y0; y < y1; y++)
-        for (x = 0; x < cam->width; x++) {
-            const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
-            size_t p = (size_t)(y - y0) * w + (size_t)x;
-            int k, sharp = 1;
-            double c0 = INFINITY, c1 = -INFINITY;
-            for (k = 0; k < spp; k++) {
-                double c = shift[(size_t)(s - samples) + (size_t)k];
-                double move = fabs(c) * (sqrt((double)s[k].lx * s[k].lx + (double)s[k].ly * s[k].ly) + lmax);
-                c0 = c < c0 ? c : c0;
-                c1 = c > c1 ? c : c1;
-                if (s[k].fixed)
-                    fallback[p] = 1;
-                if (!(move < sharp_px))
-                    sharp = 0;
-            }
-            /* Near the border some views would show what lies outside the
-             * image, where nothing was traced: such a pixel takes those
-             * views' share of the lens from its own samples (below).
-             * Which views those are is judged by the shifts its eight
-             * neighbours' samples span, not its own: a pixel judged by
-             * its own samples and then given their mean is biased towards
-             * what they happened to see (a bright blurred card's sample
-             * makes its pixel look past the border and keep it: +0.056 %
-             * of ladder-square's light at 160 x 120, docs/reconstruction.md). */
-            neighbour_shifts(shift, cam->width, cam->height, spp, x, y, &c0, &c1);
-            bt[p].px = x + 0.5;
-            bt[p].py = y + 0.5;
-            bt[p].c[0] = c0;
-            bt[p].c[1] = c1;
-            bt[p].rad[0] = fabs(c0) * lmax + BORDER_SLACK;
-            bt[p].rad[1] = fabs(c1) * lmax + BORDER_SLACK;
-            bt[p].w = cam->width;
-            bt[p].h = cam->height;
-            if (sharp && !fallback[p])
-                fallback[p] = 2;
-            for (k = 0; k < spp; k++)
-                own[p * (size_t)spp + (size_t)k] = s[k].z;
-            sort_floats(own + p * (size_t)spp, spp);
-            /* A pixel whose own samples see more than two surfaces: a cell
-             * keeps two layers, so a third would be lost in every view. */
-            if (!fallback[p]) {
-                const float *z = own + p * (size_t)spp;
-                int surfaces = 1;
-                for (k = 1; k < spp; k++)
-                    if (!same_surface(&rule, z[k], z[k - 1]))
-                        surfaces++;
-                if (surfaces > 2)
-                    fallback[p] = 4;
-            }
-            if (!fallback[p]) {
-                const float *z = own + p * (size_t)spp;
-                own_front *of = &ofr[p];
-                double zfar = z[0];
-                int m = 1, nr = 0;
-                for (; m < spp; m++) {
-                    if (!(z[m] <= zfar || same_surface(&rule, z[m], zfar)))
-                        break;
-                    zfar = z[m];
-                }
-                of->z = z[0];
-                of->zfar = (float)zfar;
-                of->sharp = fabs((1.0 / z[0] - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px &&
-                            fabs((1.0 / zfar - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px;
-                of->a = (double)m / spp;
-                for (k = 0; k < spp; k++) {
-                    double *t = s[k].z <= of->zfar ? of->f : of->rest;
-                    t[0] += s[k].r;
-                    t[1] += s[k].g;
-                    t[2] += s[k].b;
-                    nr += s[k].z > of->zfar;
-                }
-                for (k = 0; k < 3; k++) {
-                    of->f[k] /= spp - nr;
-                    of->rest[k] = nr ? of->rest[k] / nr : 0;
-                }
-                of->has_rest = nr > 0;
-                /* two surfaces: the front's edge moves between views */
-                if (nr > 0)
-                    blur[p] = (float)(fmax(fabs((1.0 / z[0] - cam->inv_focus) / pitch),
-                                           fabs((1.0 / zfar - cam->inv_focus) / pitch)) *
-                                      2.0 * lmax);
-            }
-        }
-    /* The tiers' views: tier t has views x 4^t (at most max_views) of its
-     * own; a pixel takes the views of its tier (below). */
-    ntiers = 0;
-    for (j = views; ntiers < MAX_TIERS; j = j * 4 > maxv ? maxv : j * 4) {
-        tcount[ntiers] = j;
-        toff[ntiers] = ntiers ? toff[ntiers - 1] + tcount[ntiers - 1] : 0;
-        ntiers++;
-        if (j >= maxv)
-            break;
-    }
-    vlens = malloc(2 * (size_t)(toff[ntiers - 1] + tcount[ntiers - 1]) * sizeof *vlens);
-    if (!vlens) {
-        status = DOF_ERR_NO_MEMORY;
-        goto done;
-    }
-    for (t = 0; t < ntiers; t++)
-        view_points(cam, tcount[t], t ? dof_hash64(o.seed ^ (0x9e3779b97f4a7c15ull * (uint64_t)t)) : o.seed,
-                    vlens + 2 * (size_t)toff[t]);
-    /* The pixels near the border: one whose every view (and every lens
-     * point: the views' farthest, vreach, from the centre) shows only
-     * traced content is resolved as any other; else the share of the lens
-     * whose view does, fV, is measured on a BORDER_Q^2 midpoint grid of
-     * the area-uniform map, and a pixel with none keeps its own mean. */
-    {
-        double vreach = lmax;
-        int a, b;
-        for (j = 0; j < toff[ntiers - 1] + tcount[ntiers - 1]; j++) {
-            double d = sqrt(vlens[2 * j] * vlens[2 * j] + vlens[2 * j + 1] * vlens[2 * j + 1]);
-            vreach = d > vreach ? d : vreach;
-        }
-        for (b = 0; b < BORDER_Q; b++)
-            for (a = 0; a < BORDER_Q; a++)
-                dof_camera_lens_point(cam, (a + 0.5) / BORDER_Q, (b + 0.5) / BORDER_Q,
-                                      qlens + 2 * (b * BORDER_Q + a));
-        for (y = 0; y < (int)bh; y++)
-            for (x = 0; x < cam->width; x++) {
-                size_t p = (size_t)y * w + (size_t)x;
-                const border_test *t = &bt[p];
-                double room = t->px < t->py ? t->px : t->py, need;
-                int in = 0, q;
-                if (t->w - t->px < room)
-                    room = t->w - t->px;
-                if (t->h - t->py < room)
-                    room = t->h - t->py;
-                need = (fabs(t->c[0]) > fabs(t->c[1]) ? fabs(t->c[0]) : fabs(t->c[1])) * (vreach + lmax) +
-                       BORDER_SLACK;
-                vpart[p] = 1.0;
-                if (fallback[p] || need <= room)
-                    continue;
-                for (q = 0; q < BORDER_Q * BORDER_Q; q++)
-                    in += sees_traced(t, qlens[2 * q], qlens[2 * q + 1]);
-                vpart[p] = (double)in / (BORDER_Q * BORDER_Q);
-                if (in == 0)
-                    fallback[p] = 3;
-            }
-    }
-    /* Each pixel's tier: the views its blur needs.  A pixel whose own
-     * samples see two surfaces has an edge in its lens integral, which
-     * moves by the front's blur D (px, over the lens) between views; V
-     * views sample it D / sqrt V px apart, and its value is their mean: a
-     * sum of V shifted copies of a sharp edge, stepped where that spacing
-     * exceeds the pixel (docs/reconstruction.md, "Views for large blurs").
-     * So a pixel takes the first tier whose views are at most TIER_PX
-     * apart; one surface alone looks the same in every view. */
-    for (y = 0; y < (int)bh; y++)
-        for (x = 0; x < cam->width; x++) {
-            size_t p = (size_t)y * w + (size_t)x;
-            int k = 0;
-            while (k + 1 < ntiers && blur[p] > TIER_PX * sqrt((double)tcount[k]))
-                k++;
-            tier[p] = (unsigned char)k;
-        }
-    for (t = 0; t < ntiers; t++) {
-        const double *vl = vlens + 2 * (size_t)toff[t];
-        const int tv = tcount[t];
-        int any = 0;
-        memset(needed, 0, nc + 1);
-        free(cidx);
-        free(sp);
-        free(spx);
-        cidx = NULL;
-        sp = NULL;
-        spx = NULL;
-        nsp = 0;
-        /* The cells a view must fill: those of the pixels that are resolved
-         * (not kept at their own mean; marked 2) and, for the surface around a
-         * cell, a ring of one cell around them (1).  Samples landing elsewhere
-         * are never read, so dropping them changes no bit. */
-        {
-            size_t cwi = w * (size_t)cells + 2, ci;
-            for (y = 0; y < (int)bh; y++)
-                for (x = 0; x < cam->width; x++) {
-                    int cy, cx;
-                    if (fallback[(size_t)y * w + (size_t)x] || tier[(size_t)y * w + (size_t)x] != t)
-                        continue;
-                    any = 1;
-                    for (cy = 0; cy <= cells + 1; cy++)
-                        for (cx = 0; cx <= cells + 1; cx++) {
-                            int own_cell = cy >= 1 && cy <= cells && cx >= 1 && cx <= cells;
-                            ci = ((size_t)y * cells + (size_t)cy) * cwi + (size_t)x * cells + (size_t)cx;
-                            if (own_cell)
-                                needed[ci] = 2;
-                            else if (!needed[ci])
-                                needed[ci] = 1;
-                        }
-                }
-        }
-        if (!any)
-            continue;
-        /* The band's splat list: every sample that lands in a needed cell in at
-         * least one view, in the samples' order (a cell's layers depend on the
-         * order its samples arrive in), with what the splat reads of it.  A
-         * sample's cell coordinate is a monotone function of the view's lens
-         * coordinate (each rounded operation is monotone), so over all views it
-         * lies between its values at the views' extreme lens coordinates; a
-         * sample whose box of cells holds no needed cell (a summed-area table
-         * of them) lands nothing any view reads. */
-        {
-            const size_t cwi = w * (size_t)cells + 2, chi = bh * (size_t)cells + 2;
-            const double cx0 = -1, cy0 = (double)y0 * cells - 1;
-            const double cw = (double)cwi, ch = (double)chi;
-            double lxa = vl[0], lxb = vl[0], lya = vl[1], lyb = vl[1];
-            size_t row, u, v;
-            nmax = (size_t)(sy1 - sy0) * w * (size_t)spp;
-            for (j = 1; j < tv; j++) {
-                lxa = vl[2 * j] < lxa ? vl[2 * j] : lxa;
-                lxb = vl[2 * j] > lxb ? vl[2 * j] : lxb;
-                lya = vl[2 * j + 1] < lya ? vl[2 * j + 1] : lya;
-                lyb = vl[2 * j + 1] > lyb ? vl[2 * j + 1] : lyb;
-            }
-            sat = calloc((cwi + 1) * (chi + 1), sizeof *sat);
-            sp = malloc((nmax ? nmax : 1) * sizeof *sp);
-            spx = malloc(5 * (nmax ? nmax : 1) * sizeof *spx);
-            if (!sat || !sp || !spx) {
-                status = DOF_ERR_NO_MEMORY;
-                goto done;
-            }
-            for (v = 0; v < chi; v++)
-                for (u = 0; u < cwi; u++)
-                    sat[(v + 1) * (cwi + 1) + u + 1] = sat[v * (cwi + 1) + u + 1] +
-                                                       sat[(v + 1) * (cwi + 1) + u] -
-                                                       sat[v * (cwi + 1) + u] + (needed[v * cwi + u] != 0);
-            for (row = (size_t)sy0; row < (size_t)sy1; row++) {
-                /* a source row whose samples all move less than its distance
-                 * from the band (with the bound the band's reach uses) lands
-                 * nothing in it */
-                double rr = rowmax[row] * 2.0 * sqrt(2.0) * cam->lens_radius + 2.0;
-                size_t last = (row + 1) * w * (size_t)spp;
-                if ((double)row + rr < y0 || (double)row - rr > y1)
-                    continue;
-                for (i = row * w * (size_t)spp; i < last; i++) {
-                    const dof_lf_sample *s = &samples[i];
-                    double c = shift[i];
-                    /* the same expressions as the splat's, at the extremes */
-                    double qa = ((double)s->px + ((double)s->lx - lxa) * c) * cells - cx0;
-                    double qb = ((double)s->px + ((double)s->lx - lxb) * c) * cells - cx0;
-                    double ra = ((double)s->py + (lya - (double)s->ly) * c) * cells - cy0;
-                    double rb = ((double)s->py + (lyb - (double)s->ly) * c) * cells - cy0;
-                    double xlo = qa < qb ? qa : qb, xhi = qa < qb ? qb : qa;
-                    double ylo = ra < rb ? ra : rb, yhi = ra < rb ? rb : ra;
-                    size_t x0c, x1c, y0c, y1c;
-                    splat *t;
-                    if (!(xhi >= 0 && xlo < cw && yhi >= 0 && ylo < ch))
-                        continue;
-                    x0c = xlo < 0 ? 0 : (size_t)xlo;
-                    x1c = xhi >= cw ? cwi - 1 : (size_t)xhi;
-                    y0c = ylo < 0 ? 0 : (size_t)ylo;
-                    y1c = yhi >= ch ? chi - 1 : (size_t)yhi;
-                    if (sat[(y1c + 1) * (cwi + 1) + x1c + 1] - sat[y0c * (cwi + 1) + x1c + 1] -
-                            sat[(y1c + 1) * (cwi + 1) + x0c] + sat[y0c * (cwi + 1) + x0c] ==
-                        0)
-                        continue;
-                    spx[nsp] = s->px;
-                    spx[nsp + nmax] = s->py;
-                    spx[nsp + 2 * nmax] = s->lx;
-                    spx[nsp + 3 * nmax] = s->ly;
-                    spx[nsp + 4 * nmax] = shift[i];
-                    t = &sp[nsp++];
-                    t->z = s->z;
-                    t->r = s->r;
-                    t->g = s->g;
-                    t->b = s->b;
-                    t->fixed = s->fixed ? FIXED_BIT : 0;
-                }
-            }
-            free(sat);
-            sat = NULL;
-            cidx = malloc((nsp ? nsp : 1) * sizeof *cidx);
-            if (!cidx) {
-                status = DOF_ERR_NO_MEMORY;
-                goto done;
-            }
-        }
-        for (j = 0; j < tv; j++) {
-            double lv[2];
-            const double cx0 = -1, cy0 = (double)y0 * cells - 1;
-            const double cw = (double)w * cells + 2, ch = (double)bh * cells + 2;
-            const int32_t cwn = (int32_t)cw, dump = (int32_t)nc;
-            lv[0] = vl[2 * j];
-            lv[1] = vl[2 * j + 1];
-            for (i = 0; i < nc; i++)
-                buf[i].f.n = buf[i].b.n = 0;
-            /* each sample's cell in this view, without branches, then the
-             * samples landing in needed cells join their layers (a list of
-             * those first, without a branch, cost more than the branch: about
-             * nine in ten land in a needed cell) */
-            splat_cells(nsp, nmax, spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
-            for (i = 0; i < nsp; i++)
-                if (needed[cidx[i]])
-                    cell_add(&buf[cidx[i]], &sp[i], &rule);
-            /* Each pixel's value in this view: the mean over its cells of the
-             * front surface over the cell's coverage alpha and what lies behind
-             * it over the rest.  An unoccluded surface reaches a cell with
-             * expect = spp / cells^2 samples on average in every view (moving
-             * samples by depth keeps their density), so alpha = n / expect: for
-             * a front that does not move, the same stratified coverage a
-             * uniform render gives, and unbiased where it moves (not clamped at
-             * 1: that would bias every full cell towards what lies behind).
-             * Behind: the cell's second surface, else the farthest one around
-             * (a hole behind a nearer edge shows what lies behind that edge),
-             * else the front itself. */
-            for (y = 0; y < (int)bh; y++)
-                for (x = 0; x < cam->width; x++) {
-                    size_t p = (size_t)y * w + (size_t)x;
-                    double r = 0, g = 0, b = 0;
-                    int cy, cx, got = 0;
-                    if (fallback[p] || tier[p] != t)
-                        continue;   /* it keeps its own mean whatever the views show,
-                                       or takes another tier's views */
-                    if (vpart[p] < 1.0 && !sees_traced(&bt[p], lv[0], lv[1]))
-                        continue;   /* this view would show what was not traced */
-                    for (cy = 0; cy < cells; cy++)
-                        for (cx = 0; cx < cells; cx++) {
-                            size_t ci = ((size_t)y * cells + cy + 1) * (size_t)cw + (size_t)x * cells + cx + 1;
-                            const cell *c = &buf[ci];
-                            const layer *f = &c->f, *bk;
-                            double a, nf = COUNT(*f);
-                            const own_front *of = &ofr[p];
-                            if (of->sharp && !(nf && f->z < of->z && !same_surface(&rule, f->z, of->z))) {
-                                /* The pixel's own nearest surface is sharp and
-                                 * nothing nearer reached it in this view: that
-                                 * surface's coverage and radiance are its own
-                                 * samples' (they barely move), and the view
-                                 * gives what lies behind it: the first layer
-                                 * farther than that surface, else the pixel's
-                                 * own samples behind it. */
-                                const layer *cand[3], *beh = NULL;
-                                double v[3];
-                                int q;
-                                cand[0] = &c->f;
-                                cand[1] = &c->b;
-                                for (q = 0; q < 3 && !beh; q++) {
-                                    if (q == 2)
-                                        cand[2] = farthest_around(buf, ci, (size_t)cw);
-                                    if (COUNT(*cand[q]) && cand[q]->z > of->zfar &&
-                                        !same_surface(&rule, cand[q]->z, of->zfar))
-                                        beh = cand[q];
-                                }
-                                if (beh && (beh->n & FIXED_BIT))
-                                    fallback[p] = 1;
-                                for (q = 0; q < 3; q++) {
-                                    double back = beh ? (q == 0 ? beh->r : q == 1 ? beh->g : beh->b) /
-                                                            COUNT(*beh)
-                                                      : of->has_rest ? of->rest[q] : of->f[q];
-                                    v[q] = mix(of->a, of->f[q], back);
-                                }
-                                r += v[0];
-                                g += v[1];
-                                b += v[2];
-                                got++;
-                                continue;
-                            }
-                            if (!nf) {
-                                /* nothing reached the cell: what lies around */
-                                f = farthest_around(buf, ci, (size_t)cw);
-                                nf = COUNT(*f);
-                                if (!nf)
-                                    continue;
-                                bk = f;
-                            } else {
-                                /* what lies around counts only if it is
-                                 * another surface, behind the front: on one
-                                 * surface alone the front covers the cell */
-                                const layer *ar = COUNT(c->b) ? &c->b : farthest_around(buf, ci, (size_t)cw);
-                                bk = COUNT(c->b) ? &c->b
-                                     : COUNT(*ar) && ar->z > f->zfar && !same_surface(&rule, ar->z, f->zfar)
-                                         ? ar
-                                         : f;
-                            }
-                            if ((f->n | bk->n) & FIXED_BIT)
-                                fallback[p] = 1;
-                            if (f == bk)
-                                a = 1.0;
-                            else if (fabs((1.0 / f->z - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px)
-                                a = own_cover(own + p * (size_t)spp, spp, f->zfar, &rule);
-                            else if (front_inside(buf, ci, (size_t)cw, f, &rule))
-                                a = 1.0;
-                            else
-                                a = nf / expect;
-                            r += mix(a, f->r / nf, bk->r / COUNT(*bk));
-                            g += mix(a, f->g / nf, bk->g / COUNT(*bk));
-                            b += mix(a, f->b / nf, bk->b / COUNT(*bk));
-                            got++;
-                        }
-                    if (!got) {
-                        /* no sample reached the pixel in this view: its own
-                         * samples' mean, an unbiased estimate of the whole
-                         * lens, stands in for the view */
-                        double m[3] = {0, 0, 0};
-                        got = own_sum(samples + ((size_t)(y + y0) * w + (size_t)x) * (size_t)spp, spp, NULL, m);
-                        r = m[0];
-                        g = m[1];
-                        b = m[2];
-                        if (stats)
-                            stats->empty_views++;
-                    }
-                    acc[p][0] += r / got;
-                    acc[p][1] += g / got;
-                    acc[p][2] += b / got;
-                    nviews[p]++;
-                }
-        }
-    }
-    for (y = y0; y < y1; y++)
-        for (x = 0; x < cam->width; x++) {
-            size_t p = (size_t)(y - y0) * w + (size_t)x;
-            float *out = rgbz + 4 * ((size_t)(y - y0) * stride + (size_t)x);
-            double r, g, b;
-            const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
-            unsigned char kind = DOF_RECON_RESOLVED;
-            if (fallback[p] || nviews[p] == 0) {
-                double m[3] = {0, 0, 0};
-                own_sum(s, spp, NULL, m);
-                r = m[0] / spp;
-                g = m[1] / spp;
-                b = m[2] / spp;
-                /* no view at all (fallback 0): every view it would take
-                 * looks past the border, though some lens points do not */
-                kind = fallback[p] == 2   ? DOF_RECON_SHARP
-                       : fallback[p] == 3 || !fallback[p] ? DOF_RECON_BORDER
-                       : fallback[p] == 4 ? DOF_RECON_COMPLEX
-                                          : DOF_RECON_FIXED;
-                if (stats && kind == DOF_RECON_SHARP)
-                    stats->sharp_pixels++;
-                else if (stats && kind == DOF_RECON_BORDER)
-                    stats->border_pixels++;
-                else if (stats && kind == DOF_RECON_COMPLEX)
-                    stats->complex_pixels++;
-                else if (stats)
-                    stats->fallback_pixels++;
-            } else if (vpart[p] < 1.0) {
-                /* Near the border: the views that show only traced
-                 * content over their share of the lens, fV, and the
-                 * pixel's own samples whose lens points lie in the rest
-                 * over 1 - fV.  Where none of its own does (the rest is
-                 * smaller than a lens stratum), the samples of the pixels
-                 * around it whose lens points lie in its rest stand for
-                 * them: its own mean there would be that of the views'
-                 * part alone, biased towards what only that part sees (a
-                 * blurred card seen from one side of the lens: +0.5 % on
-                 * the test's 24-px card, docs/reconstruction.md); all of
-                 * its own samples only if no sample within REST_RINGS
-                 * pixels has its lens point there either. */
-                double m[3] = {0, 0, 0}, fv = vpart[p];
-                int n = own_sum(s, spp, &bt[p], m), ring;
-                for (ring = 1; !n && ring <= REST_RINGS; ring++)
-                    n = ring_sum(samples, cam->width, cam->height, spp, x, y, ring, &bt[p], m);
-                if (!n)
-                    n = own_sum(s, spp, NULL, m);
-                r = fv * acc[p][0] / nviews[p] + (1 - fv) * m[0] / n;
-                g = fv * acc[p][1] / nviews[p] + (1 - fv) * m[1] / n;
-                b = fv * acc[p][2] / nviews[p] + (1 - fv) * m[2] / n;
-                kind = DOF_RECON_PARTIAL;
-                if (stats)
-                    stats->partial_pixels++;
-            } else {
-                r = acc[p][0] / nviews[p];
-                g = acc[p][1] / nviews[p];
-                b = acc[p][2] / nviews[p];
-            }
-            out[0] = to_pixel(r);
-            out[1] = to_pixel(g);
-            out[2] = to_pixel(b);
-            /* counted here, not at the tier's choice: a pixel can still
-             * fall back while its views are resolved */
-            if (stats && tier[p] > 0 &&
-                (kind == DOF_RECON_RESOLVED || kind == DOF_RECON_PARTIAL))
-                stats->more_view_pixels++;
-            if (o.kinds)
-                o.kinds[(size_t)(y - y0) * stride + (size_t)x] = kind;
-        }
-    if (stats)
-        stats->pixels += bh * w;
-done:
-    free(sat);
-    free(cidx);
-    free(sp);
-    free(spx);
-    free(shift);
-    free(rowmax);
-    free(needed);
-    free(buf);
-    free(own);
-    free(blur);
-    free(tier);
-    free(vlens);
-    free(ofr);
-    free(acc);
-    free(nviews);
-    free(fallback);
-    free(bt);
-    free(vpart);
-    free(qlens);
+    if (status == DOF_OK)
+        write_pixels(&rc);
+    recon_free(&rc);
     return status;
 }
