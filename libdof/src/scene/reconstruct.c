@@ -984,15 +984,18 @@ static void view_splat(recon *rc, const double lv[2])
     const double cw = (double)rc->w * cells + 2, ch = (double)rc->bh * cells + 2;
     const int32_t cwn = (int32_t)cw, dump = (int32_t)rc->nc;
     const unsigned char *needed = rc->needed;
-    const int32_t *cidx = rc->cidx;
+    int32_t *cidx = rc->cidx;
+    const splat *sp = rc->sp;
+    const same_rule rule = rc->rule;
+    const size_t nc = rc->nc, nsp = rc->nsp;
     cell *buf = rc->buf;
     size_t i;
-    for (i = 0; i < rc->nc; i++)
+    for (i = 0; i < nc; i++)
         buf[i].f.n = buf[i].b.n = 0;
-    splat_cells(rc->nsp, rc->nmax, rc->spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, rc->cidx);
-    for (i = 0; i < rc->nsp; i++)
+    splat_cells(nsp, rc->nmax, rc->spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
+    for (i = 0; i < nsp; i++)
         if (needed[cidx[i]])
-            cell_add(&buf[cidx[i]], &rc->sp[i], &rc->rule);
+            cell_add(&buf[cidx[i]], &sp[i], &rule);
 }
 
 /* Cell ci (of a grid cw cells wide) of pixel p, whose own nearest surface
@@ -1000,7 +1003,7 @@ static void view_splat(recon *rc, const double lv[2])
  * coverage and radiance are its own samples' (they barely move), and the
  * view gives what lies behind it: the first layer farther than that
  * surface, else the pixel's own samples behind it.  Its value into v. */
-static void cell_behind_own(recon *rc, size_t p, size_t ci, size_t cw, double v[3])
+static ALWAYS_INLINE void cell_behind_own(recon *rc, size_t p, size_t ci, size_t cw, double v[3])
 {
     const cell *c = &rc->buf[ci];
     const own_front *of = &rc->ofr[p];
@@ -1026,7 +1029,7 @@ static void cell_behind_own(recon *rc, size_t p, size_t ci, size_t cw, double v[
 /* Cell ci (of a grid cw cells wide) of pixel p in this view: the front
  * surface over the cell's coverage alpha and what lies behind it over the
  * rest, into v.  0 when no sample reached the cell or lies around it. */
-static int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw, double v[3])
+static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw, double v[3])
 {
     const cell *c = &rc->buf[ci];
     const layer *f = &c->f, *bk;
@@ -1071,7 +1074,7 @@ static int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw, double v[3])
 
 /* Pixel (x, y) of the band (of tier t) in the view from lens point lv,
  * added to its sum over views: the mean over its cells of cell_in_view. */
-static void pixel_in_view(recon *rc, int t, const double lv[2], int x, int y)
+static ALWAYS_INLINE void pixel_in_view(recon *rc, int t, const double lv[2], int x, int y)
 {
     const int cells = rc->cells;
     const double cw = (double)rc->w * cells + 2;
