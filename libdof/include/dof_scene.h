@@ -364,11 +364,12 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
  * sharp pixel, whose samples all move less than sharp_px, and a pixel
  * whose own samples see more than two surfaces (a cell keeps two).  Near
  * the image border some views of a pixel would show what lies outside the
- * image, where nothing was traced: the pixel takes the views that show
- * only traced content over their share of the lens, and its own samples
- * whose lens points lie in the rest over the rest (a pixel with no such
- * view keeps its own mean).  A view no sample reaches takes the pixel's
- * own mean.
+ * image, where nothing was traced (judged by the shifts of its
+ * neighbours' samples): the pixel takes the views that show only traced
+ * content over their share of the lens, and its own samples whose lens
+ * points lie in the rest over the rest (where none of its own does, those
+ * of the pixels within two of it that do; a pixel with no such view keeps
+ * its own mean).  A view no sample reaches takes the pixel's own mean.
  */
 typedef struct dof_lf_sample {
     float px, py;             /* image position, pixels */
