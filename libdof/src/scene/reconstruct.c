@@ -193,51 +193,22 @@ static int sees_traced(const border_test *t, double lx, double ly)
  * is looked for when none of its own samples lies there (below). */
 #define REST_RINGS 2
 
-/* The samples of the pixels at Chebyshev distance `ring` from (x, y)
- * whose lens points would show, at the pixel of t, what was not traced,
- * summed into sum (added to it).  Returns how many were summed. */
-static int ring_sum(const dof_lf_sample *samples, int w, int h, int spp, int x, int y, int ring,
-                    const border_test *t, double sum[3])
-{
-    int nx, ny, k, n = 0;
-    for (ny = y - ring; ny <= y + ring; ny++)
-        for (nx = x - ring; nx <= x + ring; nx++) {
-            const dof_lf_sample *s;
-            if (nx < 0 || ny < 0 || nx >= w || ny >= h || (abs(nx - x) != ring && abs(ny - y) != ring))
-                continue;
-            s = samples + ((size_t)ny * (size_t)w + (size_t)nx) * (size_t)spp;
-            for (k = 0; k < spp; k++)
-                if (!sees_traced(t, s[k].lx, s[k].ly)) {
-                    sum[0] += s[k].r;
-                    sum[1] += s[k].g;
-                    sum[2] += s[k].b;
-                    n++;
-                }
-        }
-    return n;
-}
-
 /* The means over the (up to) eight neighbours of pixel (x, y) of the
- * least and of the greatest shift among each one's samples, into c0 and
- * c1; left as they are if it has none (a one-pixel image). */
-static void neighbour_shifts(const float *shift, int w, int h, int spp, int x, int y, double *c0,
-                             double *c1)
+ * least and of the greatest shift among each one's samples (crange: two
+ * a pixel, the image's), into c0 and c1; left as they are if it has none
+ * (a one-pixel image). */
+static void neighbour_shifts(const float *crange, int w, int h, int x, int y, double *c0, double *c1)
 {
     double lo = 0, hi = 0;
-    int nx, ny, k, any = 0;
+    int nx, ny, any = 0;
     for (ny = y - 1; ny <= y + 1; ny++)
         for (nx = x - 1; nx <= x + 1; nx++) {
             const float *c;
-            double a = INFINITY, b = -INFINITY;
             if ((nx == x && ny == y) || nx < 0 || ny < 0 || nx >= w || ny >= h)
                 continue;
-            c = shift + ((size_t)ny * (size_t)w + (size_t)nx) * (size_t)spp;
-            for (k = 0; k < spp; k++) {
-                a = c[k] < a ? c[k] : a;
-                b = c[k] > b ? c[k] : b;
-            }
-            lo += a;
-            hi += b;
+            c = crange + 2 * ((size_t)ny * (size_t)w + (size_t)nx);
+            lo += c[0];
+            hi += c[1];
             any++;
         }
     if (any) {
@@ -259,6 +230,21 @@ static int own_sum(const dof_lf_sample *s, int spp, const border_test *t, double
             sum[2] += s[k].b;
             n++;
         }
+    return n;
+}
+
+/* The samples of the pixels at Chebyshev distance `ring` from (x, y)
+ * whose lens points would show, at the pixel of t, what was not traced,
+ * summed into sum (added to it; own_sum for each).  Returns how many were
+ * summed. */
+static int ring_sum(const dof_lf_sample *samples, int w, int h, int spp, int x, int y, int ring,
+                    const border_test *t, double sum[3])
+{
+    int nx, ny, n = 0;
+    for (ny = y - ring; ny <= y + ring; ny++)
+        for (nx = x - ring; nx <= x + ring; nx++)
+            if (nx >= 0 && ny >= 0 && nx < w && ny < h && (abs(nx - x) == ring || abs(ny - y) == ring))
+                n += own_sum(samples + ((size_t)ny * (size_t)w + (size_t)nx) * (size_t)spp, spp, t, sum);
     return n;
 }
 
@@ -514,6 +500,7 @@ typedef struct recon {
     int *nviews;
     unsigned char *fallback;
     float *shift, *own, *rowmax;
+    float *crange;           /* every pixel's least and greatest shift */
     float *blur;             /* a pixel's edge blur, px over the lens (0: none) */
     unsigned char *tier;
     unsigned char *needed;
@@ -562,7 +549,8 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
     rc->pitch = sqrt(vdot(cam->dpx, cam->dpx));
 }
 
-/* Every sample's shift per metre of lens offset, and the largest: how
+/* Every sample's shift per metre of lens offset, each pixel's range of
+ * them (crange), and the largest: how
  * far (pixels) any sample can move, which bounds the source rows that
  * can reach [y0, y1).  A lens point lies within sqrt 2 lens radii of the
  * centre (a square's corner), so two differ by at most 2 sqrt 2 radii.
@@ -572,12 +560,13 @@ static dof_status sample_shifts(recon *rc)
     const dof_camera *cam = rc->cam;
     const size_t w = rc->w;
     const int spp = rc->spp, y0 = rc->y0, y1 = rc->y1;
-    float *shift, *rowmax;
+    float *shift, *rowmax, *crange;
     double cmax = 0, reach;
     size_t i;
     shift = rc->shift = malloc(rc->ns * sizeof *rc->shift);
     rowmax = rc->rowmax = calloc((size_t)cam->height, sizeof *rc->rowmax);
-    if (!shift || !rowmax)
+    crange = rc->crange = malloc(2 * rc->npx * sizeof *rc->crange);
+    if (!shift || !rowmax || !crange)
         return DOF_ERR_NO_MEMORY;
     for (i = 0; i < rc->ns; i++) {
         const dof_lf_sample *s = &rc->samples[i];
@@ -590,6 +579,13 @@ static dof_status sample_shifts(recon *rc)
             rowmax[i / (w * (size_t)spp)] = fabsf(shift[i]);
         if (fabs(c) > cmax && !s->fixed)
             cmax = fabs(c);
+        {
+            float *r = crange + 2 * (i / (size_t)spp);
+            if (i % (size_t)spp == 0 || shift[i] < r[0])
+                r[0] = shift[i];
+            if (i % (size_t)spp == 0 || shift[i] > r[1])
+                r[1] = shift[i];
+        }
     }
     reach = cmax * 2.0 * sqrt(2.0) * cam->lens_radius + 2.0;
     rc->sy0 = reach >= y0 ? 0 : (int)floor(y0 - reach);
@@ -597,6 +593,13 @@ static dof_status sample_shifts(recon *rc)
     if (rc->sy1 > cam->height)
         rc->sy1 = cam->height;
     return DOF_OK;
+}
+
+/* How far (px) a surface at depth z moves between the lens's extremes:
+ * the blur of its edge. */
+static double edge_blur(const recon *rc, double z)
+{
+    return fabs((1.0 / z - rc->cam->inv_focus) / rc->pitch) * 2.0 * rc->lmax;
 }
 
 /* The band's rows and cells, and the buffers kept for them. */
@@ -635,9 +638,8 @@ static dof_status band_buffers(recon *rc)
  * sorted in own) see at most two surfaces: its own_front, and its blur. */
 static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
 {
-    const dof_camera *cam = rc->cam;
     const int spp = rc->spp;
-    const double pitch = rc->pitch, lmax = rc->lmax, sharp_px = rc->sharp_px;
+    const double sharp_px = rc->sharp_px;
     const float *z = rc->own + p * (size_t)spp;
     own_front *of = &rc->ofr[p];
     double zfar = z[0];
@@ -649,8 +651,7 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
     }
     of->z = z[0];
     of->zfar = (float)zfar;
-    of->sharp = fabs((1.0 / z[0] - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px &&
-                fabs((1.0 / zfar - cam->inv_focus) / pitch) * 2.0 * lmax < sharp_px;
+    of->sharp = edge_blur(rc, z[0]) < sharp_px && edge_blur(rc, zfar) < sharp_px;
     of->a = (double)m / spp;
     for (k = 0; k < spp; k++) {
         double *t = s[k].z <= of->zfar ? of->f : of->rest;
@@ -666,9 +667,7 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
     of->has_rest = nr > 0;
     /* two surfaces: the front's edge moves between views */
     if (nr > 0)
-        rc->blur[p] = (float)(fmax(fabs((1.0 / z[0] - cam->inv_focus) / pitch),
-                                   fabs((1.0 / zfar - cam->inv_focus) / pitch)) *
-                              2.0 * lmax);
+        rc->blur[p] = (float)fmax(edge_blur(rc, z[0]), edge_blur(rc, zfar));
 }
 
 /* Pixel (x, y) of the image: whether it keeps its own samples (its
@@ -692,12 +691,12 @@ static void classify_pixel(recon *rc, int x, int y)
     const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
     size_t p = (size_t)(y - rc->y0) * w + (size_t)x;
     int k, sharp = 1;
-    double c0 = INFINITY, c1 = -INFINITY;
+    /* its own shift range, which its neighbours' replace below but in a
+     * one-pixel image */
+    double c0 = rc->crange[2 * ((size_t)y * w + (size_t)x)], c1 = rc->crange[2 * ((size_t)y * w + (size_t)x) + 1];
     for (k = 0; k < spp; k++) {
         double c = rc->shift[(size_t)(s - samples) + (size_t)k];
         double move = fabs(c) * (sqrt((double)s[k].lx * s[k].lx + (double)s[k].ly * s[k].ly) + lmax);
-        c0 = c < c0 ? c : c0;
-        c1 = c > c1 ? c : c1;
         if (s[k].fixed)
             fallback[p] = 1;
         if (!(move < rc->sharp_px))
@@ -712,7 +711,7 @@ static void classify_pixel(recon *rc, int x, int y)
      * biased towards what they happened to see (a bright blurred card's
      * sample makes its pixel look past the border and keep it: +0.056 % of
      * ladder-square's light at 160 x 120, docs/reconstruction.md). */
-    neighbour_shifts(rc->shift, cam->width, cam->height, spp, x, y, &c0, &c1);
+    neighbour_shifts(rc->crange, cam->width, cam->height, x, y, &c0, &c1);
     bt[p].px = x + 0.5;
     bt[p].py = y + 0.5;
     bt[p].c[0] = c0;
@@ -1028,7 +1027,15 @@ static ALWAYS_INLINE void cell_behind_own(recon *rc, size_t p, size_t ci, size_t
 
 /* Cell ci (of a grid cw cells wide) of pixel p in this view: the front
  * surface over the cell's coverage alpha and what lies behind it over the
- * rest, into v.  0 when no sample reached the cell or lies around it. */
+ * rest, into v.  0 when no sample reached the cell or lies around it.  An
+ * unoccluded surface reaches a cell with expect = spp / cells^2 samples
+ * on average in every view (moving samples by depth keeps their density),
+ * so alpha = n / expect: for a front that does not move, the same
+ * stratified coverage a uniform render gives, and unbiased where it moves
+ * (not clamped at 1: that would bias every full cell towards what lies
+ * behind).  Behind: the cell's second surface, else the farthest one
+ * around (a hole behind a nearer edge shows what lies behind that edge),
+ * else the front itself. */
 static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw, double v[3])
 {
     const cell *c = &rc->buf[ci];
@@ -1060,7 +1067,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
         rc->fallback[p] = 1;
     if (f == bk)
         a = 1.0;
-    else if (fabs((1.0 / f->z - rc->cam->inv_focus) / rc->pitch) * 2.0 * rc->lmax < rc->sharp_px)
+    else if (edge_blur(rc, f->z) < rc->sharp_px)
         a = own_cover(rc->own + p * (size_t)rc->spp, rc->spp, f->zfar, rule);
     else if (front_inside(rc->buf, ci, cw, f, rule))
         a = 1.0;
@@ -1117,16 +1124,7 @@ static ALWAYS_INLINE void pixel_in_view(recon *rc, int t, const double lv[2], in
 }
 
 /* Each pixel's value in the view from lens point lv (its pixels of tier
- * t): the mean over its cells of the front surface over the cell's
- * coverage alpha and what lies behind it over the rest.  An unoccluded
- * surface reaches a cell with expect = spp / cells^2 samples on average
- * in every view (moving samples by depth keeps their density), so alpha =
- * n / expect: for a front that does not move, the same stratified
- * coverage a uniform render gives, and unbiased where it moves (not
- * clamped at 1: that would bias every full cell towards what lies
- * behind).  Behind: the cell's second surface, else the farthest one
- * around (a hole behind a nearer edge shows what lies behind that edge),
- * else the front itself. */
+ * t), added to its sum: pixel_in_view. */
 static void view_resolve(recon *rc, int t, const double lv[2])
 {
     int x, y;
@@ -1274,6 +1272,7 @@ static void recon_free(recon *rc)
     free(rc->spx);
     free(rc->shift);
     free(rc->rowmax);
+    free(rc->crange);
     free(rc->needed);
     free(rc->buf);
     free(rc->own);
