@@ -544,6 +544,17 @@ static void test_occlusion(void)
     i = memcmp(r1, r3, sizeof r1) == 0 && memcmp(r1, r7, sizeof r1) == 0;
     printf("bands: 1, 3 and 7 bands of rows %s\n", i ? "bit-identical" : "DIFFER");
     EXPECT(i, "bands differ");
+    /* the options with their defaults filled in give the defaults' bits */
+    if (dof_reconstruct_defaults(NULL, &ro) != DOF_OK ||
+        !render_both(sc, &cam, 16, 0, &ro, 1, uni, r3, NULL)) {
+        EXPECT(0, "render");
+        dof_scene_free(sc);
+        return;
+    }
+    i = memcmp(r1, r3, sizeof r1) == 0;
+    printf("defaults: the options dof_reconstruct_defaults fills in %s\n",
+           i ? "give the same bits" : "give OTHER bits");
+    EXPECT(i, "dof_reconstruct_defaults' options change the bits");
     /* the same with 3 x 3 cells a pixel, whose grid the splat indexes
      * differently: 1 and 7 bands, 16 views */
     memset(&ro, 0, sizeof ro);
@@ -562,8 +573,62 @@ static void test_occlusion(void)
     dof_scene_free(sc);
 }
 
+/* dof_reconstruct_defaults: each default, the rules between views and
+ * max_views, and every range refused with *out untouched. */
+static void test_defaults(void)
+{
+    dof_reconstruct_options in, out;
+    int i, bad = 0;
+    memset(&in, 0, sizeof in);
+    EXPECT(dof_reconstruct_defaults(NULL, &out) == DOF_OK && out.views == 64 &&
+               out.max_views == 256 && out.cells == 1 && out.depth_tolerance == 0.02 &&
+               out.sharp_px == 1.0 && out.seed == 0 && out.kinds == NULL,
+           "defaults of NULL: views %d max %d cells %d tol %g sharp %g", out.views, out.max_views,
+           out.cells, out.depth_tolerance, out.sharp_px);
+    in.views = 100;
+    in.seed = 9;
+    EXPECT(dof_reconstruct_defaults(&in, &out) == DOF_OK && out.views == 100 &&
+               out.max_views == 100 && out.seed == 9,
+           "views 100 alone: views %d max %d", out.views, out.max_views);
+    in.views = 16;
+    in.max_views = 8;
+    EXPECT(dof_reconstruct_defaults(&in, &out) == DOF_OK && out.views == 16 && out.max_views == 16,
+           "max_views below views: views %d max %d", out.views, out.max_views);
+    in.views = 0;
+    in.max_views = 1024;
+    in.depth_tolerance = 0.1;
+    in.sharp_px = 0.25;
+    in.cells = 2;
+    EXPECT(dof_reconstruct_defaults(&in, &out) == DOF_OK && out.views == 64 &&
+               out.max_views == 1024 && out.depth_tolerance == 0.1 && out.sharp_px == 0.25 &&
+               out.cells == 2,
+           "given values kept: views %d max %d", out.views, out.max_views);
+    for (i = 0; i < 9; i++) {
+        memset(&in, 0, sizeof in);
+        switch (i) {
+        case 0: in.views = -1; break;
+        case 1: in.views = 4097; break;
+        case 2: in.max_views = -1; break;
+        case 3: in.max_views = 4097; break;
+        case 4: in.cells = 5; break;
+        case 5: in.cells = -1; break;
+        case 6: in.depth_tolerance = 0.51; break;
+        case 7: in.depth_tolerance = NAN; break;
+        default: in.sharp_px = -1; break;
+        }
+        memset(&out, 0x5a, sizeof out);
+        if (dof_reconstruct_defaults(&in, &out) != DOF_ERR_OUT_OF_RANGE || out.views != 0x5a5a5a5a)
+            bad++;
+    }
+    EXPECT(bad == 0, "defaults: %d of 9 out-of-range options accepted or *out written", bad);
+    EXPECT(dof_reconstruct_defaults(NULL, NULL) == DOF_ERR_NULL, "defaults: NULL out");
+    printf("defaults: views 64, max_views 256 (views alone: max = views), cells 1, tolerance 0.02, "
+           "sharp 1 px; %d of 9 out-of-range options accepted\n", bad);
+}
+
 int main(void)
 {
+    test_defaults();
     test_rule();
     test_stay();
     test_card();

@@ -449,6 +449,16 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                                 const dof_reconstruct_options *opt, int y0, int y1, float *rgbz,
                                 size_t stride, dof_reconstruct_stats *stats);
 
+/* The options dof_reconstruct_rows uses for `opt` (NULL: all defaults):
+ * every field left 0 given its default (views 64; cells 1; depth_tolerance
+ * 0.02; sharp_px 1; max_views 256 when views is 0, else views; max_views
+ * below views raised to it), the rest copied, into *out.
+ * DOF_ERR_OUT_OF_RANGE (and *out untouched) for a field out of its range;
+ * DOF_ERR_NULL when out is NULL.  Reconstructing with *out gives the same
+ * bits as with opt. */
+dof_status dof_reconstruct_defaults(const dof_reconstruct_options *opt,
+                                    dof_reconstruct_options *out);
+
 /* The image shift of a sample at axial depth z per metre of lens offset,
  * c(z) above, in pixels per metre (0 on the plane of focus). */
 double dof_reconstruct_shift(const dof_camera *cam, double z);

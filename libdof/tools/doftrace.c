@@ -225,17 +225,17 @@ typedef struct options {
     dof_pixel_filter filter;
 } options;
 
-/* The views, and the views for the largest blurs: dof_reconstruct_options'
- * defaults (max_views: its default with the default views, else the
- * views). */
-static int views(const options *o)
+/* The reconstruction's options from the command line, with the library's
+ * defaults filled in (the views and max_views it will use). */
+static dof_reconstruct_options recon_options(const options *o)
 {
-    return o->views ? (int)o->views : DOF_RECONSTRUCT_DEFAULT_VIEWS;
-}
-
-static int max_views(const options *o)
-{
-    return o->max_views ? (int)o->max_views : o->views ? (int)o->views : DOF_RECONSTRUCT_DEFAULT_MAX_VIEWS;
+    dof_reconstruct_options in = {0}, out = {0};
+    in.views = (int)o->views;
+    in.max_views = (int)o->max_views;
+    in.seed = o->seed;
+    if (dof_reconstruct_defaults(&in, &out) != DOF_OK)
+        die(2, "--views %ld or --max-views %ld out of range", o->views, o->max_views);
+    return out;
 }
 
 static const char **arg_declares, **arg_incs;
@@ -362,8 +362,8 @@ static void parse_args(int argc, char **argv, options *o)
             "every pixel's spp samples");
     if ((o->views || o->max_views) && !o->reconstruct)
         die(2, "--views and --max-views are for --reconstruct");
-    if (o->max_views && max_views(o) < views(o))
-        die(2, "--max-views %d is below the views (%d)", max_views(o), views(o));
+    if (o->max_views && o->max_views < recon_options(o).views)
+        die(2, "--max-views %ld is below the views (%d)", o->max_views, recon_options(o).views);
     if (o->width * o->height > MAX_PIXELS)
         die(2, "an image of %ld x %ld pixels exceeds the limit of %ld pixels", o->width,
             o->height, MAX_PIXELS);
@@ -595,9 +595,7 @@ static int reconstruct(const options *o, render *r)
     for (i = 0; i < n; i++) {
         memset(&bands[i], 0, sizeof bands[i]);
         bands[i].r = r;
-        bands[i].opt.views = (int)o->views;
-        bands[i].opt.max_views = (int)o->max_views;
-        bands[i].opt.seed = o->seed;
+        bands[i].opt = recon_options(o);
         bands[i].y0 = (int)((long)r->cam.height * i / n);
         bands[i].y1 = (int)((long)r->cam.height * (i + 1) / n);
         bands[i].opt.kinds = r->kinds + (size_t)bands[i].y0 * (size_t)r->cam.width;
@@ -650,7 +648,7 @@ static int write_image(const options *o, const render *r)
                 "samples' mean as sharp, %zu as seeing a mirror or glass, %zu as blurred up to "
                 "the border, %zu as seeing more than two surfaces; %zu near the border took part of "
                 "the lens from their own samples; %zu pixel views empty)\n",
-                prog, r->recon_seconds, views(o), max_views(o),
+                prog, r->recon_seconds, recon_options(o).views, recon_options(o).max_views,
                 r->rstats.more_view_pixels, r->rstats.pixels,
                 r->rstats.sharp_pixels, r->rstats.fallback_pixels, r->rstats.border_pixels,
                 r->rstats.complex_pixels, r->rstats.partial_pixels, r->rstats.empty_views);
@@ -679,8 +677,8 @@ static int write_image(const options *o, const render *r)
     STR("libdofSampling", o->adaptive ? "adaptive" : o->reconstruct ? "reconstruct" : "uniform");
     if (o->reconstruct) {
         NUM("libdofReconstructSeconds", r->recon_seconds);
-        NUM("libdofReconstructViews", views(o));
-        NUM("libdofReconstructMaxViews", max_views(o));
+        NUM("libdofReconstructViews", recon_options(o).views);
+        NUM("libdofReconstructMaxViews", recon_options(o).max_views);
         NUM("libdofReconstructFallbackPixels", (double)r->rstats.fallback_pixels);
     }
     STR("libdofSampler", o->sampler == DOF_SAMPLER_RANDOM ? "random" : "jittered");

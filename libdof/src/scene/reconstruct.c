@@ -531,13 +531,12 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
     rc->rgbz = rgbz;
     rc->stride = stride;
     rc->stats = stats;
-    rc->views = o->views ? o->views : DEFAULT_VIEWS;
-    rc->maxv = o->max_views ? o->max_views : o->views ? rc->views : DEFAULT_MAX_VIEWS;
-    if (rc->maxv < rc->views)
-        rc->maxv = rc->views;
-    rc->cells = o->cells ? o->cells : 1;
-    rc->tol = o->depth_tolerance > 0 ? o->depth_tolerance : DEFAULT_TOLERANCE;
-    rc->sharp_px = o->sharp_px > 0 ? o->sharp_px : DEFAULT_SHARP_PX;
+    /* o has its defaults filled in (dof_reconstruct_defaults) */
+    rc->views = o->views;
+    rc->maxv = o->max_views;
+    rc->cells = o->cells;
+    rc->tol = o->depth_tolerance;
+    rc->sharp_px = o->sharp_px;
     /* the farthest a lens point lies from the centre: a square's corner */
     rc->lmax = cam->lens_radius * (cam->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0);
     rc->rule.tol = rc->tol;
@@ -1288,22 +1287,46 @@ static void recon_free(recon *rc)
     free(rc->qlens);
 }
 
+dof_status dof_reconstruct_defaults(const dof_reconstruct_options *opt,
+                                    dof_reconstruct_options *out)
+{
+    dof_reconstruct_options o = {0};
+    if (!out)
+        return DOF_ERR_NULL;
+    if (opt)
+        o = *opt;
+    if (o.views < 0 || o.views > MAX_VIEWS || o.max_views < 0 || o.max_views > MAX_VIEWS ||
+        o.cells < 0 || o.cells > MAX_CELLS ||
+        !(o.depth_tolerance >= 0 && o.depth_tolerance <= 0.5) ||
+        !(o.sharp_px >= 0 && o.sharp_px <= 1e6))
+        return DOF_ERR_OUT_OF_RANGE;
+    if (!o.max_views)
+        o.max_views = o.views ? o.views : DEFAULT_MAX_VIEWS;
+    if (!o.views)
+        o.views = DEFAULT_VIEWS;
+    if (o.max_views < o.views)
+        o.max_views = o.views;
+    if (!o.cells)
+        o.cells = 1;
+    if (!(o.depth_tolerance > 0))
+        o.depth_tolerance = DEFAULT_TOLERANCE;
+    if (!(o.sharp_px > 0))
+        o.sharp_px = DEFAULT_SHARP_PX;
+    *out = o;
+    return DOF_OK;
+}
+
 dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samples, int spp,
                                 const dof_reconstruct_options *opt, int y0, int y1, float *rgbz,
                                 size_t stride, dof_reconstruct_stats *stats)
 {
-    dof_reconstruct_options o = {0};
+    dof_reconstruct_options o;
     recon rc = {0};
     dof_status status;
     int t;
     if (!cam || !samples || !rgbz)
         return DOF_ERR_NULL;
-    if (opt)
-        o = *opt;
-    if (spp < 1 || spp > DOF_MAX_SAMPLES || o.views < 0 || o.views > MAX_VIEWS ||
-        o.max_views < 0 || o.max_views > MAX_VIEWS || o.cells < 0 ||
-        o.cells > MAX_CELLS || !(o.depth_tolerance >= 0 && o.depth_tolerance <= 0.5) ||
-        !(o.sharp_px >= 0 && o.sharp_px <= 1e6) ||
+    if (dof_reconstruct_defaults(opt, &o) != DOF_OK || spp < 1 || spp > DOF_MAX_SAMPLES ||
         y0 < 0 || y1 > cam->height || y0 > y1 || stride < (size_t)cam->width)
         return DOF_ERR_OUT_OF_RANGE;
     if (y0 == y1)
