@@ -721,14 +721,15 @@ static void classify_pixel(recon *rc, int x, int y)
     bt[p].h = cam->height;
     if (sharp && !fallback[p])
         fallback[p] = 2;
-    for (k = 0; k < spp; k++)
-        own[p * (size_t)spp + (size_t)k] = s[k].z;
-    sort_floats(own + p * (size_t)spp, spp);
     /* A pixel whose own samples see more than two surfaces: a cell
-     * keeps two layers, so a third would be lost in every view. */
+     * keeps two layers, so a third would be lost in every view.  (Only a
+     * pixel that may be resolved reads its sorted depths.) */
     if (!fallback[p]) {
         const float *z = own + p * (size_t)spp;
         int surfaces = 1;
+        for (k = 0; k < spp; k++)
+            own[p * (size_t)spp + (size_t)k] = s[k].z;
+        sort_floats(own + p * (size_t)spp, spp);
         for (k = 1; k < spp; k++)
             if (!same_surface(&rc->rule, z[k], z[k - 1]))
                 surfaces++;
