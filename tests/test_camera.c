@@ -339,16 +339,22 @@ static void traced_blur_of_a_point_matches_coc_px(void)
 
 static void batch_rays_equal_single_rays_bit_for_bit(void)
 {
-    static double smp[4 * 333];
-    static dof_ray batch[333];
+    static double smp[4 * 333], lens[2 * 333];
+    static dof_ray batch[333], batch2[333];
     dof_vec3 eye = {0.5, 1, -2}, at = {0, 1.1, 3};
     unsigned long long seed = 21;
     int s, k, f;
     static const double focus[] = {0.4, 3.0, INFINITY};
-    for (s = 0; s < 3; s++)
+    /* disk, square, polygon; then a turned square and a pinhole, which
+     * take the call-per-ray path */
+    for (s = 0; s < 5; s++)
         for (f = 0; f < 3; f++) {
-            dof_camera cam = make_cam(lens_of(0.05, 1.8, focus[f], (dof_aperture_shape)s),
-                                      320, 200, eye, at);
+            dof_lens l = lens_of(0.05, s == 4 ? INFINITY : 1.8, focus[f],
+                                 (dof_aperture_shape)(s == 3 ? 1 : s == 4 ? 0 : s));
+            dof_camera cam;
+            if (s == 3)
+                l.rotation = 0.3;
+            cam = make_cam(l, 320, 200, eye, at);
             for (k = 0; k < 333; k++) {
                 smp[4 * k] = rnd(&seed) * 320;
                 smp[4 * k + 1] = rnd(&seed) * 200;
@@ -356,10 +362,17 @@ static void batch_rays_equal_single_rays_bit_for_bit(void)
                 smp[4 * k + 3] = k % 50 == 0 ? 1.5 : rnd(&seed);   /* out of range too */
             }
             dof_camera_rays(&cam, 333, smp, batch);
+            /* with the lens points: the same rays, and each lens point
+             * dof_camera_lens_point's */
+            dof_camera_rays_lens(&cam, 333, smp, batch2, lens);
             for (k = 0; k < 333; k++) {
                 dof_ray r = dof_camera_ray(&cam, smp[4 * k], smp[4 * k + 1], smp[4 * k + 2],
                                            smp[4 * k + 3]);
+                double lp[2];
+                dof_camera_lens_point(&cam, smp[4 * k + 2], smp[4 * k + 3], lp);
                 CHECK(memcmp(&r, &batch[k], sizeof r) == 0);
+                CHECK(memcmp(&r, &batch2[k], sizeof r) == 0);
+                CHECK(memcmp(lp, lens + 2 * k, sizeof lp) == 0);
             }
         }
 }
@@ -373,7 +386,8 @@ static void staged_builds_give_the_same_bits(void)
 {
     enum { N = 4099 };
     static double smp[4 * N];
-    static dof_ray gen[N], fast[N];
+    static dof_ray gen[N], fast[N], gen2[N];
+    static double lgen[2 * N], lfast[2 * N];
     static const double odd[] = {0.0, 0.5, 1.0, -0.0, -1e-300, 1.5, 0.25, 0.75, NAN,
                                  DOF_ONE_MINUS_ULP, 4.9e-324, 0.5 + 1e-16};
     unsigned long long seed = 77;
@@ -394,18 +408,25 @@ static void staged_builds_give_the_same_bits(void)
                     smp[4 * k + 2] = k % 7 == 0 ? odd[(k / 7) % o] : rnd(&seed);
                     smp[4 * k + 3] = k % 5 == 0 ? odd[(k / 5) % o] : rnd(&seed);
                 }
-                dof__camera_rays_staged_generic(&cam, N, smp, gen);
+                /* the rays alone, then with the lens points */
+                dof__camera_rays_staged_generic(&cam, N, smp, gen, NULL);
 #if DOF__AVX2_DISPATCH
                 if (dof__cpu_has_avx2())
-                    dof__camera_rays_staged_avx2(&cam, N, smp, fast);
+                    dof__camera_rays_staged_avx2(&cam, N, smp, fast, lfast);
                 else
 #endif
-                    memcpy(fast, gen, sizeof gen);
+                    dof__camera_rays_staged_generic(&cam, N, smp, fast, lfast);
+                dof__camera_rays_staged_generic(&cam, N, smp, gen2, lgen);
                 for (k = 0; k < N; k++) {
                     dof_ray r = dof_camera_ray(&cam, smp[4 * k], smp[4 * k + 1],
                                                smp[4 * k + 2], smp[4 * k + 3]);
+                    double lp[2];
+                    dof_camera_lens_point(&cam, smp[4 * k + 2], smp[4 * k + 3], lp);
                     CHECK(memcmp(&r, &gen[k], sizeof r) == 0);
                     CHECK(memcmp(&fast[k], &gen[k], sizeof r) == 0);
+                    CHECK(memcmp(&gen2[k], &gen[k], sizeof r) == 0);
+                    CHECK(memcmp(lp, lgen + 2 * k, sizeof lp) == 0);
+                    CHECK(memcmp(lp, lfast + 2 * k, sizeof lp) == 0);
                     CHECK(isfinite(gen[k].dir.x + gen[k].dir.y + gen[k].dir.z));
                     compared++;
                 }

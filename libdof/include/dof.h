@@ -345,6 +345,12 @@ dof_ray dof_camera_ray(const dof_camera *cam, double px, double py,
 void dof_camera_rays(const dof_camera *cam, size_t n, const double *samples,
                      dof_ray *rays);
 
+/* dof_camera_rays, and in lens_xy[2 i], lens_xy[2 i + 1] the lens point of
+ * ray i, dof_camera_lens_point(cam, u, v) bit for bit (what a renderer
+ * records for dof_reconstruct_rows), computed once for both. */
+void dof_camera_rays_lens(const dof_camera *cam, size_t n, const double *samples,
+                          dof_ray *rays, double *lens_xy);
+
 /* The pinhole ray through (px, py): origin eye, unit direction. */
 dof_ray dof_camera_pinhole_ray(const dof_camera *cam, double px, double py);
 

@@ -220,7 +220,8 @@ dof_ray dof_camera_ray(const dof_camera *cam, double px, double py,
 #endif
 
 static DOF_ALWAYS_INLINE void rays_staged(const dof_camera *cam, size_t n,
-                                          const double *samples, dof_ray *rays)
+                                          const double *samples, dof_ray *rays,
+                                          double *lens)
 {
     double lx[BLOCK], ly[BLOCK], dx[BLOCK], dy[BLOCK], dz[BLOCK], l2[BLOCK];
     const double rad = cam->lens_radius, sd = cam->dir_scale, so = cam->offset_scale;
@@ -257,6 +258,11 @@ static DOF_ALWAYS_INLINE void rays_staged(const dof_camera *cam, size_t n,
                 ly[j] *= rad;
             }
         }
+        if (lens)
+            for (j = 0; j < m; j++) {
+                lens[2 * (i0 + j)] = lx[j];
+                lens[2 * (i0 + j) + 1] = ly[j];
+            }
         for (j = 0; j < m; j++) {
             double px = s[4 * j], py = s[4 * j + 1];
             double ox = lx[j] * cam->right.x + ly[j] * cam->up.x;
@@ -300,17 +306,23 @@ static DOF_ALWAYS_INLINE void rays_staged(const dof_camera *cam, size_t n,
  * and square root are correctly rounded in both, so the two give the same
  * bits: tests/test_camera.c compares them. */
 void dof__camera_rays_staged_generic(const dof_camera *cam, size_t n,
-                                     const double *samples, dof_ray *rays)
+                                     const double *samples, dof_ray *rays, double *lens)
 {
-    rays_staged(cam, n, samples, rays);
+    if (lens)
+        rays_staged(cam, n, samples, rays, lens);
+    else
+        rays_staged(cam, n, samples, rays, NULL);
 }
 
 #if DOF__AVX2_DISPATCH
 __attribute__((target("avx2")))
 void dof__camera_rays_staged_avx2(const dof_camera *cam, size_t n,
-                                  const double *samples, dof_ray *rays)
+                                  const double *samples, dof_ray *rays, double *lens)
 {
-    rays_staged(cam, n, samples, rays);
+    if (lens)
+        rays_staged(cam, n, samples, rays, lens);
+    else
+        rays_staged(cam, n, samples, rays, NULL);
 }
 
 int dof__cpu_has_avx2(void)
@@ -326,24 +338,33 @@ int dof__cpu_has_avx2(void)
 int dof__cpu_has_avx2(void) { return 0; }
 #endif
 
-void dof_camera_rays(const dof_camera *cam, size_t n, const double *samples,
-                     dof_ray *rays)
+void dof_camera_rays_lens(const dof_camera *cam, size_t n, const double *samples,
+                          dof_ray *rays, double *lens_xy)
 {
     size_t j;
     if (cam->lens_radius == 0 || cam->lens.aperture == DOF_APERTURE_POLYGON ||
         (cam->lens.aperture == DOF_APERTURE_SQUARE && cam->lens.rotation != 0)) {
-        for (j = 0; j < n; j++)
+        for (j = 0; j < n; j++) {
             rays[j] = camera_ray(cam, samples[4 * j], samples[4 * j + 1],
                                  samples[4 * j + 2], samples[4 * j + 3]);
+            if (lens_xy)
+                lens_point(cam, samples[4 * j + 2], samples[4 * j + 3], lens_xy + 2 * j);
+        }
         return;
     }
 #if DOF__AVX2_DISPATCH
     if (dof__cpu_has_avx2()) {
-        dof__camera_rays_staged_avx2(cam, n, samples, rays);
+        dof__camera_rays_staged_avx2(cam, n, samples, rays, lens_xy);
         return;
     }
 #endif
-    dof__camera_rays_staged_generic(cam, n, samples, rays);
+    dof__camera_rays_staged_generic(cam, n, samples, rays, lens_xy);
+}
+
+void dof_camera_rays(const dof_camera *cam, size_t n, const double *samples,
+                     dof_ray *rays)
+{
+    dof_camera_rays_lens(cam, n, samples, rays, NULL);
 }
 
 dof_ray dof_camera_pinhole_ray(const dof_camera *cam, double px, double py)

@@ -28,10 +28,10 @@ dof_status dof__image_tangents(const dof_lens *l, int width, int height,
 #define DOF__AVX2_DISPATCH 0
 #endif
 void dof__camera_rays_staged_generic(const dof_camera *cam, size_t n,
-                                     const double *samples, dof_ray *rays);
+                                     const double *samples, dof_ray *rays, double *lens);
 #if DOF__AVX2_DISPATCH
 void dof__camera_rays_staged_avx2(const dof_camera *cam, size_t n,
-                                  const double *samples, dof_ray *rays);
+                                  const double *samples, dof_ray *rays, double *lens);
 #endif
 int dof__cpu_has_avx2(void);
 

@@ -13,17 +13,16 @@ static float to_float(double v)
 }
 
 /* A camera ray traced for the reconstruction: its radiance, and the sample
- * as dof_lf_sample records it (smp: image position and lens sample).  A
- * first hit that reflects or transmits shows light from elsewhere, at
- * another depth and blur, so that sample cannot move. */
+ * as dof_lf_sample records it (smp: image position and lens sample; l: its
+ * lens point, from dof_camera_rays_lens).  A first hit that reflects or
+ * transmits shows light from elsewhere, at another depth and blur, so that
+ * sample cannot move. */
 static dof_rgb lf_trace(const dof_scene *scene, const dof_camera *cam, const dof_ray *ray,
-                        const double *smp, int transparency, const uint32_t *cand, int ncand,
-                        dof_lf_sample *ls)
+                        const double *smp, const double *l, int transparency,
+                        const uint32_t *cand, int ncand, dof_lf_sample *ls)
 {
     dof_hit_info hit;
-    double l[2];
     dof_rgb c = dof__trace_camera_hit(scene, ray, transparency, cand, ncand, &hit);
-    dof_camera_lens_point(cam, smp[2], smp[3], l);
     ls->px = (float)smp[0];
     ls->py = (float)smp[1];
     ls->lx = (float)l[0];
@@ -105,7 +104,7 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
             /* Rays a chunk at a time: dof_camera_rays overlaps their long
              * arithmetic (it gives the same bits as one call a ray). */
             for (s = 0; s < n; s += CHUNK) {
-                double smp[4 * CHUNK];
+                double smp[4 * CHUNK], lens[2 * CHUNK];
                 dof_ray rays[CHUNK];
                 int m = n - s < CHUNK ? n - s : CHUNK, i;
                 if (o.sampler != DOF_SAMPLER_RANDOM)
@@ -121,14 +120,15 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                     p[0] += x;
                     p[1] += y;
                 }
-                dof_camera_rays(cam, (size_t)m, smp, rays);
+                /* the lens points too where the samples are kept */
+                dof_camera_rays_lens(cam, (size_t)m, smp, rays, o.samples ? lens : NULL);
                 for (i = 0; i < m; i++) {
                     dof_rgb c;
                     if (o.samples) {
                         dof_lf_sample *ls = o.samples + ((size_t)y * (size_t)cam->width +
                                                          (size_t)x) * (size_t)spp + (size_t)(s + i);
-                        c = lf_trace(scene, cam, &rays[i], smp + 4 * i, transparency, cand,
-                                     ncand, ls);
+                        c = lf_trace(scene, cam, &rays[i], smp + 4 * i, lens + 2 * i,
+                                     transparency, cand, ncand, ls);
                     } else {
                         c = dof__trace_camera(scene, &rays[i], transparency, cand, ncand);
                     }
