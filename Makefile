@@ -222,6 +222,10 @@ $(B)/obj/tests/exr_write.o: libdof/tools/exr_write.c libdof/tools/exr_write.h
 	@mkdir -p $(@D)
 	$(CC) $(TOOL_CFLAGS) $(PKG_EXR) -c $< -o $@
 
+$(B)/tests/test_exr_write: tests/test_exr_write.c $(B)/obj/tests/exr_write.o
+	@mkdir -p $(@D)
+	$(CC) $(TOOL_CFLAGS) $(PKG_EXR) $^ $(LIBS_EXR) $(EXTRA) -o $@
+
 $(B)/tests/json_render: tests/json_render.cpp $(B)/obj/pc/export_json.o $(B)/obj/pc/json_read.o \
                         $(B)/obj/pc/table.o $(B)/obj/tests/exr_write.o $(LIB_A)
 	@mkdir -p $(@D)
@@ -273,7 +277,8 @@ $(B)/tests/replay_scene $(B)/tests/replay_camera: $(B)/tests/replay_%: tests/fuz
 TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator $(B)/tests/test_measure $(B)/tests/test_adaptive \
              $(B)/tests/test_reconstruct \
              $(B)/tests/test_povray_blur $(B)/tests/test_fronts $(B)/tests/oracle \
-             $(B)/tests/replay_scene $(B)/tests/replay_camera $(B)/tests/json_render
+             $(B)/tests/replay_scene $(B)/tests/replay_camera $(B)/tests/json_render \
+             $(B)/tests/test_exr_write
 
 # Everything that needs only the library.
 test-lib: $(UNIT) $(B)/tests/header_cxx $(DIST_H)
@@ -304,6 +309,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) $(DIST_H) clang-check
 	$(B)/tests/test_povray_blur
 	$(B)/tests/test_adaptive --reference-spp 2048 $(ADAPTIVE_SCENES)
 	$(B)/tests/test_reconstruct
+	timeout 60 $(B)/tests/test_exr_write
 	$(B)/tests/test_fronts
 	$(B)/tests/oracle > $(B)/tests/oracle.md
 	$(B)/tests/replay_scene tests/fuzz/seeds/scene tests/fuzz/regressions/fuzz_scene < /dev/null

@@ -13,13 +13,19 @@
 typedef struct sink { char msg[256]; } sink;
 
 /* OpenEXR reports details through a callback; keep the last one for the
- * message instead of letting the library print. */
+ * message instead of letting the library print.  The callback finds the
+ * message's place through this thread's write, not exr_get_user_data:
+ * OpenEXRCore calls it with the context's lock held (e.g. for an attribute
+ * name it refuses), and asking the context for its user data takes that
+ * lock again, which never returns. */
+static _Thread_local sink *active_sink;
+
 static void on_error(exr_const_context_t ctxt, exr_result_t code, const char *msg)
 {
-    void *ud = NULL;
+    (void)ctxt;
     (void)code;
-    if (exr_get_user_data(ctxt, &ud) == EXR_ERR_SUCCESS && ud && msg)
-        snprintf(((sink *)ud)->msg, sizeof ((sink *)ud)->msg, "%s", msg);
+    if (active_sink && msg)
+        snprintf(active_sink->msg, sizeof active_sink->msg, "%s", msg);
 }
 
 static int fail(char *err, size_t n, const char *what, exr_result_t rv,
@@ -77,6 +83,7 @@ int exr_write_planes(const char *path, int width, int height, const exr_plane *p
     }
     close(fd);
     rc = write_file(tmp, width, height, planes, n_planes, meta, n_meta, err, errlen);
+    active_sink = NULL;
     if (rc == 0 && rename(tmp, path) != 0) {
         snprintf(err, errlen, "cannot put the EXR file in place: %s", strerror(errno));
         rc = -1;
@@ -102,8 +109,8 @@ static int write_file(const char *path, int width, int height, const exr_plane *
     sink s;
     memset(&enc, 0, sizeof enc);
     s.msg[0] = 0;
+    active_sink = &s;   /* until the caller's write_file returns */
     init.error_handler_fn = on_error;
-    init.user_data = &s;
     rv = exr_start_write(&ctx, path, EXR_WRITE_FILE_DIRECTLY, &init);
     if (rv != EXR_ERR_SUCCESS)
         return fail(err, errlen, "cannot create the EXR file", rv, &s);
