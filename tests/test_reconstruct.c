@@ -626,9 +626,51 @@ static void test_defaults(void)
            "sharp 1 px; %d of 9 out-of-range options accepted\n", bad);
 }
 
+/* dof_reconstruct_kept_share on samples of known variance. */
+static void test_kept_share(void)
+{
+    enum { N = 5, S = 4 };
+    static const float val[N][S] = {
+        {0.5f, 0.5f, 0.5f, 0.5f},   /* no variance */
+        {0, 1, 0, 1},               /* variance of the mean 1/12 */
+        {0, 2, 0, 2},               /* 1/3 */
+        {0, 0, 0, 4},               /* 1 */
+        {0, 8, 0, 8},               /* 16/3 */
+    };
+    dof_lf_sample s[N * S];
+    unsigned char kinds[N] = {DOF_RECON_SHARP, DOF_RECON_FIXED, DOF_RECON_RESOLVED,
+                              DOF_RECON_SHARP, DOF_RECON_PARTIAL};
+    unsigned char all[N] = {DOF_RECON_COMPLEX, DOF_RECON_BORDER, DOF_RECON_FIXED, DOF_RECON_SHARP,
+                            DOF_RECON_SHARP};
+    double k, want = (1.0 / 12 + 1) / (1.0 / 12 + 1.0 / 3 + 1 + 16.0 / 3);
+    int i;
+    memset(s, 0, sizeof s);
+    for (i = 0; i < N * S; i++) {
+        s[i].r = s[i].g = s[i].b = val[i / S][i % S];
+        s[i].z = 1;
+    }
+    k = dof_reconstruct_kept_share(s, S, kinds, N);
+    printf("kept share: %.6f on samples of known variance (exact %.6f)\n", k, want);
+    EXPECT(fabs(k - want) < 1e-12, "kept share %.9f, want %.9f", k, want);
+    EXPECT(dof_reconstruct_kept_share(s, S, all, N) == 1.0, "every pixel kept: not 1");
+    memset(all, DOF_RECON_RESOLVED, sizeof all);
+    EXPECT(dof_reconstruct_kept_share(s, S, all, N) == 0.0, "no pixel kept: not 0");
+    EXPECT(dof_reconstruct_kept_share(s, 1, kinds, N * S) == 0.0, "one sample a pixel: not 0");
+    EXPECT(dof_reconstruct_kept_share(NULL, S, kinds, N) == -1.0 &&
+               dof_reconstruct_kept_share(s, S, NULL, N) == -1.0 &&
+               dof_reconstruct_kept_share(s, 0, kinds, N) == -1.0,
+           "NULL or spp 0 accepted");
+    /* a saturated radiance tells no variance: that pixel is left out */
+    s[2 * S].r = INFINITY;
+    want = (1.0 / 12 + 1) / (1.0 / 12 + 1 + 16.0 / 3);
+    k = dof_reconstruct_kept_share(s, S, kinds, N);
+    EXPECT(fabs(k - want) < 1e-12, "with an infinite radiance: %.9f, want %.9f", k, want);
+}
+
 int main(void)
 {
     test_defaults();
+    test_kept_share();
     test_rule();
     test_stay();
     test_card();

@@ -449,6 +449,23 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                                 const dof_reconstruct_options *opt, int y0, int y1, float *rgbz,
                                 size_t stride, dof_reconstruct_stats *stats);
 
+/* What reconstruction can gain at most, from the samples themselves: the
+ * share of the image's sampling variance held by the pixels it kept as
+ * their own mean (kinds 1-4; `kinds` as dof_reconstruct_options.kinds
+ * wrote it, npixels of them, the samples laid out as for
+ * dof_reconstruct_rows from the same first pixel).  A pixel's variance is
+ * that of its own samples' mean (the unbiased sample variance of R, G and B
+ * over spp, averaged over the three): uniform sampling's squared error
+ * there.  A kept pixel keeps that error, so with share k reconstruction
+ * lowers the image's squared error at most 1/k-fold at the same spp, and
+ * needs at least k times uniform's rays for uniform's error: at most 1/k
+ * times fewer.  An estimate: stratified samples vary less than the sample
+ * variance says, alike in kept and resolved pixels only roughly.  0 when
+ * no pixel's samples vary (or spp is 1, which tells no variance); -1 for a
+ * NULL array or spp < 1. */
+double dof_reconstruct_kept_share(const struct dof_lf_sample *samples, int spp,
+                                  const unsigned char *kinds, size_t npixels);
+
 /* The options dof_reconstruct_rows uses for `opt` (NULL: all defaults):
  * every field left 0 given its default (views 64; cells 1; depth_tolerance
  * 0.02; sharp_px 1; max_views 256 when views is 0, else views; max_views

@@ -380,6 +380,7 @@ typedef struct render {
     unsigned char *kinds;     /* --reconstruct: how each pixel was formed */
     float *kind_plane;        /* the same as the EXR channel `kind` */
     dof_reconstruct_stats rstats;
+    double kept_share;        /* dof_reconstruct_kept_share */
     double camera_rays, seconds, recon_seconds;
 } render;
 
@@ -623,6 +624,8 @@ static int reconstruct(const options *o, render *r)
     r->recon_seconds = now() - t0;
     for (i = 0; i < r->cam.width * r->cam.height; i++)
         r->kind_plane[i] = r->kinds[i];
+    r->kept_share = dof_reconstruct_kept_share(r->samples, r->j.opt.spp, r->kinds,
+                                               (size_t)r->cam.width * (size_t)r->cam.height);
     return status;
 }
 
@@ -652,6 +655,16 @@ static int write_image(const options *o, const render *r)
                 r->rstats.more_view_pixels, r->rstats.pixels,
                 r->rstats.sharp_pixels, r->rstats.fallback_pixels, r->rstats.border_pixels,
                 r->rstats.complex_pixels, r->rstats.partial_pixels, r->rstats.empty_views);
+    /* what it could gain at most, said where it is little */
+    if (!o->quiet && o->reconstruct && r->kept_share > 0)
+        fprintf(stderr, "%s: the pixels kept as their own mean hold about %.1f %% of the samples' "
+                "variance: reconstruction can lower the squared error about %.3gx at most "
+                "here%s\n",
+                prog, 100 * r->kept_share, 1 / r->kept_share,
+                r->kept_share > 0.5 ? " (little to gain over uniform sampling)" : "");
+    else if (!o->quiet && o->reconstruct && r->kept_share == 0 && r->j.opt.spp > 1)
+        fprintf(stderr, "%s: no pixel kept as its own mean has samples that vary: the kept "
+                "pixels set no bound here\n", prog);
 #define NUM(nm, v) (meta[n].name = (nm), meta[n].is_string = 0, meta[n].number = (v), n++)
 #define STR(nm, v) (meta[n].name = (nm), meta[n].is_string = 1, meta[n].text = (v), n++)
     STR("software", "doftrace (libdof) " DOF_VERSION_STRING);
@@ -680,6 +693,7 @@ static int write_image(const options *o, const render *r)
         NUM("libdofReconstructViews", recon_options(o).views);
         NUM("libdofReconstructMaxViews", recon_options(o).max_views);
         NUM("libdofReconstructFallbackPixels", (double)r->rstats.fallback_pixels);
+        NUM("libdofReconstructKeptShare", r->kept_share);
     }
     STR("libdofSampler", o->sampler == DOF_SAMPLER_RANDOM ? "random" : "jittered");
     NUM("libdofSeed", (double)o->seed);

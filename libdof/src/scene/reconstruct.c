@@ -13,6 +13,9 @@
 #define MAX_CELLS 4
 #define DEFAULT_MAX_VIEWS DOF_RECONSTRUCT_DEFAULT_MAX_VIEWS
 #define MAX_TIERS 8
+#ifndef PREFETCH
+#define PREFETCH 16
+#endif
 /* a pixel takes views at most this far apart in its edge's motion (px) */
 #define TIER_PX 1.5
 #define DEFAULT_TOLERANCE 0.02
@@ -992,9 +995,15 @@ static void view_splat(recon *rc, const double lv[2])
     for (i = 0; i < nc; i++)
         bf[i].n = bb[i].n = 0;
     splat_cells(nsp, rc->nmax, rc->spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
-    for (i = 0; i < nsp; i++)
+    for (i = 0; i < nsp; i++) {
+#if defined(__GNUC__) || defined(__clang__)
+        /* the cells are known ahead: ask for the front PREFETCH samples on */
+        if (i + PREFETCH < nsp)
+            __builtin_prefetch(&bf[cidx[i + PREFETCH]], 1);
+#endif
         if (needed[cidx[i]])
             cell_add(&bf[cidx[i]], &bb[cidx[i]], &sp[i], &rule);
+    }
 }
 
 /* Cell ci (of a grid cw cells wide) of pixel p, whose own nearest surface
@@ -1285,6 +1294,41 @@ static void recon_free(recon *rc)
     free(rc->bt);
     free(rc->vpart);
     free(rc->qlens);
+}
+
+double dof_reconstruct_kept_share(const dof_lf_sample *samples, int spp,
+                                  const unsigned char *kinds, size_t npixels)
+{
+    double kept = 0, all = 0;
+    size_t p;
+    if (!samples || !kinds || spp < 1)
+        return -1;
+    if (spp < 2)
+        return 0;
+    for (p = 0; p < npixels; p++) {
+        const dof_lf_sample *s = samples + p * (size_t)spp;
+        double m[3] = {0, 0, 0}, q = 0, v;
+        int k, c;
+        for (k = 0; k < spp; k++) {
+            m[0] += s[k].r;
+            m[1] += s[k].g;
+            m[2] += s[k].b;
+        }
+        for (c = 0; c < 3; c++)
+            m[c] /= spp;
+        /* squares about the mean, not the mean of squares: no cancellation */
+        for (k = 0; k < spp; k++) {
+            double dr = s[k].r - m[0], dg = s[k].g - m[1], db = s[k].b - m[2];
+            q += dr * dr + dg * dg + db * db;
+        }
+        v = q / (3.0 * (spp - 1) * spp);
+        if (!isfinite(v))
+            continue;   /* a saturated radiance tells no variance */
+        all += v;
+        if (kinds[p] >= DOF_RECON_FIXED && kinds[p] <= DOF_RECON_COMPLEX)
+            kept += v;
+    }
+    return all > 0 ? kept / all : 0;
 }
 
 dof_status dof_reconstruct_defaults(const dof_reconstruct_options *opt,
