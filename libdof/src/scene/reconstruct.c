@@ -13,9 +13,6 @@
 #define MAX_CELLS 4
 #define DEFAULT_MAX_VIEWS DOF_RECONSTRUCT_DEFAULT_MAX_VIEWS
 #define MAX_TIERS 8
-#ifndef PREFETCH
-#define PREFETCH 16
-#endif
 /* a pixel takes views at most this far apart in its edge's motion (px) */
 #define TIER_PX 1.5
 #define DEFAULT_TOLERANCE 0.02
@@ -40,11 +37,12 @@ typedef struct layer {
     uint32_t n;
 } layer;
 
-/* One sub-pixel cell of one view holds two layers: the front-most surface
- * and the one behind it (the front's edge shows it where the front does
- * not cover the whole cell).  They are kept in two arrays, the fronts and
- * the layers behind, so that the common update (a sample joins the front)
- * touches 24 bytes a cell, not 48: the splat waits on its cells' memory. */
+/* One sub-pixel cell of one view: the front-most surface and the one
+ * behind it (the front's edge shows it where the front does not cover the
+ * whole cell). */
+typedef struct cell {
+    layer f, b;
+} cell;
 
 #define FIXED_BIT 0x80000000u
 
@@ -329,26 +327,26 @@ static int layer_join(layer *l, const splat *s, const same_rule *m)
 /* Adds a sample to a cell: the front's surface joins it; a nearer surface
  * becomes the front and the old front the layer behind; behind it, the
  * nearest surface is kept and farther ones are hidden. */
-static void cell_add(layer *f, layer *b, const splat *s, const same_rule *m)
+static void cell_add(cell *c, const splat *s, const same_rule *m)
 {
-    if (COUNT(*f) && s->z >= f->z && s->z <= f->zfar) {
+    if (COUNT(c->f) && s->z >= c->f.z && s->z <= c->f.zfar) {
         /* within the front's depth range: layer_join's first case, the
          * common one, without the call */
-        f->r += s->r;
-        f->g += s->g;
-        f->b += s->b;
-        f->n = (f->n + 1) | s->fixed;
-    } else if (!COUNT(*f)) {
-        layer_set(f, s);
-    } else if (layer_join(f, s, m)) {
+        c->f.r += s->r;
+        c->f.g += s->g;
+        c->f.b += s->b;
+        c->f.n = (c->f.n + 1) | s->fixed;
+    } else if (!COUNT(c->f)) {
+        layer_set(&c->f, s);
+    } else if (layer_join(&c->f, s, m)) {
         return;
-    } else if (s->z < f->z) {
-        *b = *f;
-        layer_set(f, s);
-    } else if (!COUNT(*b) || (s->z < b->z && !same_surface(m, s->z, b->z))) {
-        layer_set(b, s);
+    } else if (s->z < c->f.z) {
+        c->b = c->f;
+        layer_set(&c->f, s);
+    } else if (!COUNT(c->b) || (s->z < c->b.z && !same_surface(m, s->z, c->b.z))) {
+        layer_set(&c->b, s);
     } else {
-        layer_join(b, s, m);
+        layer_join(&c->b, s, m);
     }
 }
 
@@ -373,13 +371,13 @@ static double own_cover(const float *z_sorted, int n, double z, const same_rule 
  * view is a pinhole image, its edges are sharp), so the surface covers all
  * of it.  Its sample count then only adds noise to a coverage that is 1;
  * a cell on the surface's edge has a neighbour without it. */
-static int front_inside(const layer *bf, size_t ci, size_t cw, const layer *f, const same_rule *m)
+static int front_inside(const cell *buf, size_t ci, size_t cw, const layer *f, const same_rule *m)
 {
     const ptrdiff_t w = (ptrdiff_t)cw;
     const ptrdiff_t d[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
     int k;
     for (k = 0; k < 8; k++) {
-        const layer *g = &bf[(ptrdiff_t)ci + d[k]];
+        const layer *g = &buf[(ptrdiff_t)ci + d[k]].f;
         if (!COUNT(*g))
             return 0;
         if (!(g->z <= f->zfar && g->zfar >= f->z) && !same_surface(m, g->z, f->z) &&
@@ -398,15 +396,15 @@ static const layer no_layer = {0, 0, 0, 0, 0, 0};
  * exist), the first of equals in row order: what a cell's uncovered part
  * shows when no sample behind its front reached it.  Asked for only where
  * the pixel's value reads it. */
-static const layer *farthest_around(const layer *bf, const layer *bb, size_t ci, size_t cw)
+static const layer *farthest_around(const cell *in, size_t ci, size_t cw)
 {
     const ptrdiff_t w = (ptrdiff_t)cw;
     const ptrdiff_t d[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
     const layer *best = &no_layer;
     int k;
     for (k = 0; k < 8; k++) {
-        const ptrdiff_t q = (ptrdiff_t)ci + d[k];
-        const layer *l = COUNT(bb[q]) ? &bb[q] : &bf[q];
+        const cell *c = &in[(ptrdiff_t)ci + d[k]];
+        const layer *l = COUNT(c->b) ? &c->b : &c->f;
         if (COUNT(*l) && (!COUNT(*best) || l->z > best->z))
             best = l;
     }
@@ -512,7 +510,7 @@ typedef struct recon {
     double *qlens;   /* BORDER_Q^2 area-uniform lens points */
     double *vpart;   /* a pixel near the border: the share of the lens
                         whose view shows only traced content */
-    layer *bf, *bb;    /* the cells' fronts and layers behind */
+    cell *buf;
     int32_t *sat, *cidx;
     splat *sp;
     float *spx;        /* 5 arrays of the splat list: px, py, lx, ly, c */
@@ -617,8 +615,7 @@ static dof_status band_buffers(recon *rc)
      * would need more than 100 GB of cells or samples anyway */
     if (nc >= (size_t)INT32_MAX || (size_t)(rc->sy1 - rc->sy0) * w * (size_t)spp >= (size_t)UINT32_MAX)
         return DOF_ERR_NO_MEMORY;
-    rc->bf = malloc(nc * sizeof *rc->bf);
-    rc->bb = malloc(nc * sizeof *rc->bb);
+    rc->buf = malloc(nc * sizeof *rc->buf);
     rc->own = malloc(bh * w * (size_t)spp * sizeof *rc->own);
     rc->ofr = calloc(bh * w, sizeof *rc->ofr);
     rc->blur = calloc(bh * w, sizeof *rc->blur);
@@ -630,7 +627,7 @@ static dof_status band_buffers(recon *rc)
     rc->bt = calloc(bh * w, sizeof *rc->bt);
     rc->vpart = calloc(bh * w, sizeof *rc->vpart);
     rc->qlens = malloc(2 * BORDER_Q * BORDER_Q * sizeof *rc->qlens);
-    if (!rc->bf || !rc->bb || !rc->own || !rc->blur || !rc->tier || !rc->ofr || !rc->acc || !rc->nviews ||
+    if (!rc->buf || !rc->own || !rc->blur || !rc->tier || !rc->ofr || !rc->acc || !rc->nviews ||
         !rc->fallback || !rc->needed || !rc->bt || !rc->vpart || !rc->qlens)
         return DOF_ERR_NO_MEMORY;
     return DOF_OK;
@@ -990,20 +987,14 @@ static void view_splat(recon *rc, const double lv[2])
     const splat *sp = rc->sp;
     const same_rule rule = rc->rule;
     const size_t nc = rc->nc, nsp = rc->nsp;
-    layer *bf = rc->bf, *bb = rc->bb;
+    cell *buf = rc->buf;
     size_t i;
     for (i = 0; i < nc; i++)
-        bf[i].n = bb[i].n = 0;
+        buf[i].f.n = buf[i].b.n = 0;
     splat_cells(nsp, rc->nmax, rc->spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
-    for (i = 0; i < nsp; i++) {
-#if defined(__GNUC__) || defined(__clang__)
-        /* the cells are known ahead: ask for the front PREFETCH samples on */
-        if (i + PREFETCH < nsp)
-            __builtin_prefetch(&bf[cidx[i + PREFETCH]], 1);
-#endif
+    for (i = 0; i < nsp; i++)
         if (needed[cidx[i]])
-            cell_add(&bf[cidx[i]], &bb[cidx[i]], &sp[i], &rule);
-    }
+            cell_add(&buf[cidx[i]], &sp[i], &rule);
 }
 
 /* Cell ci (of a grid cw cells wide) of pixel p, whose own nearest surface
@@ -1013,14 +1004,15 @@ static void view_splat(recon *rc, const double lv[2])
  * surface, else the pixel's own samples behind it.  Its value into v. */
 static ALWAYS_INLINE void cell_behind_own(recon *rc, size_t p, size_t ci, size_t cw, double v[3])
 {
+    const cell *c = &rc->buf[ci];
     const own_front *of = &rc->ofr[p];
     const layer *cand[3], *beh = NULL;
     int q;
-    cand[0] = &rc->bf[ci];
-    cand[1] = &rc->bb[ci];
+    cand[0] = &c->f;
+    cand[1] = &c->b;
     for (q = 0; q < 3 && !beh; q++) {
         if (q == 2)
-            cand[2] = farthest_around(rc->bf, rc->bb, ci, cw);
+            cand[2] = farthest_around(rc->buf, ci, cw);
         if (COUNT(*cand[q]) && cand[q]->z > of->zfar && !same_surface(&rc->rule, cand[q]->z, of->zfar))
             beh = cand[q];
     }
@@ -1046,7 +1038,8 @@ static ALWAYS_INLINE void cell_behind_own(recon *rc, size_t p, size_t ci, size_t
  * else the front itself. */
 static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw, double v[3])
 {
-    const layer *f = &rc->bf[ci], *cb = &rc->bb[ci], *bk;
+    const cell *c = &rc->buf[ci];
+    const layer *f = &c->f, *bk;
     double a, nf = COUNT(*f);
     const own_front *of = &rc->ofr[p];
     const same_rule *rule = &rc->rule;
@@ -1056,7 +1049,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     }
     if (!nf) {
         /* nothing reached the cell: what lies around */
-        f = farthest_around(rc->bf, rc->bb, ci, cw);
+        f = farthest_around(rc->buf, ci, cw);
         nf = COUNT(*f);
         if (!nf)
             return 0;
@@ -1064,8 +1057,8 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     } else {
         /* what lies around counts only if it is another surface, behind
          * the front: on one surface alone the front covers the cell */
-        const layer *ar = COUNT(*cb) ? cb : farthest_around(rc->bf, rc->bb, ci, cw);
-        bk = COUNT(*cb) ? cb
+        const layer *ar = COUNT(c->b) ? &c->b : farthest_around(rc->buf, ci, cw);
+        bk = COUNT(c->b) ? &c->b
              : COUNT(*ar) && ar->z > f->zfar && !same_surface(rule, ar->z, f->zfar)
                  ? ar
                  : f;
@@ -1076,7 +1069,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
         a = 1.0;
     else if (edge_blur(rc, f->z) < rc->sharp_px)
         a = own_cover(rc->own + p * (size_t)rc->spp, rc->spp, f->zfar, rule);
-    else if (front_inside(rc->bf, ci, cw, f, rule))
+    else if (front_inside(rc->buf, ci, cw, f, rule))
         a = 1.0;
     else
         a = nf / rc->expect;
@@ -1281,8 +1274,7 @@ static void recon_free(recon *rc)
     free(rc->rowmax);
     free(rc->crange);
     free(rc->needed);
-    free(rc->bf);
-    free(rc->bb);
+    free(rc->buf);
     free(rc->own);
     free(rc->blur);
     free(rc->tier);
