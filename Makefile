@@ -378,17 +378,20 @@ $(B)/bench/bench_edge_model: povcompare/bench/bench_edge_model.cpp $(B)/obj/pc/k
 # confidence 0.9; variance 1e-3, 1e-4), one run per time, references at
 # 512 spp (8x the largest spp, not 16x), 1280x960 for seed-spheres alone, and
 # the older ladder sweeps (ladder-disk is in the corpus; bench_camera,
-# bench_edge_model and the throughput table stay).
+# bench_edge_model and the throughput table stay).  The whole make bench took
+# 26 min 50 s (2026-12-23, 2 cores, with lighter work beside it) with
+# reconstruct at 1, 4, 16 spp; 64 was added after it, so that reconstruction
+# reads on the scenes where it gains nothing.
 CORPUS_SCENES ?= scenes/seed-spheres.pov scenes/seed-cornell.pov scenes/ladder-disk.pov \
                  $(wildcard scenes/bench/*.pov)
 CORPUS_LARGE  ?= seed-spheres
-CORPUS_FLAGS  ?= --spp 4,16,64 --adaptive-spp 4,16,64,256 --reconstruct-spp 1,4,16 --povray-spp 16,64,144 \
+CORPUS_FLAGS  ?= --spp 4,16,64 --adaptive-spp 4,16,64,256 --reconstruct-spp 1,4,16,64 --povray-spp 16,64,144 \
                  --povray-grid min=4:max=64,256:conf=0.9:var=1e-3,1e-4 \
                  --reference-spp 512 --repeat 1 --threads 2
 CORPUS_NOTE   ?= make bench trims this run to fit its budget of about 40 minutes on 2 cores \
                  (Makefile, CORPUS_FLAGS): libdof uniform at 4, 16 and 64 spp and adaptive at 4 to 256 \
-                 (its RMSE at 64 is about that of uniform, so reading it there needs a point beyond), reconstruct at 1, 4 \
-                 and 16 (it keeps every sample: 36 bytes each, 0.7 GB at 1280 x 960 and 16 spp), POV-Ray at N = 16, 64, 144 \
+                 (its RMSE at 64 is about that of uniform, so reading it there needs a point beyond), reconstruct at 1, 4, \
+                 16 and 64 (up to uniform's 64, so that it reads on scenes where it gains nothing; it keeps every sample: 36 bytes each, 2.8 GB at 1280 x 960 and 64 spp), POV-Ray at N = 16, 64, 144 \
                  and 4 of the 24 adaptive settings, one run per time, references at 512 spp, \
                  1280 x 960 for $(CORPUS_LARGE) only.
 bench: deps-compare $(B)/bench/bench_camera
