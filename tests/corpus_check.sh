@@ -16,7 +16,7 @@ fail() { echo "FAIL corpus: $*"; status=1; }
 "$PC" corpus scenes/seed-spheres.pov --out "$out" --size 80x60 --spp 4,64 --povray-spp 16,256 \
     --povray-grid min=4:max=64:conf=0.9:var=1e-3 --reference-spp 256 --quiet > /dev/null \
     || fail "povcompare corpus exited $?"
-want="scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share"
+want="scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share,reconstruct_time_ratio"
 [ -f "$out/summary.csv" ] || fail "no summary.csv"
 if [ -f "$out/summary.csv" ]; then
     [ "$(head -n 1 "$out/summary.csv")" = "$want" ] || fail "summary.csv header: $(head -n 1 "$out/summary.csv")"

@@ -158,8 +158,8 @@ refused() {   # WHAT PATTERN
 }
 head -c 700 "$T/good.json" > "$R"
 refused "a truncated result" "0001-ladder-disk.json: invalid JSON at byte"
-sed 's/"version": 1,/"version": 2,/' "$T/good.json" > "$R"
-refused "a result of another format version" "0001-ladder-disk.json: format version 2; this povcompare reads version 1"
+sed 's/"version": 2,/"version": 3,/' "$T/good.json" > "$R"
+refused "a result of another format version" "0001-ladder-disk.json: format version 3; this povcompare reads version 2"
 sed 's/"format": "povcompare job result"/"format": "something else"/' "$T/good.json" > "$R"
 refused "a file that is not a result" "0001-ladder-disk.json: not a povcompare job result"
 sed 's/"threads": 2/"threads": 3/' "$T/good.json" > "$R"

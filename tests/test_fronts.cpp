@@ -39,6 +39,14 @@ void test_curve()
     c.push_back({10, 0});
     x = pc::cost_at(c, 0.01, &r);
     report(r == Reach::unreached, "curve-skips-unknown", "NaN cost and zero error left out: %g", x);
+    // a curve whose best point misses the target by rounding alone reaches
+    // it there; by more, not
+    std::vector<CostError> round = {{4, 0.5}, {16, 0.25}, {64, 0.125 * (1 + 1e-7)}};
+    x = pc::cost_at(round, 0.125, &r);
+    report(r == Reach::exact && x == 64, "curve-rounding", "best point 1e-7 above the target: %.12g (64)", x);
+    round.back().error = 0.125 * (1 + 1e-4);
+    x = pc::cost_at(round, 0.125, &r);
+    report(r == Reach::unreached && std::isnan(x), "curve-rounding-only", "1e-4 above: %g (NaN)", x);
     // a curve that rises again (noise): the first bracketing pair by cost
     std::vector<CostError> bumpy = {{1, 0.4}, {2, 0.1}, {4, 0.2}, {8, 0.05}};
     x = pc::cost_at(bumpy, 0.2, &r);

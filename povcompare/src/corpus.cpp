@@ -319,6 +319,11 @@ struct Summary {
     // ratio lies beyond uniform's spp list (read on the extended line)
     double kept_share = NAN, recon_cap = NAN;
     bool cap_extended = false;
+    // reconstruction at equal wall time: uniform's at kSummarySpp (its wall
+    // time, start-up included) over reconstruction's front read at the
+    // target RMSE
+    double uniform_s = NAN, reconstruct_time_ratio = NAN;
+    Reading reconstruct_s;
     std::string povray_setting, libdof_setting;
 };
 
@@ -559,6 +564,7 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
                 s.target = p->rmse;
                 s.target_corr = p->rmse_corr;
                 s.uniform_rays = p->rays;
+                s.uniform_s = p->wall;
             }
             if (p->method == "adaptive")
                 adaptive.push_back(p);
@@ -567,6 +573,8 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
         }
         s.reconstruct_rays = read_at(rays_curve(reconstruct), s.target, false);
         s.reconstruct_ratio = s.uniform_rays / s.reconstruct_rays.v;
+        s.reconstruct_s = read_at(wall_curve(reconstruct, true), s.target, true);
+        s.reconstruct_time_ratio = s.uniform_s / s.reconstruct_s.v;
         {
             // the kept pixels of the reconstruct render at the largest spp
             // up to kSummarySpp (the sharp test depends on the samples)
@@ -696,6 +704,9 @@ Json summary_json(const Summary &s)
             {"reconstruct_kept_share", jval(s.kept_share)},
             {"reconstruct_cap", jval(s.recon_cap)},
             {"reconstruct_cap_extended", s.cap_extended},
+            {"uniform_s", jval(s.uniform_s)},
+            {"reconstruct_s", reading_json(s.reconstruct_s)},
+            {"reconstruct_time_ratio", jval(s.reconstruct_time_ratio)},
             {"time_ratio", jval(s.time_ratio)},
             {"time_ratio_ns", jval(s.time_ratio_ns)},
             {"povray_setting", s.povray_setting},
@@ -726,6 +737,9 @@ Summary summary_of(const Json &j)
     s.kept_share = jnum(j, "reconstruct_kept_share");
     s.recon_cap = jnum(j, "reconstruct_cap");
     s.cap_extended = jbool(j, "reconstruct_cap_extended");
+    s.uniform_s = jnum(j, "uniform_s");
+    s.reconstruct_s = reading_of(jobj(j, "reconstruct_s"));
+    s.reconstruct_time_ratio = jnum(j, "reconstruct_time_ratio");
     s.time_ratio = jnum(j, "time_ratio");
     s.time_ratio_ns = jnum(j, "time_ratio_ns");
     s.povray_setting = jstr(j, "povray_setting");
@@ -1019,7 +1033,8 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
         std::string size = std::to_string(sizes[si].first) + "x" + std::to_string(sizes[si].second);
         std::ostringstream sc;
         sc << "scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,"
-              "povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share\n";
+              "povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share,"
+              "reconstruct_time_ratio\n";
         md << "## " << sizes[si].first << " × " << sizes[si].second << "\n\n"
            << "At the RMSE uniform libdof reaches at " << kSummarySpp << " spp"
            << (si == 0 ? " (`summary.csv`)" : " (`summary-" + size + ".csv`)") << ":\n\n"
@@ -1038,9 +1053,14 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
               "blurred past the border, more than two surfaces: there it is uniform's estimator, so it carries "
               "uniform's error at its spp; `reconstruct_ray_cap`); and those pixels' share of uniform's squared "
               "error at " << kSummarySpp << " spp, the reference's noise taken out (`reconstruct_kept_share`). "
-              "\"extended\": the cap lies below uniform's spp list, read on the line through its two lowest.\n\n"
-           << "| scene | reconstruct ray ratio | at most | kept pixels' share of uniform's error |\n"
-           << "|---|---:|---:|---:|\n";
+              "\"extended\": the cap lies below uniform's spp list, read on the line through its two lowest.  "
+              "And at equal wall time: uniform's at " << kSummarySpp << " spp over reconstruction's at that RMSE "
+              "(its own front, start-up included; `reconstruct_time_ratio`).\n\n"
+           << "| scene | reconstruct ray ratio | at most | kept pixels' share of uniform's error | "
+              "uniform time / reconstruction time |\n"
+           << "|---|---:|---:|---:|---:|\n";
+        std::vector<double> recon_time_ratios;
+        int recon_slower = 0, recon_unreached = 0;
         bool every_ray_ratio = true;
         for (auto &s : summaries[si]) {
             bool pov_ok = s.povray_s.reach != Reach::unreached && s.libdof_s.reach != Reach::unreached;
@@ -1052,11 +1072,22 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                << (pov_ok ? sig(s.time_ratio, 4) : "") << "," << csv_field(s.povray_setting) << ","
                << (s.reconstruct_rays.reach != Reach::unreached ? sig(s.reconstruct_ratio, 4) : "") << ","
                << (std::isfinite(s.recon_cap) ? sig(s.recon_cap, 4) : "") << ","
-               << (std::isfinite(s.kept_share) ? sig(s.kept_share, 4) : "") << "\n";
+               << (std::isfinite(s.kept_share) ? sig(s.kept_share, 4) : "") << ","
+               << (s.reconstruct_s.reach != Reach::unreached ? sig(s.reconstruct_time_ratio, 4) : "") << "\n";
             rc << "| " << s.scene << " | "
                << (s.reconstruct_rays.reach != Reach::unreached ? md_ratio({s.uniform_rays, Reach::exact}, s.reconstruct_rays, s.reconstruct_ratio, 2) : "not reached")
                << " | " << (std::isfinite(s.recon_cap) ? fmt(s.recon_cap, 2) + (s.cap_extended ? " (extended)" : "") : "—")
-               << " | " << (std::isfinite(s.kept_share) ? fmt(100 * s.kept_share, 1) + " %" : "—") << " |\n";
+               << " | " << (std::isfinite(s.kept_share) ? fmt(100 * s.kept_share, 1) + " %" : "—") << " | "
+               << (s.reconstruct_s.reach != Reach::unreached
+                       ? md_ratio({s.uniform_s, Reach::exact}, s.reconstruct_s, s.reconstruct_time_ratio, 2)
+                       : "not reached")
+               << " |\n";
+            if (s.reconstruct_s.reach == Reach::unreached)
+                recon_unreached++;
+            else if (!(s.reconstruct_time_ratio >= 1) && s.reconstruct_s.reach == Reach::exact)
+                recon_slower++;
+            if (s.reconstruct_s.reach != Reach::unreached)
+                recon_time_ratios.push_back(s.reconstruct_time_ratio);
             if (std::isfinite(s.recon_cap))
                 recon_caps.push_back(s.recon_cap);
             md << "| " << s.scene << " | " << sig(s.target, 4) << " | " << sig(s.ref_noise, 3) << " | "
@@ -1103,7 +1134,9 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
            << fmt(geometric_mean(recon_ratios), 2) << " over " << recon_ratios.size() << " of "
            << summaries[si].size() << " scenes (`reconstruct_ray_ratio` in the CSV).\n\n"
            << rc.str() << "\nGeometric mean of the reconstruct ray cap: " << fmt(geometric_mean(recon_caps), 2)
-           << " over " << recon_caps.size() << " of " << summaries[si].size() << " scenes.\n\n"
+           << " over " << recon_caps.size() << " of " << summaries[si].size()
+           << " scenes; of uniform time / reconstruction time " << fmt(geometric_mean(recon_time_ratios), 2)
+           << " over " << recon_time_ratios.size() << " of " << summaries[si].size() << " scenes.\n\n"
            << ns.str() << "\nGeometric mean of POV-Ray / libdof time without start-up: "
            << fmt(geometric_mean(time_ratios_ns), 2) << " over " << time_ratios_ns.size() << " of "
            << summaries[si].size() << " scenes.\n\n";
@@ -1114,6 +1147,17 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
            << "- geometric mean of the adaptive ray ratio ≥ 4: "
            << (gm_ray >= 4 ? "met" : "not met") << " ("
            << (std::isfinite(gm_ray) ? fmt(gm_ray, 2) : std::string("no scene has a ratio")) << ")\n";
+        if (!recon_ratios.empty() || recon_unreached) {
+            double gm_recon = geometric_mean(recon_ratios);
+            md << "- geometric mean of the reconstruct ray ratio ≥ 16: "
+               << (gm_recon >= 16 && recon_ratios.size() == summaries[si].size() ? "met" : "not met") << " ("
+               << (std::isfinite(gm_recon) ? fmt(gm_recon, 2) : std::string("no scene has a ratio"))
+               << (recon_ratios.size() < summaries[si].size() ? ", not every scene has a ratio" : "") << ")\n"
+               << "- reconstruction never slower than uniform at equal RMSE: "
+               << (recon_slower == 0 && recon_unreached == 0 ? "met" : "not met") << " (slower on "
+               << recon_slower << ", not reached on " << recon_unreached << " of " << summaries[si].size()
+               << " scenes)\n";
+        }
         if (sizes[si] == std::make_pair(640, 480))
             md << "- libdof ≥ 10× less wall time than POV-Ray's best setting, geometric mean at 640 × 480, start-up "
                   "included: "

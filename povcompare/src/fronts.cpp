@@ -40,6 +40,19 @@ double cost_at(const std::vector<CostError> &curve, double target, Reach *reach)
             return std::exp(std::log(v[i].cost) + t * (std::log(v[i + 1].cost) - std::log(v[i].cost)));
         }
     }
+    // A curve whose best point misses the target by float rounding alone
+    // reaches it there: a render that keeps every pixel as uniform's
+    // estimator (reconstruction where it can help nowhere) has uniform's
+    // image up to the rounding of its 32-bit samples, and so its RMSE to
+    // about 1e-7 of it.
+    size_t best = 0;
+    for (size_t i = 1; i < v.size(); i++)
+        if (v[i].error < v[best].error)
+            best = i;
+    if (v[best].error <= target * (1 + kRoundingRel)) {
+        *reach = Reach::exact;
+        return v[best].cost;
+    }
     return NAN;
 }
 

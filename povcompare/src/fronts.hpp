@@ -26,6 +26,9 @@ enum class Reach { exact, bound, unreached };
 // The cost `curve` needs to reach `target` error: the points sorted by
 // cost, the first consecutive pair whose errors bracket the target,
 // interpolated linearly in (log cost, log error).
+// A curve whose lowest error is above the target by at most kRoundingRel
+// of it (float rounding alone) reaches the target at that point.
+constexpr double kRoundingRel = 1e-6;
 double cost_at(const std::vector<CostError> &curve, double target, Reach *reach);
 
 // The lower-left Pareto set: every point that no other point beats on both
