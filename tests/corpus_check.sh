@@ -41,6 +41,15 @@ rows=$(($(wc -l < "$out/points.csv") - 1))
 awk -F, 'NR > 1 && $NF !~ /^[0-9.]+$/ { bad = 1 } END { exit bad }' "$out/points.csv" || fail "points.csv: a row without start-up"
 grep -q 'on_front' "$out/points.csv" || fail "points.csv has no on_front column"
 grep -q "^## 80 × 60" "$out/summary.md" || fail "summary.md has no table for 80 x 60"
+# reconstruction's ratios: at 64 spp it is below uniform's RMSE, so both
+# read off (rays, the fourth column from the end; wall time, the last), and
+# its goals are stated
+# (from the end: the POV-Ray setting before them may hold a comma)
+tail -n 1 "$out/summary.csv" | awk -F, '{ for (i = NF - 3; i <= NF; i += 3) if ($i !~ /^[0-9.eE+-]+$/ || $i + 0 <= 0) { print "column " i ": " $i; bad = 1 } } END { exit bad }' \
+    || fail "summary.csv: reconstruction's ratios: $(tail -n 1 "$out/summary.csv")"
+grep -Eq "^- reconstruction never slower than uniform at equal RMSE: (met|not met) \(slower on [0-9]+, not reached on [0-9]+ of 1 scenes\)" "$out/summary.md" \
+    && grep -Eq "^- geometric mean of the reconstruct ray ratio ≥ 16: (met|not met)" "$out/summary.md" \
+    || fail "summary.md: reconstruction's goals not stated"
 [ -s "$out/seed-spheres-80x60.svg" ] || fail "no plot seed-spheres-80x60.svg"
 [ -e "$out/images" ] && fail "rendered images left in $out/images"
 if "$PC" corpus scenes/seed-spheres.pov --out "$out/bad" --spp 4,16 > /dev/null 2> "$out/bad.log"; then got=0; else got=$?; fi
