@@ -72,7 +72,8 @@ int main(void)
     rc = exr_write_planes(path, 4, 3, planes, 1, meta, 2, err, sizeof err);
     printf("test_exr_write: a 40-byte attribute name: rc %d, \"%s\"\n", rc, err);
     EXPECT(rc == -1, "a refused attribute: rc %d", rc);
-    EXPECT(strstr(err, "header") != NULL && strlen(err) > strlen("cannot write the EXR header: "),
+    /* OpenEXR's own words, naming the attribute, not a default message */
+    EXPECT(strstr(err, "cannot write the EXR header: ") == err && strstr(err, meta[1].name) != NULL,
            "a refused attribute: message \"%s\"", err);
     EXPECT(entries(dir) == 0, "a refused attribute: %d files left behind", entries(dir));
     rmdir(dir);

@@ -83,6 +83,9 @@ void test_front()
     report(r == Reach::bound && x == 1, "front-bound", "at most %.12g (1)", x);
     x = pc::front_cost_at(p, 0.01, &r);
     report(r == Reach::unreached, "front-unreached", "%g", x);
+    // the front's best point misses by rounding alone: reached there
+    x = pc::front_cost_at(p, 0.02 / (1 + 1e-7), &r);
+    report(r == Reach::exact && x == 12, "front-rounding", "best point 1e-7 above: %.12g (12)", x);
     size_t k = pc::front_nearest(p, 0.09);
     report(k == 2, "front-nearest", "nearest to 0.09: point %zu (2)", k);
     k = pc::front_nearest(p, 0.001);

@@ -22,6 +22,7 @@
  * Prints its figures and exits 1 if a promise fails. */
 #include "dof_scene.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -655,14 +656,22 @@ static void test_kept_share(void)
     EXPECT(dof_reconstruct_kept_share(s, S, all, N) == 1.0, "every pixel kept: not 1");
     memset(all, DOF_RECON_RESOLVED, sizeof all);
     EXPECT(dof_reconstruct_kept_share(s, S, all, N) == 0.0, "no pixel kept: not 0");
-    EXPECT(dof_reconstruct_kept_share(s, 1, kinds, N * S) == 0.0, "one sample a pixel: not 0");
+    {
+        unsigned char many[N * S];   /* read as 20 pixels of one sample */
+        memset(many, DOF_RECON_SHARP, sizeof many);
+        EXPECT(dof_reconstruct_kept_share(s, 1, many, N * S) == 0.0, "one sample a pixel: not 0");
+    }
     EXPECT(dof_reconstruct_kept_share(NULL, S, kinds, N) == -1.0 &&
                dof_reconstruct_kept_share(s, S, NULL, N) == -1.0 &&
                dof_reconstruct_kept_share(s, 0, kinds, N) == -1.0,
            "NULL or spp 0 accepted");
-    /* a saturated radiance tells no variance: that pixel is left out */
-    s[2 * S].r = INFINITY;
+    /* a radiance saturated to FLT_MAX (as the renderer stores it) tells no
+     * variance: that pixel is left out, whichever channel */
+    s[2 * S + 1].g = FLT_MAX;
     want = (1.0 / 12 + 1) / (1.0 / 12 + 1 + 16.0 / 3);
+    k = dof_reconstruct_kept_share(s, S, kinds, N);
+    EXPECT(fabs(k - want) < 1e-12, "with a saturated radiance: %.9f, want %.9f", k, want);
+    s[2 * S + 1].g = INFINITY;
     k = dof_reconstruct_kept_share(s, S, kinds, N);
     EXPECT(fabs(k - want) < 1e-12, "with an infinite radiance: %.9f, want %.9f", k, want);
 }

@@ -347,7 +347,8 @@ void dof_camera_rays(const dof_camera *cam, size_t n, const double *samples,
 
 /* dof_camera_rays, and in lens_xy[2 i], lens_xy[2 i + 1] the lens point of
  * ray i, dof_camera_lens_point(cam, u, v) bit for bit (what a renderer
- * records for dof_reconstruct_rows), computed once for both. */
+ * records for dof_reconstruct_rows), computed once for both.  lens_xy may
+ * be NULL: the rays alone, as dof_camera_rays. */
 void dof_camera_rays_lens(const dof_camera *cam, size_t n, const double *samples,
                           dof_ray *rays, double *lens_xy);
 

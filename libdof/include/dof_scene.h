@@ -460,7 +460,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
  * lowers the image's squared error at most 1/k-fold at the same spp, and
  * needs at least k times uniform's rays for uniform's error: at most 1/k
  * times fewer.  An estimate: stratified samples vary less than the sample
- * variance says, alike in kept and resolved pixels only roughly.  0 when
+ * variance says, alike in kept and resolved pixels only roughly.  A pixel
+ * with a radiance saturated to FLT_MAX is left out.  0 when
  * no pixel's samples vary (or spp is 1, which tells no variance); -1 for a
  * NULL array or spp < 1. */
 double dof_reconstruct_kept_share(const struct dof_lf_sample *samples, int spp,

@@ -109,7 +109,7 @@ static int write_file(const char *path, int width, int height, const exr_plane *
     sink s;
     memset(&enc, 0, sizeof enc);
     s.msg[0] = 0;
-    active_sink = &s;   /* until the caller's write_file returns */
+    active_sink = &s;   /* exr_write_planes clears it when this returns */
     init.error_handler_fn = on_error;
     rv = exr_start_write(&ctx, path, EXR_WRITE_FILE_DIRECTLY, &init);
     if (rv != EXR_ERR_SUCCESS)
@@ -138,8 +138,10 @@ static int write_file(const char *path, int width, int height, const exr_plane *
     if (rv == EXR_ERR_SUCCESS)
         rv = exr_get_scanlines_per_chunk(ctx, part, &lines);
     if (rv != EXR_ERR_SUCCESS) {
+        /* the message first: closing may report errors of its own */
+        int rc = fail(err, errlen, "cannot write the EXR header", rv, &s);
         exr_finish(&ctx);   /* the caller removes the temporary file */
-        return fail(err, errlen, "cannot write the EXR header", rv, &s);
+        return rc;
     }
     for (y = 0; y < height && rv == EXR_ERR_SUCCESS; y += lines) {
         rv = exr_write_scanline_chunk_info(ctx, part, y, &chunk);
@@ -175,9 +177,10 @@ static int write_file(const char *path, int width, int height, const exr_plane *
     if (!first)
         exr_encoding_destroy(ctx, &enc);
     if (rv != EXR_ERR_SUCCESS) {
-        /* the caller removes the unfinished temporary file */
+        /* the message first; the caller removes the unfinished temporary file */
+        int rc = fail(err, errlen, "cannot write the EXR pixels", rv, &s);
         exr_finish(&ctx);
-        return fail(err, errlen, "cannot write the EXR pixels", rv, &s);
+        return rc;
     }
     rv = exr_finish(&ctx);
     if (rv != EXR_ERR_SUCCESS)
