@@ -213,7 +213,8 @@ done
     bad "compare through parallel: the tables differ from the serial run's"
 for d in corpus-serial corpus-par; do
     dropcols "$T/$d/points.csv" wall_s wall_s_without_startup cpu_s startup_s on_front > "$T/$d.txt"
-    dropcols "$T/$d/summary.csv" libdof_s povray_s povray_best_time_ratio povray_best_setting >> "$T/$d.txt"
+    dropcols "$T/$d/summary.csv" libdof_s povray_s povray_best_time_ratio povray_best_setting \
+        reconstruct_time_ratio >> "$T/$d.txt"
 done
 # 2 scenes x (libdof uniform, adaptive and reconstruct at 4 and 64 spp, POV-Ray at 16)
 [ "$(wc -l < "$T/corpus-par/points.csv")" -eq 15 ] && [ -s "$T/corpus-par/summary.md" ] &&
