@@ -223,10 +223,12 @@ typedef struct options {
     int quiet, adaptive, no_accel, reconstruct;
     dof_sampler sampler;
     dof_pixel_filter filter;
+    dof_reconstruct_options recon;   /* --reconstruct: what the library will use */
 } options;
 
 /* The reconstruction's options from the command line, with the library's
- * defaults filled in (the views and max_views it will use). */
+ * defaults filled in (the views and max_views it will use): options.recon,
+ * set once by parse_args. */
 static dof_reconstruct_options recon_options(const options *o)
 {
     dof_reconstruct_options in = {0}, out = {0};
@@ -362,8 +364,9 @@ static void parse_args(int argc, char **argv, options *o)
             "every pixel's spp samples");
     if ((o->views || o->max_views) && !o->reconstruct)
         die(2, "--views and --max-views are for --reconstruct");
-    if (o->max_views && o->max_views < recon_options(o).views)
-        die(2, "--max-views %ld is below the views (%d)", o->max_views, recon_options(o).views);
+    o->recon = recon_options(o);
+    if (o->max_views && o->max_views < o->recon.views)
+        die(2, "--max-views %ld is below the views (%d)", o->max_views, o->recon.views);
     if (o->width * o->height > MAX_PIXELS)
         die(2, "an image of %ld x %ld pixels exceeds the limit of %ld pixels", o->width,
             o->height, MAX_PIXELS);
@@ -596,7 +599,7 @@ static int reconstruct(const options *o, render *r)
     for (i = 0; i < n; i++) {
         memset(&bands[i], 0, sizeof bands[i]);
         bands[i].r = r;
-        bands[i].opt = recon_options(o);
+        bands[i].opt = o->recon;
         bands[i].y0 = (int)((long)r->cam.height * i / n);
         bands[i].y1 = (int)((long)r->cam.height * (i + 1) / n);
         bands[i].opt.kinds = r->kinds + (size_t)bands[i].y0 * (size_t)r->cam.width;
@@ -651,7 +654,7 @@ static int write_image(const options *o, const render *r)
                 "samples' mean as sharp, %zu as seeing a mirror or glass, %zu as blurred up to "
                 "the border, %zu as seeing more than two surfaces; %zu near the border took part of "
                 "the lens from their own samples; %zu pixel views empty)\n",
-                prog, r->recon_seconds, recon_options(o).views, recon_options(o).max_views,
+                prog, r->recon_seconds, o->recon.views, o->recon.max_views,
                 r->rstats.more_view_pixels, r->rstats.pixels,
                 r->rstats.sharp_pixels, r->rstats.fallback_pixels, r->rstats.border_pixels,
                 r->rstats.complex_pixels, r->rstats.partial_pixels, r->rstats.empty_views);
@@ -690,8 +693,8 @@ static int write_image(const options *o, const render *r)
     STR("libdofSampling", o->adaptive ? "adaptive" : o->reconstruct ? "reconstruct" : "uniform");
     if (o->reconstruct) {
         NUM("libdofReconstructSeconds", r->recon_seconds);
-        NUM("libdofReconstructViews", recon_options(o).views);
-        NUM("libdofReconstructMaxViews", recon_options(o).max_views);
+        NUM("libdofReconstructViews", o->recon.views);
+        NUM("libdofReconstructMaxViews", o->recon.max_views);
         NUM("libdofReconstructFallbackPixels", (double)r->rstats.fallback_pixels);
         NUM("libdofReconstructKeptShare", r->kept_share);
     }

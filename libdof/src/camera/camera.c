@@ -308,6 +308,8 @@ static DOF_ALWAYS_INLINE void rays_staged(const dof_camera *cam, size_t n,
 void dof__camera_rays_staged_generic(const dof_camera *cam, size_t n,
                                      const double *samples, dof_ray *rays, double *lens)
 {
+    /* two inlined copies: the one with a constant NULL drops the lens
+     * stores, so the rays alone cost what they did */
     if (lens)
         rays_staged(cam, n, samples, rays, lens);
     else
@@ -319,6 +321,7 @@ __attribute__((target("avx2")))
 void dof__camera_rays_staged_avx2(const dof_camera *cam, size_t n,
                                   const double *samples, dof_ray *rays, double *lens)
 {
+    /* as in the generic build */
     if (lens)
         rays_staged(cam, n, samples, rays, lens);
     else

@@ -1300,25 +1300,20 @@ double dof_reconstruct_kept_share(const dof_lf_sample *samples, int spp,
     for (p = 0; p < npixels; p++) {
         const dof_lf_sample *s = samples + p * (size_t)spp;
         double m[3] = {0, 0, 0}, q = 0, v;
-        int k, c;
-        int saturated = 0;
-        for (k = 0; k < spp; k++) {
-            m[0] += s[k].r;
-            m[1] += s[k].g;
-            m[2] += s[k].b;
-            saturated |= !(s[k].r < FLT_MAX && s[k].g < FLT_MAX && s[k].b < FLT_MAX);
-        }
-        /* a radiance saturated to FLT_MAX (the renderer's float) or beyond
-         * tells no variance, and would swamp every other pixel's */
-        if (saturated)
-            continue;
+        int k, c, saturated = 0;
+        own_sum(s, spp, NULL, m);
         for (c = 0; c < 3; c++)
             m[c] /= spp;
         /* squares about the mean, not the mean of squares: no cancellation */
         for (k = 0; k < spp; k++) {
             double dr = s[k].r - m[0], dg = s[k].g - m[1], db = s[k].b - m[2];
             q += dr * dr + dg * dg + db * db;
+            saturated |= !(s[k].r < FLT_MAX && s[k].g < FLT_MAX && s[k].b < FLT_MAX);
         }
+        /* a radiance saturated to FLT_MAX (the renderer's float) or beyond
+         * tells no variance, and would swamp every other pixel's */
+        if (saturated)
+            continue;
         v = q / (3.0 * (spp - 1) * spp);
         all += v;
         if (kinds[p] >= DOF_RECON_FIXED && kinds[p] <= DOF_RECON_COMPLEX)
