@@ -2,31 +2,15 @@
  * lens points by the thin-lens rule, depth-buffered per sub-pixel cell, and
  * averaged over the views (dof_scene.h; docs/reconstruction.md has the
  * derivation and the choices). */
-#include "scene_internal.h"
+#include "reconstruct_internal.h"
 
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
 
-#define DEFAULT_VIEWS DOF_RECONSTRUCT_DEFAULT_VIEWS
-#define MAX_VIEWS 4096
-#define MAX_CELLS 4
-#define DEFAULT_MAX_VIEWS DOF_RECONSTRUCT_DEFAULT_MAX_VIEWS
 #define MAX_TIERS 8
 /* a pixel takes views at most this far apart in its edge's motion (px) */
 #define TIER_PX 1.5
-#define DEFAULT_TOLERANCE 0.02
-#define DEFAULT_SHARP_PX 1.0
-
-double dof_reconstruct_shift(const dof_camera *cam, double z)
-{
-    /* |dpx| is the pinhole direction's change per pixel at unit depth (its
-     * forward component is 1), so a lens offset o (m) seen at depth z moves
-     * the image by o (1/z - 1/F) / |dpx| pixels: dof_coc_px / 2 at o =
-     * lens_radius. */
-    double pitch = sqrt(vdot(cam->dpx, cam->dpx));
-    return (1.0 / z - cam->inv_focus) / pitch;
-}
 
 /* A surface in one cell of one view: its nearest depth, its radiance
  * summed over its samples, and how many (FIXED_BIT: one of them cannot
@@ -78,174 +62,6 @@ static double mix(double a, double front, double behind)
 static float to_pixel(double v)
 {
     return v > FLT_MAX ? FLT_MAX : v > 0 ? (float)v : 0.0f;
-}
-
-/* The symmetric square root of a symmetric positive definite 2 x 2
- * matrix {a, b; b, c} (r = {a, b, c}): (M + sqrt(det M) I) / sqrt(tr M +
- * 2 sqrt(det M)); 0 when M is not positive definite. */
-static int sqrt2x2(const double m[3], double r[3])
-{
-    double det = m[0] * m[2] - m[1] * m[1], s, t;
-    if (!(det > 0 && m[0] > 0))
-        return 0;
-    s = sqrt(det);
-    t = sqrt(m[0] + m[2] + 2 * s);
-    r[0] = (m[0] + s) / t;
-    r[1] = m[1] / t;
-    r[2] = (m[2] + s) / t;
-    return 1;
-}
-
-/* The views' lens points: a rank-1 lattice over the unit square (point j
- * at ((j + 1/2) / views, j / golden ratio), both mod 1, the whole set
- * shifted mod 1 by two numbers from the seed) mapped to the aperture,
- * then moved and linearly transformed so that their mean is the lens
- * centre and their second moments (x^2, xy, y^2) are the aperture's (a
- * 128 x 128 midpoint quadrature of the area-uniform map).  Every pixel
- * shares these points, so they are the blur kernel of every pixel: their
- * mean would shift every blur, a second moment off would stretch every
- * blur along its axis, and a skew of the set would turn a polygon's blur.
- * A lattice's projections on every direction are even, which stratified
- * points' are not: with jittered 8 x 8 strata the x and y second moments
- * differed from the aperture's by -3.7 % and +3.7 % (ladder-wide's lens),
- * and the polygon ladder's edges matched the aperture turned by half a
- * blade better than the scene's (docs/reconstruction.md). */
-static void view_points(const dof_camera *cam, int views, uint64_t seed, double *out)
-{
-    enum { Q = 128 };
-    double mx = 0, my = 0, v[3] = {0, 0, 0}, e[3] = {0, 0, 0}, sv[3], se[3], t[4];
-    int j, a, b;
-    double s1 = (double)(dof_hash64(seed * 2 + 1) >> 11) * 0x1p-53;
-    double s2 = (double)(dof_hash64(seed * 2 + 2) >> 11) * 0x1p-53;
-    for (j = 0; j < views; j++) {
-        double uv[2];
-        uv[0] = fmod((j + 0.5) / views + s1, 1.0);
-        uv[1] = fmod(j * 0.61803398874989485 + s2, 1.0);
-        dof_camera_lens_point(cam, uv[0], uv[1], out + 2 * j);
-        mx += out[2 * j] / views;
-        my += out[2 * j + 1] / views;
-    }
-    for (j = 0; j < views; j++) {
-        double x = out[2 * j] -= mx, y = out[2 * j + 1] -= my;
-        v[0] += x * x / views;
-        v[1] += x * y / views;
-        v[2] += y * y / views;
-    }
-    for (b = 0; b < Q; b++)
-        for (a = 0; a < Q; a++) {
-            double l[2];
-            dof_camera_lens_point(cam, (a + 0.5) / Q, (b + 0.5) / Q, l);
-            e[0] += l[0] * l[0] / ((double)Q * Q);
-            e[1] += l[0] * l[1] / ((double)Q * Q);
-            e[2] += l[1] * l[1] / ((double)Q * Q);
-        }
-    /* T = sqrt(E) sqrt(V)^-1 takes the views' moments V to the aperture's
-     * E (T V T' = E); with too few views for V to be invertible, the
-     * views are only scaled to E's trace */
-    if (sqrt2x2(v, sv) && sqrt2x2(e, se)) {
-        double det = sv[0] * sv[2] - sv[1] * sv[1];
-        double i0 = sv[2] / det, i1 = -sv[1] / det, i2 = sv[0] / det;
-        t[0] = se[0] * i0 + se[1] * i1;
-        t[1] = se[0] * i1 + se[1] * i2;
-        t[2] = se[1] * i0 + se[2] * i1;
-        t[3] = se[1] * i1 + se[2] * i2;
-    } else {
-        double k = v[0] + v[2] > 0 ? sqrt((e[0] + e[2]) / (v[0] + v[2])) : 1.0;
-        t[0] = t[3] = k;
-        t[1] = t[2] = 0;
-    }
-    for (j = 0; j < views; j++) {
-        double x = out[2 * j], y = out[2 * j + 1];
-        out[2 * j] = t[0] * x + t[1] * y;
-        out[2 * j + 1] = t[2] * x + t[3] * y;
-    }
-}
-
-/* What a pixel sees near the image border.  Seen from lens point l', a
- * surface whose shift is c shows at image position p what was traced
- * within |c| lmax of p + (c l'_x, -c l'_y) (the rule above, solved for
- * the traced position over every lens point of the aperture).  The
- * pixel's own samples span shifts [c0, c1]; for every c between them that
- * disk lies within the hull of the two ends' disks, so l' shows only
- * traced content when both ends' disks, grown by BORDER_SLACK for the
- * pixel's own extent, lie inside the image.  Each condition is linear in
- * l'. */
-typedef struct border_test {
-    double px, py, c[2], rad[2], w, h;
-} border_test;
-
-#define BORDER_SLACK 1.0
-#define BORDER_Q 32
-
-static int sees_traced(const border_test *t, double lx, double ly)
-{
-    int k;
-    for (k = 0; k < 2; k++) {
-        double cx = t->px + t->c[k] * lx, cy = t->py - t->c[k] * ly;
-        if (!(cx - t->rad[k] >= 0 && cx + t->rad[k] <= t->w && cy - t->rad[k] >= 0 &&
-              cy + t->rad[k] <= t->h))
-            return 0;
-    }
-    return 1;
-}
-
-/* How far (pixels) around a pixel near the border its rest of the lens
- * is looked for when none of its own samples lies there (below). */
-#define REST_RINGS 2
-
-/* The means over the (up to) eight neighbours of pixel (x, y) of the
- * least and of the greatest shift among each one's samples (crange: two
- * a pixel, the image's), into c0 and c1; left as they are if it has none
- * (a one-pixel image). */
-static void neighbour_shifts(const float *crange, int w, int h, int x, int y, double *c0, double *c1)
-{
-    double lo = 0, hi = 0;
-    int nx, ny, any = 0;
-    for (ny = y - 1; ny <= y + 1; ny++)
-        for (nx = x - 1; nx <= x + 1; nx++) {
-            const float *c;
-            if ((nx == x && ny == y) || nx < 0 || ny < 0 || nx >= w || ny >= h)
-                continue;
-            c = crange + 2 * ((size_t)ny * (size_t)w + (size_t)nx);
-            lo += c[0];
-            hi += c[1];
-            any++;
-        }
-    if (any) {
-        *c0 = lo / any;
-        *c1 = hi / any;
-    }
-}
-
-/* The radiance of a pixel's spp samples summed into sum (added to it):
- * all of them, or with t only those whose lens points would show what was
- * not traced.  Returns how many were summed. */
-static int own_sum(const dof_lf_sample *s, int spp, const border_test *t, double sum[3])
-{
-    int k, n = 0;
-    for (k = 0; k < spp; k++)
-        if (!t || !sees_traced(t, s[k].lx, s[k].ly)) {
-            sum[0] += s[k].r;
-            sum[1] += s[k].g;
-            sum[2] += s[k].b;
-            n++;
-        }
-    return n;
-}
-
-/* The samples of the pixels at Chebyshev distance `ring` from (x, y)
- * whose lens points would show, at the pixel of t, what was not traced,
- * summed into sum (added to it; own_sum for each).  Returns how many were
- * summed. */
-static int ring_sum(const dof_lf_sample *samples, int w, int h, int spp, int x, int y, int ring,
-                    const border_test *t, double sum[3])
-{
-    int nx, ny, n = 0;
-    for (ny = y - ring; ny <= y + ring; ny++)
-        for (nx = x - ring; nx <= x + ring; nx++)
-            if (nx >= 0 && ny >= 0 && nx < w && ny < h && (abs(nx - x) == ring || abs(ny - y) == ring))
-                n += own_sum(samples + ((size_t)ny * (size_t)w + (size_t)nx) * (size_t)spp, spp, t, sum);
-    return n;
 }
 
 static int cmp_float(const void *a, const void *b)
@@ -409,73 +225,6 @@ static const layer *farthest_around(const cell *in, size_t ci, size_t cw)
             best = l;
     }
     return best;
-}
-
-#if defined(__GNUC__) || defined(__clang__)
-#define ALWAYS_INLINE __inline__ __attribute__((always_inline))
-#else
-#define ALWAYS_INLINE inline
-#endif
-
-/* The cell of each of the n samples of the splat list (arrays px, py, lx,
- * ly, c at strides of nmax floats in spx) seen from lens point (lv0, lv1),
- * into cid: the cell of a grid cw cells wide and ch high whose corner is at
- * image position (cx0, cy0) cells, or dump where it lands outside.  Without
- * branches, so that it runs in vector registers; inlined into both builds
- * below, each in its own instruction set. */
-static ALWAYS_INLINE void splat_cells_loop(size_t n, size_t nmax, const float *spx, double lv0,
-                                           double lv1, int cells, double cx0, double cy0,
-                                           double cw, double ch, int32_t cwn, int32_t dump,
-                                           int32_t *cid)
-{
-    const float *restrict px = spx, *restrict py = spx + nmax, *restrict lx = spx + 2 * nmax,
-                          *restrict ly = spx + 3 * nmax, *restrict sc = spx + 4 * nmax;
-    int32_t *restrict out = cid;
-    size_t i;
-    for (i = 0; i < n; i++) {
-        double c = sc[i];
-        /* the sample's image position seen from lens point lv, in cells */
-        double qx = ((double)px[i] + ((double)lx[i] - lv0) * c) * cells - cx0;
-        double qy = ((double)py[i] + (lv1 - (double)ly[i]) * c) * cells - cy0;
-        int in = (qx >= 0) & (qx < cw) & (qy >= 0) & (qy < ch);
-        int32_t xi = (int32_t)(in ? qx : 0.0), yi = (int32_t)(in ? qy : 0.0);
-        out[i] = in ? yi * cwn + xi : dump;
-    }
-}
-
-/* The loop compiled for the baseline instruction set and, where the
- * camera's rays are (camera_internal.h), for AVX2 too, picked at run time.
- * Neither contracts a*b+c into a fused multiply-add (ISO C mode; AVX2 does
- * not include FMA) and conversions are correctly rounded in both, so the
- * two give the same cells. */
-static void splat_cells_generic(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
-                                int cells, double cx0, double cy0, double cw, double ch,
-                                int32_t cwn, int32_t dump, int32_t *cid)
-{
-    splat_cells_loop(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
-}
-
-#if DOF__AVX2_DISPATCH
-__attribute__((target("avx2")))
-static void splat_cells_avx2(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
-                             int cells, double cx0, double cy0, double cw, double ch, int32_t cwn,
-                             int32_t dump, int32_t *cid)
-{
-    splat_cells_loop(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
-}
-#endif
-
-static void splat_cells(size_t n, size_t nmax, const float *spx, double lv0, double lv1, int cells,
-                        double cx0, double cy0, double cw, double ch, int32_t cwn, int32_t dump,
-                        int32_t *cid)
-{
-#if DOF__AVX2_DISPATCH
-    if (dof__cpu_has_avx2()) {
-        splat_cells_avx2(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
-        return;
-    }
-#endif
-    splat_cells_generic(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
 }
 
 /* What dof_reconstruct_rows works on: its arguments, the parameters
@@ -710,7 +459,7 @@ static void classify_pixel(recon *rc, int x, int y)
      * biased towards what they happened to see (a bright blurred card's
      * sample makes its pixel look past the border and keep it: +0.056 % of
      * ladder-square's light at 160 x 120, docs/reconstruction.md). */
-    neighbour_shifts(rc->crange, cam->width, cam->height, x, y, &c0, &c1);
+    dof__recon_neighbour_shifts(rc->crange, cam->width, cam->height, x, y, &c0, &c1);
     bt[p].px = x + 0.5;
     bt[p].py = y + 0.5;
     bt[p].c[0] = c0;
@@ -766,7 +515,7 @@ static dof_status tier_views(recon *rc)
     if (!rc->vlens)
         return DOF_ERR_NO_MEMORY;
     for (t = 0; t < ntiers; t++)
-        view_points(rc->cam, rc->tcount[t],
+        dof__recon_view_points(rc->cam, rc->tcount[t],
                     t ? dof_hash64(rc->o.seed ^ (0x9e3779b97f4a7c15ull * (uint64_t)t)) : rc->o.seed,
                     rc->vlens + 2 * (size_t)rc->toff[t]);
     return DOF_OK;
@@ -991,7 +740,7 @@ static void view_splat(recon *rc, const double lv[2])
     size_t i;
     for (i = 0; i < nc; i++)
         buf[i].f.n = buf[i].b.n = 0;
-    splat_cells(nsp, rc->nmax, rc->spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
+    dof__recon_splat_cells(nsp, rc->nmax, rc->spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
     for (i = 0; i < nsp; i++)
         if (needed[cidx[i]])
             cell_add(&buf[cidx[i]], &sp[i], &rule);
@@ -1109,7 +858,7 @@ static ALWAYS_INLINE void pixel_in_view(recon *rc, int t, const double lv[2], in
          * mean, an unbiased estimate of the whole lens, stands in for the
          * view */
         double m[3] = {0, 0, 0};
-        got = own_sum(rc->samples + ((size_t)(y + rc->y0) * rc->w + (size_t)x) * (size_t)rc->spp, rc->spp,
+        got = dof__recon_own_sum(rc->samples + ((size_t)(y + rc->y0) * rc->w + (size_t)x) * (size_t)rc->spp, rc->spp,
                       NULL, m);
         r = m[0];
         g = m[1];
@@ -1173,7 +922,7 @@ static unsigned char kept_mean(recon *rc, size_t p, const dof_lf_sample *s, doub
     const int spp = rc->spp;
     double m[3] = {0, 0, 0};
     unsigned char kind;
-    own_sum(s, spp, NULL, m);
+    dof__recon_own_sum(s, spp, NULL, m);
     v[0] = m[0] / spp;
     v[1] = m[1] / spp;
     v[2] = m[2] / spp;
@@ -1208,11 +957,11 @@ static void partial_value(recon *rc, size_t p, int x, int y, const dof_lf_sample
 {
     const int spp = rc->spp;
     double m[3] = {0, 0, 0}, fv = rc->vpart[p];
-    int n = own_sum(s, spp, &rc->bt[p], m), ring;
+    int n = dof__recon_own_sum(s, spp, &rc->bt[p], m), ring;
     for (ring = 1; !n && ring <= REST_RINGS; ring++)
-        n = ring_sum(rc->samples, rc->cam->width, rc->cam->height, spp, x, y, ring, &rc->bt[p], m);
+        n = dof__recon_ring_sum(rc->samples, rc->cam->width, rc->cam->height, spp, x, y, ring, &rc->bt[p], m);
     if (!n)
-        n = own_sum(s, spp, NULL, m);
+        n = dof__recon_own_sum(s, spp, NULL, m);
     v[0] = fv * rc->acc[p][0] / rc->nviews[p] + (1 - fv) * m[0] / n;
     v[1] = fv * rc->acc[p][1] / rc->nviews[p] + (1 - fv) * m[1] / n;
     v[2] = fv * rc->acc[p][2] / rc->nviews[p] + (1 - fv) * m[2] / n;
@@ -1286,69 +1035,6 @@ static void recon_free(recon *rc)
     free(rc->bt);
     free(rc->vpart);
     free(rc->qlens);
-}
-
-double dof_reconstruct_kept_share(const dof_lf_sample *samples, int spp,
-                                  const unsigned char *kinds, size_t npixels)
-{
-    double kept = 0, all = 0;
-    size_t p;
-    if (!samples || !kinds || spp < 1)
-        return -1;
-    if (spp < 2)
-        return 0;
-    for (p = 0; p < npixels; p++) {
-        const dof_lf_sample *s = samples + p * (size_t)spp;
-        double m[3] = {0, 0, 0}, q = 0, v;
-        int k, c, saturated = 0;
-        own_sum(s, spp, NULL, m);
-        for (c = 0; c < 3; c++)
-            m[c] /= spp;
-        /* squares about the mean, not the mean of squares: no cancellation */
-        for (k = 0; k < spp; k++) {
-            double dr = s[k].r - m[0], dg = s[k].g - m[1], db = s[k].b - m[2];
-            q += dr * dr + dg * dg + db * db;
-            saturated |= !(s[k].r < FLT_MAX && s[k].g < FLT_MAX && s[k].b < FLT_MAX);
-        }
-        /* a radiance saturated to FLT_MAX (the renderer's float) or beyond
-         * tells no variance, and would swamp every other pixel's */
-        if (saturated)
-            continue;
-        v = q / (3.0 * (spp - 1) * spp);
-        all += v;
-        if (kinds[p] >= DOF_RECON_FIXED && kinds[p] <= DOF_RECON_COMPLEX)
-            kept += v;
-    }
-    return all > 0 ? kept / all : 0;
-}
-
-dof_status dof_reconstruct_defaults(const dof_reconstruct_options *opt,
-                                    dof_reconstruct_options *out)
-{
-    dof_reconstruct_options o = {0};
-    if (!out)
-        return DOF_ERR_NULL;
-    if (opt)
-        o = *opt;
-    if (o.views < 0 || o.views > MAX_VIEWS || o.max_views < 0 || o.max_views > MAX_VIEWS ||
-        o.cells < 0 || o.cells > MAX_CELLS ||
-        !(o.depth_tolerance >= 0 && o.depth_tolerance <= 0.5) ||
-        !(o.sharp_px >= 0 && o.sharp_px <= 1e6))
-        return DOF_ERR_OUT_OF_RANGE;
-    if (!o.max_views)
-        o.max_views = o.views ? o.views : DEFAULT_MAX_VIEWS;
-    if (!o.views)
-        o.views = DEFAULT_VIEWS;
-    if (o.max_views < o.views)
-        o.max_views = o.views;
-    if (!o.cells)
-        o.cells = 1;
-    if (!(o.depth_tolerance > 0))
-        o.depth_tolerance = DEFAULT_TOLERANCE;
-    if (!(o.sharp_px > 0))
-        o.sharp_px = DEFAULT_SHARP_PX;
-    *out = o;
-    return DOF_OK;
 }
 
 dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samples, int spp,
