@@ -250,9 +250,14 @@ typedef struct dof_render_options {
     float *ids;
     /* Optional output for dof_reconstruct_rows: cam->width x cam->height x
      * spp samples, sample s of pixel (x, y) at ((y width + x) spp + s), each
-     * as traced (dof_lf_sample).  Uniform sampling only (adaptive must be 0,
-     * else DOF_ERR_OUT_OF_RANGE).  NULL: not written. */
+     * as traced (dof_lf_sample).  With adaptive, sample s of pixel p (row-
+     * major) at sample_first[p] + s instead: sample_first holds width x
+     * height + 1 offsets, sample_first[p + 1] - sample_first[p] the count
+     * the render takes for p (spp_map[p], 1 .. DOF_MAX_SAMPLES; a tile
+     * whose offsets say otherwise is refused, DOF_ERR_OUT_OF_RANGE, before
+     * anything is written); DOF_ERR_NULL without it.  NULL: not written. */
     struct dof_lf_sample *samples;
+    const size_t *sample_first;
 } dof_render_options;
 
 /*
@@ -401,6 +406,18 @@ typedef struct dof_reconstruct_options {
                                  px takes views x 4^t of them (at most this),
                                  the fewest that sample the edge's motion at
                                  most 1.5 px apart: D <= 1.5 sqrt(views) */
+    const size_t *first;      /* per-pixel sample counts (NULL: spp every
+                                 pixel): width x height + 1 offsets into
+                                 `samples` over the whole image, row-major,
+                                 first[0] = 0, pixel p's samples from
+                                 first[p] to first[p + 1] (1 .. DOF_MAX_SAMPLES
+                                 of them), as dof_render_options.samples
+                                 writes an adaptive render's.  A sample of a
+                                 pixel with n stands for spp / n of a
+                                 uniform sample's share of the image, so a
+                                 surface's coverage of a cell is counted by
+                                 those weights; spp is then the count they
+                                 are measured in (the plan's S, say) */
 } dof_reconstruct_options;
 
 /* How dof_reconstruct_rows formed a pixel (dof_reconstruct_options.kinds);
@@ -466,6 +483,14 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
  * NULL array or spp < 1. */
 double dof_reconstruct_kept_share(const struct dof_lf_sample *samples, int spp,
                                   const unsigned char *kinds, size_t npixels);
+
+/* The same for per-pixel counts: pixel p's samples from first[p] to
+ * first[p + 1] (npixels + 1 offsets into samples, as for
+ * dof_reconstruct_options.first); a pixel with one sample tells no
+ * variance and is left out.  -1 for a NULL array or offsets that do not
+ * increase. */
+double dof_reconstruct_kept_share_counts(const struct dof_lf_sample *samples, const size_t *first,
+                                         const unsigned char *kinds, size_t npixels);
 
 /* The options dof_reconstruct_rows uses for `opt` (NULL: all defaults):
  * every field left 0 given its default (views 64; cells 1; depth_tolerance

@@ -67,7 +67,9 @@ static const char *usage_text =
     "                        the EXR gains a channel `kind`: how each pixel was\n"
     "                        formed (0 from the views; its own mean: 1 mirror or\n"
     "                        glass, 2 sharp, 3 blurred up to the border, 4 more\n"
-    "                        than two surfaces; 5 near the border, partly its own)\n"
+    "                        than two surfaces; 5 near the border, partly its own).\n"
+    "                        With --adaptive: the plan's counts are traced and\n"
+    "                        each sample weighs 1/count of its pixel\n"
     "      --views N         virtual lens points for --reconstruct (default 64,\n"
     "                        at most 4096)\n"
     "      --max-views N     views for the largest blurs: a pixel whose samples\n"
@@ -359,9 +361,6 @@ static void parse_args(int argc, char **argv, options *o)
         die(2, "no scene file given (see --help)");
     if (!o->out_path)
         die(2, "no output file given: use -o OUT.exr");
-    if (o->reconstruct && o->adaptive)
-        die(2, "--reconstruct and --adaptive cannot be combined: the reconstruction needs "
-            "every pixel's spp samples");
     if ((o->views || o->max_views) && !o->reconstruct)
         die(2, "--views and --max-views are for --reconstruct");
     o->recon = recon_options(o);
@@ -380,6 +379,8 @@ typedef struct render {
     float *ids;               /* the id channel (what each pixel's centre sees) */
     uint32_t *spp_map;        /* --adaptive: samples per pixel */
     dof_lf_sample *samples;   /* --reconstruct: every traced sample */
+    size_t *first;            /* --reconstruct --adaptive: where each pixel's
+                                 samples start (width x height + 1) */
     unsigned char *kinds;     /* --reconstruct: how each pixel was formed */
     float *kind_plane;        /* the same as the EXR channel `kind` */
     dof_reconstruct_stats rstats;
@@ -393,6 +394,7 @@ static void release(render *r)
     free(r->ids);
     free(r->spp_map);
     free(r->samples);
+    free(r->first);
     free(r->kinds);
     free(r->kind_plane);
     dof_scene_free(r->scene);
@@ -435,6 +437,22 @@ static int load(const options *o, render *r)
     return 0;
 }
 
+/* --reconstruct: room for every traced sample, n of them.  Returns the
+ * exit status. */
+static int keep_samples(const options *o, render *r, double n)
+{
+    double bytes = n * (double)sizeof *r->samples;
+    r->samples = bytes <= (double)SIZE_MAX ? malloc((size_t)bytes) : NULL;
+    if (!r->samples) {
+        fprintf(stderr, "%s: out of memory: --reconstruct keeps every sample, %.2f GiB "
+                "for %ld x %ld at %.2f per pixel\n", prog, bytes / (1024.0 * 1024 * 1024), o->width,
+                o->height, n / ((double)o->width * (double)o->height));
+        return 1;
+    }
+    r->j.opt.samples = r->samples;
+    return 0;
+}
+
 /* The render's options and every buffer, allocated before the render so
  * that a lack of memory is reported at once, not after it; with --adaptive
  * the sampling plan.  Returns the exit status. */
@@ -466,15 +484,8 @@ static int prepare(const options *o, render *r)
      * can tell the edges between surfaces */
     j->opt.ids = r->ids;
     if (o->reconstruct) {
-        double bytes = (double)npx * (double)j->opt.spp * (double)sizeof *r->samples;
-        r->samples = bytes <= (double)SIZE_MAX ? malloc((size_t)bytes) : NULL;
-        if (!r->samples) {
-            fprintf(stderr, "%s: out of memory: --reconstruct keeps every sample, %.2f GiB "
-                    "for %ld x %ld at %d spp\n", prog, bytes / (1024.0 * 1024 * 1024), o->width,
-                    o->height, j->opt.spp);
+        if (!o->adaptive && keep_samples(o, r, (double)npx * (double)j->opt.spp) != 0)
             return 1;
-        }
-        j->opt.samples = r->samples;
         r->kinds = malloc(npx);
         r->kind_plane = malloc(npx * sizeof *r->kind_plane);
         if (!r->kinds || !r->kind_plane) {
@@ -500,6 +511,24 @@ static int prepare(const options *o, render *r)
         r->camera_rays = (double)npx;
         for (k = 0; k < npx; k++)
             r->camera_rays += r->spp_map[k];
+    }
+    if (o->reconstruct) {
+        /* the plan's counts, laid end to end (the render clamps each to
+         * 1 .. DOF_MAX_SAMPLES, and so do these) */
+        size_t k;
+        r->first = malloc((npx + 1) * sizeof *r->first);
+        if (!r->first) {
+            fprintf(stderr, "%s: out of memory\n", prog);
+            return 1;
+        }
+        r->first[0] = 0;
+        for (k = 0; k < npx; k++) {
+            uint32_t m = r->spp_map[k];
+            r->first[k + 1] = r->first[k] + (m < 1 ? 1 : m > DOF_MAX_SAMPLES ? DOF_MAX_SAMPLES : m);
+        }
+        if (keep_samples(o, r, (double)r->first[npx]) != 0)
+            return 1;
+        j->opt.sample_first = r->first;
     }
     return 0;
 }
@@ -600,6 +629,7 @@ static int reconstruct(const options *o, render *r)
         memset(&bands[i], 0, sizeof bands[i]);
         bands[i].r = r;
         bands[i].opt = o->recon;
+        bands[i].opt.first = r->first;
         bands[i].y0 = (int)((long)r->cam.height * i / n);
         bands[i].y1 = (int)((long)r->cam.height * (i + 1) / n);
         bands[i].opt.kinds = r->kinds + (size_t)bands[i].y0 * (size_t)r->cam.width;
@@ -627,9 +657,20 @@ static int reconstruct(const options *o, render *r)
     r->recon_seconds = now() - t0;
     for (i = 0; i < r->cam.width * r->cam.height; i++)
         r->kind_plane[i] = r->kinds[i];
-    r->kept_share = dof_reconstruct_kept_share(r->samples, r->j.opt.spp, r->kinds,
-                                               (size_t)r->cam.width * (size_t)r->cam.height);
+    r->kept_share = r->first ? dof_reconstruct_kept_share_counts(r->samples, r->first, r->kinds,
+                                                                 (size_t)r->cam.width * (size_t)r->cam.height)
+                             : dof_reconstruct_kept_share(r->samples, r->j.opt.spp, r->kinds,
+                                                          (size_t)r->cam.width * (size_t)r->cam.height);
     return status;
+}
+
+/* How the samples were taken, for the messages and the EXR. */
+static const char *sampling_name(const options *o)
+{
+    return o->adaptive && o->reconstruct ? "adaptive, reconstruct"
+           : o->adaptive                 ? "adaptive"
+           : o->reconstruct              ? "reconstruct"
+                                         : "uniform";
 }
 
 /* The image, its id channel and the camera as header attributes.  Returns
@@ -647,7 +688,7 @@ static int write_image(const options *o, const render *r)
         fprintf(stderr, "%s: %ld x %ld, %.0f camera rays (%.2f per pixel, %s), %.2f s\n",
                 prog, o->width, o->height, r->camera_rays,
                 r->camera_rays / ((double)o->width * o->height),
-                o->adaptive ? "adaptive" : o->reconstruct ? "reconstruct" : "uniform", r->seconds);
+                sampling_name(o), r->seconds);
     if (!o->quiet && o->reconstruct)
         fprintf(stderr, "%s: reconstruction %.2f s (%d views, up to %d where blurs are large: %zu "
                 "pixels; of %zu pixels %zu kept their own "
@@ -690,7 +731,7 @@ static int write_image(const options *o, const render *r)
     NUM("libdofLookAtZ", declared->look_at.z);
     NUM("libdofSamplesPerPixel", r->j.opt.spp);
     NUM("libdofCameraRays", r->camera_rays);
-    STR("libdofSampling", o->adaptive ? "adaptive" : o->reconstruct ? "reconstruct" : "uniform");
+    STR("libdofSampling", sampling_name(o));
     if (o->reconstruct) {
         NUM("libdofReconstructSeconds", r->recon_seconds);
         NUM("libdofReconstructViews", o->recon.views);

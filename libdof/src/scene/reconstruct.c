@@ -17,7 +17,10 @@
  * move). */
 typedef struct layer {
     float z, zfar;            /* its nearest and farthest depths */
-    float r, g, b;
+    float r, g, b;            /* radiance summed over its samples, each times
+                                 its weight */
+    float w;                  /* its samples' weights summed: the share of a
+                                 pixel they stand for, in 1/spp */
     uint32_t n;
 } layer;
 
@@ -35,6 +38,7 @@ typedef struct cell {
  * that the cells of a view are computed in vector registers). */
 typedef struct splat {
     float z, r, g, b;
+    float w;                  /* spp over its pixel's count: 1 at spp */
     uint32_t fixed;           /* FIXED_BIT or 0 */
 } splat;
 
@@ -97,9 +101,10 @@ static int sample_ok(const dof_lf_sample *s)
 static void layer_set(layer *l, const splat *s)
 {
     l->z = l->zfar = s->z;
-    l->r = s->r;
-    l->g = s->g;
-    l->b = s->b;
+    l->r = s->r * s->w;
+    l->g = s->g * s->w;
+    l->b = s->b * s->w;
+    l->w = s->w;
     l->n = 1 | s->fixed;
 }
 
@@ -133,9 +138,10 @@ static int layer_join(layer *l, const splat *s, const same_rule *m)
         l->z = s->z;
     if (s->z > l->zfar)
         l->zfar = s->z;
-    l->r += s->r;
-    l->g += s->g;
-    l->b += s->b;
+    l->r += s->r * s->w;
+    l->g += s->g * s->w;
+    l->b += s->b * s->w;
+    l->w += s->w;
     l->n = (l->n + 1) | s->fixed;
     return 1;
 }
@@ -148,9 +154,10 @@ static void cell_add(cell *c, const splat *s, const same_rule *m)
     if (COUNT(c->f) && s->z >= c->f.z && s->z <= c->f.zfar) {
         /* within the front's depth range: layer_join's first case, the
          * common one, without the call */
-        c->f.r += s->r;
-        c->f.g += s->g;
-        c->f.b += s->b;
+        c->f.r += s->r * s->w;
+        c->f.g += s->g * s->w;
+        c->f.b += s->b * s->w;
+        c->f.w += s->w;
         c->f.n = (c->f.n + 1) | s->fixed;
     } else if (!COUNT(c->f)) {
         layer_set(&c->f, s);
@@ -205,7 +212,7 @@ static int front_inside(const cell *buf, size_t ci, size_t cw, const layer *f, c
 
 /* No surface: what farthest_around gives where its eight neighbours are
  * all empty. */
-static const layer no_layer = {0, 0, 0, 0, 0, 0};
+static const layer no_layer = {0, 0, 0, 0, 0, 0, 0};
 
 /* The farthest surface among the eight neighbours of cell ci (a cell that
  * a resolved pixel reads: never on the grid's outer ring, so all eight
@@ -233,6 +240,8 @@ static const layer *farthest_around(const cell *in, size_t ci, size_t cw)
 typedef struct recon {
     const dof_camera *cam;
     const dof_lf_sample *samples;
+    const size_t *first;      /* pixel p's samples from first[p] (NULL: p spp) */
+    size_t own0;              /* the band's first sample */
     int spp, y0, y1;
     float *rgbz;
     size_t stride;
@@ -293,8 +302,22 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
     rc->expect = (double)spp / (rc->cells * rc->cells);
     rc->w = (size_t)cam->width;
     rc->npx = rc->w * (size_t)cam->height;
-    rc->ns = rc->npx * (size_t)spp;
+    rc->first = o->first;
+    rc->ns = o->first ? o->first[rc->npx] : rc->npx * (size_t)spp;
+    rc->own0 = o->first ? o->first[(size_t)y0 * rc->w] : (size_t)y0 * rc->w * (size_t)spp;
     rc->pitch = sqrt(vdot(cam->dpx, cam->dpx));
+}
+
+/* Where pixel gp (of the whole image, row-major) has its first sample,
+ * and how many it has. */
+static size_t pix_first(const recon *rc, size_t gp)
+{
+    return rc->first ? rc->first[gp] : gp * (size_t)rc->spp;
+}
+
+static int pix_count(const recon *rc, size_t gp)
+{
+    return rc->first ? (int)(rc->first[gp + 1] - rc->first[gp]) : rc->spp;
 }
 
 /* Every sample's shift per metre of lens offset, each pixel's range of
@@ -307,31 +330,38 @@ static dof_status sample_shifts(recon *rc)
 {
     const dof_camera *cam = rc->cam;
     const size_t w = rc->w;
-    const int spp = rc->spp, y0 = rc->y0, y1 = rc->y1;
+    const int y0 = rc->y0, y1 = rc->y1;
     float *shift, *rowmax, *crange;
     double cmax = 0, reach;
-    size_t i;
+    size_t i, gp;
     shift = rc->shift = malloc(rc->ns * sizeof *rc->shift);
     rowmax = rc->rowmax = calloc((size_t)cam->height, sizeof *rc->rowmax);
     crange = rc->crange = malloc(2 * rc->npx * sizeof *rc->crange);
     if (!shift || !rowmax || !crange)
         return DOF_ERR_NO_MEMORY;
-    for (i = 0; i < rc->ns; i++) {
-        const dof_lf_sample *s = &rc->samples[i];
-        double c;
-        if (!sample_ok(s))
-            return DOF_ERR_OUT_OF_RANGE;
-        c = (1.0 / (double)s->z - cam->inv_focus) / rc->pitch;
-        shift[i] = s->fixed ? 0.0f : (float)c;
-        if (fabs(shift[i]) > rowmax[i / (w * (size_t)spp)])
-            rowmax[i / (w * (size_t)spp)] = fabsf(shift[i]);
-        if (fabs(c) > cmax && !s->fixed)
-            cmax = fabs(c);
-        {
-            float *r = crange + 2 * (i / (size_t)spp);
-            if (i % (size_t)spp == 0 || shift[i] < r[0])
+    /* every pixel has from 1 to DOF_MAX_SAMPLES samples */
+    if (rc->first)
+        for (gp = 0; gp < rc->npx; gp++)
+            if (!(rc->first[gp + 1] > rc->first[gp] &&
+                  rc->first[gp + 1] - rc->first[gp] <= DOF_MAX_SAMPLES))
+                return DOF_ERR_OUT_OF_RANGE;
+    for (gp = 0; gp < rc->npx; gp++) {
+        size_t i0 = pix_first(rc, gp), i1 = i0 + (size_t)pix_count(rc, gp);
+        float *r = crange + 2 * gp, *rm = rowmax + gp / w;
+        for (i = i0; i < i1; i++) {
+            const dof_lf_sample *s = &rc->samples[i];
+            double c;
+            if (!sample_ok(s))
+                return DOF_ERR_OUT_OF_RANGE;
+            c = (1.0 / (double)s->z - cam->inv_focus) / rc->pitch;
+            shift[i] = s->fixed ? 0.0f : (float)c;
+            if (fabs(shift[i]) > *rm)
+                *rm = fabsf(shift[i]);
+            if (fabs(c) > cmax && !s->fixed)
+                cmax = fabs(c);
+            if (i == i0 || shift[i] < r[0])
                 r[0] = shift[i];
-            if (i % (size_t)spp == 0 || shift[i] > r[1])
+            if (i == i0 || shift[i] > r[1])
                 r[1] = shift[i];
         }
     }
@@ -354,18 +384,20 @@ static double edge_blur(const recon *rc, double z)
 static dof_status band_buffers(recon *rc)
 {
     const size_t w = rc->w;
-    const int cells = rc->cells, spp = rc->spp;
-    size_t bh, nc;
+    const int cells = rc->cells;
+    size_t bh, nc, nown, nsrc;
     bh = rc->bh = (size_t)(rc->y1 - rc->y0);
     /* the band's cells and a ring of one cell around it, so that hole
      * filling sees the same neighbours whatever the band */
     nc = rc->nc = (bh * (size_t)cells + 2) * (w * (size_t)cells + 2);
     /* the splat indexes cells and samples with 32 bits: a band past that
      * would need more than 100 GB of cells or samples anyway */
-    if (nc >= (size_t)INT32_MAX || (size_t)(rc->sy1 - rc->sy0) * w * (size_t)spp >= (size_t)UINT32_MAX)
+    nown = pix_first(rc, (size_t)rc->y1 * w) - rc->own0;
+    nsrc = pix_first(rc, (size_t)rc->sy1 * w) - pix_first(rc, (size_t)rc->sy0 * w);
+    if (nc >= (size_t)INT32_MAX || nsrc >= (size_t)UINT32_MAX)
         return DOF_ERR_NO_MEMORY;
     rc->buf = malloc(nc * sizeof *rc->buf);
-    rc->own = malloc(bh * w * (size_t)spp * sizeof *rc->own);
+    rc->own = malloc((nown ? nown : 1) * sizeof *rc->own);
     rc->ofr = calloc(bh * w, sizeof *rc->ofr);
     rc->blur = calloc(bh * w, sizeof *rc->blur);
     rc->tier = calloc(bh * w, 1);
@@ -386,9 +418,10 @@ static dof_status band_buffers(recon *rc)
  * sorted in own) see at most two surfaces: its own_front, and its blur. */
 static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
 {
-    const int spp = rc->spp;
+    const size_t gp = p + (size_t)rc->y0 * rc->w;
+    const int spp = pix_count(rc, gp);
     const double sharp_px = rc->sharp_px;
-    const float *z = rc->own + p * (size_t)spp;
+    const float *z = rc->own + (pix_first(rc, gp) - rc->own0);
     own_front *of = &rc->ofr[p];
     double zfar = z[0];
     int k, m = 1, nr = 0;
@@ -430,13 +463,13 @@ static void classify_pixel(recon *rc, int x, int y)
 {
     const dof_camera *cam = rc->cam;
     const dof_lf_sample *samples = rc->samples;
-    const size_t w = rc->w;
-    const int spp = rc->spp;
+    const size_t w = rc->w, gp = (size_t)y * w + (size_t)x;
+    const int spp = pix_count(rc, gp);
     const double lmax = rc->lmax;
     unsigned char *fallback = rc->fallback;
-    float *own = rc->own;
+    float *own = rc->own + (pix_first(rc, gp) - rc->own0);
     border_test *bt = rc->bt;
-    const dof_lf_sample *s = samples + ((size_t)y * w + (size_t)x) * (size_t)spp;
+    const dof_lf_sample *s = samples + pix_first(rc, gp);
     size_t p = (size_t)(y - rc->y0) * w + (size_t)x;
     int k, sharp = 1;
     /* its own shift range, which its neighbours' replace below but in a
@@ -474,11 +507,11 @@ static void classify_pixel(recon *rc, int x, int y)
      * keeps two layers, so a third would be lost in every view.  (Only a
      * pixel that may be resolved reads its sorted depths.) */
     if (!fallback[p]) {
-        const float *z = own + p * (size_t)spp;
+        const float *z = own;
         int surfaces = 1;
         for (k = 0; k < spp; k++)
-            own[p * (size_t)spp + (size_t)k] = s[k].z;
-        sort_floats(own + p * (size_t)spp, spp);
+            own[k] = s[k].z;
+        sort_floats(own, spp);
         for (k = 1; k < spp; k++)
             if (!same_surface(&rc->rule, z[k], z[k - 1]))
                 surfaces++;
@@ -619,9 +652,11 @@ static int mark_needed(recon *rc, int t)
 
 /* 1 when sample s, whose shift is c, may land in a needed cell in a view
  * whose lens coordinates lie in [lxa, lxb] x [lya, lyb]: the box of cells
- * it spans over them holds a needed one (the summed-area table sat). */
+ * it spans over them, grown by margin cells on every side (the square a
+ * weighted sample covers, box_add), holds a needed one (the summed-area
+ * table sat). */
 static int lands_needed(const recon *rc, const dof_lf_sample *s, double c, double lxa, double lxb,
-                        double lya, double lyb)
+                        double lya, double lyb, double margin)
 {
     const int cells = rc->cells;
     const size_t cwi = rc->w * (size_t)cells + 2, chi = rc->bh * (size_t)cells + 2;
@@ -633,8 +668,8 @@ static int lands_needed(const recon *rc, const dof_lf_sample *s, double c, doubl
     double qb = ((double)s->px + ((double)s->lx - lxb) * c) * cells - cx0;
     double ra = ((double)s->py + (lya - (double)s->ly) * c) * cells - cy0;
     double rb = ((double)s->py + (lyb - (double)s->ly) * c) * cells - cy0;
-    double xlo = qa < qb ? qa : qb, xhi = qa < qb ? qb : qa;
-    double ylo = ra < rb ? ra : rb, yhi = ra < rb ? rb : ra;
+    double xlo = (qa < qb ? qa : qb) - margin, xhi = (qa < qb ? qb : qa) + margin;
+    double ylo = (ra < rb ? ra : rb) - margin, yhi = (ra < rb ? rb : ra) + margin;
     size_t x0c, x1c, y0c, y1c;
     if (!(xhi >= 0 && xlo < cw && yhi >= 0 && ylo < ch))
         return 0;
@@ -647,7 +682,7 @@ static int lands_needed(const recon *rc, const dof_lf_sample *s, double c, doubl
 }
 
 /* Sample i appended to the splat list: what the splat reads of it. */
-static void splat_append(recon *rc, size_t i)
+static void splat_append(recon *rc, size_t i, float weight)
 {
     const dof_lf_sample *s = &rc->samples[i];
     const size_t nsp = rc->nsp, nmax = rc->nmax;
@@ -663,6 +698,7 @@ static void splat_append(recon *rc, size_t i)
     t->r = s->r;
     t->g = s->g;
     t->b = s->b;
+    t->w = weight;
     t->fixed = s->fixed ? FIXED_BIT : 0;
 }
 
@@ -678,13 +714,13 @@ static void splat_append(recon *rc, size_t i)
 static dof_status splat_list(recon *rc, const double *vl, int tv)
 {
     const size_t w = rc->w, cwi = w * (size_t)rc->cells + 2, chi = rc->bh * (size_t)rc->cells + 2;
-    const int spp = rc->spp, y0 = rc->y0, y1 = rc->y1;
+    const int y0 = rc->y0, y1 = rc->y1;
     const unsigned char *needed = rc->needed;
     double lxa = vl[0], lxb = vl[0], lya = vl[1], lyb = vl[1];
     int32_t *sat;
-    size_t row, u, v, i;
+    size_t row, u, v, i, gp;
     int j;
-    rc->nmax = (size_t)(rc->sy1 - rc->sy0) * w * (size_t)spp;
+    rc->nmax = pix_first(rc, (size_t)rc->sy1 * w) - pix_first(rc, (size_t)rc->sy0 * w);
     for (j = 1; j < tv; j++) {
         lxa = vl[2 * j] < lxa ? vl[2 * j] : lxa;
         lxb = vl[2 * j] > lxb ? vl[2 * j] : lxb;
@@ -706,12 +742,19 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
          * the band (with the bound the band's reach uses) lands nothing in
          * it */
         double rr = rc->rowmax[row] * 2.0 * sqrt(2.0) * rc->cam->lens_radius + 2.0;
-        size_t last = (row + 1) * w * (size_t)spp;
         if ((double)row + rr < y0 || (double)row - rr > y1)
             continue;
-        for (i = row * w * (size_t)spp; i < last; i++)
-            if (lands_needed(rc, &rc->samples[i], rc->shift[i], lxa, lxb, lya, lyb))
-                splat_append(rc, i);
+        for (gp = row * w; gp < (row + 1) * w; gp++) {
+            /* each sample stands for 1/n of its pixel: spp / n of the
+             * 1/spp a sample of a uniform render does (exactly 1 there) */
+            const int n = pix_count(rc, gp);
+            const float weight = rc->first ? (float)((double)rc->spp / n) : 1.0f;
+            const double margin = weight != 1.0f ? sqrt((double)weight / rc->spp) * rc->cells / 2 + 1 : 0;
+            const size_t last = pix_first(rc, gp) + (size_t)n;
+            for (i = pix_first(rc, gp); i < last; i++)
+                if (lands_needed(rc, &rc->samples[i], rc->shift[i], lxa, lxb, lya, lyb, margin))
+                    splat_append(rc, i, weight);
+        }
     }
     free(rc->sat);
     rc->sat = NULL;
@@ -719,6 +762,48 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
     if (!rc->cidx)
         return DOF_ERR_NO_MEMORY;
     return DOF_OK;
+}
+
+/* Splat sample i of the list, which stands for more (or less) of its
+ * pixel than a uniform sample (a pixel of an adaptive render with fewer
+ * samples than spp), over the cells its share of the pixel covers when
+ * moved to lens point lv: a square of its area, 1/n px^2, about its
+ * moved position, each covered cell taking the part of its weight that
+ * falls in it.  Spread so, a pixel traced once where nothing varies still
+ * covers the cells its whole area moves to, not one cell at full weight
+ * and its neighbours at none. */
+static void box_add(recon *rc, size_t i, const double lv[2], double cx0, double cy0, double cw,
+                    double ch, int32_t cwn)
+{
+    const size_t nmax = rc->nmax;
+    const float *spx = rc->spx;
+    const splat *sp = &rc->sp[i];
+    const int cells = rc->cells;
+    double c = spx[i + 4 * nmax];
+    double qx = ((double)spx[i] + ((double)spx[i + 2 * nmax] - lv[0]) * c) * cells - cx0;
+    double qy = ((double)spx[i + nmax] + (lv[1] - (double)spx[i + 3 * nmax]) * c) * cells - cy0;
+    /* the side, in cells: sqrt(w / spp) px */
+    double side = sqrt((double)sp->w / rc->spp) * cells, h = side / 2;
+    double x0 = qx - h, x1 = qx + h, y0 = qy - h, y1 = qy + h;
+    int cx, cy, cxa, cxb, cya, cyb;
+    if (!(x1 > 0 && x0 < cw && y1 > 0 && y0 < ch))
+        return;
+    cxa = x0 < 0 ? 0 : (int)x0;
+    cxb = x1 >= cw ? (int)cw - 1 : (int)x1;
+    cya = y0 < 0 ? 0 : (int)y0;
+    cyb = y1 >= ch ? (int)ch - 1 : (int)y1;
+    for (cy = cya; cy <= cyb; cy++)
+        for (cx = cxa; cx <= cxb; cx++) {
+            size_t ci = (size_t)cy * (size_t)cwn + (size_t)cx;
+            double ox = (x1 < cx + 1 ? x1 : cx + 1) - (x0 > cx ? x0 : cx);
+            double oy = (y1 < cy + 1 ? y1 : cy + 1) - (y0 > cy ? y0 : cy);
+            splat part;
+            if (!rc->needed[ci] || !(ox > 0 && oy > 0))
+                continue;
+            part = *sp;
+            part.w = (float)((double)sp->w * ox * oy / (side * side));
+            cell_add(&rc->buf[ci], &part, &rc->rule);
+        }
 }
 
 /* The cells of the view from lens point lv: each sample's cell in this
@@ -741,9 +826,14 @@ static void view_splat(recon *rc, const double lv[2])
     for (i = 0; i < nc; i++)
         buf[i].f.n = buf[i].b.n = 0;
     dof__recon_splat_cells(nsp, rc->nmax, rc->spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
-    for (i = 0; i < nsp; i++)
+    for (i = 0; i < nsp; i++) {
+        if (sp[i].w != 1.0f) {
+            box_add(rc, i, lv, cx0, cy0, cw, ch, cwn);
+            continue;
+        }
         if (needed[cidx[i]])
             cell_add(&buf[cidx[i]], &sp[i], &rule);
+    }
 }
 
 /* Cell ci (of a grid cw cells wide) of pixel p, whose own nearest surface
@@ -768,7 +858,7 @@ static ALWAYS_INLINE void cell_behind_own(recon *rc, size_t p, size_t ci, size_t
     if (beh && (beh->n & FIXED_BIT))
         rc->fallback[p] = 1;
     for (q = 0; q < 3; q++) {
-        double back = beh ? (q == 0 ? beh->r : q == 1 ? beh->g : beh->b) / COUNT(*beh)
+        double back = beh ? (q == 0 ? beh->r : q == 1 ? beh->g : beh->b) / beh->w
                           : of->has_rest ? of->rest[q] : of->f[q];
         v[q] = mix(of->a, of->f[q], back);
     }
@@ -789,7 +879,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
 {
     const cell *c = &rc->buf[ci];
     const layer *f = &c->f, *bk;
-    double a, nf = COUNT(*f);
+    double a, nf = COUNT(*f) ? f->w : 0;
     const own_front *of = &rc->ofr[p];
     const same_rule *rule = &rc->rule;
     if (of->sharp && !(nf && f->z < of->z && !same_surface(rule, f->z, of->z))) {
@@ -799,7 +889,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     if (!nf) {
         /* nothing reached the cell: what lies around */
         f = farthest_around(rc->buf, ci, cw);
-        nf = COUNT(*f);
+        nf = COUNT(*f) ? f->w : 0;
         if (!nf)
             return 0;
         bk = f;
@@ -817,14 +907,15 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     if (f == bk)
         a = 1.0;
     else if (edge_blur(rc, f->z) < rc->sharp_px)
-        a = own_cover(rc->own + p * (size_t)rc->spp, rc->spp, f->zfar, rule);
+        a = own_cover(rc->own + (pix_first(rc, p + (size_t)rc->y0 * rc->w) - rc->own0),
+                      pix_count(rc, p + (size_t)rc->y0 * rc->w), f->zfar, rule);
     else if (front_inside(rc->buf, ci, cw, f, rule))
         a = 1.0;
     else
         a = nf / rc->expect;
-    v[0] = mix(a, f->r / nf, bk->r / COUNT(*bk));
-    v[1] = mix(a, f->g / nf, bk->g / COUNT(*bk));
-    v[2] = mix(a, f->b / nf, bk->b / COUNT(*bk));
+    v[0] = mix(a, f->r / nf, bk->r / bk->w);
+    v[1] = mix(a, f->g / nf, bk->g / bk->w);
+    v[2] = mix(a, f->b / nf, bk->b / bk->w);
     return 1;
 }
 
@@ -858,7 +949,8 @@ static ALWAYS_INLINE void pixel_in_view(recon *rc, int t, const double lv[2], in
          * mean, an unbiased estimate of the whole lens, stands in for the
          * view */
         double m[3] = {0, 0, 0};
-        got = dof__recon_own_sum(rc->samples + ((size_t)(y + rc->y0) * rc->w + (size_t)x) * (size_t)rc->spp, rc->spp,
+        const size_t gp = (size_t)(y + rc->y0) * rc->w + (size_t)x;
+        got = dof__recon_own_sum(rc->samples + pix_first(rc, gp), pix_count(rc, gp),
                       NULL, m);
         r = m[0];
         g = m[1];
@@ -919,7 +1011,7 @@ static unsigned char kept_mean(recon *rc, size_t p, const dof_lf_sample *s, doub
 {
     dof_reconstruct_stats *stats = rc->stats;
     const unsigned char *fallback = rc->fallback;
-    const int spp = rc->spp;
+    const int spp = pix_count(rc, p + (size_t)rc->y0 * rc->w);
     double m[3] = {0, 0, 0};
     unsigned char kind;
     dof__recon_own_sum(s, spp, NULL, m);
@@ -955,11 +1047,12 @@ static unsigned char kept_mean(recon *rc, size_t p, const dof_lf_sample *s, doub
  * within REST_RINGS pixels has its lens point there either. */
 static void partial_value(recon *rc, size_t p, int x, int y, const dof_lf_sample *s, double v[3])
 {
-    const int spp = rc->spp;
+    const int spp = pix_count(rc, p + (size_t)rc->y0 * rc->w);
     double m[3] = {0, 0, 0}, fv = rc->vpart[p];
     int n = dof__recon_own_sum(s, spp, &rc->bt[p], m), ring;
     for (ring = 1; !n && ring <= REST_RINGS; ring++)
-        n = dof__recon_ring_sum(rc->samples, rc->cam->width, rc->cam->height, spp, x, y, ring, &rc->bt[p], m);
+        n = dof__recon_ring_sum(rc->samples, rc->first, rc->cam->width, rc->cam->height, rc->spp, x, y,
+                                ring, &rc->bt[p], m);
     if (!n)
         n = dof__recon_own_sum(s, spp, NULL, m);
     v[0] = fv * rc->acc[p][0] / rc->nviews[p] + (1 - fv) * m[0] / n;
@@ -976,7 +1069,7 @@ static void write_pixel(recon *rc, int x, int y)
     size_t p = (size_t)(y - rc->y0) * w + (size_t)x;
     float *out = rc->rgbz + 4 * ((size_t)(y - rc->y0) * rc->stride + (size_t)x);
     double v[3];
-    const dof_lf_sample *s = rc->samples + ((size_t)y * w + (size_t)x) * (size_t)rc->spp;
+    const dof_lf_sample *s = rc->samples + pix_first(rc, (size_t)y * w + (size_t)x);
     unsigned char kind = DOF_RECON_RESOLVED;
     if (rc->fallback[p] || rc->nviews[p] == 0) {
         kind = kept_mean(rc, p, s, v);
@@ -1047,7 +1140,7 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     int t;
     if (!cam || !samples || !rgbz)
         return DOF_ERR_NULL;
-    if (dof_reconstruct_defaults(opt, &o) != DOF_OK || spp < 1 || spp > DOF_MAX_SAMPLES ||
+    if (dof_reconstruct_defaults(opt, &o) != DOF_OK || (o.first && o.first[0] != 0) || spp < 1 || spp > DOF_MAX_SAMPLES ||
         y0 < 0 || y1 > cam->height || y0 > y1 || stride < (size_t)cam->width)
         return DOF_ERR_OUT_OF_RANGE;
     if (y0 == y1)

@@ -47,15 +47,19 @@ int dof__recon_own_sum(const dof_lf_sample *s, int spp, const border_test *t, do
 
 /* The samples of the pixels at Chebyshev distance `ring` from (x, y)
  * whose lens points would show, at the pixel of t, what was not traced,
- * summed into sum (added to it; dof__recon_own_sum for each).  Returns how many were
+ * summed into sum (added to it; dof__recon_own_sum for each; pixel p's
+ * samples from first[p], or p spp where first is NULL).  Returns how many were
  * summed. */
-int dof__recon_ring_sum(const dof_lf_sample *samples, int w, int h, int spp, int x, int y,
-                         int ring, const border_test *t, double sum[3])
+int dof__recon_ring_sum(const dof_lf_sample *samples, const size_t *first, int w, int h, int spp,
+                        int x, int y, int ring, const border_test *t, double sum[3])
 {
     int nx, ny, n = 0;
     for (ny = y - ring; ny <= y + ring; ny++)
         for (nx = x - ring; nx <= x + ring; nx++)
-            if (nx >= 0 && ny >= 0 && nx < w && ny < h && (abs(nx - x) == ring || abs(ny - y) == ring))
-                n += dof__recon_own_sum(samples + ((size_t)ny * (size_t)w + (size_t)nx) * (size_t)spp, spp, t, sum);
+            if (nx >= 0 && ny >= 0 && nx < w && ny < h && (abs(nx - x) == ring || abs(ny - y) == ring)) {
+                size_t gp = (size_t)ny * (size_t)w + (size_t)nx;
+                n += first ? dof__recon_own_sum(samples + first[gp], (int)(first[gp + 1] - first[gp]), t, sum)
+                           : dof__recon_own_sum(samples + gp * (size_t)spp, spp, t, sum);
+            }
     return n;
 }

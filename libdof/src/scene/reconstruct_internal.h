@@ -63,9 +63,10 @@ void dof__recon_neighbour_shifts(const float *crange, int w, int h, int x, int y
 int dof__recon_own_sum(const dof_lf_sample *s, int spp, const border_test *t, double sum[3]);
 
 /* dof__recon_own_sum over the pixels at Chebyshev distance ring from
- * (x, y); how many. */
-int dof__recon_ring_sum(const dof_lf_sample *samples, int w, int h, int spp, int x, int y,
-                        int ring, const border_test *t, double sum[3]);
+ * (x, y) (pixel p's samples from first[p], or p spp when first is NULL);
+ * how many. */
+int dof__recon_ring_sum(const dof_lf_sample *samples, const size_t *first, int w, int h, int spp,
+                        int x, int y, int ring, const border_test *t, double sum[3]);
 
 /* The cell of each of the splat list's n samples in the view from lens
  * point (lv0, lv1), into cid (dump where it lands outside the grid). */

@@ -23,24 +23,25 @@ double dof_reconstruct_shift(const dof_camera *cam, double z)
     return (1.0 / z - cam->inv_focus) / pitch;
 }
 
-double dof_reconstruct_kept_share(const dof_lf_sample *samples, int spp,
-                                  const unsigned char *kinds, size_t npixels)
+/* The kept pixels' share of the samples' variance: pixel p's n samples
+ * from samples + (first ? first[p] : p spp). */
+static double kept_share(const dof_lf_sample *samples, int spp, const size_t *first,
+                         const unsigned char *kinds, size_t npixels)
 {
     double kept = 0, all = 0;
     size_t p;
-    if (!samples || !kinds || spp < 1)
-        return -1;
-    if (spp < 2)
-        return 0;
     for (p = 0; p < npixels; p++) {
-        const dof_lf_sample *s = samples + p * (size_t)spp;
+        const dof_lf_sample *s = samples + (first ? first[p] : p * (size_t)spp);
+        const int n = first ? (int)(first[p + 1] - first[p]) : spp;
         double m[3] = {0, 0, 0}, q = 0, v;
         int k, c, saturated = 0;
-        dof__recon_own_sum(s, spp, NULL, m);
+        if (n < 2)
+            continue;
+        dof__recon_own_sum(s, n, NULL, m);
         for (c = 0; c < 3; c++)
-            m[c] /= spp;
+            m[c] /= n;
         /* squares about the mean, not the mean of squares: no cancellation */
-        for (k = 0; k < spp; k++) {
+        for (k = 0; k < n; k++) {
             double dr = s[k].r - m[0], dg = s[k].g - m[1], db = s[k].b - m[2];
             q += dr * dr + dg * dg + db * db;
             saturated |= !(s[k].r < FLT_MAX && s[k].g < FLT_MAX && s[k].b < FLT_MAX);
@@ -49,12 +50,34 @@ double dof_reconstruct_kept_share(const dof_lf_sample *samples, int spp,
          * tells no variance, and would swamp every other pixel's */
         if (saturated)
             continue;
-        v = q / (3.0 * (spp - 1) * spp);
+        v = q / (3.0 * (n - 1) * n);
         all += v;
         if (kinds[p] >= DOF_RECON_FIXED && kinds[p] <= DOF_RECON_COMPLEX)
             kept += v;
     }
     return all > 0 ? kept / all : 0;
+}
+
+double dof_reconstruct_kept_share(const dof_lf_sample *samples, int spp,
+                                  const unsigned char *kinds, size_t npixels)
+{
+    if (!samples || !kinds || spp < 1)
+        return -1;
+    if (spp < 2)
+        return 0;
+    return kept_share(samples, spp, NULL, kinds, npixels);
+}
+
+double dof_reconstruct_kept_share_counts(const dof_lf_sample *samples, const size_t *first,
+                                         const unsigned char *kinds, size_t npixels)
+{
+    size_t p;
+    if (!samples || !first || !kinds)
+        return -1;
+    for (p = 0; p < npixels; p++)
+        if (!(first[p + 1] > first[p]))
+            return -1;
+    return kept_share(samples, 0, first, kinds, npixels);
 }
 
 dof_status dof_reconstruct_defaults(const dof_reconstruct_options *opt,

@@ -66,8 +66,21 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
         return DOF_ERR_OUT_OF_RANGE;
     if (o.adaptive && !o.spp_map)
         return DOF_ERR_NULL;
+    if (o.adaptive && o.samples && !o.sample_first)
+        return DOF_ERR_NULL;
+    /* an adaptive render's samples go where the offsets say: every pixel of
+     * the tile must have room for exactly its count, checked before any
+     * is written */
     if (o.adaptive && o.samples)
-        return DOF_ERR_OUT_OF_RANGE;
+        for (y = y0; y < y1; y++)
+            for (x = x0; x < x1; x++) {
+                size_t p = (size_t)y * (size_t)cam->width + (size_t)x;
+                uint32_t m = o.spp_map[p];
+                size_t n = m < 1 ? 1 : m > DOF_MAX_SAMPLES ? DOF_MAX_SAMPLES : m;
+                if (!(o.sample_first[p + 1] >= o.sample_first[p] &&
+                      o.sample_first[p + 1] - o.sample_first[p] == n))
+                    return DOF_ERR_OUT_OF_RANGE;
+            }
     if ((unsigned)o.sampler > (unsigned)DOF_SAMPLER_RANDOM ||
         (unsigned)o.filter > (unsigned)DOF_FILTER_POINT)
         return DOF_ERR_OUT_OF_RANGE;
@@ -125,8 +138,9 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                 for (i = 0; i < m; i++) {
                     dof_rgb c;
                     if (o.samples) {
-                        dof_lf_sample *ls = o.samples + ((size_t)y * (size_t)cam->width +
-                                                         (size_t)x) * (size_t)spp + (size_t)(s + i);
+                        size_t gp = (size_t)y * (size_t)cam->width + (size_t)x;
+                        dof_lf_sample *ls = o.samples + (size_t)(s + i) +
+                                            (o.adaptive ? o.sample_first[gp] : gp * (size_t)spp);
                         c = lf_trace(scene, cam, &rays[i], smp + 4 * i, lens + 2 * i,
                                      transparency, cand, ncand, ls);
                     } else {
