@@ -18,6 +18,13 @@
  *   6. The kinds output: the same for any bands, each kind counted in its
  *      statistic, a kept pixel equal to its own samples' mean, and the
  *      near card's in-focus interior kept as sharp.
+ *   7. Per-pixel counts (an adaptive render's samples): counts all equal
+ *      to spp give spp's bits; the render records each pixel's samples at
+ *      its offsets and refuses missing or wrong ones; the card from
+ *      libdof's plan (a quarter of the rays) within 1.25 of uniform
+ *      reconstruction's RMSE, from a checkerboard of 1 and 31 samples
+ *      within 2.5, both with the mean within 0.2 % and the same bits on 1
+ *      and 3 bands.
  *
  * Prints its figures and exits 1 if a promise fails. */
 #include "dof_scene.h"
@@ -221,25 +228,58 @@ static void test_stay(void)
 /* Renders with the sample hook, then reconstructs in `bands` bands with
  * the options `ro` (NULL: the defaults; its kinds, if set, take the whole
  * image's, each band writing its rows). */
+static int render_counts(const dof_scene *sc, const dof_camera *cam, int spp, uint64_t seed,
+                         const uint32_t *counts, const dof_reconstruct_options *ro, int bands,
+                         float *uniform, float *recon, dof_reconstruct_stats *st, double *rays);
+
 static int render_both(const dof_scene *sc, const dof_camera *cam, int spp, uint64_t seed,
                        const dof_reconstruct_options *ro, int bands, float *uniform, float *recon,
                        dof_reconstruct_stats *st)
 {
-    size_t n = (size_t)cam->width * (size_t)cam->height;
-    dof_lf_sample *s = malloc(n * (size_t)spp * sizeof *s);
+    return render_counts(sc, cam, spp, seed, NULL, ro, bands, uniform, recon, st, NULL);
+}
+
+/* render_both with per-pixel counts (NULL: spp every pixel): an adaptive
+ * render of them into `uniform`, its samples at the offsets of the counts
+ * laid end to end, reconstructed with them (spp the count they are
+ * measured in); the camera rays into *rays. */
+static int render_counts(const dof_scene *sc, const dof_camera *cam, int spp, uint64_t seed,
+                         const uint32_t *counts, const dof_reconstruct_options *ro, int bands,
+                         float *uniform, float *recon, dof_reconstruct_stats *st, double *rays)
+{
+    size_t n = (size_t)cam->width * (size_t)cam->height, total = n * (size_t)spp, k;
+    size_t *first = counts ? malloc((n + 1) * sizeof *first) : NULL;
+    dof_lf_sample *s;
     dof_render_options o;
     dof_reconstruct_options bo;
     int b, ok = 1;
-    if (!s)
+    if (counts) {
+        if (!first)
+            return 0;
+        first[0] = 0;
+        for (k = 0; k < n; k++)
+            first[k + 1] = first[k] + counts[k];
+        total = first[n];
+    }
+    s = malloc(total * sizeof *s);
+    if (!s) {
+        free(first);
         return 0;
+    }
+    if (rays)
+        *rays = (double)total;
     memset(&o, 0, sizeof o);
     o.spp = spp;
     o.seed = seed;
     o.samples = s;
+    o.adaptive = counts != NULL;
+    o.spp_map = counts;
+    o.sample_first = first;
     if (ro)
         bo = *ro;
     else
         memset(&bo, 0, sizeof bo);
+    bo.first = first;
     if (dof_render_tile(sc, cam, &o, 0, 0, cam->width, cam->height, uniform,
                         (size_t)cam->width) != DOF_OK)
         ok = 0;
@@ -253,6 +293,7 @@ static int render_both(const dof_scene *sc, const dof_camera *cam, int spp, uint
             ok = 0;
     }
     free(s);
+    free(first);
     return ok;
 }
 
@@ -274,8 +315,10 @@ static double overlap(double a, double b, double lo, double hi)
  * scores only the pixels within band px of the border, over `seeds`
  * renders. */
 static double card_case(double cx0, double cx1, double hy, double zc, int band, int seeds,
-                        int max_views, int check_tiers)
+                        int max_views, int check_tiers, int counts_mode)
 {
+    static uint32_t counts[96 * 64];
+    double rays = 0, r1;
     enum { W = 96, H = 64, Q = 128 };
     static float uni[W * H * 4], rec[W * H * 4];
     static double ref[W * H], lens[Q * Q][2];
@@ -333,8 +376,21 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
     memset(&st, 0, sizeof st);
     memset(&ro, 0, sizeof ro);
     ro.max_views = max_views;
+    if (counts_mode == 1) {
+        /* libdof's plan for 16 spp */
+        dof_render_options po;
+        memset(&po, 0, sizeof po);
+        po.spp = 16;
+        if (dof_adaptive_plan(sc, &cam, &po, counts) != DOF_OK)
+            EXPECT(0, "plan");
+    } else if (counts_mode == 2) {
+        /* a checkerboard of 1 and 31 samples: 16 on average */
+        for (i = 0; i < W * H; i++)
+            counts[i] = (i % W + i / W) % 2 ? 31 : 1;
+    }
     for (k = 0; k < seeds; k++) {
-        if (!render_both(sc, &cam, 16, (uint64_t)k, &ro, 1, uni, rec, &st)) {
+        if (!render_counts(sc, &cam, 16, (uint64_t)k, counts_mode ? counts : NULL, &ro, 1, uni, rec,
+                           &st, &r1)) {
             EXPECT(0, "render");
             dof_scene_free(sc);
             return NAN;
@@ -354,6 +410,16 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
                 m_uni += uni[4 * p];
                 n++;
             }
+        rays += r1 / (W * H) / seeds;
+    }
+    if (counts_mode) {
+        /* the same counts on 1 and 3 bands */
+        static float r3[W * H * 4];
+        int same = render_counts(sc, &cam, 16, 0, counts, &ro, 1, uni, rec, NULL, NULL) &&
+                   render_counts(sc, &cam, 16, 0, counts, &ro, 3, uni, r3, NULL, NULL) &&
+                   memcmp(rec, r3, sizeof r3) == 0;
+        printf("bands: 1 and 3 bands with per-pixel counts %s\n", same ? "bit-identical" : "DIFFER");
+        EXPECT(same, "bands differ with per-pixel counts");
     }
     if (check_tiers) {
         /* with pixels on more views than others: 1 and 5 bands */
@@ -389,10 +455,13 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
                e_r, e_u);
         EXPECT(fabs(m_rec / m_ref - 1) <= 0.005, "border card: mean off by %g", m_rec / m_ref - 1);
     } else {
-        printf("card (CoC %.1f px) at 16 spp, %s: RMSE uniform %.5f, reconstruct %.5f; means "
-               "reference %.5f, uniform %.5f, reconstruct %.5f (%+.3f %%)\n",
-               2 * fabs(c) * cam.lens_radius, max_views ? "64 views" : "default views", e_u,
-               e_r, m_ref / n, m_uni / n, m_rec / n, 100 * (m_rec / m_ref - 1));
+        printf("card (CoC %.1f px) at 16 spp%s, %s: RMSE %s %.5f, reconstruct %.5f; means "
+               "reference %.5f, %s %.5f, reconstruct %.5f (%+.3f %%); %.2f camera rays a pixel\n",
+               2 * fabs(c) * cam.lens_radius,
+               counts_mode == 1 ? " (libdof's plan)" : counts_mode == 2 ? " (1 and 31 in a checkerboard)" : "",
+               max_views ? "64 views" : "default views", counts_mode ? "adaptive" : "uniform", e_u,
+               e_r, m_ref / n, counts_mode ? "adaptive" : "uniform", m_uni / n, m_rec / n,
+               100 * (m_rec / m_ref - 1), rays);
         EXPECT(e_r < e_u / 2, "card: reconstruction RMSE %g not below half uniform's %g", e_r, e_u);
         EXPECT(fabs(m_rec / m_ref - 1) <= 0.002, "card: mean off by %g", m_rec / m_ref - 1);
     }
@@ -402,10 +471,10 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
 
 static void test_card(void)
 {
-    double e64, et;
-    card_case(-0.05, 0.05, 0.035, 0.5, 0, 1, 0, 0);
+    double e64, et, e_uni, e_plan, e_chk;
+    e_uni = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 0);
     /* the frame's left edge is at x = -0.18 at 0.5 m */
-    card_case(-0.3, -0.08, 0.035, 0.5, 12, 8, 0, 0);
+    card_case(-0.3, -0.08, 0.035, 0.5, 12, 8, 0, 0, 0);
     /* A smaller card at 0.18 m (CoC 24 px; its blur ends 15 px from the
      * border): its edge pixels take 256 views, 1.5 px apart in its edge's
      * motion; with 64 they are 3 px apart and its blur is a sum of 64
@@ -417,11 +486,29 @@ static void test_card(void)
      * stood in for it, the mean was +0.44 %.  The cards are 1 um thick:
      * a 1 mm card's edges, which the exact convolution leaves out, add
      * about +0.15 % of light at this blur (docs/reconstruction.md). */
-    e64 = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 64, 0);
-    et = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 0, 1);
+    e64 = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 64, 0, 0);
+    et = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 0, 1, 0);
     printf("large blur: RMSE with 64 views %.5f, with the default tiers %.5f (%.2f)\n", e64, et,
            et / e64);
     EXPECT(et < 0.8 * e64, "large blur: the tiers' RMSE %g not below 0.8 of 64 views' %g", et, e64);
+    /* 7. Per-pixel counts: the card of the first case from libdof's plan
+     * for 16 spp, and from a checkerboard of 1 and 31 samples, whose
+     * one-sample pixels' samples weigh 16 each: the same promises (RMSE
+     * below half the adaptive render's, mean within 0.2 %) */
+    e_plan = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 1);
+    e_chk = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 2);
+    printf("per-pixel counts: RMSE from the plan %.2f, from the checkerboard %.2f of uniform "
+           "reconstruction's at 16 spp\n", e_plan / e_uni, e_chk / e_uni);
+    /* The plan traces about a quarter of uniform's rays here (the card's
+     * interior and the black around it once), and reconstruction from them
+     * is as good as from uniform's: measured 1.02 of its RMSE.  The
+     * checkerboard's one-sample pixels each stand for a whole pixel:
+     * spread over the cells their area covers, 2.06 of uniform
+     * reconstruction's RMSE; dropped into one cell at full weight, 3.0. */
+    EXPECT(e_plan < 1.25 * e_uni, "plan: RMSE %g not within 1.25 of uniform reconstruction's %g",
+           e_plan, e_uni);
+    EXPECT(e_chk < 2.5 * e_uni, "checkerboard: RMSE %g not within 2.5 of uniform reconstruction's %g",
+           e_chk, e_uni);
 }
 
 /* 4 and 5. A near card in focus over a bright blurred far card. */
@@ -676,10 +763,104 @@ static void test_kept_share(void)
     EXPECT(fabs(k - want) < 1e-12, "with an infinite radiance: %.9f, want %.9f", k, want);
 }
 
+/* Per-pixel counts through the API: counts all equal to spp give the
+ * bits spp gives; the render records an adaptive render's samples where
+ * the offsets say (each pixel's mean is its rendered value) and refuses
+ * missing or wrong offsets before writing; the reconstruction refuses
+ * offsets that do not increase; the kept share reads them. */
+static void test_counts_api(void)
+{
+    enum { W = 24, H = 16, S = 9 };
+    static const char *text =
+        "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 2;\n"
+        "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
+        "#include \"libdof.inc\"\n"
+        "background { rgb 0.2 }\n"
+        "#default { finish { ambient 0 diffuse 0 emission 1 } }\n"
+        "box { <-0.05, -0.03, 0.5>, <0.05, 0.03, 0.501> pigment { rgb <1, 0.5, 0.25> } }\n";
+    static float uni[W * H * 4], a[W * H * 4], b[W * H * 4];
+    static uint32_t counts[W * H];
+    static size_t first[W * H + 1];
+    static dof_lf_sample smp[W * H * 4 * S];
+    dof_scene *sc = parse(text, W, H);
+    dof_camera cam;
+    dof_render_options o;
+    dof_reconstruct_options ro;
+    int i, k, worst_ok = 1;
+    double worst = 0;
+    if (dof_scene_make_camera(sc, W, H, &cam) != DOF_OK) {
+        EXPECT(0, "camera");
+        return;
+    }
+    for (i = 0; i < W * H; i++)
+        counts[i] = S;
+    EXPECT(render_both(sc, &cam, S, 3, NULL, 1, uni, a, NULL) &&
+               render_counts(sc, &cam, S, 3, counts, NULL, 2, uni, b, NULL, NULL) &&
+               memcmp(a, b, sizeof a) == 0,
+           "counts all spp: not the bits of spp");
+    /* counts from 1 to 4 spp, recorded at their offsets */
+    first[0] = 0;
+    for (i = 0; i < W * H; i++) {
+        counts[i] = 1 + (uint32_t)((i * 7) % (4 * S));
+        first[i + 1] = first[i] + counts[i];
+    }
+    memset(&o, 0, sizeof o);
+    o.spp = S;
+    o.seed = 5;
+    o.adaptive = 1;
+    o.spp_map = counts;
+    o.samples = smp;
+    EXPECT(dof_render_tile(sc, &cam, &o, 0, 0, W, H, uni, W) == DOF_ERR_NULL,
+           "adaptive samples without offsets accepted");
+    o.sample_first = first;
+    first[5]++;
+    EXPECT(dof_render_tile(sc, &cam, &o, 0, 0, W, H, uni, W) == DOF_ERR_OUT_OF_RANGE,
+           "wrong offsets accepted");
+    first[5]--;
+    EXPECT(dof_render_tile(sc, &cam, &o, 0, 0, W, H, uni, W) == DOF_OK, "adaptive render");
+    for (i = 0; i < W * H; i++) {
+        double m = 0;
+        for (k = 0; k < (int)counts[i]; k++)
+            m += smp[first[i] + (size_t)k].r;
+        m /= counts[i];
+        worst = fabs(m - uni[4 * i]) > worst ? fabs(m - uni[4 * i]) : worst;
+        worst_ok &= fabs(m - uni[4 * i]) <= 1e-6 * fabs(m) + 1e-7;
+    }
+    printf("per-pixel counts: the recorded samples' means off the rendered pixels by at most "
+           "%.2g\n", worst);
+    EXPECT(worst_ok, "recorded samples' means off the rendered pixels by %g", worst);
+    memset(&ro, 0, sizeof ro);
+    ro.first = first;
+    EXPECT(dof_reconstruct_rows(&cam, smp, S, &ro, 0, H, a, W, NULL) == DOF_OK, "reconstruct");
+    first[7] = first[8];   /* a pixel of no samples */
+    EXPECT(dof_reconstruct_rows(&cam, smp, S, &ro, 0, H, a, W, NULL) == DOF_ERR_OUT_OF_RANGE,
+           "a pixel of no samples accepted");
+    first[7] = first[6] + counts[6];
+    {
+        /* the kept share: the same whether the counts are equal or given */
+        unsigned char kinds[W * H];
+        size_t eq[W * H + 1];
+        for (i = 0; i < W * H; i++)
+            kinds[i] = i % 3 ? DOF_RECON_RESOLVED : DOF_RECON_SHARP;
+        for (i = 0; i <= W * H; i++)
+            eq[i] = (size_t)i * 4;
+        EXPECT(dof_reconstruct_kept_share_counts(smp, eq, kinds, W * H) ==
+                   dof_reconstruct_kept_share(smp, 4, kinds, W * H),
+               "kept share: counts of 4 differ from spp 4");
+        EXPECT(dof_reconstruct_kept_share_counts(smp, first, kinds, W * H) >= 0,
+               "kept share with counts");
+        eq[3] = eq[2];
+        EXPECT(dof_reconstruct_kept_share_counts(smp, eq, kinds, W * H) == -1.0,
+               "kept share: a pixel of no samples accepted");
+    }
+    dof_scene_free(sc);
+}
+
 int main(void)
 {
     test_defaults();
     test_kept_share();
+    test_counts_api();
     test_rule();
     test_stay();
     test_card();

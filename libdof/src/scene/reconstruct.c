@@ -259,6 +259,8 @@ typedef struct recon {
     unsigned char *fallback;
     float *shift, *own, *rowmax;
     float *crange;           /* every pixel's least and greatest shift */
+    float *zrange;           /* with per-pixel counts: every pixel's nearest
+                                and farthest depth */
     float *blur;             /* a pixel's edge blur, px over the lens (0: none) */
     unsigned char *tier;
     unsigned char *needed;
@@ -337,7 +339,9 @@ static dof_status sample_shifts(recon *rc)
     shift = rc->shift = malloc(rc->ns * sizeof *rc->shift);
     rowmax = rc->rowmax = calloc((size_t)cam->height, sizeof *rc->rowmax);
     crange = rc->crange = malloc(2 * rc->npx * sizeof *rc->crange);
-    if (!shift || !rowmax || !crange)
+    if (rc->first)
+        rc->zrange = malloc(2 * rc->npx * sizeof *rc->zrange);
+    if (!shift || !rowmax || !crange || (rc->first && !rc->zrange))
         return DOF_ERR_NO_MEMORY;
     /* every pixel has from 1 to DOF_MAX_SAMPLES samples */
     if (rc->first)
@@ -363,6 +367,10 @@ static dof_status sample_shifts(recon *rc)
                 r[0] = shift[i];
             if (i == i0 || shift[i] > r[1])
                 r[1] = shift[i];
+            if (rc->zrange && (i == i0 || s->z < rc->zrange[2 * gp]))
+                rc->zrange[2 * gp] = s->z;
+            if (rc->zrange && (i == i0 || s->z > rc->zrange[2 * gp + 1]))
+                rc->zrange[2 * gp + 1] = s->z;
         }
     }
     reach = cmax * 2.0 * sqrt(2.0) * cam->lens_radius + 2.0;
@@ -681,10 +689,10 @@ static int lands_needed(const recon *rc, const dof_lf_sample *s, double c, doubl
            sat[(y1c + 1) * (cwi + 1) + x0c] + sat[y0c * (cwi + 1) + x0c] != 0;
 }
 
-/* Sample i appended to the splat list: what the splat reads of it. */
-static void splat_append(recon *rc, size_t i, float weight)
+/* Sample s, whose shift is c, appended to the splat list with its weight:
+ * what the splat reads of it. */
+static void splat_append(recon *rc, const dof_lf_sample *s, float c, float weight)
 {
-    const dof_lf_sample *s = &rc->samples[i];
     const size_t nsp = rc->nsp, nmax = rc->nmax;
     float *spx = rc->spx;
     splat *t;
@@ -692,7 +700,7 @@ static void splat_append(recon *rc, size_t i, float weight)
     spx[nsp + nmax] = s->py;
     spx[nsp + 2 * nmax] = s->lx;
     spx[nsp + 3 * nmax] = s->ly;
-    spx[nsp + 4 * nmax] = rc->shift[i];
+    spx[nsp + 4 * nmax] = c;
     t = &rc->sp[rc->nsp++];
     t->z = s->z;
     t->r = s->r;
@@ -700,6 +708,66 @@ static void splat_append(recon *rc, size_t i, float weight)
     t->b = s->b;
     t->w = weight;
     t->fixed = s->fixed ? FIXED_BIT : 0;
+}
+
+/* Sample k of the spp that stand in for pixel gp = (x, y) when it has
+ * only n < spp samples of its own (s, their shifts sc): a lens point and
+ * an image position of its own (rank-1 lattices over the lens and the
+ * pixel, shifted by numbers drawn from the seed and the pixel), and the
+ * depth, radiance and shift of the pixel's own sample whose lens point is
+ * nearest.  Moved into a view, a pixel's few samples land far apart (each
+ * by its own lens point's offset from the view's), and a surface seen by
+ * one sample a pixel is a scatter of points there, holes between them
+ * that show what lies behind; spp of these, as a uniform render's
+ * stratified samples would, cover it.  Exact where the pixel sees one
+ * surface of one radiance from the whole lens (the adaptive plan's one-
+ * sample pixels); elsewhere each of its samples stands for the part of
+ * the lens nearest it. */
+static void stand_in(const recon *rc, size_t gp, int k, const dof_lf_sample *s, const float *sc,
+                     int n, dof_lf_sample *out, float *c)
+{
+    const int spp = rc->spp;
+    uint64_t h = dof_hash64(rc->o.seed ^ (0xd1b54a32d192ed03ull * (uint64_t)(gp + 1)));
+    double s1 = (double)(h >> 11) * 0x1p-53, s2 = (double)(dof_hash64(h + 1) >> 11) * 0x1p-53;
+    double s3 = (double)(dof_hash64(h + 2) >> 11) * 0x1p-53, s4 = (double)(dof_hash64(h + 3) >> 11) * 0x1p-53;
+    double l[2], best = INFINITY;
+    int j, nearest = 0;
+    dof_camera_lens_point(rc->cam, fmod((k + 0.5) / spp + s1, 1.0), fmod(k * 0.61803398874989485 + s2, 1.0), l);
+    for (j = 0; j < n; j++) {
+        double dx = s[j].lx - l[0], dy = s[j].ly - l[1], d = dx * dx + dy * dy;
+        if (d < best) {
+            best = d;
+            nearest = j;
+        }
+    }
+    *out = s[nearest];
+    out->lx = (float)l[0];
+    out->ly = (float)l[1];
+    out->px = (float)((double)(gp % rc->w) + fmod(k * 0.75487766624669276 + s3, 1.0));
+    out->py = (float)((double)(gp / rc->w) + fmod(k * 0.56984029099805327 + s4, 1.0));
+    *c = sc[nearest];
+}
+
+/* 1 when pixel gp = (x, y) and its eight neighbours all see one surface:
+ * the nearest and farthest depth among their samples are one by the
+ * layers' rule.  A pixel of few samples there sees that surface from its
+ * whole lens (its own samples cannot tell: one sample always sees one
+ * surface, on a blurred edge as well). */
+static int flat_around(const recon *rc, size_t gp)
+{
+    const int x = (int)(gp % rc->w), y = (int)(gp / rc->w);
+    float lo = rc->zrange[2 * gp], hi = rc->zrange[2 * gp + 1];
+    int nx, ny;
+    for (ny = y - 1; ny <= y + 1; ny++)
+        for (nx = x - 1; nx <= x + 1; nx++) {
+            size_t q;
+            if (nx < 0 || ny < 0 || nx >= rc->cam->width || ny >= rc->cam->height)
+                continue;
+            q = (size_t)ny * rc->w + (size_t)nx;
+            lo = rc->zrange[2 * q] < lo ? rc->zrange[2 * q] : lo;
+            hi = rc->zrange[2 * q + 1] > hi ? rc->zrange[2 * q + 1] : hi;
+        }
+    return lo == hi || same_surface(&rc->rule, lo, hi);
 }
 
 /* The band's splat list for the tv views vl: every sample that lands in a
@@ -720,7 +788,10 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
     int32_t *sat;
     size_t row, u, v, i, gp;
     int j;
-    rc->nmax = pix_first(rc, (size_t)rc->sy1 * w) - pix_first(rc, (size_t)rc->sy0 * w);
+    /* a pixel of fewer than spp samples is splatted as spp stand-ins */
+    rc->nmax = 0;
+    for (gp = (size_t)rc->sy0 * w; gp < (size_t)rc->sy1 * w; gp++)
+        rc->nmax += (size_t)(pix_count(rc, gp) > rc->spp ? pix_count(rc, gp) : rc->spp);
     for (j = 1; j < tv; j++) {
         lxa = vl[2 * j] < lxa ? vl[2 * j] : lxa;
         lxb = vl[2 * j] > lxb ? vl[2 * j] : lxb;
@@ -746,14 +817,26 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
             continue;
         for (gp = row * w; gp < (row + 1) * w; gp++) {
             /* each sample stands for 1/n of its pixel: spp / n of the
-             * 1/spp a sample of a uniform render does (exactly 1 there) */
+             * 1/spp a sample of a uniform render does (exactly 1 there);
+             * a pixel of fewer is splatted as spp stand-ins of weight 1 */
             const int n = pix_count(rc, gp);
-            const float weight = rc->first ? (float)((double)rc->spp / n) : 1.0f;
+            const float weight = rc->first && n != rc->spp ? (float)((double)rc->spp / n) : 1.0f;
             const double margin = weight != 1.0f ? sqrt((double)weight / rc->spp) * rc->cells / 2 + 1 : 0;
-            const size_t last = pix_first(rc, gp) + (size_t)n;
-            for (i = pix_first(rc, gp); i < last; i++)
+            const size_t first = pix_first(rc, gp), last = first + (size_t)n;
+            if (n < rc->spp && flat_around(rc, gp)) {
+                int k;
+                for (k = 0; k < rc->spp; k++) {
+                    dof_lf_sample t;
+                    float c;
+                    stand_in(rc, gp, k, rc->samples + first, rc->shift + first, n, &t, &c);
+                    if (lands_needed(rc, &t, c, lxa, lxb, lya, lyb, 0))
+                        splat_append(rc, &t, c, 1.0f);
+                }
+                continue;
+            }
+            for (i = first; i < last; i++)
                 if (lands_needed(rc, &rc->samples[i], rc->shift[i], lxa, lxb, lya, lyb, margin))
-                    splat_append(rc, i, weight);
+                    splat_append(rc, &rc->samples[i], rc->shift[i], weight);
         }
     }
     free(rc->sat);
@@ -1115,6 +1198,7 @@ static void recon_free(recon *rc)
     free(rc->shift);
     free(rc->rowmax);
     free(rc->crange);
+    free(rc->zrange);
     free(rc->needed);
     free(rc->buf);
     free(rc->own);
