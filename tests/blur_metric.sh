@@ -46,6 +46,17 @@ for s in ladder-disk ladder-square; do
         2> "$out/$s-adaptive.log" || { echo "FAIL blur-metric: doftrace --adaptive $s"; exit 1; }
     run "$s-adaptive" 0 "$PC" measure scenes/$s.pov "$out/$s-adaptive.exr" --tolerance 0.1,0.01
 done
+# Reconstruction must not cost it either: the same two ladders at 16 spp,
+# from uniform samples and from the plan's (whose one-sample pixels, left
+# as they are, read the 16-px card 0.27 px small).
+for s in ladder-disk ladder-square; do
+    for m in reconstruct "adaptive --reconstruct"; do
+        tag=$(echo "$m" | tr -d ' -')
+        "$B/bin/doftrace" scenes/$s.pov -o "$out/$s-$tag.exr" -q --spp 16 --$m \
+            2> "$out/$s-$tag.log" || { echo "FAIL blur-metric: doftrace --$m $s"; exit 1; }
+        run "$s-$tag" 0 "$PC" measure scenes/$s.pov "$out/$s-$tag.exr" --tolerance 0.1,0.01
+    done
+done
 # Negative control 1: POV-Ray's aperture set to f/N (its lens radius is then
 # half): every blurred card reads half its expected size and must fail.
 run wrong-povray-aperture 1 "$PC" compare scenes/ladder-disk.pov --out "$out/wrong-pov" \

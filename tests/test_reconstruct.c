@@ -328,6 +328,8 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
     dof_reconstruct_stats st;
     dof_reconstruct_options ro;
     double x0, y0, x1, y1, c, dummy, e_u = 0, e_r = 0, m_ref = 0, m_rec = 0, m_uni = 0;
+    double m_in = 0;   /* the card's interior (reference exactly 1) */
+    int n_in = 0;
     dof_vec3 lo = {0, 0, 0}, hi = {0, 0, 0};
     int i, j, a, b, k, n = 0;
     /* focus at 2 m, f/1.4: the card's CoC is 7.1 px at 96 x 64 */
@@ -409,6 +411,10 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
                 m_rec += rec[4 * p];
                 m_uni += uni[4 * p];
                 n++;
+                if (band == 0 && ref[p] > 1 - 1e-12) {
+                    m_in += rec[4 * p];
+                    n_in++;
+                }
             }
         rays += r1 / (W * H) / seeds;
     }
@@ -462,6 +468,16 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
                max_views ? "64 views" : "default views", counts_mode ? "adaptive" : "uniform", e_u,
                e_r, m_ref / n, counts_mode ? "adaptive" : "uniform", m_uni / n, m_rec / n,
                100 * (m_rec / m_ref - 1), rays);
+        if (n_in)
+            printf("  its interior (%d pixels over the seeds, exactly 1): reconstruct %.5f\n", n_in,
+                   m_in / n_in);
+        /* Every view sees the interior covered.  (Traced once a pixel,
+         * as the plan traces it, its samples scatter in each view, each
+         * by its own lens point's offset; splatted as they are, -0.06 %
+         * here, and 1-2 % dark on the disk ladder's 16-px card at 640 x
+         * 480, which tests/blur_metric.sh measures; docs/reconstruction.md,
+         * "Per-pixel counts".) */
+        EXPECT(!n_in || fabs(m_in / n_in - 1) <= 0.002, "card: interior off by %g", m_in / n_in - 1);
         EXPECT(e_r < e_u / 2, "card: reconstruction RMSE %g not below half uniform's %g", e_r, e_u);
         EXPECT(fabs(m_rec / m_ref - 1) <= 0.002, "card: mean off by %g", m_rec / m_ref - 1);
     }
@@ -497,6 +513,9 @@ static void test_card(void)
      * below half the adaptive render's, mean within 0.2 %) */
     e_plan = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 1);
     e_chk = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 2);
+    /* a card blurred by 8 px, 70 x 50 px: the plan traces its interior once
+     * a pixel */
+    card_case(-0.12, 0.12, 0.085, 0.457, 0, 4, 0, 0, 1);
     printf("per-pixel counts: RMSE from the plan %.2f, from the checkerboard %.2f of uniform "
            "reconstruction's at 16 spp\n", e_plan / e_uni, e_chk / e_uni);
     /* The plan traces about a quarter of uniform's rays here (the card's
