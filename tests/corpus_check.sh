@@ -1,7 +1,8 @@
 #!/bin/sh
 # One small run of `povcompare corpus` end to end (seed-spheres at 80 x 60:
 # a rendered reference in two halves, libdof uniform and adaptive, POV-Ray
-# uniform and one adaptive setting, libdof reconstruct): summary.csv must have exactly the
+# uniform and one adaptive setting, libdof reconstruct, alone and from
+# adaptive's samples): summary.csv must have exactly the
 # summary's columns and one row whose numbers are finite (a cell may be
 # empty only where a front or curve does not reach the RMSE), points.csv a
 # row a render with on_front 0/1, and the plot must be drawn.  A --spp list
@@ -16,7 +17,7 @@ fail() { echo "FAIL corpus: $*"; status=1; }
 "$PC" corpus scenes/seed-spheres.pov --out "$out" --size 80x60 --spp 4,64 --povray-spp 16,256 \
     --povray-grid min=4:max=64:conf=0.9:var=1e-3 --reference-spp 256 --quiet > /dev/null \
     || fail "povcompare corpus exited $?"
-want="scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share,reconstruct_time_ratio"
+want="scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share,reconstruct_time_ratio,adaptive_reconstruct_ray_ratio,adaptive_reconstruct_time_ratio"
 [ -f "$out/summary.csv" ] || fail "no summary.csv"
 if [ -f "$out/summary.csv" ]; then
     [ "$(head -n 1 "$out/summary.csv")" = "$want" ] || fail "summary.csv header: $(head -n 1 "$out/summary.csv")"
@@ -34,21 +35,22 @@ if [ -f "$out/summary.csv" ]; then
           if ($9 == "") { print "no POV-Ray setting"; bad = 1 } }
         END { exit bad }' || fail "summary.csv row: $(tail -n 1 "$out/summary.csv")"
 fi
-# 3 libdof methods (uniform, adaptive, reconstruct) x 2 spp + 2 POV-Ray
-# uniform + 1 adaptive setting
+# 4 libdof methods (uniform, adaptive, reconstruct, adaptive-reconstruct)
+# x 2 spp + 2 POV-Ray uniform + 1 adaptive setting
 rows=$(($(wc -l < "$out/points.csv") - 1))
-[ "$rows" -eq 9 ] || fail "points.csv has $rows renders, want 9"
+[ "$rows" -eq 11 ] || fail "points.csv has $rows renders, want 11"
 awk -F, 'NR > 1 && $NF !~ /^[0-9.]+$/ { bad = 1 } END { exit bad }' "$out/points.csv" || fail "points.csv: a row without start-up"
 grep -q 'on_front' "$out/points.csv" || fail "points.csv has no on_front column"
 grep -q "^## 80 × 60" "$out/summary.md" || fail "summary.md has no table for 80 x 60"
-# reconstruction's ratios: at 64 spp it is below uniform's RMSE, so both
-# read off (rays, the fourth column from the end; wall time, the last), and
-# its goals are stated
+# reconstruction's ratios: at 64 spp it is below uniform's RMSE, alone and
+# from adaptive's samples, so all four read off (rays, the sixth column
+# from the end; wall time, the third; from adaptive's samples, the last
+# two), and its goals are stated
 # (from the end: the POV-Ray setting before them may hold a comma)
-tail -n 1 "$out/summary.csv" | awk -F, '{ for (i = NF - 3; i <= NF; i += 3) if ($i !~ /^[0-9.eE+-]+$/ || $i + 0 <= 0) { print "column " i ": " $i; bad = 1 } } END { exit bad }' \
+tail -n 1 "$out/summary.csv" | awk -F, '{ split("5 2 1 0", back, " "); for (k = 1; k <= 4; k++) { i = NF - back[k]; if ($i !~ /^[0-9.eE+-]+$/ || $i + 0 <= 0) { print "column " i ": " $i; bad = 1 } } } END { exit bad }' \
     || fail "summary.csv: reconstruction's ratios: $(tail -n 1 "$out/summary.csv")"
-grep -Eq "^- reconstruction never slower than uniform at equal RMSE: (met|not met) \(slower on [0-9]+, not reached on [0-9]+ of 1 scenes\)" "$out/summary.md" \
-    && grep -Eq "^- geometric mean of the reconstruct ray ratio ≥ 16: (met|not met)" "$out/summary.md" \
+grep -Eq "^- reconstruction never slower than uniform at equal RMSE \(its better way per scene\): (met|not met) \(slower on [0-9]+, not reached on [0-9]+ of 1 scenes\)" "$out/summary.md" \
+    && grep -Eq "^- geometric mean of the reconstruct ray ratio ≥ 16 \(per scene the better of reconstruction from uniform's samples and from adaptive's\): (met|not met)" "$out/summary.md" \
     || fail "summary.md: reconstruction's goals not stated"
 [ -s "$out/seed-spheres-80x60.svg" ] || fail "no plot seed-spheres-80x60.svg"
 [ -e "$out/images" ] && fail "rendered images left in $out/images"

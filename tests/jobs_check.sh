@@ -158,8 +158,8 @@ refused() {   # WHAT PATTERN
 }
 head -c 700 "$T/good.json" > "$R"
 refused "a truncated result" "0001-ladder-disk.json: invalid JSON at byte"
-sed 's/"version": 2,/"version": 3,/' "$T/good.json" > "$R"
-refused "a result of another format version" "0001-ladder-disk.json: format version 3; this povcompare reads version 2"
+sed 's/"version": 3,/"version": 4,/' "$T/good.json" > "$R"
+refused "a result of another format version" "0001-ladder-disk.json: format version 4; this povcompare reads version 3"
 sed 's/"format": "povcompare job result"/"format": "something else"/' "$T/good.json" > "$R"
 refused "a file that is not a result" "0001-ladder-disk.json: not a povcompare job result"
 sed 's/"threads": 2/"threads": 3/' "$T/good.json" > "$R"
@@ -214,12 +214,13 @@ done
 for d in corpus-serial corpus-par; do
     dropcols "$T/$d/points.csv" wall_s wall_s_without_startup cpu_s startup_s on_front > "$T/$d.txt"
     dropcols "$T/$d/summary.csv" libdof_s povray_s povray_best_time_ratio povray_best_setting \
-        reconstruct_time_ratio >> "$T/$d.txt"
+        reconstruct_time_ratio adaptive_reconstruct_time_ratio >> "$T/$d.txt"
 done
-# 2 scenes x (libdof uniform, adaptive and reconstruct at 4 and 64 spp, POV-Ray at 16)
-[ "$(wc -l < "$T/corpus-par/points.csv")" -eq 15 ] && [ -s "$T/corpus-par/summary.md" ] &&
+# 2 scenes x (libdof uniform, adaptive, reconstruct and adaptive-reconstruct
+# at 4 and 64 spp, POV-Ray at 16)
+[ "$(wc -l < "$T/corpus-par/points.csv")" -eq 19 ] && [ -s "$T/corpus-par/summary.md" ] &&
     [ -s "$T/corpus-par/seed-spheres-80x60.svg" ] && cmp -s "$T/corpus-serial.txt" "$T/corpus-par.txt" &&
-    ok "corpus through parallel -j 2: points.csv (14 renders) and summary.csv equal the serial run's but for times" ||
+    ok "corpus through parallel -j 2: points.csv (18 renders) and summary.csv equal the serial run's but for times" ||
     bad "corpus through parallel: the tables differ from the serial run's"
 
 if [ $fails -ne 0 ]; then

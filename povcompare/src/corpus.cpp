@@ -324,6 +324,10 @@ struct Summary {
     // target RMSE
     double uniform_s = NAN, reconstruct_time_ratio = NAN;
     Reading reconstruct_s;
+    // reconstruction from adaptive's samples (--adaptive --reconstruct):
+    // the same two ratios
+    Reading ar_rays, ar_s;
+    double ar_ratio = NAN, ar_time_ratio = NAN;
     std::string povray_setting, libdof_setting;
 };
 
@@ -331,7 +335,7 @@ struct Summary {
 struct CorpusSettings {
     std::vector<std::string> include_dirs;
     std::string doftrace, pov, img_dir;
-    std::vector<int> counts, adaptive_counts, reconstruct_counts, pov_counts;
+    std::vector<int> counts, adaptive_counts, reconstruct_counts, ar_counts, pov_counts;
     std::vector<Setting> settings;
     int threads = 2, repeat = 1, ref_spp = 0;
     bool quiet = false, keep = false;
@@ -357,7 +361,8 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
 {
     const std::string &doftrace = o.doftrace, &pov = o.pov, &img_dir = o.img_dir;
     const std::vector<int> &counts = o.counts, &adaptive_counts = o.adaptive_counts,
-                           &reconstruct_counts = o.reconstruct_counts, &pov_counts = o.pov_counts;
+                           &reconstruct_counts = o.reconstruct_counts, &ar_counts = o.ar_counts,
+                           &pov_counts = o.pov_counts;
     const std::vector<Setting> &settings = o.settings;
     const int threads = o.threads, repeat = o.repeat, ref_spp = o.ref_spp;
     const bool keep = o.keep;
@@ -464,13 +469,18 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
             drop(exr);
             points.push_back(p);
         };
-        // uniform, adaptive and reconstruct (every sample reused by every
-        // pixel that sees it), each at its spp list
-        for (int method = 0; method < 3; method++)
-            for (int n : method == 1 ? adaptive_counts : method == 2 ? reconstruct_counts : counts) {
-                static const char *const names[] = {"uniform", "adaptive", "reconstruct"};
+        // uniform, adaptive, reconstruct (every sample reused by every
+        // pixel that sees it) and reconstruct from adaptive's samples, each
+        // at its spp list
+        for (int method = 0; method < 4; method++)
+            for (int n : method == 1   ? adaptive_counts
+                         : method == 2 ? reconstruct_counts
+                         : method == 3 ? ar_counts
+                                       : counts) {
+                static const char *const names[] = {"uniform", "adaptive", "reconstruct", "adaptive-reconstruct"};
                 static const char *const flags[] = {"--sampler jittered", "--sampler jittered --adaptive",
-                                                    "--sampler jittered --reconstruct"};
+                                                    "--sampler jittered --reconstruct",
+                                                    "--sampler jittered --adaptive --reconstruct"};
                 Point p;
                 p.renderer = "libdof";
                 p.method = names[method];
@@ -558,7 +568,7 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
         s.startup_povray = su_pov;
         s.ref_wall = ref_wall;
         s.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_scene).count();
-        std::vector<const Point *> adaptive, reconstruct;
+        std::vector<const Point *> adaptive, reconstruct, adaptive_reconstruct;
         for (auto *p : lib) {
             if (p->method == "uniform" && p->spp == kSummarySpp) {
                 s.target = p->rmse;
@@ -570,7 +580,13 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
                 adaptive.push_back(p);
             if (p->method == "reconstruct")
                 reconstruct.push_back(p);
+            if (p->method == "adaptive-reconstruct")
+                adaptive_reconstruct.push_back(p);
         }
+        s.ar_rays = read_at(rays_curve(adaptive_reconstruct), s.target, false);
+        s.ar_ratio = s.uniform_rays / s.ar_rays.v;
+        s.ar_s = read_at(wall_curve(adaptive_reconstruct, true), s.target, true);
+        s.ar_time_ratio = s.uniform_s / s.ar_s.v;
         s.reconstruct_rays = read_at(rays_curve(reconstruct), s.target, false);
         s.reconstruct_ratio = s.uniform_rays / s.reconstruct_rays.v;
         s.reconstruct_s = read_at(wall_curve(reconstruct, true), s.target, true);
@@ -707,6 +723,10 @@ Json summary_json(const Summary &s)
             {"uniform_s", jval(s.uniform_s)},
             {"reconstruct_s", reading_json(s.reconstruct_s)},
             {"reconstruct_time_ratio", jval(s.reconstruct_time_ratio)},
+            {"adaptive_reconstruct_rays", reading_json(s.ar_rays)},
+            {"adaptive_reconstruct_ratio", jval(s.ar_ratio)},
+            {"adaptive_reconstruct_s", reading_json(s.ar_s)},
+            {"adaptive_reconstruct_time_ratio", jval(s.ar_time_ratio)},
             {"time_ratio", jval(s.time_ratio)},
             {"time_ratio_ns", jval(s.time_ratio_ns)},
             {"povray_setting", s.povray_setting},
@@ -740,6 +760,10 @@ Summary summary_of(const Json &j)
     s.uniform_s = jnum(j, "uniform_s");
     s.reconstruct_s = reading_of(jobj(j, "reconstruct_s"));
     s.reconstruct_time_ratio = jnum(j, "reconstruct_time_ratio");
+    s.ar_rays = reading_of(jobj(j, "adaptive_reconstruct_rays"));
+    s.ar_ratio = jnum(j, "adaptive_reconstruct_ratio");
+    s.ar_s = reading_of(jobj(j, "adaptive_reconstruct_s"));
+    s.ar_time_ratio = jnum(j, "adaptive_reconstruct_time_ratio");
     s.time_ratio = jnum(j, "time_ratio");
     s.time_ratio_ns = jnum(j, "time_ratio_ns");
     s.povray_setting = jstr(j, "povray_setting");
@@ -759,6 +783,7 @@ int cmd_corpus(int argc, char **argv)
     std::vector<int> counts = {4, 16, 64, 256}, pov_counts = {4, 16, 64, 100, 256};
     std::vector<int> adaptive_counts;   // empty: the --spp list
     std::vector<int> reconstruct_counts;   // empty: the --spp list
+    std::vector<int> ar_counts;            // empty: the --reconstruct-spp list
     Grid grid;
     int threads = 2, repeat = 1, ref_spp = 0;   // ref_spp 0: 16 x the largest --spp
     bool quiet = false, keep = false;
@@ -791,6 +816,8 @@ int cmd_corpus(int argc, char **argv)
             adaptive_counts = a.integers(1, DOF_MAX_SAMPLES);
         else if (a.is("--reconstruct-spp"))
             reconstruct_counts = a.integers(1, DOF_MAX_SAMPLES);
+        else if (a.is("--adaptive-reconstruct-spp"))
+            ar_counts = a.integers(1, DOF_MAX_SAMPLES);
         else if (a.is("--povray-spp"))
             pov_counts = a.integers(1, DOF_MAX_SAMPLES);
         else if (a.is("--povray-grid"))
@@ -840,6 +867,10 @@ int cmd_corpus(int argc, char **argv)
     std::sort(reconstruct_counts.begin(), reconstruct_counts.end());
     reconstruct_counts.erase(std::unique(reconstruct_counts.begin(), reconstruct_counts.end()),
                              reconstruct_counts.end());
+    if (ar_counts.empty())
+        ar_counts = reconstruct_counts;
+    std::sort(ar_counts.begin(), ar_counts.end());
+    ar_counts.erase(std::unique(ar_counts.begin(), ar_counts.end()), ar_counts.end());
     std::sort(adaptive_counts.begin(), adaptive_counts.end());
     adaptive_counts.erase(std::unique(adaptive_counts.begin(), adaptive_counts.end()), adaptive_counts.end());
     std::sort(pov_counts.begin(), pov_counts.end());
@@ -872,6 +903,7 @@ int cmd_corpus(int argc, char **argv)
     o.counts = counts;
     o.adaptive_counts = adaptive_counts;
     o.reconstruct_counts = reconstruct_counts;
+    o.ar_counts = ar_counts;
     o.pov_counts = pov_counts;
     o.settings = settings_of(grid);
     o.threads = threads;
@@ -895,6 +927,7 @@ int cmd_corpus(int argc, char **argv)
                      {"spp", counts},
                      {"adaptive_spp", adaptive_counts},
                      {"reconstruct_spp", reconstruct_counts},
+                     {"adaptive_reconstruct_spp", ar_counts},
                      {"povray_spp", pov_counts},
                      {"povray_grid", {{"min", grid.mins}, {"max", grid.maxs}, {"conf", grid.confs}, {"var", grid.vars}}},
                      {"reference_spp", ref_spp},
@@ -932,7 +965,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
     const std::string &out = plan.out;
     const Json &st = plan.settings;
     std::vector<std::pair<int, int>> sizes;
-    std::vector<int> counts, adaptive_counts, reconstruct_counts, pov_counts;
+    std::vector<int> counts, adaptive_counts, reconstruct_counts, ar_counts, pov_counts;
     Grid grid;
     int threads = 0, repeat = 0, ref_spp = 0;
     bool keep = false, quiet = plan.quiet;
@@ -943,6 +976,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
         counts = jarr(st, "spp").get<std::vector<int>>();
         adaptive_counts = jarr(st, "adaptive_spp").get<std::vector<int>>();
         reconstruct_counts = jarr(st, "reconstruct_spp").get<std::vector<int>>();
+        ar_counts = jarr(st, "adaptive_reconstruct_spp").get<std::vector<int>>();
         pov_counts = jarr(st, "povray_spp").get<std::vector<int>>();
         const Json &g = jobj(st, "povray_grid");
         grid.mins = jarr(g, "min").get<std::vector<int>>();
@@ -1007,8 +1041,11 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
     md << " spp, `--adaptive` at";
     for (int n : adaptive_counts)
         md << " " << n;
-    md << " spp and `--reconstruct` at";
+    md << " spp, `--reconstruct` at";
     for (int n : reconstruct_counts)
+        md << " " << n;
+    md << " spp and `--adaptive --reconstruct` at";
+    for (int n : ar_counts)
         md << " " << n;
     md << " spp.\n- POV-Ray: `blur_samples N,N` for N =";
     for (int n : pov_counts)
@@ -1034,7 +1071,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
         std::ostringstream sc;
         sc << "scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,"
               "povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share,"
-              "reconstruct_time_ratio\n";
+              "reconstruct_time_ratio,adaptive_reconstruct_ray_ratio,adaptive_reconstruct_time_ratio\n";
         md << "## " << sizes[si].first << " × " << sizes[si].second << "\n\n"
            << "At the RMSE uniform libdof reaches at " << kSummarySpp << " spp"
            << (si == 0 ? " (`summary.csv`)" : " (`summary-" + size + ".csv`)") << ":\n\n"
@@ -1055,11 +1092,13 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
               "error at " << kSummarySpp << " spp, the reference's noise taken out (`reconstruct_kept_share`). "
               "\"extended\": the cap lies below uniform's spp list, read on the line through its two lowest.  "
               "And at equal wall time: uniform's at " << kSummarySpp << " spp over reconstruction's at that RMSE "
-              "(its own front, start-up included; `reconstruct_time_ratio`).\n\n"
+              "(its own front, start-up included; `reconstruct_time_ratio`).  The last two columns: the same "
+              "ratios for reconstruction from adaptive's samples (`--adaptive --reconstruct`, "
+              "`adaptive_reconstruct_ray_ratio` and `adaptive_reconstruct_time_ratio`).\n\n"
            << "| scene | reconstruct ray ratio | at most | kept pixels' share of uniform's error | "
-              "uniform time / reconstruction time |\n"
-           << "|---|---:|---:|---:|---:|\n";
-        std::vector<double> recon_time_ratios;
+              "uniform time / reconstruction time | from adaptive's samples: ray ratio | time ratio |\n"
+           << "|---|---:|---:|---:|---:|---:|---:|\n";
+        std::vector<double> recon_time_ratios, recon_best_time, recon_best_rays, ar_ratios;
         int recon_slower = 0, recon_unreached = 0;
         bool every_ray_ratio = true;
         for (auto &s : summaries[si]) {
@@ -1073,7 +1112,9 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                << (s.reconstruct_rays.reach != Reach::unreached ? sig(s.reconstruct_ratio, 4) : "") << ","
                << (std::isfinite(s.recon_cap) ? sig(s.recon_cap, 4) : "") << ","
                << (std::isfinite(s.kept_share) ? sig(s.kept_share, 4) : "") << ","
-               << (s.reconstruct_s.reach != Reach::unreached ? sig(s.reconstruct_time_ratio, 4) : "") << "\n";
+               << (s.reconstruct_s.reach != Reach::unreached ? sig(s.reconstruct_time_ratio, 4) : "") << ","
+               << (s.ar_rays.reach != Reach::unreached ? sig(s.ar_ratio, 4) : "") << ","
+               << (s.ar_s.reach != Reach::unreached ? sig(s.ar_time_ratio, 4) : "") << "\n";
             rc << "| " << s.scene << " | "
                << (s.reconstruct_rays.reach != Reach::unreached ? md_ratio({s.uniform_rays, Reach::exact}, s.reconstruct_rays, s.reconstruct_ratio, 2) : "not reached")
                << " | " << (std::isfinite(s.recon_cap) ? fmt(s.recon_cap, 2) + (s.cap_extended ? " (extended)" : "") : "—")
@@ -1081,13 +1122,38 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                << (s.reconstruct_s.reach != Reach::unreached
                        ? md_ratio({s.uniform_s, Reach::exact}, s.reconstruct_s, s.reconstruct_time_ratio, 2)
                        : "not reached")
+               << " | "
+               << (s.ar_rays.reach != Reach::unreached ? md_ratio({s.uniform_rays, Reach::exact}, s.ar_rays, s.ar_ratio, 2)
+                                                       : "not reached")
+               << " | "
+               << (s.ar_s.reach != Reach::unreached ? md_ratio({s.uniform_s, Reach::exact}, s.ar_s, s.ar_time_ratio, 2)
+                                                    : "not reached")
                << " |\n";
-            if (s.reconstruct_s.reach == Reach::unreached)
-                recon_unreached++;
-            else if (!(s.reconstruct_time_ratio >= 1) && s.reconstruct_s.reach == Reach::exact)
-                recon_slower++;
-            if (s.reconstruct_s.reach != Reach::unreached)
-                recon_time_ratios.push_back(s.reconstruct_time_ratio);
+            {
+                // the goals take reconstruction's better way per scene: from
+                // uniform's samples or from adaptive's
+                bool r_ok = s.reconstruct_s.reach != Reach::unreached, a_ok = s.ar_s.reach != Reach::unreached;
+                double best_t = r_ok && a_ok ? std::max(s.reconstruct_time_ratio, s.ar_time_ratio)
+                                : r_ok       ? s.reconstruct_time_ratio
+                                             : s.ar_time_ratio;
+                Reach best_reach = r_ok && (!a_ok || s.reconstruct_time_ratio >= s.ar_time_ratio) ? s.reconstruct_s.reach
+                                                                                                  : s.ar_s.reach;
+                if (!r_ok && !a_ok)
+                    recon_unreached++;
+                else if (!(best_t >= 1) && best_reach == Reach::exact)
+                    recon_slower++;
+                if (r_ok || a_ok)
+                    recon_best_time.push_back(best_t);
+                if (r_ok)
+                    recon_time_ratios.push_back(s.reconstruct_time_ratio);
+                bool rr_ok = s.reconstruct_rays.reach != Reach::unreached, ar_ok = s.ar_rays.reach != Reach::unreached;
+                if (rr_ok || ar_ok)
+                    recon_best_rays.push_back(rr_ok && ar_ok ? std::max(s.reconstruct_ratio, s.ar_ratio)
+                                              : rr_ok        ? s.reconstruct_ratio
+                                                             : s.ar_ratio);
+                if (ar_ok)
+                    ar_ratios.push_back(s.ar_ratio);
+            }
             if (std::isfinite(s.recon_cap))
                 recon_caps.push_back(s.recon_cap);
             md << "| " << s.scene << " | " << sig(s.target, 4) << " | " << sig(s.ref_noise, 3) << " | "
@@ -1136,7 +1202,12 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
            << rc.str() << "\nGeometric mean of the reconstruct ray cap: " << fmt(geometric_mean(recon_caps), 2)
            << " over " << recon_caps.size() << " of " << summaries[si].size()
            << " scenes; of uniform time / reconstruction time " << fmt(geometric_mean(recon_time_ratios), 2)
-           << " over " << recon_time_ratios.size() << " of " << summaries[si].size() << " scenes.\n\n"
+           << " over " << recon_time_ratios.size() << " of " << summaries[si].size()
+           << " scenes; of the ray ratio from adaptive's samples " << fmt(geometric_mean(ar_ratios), 2) << " over "
+           << ar_ratios.size() << " of " << summaries[si].size() << " scenes; of the better ray ratio of the two "
+           << fmt(geometric_mean(recon_best_rays), 2) << " over " << recon_best_rays.size() << " of "
+           << summaries[si].size() << " scenes, of the better time ratio " << fmt(geometric_mean(recon_best_time), 2)
+           << " over " << recon_best_time.size() << ".\n\n"
            << ns.str() << "\nGeometric mean of POV-Ray / libdof time without start-up: "
            << fmt(geometric_mean(time_ratios_ns), 2) << " over " << time_ratios_ns.size() << " of "
            << summaries[si].size() << " scenes.\n\n";
@@ -1147,13 +1218,14 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
            << "- geometric mean of the adaptive ray ratio ≥ 4: "
            << (gm_ray >= 4 ? "met" : "not met") << " ("
            << (std::isfinite(gm_ray) ? fmt(gm_ray, 2) : std::string("no scene has a ratio")) << ")\n";
-        if (!recon_ratios.empty() || recon_unreached) {
-            double gm_recon = geometric_mean(recon_ratios);
-            md << "- geometric mean of the reconstruct ray ratio ≥ 16: "
-               << (gm_recon >= 16 && recon_ratios.size() == summaries[si].size() ? "met" : "not met") << " ("
+        if (!recon_best_rays.empty() || recon_unreached) {
+            double gm_recon = geometric_mean(recon_best_rays);
+            md << "- geometric mean of the reconstruct ray ratio ≥ 16 (per scene the better of reconstruction from "
+                  "uniform's samples and from adaptive's): "
+               << (gm_recon >= 16 && recon_best_rays.size() == summaries[si].size() ? "met" : "not met") << " ("
                << (std::isfinite(gm_recon) ? fmt(gm_recon, 2) : std::string("no scene has a ratio"))
-               << (recon_ratios.size() < summaries[si].size() ? ", not every scene has a ratio" : "") << ")\n"
-               << "- reconstruction never slower than uniform at equal RMSE: "
+               << (recon_best_rays.size() < summaries[si].size() ? ", not every scene has a ratio" : "") << ")\n"
+               << "- reconstruction never slower than uniform at equal RMSE (its better way per scene): "
                << (recon_slower == 0 && recon_unreached == 0 ? "met" : "not met") << " (slower on "
                << recon_slower << ", not reached on " << recon_unreached << " of " << summaries[si].size()
                << " scenes)\n";
@@ -1224,6 +1296,8 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                 add(select("libdof", "uniform"), rays, false, "libdof uniform", "with points pt 7 lc rgb '#1f77b4'", plots);
                 add(select("libdof", "adaptive"), rays, false, "libdof adaptive", "with points pt 5 lc rgb '#17becf'", plots);
                 add(select("libdof", "reconstruct"), rays, false, "libdof reconstruct", "with points pt 13 lc rgb '#2ca02c'", plots);
+                add(select("libdof", "adaptive-reconstruct"), rays, false, "libdof adaptive + reconstruct",
+                    "with points pt 11 lc rgb '#8c564b'", plots);
                 add(select("povray", "uniform"), rays, false, "POV-Ray blur\\_samples N,N", "with points pt 9 lc rgb '#d62728'", plots);
                 add(select("povray", "adaptive"), rays, false, "POV-Ray adaptive grid", "with points pt 6 lc rgb '#ff7f0e'", plots);
             }

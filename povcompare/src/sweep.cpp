@@ -279,6 +279,7 @@ int cmd_sweep(int argc, char **argv)
         {"libdof-disk-adaptive", false, "disk", "--sampler jittered --adaptive", false},
         {"libdof-square-adaptive", false, "square", "--sampler jittered --adaptive", false},
         {"libdof-disk-reconstruct", false, "disk", "--sampler jittered --reconstruct", false},
+        {"libdof-disk-adaptive-reconstruct", false, "disk", "--sampler jittered --adaptive --reconstruct", false},
         {"povray-disk", true, "disk", "", false},
         {"povray-disk-adaptive", true, "disk", "", true},
         {"povray-square", true, "square", "", false},
@@ -286,7 +287,8 @@ int cmd_sweep(int argc, char **argv)
     if (adaptive_goal)
         methods = {{"libdof-uniform", false, "", "--sampler jittered", false},
                    {"libdof-adaptive", false, "", "--sampler jittered --adaptive", false},
-                   {"libdof-reconstruct", false, "", "--sampler jittered --reconstruct", false}};
+                   {"libdof-reconstruct", false, "", "--sampler jittered --reconstruct", false},
+                   {"libdof-adaptive-reconstruct", false, "", "--sampler jittered --adaptive --reconstruct", false}};
     if (!only.empty()) {
         // every name must be a method of this sweep: a misspelt one would
         // otherwise drop out without a word
