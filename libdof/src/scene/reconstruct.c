@@ -393,7 +393,7 @@ static dof_status band_buffers(recon *rc)
 {
     const size_t w = rc->w;
     const int cells = rc->cells;
-    size_t bh, nc, nown, nsrc;
+    size_t bh, nc, nown, nsrc, gp;
     bh = rc->bh = (size_t)(rc->y1 - rc->y0);
     /* the band's cells and a ring of one cell around it, so that hole
      * filling sees the same neighbours whatever the band */
@@ -401,7 +401,11 @@ static dof_status band_buffers(recon *rc)
     /* the splat indexes cells and samples with 32 bits: a band past that
      * would need more than 100 GB of cells or samples anyway */
     nown = pix_first(rc, (size_t)rc->y1 * w) - rc->own0;
-    nsrc = pix_first(rc, (size_t)rc->sy1 * w) - pix_first(rc, (size_t)rc->sy0 * w);
+    /* the splat list's most: the source rows' samples, a pixel of fewer
+     * than spp as spp stand-ins (splat_list) */
+    nsrc = 0;
+    for (gp = (size_t)rc->sy0 * w; gp < (size_t)rc->sy1 * w; gp++)
+        nsrc += (size_t)(pix_count(rc, gp) > rc->spp ? pix_count(rc, gp) : rc->spp);
     if (nc >= (size_t)INT32_MAX || nsrc >= (size_t)UINT32_MAX)
         return DOF_ERR_NO_MEMORY;
     rc->buf = malloc(nc * sizeof *rc->buf);
