@@ -875,11 +875,98 @@ static void test_counts_api(void)
     dof_scene_free(sc);
 }
 
+/* A number in [0, 1) from a linear congruential step of *st. */
+static double lcg(uint64_t *st)
+{
+    *st = *st * 6364136223846793005ull + 1442695040888963407ull;
+    return (double)(*st >> 11) * 0x1p-53;
+}
+
+/* Per-pixel counts, one band against a band a row: samples made up for a
+ * 24 x 24 camera, each row at a depth whose samples move 0.5 to 2 px (a
+ * row within a few of a band reaches its cells only just), some 5 % off
+ * it, the last row near, counts of 1 and 7 in a checkerboard at spp 4 (weights 4 and 4/7,
+ * spread over squares).  The same bits for every band (a source row
+ * skipped by the bound of unweighted samples, or the squares' overlaps
+ * rounded from the band's origin, broke this: 2 pixels of these 40 images
+ * differed). */
+static void test_counts_bands(void)
+{
+    enum { W = 24, H = 24, S = 4, TRIALS = 40 };
+    static float a[W * H * 4], b[W * H * 4];
+    static size_t first[W * H + 1];
+    static dof_lf_sample smp[W * H * 7];
+    dof_camera cam;
+    dof_camera_desc d;
+    int t, y, differ = 0;
+    size_t p, i;
+    memset(&d, 0, sizeof d);
+    d.width = W;
+    d.height = H;
+    d.look_at.z = 1;
+    d.lens.focal_length = 0.05;
+    d.lens.f_number = 1.4;
+    d.lens.focus_distance = 2;
+    if (dof_camera_init(&cam, &d) != DOF_OK) {
+        EXPECT(0, "camera");
+        return;
+    }
+    for (t = 0; t < TRIALS; t++) {
+        uint64_t st = 1234 + (uint64_t)t;
+        double zrow[H];
+        dof_reconstruct_options ro;
+        first[0] = 0;
+        for (p = 0; p < (size_t)W * H; p++)
+            first[p + 1] = first[p] + ((p % W + p / W) % 2 ? 7 : 1);
+        for (y = 0; y < H; y++) {
+            /* its move over the lens, M = 2 sqrt 2 lens_radius |c| */
+            double m = 0.5 + 1.5 * lcg(&st), c = m / (2 * sqrt(2.0) * cam.lens_radius);
+            double c1 = dof_reconstruct_shift(&cam, 1.0);   /* (1 - 1/F) / pitch */
+            zrow[y] = 1.0 / (c * (1.0 - cam.inv_focus) / c1 + cam.inv_focus);
+        }
+        zrow[H - 1] = 0.3;   /* and a near row, blurred over many */
+        for (p = 0; p < (size_t)W * H; p++)
+            for (i = first[p]; i < first[p + 1]; i++) {
+                double u = lcg(&st), v = lcg(&st), l[2];
+                dof_camera_lens_point(&cam, u, v, l);
+                smp[i].px = (float)((double)(p % W) + lcg(&st));
+                smp[i].py = (float)((double)(p / W) + lcg(&st));
+                smp[i].lx = (float)l[0];
+                smp[i].ly = (float)l[1];
+                smp[i].z = (float)(lcg(&st) < 0.3 ? zrow[p / W] * (1 + 0.05 * lcg(&st)) : zrow[p / W]);
+                smp[i].r = (float)lcg(&st);
+                smp[i].g = (float)lcg(&st);
+                smp[i].b = (float)lcg(&st);
+                smp[i].fixed = 0;
+            }
+        memset(&ro, 0, sizeof ro);
+        ro.first = first;
+        ro.views = 16;
+        ro.seed = (uint64_t)t;
+        ro.sharp_px = 1e-9;   /* every pixel resolved */
+        if (dof_reconstruct_rows(&cam, smp, S, &ro, 0, H, a, W, NULL) != DOF_OK) {
+            EXPECT(0, "reconstruct");
+            return;
+        }
+        for (y = 0; y < H; y++)
+            if (dof_reconstruct_rows(&cam, smp, S, &ro, y, y + 1, b + 4 * (size_t)y * W, W, NULL) != DOF_OK) {
+                EXPECT(0, "reconstruct a row");
+                return;
+            }
+        for (i = 0; i < (size_t)W * H * 4; i += 4)
+            differ += memcmp(a + i, b + i, 3 * sizeof *a) != 0;
+    }
+    printf("per-pixel counts: one band against a band a row, %d made-up images: %d pixels differ\n",
+           TRIALS, differ);
+    EXPECT(differ == 0, "per-pixel counts: %d pixels differ between one band and a band a row", differ);
+}
+
 int main(void)
 {
     test_defaults();
     test_kept_share();
     test_counts_api();
+    test_counts_bands();
     test_rule();
     test_stay();
     test_card();

@@ -336,6 +336,13 @@ static dof_status sample_shifts(recon *rc)
     float *shift, *rowmax, *crange;
     double cmax = 0, reach;
     size_t i, gp;
+    /* every pixel has from 1 to DOF_MAX_SAMPLES samples (checked before
+     * their count sizes anything) */
+    if (rc->first)
+        for (gp = 0; gp < rc->npx; gp++)
+            if (!(rc->first[gp + 1] > rc->first[gp] &&
+                  rc->first[gp + 1] - rc->first[gp] <= DOF_MAX_SAMPLES))
+                return DOF_ERR_OUT_OF_RANGE;
     shift = rc->shift = malloc(rc->ns * sizeof *rc->shift);
     rowmax = rc->rowmax = calloc((size_t)cam->height, sizeof *rc->rowmax);
     crange = rc->crange = malloc(2 * rc->npx * sizeof *rc->crange);
@@ -343,12 +350,6 @@ static dof_status sample_shifts(recon *rc)
         rc->zrange = malloc(2 * rc->npx * sizeof *rc->zrange);
     if (!shift || !rowmax || !crange || (rc->first && !rc->zrange))
         return DOF_ERR_NO_MEMORY;
-    /* every pixel has from 1 to DOF_MAX_SAMPLES samples */
-    if (rc->first)
-        for (gp = 0; gp < rc->npx; gp++)
-            if (!(rc->first[gp + 1] > rc->first[gp] &&
-                  rc->first[gp + 1] - rc->first[gp] <= DOF_MAX_SAMPLES))
-                return DOF_ERR_OUT_OF_RANGE;
     for (gp = 0; gp < rc->npx; gp++) {
         size_t i0 = pix_first(rc, gp), i1 = i0 + (size_t)pix_count(rc, gp);
         float *r = crange + 2 * gp, *rm = rowmax + gp / w;
@@ -816,7 +817,8 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
         /* a source row whose samples all move less than its distance from
          * the band (with the bound the band's reach uses) lands nothing in
          * it */
-        double rr = rc->rowmax[row] * 2.0 * sqrt(2.0) * rc->cam->lens_radius + 2.0;
+        double rr = rc->rowmax[row] * 2.0 * sqrt(2.0) * rc->cam->lens_radius + 2.0 +
+                    (rc->first ? 1.0 : 0.0);   /* and a weighted square's half side */
         if ((double)row + rr < y0 || (double)row - rr > y1)
             continue;
         for (gp = row * w; gp < (row + 1) * w; gp++) {
@@ -859,33 +861,38 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
  * falls in it.  Spread so, a pixel traced once where nothing varies still
  * covers the cells its whole area moves to, not one cell at full weight
  * and its neighbours at none. */
-static void box_add(recon *rc, size_t i, const double lv[2], double cx0, double cy0, double cw,
-                    double ch, int32_t cwn)
+static void box_add(recon *rc, size_t i, const double lv[2], double cw, double ch, int32_t cwn)
 {
     const size_t nmax = rc->nmax;
     const float *spx = rc->spx;
     const splat *sp = &rc->sp[i];
     const int cells = rc->cells;
     double c = spx[i + 4 * nmax];
-    double qx = ((double)spx[i] + ((double)spx[i + 2 * nmax] - lv[0]) * c) * cells - cx0;
-    double qy = ((double)spx[i + nmax] + (lv[1] - (double)spx[i + 3 * nmax]) * c) * cells - cy0;
+    /* in cells of the whole image, not of the band's grid: the grid's
+     * origin would enter the roundings of the overlaps, and the band must
+     * change no bit */
+    double qx = ((double)spx[i] + ((double)spx[i + 2 * nmax] - lv[0]) * c) * cells;
+    double qy = ((double)spx[i + nmax] + (lv[1] - (double)spx[i + 3 * nmax]) * c) * cells;
     /* the side, in cells: sqrt(w / spp) px */
     double side = sqrt((double)sp->w / rc->spp) * cells, h = side / 2;
     double x0 = qx - h, x1 = qx + h, y0 = qy - h, y1 = qy + h;
-    int cx, cy, cxa, cxb, cya, cyb;
-    if (!(x1 > 0 && x0 < cw && y1 > 0 && y0 < ch))
+    /* the grid's cell (u, v) is the image's (u - 1, v + gy) */
+    const double gy = (double)rc->y0 * cells - 1;
+    double lx = x0 > -1 ? x0 : -1, hx = x1 < cw - 1 ? x1 : cw - 1;
+    double ly = y0 > gy ? y0 : gy, hy = y1 < gy + ch ? y1 : gy + ch;
+    double ix, iy;
+    if (!(hx > lx && hy > ly))
         return;
-    cxa = x0 < 0 ? 0 : (int)x0;
-    cxb = x1 >= cw ? (int)cw - 1 : (int)x1;
-    cya = y0 < 0 ? 0 : (int)y0;
-    cyb = y1 >= ch ? (int)ch - 1 : (int)y1;
-    for (cy = cya; cy <= cyb; cy++)
-        for (cx = cxa; cx <= cxb; cx++) {
-            size_t ci = (size_t)cy * (size_t)cwn + (size_t)cx;
-            double ox = (x1 < cx + 1 ? x1 : cx + 1) - (x0 > cx ? x0 : cx);
-            double oy = (y1 < cy + 1 ? y1 : cy + 1) - (y0 > cy ? y0 : cy);
+    for (iy = floor(ly); iy < hy; iy++)
+        for (ix = floor(lx); ix < hx; ix++) {
+            double ox = (x1 < ix + 1 ? x1 : ix + 1) - (x0 > ix ? x0 : ix);
+            double oy = (y1 < iy + 1 ? y1 : iy + 1) - (y0 > iy ? y0 : iy);
+            size_t ci;
             splat part;
-            if (!rc->needed[ci] || !(ox > 0 && oy > 0))
+            if (!(ox > 0 && oy > 0) || ix + 1 < 0 || ix + 1 >= cw || iy - gy < 0 || iy - gy >= ch)
+                continue;
+            ci = (size_t)(iy - gy) * (size_t)cwn + (size_t)(ix + 1);
+            if (!rc->needed[ci])
                 continue;
             part = *sp;
             part.w = (float)((double)sp->w * ox * oy / (side * side));
@@ -915,7 +922,7 @@ static void view_splat(recon *rc, const double lv[2])
     dof__recon_splat_cells(nsp, rc->nmax, rc->spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
     for (i = 0; i < nsp; i++) {
         if (sp[i].w != 1.0f) {
-            box_add(rc, i, lv, cx0, cy0, cw, ch, cwn);
+            box_add(rc, i, lv, cw, ch, cwn);
             continue;
         }
         if (needed[cidx[i]])
