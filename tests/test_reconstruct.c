@@ -68,6 +68,21 @@ static dof_scene *parse(const char *text, int w, int h)
     return sc;
 }
 
+/* A w x h camera at the origin looking along +z: 50 mm at f/1.4 on the
+ * default film, focused at `focus` m. */
+static dof_status make_camera(dof_camera *cam, int w, int h, double focus)
+{
+    dof_camera_desc d;
+    memset(&d, 0, sizeof d);
+    d.width = w;
+    d.height = h;
+    d.look_at.z = 1;
+    d.lens.focal_length = 0.05;
+    d.lens.f_number = 1.4;
+    d.lens.focus_distance = focus;
+    return dof_camera_init(cam, &d);
+}
+
 /* 1. The rule against the camera's own rays. */
 static void test_rule(void)
 {
@@ -165,18 +180,10 @@ static void test_stay(void)
     dof_lf_sample *s = malloc(sizeof *s * W * H * S);
     float *out = calloc(4 * W * H, sizeof *out);
     dof_camera cam;
-    dof_camera_desc desc;
     dof_reconstruct_options ro;
     double lv[2];
     int i, bad = 0, bad2 = 0;
-    memset(&desc, 0, sizeof desc);
-    desc.width = W;
-    desc.height = H;
-    desc.look_at.z = 1;
-    desc.lens.focal_length = 0.05;
-    desc.lens.f_number = 1.4;
-    desc.lens.focus_distance = 1.3;
-    if (!s || !out || dof_camera_init(&cam, &desc) != DOF_OK) {
+    if (!s || !out || make_camera(&cam, W, H, 1.3) != DOF_OK) {
         EXPECT(0, "setup");
         free(s);
         free(out);
@@ -897,17 +904,9 @@ static void test_counts_bands(void)
     static size_t first[W * H + 1];
     static dof_lf_sample smp[W * H * 7];
     dof_camera cam;
-    dof_camera_desc d;
     int t, y, differ = 0;
     size_t p, i;
-    memset(&d, 0, sizeof d);
-    d.width = W;
-    d.height = H;
-    d.look_at.z = 1;
-    d.lens.focal_length = 0.05;
-    d.lens.f_number = 1.4;
-    d.lens.focus_distance = 2;
-    if (dof_camera_init(&cam, &d) != DOF_OK) {
+    if (make_camera(&cam, W, H, 2) != DOF_OK) {
         EXPECT(0, "camera");
         return;
     }
