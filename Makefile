@@ -379,9 +379,8 @@ $(B)/bench/bench_edge_model: povcompare/bench/bench_edge_model.cpp $(B)/obj/pc/k
 # 512 spp (8x the largest spp, not 16x), 1280x960 for seed-spheres alone, and
 # the older ladder sweeps (ladder-disk is in the corpus; bench_camera,
 # bench_edge_model and the throughput table stay).  The whole make bench took
-# 26 min 50 s (2026-12-23, 2 cores, with lighter work beside it) with
-# reconstruct at 1, 4, 16 spp; 64 was added after it, so that reconstruction
-# reads on the scenes where it gains nothing.
+# about 41 min (2026-12-24, 2 cores, with lighter work beside it) with
+# reconstruct at 1, 4, 16, 64 spp and from the adaptive plan at 4, 16, 64.
 CORPUS_SCENES ?= scenes/seed-spheres.pov scenes/seed-cornell.pov scenes/ladder-disk.pov \
                  $(wildcard scenes/bench/*.pov)
 CORPUS_LARGE  ?= seed-spheres
