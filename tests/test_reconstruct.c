@@ -23,8 +23,10 @@
  *      its offsets and refuses missing or wrong ones; the card from
  *      libdof's plan (a quarter of the rays) within 1.25 of uniform
  *      reconstruction's RMSE, from a checkerboard of 1 and 31 samples
- *      within 2.5, both with the mean within 0.2 % and the same bits on 1
- *      and 3 bands.
+ *      within 2.5, from 32 a pixel measured in 16 below uniform
+ *      reconstruction's at 16, each with the mean within 0.2 % and the
+ *      same bits on 1 and 3 bands; one band and a band a row the same on
+ *      made-up samples.
  *
  * Prints its figures and exits 1 if a promise fails. */
 #include "dof_scene.h"
@@ -396,6 +398,10 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
         /* a checkerboard of 1 and 31 samples: 16 on average */
         for (i = 0; i < W * H; i++)
             counts[i] = (i % W + i / W) % 2 ? 31 : 1;
+    } else if (counts_mode == 3) {
+        /* 32 samples everywhere, measured in 16: each weighs 1/2 */
+        for (i = 0; i < W * H; i++)
+            counts[i] = 32;
     }
     for (k = 0; k < seeds; k++) {
         if (!render_counts(sc, &cam, 16, (uint64_t)k, counts_mode ? counts : NULL, &ro, 1, uni, rec,
@@ -471,7 +477,10 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
         printf("card (CoC %.1f px) at 16 spp%s, %s: RMSE %s %.5f, reconstruct %.5f; means "
                "reference %.5f, %s %.5f, reconstruct %.5f (%+.3f %%); %.2f camera rays a pixel\n",
                2 * fabs(c) * cam.lens_radius,
-               counts_mode == 1 ? " (libdof's plan)" : counts_mode == 2 ? " (1 and 31 in a checkerboard)" : "",
+               counts_mode == 1   ? " (libdof's plan)"
+               : counts_mode == 2 ? " (1 and 31 in a checkerboard)"
+               : counts_mode == 3 ? " (32 a pixel)"
+                                  : "",
                max_views ? "64 views" : "default views", counts_mode ? "adaptive" : "uniform", e_u,
                e_r, m_ref / n, counts_mode ? "adaptive" : "uniform", m_uni / n, m_rec / n,
                100 * (m_rec / m_ref - 1), rays);
@@ -494,7 +503,7 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
 
 static void test_card(void)
 {
-    double e64, et, e_uni, e_plan, e_chk;
+    double e64, et, e_uni, e_plan, e_chk, e_32;
     e_uni = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 0);
     /* the frame's left edge is at x = -0.18 at 0.5 m */
     card_case(-0.3, -0.08, 0.035, 0.5, 12, 8, 0, 0, 0);
@@ -520,6 +529,10 @@ static void test_card(void)
      * below half the adaptive render's, mean within 0.2 %) */
     e_plan = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 1);
     e_chk = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 2);
+    /* twice the samples, each weighing half: better than 16, and its mean
+     * within 0.2 % (weighed as 1 each, every coverage would double) */
+    e_32 = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 3);
+    EXPECT(e_32 < e_uni, "32 a pixel: RMSE %g not below 16 spp's %g", e_32, e_uni);
     /* a card blurred by 8 px, 70 x 50 px: the plan traces its interior once
      * a pixel */
     card_case(-0.12, 0.12, 0.085, 0.457, 0, 4, 0, 0, 1);
