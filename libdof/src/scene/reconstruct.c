@@ -322,6 +322,20 @@ static int pix_count(const recon *rc, size_t gp)
     return rc->first ? (int)(rc->first[gp + 1] - rc->first[gp]) : rc->spp;
 }
 
+/* The band's buffer of pixel gp's own depths (own: sorted by
+ * classify_pixel). */
+static float *own_depths(const recon *rc, size_t gp)
+{
+    return rc->own + (pix_first(rc, gp) - rc->own0);
+}
+
+/* Half the side, in cells, of the square a sample of weight w covers:
+ * its share of a pixel, w / spp px^2 (box_add). */
+static double square_half(const recon *rc, double w)
+{
+    return sqrt(w / rc->spp) * rc->cells / 2;
+}
+
 /* Every sample's shift per metre of lens offset, each pixel's range of
  * them (crange), and the largest: how
  * far (pixels) any sample can move, which bounds the source rows that
@@ -402,11 +416,15 @@ static dof_status band_buffers(recon *rc)
     /* the splat indexes cells and samples with 32 bits: a band past that
      * would need more than 100 GB of cells or samples anyway */
     nown = pix_first(rc, (size_t)rc->y1 * w) - rc->own0;
-    /* the splat list's most: the source rows' samples, a pixel of fewer
-     * than spp as spp stand-ins (splat_list) */
+    /* the splat list's most (and the stride of its arrays): the source
+     * rows' samples, a pixel of fewer than spp as spp stand-ins
+     * (splat_list) */
     nsrc = 0;
-    for (gp = (size_t)rc->sy0 * w; gp < (size_t)rc->sy1 * w; gp++)
-        nsrc += (size_t)(pix_count(rc, gp) > rc->spp ? pix_count(rc, gp) : rc->spp);
+    for (gp = (size_t)rc->sy0 * w; gp < (size_t)rc->sy1 * w; gp++) {
+        int n = pix_count(rc, gp);
+        nsrc += (size_t)(n > rc->spp ? n : rc->spp);
+    }
+    rc->nmax = nsrc;
     if (nc >= (size_t)INT32_MAX || nsrc >= (size_t)UINT32_MAX)
         return DOF_ERR_NO_MEMORY;
     rc->buf = malloc(nc * sizeof *rc->buf);
@@ -434,7 +452,7 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
     const size_t gp = p + (size_t)rc->y0 * rc->w;
     const int spp = pix_count(rc, gp);
     const double sharp_px = rc->sharp_px;
-    const float *z = rc->own + (pix_first(rc, gp) - rc->own0);
+    const float *z = own_depths(rc, gp);
     own_front *of = &rc->ofr[p];
     double zfar = z[0];
     int k, m = 1, nr = 0;
@@ -480,7 +498,7 @@ static void classify_pixel(recon *rc, int x, int y)
     const int spp = pix_count(rc, gp);
     const double lmax = rc->lmax;
     unsigned char *fallback = rc->fallback;
-    float *own = rc->own + (pix_first(rc, gp) - rc->own0);
+    float *own = own_depths(rc, gp);
     border_test *bt = rc->bt;
     const dof_lf_sample *s = samples + pix_first(rc, gp);
     size_t p = (size_t)(y - rc->y0) * w + (size_t)x;
@@ -793,10 +811,6 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
     int32_t *sat;
     size_t row, u, v, i, gp;
     int j;
-    /* a pixel of fewer than spp samples is splatted as spp stand-ins */
-    rc->nmax = 0;
-    for (gp = (size_t)rc->sy0 * w; gp < (size_t)rc->sy1 * w; gp++)
-        rc->nmax += (size_t)(pix_count(rc, gp) > rc->spp ? pix_count(rc, gp) : rc->spp);
     for (j = 1; j < tv; j++) {
         lxa = vl[2 * j] < lxa ? vl[2 * j] : lxa;
         lxb = vl[2 * j] > lxb ? vl[2 * j] : lxb;
@@ -827,7 +841,7 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
              * a pixel of fewer is splatted as spp stand-ins of weight 1 */
             const int n = pix_count(rc, gp);
             const float weight = rc->first && n != rc->spp ? (float)((double)rc->spp / n) : 1.0f;
-            const double margin = weight != 1.0f ? sqrt((double)weight / rc->spp) * rc->cells / 2 + 1 : 0;
+            const double margin = weight != 1.0f ? square_half(rc, weight) + 1 : 0;
             const size_t first = pix_first(rc, gp), last = first + (size_t)n;
             if (n < rc->spp && flat_around(rc, gp)) {
                 int k;
@@ -873,8 +887,7 @@ static void box_add(recon *rc, size_t i, const double lv[2], double cw, double c
      * change no bit */
     double qx = ((double)spx[i] + ((double)spx[i + 2 * nmax] - lv[0]) * c) * cells;
     double qy = ((double)spx[i + nmax] + (lv[1] - (double)spx[i + 3 * nmax]) * c) * cells;
-    /* the side, in cells: sqrt(w / spp) px */
-    double side = sqrt((double)sp->w / rc->spp) * cells, h = side / 2;
+    double h = square_half(rc, sp->w), side = 2 * h;
     double x0 = qx - h, x1 = qx + h, y0 = qy - h, y1 = qy + h;
     /* the grid's cell (u, v) is the image's (u - 1, v + gy) */
     const double gy = (double)rc->y0 * cells - 1;
@@ -903,7 +916,9 @@ static void box_add(recon *rc, size_t i, const double lv[2], double cw, double c
 /* The cells of the view from lens point lv: each sample's cell in this
  * view, without branches, then the samples landing in needed cells join
  * their layers (a list of those first, without a branch, cost more than
- * the branch: about nine in ten land in a needed cell). */
+ * the branch: about nine in ten land in a needed cell); a sample of
+ * weight other than 1 joins the cells its square covers instead
+ * (box_add). */
 static void view_splat(recon *rc, const double lv[2])
 {
     const int cells = rc->cells;
@@ -1001,8 +1016,8 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     if (f == bk)
         a = 1.0;
     else if (edge_blur(rc, f->z) < rc->sharp_px)
-        a = own_cover(rc->own + (pix_first(rc, p + (size_t)rc->y0 * rc->w) - rc->own0),
-                      pix_count(rc, p + (size_t)rc->y0 * rc->w), f->zfar, rule);
+        a = own_cover(own_depths(rc, p + (size_t)rc->y0 * rc->w), pix_count(rc, p + (size_t)rc->y0 * rc->w),
+                      f->zfar, rule);
     else if (front_inside(rc->buf, ci, cw, f, rule))
         a = 1.0;
     else

@@ -47,6 +47,13 @@ static dof_rgb lf_trace(const dof_scene *scene, const dof_camera *cam, const dof
 /* Samples whose camera rays are made together. */
 #define CHUNK 32
 
+/* The samples an adaptive render takes for a pixel whose plan says m:
+ * 1 .. DOF_MAX_SAMPLES. */
+static int plan_count(uint32_t m)
+{
+    return m < 1 ? 1 : m > DOF_MAX_SAMPLES ? DOF_MAX_SAMPLES : (int)m;
+}
+
 dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                            const dof_render_options *opt, int x0, int y0,
                            int x1, int y1, float *rgbz, size_t stride)
@@ -75,8 +82,7 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
         for (y = y0; y < y1; y++)
             for (x = x0; x < x1; x++) {
                 size_t p = (size_t)y * (size_t)cam->width + (size_t)x;
-                uint32_t m = o.spp_map[p];
-                size_t n = m < 1 ? 1 : m > DOF_MAX_SAMPLES ? DOF_MAX_SAMPLES : m;
+                size_t n = (size_t)plan_count(o.spp_map[p]);
                 if (!(o.sample_first[p + 1] >= o.sample_first[p] &&
                       o.sample_first[p + 1] - o.sample_first[p] == n))
                     return DOF_ERR_OUT_OF_RANGE;
@@ -102,8 +108,7 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
             int s, n = spp, kk = k;
             if (o.adaptive) {
                 /* this pixel's own count; its jittered strata from it */
-                uint32_t m = o.spp_map[(size_t)y * (size_t)cam->width + (size_t)x];
-                n = m < 1 ? 1 : m > DOF_MAX_SAMPLES ? DOF_MAX_SAMPLES : (int)m;
+                n = plan_count(o.spp_map[(size_t)y * (size_t)cam->width + (size_t)x]);
                 kk = (int)floor(sqrt((double)n));
                 while ((kk + 1) * (kk + 1) <= n)
                     kk++;
