@@ -1131,27 +1131,26 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                << " |\n";
             {
                 // the goals take reconstruction's better way per scene: from
-                // uniform's samples or from adaptive's
-                bool r_ok = s.reconstruct_s.reach != Reach::unreached, a_ok = s.ar_s.reach != Reach::unreached;
-                double best_t = r_ok && a_ok ? std::max(s.reconstruct_time_ratio, s.ar_time_ratio)
-                                : r_ok       ? s.reconstruct_time_ratio
-                                             : s.ar_time_ratio;
-                Reach best_reach = r_ok && (!a_ok || s.reconstruct_time_ratio >= s.ar_time_ratio) ? s.reconstruct_s.reach
-                                                                                                  : s.ar_s.reach;
-                if (!r_ok && !a_ok)
+                // uniform's samples (a) or from adaptive's (b); the better
+                // reading of the two, unreached when neither reaches
+                auto better = [](const Reading &a, double ra, const Reading &b, double rb) {
+                    bool a_ok = a.reach != Reach::unreached, b_ok = b.reach != Reach::unreached;
+                    return a_ok && (!b_ok || ra >= rb) ? std::make_pair(a.reach, ra)
+                                                       : std::make_pair(b.reach, rb);
+                };
+                auto t = better(s.reconstruct_s, s.reconstruct_time_ratio, s.ar_s, s.ar_time_ratio);
+                auto r = better(s.reconstruct_rays, s.reconstruct_ratio, s.ar_rays, s.ar_ratio);
+                if (t.first == Reach::unreached)
                     recon_unreached++;
-                else if (!(best_t >= 1) && best_reach == Reach::exact)
+                else if (!(t.second >= 1) && t.first == Reach::exact)
                     recon_slower++;
-                if (r_ok || a_ok)
-                    recon_best_time.push_back(best_t);
-                if (r_ok)
+                if (t.first != Reach::unreached)
+                    recon_best_time.push_back(t.second);
+                if (s.reconstruct_s.reach != Reach::unreached)
                     recon_time_ratios.push_back(s.reconstruct_time_ratio);
-                bool rr_ok = s.reconstruct_rays.reach != Reach::unreached, ar_ok = s.ar_rays.reach != Reach::unreached;
-                if (rr_ok || ar_ok)
-                    recon_best_rays.push_back(rr_ok && ar_ok ? std::max(s.reconstruct_ratio, s.ar_ratio)
-                                              : rr_ok        ? s.reconstruct_ratio
-                                                             : s.ar_ratio);
-                if (ar_ok)
+                if (r.first != Reach::unreached)
+                    recon_best_rays.push_back(r.second);
+                if (s.ar_rays.reach != Reach::unreached)
                     ar_ratios.push_back(s.ar_ratio);
             }
             if (std::isfinite(s.recon_cap))
