@@ -837,6 +837,15 @@ static void test_counts_api(void)
                render_counts(sc, &cam, S, 3, counts, NULL, 2, uni, b, NULL, NULL) &&
                memcmp(a, b, sizeof a) == 0,
            "counts all spp: not the bits of spp");
+    {
+        /* dof_sample_offsets: the render's counts (0 taken as 1, past
+         * DOF_MAX_SAMPLES as DOF_MAX_SAMPLES) laid end to end */
+        const uint32_t plan[4] = {3, 0, DOF_MAX_SAMPLES + 5u, 1};
+        size_t off[5];
+        EXPECT(dof_sample_offsets(plan, 4, off) == 5 + DOF_MAX_SAMPLES && off[0] == 0 && off[1] == 3 &&
+                   off[2] == 4 && off[3] == 4 + DOF_MAX_SAMPLES && off[4] == 5 + DOF_MAX_SAMPLES,
+               "dof_sample_offsets");
+    }
     /* counts from 1 to 4 spp, recorded at their offsets */
     first[0] = 0;
     for (i = 0; i < W * H; i++) {

@@ -344,6 +344,13 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                            const dof_render_options *opt, int x0, int y0,
                            int x1, int y1, float *rgbz, size_t stride);
 
+/* Where an adaptive render's samples go (dof_render_options.sample_first,
+ * dof_reconstruct_options.first): the counts the render takes for the
+ * plan's spp_map (each clamped to 1 .. DOF_MAX_SAMPLES) laid end to end
+ * over npixels pixels, into first (npixels + 1 offsets, first[0] = 0).
+ * Returns the samples in all, first[npixels]. */
+size_t dof_sample_offsets(const uint32_t *spp_map, size_t npixels, size_t *first);
+
 /*
  * Reconstruction: every traced sample reused by every pixel that sees it.
  * Under focal-plane targeting a sample traced through image position p from

@@ -513,20 +513,13 @@ static int prepare(const options *o, render *r)
             r->camera_rays += r->spp_map[k];
     }
     if (o->reconstruct) {
-        /* the plan's counts, laid end to end (the render clamps each to
-         * 1 .. DOF_MAX_SAMPLES, and so do these) */
-        size_t k;
+        /* the plan's counts, laid end to end */
         r->first = malloc((npx + 1) * sizeof *r->first);
         if (!r->first) {
             fprintf(stderr, "%s: out of memory\n", prog);
             return 1;
         }
-        r->first[0] = 0;
-        for (k = 0; k < npx; k++) {
-            uint32_t m = r->spp_map[k];
-            r->first[k + 1] = r->first[k] + (m < 1 ? 1 : m > DOF_MAX_SAMPLES ? DOF_MAX_SAMPLES : m);
-        }
-        if (keep_samples(o, r, (double)r->first[npx]) != 0)
+        if (keep_samples(o, r, (double)dof_sample_offsets(r->spp_map, npx, r->first)) != 0)
             return 1;
         j->opt.sample_first = r->first;
     }

@@ -54,6 +54,15 @@ static int plan_count(uint32_t m)
     return m < 1 ? 1 : m > DOF_MAX_SAMPLES ? DOF_MAX_SAMPLES : (int)m;
 }
 
+size_t dof_sample_offsets(const uint32_t *spp_map, size_t npixels, size_t *first)
+{
+    size_t p;
+    first[0] = 0;
+    for (p = 0; p < npixels; p++)
+        first[p + 1] = first[p] + (size_t)plan_count(spp_map[p]);
+    return first[npixels];
+}
+
 dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
                            const dof_render_options *opt, int x0, int y0,
                            int x1, int y1, float *rgbz, size_t stride)
