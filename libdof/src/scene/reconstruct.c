@@ -24,12 +24,11 @@ typedef struct layer {
     uint32_t n;
 } layer;
 
-/* One sub-pixel cell of one view: the front-most surface and the one
- * behind it (the front's edge shows it where the front does not cover the
- * whole cell). */
-typedef struct cell {
-    layer f, b;
-} cell;
+/* A sub-pixel cell of a view holds two layers: the front-most surface,
+ * and the one behind it (the front's edge shows it where the front does
+ * not cover the whole cell).  The fronts and the layers behind are kept
+ * in arrays of their own: most samples join a front, and the fronts alone
+ * take half the cache. */
 
 #define FIXED_BIT 0x80000000u
 
@@ -149,27 +148,27 @@ static int layer_join(layer *l, const splat *s, const same_rule *m)
 /* Adds a sample to a cell: the front's surface joins it; a nearer surface
  * becomes the front and the old front the layer behind; behind it, the
  * nearest surface is kept and farther ones are hidden. */
-static void cell_add(cell *c, const splat *s, const same_rule *m)
+static void cell_add(layer *f, layer *b, const splat *s, const same_rule *m)
 {
-    if (COUNT(c->f) && s->z >= c->f.z && s->z <= c->f.zfar) {
+    if (COUNT(*f) && s->z >= f->z && s->z <= f->zfar) {
         /* within the front's depth range: layer_join's first case, the
          * common one, without the call */
-        c->f.r += s->r * s->w;
-        c->f.g += s->g * s->w;
-        c->f.b += s->b * s->w;
-        c->f.w += s->w;
-        c->f.n = (c->f.n + 1) | s->fixed;
-    } else if (!COUNT(c->f)) {
-        layer_set(&c->f, s);
-    } else if (layer_join(&c->f, s, m)) {
+        f->r += s->r * s->w;
+        f->g += s->g * s->w;
+        f->b += s->b * s->w;
+        f->w += s->w;
+        f->n = (f->n + 1) | s->fixed;
+    } else if (!COUNT(*f)) {
+        layer_set(f, s);
+    } else if (layer_join(f, s, m)) {
         return;
-    } else if (s->z < c->f.z) {
-        c->b = c->f;
-        layer_set(&c->f, s);
-    } else if (!COUNT(c->b) || (s->z < c->b.z && !same_surface(m, s->z, c->b.z))) {
-        layer_set(&c->b, s);
+    } else if (s->z < f->z) {
+        *b = *f;
+        layer_set(f, s);
+    } else if (!COUNT(*b) || (s->z < b->z && !same_surface(m, s->z, b->z))) {
+        layer_set(b, s);
     } else {
-        layer_join(&c->b, s, m);
+        layer_join(b, s, m);
     }
 }
 
@@ -194,13 +193,13 @@ static double own_cover(const float *z_sorted, int n, double z, const same_rule 
  * view is a pinhole image, its edges are sharp), so the surface covers all
  * of it.  Its sample count then only adds noise to a coverage that is 1;
  * a cell on the surface's edge has a neighbour without it. */
-static int front_inside(const cell *buf, size_t ci, size_t cw, const layer *f, const same_rule *m)
+static int front_inside(const layer *fr, size_t ci, size_t cw, const layer *f, const same_rule *m)
 {
     const ptrdiff_t w = (ptrdiff_t)cw;
     const ptrdiff_t d[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
     int k;
     for (k = 0; k < 8; k++) {
-        const layer *g = &buf[(ptrdiff_t)ci + d[k]].f;
+        const layer *g = &fr[(ptrdiff_t)ci + d[k]];
         if (!COUNT(*g))
             return 0;
         if (!(g->z <= f->zfar && g->zfar >= f->z) && !same_surface(m, g->z, f->z) &&
@@ -219,15 +218,15 @@ static const layer no_layer = {0, 0, 0, 0, 0, 0, 0};
  * exist), the first of equals in row order: what a cell's uncovered part
  * shows when no sample behind its front reached it.  Asked for only where
  * the pixel's value reads it. */
-static const layer *farthest_around(const cell *in, size_t ci, size_t cw)
+static const layer *farthest_around(const layer *fr, const layer *bk, size_t ci, size_t cw)
 {
     const ptrdiff_t w = (ptrdiff_t)cw;
     const ptrdiff_t d[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
     const layer *best = &no_layer;
     int k;
     for (k = 0; k < 8; k++) {
-        const cell *c = &in[(ptrdiff_t)ci + d[k]];
-        const layer *l = COUNT(c->b) ? &c->b : &c->f;
+        const ptrdiff_t q = (ptrdiff_t)ci + d[k];
+        const layer *l = COUNT(bk[q]) ? &bk[q] : &fr[q];
         if (COUNT(*l) && (!COUNT(*best) || l->z > best->z))
             best = l;
     }
@@ -270,7 +269,7 @@ typedef struct recon {
     double *qlens;   /* BORDER_Q^2 area-uniform lens points */
     double *vpart;   /* a pixel near the border: the share of the lens
                         whose view shows only traced content */
-    cell *buf;
+    layer *fr, *bk;          /* each cell's front, and its layer behind */
     int32_t *sat, *cidx;
     splat *sp;
     float *spx;        /* 5 arrays of the splat list: px, py, lx, ly, c */
@@ -427,7 +426,8 @@ static dof_status band_buffers(recon *rc)
     rc->nmax = nsrc;
     if (nc >= (size_t)INT32_MAX || nsrc >= (size_t)UINT32_MAX)
         return DOF_ERR_NO_MEMORY;
-    rc->buf = malloc(nc * sizeof *rc->buf);
+    rc->fr = malloc(nc * sizeof *rc->fr);
+    rc->bk = malloc(nc * sizeof *rc->bk);
     rc->own = malloc((nown ? nown : 1) * sizeof *rc->own);
     rc->ofr = calloc(bh * w, sizeof *rc->ofr);
     rc->blur = calloc(bh * w, sizeof *rc->blur);
@@ -439,7 +439,7 @@ static dof_status band_buffers(recon *rc)
     rc->bt = calloc(bh * w, sizeof *rc->bt);
     rc->vpart = calloc(bh * w, sizeof *rc->vpart);
     rc->qlens = malloc(2 * BORDER_Q * BORDER_Q * sizeof *rc->qlens);
-    if (!rc->buf || !rc->own || !rc->blur || !rc->tier || !rc->ofr || !rc->acc || !rc->nviews ||
+    if (!rc->fr || !rc->bk || !rc->own || !rc->blur || !rc->tier || !rc->ofr || !rc->acc || !rc->nviews ||
         !rc->fallback || !rc->needed || !rc->bt || !rc->vpart || !rc->qlens)
         return DOF_ERR_NO_MEMORY;
     return DOF_OK;
@@ -909,7 +909,7 @@ static void box_add(recon *rc, size_t i, const double lv[2], double cw, double c
                 continue;
             part = *sp;
             part.w = (float)((double)sp->w * ox * oy / (side * side));
-            cell_add(&rc->buf[ci], &part, &rc->rule);
+            cell_add(&rc->fr[ci], &rc->bk[ci], &part, &rc->rule);
         }
 }
 
@@ -930,10 +930,10 @@ static void view_splat(recon *rc, const double lv[2])
     const splat *sp = rc->sp;
     const same_rule rule = rc->rule;
     const size_t nc = rc->nc, nsp = rc->nsp;
-    cell *buf = rc->buf;
+    layer *fr = rc->fr, *bk = rc->bk;
     size_t i;
     for (i = 0; i < nc; i++)
-        buf[i].f.n = buf[i].b.n = 0;
+        fr[i].n = bk[i].n = 0;
     dof__recon_splat_cells(nsp, rc->nmax, rc->spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
     for (i = 0; i < nsp; i++) {
         if (sp[i].w != 1.0f) {
@@ -941,7 +941,7 @@ static void view_splat(recon *rc, const double lv[2])
             continue;
         }
         if (needed[cidx[i]])
-            cell_add(&buf[cidx[i]], &sp[i], &rule);
+            cell_add(&fr[cidx[i]], &bk[cidx[i]], &sp[i], &rule);
     }
 }
 
@@ -952,15 +952,14 @@ static void view_splat(recon *rc, const double lv[2])
  * surface, else the pixel's own samples behind it.  Its value into v. */
 static ALWAYS_INLINE void cell_behind_own(recon *rc, size_t p, size_t ci, size_t cw, double v[3])
 {
-    const cell *c = &rc->buf[ci];
     const own_front *of = &rc->ofr[p];
     const layer *cand[3], *beh = NULL;
     int q;
-    cand[0] = &c->f;
-    cand[1] = &c->b;
+    cand[0] = &rc->fr[ci];
+    cand[1] = &rc->bk[ci];
     for (q = 0; q < 3 && !beh; q++) {
         if (q == 2)
-            cand[2] = farthest_around(rc->buf, ci, cw);
+            cand[2] = farthest_around(rc->fr, rc->bk, ci, cw);
         if (COUNT(*cand[q]) && cand[q]->z > of->zfar && !same_surface(&rc->rule, cand[q]->z, of->zfar))
             beh = cand[q];
     }
@@ -986,8 +985,7 @@ static ALWAYS_INLINE void cell_behind_own(recon *rc, size_t p, size_t ci, size_t
  * else the front itself. */
 static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw, double v[3])
 {
-    const cell *c = &rc->buf[ci];
-    const layer *f = &c->f, *bk;
+    const layer *f = &rc->fr[ci], *behind = &rc->bk[ci], *bk;
     double a, nf = COUNT(*f) ? f->w : 0;
     const own_front *of = &rc->ofr[p];
     const same_rule *rule = &rc->rule;
@@ -997,7 +995,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     }
     if (!nf) {
         /* nothing reached the cell: what lies around */
-        f = farthest_around(rc->buf, ci, cw);
+        f = farthest_around(rc->fr, rc->bk, ci, cw);
         nf = COUNT(*f) ? f->w : 0;
         if (!nf)
             return 0;
@@ -1005,8 +1003,8 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     } else {
         /* what lies around counts only if it is another surface, behind
          * the front: on one surface alone the front covers the cell */
-        const layer *ar = COUNT(c->b) ? &c->b : farthest_around(rc->buf, ci, cw);
-        bk = COUNT(c->b) ? &c->b
+        const layer *ar = COUNT(*behind) ? behind : farthest_around(rc->fr, rc->bk, ci, cw);
+        bk = COUNT(*behind) ? behind
              : COUNT(*ar) && ar->z > f->zfar && !same_surface(rule, ar->z, f->zfar)
                  ? ar
                  : f;
@@ -1018,7 +1016,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     else if (edge_blur(rc, f->z) < rc->sharp_px)
         a = own_cover(own_depths(rc, p + (size_t)rc->y0 * rc->w), pix_count(rc, p + (size_t)rc->y0 * rc->w),
                       f->zfar, rule);
-    else if (front_inside(rc->buf, ci, cw, f, rule))
+    else if (front_inside(rc->fr, ci, cw, f, rule))
         a = 1.0;
     else
         a = nf / rc->expect;
@@ -1226,7 +1224,8 @@ static void recon_free(recon *rc)
     free(rc->crange);
     free(rc->zrange);
     free(rc->needed);
-    free(rc->buf);
+    free(rc->fr);
+    free(rc->bk);
     free(rc->own);
     free(rc->blur);
     free(rc->tier);
