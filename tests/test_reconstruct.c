@@ -982,12 +982,92 @@ static void test_counts_bands(void)
     EXPECT(differ == 0, "per-pixel counts: %d pixels differ between one band and a band a row", differ);
 }
 
+/* Bands of equal work (dof_reconstruct_bands): samples made up for a 32 x
+ * 32 camera whose top 8 rows lie at a depth blurred over about 6 px and
+ * whose other rows lie on the plane of focus (sharp: kept, next to no
+ * work), so two bands split inside the top quarter, not at row 16; the
+ * image over those bands is one band's to the bit; bad arguments are
+ * refused. */
+static void test_bands(void)
+{
+    enum { W = 32, H = 32, S = 4 };
+    static dof_lf_sample smp[W * H * S];
+    static float a[W * H * 4], b[W * H * 4];
+    static size_t first[W * H + 1];
+    dof_reconstruct_options ro;
+    dof_camera cam;
+    uint64_t st = 99;
+    double cblur, c1;
+    int y[6], k, ok = 1;
+    size_t p, i;
+    if (make_camera(&cam, W, H, 2) != DOF_OK) {
+        EXPECT(0, "camera");
+        return;
+    }
+    /* a depth whose samples move 6 px over the lens (2 radii) */
+    cblur = 6.0 / (2 * cam.lens_radius);
+    c1 = dof_reconstruct_shift(&cam, 1.0);
+    for (p = 0; p < (size_t)W * H; p++)
+        for (i = p * S; i < (p + 1) * S; i++) {
+            double l[2];
+            dof_camera_lens_point(&cam, lcg(&st), lcg(&st), l);
+            smp[i].px = (float)((double)(p % W) + lcg(&st));
+            smp[i].py = (float)((double)(p / W) + lcg(&st));
+            smp[i].lx = (float)l[0];
+            smp[i].ly = (float)l[1];
+            smp[i].z = (float)(p / W < 8 ? 1.0 / (cblur * (1.0 - cam.inv_focus) / c1 + cam.inv_focus) : 2.0);
+            smp[i].r = smp[i].g = smp[i].b = (float)lcg(&st);
+            smp[i].fixed = 0;
+        }
+    memset(&ro, 0, sizeof ro);
+    ro.views = 16;
+    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 2, y) == DOF_OK, "bands: 2");
+    printf("bands of equal work: the blurred top quarter over a sharp rest splits at row %d\n", y[1]);
+    EXPECT(y[0] == 0 && y[2] == H && y[1] >= 1 && y[1] <= 8,
+           "bands: 2 bands split at row %d, not inside the blurred top 8 rows", y[1]);
+    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 1, y) == DOF_OK && y[0] == 0 && y[1] == H,
+           "bands: one band is the image");
+    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 5, y) == DOF_OK, "bands: 5");
+    for (k = 0; k < 5; k++)
+        ok &= y[k] <= y[k + 1];
+    EXPECT(ok && y[0] == 0 && y[5] == H, "bands: 5 bands do not cover the image in order");
+    /* the image over those bands, against one band */
+    if (dof_reconstruct_rows(&cam, smp, S, &ro, 0, H, a, W, NULL) != DOF_OK) {
+        EXPECT(0, "reconstruct");
+        return;
+    }
+    for (k = 0; k < 5; k++)
+        if (dof_reconstruct_rows(&cam, smp, S, &ro, y[k], y[k + 1], b + 4 * (size_t)y[k] * W, W, NULL) !=
+            DOF_OK) {
+            EXPECT(0, "reconstruct a band");
+            return;
+        }
+    for (i = 0, k = 0; i < (size_t)W * H * 4; i += 4)
+        k += memcmp(a + i, b + i, 3 * sizeof *a) != 0;
+    EXPECT(k == 0, "bands: %d pixels differ from one band's", k);
+    EXPECT(dof_reconstruct_bands(NULL, smp, S, &ro, 2, y) == DOF_ERR_NULL &&
+               dof_reconstruct_bands(&cam, NULL, S, &ro, 2, y) == DOF_ERR_NULL &&
+               dof_reconstruct_bands(&cam, smp, S, &ro, 2, NULL) == DOF_ERR_NULL,
+           "bands: NULL not refused");
+    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 0, y) == DOF_ERR_OUT_OF_RANGE &&
+               dof_reconstruct_bands(&cam, smp, 0, &ro, 2, y) == DOF_ERR_OUT_OF_RANGE,
+           "bands: 0 bands or 0 spp not refused");
+    /* per-pixel offsets leaving a pixel empty */
+    for (p = 0; p <= (size_t)W * H; p++)
+        first[p] = p * S;
+    first[5] = first[4];
+    ro.first = first;
+    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 2, y) == DOF_ERR_OUT_OF_RANGE,
+           "bands: an empty pixel not refused");
+}
+
 int main(void)
 {
     test_defaults();
     test_kept_share();
     test_counts_api();
     test_counts_bands();
+    test_bands();
     test_rule();
     test_stay();
     test_card();

@@ -607,24 +607,32 @@ static void *band_worker(void *arg)
 }
 
 /* --reconstruct: the image again from every traced sample, in bands of
- * rows, one a thread (each pixel depends only on the samples, so the image
- * is the same for any number of bands).  Returns the exit status. */
+ * rows of about equal work (dof_reconstruct_bands), one a thread (each
+ * pixel depends only on the samples, so the image is the same for any
+ * number of bands).  Returns the exit status. */
 static int reconstruct(const options *o, render *r)
 {
     band bands[MAX_THREADS];
     pthread_t tids[MAX_THREADS];
-    int started[MAX_THREADS];
+    int started[MAX_THREADS], y[MAX_THREADS + 1];
     int n = o->threads ? (int)o->threads : default_threads(), i, status = 0;
+    dof_reconstruct_options opt = o->recon;
+    dof_status st;
     double t0 = now();
     if (n > r->cam.height)
         n = r->cam.height;
+    opt.first = r->first;
+    st = dof_reconstruct_bands(&r->cam, r->samples, r->j.opt.spp, &opt, n, y);
+    if (st != DOF_OK) {
+        fprintf(stderr, "%s: reconstruction failed: %s\n", prog, dof_status_string(st));
+        return 1;
+    }
     for (i = 0; i < n; i++) {
         memset(&bands[i], 0, sizeof bands[i]);
         bands[i].r = r;
-        bands[i].opt = o->recon;
-        bands[i].opt.first = r->first;
-        bands[i].y0 = (int)((long)r->cam.height * i / n);
-        bands[i].y1 = (int)((long)r->cam.height * (i + 1) / n);
+        bands[i].opt = opt;
+        bands[i].y0 = y[i];
+        bands[i].y1 = y[i + 1];
         bands[i].opt.kinds = r->kinds + (size_t)bands[i].y0 * (size_t)r->cam.width;
         started[i] = pthread_create(&tids[i], NULL, band_worker, &bands[i]) == 0;
         if (!started[i])

@@ -9,8 +9,6 @@
 #include <stdlib.h>
 
 #define MAX_TIERS 8
-/* a pixel takes views at most this far apart in its edge's motion (px) */
-#define TIER_PX 1.5
 
 /* A surface in one cell of one view: its nearest depth, its radiance
  * summed over its samples, and how many (FIXED_BIT: one of them cannot
@@ -118,7 +116,6 @@ typedef struct same_rule {
     double tol, k;
 } same_rule;
 
-#define MERGE_PX 0.5
 
 static int same_surface(const same_rule *m, double z1, double z2)
 {

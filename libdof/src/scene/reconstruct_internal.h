@@ -30,6 +30,12 @@ typedef struct border_test {
     double px, py, c[2], rad[2], w, h;
 } border_test;
 
+/* a pixel takes views at most this far apart in its edge's motion (px) */
+#define TIER_PX 1.5
+/* two depths whose motions over the lens differ by less than this (px)
+ * are one surface (same_surface) */
+#define MERGE_PX 0.5
+
 #define BORDER_SLACK 1.0
 #define BORDER_Q 32
 

@@ -1,10 +1,11 @@
 /* The reconstruction's public helpers beside dof_reconstruct_rows: a
- * depth's shift, the options it uses, and the kept pixels' share of the
- * samples' variance (dof_scene.h). */
+ * depth's shift, the options it uses, bands of equal work, and the kept
+ * pixels' share of the samples' variance (dof_scene.h). */
 #include "reconstruct_internal.h"
 
 #include <float.h>
 #include <math.h>
+#include <stdlib.h>
 
 #define DEFAULT_VIEWS DOF_RECONSTRUCT_DEFAULT_VIEWS
 #define MAX_VIEWS 4096
@@ -106,5 +107,83 @@ dof_status dof_reconstruct_defaults(const dof_reconstruct_options *opt,
     if (!(o.sharp_px > 0))
         o.sharp_px = DEFAULT_SHARP_PX;
     *out = o;
+    return DOF_OK;
+}
+
+/* The work of reconstructing a pixel (its n samples s), in sample-views:
+ * 1 for its classification, and where it is resolved about spp samples
+ * landing in it in each of its views.  It is kept (little work) when one
+ * of its samples cannot move or none moves sharp_px; it takes more views
+ * when its nearest and farthest depths are two surfaces (the rule's
+ * tolerance, and motions over the lens differing by MERGE_PX) and its
+ * edge's motion needs them (as choose_tiers). */
+static double pixel_work(const dof_camera *cam, const dof_lf_sample *s, int n, int spp,
+                         const dof_reconstruct_options *o, double lmax, double pitch)
+{
+    double cmax = 0, izmin = INFINITY, izmax = -INFINITY, move, views = o->views;
+    int k;
+    for (k = 0; k < n; k++) {
+        double iz, c;
+        if (s[k].fixed)
+            return 1;
+        if (!(s[k].z > 0))
+            continue;   /* left to dof_reconstruct_rows to refuse */
+        iz = 1.0 / (double)s[k].z;
+        c = fabs((iz - cam->inv_focus) / pitch);
+        cmax = c > cmax ? c : cmax;
+        izmin = iz < izmin ? iz : izmin;
+        izmax = iz > izmax ? iz : izmax;
+    }
+    move = cmax * 2.0 * lmax;
+    if (!(move >= o->sharp_px))
+        return 1;
+    if (izmax > izmin * (1.0 + o->depth_tolerance) && (izmax - izmin) / pitch * 2.0 * lmax >= MERGE_PX)
+        while (views < o->max_views && move > TIER_PX * sqrt(views))
+            views = views * 4 < o->max_views ? views * 4 : o->max_views;
+    return 1 + (double)spp * views;
+}
+
+dof_status dof_reconstruct_bands(const dof_camera *cam, const dof_lf_sample *samples, int spp,
+                                 const dof_reconstruct_options *opt, int bands, int *y)
+{
+    dof_reconstruct_options o;
+    const size_t w = cam ? (size_t)cam->width : 0;
+    double *row, total = 0, acc = 0, lmax, pitch;
+    int r, k;
+    if (!cam || !samples || !y)
+        return DOF_ERR_NULL;
+    if (bands < 1 || spp < 1 || spp > DOF_MAX_SAMPLES || dof_reconstruct_defaults(opt, &o) != DOF_OK ||
+        (o.first && o.first[0] != 0))
+        return DOF_ERR_OUT_OF_RANGE;
+    row = malloc((size_t)cam->height * sizeof *row);
+    if (!row)
+        return DOF_ERR_NO_MEMORY;
+    lmax = cam->lens_radius * (cam->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0);
+    pitch = sqrt(vdot(cam->dpx, cam->dpx));
+    for (r = 0; r < cam->height; r++) {
+        size_t gp;
+        row[r] = 0;
+        for (gp = (size_t)r * w; gp < (size_t)(r + 1) * w; gp++) {
+            size_t i0 = o.first ? o.first[gp] : gp * (size_t)spp;
+            size_t n = o.first ? o.first[gp + 1] - o.first[gp] : (size_t)spp;
+            if (o.first && !(o.first[gp + 1] > o.first[gp] && n <= DOF_MAX_SAMPLES)) {
+                free(row);
+                return DOF_ERR_OUT_OF_RANGE;
+            }
+            row[r] += pixel_work(cam, samples + i0, (int)n, spp, &o, lmax, pitch);
+        }
+        total += row[r];
+    }
+    /* band k ends at the first row whose work so far reaches k / bands of
+     * the whole */
+    y[0] = 0;
+    for (r = 0, k = 1; r < cam->height && k < bands; r++) {
+        acc += row[r];
+        while (k < bands && acc >= total * k / bands)
+            y[k++] = r + 1;
+    }
+    for (; k <= bands; k++)
+        y[k] = cam->height;
+    free(row);
     return DOF_OK;
 }
