@@ -1,8 +1,10 @@
-/* What the reconstruction's files (reconstruct*.c) share: the views'
- * lens points (reconstruct_views.c), the geometry of the image border
- * (reconstruct_border.c) and each sample's cell in a view
- * (reconstruct_cells.c).  reconstruct.c holds the stages that use them;
- * docs/reconstruction.md gives the rule and the choices. */
+/* What the reconstruction's files (reconstruct*.c) share: a band's work
+ * (recon) and its cells' layers, the views' lens points
+ * (reconstruct_views.c), the geometry of the image border
+ * (reconstruct_border.c), each sample's cell in a view
+ * (reconstruct_cells.c) and the work before the views
+ * (reconstruct_classify.c).  reconstruct.c holds the views' passes that
+ * use them; docs/reconstruction.md gives the rule and the choices. */
 #ifndef DOF_RECONSTRUCT_INTERNAL_H
 #define DOF_RECONSTRUCT_INTERNAL_H
 
@@ -54,6 +56,147 @@ static inline int sees_traced(const border_test *t, double lx, double ly)
 /* How far (pixels) around a pixel near the border its rest of the lens
  * is looked for when none of its own samples lies there (reconstruct.c, partial_value). */
 #define REST_RINGS 2
+
+#define MAX_TIERS 8
+
+/* A surface in one cell of one view: its nearest depth, its radiance
+ * summed over its samples, and how many (FIXED_BIT: one of them cannot
+ * move). */
+typedef struct layer {
+    float z, zfar;            /* its nearest and farthest depths */
+    float r, g, b;            /* radiance summed over its samples, each times
+                                 its weight */
+    float w;                  /* its samples' weights summed: the share of a
+                                 pixel they stand for, in 1/spp */
+    uint32_t n;
+} layer;
+
+/* A sub-pixel cell of a view holds two layers: the front-most surface,
+ * and the one behind it (the front's edge shows it where the front does
+ * not cover the whole cell).  The fronts and the layers behind are kept
+ * in arrays of their own: most samples join a front, and the fronts alone
+ * take half the cache. */
+
+#define FIXED_BIT 0x80000000u
+
+/* What a layer keeps of a sample, packed for the splat (which reads the
+ * sample's position, lens point and shift from arrays of their own, so
+ * that the cells of a view are computed in vector registers). */
+typedef struct splat {
+    float z, r, g, b;
+    float w;                  /* spp over its pixel's count: 1 at spp */
+    uint32_t fixed;           /* FIXED_BIT or 0 */
+} splat;
+
+/* A pixel's own nearest surface when it is sharp (it moves less than
+ * sharp_px in any view): its depth range, the share of the pixel's own
+ * samples on it and their mean radiance, and the mean of the others. */
+typedef struct own_front {
+    int sharp;
+    float z, zfar;
+    double a, f[3], rest[3];
+    int has_rest;
+} own_front;
+#define COUNT(l) ((l).n & ~FIXED_BIT)
+
+/* When two depths are one surface: within a relative tolerance, or
+ * moving alike, their shifts over any two lens points differing by less
+ * than MERGE_PX pixels (|1/z1 - 1/z2| k < MERGE_PX, k = the lens's widest
+ * span over pitch).  Surfaces that move alike keep in every view the
+ * relation they have in their own, so neither hides more of the other
+ * than the traced rays saw: merging them keeps a slanted or curved
+ * surface, whose depth changes across a cell, one layer. */
+typedef struct same_rule {
+    double tol, k;
+} same_rule;
+
+
+static inline int same_surface(const same_rule *m, double z1, double z2)
+{
+    return (z1 <= z2 * (1.0 + m->tol) && z1 >= z2 * (1.0 - m->tol)) ||
+           fabs(1.0 / z1 - 1.0 / z2) * m->k < MERGE_PX;
+}
+
+/* What dof_reconstruct_rows works on: its arguments, the parameters
+ * derived from them, and every work buffer (NULL until allocated, all of
+ * them freed by recon_free). */
+typedef struct recon {
+    const dof_camera *cam;
+    const dof_lf_sample *samples;
+    const size_t *first;      /* pixel p's samples from first[p] (NULL: p spp) */
+    size_t own0;              /* the band's first sample */
+    int spp, y0, y1;
+    float *rgbz;
+    size_t stride;
+    dof_reconstruct_stats *stats;
+    dof_reconstruct_options o;
+    size_t npx, ns, bh, w, nc, nmax;
+    int views, maxv, cells, sy0, sy1, ntiers;
+    int tcount[MAX_TIERS], toff[MAX_TIERS];   /* each tier's views, and where they start */
+    double tol, pitch, sharp_px, lmax;
+    same_rule rule;
+    double expect;
+    /* every buffer */
+    double (*acc)[3];
+    int *nviews;
+    unsigned char *fallback;
+    float *shift, *own, *rowmax;
+    float *crange;           /* every pixel's least and greatest shift */
+    float *zrange;           /* with per-pixel counts: every pixel's nearest
+                                and farthest depth */
+    float *blur;             /* a pixel's edge blur, px over the lens (0: none) */
+    unsigned char *tier;
+    unsigned char *needed;
+    double *vlens;
+    own_front *ofr;
+    border_test *bt;
+    double *qlens;   /* BORDER_Q^2 area-uniform lens points */
+    double *vpart;   /* a pixel near the border: the share of the lens
+                        whose view shows only traced content */
+    layer *fr, *bk;          /* each cell's front, and its layer behind */
+    int32_t *sat, *cidx;
+    splat *sp;
+    float *spx;        /* 5 arrays of the splat list: px, py, lx, ly, c */
+    size_t nsp;
+} recon;
+
+/* Where pixel gp (of the whole image, row-major) has its first sample,
+ * and how many it has. */
+static inline size_t pix_first(const recon *rc, size_t gp)
+{
+    return rc->first ? rc->first[gp] : gp * (size_t)rc->spp;
+}
+
+static inline int pix_count(const recon *rc, size_t gp)
+{
+    return rc->first ? (int)(rc->first[gp + 1] - rc->first[gp]) : rc->spp;
+}
+
+/* The band's buffer of pixel gp's own depths (own: sorted by
+ * classify_pixel). */
+static inline float *own_depths(const recon *rc, size_t gp)
+{
+    return rc->own + (pix_first(rc, gp) - rc->own0);
+}
+
+/* Half the side, in cells, of the square a sample of weight w covers:
+ * its share of a pixel, w / spp px^2 (box_add). */
+static inline double square_half(const recon *rc, double w)
+{
+    return sqrt(w / rc->spp) * rc->cells / 2;
+}
+
+/* How far (px) a surface at depth z moves between the lens's extremes:
+ * the blur of its edge. */
+static inline double edge_blur(const recon *rc, double z)
+{
+    return fabs((1.0 / z - rc->cam->inv_focus) / rc->pitch) * 2.0 * rc->lmax;
+}
+
+/* The band's work before its views (reconstruct_classify.c): every
+ * sample's shift, the band's buffers, each pixel's kind and own front,
+ * the tiers' views, the border's shares and each pixel's tier. */
+dof_status dof__recon_prepare(recon *rc);
 
 /* The views' lens points, views of them from the seed, into out (x, y
  * pairs, metres on the lens). */

@@ -1,0 +1,361 @@
+/* The reconstruction's work on a band before its views: every sample's
+ * shift, the band's buffers, each pixel's kind (whether it keeps its own
+ * mean) and own front, the tiers' views, the shares of the lens near the
+ * border and each pixel's tier (dof_scene.h; docs/reconstruction.md). */
+#include "reconstruct_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+static int cmp_float(const void *a, const void *b)
+{
+    float x = *(const float *)a, y = *(const float *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* Sorts n depths ascending: by insertion for a pixel's usual few (the
+ * depths are > 0 and not NaN, so equal ones are alike and any order of
+ * them gives the same array as qsort's). */
+static void sort_floats(float *z, int n)
+{
+    int k, q;
+    if (n > 32) {
+        qsort(z, (size_t)n, sizeof *z, cmp_float);
+        return;
+    }
+    for (k = 1; k < n; k++) {
+        float v = z[k];
+        for (q = k; q > 0 && z[q - 1] > v; q--)
+            z[q] = z[q - 1];
+        z[q] = v;
+    }
+}
+
+static int sample_ok(const dof_lf_sample *s)
+{
+    return isfinite(s->px) && isfinite(s->py) && isfinite(s->lx) && isfinite(s->ly) &&
+           s->z > 0 && !isnan(s->r) && !isnan(s->g) && !isnan(s->b);
+}
+
+/* Every sample's shift per metre of lens offset, each pixel's range of
+ * them (crange), and the largest: how
+ * far (pixels) any sample can move, which bounds the source rows that
+ * can reach [y0, y1).  A lens point lies within sqrt 2 lens radii of the
+ * centre (a square's corner), so two differ by at most 2 sqrt 2 radii.
+ * DOF_ERR_OUT_OF_RANGE for a sample that is not valid. */
+static dof_status sample_shifts(recon *rc)
+{
+    const dof_camera *cam = rc->cam;
+    const size_t w = rc->w;
+    const int y0 = rc->y0, y1 = rc->y1;
+    float *shift, *rowmax, *crange;
+    double cmax = 0, reach;
+    size_t i, gp;
+    /* every pixel has from 1 to DOF_MAX_SAMPLES samples (checked before
+     * their count sizes anything) */
+    if (rc->first)
+        for (gp = 0; gp < rc->npx; gp++)
+            if (!(rc->first[gp + 1] > rc->first[gp] &&
+                  rc->first[gp + 1] - rc->first[gp] <= DOF_MAX_SAMPLES))
+                return DOF_ERR_OUT_OF_RANGE;
+    shift = rc->shift = malloc(rc->ns * sizeof *rc->shift);
+    rowmax = rc->rowmax = calloc((size_t)cam->height, sizeof *rc->rowmax);
+    crange = rc->crange = malloc(2 * rc->npx * sizeof *rc->crange);
+    if (rc->first)
+        rc->zrange = malloc(2 * rc->npx * sizeof *rc->zrange);
+    if (!shift || !rowmax || !crange || (rc->first && !rc->zrange))
+        return DOF_ERR_NO_MEMORY;
+    for (gp = 0; gp < rc->npx; gp++) {
+        size_t i0 = pix_first(rc, gp), i1 = i0 + (size_t)pix_count(rc, gp);
+        float *r = crange + 2 * gp, *rm = rowmax + gp / w;
+        for (i = i0; i < i1; i++) {
+            const dof_lf_sample *s = &rc->samples[i];
+            double c;
+            if (!sample_ok(s))
+                return DOF_ERR_OUT_OF_RANGE;
+            c = (1.0 / (double)s->z - cam->inv_focus) / rc->pitch;
+            shift[i] = s->fixed ? 0.0f : (float)c;
+            if (fabs(shift[i]) > *rm)
+                *rm = fabsf(shift[i]);
+            if (fabs(c) > cmax && !s->fixed)
+                cmax = fabs(c);
+            if (i == i0 || shift[i] < r[0])
+                r[0] = shift[i];
+            if (i == i0 || shift[i] > r[1])
+                r[1] = shift[i];
+            if (rc->zrange && (i == i0 || s->z < rc->zrange[2 * gp]))
+                rc->zrange[2 * gp] = s->z;
+            if (rc->zrange && (i == i0 || s->z > rc->zrange[2 * gp + 1]))
+                rc->zrange[2 * gp + 1] = s->z;
+        }
+    }
+    reach = cmax * 2.0 * sqrt(2.0) * cam->lens_radius + 2.0;
+    rc->sy0 = reach >= y0 ? 0 : (int)floor(y0 - reach);
+    rc->sy1 = reach >= cam->height - y1 ? cam->height : (int)ceil(y1 + reach);
+    if (rc->sy1 > cam->height)
+        rc->sy1 = cam->height;
+    return DOF_OK;
+}
+
+/* The band's rows and cells, and the buffers kept for them. */
+static dof_status band_buffers(recon *rc)
+{
+    const size_t w = rc->w;
+    const int cells = rc->cells;
+    size_t bh, nc, nown, nsrc, gp;
+    bh = rc->bh = (size_t)(rc->y1 - rc->y0);
+    /* the band's cells and a ring of one cell around it, so that hole
+     * filling sees the same neighbours whatever the band */
+    nc = rc->nc = (bh * (size_t)cells + 2) * (w * (size_t)cells + 2);
+    /* the splat indexes cells and samples with 32 bits: a band past that
+     * would need more than 100 GB of cells or samples anyway */
+    nown = pix_first(rc, (size_t)rc->y1 * w) - rc->own0;
+    /* the splat list's most (and the stride of its arrays): the source
+     * rows' samples, a pixel of fewer than spp as spp stand-ins
+     * (splat_list) */
+    nsrc = 0;
+    for (gp = (size_t)rc->sy0 * w; gp < (size_t)rc->sy1 * w; gp++) {
+        int n = pix_count(rc, gp);
+        nsrc += (size_t)(n > rc->spp ? n : rc->spp);
+    }
+    rc->nmax = nsrc;
+    if (nc >= (size_t)INT32_MAX || nsrc >= (size_t)UINT32_MAX)
+        return DOF_ERR_NO_MEMORY;
+    rc->fr = malloc(nc * sizeof *rc->fr);
+    rc->bk = malloc(nc * sizeof *rc->bk);
+    rc->own = malloc((nown ? nown : 1) * sizeof *rc->own);
+    rc->ofr = calloc(bh * w, sizeof *rc->ofr);
+    rc->blur = calloc(bh * w, sizeof *rc->blur);
+    rc->tier = calloc(bh * w, 1);
+    rc->acc = calloc(bh * w, sizeof *rc->acc);
+    rc->nviews = calloc(bh * w, sizeof *rc->nviews);
+    rc->fallback = calloc(bh * w, 1);
+    rc->needed = calloc(nc + 1, 1);   /* and the dump cell, never needed */
+    rc->bt = calloc(bh * w, sizeof *rc->bt);
+    rc->vpart = calloc(bh * w, sizeof *rc->vpart);
+    rc->qlens = malloc(2 * BORDER_Q * BORDER_Q * sizeof *rc->qlens);
+    if (!rc->fr || !rc->bk || !rc->own || !rc->blur || !rc->tier || !rc->ofr || !rc->acc || !rc->nviews ||
+        !rc->fallback || !rc->needed || !rc->bt || !rc->vpart || !rc->qlens)
+        return DOF_ERR_NO_MEMORY;
+    return DOF_OK;
+}
+
+/* The nearest surface of pixel p, whose own samples s (their depths
+ * sorted in own) see at most two surfaces: its own_front, and its blur. */
+static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
+{
+    const size_t gp = p + (size_t)rc->y0 * rc->w;
+    const int spp = pix_count(rc, gp);
+    const double sharp_px = rc->sharp_px;
+    const float *z = own_depths(rc, gp);
+    own_front *of = &rc->ofr[p];
+    double zfar = z[0];
+    int k, m = 1, nr = 0;
+    for (; m < spp; m++) {
+        if (!(z[m] <= zfar || same_surface(&rc->rule, z[m], zfar)))
+            break;
+        zfar = z[m];
+    }
+    of->z = z[0];
+    of->zfar = (float)zfar;
+    of->sharp = edge_blur(rc, z[0]) < sharp_px && edge_blur(rc, zfar) < sharp_px;
+    of->a = (double)m / spp;
+    for (k = 0; k < spp; k++) {
+        double *t = s[k].z <= of->zfar ? of->f : of->rest;
+        t[0] += s[k].r;
+        t[1] += s[k].g;
+        t[2] += s[k].b;
+        nr += s[k].z > of->zfar;
+    }
+    for (k = 0; k < 3; k++) {
+        of->f[k] /= spp - nr;
+        of->rest[k] = nr ? of->rest[k] / nr : 0;
+    }
+    of->has_rest = nr > 0;
+    /* two surfaces: the front's edge moves between views */
+    if (nr > 0)
+        rc->blur[p] = (float)fmax(edge_blur(rc, z[0]), edge_blur(rc, zfar));
+}
+
+/* Pixel (x, y) of the image: whether it keeps its own samples (its
+ * fallback kind), its border_test, its own depths sorted, and its
+ * own_front.  A pixel with a sample that cannot move keeps its own
+ * samples; so does a sharp pixel, whose every sample moves less than
+ * sharp_px in any view: other pixels' samples tell it nothing its own do
+ * not, and the coverage of a front that barely moves is better counted
+ * among its own stratified samples than among the few that cross its
+ * border. */
+static void classify_pixel(recon *rc, int x, int y)
+{
+    const dof_camera *cam = rc->cam;
+    const dof_lf_sample *samples = rc->samples;
+    const size_t w = rc->w, gp = (size_t)y * w + (size_t)x;
+    const int spp = pix_count(rc, gp);
+    const double lmax = rc->lmax;
+    unsigned char *fallback = rc->fallback;
+    float *own = own_depths(rc, gp);
+    border_test *bt = rc->bt;
+    const dof_lf_sample *s = samples + pix_first(rc, gp);
+    size_t p = (size_t)(y - rc->y0) * w + (size_t)x;
+    int k, sharp = 1;
+    /* its own shift range, which its neighbours' replace below but in a
+     * one-pixel image */
+    double c0 = rc->crange[2 * ((size_t)y * w + (size_t)x)], c1 = rc->crange[2 * ((size_t)y * w + (size_t)x) + 1];
+    for (k = 0; k < spp; k++) {
+        double c = rc->shift[(size_t)(s - samples) + (size_t)k];
+        double move = fabs(c) * (sqrt((double)s[k].lx * s[k].lx + (double)s[k].ly * s[k].ly) + lmax);
+        if (s[k].fixed)
+            fallback[p] = 1;
+        if (!(move < rc->sharp_px))
+            sharp = 0;
+    }
+    /* Near the border some views would show what lies outside the image,
+     * where nothing was traced: such a pixel takes those views' share of
+     * the lens from its own samples (border_shares, write_pixel).  Which
+     * views those are is judged by the shift range of its eight
+     * neighbours' samples (the means of their ranges' ends), not its own:
+     * a pixel judged by its own samples and then given their mean is
+     * biased towards what they happened to see (a bright blurred card's
+     * sample makes its pixel look past the border and keep it: +0.056 % of
+     * ladder-square's light at 160 x 120, docs/reconstruction.md). */
+    dof__recon_neighbour_shifts(rc->crange, cam->width, cam->height, x, y, &c0, &c1);
+    bt[p].px = x + 0.5;
+    bt[p].py = y + 0.5;
+    bt[p].c[0] = c0;
+    bt[p].c[1] = c1;
+    bt[p].rad[0] = fabs(c0) * lmax + BORDER_SLACK;
+    bt[p].rad[1] = fabs(c1) * lmax + BORDER_SLACK;
+    bt[p].w = cam->width;
+    bt[p].h = cam->height;
+    if (sharp && !fallback[p])
+        fallback[p] = 2;
+    /* A pixel whose own samples see more than two surfaces: a cell
+     * keeps two layers, so a third would be lost in every view.  (Only a
+     * pixel that may be resolved reads its sorted depths.) */
+    if (!fallback[p]) {
+        const float *z = own;
+        int surfaces = 1;
+        for (k = 0; k < spp; k++)
+            own[k] = s[k].z;
+        sort_floats(own, spp);
+        for (k = 1; k < spp; k++)
+            if (!same_surface(&rc->rule, z[k], z[k - 1]))
+                surfaces++;
+        if (surfaces > 2)
+            fallback[p] = 4;
+    }
+    if (!fallback[p])
+        own_front_of(rc, p, s);
+}
+
+/* Every pixel of the band through classify_pixel. */
+static void classify_pixels(recon *rc)
+{
+    int x, y;
+    for (y = rc->y0; y < rc->y1; y++)
+        for (x = 0; x < rc->cam->width; x++)
+            classify_pixel(rc, x, y);
+}
+
+/* The tiers' views: tier t has views x 4^t (at most max_views) of its
+ * own; a pixel takes the views of its tier (choose_tiers). */
+static dof_status tier_views(recon *rc)
+{
+    int j, t, ntiers = 0;
+    for (j = rc->views; ntiers < MAX_TIERS; j = j * 4 > rc->maxv ? rc->maxv : j * 4) {
+        rc->tcount[ntiers] = j;
+        rc->toff[ntiers] = ntiers ? rc->toff[ntiers - 1] + rc->tcount[ntiers - 1] : 0;
+        ntiers++;
+        if (j >= rc->maxv)
+            break;
+    }
+    rc->ntiers = ntiers;
+    rc->vlens = malloc(2 * (size_t)(rc->toff[ntiers - 1] + rc->tcount[ntiers - 1]) * sizeof *rc->vlens);
+    if (!rc->vlens)
+        return DOF_ERR_NO_MEMORY;
+    for (t = 0; t < ntiers; t++)
+        dof__recon_view_points(rc->cam, rc->tcount[t],
+                    t ? dof_hash64(rc->o.seed ^ (0x9e3779b97f4a7c15ull * (uint64_t)t)) : rc->o.seed,
+                    rc->vlens + 2 * (size_t)rc->toff[t]);
+    return DOF_OK;
+}
+
+/* The pixels near the border: one whose every view (and every lens
+ * point: the views' farthest, vreach, from the centre) shows only
+ * traced content is resolved as any other; else the share of the lens
+ * whose view does, fV, is measured on a BORDER_Q^2 midpoint grid of
+ * the area-uniform map, and a pixel with none keeps its own mean. */
+static void border_shares(recon *rc)
+{
+    const double *vlens = rc->vlens;
+    double *qlens = rc->qlens;
+    const int last = rc->ntiers - 1;
+    double vreach = rc->lmax;
+    int a, b, j, x, y;
+    for (j = 0; j < rc->toff[last] + rc->tcount[last]; j++) {
+        double d = sqrt(vlens[2 * j] * vlens[2 * j] + vlens[2 * j + 1] * vlens[2 * j + 1]);
+        vreach = d > vreach ? d : vreach;
+    }
+    for (b = 0; b < BORDER_Q; b++)
+        for (a = 0; a < BORDER_Q; a++)
+            dof_camera_lens_point(rc->cam, (a + 0.5) / BORDER_Q, (b + 0.5) / BORDER_Q,
+                                  qlens + 2 * (b * BORDER_Q + a));
+    for (y = 0; y < (int)rc->bh; y++)
+        for (x = 0; x < rc->cam->width; x++) {
+            size_t p = (size_t)y * rc->w + (size_t)x;
+            const border_test *t = &rc->bt[p];
+            double room = t->px < t->py ? t->px : t->py, need;
+            int in = 0, q;
+            if (t->w - t->px < room)
+                room = t->w - t->px;
+            if (t->h - t->py < room)
+                room = t->h - t->py;
+            need = (fabs(t->c[0]) > fabs(t->c[1]) ? fabs(t->c[0]) : fabs(t->c[1])) * (vreach + rc->lmax) +
+                   BORDER_SLACK;
+            rc->vpart[p] = 1.0;
+            if (rc->fallback[p] || need <= room)
+                continue;
+            for (q = 0; q < BORDER_Q * BORDER_Q; q++)
+                in += sees_traced(t, qlens[2 * q], qlens[2 * q + 1]);
+            rc->vpart[p] = (double)in / (BORDER_Q * BORDER_Q);
+            if (in == 0)
+                rc->fallback[p] = 3;
+        }
+}
+
+/* Each pixel's tier: the views its blur needs.  A pixel whose own
+ * samples see two surfaces has an edge in its lens integral, which
+ * moves by the front's blur D (px, over the lens) between views; V
+ * views sample it D / sqrt V px apart, and its value is their mean: a
+ * sum of V shifted copies of a sharp edge, stepped where that spacing
+ * exceeds the pixel (docs/reconstruction.md, "Views for large blurs").
+ * So a pixel takes the first tier whose views are at most TIER_PX
+ * apart; one surface alone looks the same in every view. */
+static void choose_tiers(recon *rc)
+{
+    int x, y;
+    for (y = 0; y < (int)rc->bh; y++)
+        for (x = 0; x < rc->cam->width; x++) {
+            size_t p = (size_t)y * rc->w + (size_t)x;
+            int k = 0;
+            while (k + 1 < rc->ntiers && rc->blur[p] > TIER_PX * sqrt((double)rc->tcount[k]))
+                k++;
+            rc->tier[p] = (unsigned char)k;
+        }
+}
+
+dof_status dof__recon_prepare(recon *rc)
+{
+    dof_status status = sample_shifts(rc);
+    if (status == DOF_OK)
+        status = band_buffers(rc);
+    if (status == DOF_OK) {
+        classify_pixels(rc);
+        status = tier_views(rc);
+    }
+    if (status == DOF_OK) {
+        border_shares(rc);
+        choose_tiers(rc);
+    }
+    return status;
+}
