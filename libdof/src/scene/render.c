@@ -47,6 +47,18 @@ static dof_rgb lf_trace(const dof_scene *scene, const dof_camera *cam, const dof
 /* Samples whose camera rays are made together. */
 #define CHUNK 32
 
+/* The side k of the k x k strata a pixel's n jittered samples use: the
+ * largest k with k^2 <= n. */
+static int strata_side(int n)
+{
+    int k = (int)floor(sqrt((double)n));
+    while ((k + 1) * (k + 1) <= n)
+        k++;
+    while (k * k > n)
+        k--;
+    return k;
+}
+
 /* The samples an adaptive render takes for a pixel whose plan says m:
  * 1 .. DOF_MAX_SAMPLES. */
 static int plan_count(uint32_t m)
@@ -103,11 +115,7 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
     /* Camera rays of this tile test only the objects their blurred view can
      * reach (all of them when there are too many to list). */
     ncand = dof__camera_candidates(scene, cam, x0, y0, x1, y1, cand, 256);
-    k = (int)floor(sqrt((double)spp));
-    while ((k + 1) * (k + 1) <= spp)
-        k++;
-    while (k * k > spp)
-        k--;
+    k = strata_side(spp);
     for (y = y0; y < y1; y++)
         for (x = x0; x < x1; x++) {
             float *px = rgbz + 4 * ((size_t)(y - y0) * stride + (size_t)(x - x0));
@@ -118,11 +126,7 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
             if (o.adaptive) {
                 /* this pixel's own count; its jittered strata from it */
                 n = plan_count(o.spp_map[(size_t)y * (size_t)cam->width + (size_t)x]);
-                kk = (int)floor(sqrt((double)n));
-                while ((kk + 1) * (kk + 1) <= n)
-                    kk++;
-                while (kk * kk > n)
-                    kk--;
+                kk = strata_side(n);
             }
             dof_pixel_sampler ps;
             dof__strata strata;
