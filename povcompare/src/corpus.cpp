@@ -18,6 +18,7 @@
 #include "exr_channels.hpp"
 #include "fronts.hpp"
 #include "card_rows.hpp"
+#include "corpus_detail.hpp"
 #include "jobs.hpp"
 #include "reference.hpp"
 #include "run.hpp"
@@ -41,38 +42,7 @@
 
 namespace pc {
 
-namespace {
-
-// The RMSE the summary is read at: uniform libdof's at this many spp.
-constexpr int kSummarySpp = 64;
-// The start-up render: parse, build and process start, with almost no
-// rendering (8 x 6 pixels, 1 sample).
-constexpr int kStartupW = 8, kStartupH = 6;
-
-// POV-Ray's adaptive stop: blur_samples MIN, MAX with a confidence and a
-// variance (scenes/libdof.inc: DOF_MinSamples, DOF_Samples, DOF_Confidence,
-// DOF_Variance).
-struct Grid {
-    std::vector<int> mins = {4, 16}, maxs = {64, 256};
-    std::vector<double> confs = {0.9, 0.99}, vars = {1e-3, 1e-4, 1e-5};
-};
-
-struct Setting {
-    int min = 0, max = 0;
-    double conf = NAN, var = NAN;
-};
-
-// One render.  A job's result carries every field (point_json, point_of):
-// a new column is a field here, there and in corpus_tabulate's writer.
-struct Point {
-    std::string scene, size, renderer, method, setting;
-    int spp = 0;              // samples per pixel (POV-Ray adaptive: its maximum)
-    Setting grid;             // POV-Ray adaptive only
-    double rays = NAN;        // camera rays; NaN where the renderer does not tell
-    double wall = 0, wall_ns = NAN, cpu = 0, startup = 0;
-    double rmse = 0, rmse_corr = 0, ref_noise = 0;
-    bool on_front = false;
-};
+namespace corpus_detail {
 
 struct Failed {
     std::string what, log;
@@ -105,7 +75,7 @@ std::string decimal(double v)
 }
 
 // Significant digits for the CSV files; "" for NaN.
-std::string sig(double v, int digits = 6)
+std::string sig(double v, int digits)
 {
     if (!std::isfinite(v))
         return "";
@@ -272,12 +242,6 @@ std::vector<CostError> rays_curve(const std::vector<const Point *> &v)
     return c;
 }
 
-// One value read off a curve or front, and where it stands.
-struct Reading {
-    double v = NAN;
-    Reach reach = Reach::unreached;
-};
-
 Reading read_at(const std::vector<CostError> &c, double target, bool front)
 {
     Reading r;
@@ -303,33 +267,6 @@ std::string md_ratio(const Reading &a, const Reading &b, double ratio, int digit
         return fmt(ratio, digits) + " (both bounds)";
     return (a_bound ? "≤ " : b_bound ? "≥ " : "") + fmt(ratio, digits);
 }
-
-// A scene's summary row, formed within its job (summary_json, summary_of
-// carry it to the merge).
-struct Summary {
-    std::string scene, ref_kind;
-    double target = NAN, target_corr = NAN, ref_noise = 0;
-    double uniform_rays = NAN, startup_libdof = NAN, startup_povray = NAN;
-    double ref_wall = 0, elapsed = 0;   // s: the reference's renders; everything for the scene
-    Reading adaptive_rays, reconstruct_rays, libdof_s, povray_s, libdof_ns, povray_ns;
-    double ray_ratio = NAN, reconstruct_ratio = NAN, time_ratio = NAN, time_ratio_ns = NAN;
-    // reconstruction's cap (pc::reconstruct_cap): the share of uniform's
-    // squared error at kSummarySpp in the pixels reconstruction keeps as
-    // their own mean, the ray ratio that share allows, and whether that
-    // ratio lies beyond uniform's spp list (read on the extended line)
-    double kept_share = NAN, recon_cap = NAN;
-    bool cap_extended = false;
-    // reconstruction at equal wall time: uniform's at kSummarySpp (its wall
-    // time, start-up included) over reconstruction's front read at the
-    // target RMSE
-    double uniform_s = NAN, reconstruct_time_ratio = NAN;
-    Reading reconstruct_s;
-    // reconstruction from adaptive's samples (--adaptive --reconstruct):
-    // the same two ratios
-    Reading ar_rays, ar_s;
-    double ar_ratio = NAN, ar_time_ratio = NAN;
-    std::string povray_setting, libdof_setting;
-};
 
 // What every job of a corpus run shares.
 struct CorpusSettings {
@@ -771,7 +708,9 @@ Summary summary_of(const Json &j)
     return s;
 }
 
-} // namespace
+} // namespace corpus_detail
+
+using namespace corpus_detail;
 
 int cmd_corpus(int argc, char **argv)
 {
@@ -956,380 +895,6 @@ int cmd_corpus(int argc, char **argv)
             pts.push_back(point_json(p));
         return Json{{"points", pts}, {"summary", summary_json(cj.summary)}};
     });
-}
-
-// points.csv, the summaries, summary.md and the plots, from every job's
-// points and summary row.
-int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
-{
-    const std::string &out = plan.out;
-    const Json &st = plan.settings;
-    std::vector<std::pair<int, int>> sizes;
-    std::vector<int> counts, adaptive_counts, reconstruct_counts, ar_counts, pov_counts;
-    Grid grid;
-    int threads = 0, repeat = 0, ref_spp = 0;
-    bool keep = false, quiet = plan.quiet;
-    std::vector<std::string> notes_text;
-    try {
-        for (auto &sz : jarr(st, "sizes"))
-            sizes.push_back({sz.at(0).get<int>(), sz.at(1).get<int>()});
-        counts = jarr(st, "spp").get<std::vector<int>>();
-        adaptive_counts = jarr(st, "adaptive_spp").get<std::vector<int>>();
-        reconstruct_counts = jarr(st, "reconstruct_spp").get<std::vector<int>>();
-        ar_counts = jarr(st, "adaptive_reconstruct_spp").get<std::vector<int>>();
-        pov_counts = jarr(st, "povray_spp").get<std::vector<int>>();
-        const Json &g = jobj(st, "povray_grid");
-        grid.mins = jarr(g, "min").get<std::vector<int>>();
-        grid.maxs = jarr(g, "max").get<std::vector<int>>();
-        grid.confs = jarr(g, "conf").get<std::vector<double>>();
-        grid.vars = jarr(g, "var").get<std::vector<double>>();
-        threads = jint(st, "threads");
-        repeat = jint(st, "repeat");
-        ref_spp = jint(st, "reference_spp");
-        keep = jbool(st, "keep_images");
-        notes_text = jarr(st, "notes").get<std::vector<std::string>>();
-    } catch (const std::exception &e) {
-        throw std::runtime_error(out + "/jobs/plan.json: settings: " + e.what());
-    }
-    std::vector<Setting> settings = settings_of(grid);
-    std::vector<Point> points;
-    std::vector<std::vector<Summary>> summaries(sizes.size());
-    std::vector<std::string> names;
-    for (size_t i = 0; i < results.size(); i++)
-        try {
-            size_t si = (size_t)jint(plan.jobs[i].what, "size_index");
-            if (si >= sizes.size())
-                throw std::runtime_error("size_index " + std::to_string(si) + " out of range");
-            std::string sname = base_name(jstr(plan.jobs[i].what, "scene"));
-            if (std::find(names.begin(), names.end(), sname) == names.end())
-                names.push_back(sname);
-            for (auto &p : jarr(results[i], "points"))
-                points.push_back(point_of(p));
-            summaries[si].push_back(summary_of(jobj(results[i], "summary")));
-        } catch (const std::exception &e) {
-            throw std::runtime_error(out + "/jobs/" + plan.jobs[i].id + ".json: result: " + e.what());
-        }
-    std::string img_dir = out + "/images";
-    if (!keep)
-        rmdir(img_dir.c_str());   // every render was scored and dropped
-
-    // points.csv: every render
-    std::ostringstream csv;
-    csv << "scene,size,renderer,method,setting,spp,min_samples,max_samples,confidence,variance,camera_rays,"
-           "wall_s,wall_s_without_startup,cpu_s,rmse,rmse_corrected,ref_noise,on_front,startup_s\n";
-    for (auto &p : points) {
-        bool ad = p.renderer == "povray" && p.method == "adaptive";
-        csv << p.scene << "," << p.size << "," << p.renderer << "," << p.method << "," << csv_field(p.setting) << ","
-            << p.spp << "," << (ad ? std::to_string(p.grid.min) : "") << ","
-            << (ad ? std::to_string(p.grid.max) : "") << "," << (ad ? short_num(p.grid.conf) : "") << ","
-            << (ad ? short_num(p.grid.var) : "") << "," << fmt(p.rays, 0) << "," << fmt(p.wall, 3) << ","
-            << fmt(p.wall_ns, 3) << "," << fmt(p.cpu, 3) << "," << sig(p.rmse) << "," << sig(p.rmse_corr) << ","
-            << sig(p.ref_noise) << "," << (p.on_front ? 1 : 0) << "," << fmt(p.startup, 3) << "\n";
-    }
-    write_file(out + "/points.csv", csv.str());
-
-    // summary.csv (the first size), summary-WxH.csv (each other), summary.md
-    std::ostringstream md;
-    md << "# The speed/accuracy trade on the corpus, front against front\n\n"
-       << "Generated by `povcompare corpus`.  Every figure is measured in this run, side by side on one "
-          "machine: " << threads << " threads in both renderers; each time the median of " << repeat
-       << (repeat == 1 ? " run" : " runs") << " (start-up renders: of " << std::max(3, repeat)
-       << "); RMSE of luminance against the scene's reference.\n\n"
-       << "- libdof: `--sampler jittered`, uniform at";
-    for (int n : counts)
-        md << " " << n;
-    md << " spp, `--adaptive` at";
-    for (int n : adaptive_counts)
-        md << " " << n;
-    md << " spp, `--reconstruct` at";
-    for (int n : reconstruct_counts)
-        md << " " << n;
-    md << " spp and `--adaptive --reconstruct` at";
-    for (int n : ar_counts)
-        md << " " << n;
-    md << " spp.\n- POV-Ray: `blur_samples N,N` for N =";
-    for (int n : pov_counts)
-        md << " " << n;
-    md << "; its adaptive stop (`blur_samples MIN,MAX`, `confidence`, `variance`) "
-       << (settings.empty() ? std::string("not run (`--povray-grid none`)")
-                            : "over the grid " + grid_text(grid) + " (" + std::to_string(settings.size()) +
-                                  " settings with MIN ≤ MAX)")
-       << ".\n- References: exact for scenes of emissive cards alone (noise 0); else a uniform libdof render at "
-       << ref_spp << " spp made of two halves at seeds " << kReferenceSeed << " and " << kReferenceSeed + 1
-       << " (scored renders use seed 0), whose own noise is rms(half 1 − half 2) / 2.\n"
-       << "- Start-up: the median wall time of a " << kStartupW << "×" << kStartupH
-       << " render at 1 sample of the same scene (process start, parse, build).\n"
-       << "- A renderer's front: the lower-left Pareto set of (wall time, RMSE) over all its renders; "
-          "readings at an RMSE are interpolated along it in log–log.  `≤` marks a bound: the cheapest "
-          "point already does better than the target, so the cost there is at most that point's.  Fronts and "
-          "readings use the RMSE as measured: a rendered reference's noise adds the same square to every "
-          "render's, so the corrected RMSE orders and crosses the same way.\n\n";
-    for (auto &n : notes_text)
-        md << n << "\n\n";
-    for (size_t si = 0; si < sizes.size(); si++) {
-        std::string size = std::to_string(sizes[si].first) + "x" + std::to_string(sizes[si].second);
-        std::ostringstream sc;
-        sc << "scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,"
-              "povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share,"
-              "reconstruct_time_ratio,adaptive_reconstruct_ray_ratio,adaptive_reconstruct_time_ratio\n";
-        md << "## " << sizes[si].first << " × " << sizes[si].second << "\n\n"
-           << "At the RMSE uniform libdof reaches at " << kSummarySpp << " spp"
-           << (si == 0 ? " (`summary.csv`)" : " (`summary-" + size + ".csv`)") << ":\n\n"
-           << "| scene | RMSE | ref noise | RMSE corrected | uniform rays | adaptive rays | adaptive ray ratio | "
-              "libdof s | POV-Ray s | POV-Ray / libdof time | POV-Ray's best setting there | libdof's |\n"
-           << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n";
-        std::ostringstream ns, notes;
-        ns << "Without start-up (each renderer's measured start-up subtracted from every time):\n\n"
-           << "| scene | libdof start-up s | POV-Ray start-up s | libdof s | POV-Ray s | POV-Ray / libdof time | "
-              "reference renders s | the scene's whole run s |\n"
-           << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-        std::vector<double> ray_ratios, time_ratios, time_ratios_ns, recon_ratios, recon_caps;
-        std::ostringstream rc;
-        rc << "Reconstruction (`--reconstruct`): uniform's camera rays over reconstruction's at that RMSE; the most "
-              "that ratio can be, from the pixels reconstruction keeps as their own mean (a mirror or glass, sharp, "
-              "blurred past the border, more than two surfaces: there it is uniform's estimator, so it carries "
-              "uniform's error at its spp; `reconstruct_ray_cap`); and those pixels' share of uniform's squared "
-              "error at " << kSummarySpp << " spp, the reference's noise taken out (`reconstruct_kept_share`). "
-              "\"extended\": the cap lies below uniform's spp list, read on the line through its two lowest.  "
-              "And at equal wall time: uniform's at " << kSummarySpp << " spp over reconstruction's at that RMSE "
-              "(its own front, start-up included; `reconstruct_time_ratio`).  The last two columns: the same "
-              "ratios for reconstruction from adaptive's samples (`--adaptive --reconstruct`, "
-              "`adaptive_reconstruct_ray_ratio` and `adaptive_reconstruct_time_ratio`).\n\n"
-           << "| scene | reconstruct ray ratio | at most | kept pixels' share of uniform's error | "
-              "uniform time / reconstruction time | from adaptive's samples: ray ratio | time ratio |\n"
-           << "|---|---:|---:|---:|---:|---:|---:|\n";
-        std::vector<double> recon_time_ratios, recon_best_time, recon_best_rays, ar_ratios;
-        int recon_slower = 0, recon_unreached = 0;
-        bool every_ray_ratio = true;
-        for (auto &s : summaries[si]) {
-            bool pov_ok = s.povray_s.reach != Reach::unreached && s.libdof_s.reach != Reach::unreached;
-            bool ad_ok = s.adaptive_rays.reach != Reach::unreached;
-            sc << s.scene << "," << sig(s.target) << "," << fmt(s.uniform_rays, 0) << ","
-               << (ad_ok ? fmt(s.adaptive_rays.v, 0) : "") << "," << (ad_ok ? sig(s.ray_ratio, 4) : "") << ","
-               << (s.libdof_s.reach != Reach::unreached ? sig(s.libdof_s.v, 4) : "") << ","
-               << (s.povray_s.reach != Reach::unreached ? sig(s.povray_s.v, 4) : "") << ","
-               << (pov_ok ? sig(s.time_ratio, 4) : "") << "," << csv_field(s.povray_setting) << ","
-               << (s.reconstruct_rays.reach != Reach::unreached ? sig(s.reconstruct_ratio, 4) : "") << ","
-               << (std::isfinite(s.recon_cap) ? sig(s.recon_cap, 4) : "") << ","
-               << (std::isfinite(s.kept_share) ? sig(s.kept_share, 4) : "") << ","
-               << (s.reconstruct_s.reach != Reach::unreached ? sig(s.reconstruct_time_ratio, 4) : "") << ","
-               << (s.ar_rays.reach != Reach::unreached ? sig(s.ar_ratio, 4) : "") << ","
-               << (s.ar_s.reach != Reach::unreached ? sig(s.ar_time_ratio, 4) : "") << "\n";
-            rc << "| " << s.scene << " | "
-               << (s.reconstruct_rays.reach != Reach::unreached ? md_ratio({s.uniform_rays, Reach::exact}, s.reconstruct_rays, s.reconstruct_ratio, 2) : "not reached")
-               << " | " << (std::isfinite(s.recon_cap) ? fmt(s.recon_cap, 2) + (s.cap_extended ? " (extended)" : "") : "—")
-               << " | " << (std::isfinite(s.kept_share) ? fmt(100 * s.kept_share, 1) + " %" : "—") << " | "
-               << (s.reconstruct_s.reach != Reach::unreached
-                       ? md_ratio({s.uniform_s, Reach::exact}, s.reconstruct_s, s.reconstruct_time_ratio, 2)
-                       : "not reached")
-               << " | "
-               << (s.ar_rays.reach != Reach::unreached ? md_ratio({s.uniform_rays, Reach::exact}, s.ar_rays, s.ar_ratio, 2)
-                                                       : "not reached")
-               << " | "
-               << (s.ar_s.reach != Reach::unreached ? md_ratio({s.uniform_s, Reach::exact}, s.ar_s, s.ar_time_ratio, 2)
-                                                    : "not reached")
-               << " |\n";
-            {
-                // the goals take reconstruction's better way per scene: from
-                // uniform's samples (a) or from adaptive's (b); the better
-                // reading of the two, unreached when neither reaches
-                auto better = [](const Reading &a, double ra, const Reading &b, double rb) {
-                    bool a_ok = a.reach != Reach::unreached, b_ok = b.reach != Reach::unreached;
-                    return a_ok && (!b_ok || ra >= rb) ? std::make_pair(a.reach, ra)
-                                                       : std::make_pair(b.reach, rb);
-                };
-                auto t = better(s.reconstruct_s, s.reconstruct_time_ratio, s.ar_s, s.ar_time_ratio);
-                auto r = better(s.reconstruct_rays, s.reconstruct_ratio, s.ar_rays, s.ar_ratio);
-                if (t.first == Reach::unreached)
-                    recon_unreached++;
-                else if (!(t.second >= 1) && t.first == Reach::exact)
-                    recon_slower++;
-                if (t.first != Reach::unreached)
-                    recon_best_time.push_back(t.second);
-                if (s.reconstruct_s.reach != Reach::unreached)
-                    recon_time_ratios.push_back(s.reconstruct_time_ratio);
-                if (r.first != Reach::unreached)
-                    recon_best_rays.push_back(r.second);
-                if (s.ar_rays.reach != Reach::unreached)
-                    ar_ratios.push_back(s.ar_ratio);
-            }
-            if (std::isfinite(s.recon_cap))
-                recon_caps.push_back(s.recon_cap);
-            md << "| " << s.scene << " | " << sig(s.target, 4) << " | " << sig(s.ref_noise, 3) << " | "
-               << sig(s.target_corr, 4) << " | " << fmt(s.uniform_rays, 0) << " | "
-               << (s.adaptive_rays.reach == Reach::bound ? "≤ " : "") << (ad_ok ? fmt(s.adaptive_rays.v, 0) : "not reached")
-               << " | " << md_ratio({s.uniform_rays, Reach::exact}, s.adaptive_rays, s.ray_ratio, 2) << " | "
-               << md_reading(s.libdof_s, 2) << " | " << md_reading(s.povray_s, 2) << " | "
-               << md_ratio(s.povray_s, s.libdof_s, s.time_ratio, 1) << " | " << s.povray_setting << " | "
-               << s.libdof_setting << " |\n";
-            ns << "| " << s.scene << " | " << fmt(s.startup_libdof, 3) << " | " << fmt(s.startup_povray, 3) << " | "
-               << md_reading(s.libdof_ns, 2) << " | " << md_reading(s.povray_ns, 2) << " | "
-               << md_ratio(s.povray_ns, s.libdof_ns, s.time_ratio_ns, 1) << " | " << fmt(s.ref_wall, 1) << " | "
-               << fmt(s.elapsed, 1) << " |\n";
-            if (ad_ok)
-                ray_ratios.push_back(s.ray_ratio);
-            if (s.reconstruct_rays.reach != Reach::unreached)
-                recon_ratios.push_back(s.reconstruct_ratio);
-            if (!ad_ok || !(s.ray_ratio >= 1))
-                every_ray_ratio = false;
-            if (pov_ok)
-                time_ratios.push_back(s.time_ratio);
-            if (s.povray_ns.reach != Reach::unreached && s.libdof_ns.reach != Reach::unreached)
-                time_ratios_ns.push_back(s.time_ratio_ns);
-            if (s.adaptive_rays.reach == Reach::bound)
-                notes << "- " << s.scene << ": adaptive at its lowest spp already has a lower RMSE; its rays are "
-                         "an upper bound, the ratio a lower bound.\n";
-            if (!ad_ok)
-                notes << "- " << s.scene << ": adaptive's curve does not reach the RMSE: no ray ratio.\n";
-            if (s.povray_s.reach == Reach::unreached)
-                notes << "- " << s.scene << ": POV-Ray's front does not reach the RMSE (its best render has more "
-                         "error): no time ratio; the setting given is its front's nearest.\n";
-            if (s.povray_s.reach == Reach::bound)
-                notes << "- " << s.scene << ": POV-Ray's cheapest render already does better: its time is an upper "
-                         "bound.\n";
-            if (s.ref_kind != "exact")
-                notes << "- " << s.scene << ": reference " << s.ref_kind << "; its noise " << sig(s.ref_noise, 3)
-                      << " is in every RMSE (corrected: sqrt(max(0, RMSE² − noise²))).\n";
-        }
-        write_file(out + (si == 0 ? "/summary.csv" : "/summary-" + size + ".csv"), sc.str());
-        double gm_ray = geometric_mean(ray_ratios), gm_time = geometric_mean(time_ratios);
-        md << "\nGeometric means: adaptive ray ratio " << fmt(gm_ray, 2) << " over " << ray_ratios.size()
-           << " of " << summaries[si].size() << " scenes; POV-Ray / libdof time " << fmt(gm_time, 2) << " over "
-           << time_ratios.size() << " of " << summaries[si].size() << " scenes; reconstruct ray ratio "
-           << fmt(geometric_mean(recon_ratios), 2) << " over " << recon_ratios.size() << " of "
-           << summaries[si].size() << " scenes (`reconstruct_ray_ratio` in the CSV).\n\n"
-           << rc.str() << "\nGeometric mean of the reconstruct ray cap: " << fmt(geometric_mean(recon_caps), 2)
-           << " over " << recon_caps.size() << " of " << summaries[si].size()
-           << " scenes; of uniform time / reconstruction time " << fmt(geometric_mean(recon_time_ratios), 2)
-           << " over " << recon_time_ratios.size() << " of " << summaries[si].size()
-           << " scenes; of the ray ratio from adaptive's samples " << fmt(geometric_mean(ar_ratios), 2) << " over "
-           << ar_ratios.size() << " of " << summaries[si].size() << " scenes; of the better ray ratio of the two "
-           << fmt(geometric_mean(recon_best_rays), 2) << " over " << recon_best_rays.size() << " of "
-           << summaries[si].size() << " scenes, of the better time ratio " << fmt(geometric_mean(recon_best_time), 2)
-           << " over " << recon_best_time.size() << ".\n\n"
-           << ns.str() << "\nGeometric mean of POV-Ray / libdof time without start-up: "
-           << fmt(geometric_mean(time_ratios_ns), 2) << " over " << time_ratios_ns.size() << " of "
-           << summaries[si].size() << " scenes.\n\n";
-        if (!notes.str().empty())
-            md << "Notes:\n\n" << notes.str() << "\n";
-        md << "Goals:\n\n"
-           << "- adaptive ray ratio ≥ 1 on every scene: " << (every_ray_ratio ? "met" : "not met") << "\n"
-           << "- geometric mean of the adaptive ray ratio ≥ 4: "
-           << (gm_ray >= 4 ? "met" : "not met") << " ("
-           << (std::isfinite(gm_ray) ? fmt(gm_ray, 2) : std::string("no scene has a ratio")) << ")\n";
-        if (!recon_best_rays.empty() || recon_unreached) {
-            double gm_recon = geometric_mean(recon_best_rays);
-            md << "- geometric mean of the reconstruct ray ratio ≥ 16 (per scene the better of reconstruction from "
-                  "uniform's samples and from adaptive's): "
-               << (gm_recon >= 16 && recon_best_rays.size() == summaries[si].size() ? "met" : "not met") << " ("
-               << (std::isfinite(gm_recon) ? fmt(gm_recon, 2) : std::string("no scene has a ratio"))
-               << (recon_best_rays.size() < summaries[si].size() ? ", not every scene has a ratio" : "") << ")\n"
-               << "- reconstruction never slower than uniform at equal RMSE (its better way per scene): "
-               << (recon_slower == 0 && recon_unreached == 0 ? "met" : "not met") << " (slower on "
-               << recon_slower << ", not reached on " << recon_unreached << " of " << summaries[si].size()
-               << " scenes)\n";
-        }
-        if (sizes[si] == std::make_pair(640, 480))
-            md << "- libdof ≥ 10× less wall time than POV-Ray's best setting, geometric mean at 640 × 480, start-up "
-                  "included: "
-               << (gm_time >= 10 && time_ratios.size() == summaries[si].size() ? "met" : "not met") << " ("
-               << fmt(gm_time, 2) << (time_ratios.size() < summaries[si].size() ? ", not every scene has a ratio" : "")
-               << ")\n";
-        md << "\n";
-    }
-    md << "Every render is in `points.csv`; `SCENE-WxH.svg` plots each scene's renders and fronts.\n";
-    write_file(out + "/summary.md", md.str());
-    if (!quiet)
-        std::cout << md.str();
-
-    // the plots: RMSE against wall time and against camera rays, log-log
-    std::string gp = find_executable("gnuplot");
-    if (gp.empty()) {
-        std::cerr << "povcompare: corpus: gnuplot (Debian gnuplot-nox) not found: no plots\n";
-        return 0;
-    }
-    for (auto &sname : names)
-        for (auto &sz : sizes) {
-            std::string size = std::to_string(sz.first) + "x" + std::to_string(sz.second);
-            std::vector<const Point *> v;
-            for (auto &p : points)
-                if (p.scene == sname && p.size == size)
-                    v.push_back(&p);
-            if (v.empty())
-                continue;   // a size for other scenes
-            // gnuplot data: one block a series, blocks two blank lines apart
-            std::ostringstream dat;
-            int block = 0;
-            std::vector<std::string> wall_plots, ray_plots;
-            auto add = [&](std::vector<const Point *> pts, bool rays, bool front, const std::string &title,
-                           const std::string &style, std::vector<std::string> &plots) {
-                std::vector<CostError> c;
-                for (auto *p : pts)
-                    c.push_back({rays ? p->rays : p->wall, p->rmse});
-                std::vector<size_t> idx;
-                if (front)
-                    idx = pareto_front(c);
-                else
-                    for (size_t i = 0; i < c.size(); i++)
-                        if (std::isfinite(c[i].cost) && c[i].cost > 0 && c[i].error > 0)
-                            idx.push_back(i);
-                if (idx.empty())
-                    return;
-                for (size_t i : idx)
-                    dat << sig(c[i].cost, 8) << " " << sig(c[i].error, 8) << "\n";
-                dat << "\n\n";
-                plots.push_back("'" + out + "/plots/" + sname + "-" + size + ".dat' index " +
-                                std::to_string(block++) + " using 1:2 " + style + " title '" + title + "'");
-            };
-            auto select = [&](const std::string &r, const std::string &m) {
-                std::vector<const Point *> s;
-                for (auto *p : v)
-                    if (p->renderer == r && (m.empty() || p->method == m))
-                        s.push_back(p);
-                return s;
-            };
-            for (int rays = 0; rays < 2; rays++) {
-                auto &plots = rays ? ray_plots : wall_plots;
-                add(select("libdof", ""), rays, true, "libdof front", "with lines lw 2 lc rgb '#1f77b4'", plots);
-                add(select("povray", ""), rays, true, "POV-Ray front", "with lines lw 2 lc rgb '#d62728'", plots);
-                add(select("libdof", "uniform"), rays, false, "libdof uniform", "with points pt 7 lc rgb '#1f77b4'", plots);
-                add(select("libdof", "adaptive"), rays, false, "libdof adaptive", "with points pt 5 lc rgb '#17becf'", plots);
-                add(select("libdof", "reconstruct"), rays, false, "libdof reconstruct", "with points pt 13 lc rgb '#2ca02c'", plots);
-                add(select("libdof", "adaptive-reconstruct"), rays, false, "libdof adaptive + reconstruct",
-                    "with points pt 11 lc rgb '#8c564b'", plots);
-                add(select("povray", "uniform"), rays, false, "POV-Ray blur\\_samples N,N", "with points pt 9 lc rgb '#d62728'", plots);
-                add(select("povray", "adaptive"), rays, false, "POV-Ray adaptive grid", "with points pt 6 lc rgb '#ff7f0e'", plots);
-            }
-            mkdir((out + "/plots").c_str(), 0777);
-            write_file(out + "/plots/" + sname + "-" + size + ".dat", dat.str());
-            std::ostringstream script;
-            script << "set terminal svg size 1400,600 dynamic enhanced font 'sans,12'\n"
-                   << "set output '" << out << "/" << sname << "-" << size << ".svg'\n"
-                   << "set multiplot layout 1,2 title '" << sname << ", " << sz.first << "x" << sz.second
-                   << ": RMSE against cost'\n"
-                   << "set logscale xy\nset grid\nset key bottom left\nset ylabel 'RMSE against the reference'\n"
-                   << "set xlabel 'wall time (s), " << threads << " threads, start-up included'\n";
-            if (!wall_plots.empty()) {
-                script << "plot ";
-                for (size_t i = 0; i < wall_plots.size(); i++)
-                    script << (i ? ", " : "") << wall_plots[i];
-                script << "\n";
-            }
-            script << "set xlabel 'camera rays (POV-Ray: from its statistics)'\n";
-            if (!ray_plots.empty()) {
-                script << "plot ";
-                for (size_t i = 0; i < ray_plots.size(); i++)
-                    script << (i ? ", " : "") << ray_plots[i];
-                script << "\n";
-            }
-            script << "unset multiplot\n";
-            std::string gpfile = out + "/plots/" + sname + "-" + size + ".gp";
-            write_file(gpfile, script.str());
-            RunResult r = run_command({gp, gpfile});
-            if (r.status != 0)
-                std::cerr << "povcompare: corpus: gnuplot failed on " << gpfile << ": " << r.log << "\n";
-        }
-    return 0;
 }
 
 } // namespace pc
