@@ -1,7 +1,8 @@
 #!/bin/sh
-# The README's two example programs, compiled against a staged `make install`
+# The README's three example programs, compiled against a staged `make install`
 # through pkg-config, then run: the camera example through `libdof` (dof.h
-# alone), the scene example through `libdof-scene` on a scene of scenes/.
+# alone), the scene example through `libdof-scene` on a scene of scenes/, the
+# reconstruction example through `libdof-scene` on a scene it traces itself.
 # The README cannot drift from what links.
 set -eu
 B=${1:-build}
@@ -23,6 +24,7 @@ build() {
 }
 build example example libdof
 build example_scene example-scene libdof-scene
+build example_reconstruct example-reconstruct libdof-scene
 (cd "$B/tests" && LD_LIBRARY_PATH="$OLDPWD/$stage/usr/lib" ./example > example.out)
 # The example prints the write-up's vfov and the CoC it predicts; check both,
 # the CoC against the thin-lens formula computed here: A f |d - s| / (d s) on
@@ -37,4 +39,11 @@ grep -q "^image written" "$B/tests/example.out" || { echo "example.sh: example d
 LD_LIBRARY_PATH="$stage/usr/lib" "$B/tests/example_scene" scenes/ladder-disk.pov > "$B/tests/example_scene.out"
 grep -q " objects, 64 samples per pixel, mean green " "$B/tests/example_scene.out" ||
     { cat "$B/tests/example_scene.out"; echo "example.sh: the scene example did not render" >&2; exit 1; }
+# The reconstruction example: its RMSE below half the plain mean's (each
+# pixel of the card's 7.1-px blur draws on the samples of about 40 pixels;
+# measured 0.0054 against 0.0268).
+LD_LIBRARY_PATH="$stage/usr/lib" "$B/tests/example_reconstruct" > "$B/tests/example_reconstruct.out"
+awk '/RMSE at 4 spp/ { gsub(",", ""); for (i = 1; i <= NF; i++) { if ($i == "plain") p = $(i + 1); if ($i == "reconstructed") r = $(i + 1) } }
+     END { exit !(p > 0 && r > 0 && r < 0.5 * p) }' "$B/tests/example_reconstruct.out" ||
+    { cat "$B/tests/example_reconstruct.out"; echo "example.sh: the reconstruction example is not below half the plain mean's RMSE" >&2; exit 1; }
 echo "example: README examples built with pkg-config (libdof, libdof-scene) against $stage and ran"
