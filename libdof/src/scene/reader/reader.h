@@ -92,8 +92,9 @@
  *   libdof_inc.c  the camera of #include "libdof.inc", from the DOF_*
  *                 identifiers of identifiers.c
  *   expr.c        expressions, colours, arrays, #declare and #local
- *   directives.c  the token layer: directives, include files, macro calls,
- *                 symbols and their scopes
+ *   directives.c  the token layer: directives, include files, macro calls
+ *   symbols.c     symbols and their scopes, macro frames
+ *   files.c       paths, the files opened, a file read whole
  *   values.c      the values beyond floats and vectors (textures, objects,
  *                 arrays, macros): copying and freeing
  *   lexer.c       keywords, numbers, tokens
@@ -360,6 +361,7 @@ typedef struct colour { double c[5]; } colour;   /* r g b filter transmit */
 #define lex_raw dof__rd_lex_raw
 #define push_src dof__rd_push_src
 #define pop_src dof__rd_pop_src
+#define dir_len dof__rd_dir_len
 #define same_path dof__rd_same_path
 #define file_add dof__rd_file_add
 #define read_whole dof__rd_read_whole
@@ -429,15 +431,19 @@ void lex_raw(parser *P, tok *t);
 void push_src(parser *P, char *buf, const char *text, size_t len, int file);
 void pop_src(parser *P);
 
-/* directives.c.  Files: the index of a path in the list (added if new), and
- * a whole file read with the size limit (RD_*).  Symbols.  The parser's
- * tokens, directives carried out: peek at the next, advance past it; and
- * nest_in, which counts a bracket against DOF_MAX_NESTING. */
+/* files.c.  The directory part of a path (with its '/'); the index of a
+ * path in the list (added if new), and a whole file read with the size
+ * limit (RD_*). */
 enum { RD_OK, RD_OPEN, RD_READ, RD_BIG, RD_NOMEM };
+size_t dir_len(const char *path);
 int same_path(const char *a, const char *b);
 int file_add(parser *P, const char *path);
 int read_whole(const char *path, char **out, size_t *outlen, int *eno);
 const char *errno_text(int eno);
+
+/* symbols.c.  Symbols and their scopes; nest_in, which counts a bracket
+ * against DOF_MAX_NESTING.  directives.c: the parser's tokens, directives
+ * carried out: peek at the next, advance past it. */
 long sym_find(const parser *P, const char *s, size_t n);
 rval *lookup(parser *P, const char *s, size_t n);
 void bind(parser *P, const char *s, size_t n, rval *v, int local);
