@@ -91,7 +91,9 @@
  *                 background, #default
  *   libdof_inc.c  the camera of #include "libdof.inc", from the DOF_*
  *                 identifiers of identifiers.c
- *   expr.c        expressions, colours, arrays, #declare and #local
+ *   expr.c        expressions, arrays, #declare and #local
+ *   functions.c   functions and constants
+ *   colours.c     colours
  *   directives.c  the token layer: directives, include files, macro calls
  *   symbols.c     symbols and their scopes, macro frames
  *   files.c       paths, the files opened, a file read whole
@@ -363,6 +365,10 @@ typedef struct colour { double c[5]; } colour;   /* r g b filter transmit */
 #define pop_src dof__rd_pop_src
 #define dir_len dof__rd_dir_len
 #define same_path dof__rd_same_path
+#define starts_expression dof__rd_starts_expression
+#define named_constant dof__rd_named_constant
+#define call_named_function dof__rd_call_named_function
+#define set_vec dof__rd_set_vec
 #define file_add dof__rd_file_add
 #define read_whole dof__rd_read_whole
 #define errno_text dof__rd_errno_text
@@ -478,14 +484,24 @@ void set_float(dof_value *v, double f);
 void parse_expr(parser *P, dof_value *v);
 double float_arg(parser *P, const char *what, pos *at);
 dof_vec3 vector_arg(parser *P, const char *what, pos *at);
+void set_vec(dof_value *v, double a, double b, double c);
+void read_declare(parser *P, pos at, int local);
+double cond_float(parser *P, const char *what, pos *at);
+
+/* functions.c: a predeclared constant's value (1 when t names one), a
+ * function call when t names a function (1; else 0, nothing read), and
+ * whether a keyword outside the subset starts an expression */
+int named_constant(const tok *t, double *out);
+int call_named_function(parser *P, const tok *t, dof_value *v, pos at);
+int starts_expression(const tok *t);
+
+/* colours.c */
 int is_colour_kw(const tok *t);
 colour parse_colour(parser *P, pos *at);
 dof_rgb rgb_of(const colour *c);
 void check_rgb(parser *P, dof_rgb c, const char *what, pos at);
 colour colour_arg(parser *P, const char *what, pos *at);
 dof_rgb colour_or_float(parser *P, const char *what, pos *at);
-void read_declare(parser *P, pos at, int local);
-double cond_float(parser *P, const char *what, pos *at);
 
 /* objects.c */
 void default_finish(dof_finish *f);
