@@ -87,8 +87,8 @@
  *   reader.c      the entry point: options, command-line declarations, the
  *                 scene file, and the result handed to the scene
  *   objects.c     objects and statements: sphere, box, plane, light_source,
- *                 pigment, finish, interior, transforms, global_settings,
- *                 background, #default
+ *                 transforms, global_settings, background, #default
+ *   textures.c    pigment, finish, texture, interior
  *   libdof_inc.c  the camera of #include "libdof.inc", from the DOF_*
  *                 identifiers of identifiers.c
  *   expr.c        expressions, arrays, #declare and #local
@@ -365,6 +365,15 @@ typedef struct colour { double c[5]; } colour;   /* r g b filter transmit */
 #define pop_src dof__rd_pop_src
 #define dir_len dof__rd_dir_len
 #define same_path dof__rd_same_path
+#define open_block dof__rd_open_block
+#define close_block dof__rd_close_block
+#define bad_item dof__rd_bad_item
+#define named_value dof__rd_named_value
+#define parse_finish dof__rd_parse_finish
+#define tex_default dof__rd_tex_default
+#define parse_pigment dof__rd_parse_pigment
+#define parse_texture dof__rd_parse_texture
+#define parse_interior dof__rd_parse_interior
 #define starts_expression dof__rd_starts_expression
 #define named_constant dof__rd_named_constant
 #define call_named_function dof__rd_call_named_function
@@ -503,11 +512,28 @@ void check_rgb(parser *P, dof_rgb c, const char *what, pos at);
 colour colour_arg(parser *P, const char *what, pos *at);
 dof_rgb colour_or_float(parser *P, const char *what, pos *at);
 
-/* objects.c */
+/* objects.c.  A block's '{' (nest_in counted; where it opened) and its
+ * '}' (1 when at it, else 0; the end of the input reported where the block
+ * opened); an item a block does not take, reported with what it does; a
+ * declared value named at the next token (NULL, nothing read, when the
+ * name is undeclared). */
+pos open_block(parser *P, const char *what);
+int close_block(parser *P, const char *what, pos open);
+NORETURN void bad_item(parser *P, const tok *t, const char *what, const char *supported);
+rval *named_value(parser *P);
 void default_finish(dof_finish *f);
 void parse_scene(parser *P);
 void read_default(parser *P, pos at);
 int read_item(parser *P, rval *out);
+
+/* textures.c: a texture's start (black, the #default finish of the
+ * moment); a finish, a pigment, a texture and an interior block read into
+ * their values */
+void tex_default(parser *P, rtex *x);
+void parse_finish(parser *P, dof_finish *f);
+void parse_pigment(parser *P, rtex *x);
+void parse_texture(parser *P, rtex *x);
+void parse_interior(parser *P, dof_object *o);
 
 /* libdof_inc.c */
 void read_libdof_camera(parser *P, pos at);
