@@ -1,6 +1,7 @@
 /* The reader's objects and statements: sphere, box, plane and light_source
- * with their pigment, finish, interior and transforms; global_settings,
- * background and #default { finish }.
+ * with their transforms (their pigment, finish and interior: textures.c),
+ * unions and declared objects; global_settings, background and #default
+ * { finish }.
  *
  * Transforms.  translate, rotate and scale apply to the object's geometry in
  * the order written: to_world = T_k o ... o T_1 and to_object is built from
