@@ -434,6 +434,57 @@ static void staged_builds_give_the_same_bits(void)
     CHECK(compared == 12 * N);
 }
 
+/* dof_camera_margin: the same rays, shifted by the margin, for every
+ * aperture, both fits and a turned camera; the same blur in pixels and the
+ * same projection; bad arguments refused. */
+static void a_margin_keeps_the_rays_and_the_blur(void)
+{
+    static const dof_aperture_shape shapes[] = {DOF_APERTURE_DISK, DOF_APERTURE_SQUARE,
+                                                 DOF_APERTURE_POLYGON};
+    unsigned long long st = 7;
+    double worst = 0;
+    int s, fit, k;
+    for (s = 0; s < 3; s++)
+        for (fit = 0; fit < 2; fit++) {
+            dof_lens l = lens_of(0.05, 2.0, 1.7, shapes[s]);
+            dof_camera cam, ext;
+            dof_vec3 eye = {0.3, -0.2, 0.1}, at = {1.1, 0.4, 2.9};
+            const int m = 13;
+            l.fit = fit ? DOF_FIT_HORIZONTAL : DOF_FIT_VERTICAL;
+            cam = make_cam(l, 96, 64, eye, at);
+            CHECK_INT(dof_camera_margin(&cam, m, &ext), DOF_OK);
+            CHECK_INT(ext.width, 96 + 2 * m);
+            CHECK_INT(ext.height, 64 + 2 * m);
+            for (k = 0; k < 200; k++) {
+                double px = rnd(&st) * 140 - 20, py = rnd(&st) * 100 - 20, u = rnd(&st), v = rnd(&st);
+                dof_ray a = dof_camera_ray(&cam, px, py, u, v), b = dof_camera_ray(&ext, px + m, py + m, u, v);
+                double d = len3(sub3(a.dir, b.dir)) + len3(sub3(a.origin, b.origin));
+                worst = d > worst ? d : worst;
+            }
+            {
+                /* the same blur in pixels, and a point projects m px over */
+                double c0 = dof_coc_px(&cam.lens, 0.6, cam.width, cam.height);
+                double c1 = dof_coc_px(&ext.lens, 0.6, ext.width, ext.height);
+                double x0, y0, x1, y1;
+                dof_vec3 q = {0.9, 0.5, 2.0};
+                CHECK_REL(c1, c0, 1e-12);
+                CHECK(dof_camera_project(&cam, q, &x0, &y0, NULL) && dof_camera_project(&ext, q, &x1, &y1, NULL));
+                CHECK_NEAR(x1, x0 + m, 1e-9);
+                CHECK_NEAR(y1, y0 + m, 1e-9);
+            }
+            {
+                dof_camera same;
+                CHECK_INT(dof_camera_margin(&cam, 0, &same), DOF_OK);
+                CHECK(memcmp(&same, &cam, sizeof cam) == 0);
+                CHECK_INT(dof_camera_margin(&cam, -1, &same), DOF_ERR_OUT_OF_RANGE);
+                CHECK_INT(dof_camera_margin(&cam, DOF_MAX_IMAGE_SIDE, &same), DOF_ERR_IMAGE_SIZE);
+                CHECK_INT(dof_camera_margin(NULL, 1, &same), DOF_ERR_NULL);
+                CHECK_INT(dof_camera_margin(&cam, 1, NULL), DOF_ERR_NULL);
+            }
+        }
+    CHECK(worst <= 1e-13);
+}
+
 void suite_camera(void)
 {
     CHECK_CASES(T(every_lens_ray_passes_through_its_focal_plane_point),
@@ -446,6 +497,7 @@ void suite_camera(void)
                 T(project_inverts_the_pinhole_ray),
                 T(traced_blur_of_a_point_matches_coc_px),
                 T(batch_rays_equal_single_rays_bit_for_bit),
-                T(staged_builds_give_the_same_bits));
+                T(staged_builds_give_the_same_bits),
+                T(a_margin_keeps_the_rays_and_the_blur));
     RUN_SUITE("camera");
 }

@@ -1021,13 +1021,16 @@ static void test_bands(void)
         }
     memset(&ro, 0, sizeof ro);
     ro.views = 16;
-    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 2, y) == DOF_OK, "bands: 2");
+    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 0, H, 2, y) == DOF_OK, "bands: 2");
     printf("bands of equal work: the blurred top quarter over a sharp rest splits at row %d\n", y[1]);
     EXPECT(y[0] == 0 && y[2] == H && y[1] >= 1 && y[1] <= 8,
            "bands: 2 bands split at row %d, not inside the blurred top 8 rows", y[1]);
-    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 1, y) == DOF_OK && y[0] == 0 && y[1] == H,
+    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 0, H, 1, y) == DOF_OK && y[0] == 0 && y[1] == H,
            "bands: one band is the image");
-    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 5, y) == DOF_OK, "bands: 5");
+    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 4, 20, 2, y) == DOF_OK && y[0] == 4 && y[2] == 20 &&
+               y[1] > 4 && y[1] <= 8,
+           "bands: rows [4, 20) cut at %d, not inside the blurred rows 4-7", y[1]);
+    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 0, H, 5, y) == DOF_OK, "bands: 5");
     for (k = 0; k < 5; k++)
         ok &= y[k] <= y[k + 1];
     EXPECT(ok && y[0] == 0 && y[5] == H, "bands: 5 bands do not cover the image in order");
@@ -1045,19 +1048,21 @@ static void test_bands(void)
     for (i = 0, k = 0; i < (size_t)W * H * 4; i += 4)
         k += memcmp(a + i, b + i, 3 * sizeof *a) != 0;
     EXPECT(k == 0, "bands: %d pixels differ from one band's", k);
-    EXPECT(dof_reconstruct_bands(NULL, smp, S, &ro, 2, y) == DOF_ERR_NULL &&
-               dof_reconstruct_bands(&cam, NULL, S, &ro, 2, y) == DOF_ERR_NULL &&
-               dof_reconstruct_bands(&cam, smp, S, &ro, 2, NULL) == DOF_ERR_NULL,
+    EXPECT(dof_reconstruct_bands(NULL, smp, S, &ro, 0, H, 2, y) == DOF_ERR_NULL &&
+               dof_reconstruct_bands(&cam, NULL, S, &ro, 0, H, 2, y) == DOF_ERR_NULL &&
+               dof_reconstruct_bands(&cam, smp, S, &ro, 0, H, 2, NULL) == DOF_ERR_NULL,
            "bands: NULL not refused");
-    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 0, y) == DOF_ERR_OUT_OF_RANGE &&
-               dof_reconstruct_bands(&cam, smp, 0, &ro, 2, y) == DOF_ERR_OUT_OF_RANGE,
-           "bands: 0 bands or 0 spp not refused");
+    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 0, H, 0, y) == DOF_ERR_OUT_OF_RANGE &&
+               dof_reconstruct_bands(&cam, smp, 0, &ro, 0, H, 2, y) == DOF_ERR_OUT_OF_RANGE &&
+               dof_reconstruct_bands(&cam, smp, S, &ro, 4, 2, 2, y) == DOF_ERR_OUT_OF_RANGE &&
+               dof_reconstruct_bands(&cam, smp, S, &ro, 0, H + 1, 2, y) == DOF_ERR_OUT_OF_RANGE,
+           "bands: 0 bands, 0 spp or rows out of the image not refused");
     /* per-pixel offsets leaving a pixel empty */
     for (p = 0; p <= (size_t)W * H; p++)
         first[p] = p * S;
     first[5] = first[4];
     ro.first = first;
-    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 2, y) == DOF_ERR_OUT_OF_RANGE,
+    EXPECT(dof_reconstruct_bands(&cam, smp, S, &ro, 0, H, 2, y) == DOF_ERR_OUT_OF_RANGE,
            "bands: an empty pixel not refused");
 }
 

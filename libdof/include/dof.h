@@ -352,6 +352,18 @@ void dof_camera_rays(const dof_camera *cam, size_t n, const double *samples,
 void dof_camera_rays_lens(const dof_camera *cam, size_t n, const double *samples,
                           dof_ray *rays, double *lens_xy);
 
+/* The same camera seen through an image `margin` pixels larger on every
+ * side: pixel (x, y) of *out is pixel (x - margin, y - margin) of *cam,
+ * its rays for image position (px + margin, py + margin) those of *cam for
+ * (px, py) (to the rounding of the moved corner, d00; the change per pixel
+ * is kept bit for bit), and its film, field of view and dof_coc_px scale
+ * grown with it, so that a depth blurs by the same pixels.  For a renderer
+ * that traces beyond the border what a reconstruction of the image needs
+ * (dof_reconstruct_rows of rows [margin, margin + height)).
+ * DOF_ERR_NULL; DOF_ERR_OUT_OF_RANGE for margin < 0; DOF_ERR_IMAGE_SIZE
+ * when a side would pass DOF_MAX_IMAGE_SIDE. */
+dof_status dof_camera_margin(const dof_camera *cam, int margin, dof_camera *out);
+
 /* The pinhole ray through (px, py): origin eye, unit direction. */
 dof_ray dof_camera_pinhole_ray(const dof_camera *cam, double px, double py);
 

@@ -473,9 +473,9 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
                                 const dof_reconstruct_options *opt, int y0, int y1, float *rgbz,
                                 size_t stride, dof_reconstruct_stats *stats);
 
-/* Rows for `bands` bands of about equal reconstruction work, y[0] = 0 <=
- * y[1] <= ... <= y[bands] = height: band k is rows [y[k], y[k + 1]), for
- * dof_reconstruct_rows on threads of their own.  The work is estimated
+/* Rows [y0, y1) cut into `bands` bands of about equal reconstruction work,
+ * y[0] = y0 <= y[1] <= ... <= y[bands] = y1: band k is rows [y[k],
+ * y[k + 1]), for dof_reconstruct_rows on threads of their own.  The work is estimated
  * from the samples (laid out as for dof_reconstruct_rows, with opt's
  * first for per-pixel counts): a pixel resolved from the views costs
  * about spp samples a view, its views as the reconstruction picks them; a
@@ -483,10 +483,11 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
  * work where the blur gathers in part of the image (a blurred foreground
  * along the bottom, a sharp sky above).  The bands change no bit of the
  * image.  DOF_ERR_NULL for a NULL pointer; DOF_ERR_OUT_OF_RANGE for bands
- * < 1, spp out of 1 .. DOF_MAX_SAMPLES, options out of range or offsets
- * that leave a pixel empty; DOF_ERR_NO_MEMORY. */
+ * < 1, spp out of 1 .. DOF_MAX_SAMPLES, rows outside [0, height), options
+ * out of range or offsets that leave a pixel empty; DOF_ERR_NO_MEMORY. */
 dof_status dof_reconstruct_bands(const dof_camera *cam, const dof_lf_sample *samples, int spp,
-                                 const dof_reconstruct_options *opt, int bands, int *y);
+                                 const dof_reconstruct_options *opt, int y0, int y1, int bands,
+                                 int *y);
 
 /* What reconstruction can gain at most, from the samples themselves: the
  * share of the image's sampling variance held by the pixels it kept as

@@ -622,7 +622,7 @@ static int reconstruct(const options *o, render *r)
     if (n > r->cam.height)
         n = r->cam.height;
     opt.first = r->first;
-    st = dof_reconstruct_bands(&r->cam, r->samples, r->j.opt.spp, &opt, n, y);
+    st = dof_reconstruct_bands(&r->cam, r->samples, r->j.opt.spp, &opt, 0, r->cam.height, n, y);
     if (st != DOF_OK) {
         fprintf(stderr, "%s: reconstruction failed: %s\n", prog, dof_status_string(st));
         return 1;

@@ -476,3 +476,32 @@ dof_status dof_focus_on(dof_camera_desc *desc, dof_vec3 point)
     desc->lens.focus_distance = d;
     return DOF_OK;
 }
+
+dof_status dof_camera_margin(const dof_camera *cam, int margin, dof_camera *out)
+{
+    dof_camera c;
+    double sw, sh;
+    if (!cam || !out)
+        return DOF_ERR_NULL;
+    if (margin < 0)
+        return DOF_ERR_OUT_OF_RANGE;
+    if (margin > (DOF_MAX_IMAGE_SIDE - cam->width) / 2 || margin > (DOF_MAX_IMAGE_SIDE - cam->height) / 2)
+        return DOF_ERR_IMAGE_SIZE;
+    c = *cam;
+    c.width = cam->width + 2 * margin;
+    c.height = cam->height + 2 * margin;
+    sw = (double)c.width / cam->width;
+    sh = (double)c.height / cam->height;
+    /* the same pixels: the direction's change per pixel kept bit for bit,
+     * the corner moved out by the margin, the field of view and the film
+     * grown with the image (so that pixels per metre of film stay) */
+    c.d00 = v3(cam->d00.x - margin * (cam->dpx.x + cam->dpy.x),
+               cam->d00.y - margin * (cam->dpx.y + cam->dpy.y),
+               cam->d00.z - margin * (cam->dpx.z + cam->dpy.z));
+    c.tan_half_w = cam->tan_half_w * sw;
+    c.tan_half_h = cam->tan_half_h * sh;
+    c.lens.film_width = cam->lens.film_width * sw;
+    c.lens.film_height = cam->lens.film_height * sh;
+    *out = c;
+    return DOF_OK;
+}

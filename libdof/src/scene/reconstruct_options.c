@@ -144,7 +144,8 @@ static double pixel_work(const dof_camera *cam, const dof_lf_sample *s, int n, i
 }
 
 dof_status dof_reconstruct_bands(const dof_camera *cam, const dof_lf_sample *samples, int spp,
-                                 const dof_reconstruct_options *opt, int bands, int *y)
+                                 const dof_reconstruct_options *opt, int y0, int y1, int bands,
+                                 int *y)
 {
     dof_reconstruct_options o;
     const size_t w = cam ? (size_t)cam->width : 0;
@@ -153,16 +154,16 @@ dof_status dof_reconstruct_bands(const dof_camera *cam, const dof_lf_sample *sam
     if (!cam || !samples || !y)
         return DOF_ERR_NULL;
     if (bands < 1 || spp < 1 || spp > DOF_MAX_SAMPLES || dof_reconstruct_defaults(opt, &o) != DOF_OK ||
-        (o.first && o.first[0] != 0))
+        (o.first && o.first[0] != 0) || y0 < 0 || y1 > cam->height || y0 > y1)
         return DOF_ERR_OUT_OF_RANGE;
-    row = malloc((size_t)cam->height * sizeof *row);
+    row = malloc((size_t)(y1 > y0 ? y1 - y0 : 1) * sizeof *row);
     if (!row)
         return DOF_ERR_NO_MEMORY;
     lmax = cam->lens_radius * (cam->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0);
     pitch = sqrt(vdot(cam->dpx, cam->dpx));
-    for (r = 0; r < cam->height; r++) {
+    for (r = y0; r < y1; r++) {
         size_t gp;
-        row[r] = 0;
+        row[r - y0] = 0;
         for (gp = (size_t)r * w; gp < (size_t)(r + 1) * w; gp++) {
             size_t i0 = o.first ? o.first[gp] : gp * (size_t)spp;
             size_t n = o.first ? o.first[gp + 1] - o.first[gp] : (size_t)spp;
@@ -170,20 +171,20 @@ dof_status dof_reconstruct_bands(const dof_camera *cam, const dof_lf_sample *sam
                 free(row);
                 return DOF_ERR_OUT_OF_RANGE;
             }
-            row[r] += pixel_work(cam, samples + i0, (int)n, spp, &o, lmax, pitch);
+            row[r - y0] += pixel_work(cam, samples + i0, (int)n, spp, &o, lmax, pitch);
         }
-        total += row[r];
+        total += row[r - y0];
     }
     /* band k ends at the first row whose work so far reaches k / bands of
      * the whole */
-    y[0] = 0;
-    for (r = 0, k = 1; r < cam->height && k < bands; r++) {
-        acc += row[r];
+    y[0] = y0;
+    for (r = y0, k = 1; r < y1 && k < bands; r++) {
+        acc += row[r - y0];
         while (k < bands && acc >= total * k / bands)
             y[k++] = r + 1;
     }
     for (; k <= bands; k++)
-        y[k] = cam->height;
+        y[k] = y1;
     free(row);
     return DOF_OK;
 }
