@@ -70,6 +70,11 @@ static const char *usage_text =
     "                        than two surfaces; 5 near the border, partly its own).\n"
     "                        With --adaptive: the plan's counts are traced and\n"
     "                        each sample weighs 1/count of its pixel\n"
+    "      --margin N|auto   --reconstruct: also trace N px beyond every border,\n"
+    "                        at a quarter of spp, so that pixels near it take\n"
+    "                        their lens from the views; its rays are counted\n"
+    "                        (default auto: the widest blur the pinhole rays\n"
+    "                        near the border see, at most a tenth more rays)\n"
     "      --views N         virtual lens points for --reconstruct (default 64,\n"
     "                        at most 4096)\n"
     "      --max-views N     views for the largest blurs: a pixel whose samples\n"
@@ -221,6 +226,7 @@ typedef struct options {
     const char **declares, **incs;
     size_t n_decl, n_inc;
     long width, height, spp, threads, max_spp, views, max_views;
+    long margin;              /* --margin N; -1: auto */
     unsigned long long seed;
     int quiet, adaptive, no_accel, reconstruct;
     dof_sampler sampler;
@@ -262,6 +268,7 @@ static void parse_args(int argc, char **argv, options *o)
     memset(o, 0, sizeof *o);
     o->width = 640;
     o->height = 480;
+    o->margin = -2;   /* not given: auto with --reconstruct */
     o->sampler = DOF_SAMPLER_JITTERED;
     o->filter = DOF_FILTER_BOX;
     o->declares = arg_declares = calloc((size_t)argc + 1, sizeof *o->declares);
@@ -305,6 +312,12 @@ static void parse_args(int argc, char **argv, options *o)
             o->adaptive = 1;
         } else if (!strcmp(a, "--reconstruct")) {
             o->reconstruct = 1;
+        } else if (!strcmp(a, "--margin")) {
+            if (next && !strcmp(next, "auto"))
+                o->margin = -1;
+            else
+                o->margin = parse_int(a, next, 0, DOF_MAX_IMAGE_SIDE / 4);
+            i++;
         } else if (!strcmp(a, "--views")) {
             o->views = parse_int(a, next, 1, 4096);
             i++;
@@ -361,8 +374,10 @@ static void parse_args(int argc, char **argv, options *o)
         die(2, "no scene file given (see --help)");
     if (!o->out_path)
         die(2, "no output file given: use -o OUT.exr");
-    if ((o->views || o->max_views) && !o->reconstruct)
-        die(2, "--views and --max-views are for --reconstruct");
+    if ((o->views || o->max_views || o->margin != -2) && !o->reconstruct)
+        die(2, "--views, --max-views and --margin are for --reconstruct");
+    if (o->margin == -2)
+        o->margin = o->reconstruct ? -1 : 0;
     o->recon = recon_options(o);
     if (o->max_views && o->max_views < o->recon.views)
         die(2, "--max-views %ld is below the views (%d)", o->max_views, o->recon.views);
@@ -374,7 +389,10 @@ static void parse_args(int argc, char **argv, options *o)
 /* What a render owns; release() frees it, whatever was reached. */
 typedef struct render {
     dof_scene *scene;
-    dof_camera cam;
+    dof_camera cam;           /* the camera traced: the image's, with --margin
+                                 grown by the margin on every side */
+    dof_camera cam0;          /* the image's */
+    int margin;
     job j;
     float *ids;               /* the id channel (what each pixel's centre sees) */
     uint32_t *spp_map;        /* --adaptive: samples per pixel */
@@ -434,23 +452,117 @@ static int load(const options *o, render *r)
                 dof_status_string(st));
         return 1;
     }
+    r->cam0 = r->cam;
+    return 0;
+}
+
+/* --margin auto: the widest move over the lens (the blur's diameter in
+ * pixels, sqrt 2 times it at a square aperture's corners) of what the
+ * pinhole rays see within reach of the image border, outside it as well as
+ * inside: a pixel near the border shows, from other lens points, what was
+ * traced that far away.  Grown until it holds (at most 8 rounds); at most
+ * a quarter of the image's longer side, and at most as wide as a tenth
+ * more camera rays than the image's own pay for (the margin's pixels at
+ * margin_spp). */
+static uint32_t margin_spp(int spp);
+
+static int auto_margin(const render *r, int spp)
+{
+    const dof_camera *c0 = &r->cam0;
+    const int w = c0->width, h = c0->height;
+    int cap = (w > h ? w : h) / 4;
+    const double k = c0->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0;
+    int m = 0, round;
+    /* and at most a tenth more rays than the image's own */
+    while (cap > 0 && ((double)(w + 2 * cap) * (h + 2 * cap) - (double)w * h) * margin_spp(spp) >
+                          0.1 * (double)w * h * spp)
+        cap--;
+    for (round = 0; round < 8; round++) {
+        dof_camera ext;
+        const int reach = m + 2;
+        double worst = 0;
+        int x, y, next;
+        if (dof_camera_margin(c0, m, &ext) != DOF_OK)
+            break;
+        for (y = 0; y < ext.height; y++)
+            for (x = 0; x < ext.width; x++) {
+                int ix = x - m, iy = y - m, in;
+                dof_ray ray;
+                dof_hit_info hit;
+                double depth = INFINITY, coc;
+                in = ix < w - 1 - ix ? ix : w - 1 - ix;
+                in = iy < in ? iy : in;
+                in = h - 1 - iy < in ? h - 1 - iy : in;
+                if (in >= reach) {
+                    x = m + w - reach - 1;   /* across the interior of the row */
+                    continue;
+                }
+                ray = dof_camera_pinhole_ray(&ext, x + 0.5, y + 0.5);
+                if (dof_scene_intersect(r->scene, &ray, 0, &hit)) {
+                    dof_vec3 q = {ray.origin.x + hit.t * ray.dir.x - c0->eye.x,
+                                  ray.origin.y + hit.t * ray.dir.y - c0->eye.y,
+                                  ray.origin.z + hit.t * ray.dir.z - c0->eye.z};
+                    depth = q.x * c0->forward.x + q.y * c0->forward.y + q.z * c0->forward.z;
+                }
+                coc = depth > 0 ? dof_coc_px(&c0->lens, depth, w, h) * k : 0;
+                if (coc > worst)
+                    worst = coc;
+            }
+        next = (int)ceil(worst) + 2;
+        if (next > cap)
+            next = cap;
+        if (next <= m)
+            break;
+        m = next;
+    }
+    return m;
+}
+
+/* --margin: the camera traced, grown by the margin.  Returns the exit
+ * status. */
+static int set_margin(const options *o, render *r)
+{
+    dof_status st;
+    if (!o->reconstruct || !o->margin)
+        return 0;
+    r->margin = o->margin < 0 ? auto_margin(r, (int)(o->spp ? o->spp : dof_scene_default_spp(r->scene, &r->cam0)))
+                              : (int)o->margin;
+    st = dof_camera_margin(&r->cam0, r->margin, &r->cam);
+    if (st != DOF_OK) {
+        fprintf(stderr, "%s: --margin %d: %s\n", prog, r->margin, dof_status_string(st));
+        return 1;
+    }
+    if ((double)r->cam.width * r->cam.height > MAX_PIXELS) {
+        fprintf(stderr, "%s: --margin %d: %d x %d pixels traced exceed the limit of %ld\n", prog,
+                r->margin, r->cam.width, r->cam.height, (long)MAX_PIXELS);
+        return 1;
+    }
     return 0;
 }
 
 /* --reconstruct: room for every traced sample, n of them.  Returns the
  * exit status. */
-static int keep_samples(const options *o, render *r, double n)
+static int keep_samples(render *r, double n)
 {
     double bytes = n * (double)sizeof *r->samples;
     r->samples = bytes <= (double)SIZE_MAX ? malloc((size_t)bytes) : NULL;
     if (!r->samples) {
         fprintf(stderr, "%s: out of memory: --reconstruct keeps every sample, %.2f GiB "
-                "for %ld x %ld at %.2f per pixel\n", prog, bytes / (1024.0 * 1024 * 1024), o->width,
-                o->height, n / ((double)o->width * (double)o->height));
+                "for %d x %d at %.2f per pixel\n", prog, bytes / (1024.0 * 1024 * 1024), r->cam.width,
+                r->cam.height, n / ((double)r->cam.width * (double)r->cam.height));
         return 1;
     }
     r->j.opt.samples = r->samples;
     return 0;
+}
+
+/* --margin: the samples a margin pixel takes, a quarter of spp (rounded
+ * up): its samples only fill the views of the pixels near the border,
+ * each standing for four (docs/reconstruction.md, "A margin beyond the
+ * border"). */
+static uint32_t margin_spp(int spp)
+{
+    return (uint32_t)((spp + 3) / 4);
 }
 
 /* The render's options and every buffer, allocated before the render so
@@ -459,7 +571,8 @@ static int keep_samples(const options *o, render *r, double n)
 static int prepare(const options *o, render *r)
 {
     job *j = &r->j;
-    size_t npx = (size_t)o->width * (size_t)o->height;
+    const long tw = r->cam.width, th = r->cam.height;   /* traced */
+    size_t npx = (size_t)tw * (size_t)th;
     dof_status st;
     j->scene = r->scene;
     j->cam = &r->cam;
@@ -469,46 +582,74 @@ static int prepare(const options *o, render *r)
     j->opt.seed = o->seed;
     j->opt.adaptive = o->adaptive;
     j->opt.max_spp = (int)o->max_spp;
-    j->tiles_x = (int)((o->width + TILE - 1) / TILE);
-    j->tiles_y = (int)((o->height + TILE - 1) / TILE);
+    j->tiles_x = (int)((tw + TILE - 1) / TILE);
+    j->tiles_y = (int)((th + TILE - 1) / TILE);
     j->status = DOF_OK;
     j->pixels = malloc(npx * 4 * sizeof(float));
     r->ids = malloc(npx * sizeof(float));
     if (!j->pixels || !r->ids) {
-        fprintf(stderr, "%s: out of memory: a %ld x %ld image needs %.2f GiB\n", prog,
-                o->width, o->height,
-                (double)o->width * (double)o->height * 20 / (1024.0 * 1024 * 1024));
+        fprintf(stderr, "%s: out of memory: a %ld x %ld image needs %.2f GiB\n", prog, tw, th,
+                (double)tw * (double)th * 20 / (1024.0 * 1024 * 1024));
         return 1;
     }
     /* the render writes what each pixel-centre pinhole ray hits, so tools
      * can tell the edges between surfaces */
     j->opt.ids = r->ids;
     if (o->reconstruct) {
-        if (!o->adaptive && keep_samples(o, r, (double)npx * (double)j->opt.spp) != 0)
+        if (!o->adaptive && !r->margin && keep_samples(r, (double)npx * (double)j->opt.spp) != 0)
             return 1;
-        r->kinds = malloc(npx);
+        r->kinds = calloc(npx, 1);
         r->kind_plane = malloc(npx * sizeof *r->kind_plane);
         if (!r->kinds || !r->kind_plane) {
             fprintf(stderr, "%s: out of memory\n", prog);
             return 1;
         }
     }
-    if (!o->adaptive) {
-        r->camera_rays = (double)o->width * (double)o->height * j->opt.spp;
+    if (!o->adaptive && !r->margin) {
+        r->camera_rays = (double)npx * j->opt.spp;
         return 0;
     }
     r->spp_map = malloc(npx * sizeof *r->spp_map);
-    st = r->spp_map ? dof_adaptive_plan(r->scene, &r->cam, &j->opt, r->spp_map)
-                    : DOF_ERR_NO_MEMORY;
-    if (st != DOF_OK) {
-        fprintf(stderr, "%s: adaptive sampling plan failed: %s\n", prog, dof_status_string(st));
+    if (o->adaptive) {
+        st = r->spp_map ? dof_adaptive_plan(r->scene, &r->cam, &j->opt, r->spp_map)
+                        : DOF_ERR_NO_MEMORY;
+        if (st != DOF_OK) {
+            fprintf(stderr, "%s: adaptive sampling plan failed: %s\n", prog, dof_status_string(st));
+            return 1;
+        }
+        if (r->margin) {
+            /* the margin's pixels at most margin_spp of the plan's */
+            size_t x, y;
+            const uint32_t ms = margin_spp(j->opt.spp);
+            for (y = 0; y < (size_t)th; y++)
+                for (x = 0; x < (size_t)tw; x++)
+                    if ((x < (size_t)r->margin || x >= (size_t)(tw - r->margin) || y < (size_t)r->margin ||
+                         y >= (size_t)(th - r->margin)) &&
+                        r->spp_map[y * (size_t)tw + x] > ms)
+                        r->spp_map[y * (size_t)tw + x] = ms;
+        }
+    } else if (!r->spp_map) {
+        fprintf(stderr, "%s: out of memory\n", prog);
         return 1;
+    } else {
+        /* the image's pixels at spp, the margin's at fewer: its samples
+         * only fill the views of the pixels near the border */
+        size_t x, y;
+        const uint32_t ms = margin_spp(j->opt.spp);
+        for (y = 0; y < (size_t)th; y++)
+            for (x = 0; x < (size_t)tw; x++)
+                r->spp_map[y * (size_t)tw + x] =
+                    x < (size_t)r->margin || x >= (size_t)(tw - r->margin) || y < (size_t)r->margin ||
+                            y >= (size_t)(th - r->margin)
+                        ? ms
+                        : (uint32_t)j->opt.spp;
+        j->opt.adaptive = 1;
     }
     j->opt.spp_map = r->spp_map;
     {
         size_t k;
         /* the plan's probe is a camera ray a pixel too */
-        r->camera_rays = (double)npx;
+        r->camera_rays = o->adaptive ? (double)npx : 0;
         for (k = 0; k < npx; k++)
             r->camera_rays += r->spp_map[k];
     }
@@ -519,7 +660,7 @@ static int prepare(const options *o, render *r)
             fprintf(stderr, "%s: out of memory\n", prog);
             return 1;
         }
-        if (keep_samples(o, r, (double)dof_sample_offsets(r->spp_map, npx, r->first)) != 0)
+        if (keep_samples(r, (double)dof_sample_offsets(r->spp_map, npx, r->first)) != 0)
             return 1;
         j->opt.sample_first = r->first;
     }
@@ -619,10 +760,11 @@ static int reconstruct(const options *o, render *r)
     dof_reconstruct_options opt = o->recon;
     dof_status st;
     double t0 = now();
-    if (n > r->cam.height)
-        n = r->cam.height;
+    if (n > r->cam0.height)
+        n = r->cam0.height;
     opt.first = r->first;
-    st = dof_reconstruct_bands(&r->cam, r->samples, r->j.opt.spp, &opt, 0, r->cam.height, n, y);
+    st = dof_reconstruct_bands(&r->cam, r->samples, r->j.opt.spp, &opt, r->margin,
+                               r->margin + r->cam0.height, n, y);
     if (st != DOF_OK) {
         fprintf(stderr, "%s: reconstruction failed: %s\n", prog, dof_status_string(st));
         return 1;
@@ -658,11 +800,32 @@ static int reconstruct(const options *o, render *r)
     r->recon_seconds = now() - t0;
     for (i = 0; i < r->cam.width * r->cam.height; i++)
         r->kind_plane[i] = r->kinds[i];
-    r->kept_share = r->first ? dof_reconstruct_kept_share_counts(r->samples, r->first, r->kinds,
-                                                                 (size_t)r->cam.width * (size_t)r->cam.height)
-                             : dof_reconstruct_kept_share(r->samples, r->j.opt.spp, r->kinds,
-                                                          (size_t)r->cam.width * (size_t)r->cam.height);
+    {
+        /* over the rows reconstructed (with a margin, its columns too) */
+        const size_t p0 = (size_t)r->margin * (size_t)r->cam.width;
+        const size_t np = (size_t)r->cam.width * (size_t)r->cam0.height;
+        r->kept_share = r->first ? dof_reconstruct_kept_share_counts(r->samples, r->first + p0,
+                                                                     r->kinds + p0, np)
+                                 : dof_reconstruct_kept_share(r->samples + p0 * (size_t)r->j.opt.spp,
+                                                              r->j.opt.spp, r->kinds + p0, np);
+    }
     return status;
+}
+
+/* --margin: the image's pixels out of the traced ones (in place: each row
+ * moves to an earlier place), and its camera back for the EXR. */
+static void crop_margin(render *r)
+{
+    const size_t tw = (size_t)r->cam.width, w = (size_t)r->cam0.width, m = (size_t)r->margin;
+    size_t y;
+    for (y = 0; y < (size_t)r->cam0.height; y++) {
+        const size_t from = (y + m) * tw + m, to = y * w;
+        memmove(r->j.pixels + 4 * to, r->j.pixels + 4 * from, 4 * w * sizeof *r->j.pixels);
+        memmove(r->ids + to, r->ids + from, w * sizeof *r->ids);
+        if (r->kind_plane)
+            memmove(r->kind_plane + to, r->kind_plane + from, w * sizeof *r->kind_plane);
+    }
+    r->cam = r->cam0;
 }
 
 /* How the samples were taken, for the messages and the EXR. */
@@ -700,6 +863,11 @@ static int write_image(const options *o, const render *r)
                 r->rstats.more_view_pixels, r->rstats.pixels,
                 r->rstats.sharp_pixels, r->rstats.fallback_pixels, r->rstats.border_pixels,
                 r->rstats.complex_pixels, r->rstats.partial_pixels, r->rstats.empty_views);
+    if (!o->quiet && r->margin)
+        fprintf(stderr, "%s: traced %d px beyond every border for the reconstruction: %.1f %% "
+                "more camera rays than the image's pixels alone\n", prog, r->margin,
+                100.0 * ((double)(o->width + 2 * r->margin) * (double)(o->height + 2 * r->margin) /
+                         ((double)o->width * (double)o->height) - 1));
     /* what it could gain at most, said where it is little */
     if (!o->quiet && o->reconstruct && r->kept_share > 0)
         fprintf(stderr, "%s: the pixels kept as their own mean hold about %.1f %% of the samples' "
@@ -739,6 +907,7 @@ static int write_image(const options *o, const render *r)
         NUM("libdofReconstructMaxViews", o->recon.max_views);
         NUM("libdofReconstructFallbackPixels", (double)r->rstats.fallback_pixels);
         NUM("libdofReconstructKeptShare", r->kept_share);
+        NUM("libdofReconstructMargin", r->margin);
     }
     STR("libdofSampler", o->sampler == DOF_SAMPLER_RANDOM ? "random" : "jittered");
     NUM("libdofSeed", (double)o->seed);
@@ -771,11 +940,15 @@ int main(int argc, char **argv)
     memset(&r, 0, sizeof r);
     status = load(&o, &r);
     if (status == 0)
+        status = set_margin(&o, &r);
+    if (status == 0)
         status = prepare(&o, &r);
     if (status == 0)
         status = render_tiles(&o, &r);
     if (status == 0 && o.reconstruct)
         status = reconstruct(&o, &r);
+    if (status == 0 && r.margin)
+        crop_margin(&r);
     if (status == 0)
         status = write_image(&o, &r);
     release(&r);
