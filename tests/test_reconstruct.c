@@ -1066,6 +1066,95 @@ static void test_bands(void)
            "bands: an empty pixel not refused");
 }
 
+/* A margin traced beyond the border (dof_camera_margin, as doftrace
+ * --margin does it): samples made up for a plane blurred over 8 px whose
+ * radiance is linear across its sharp image, a + b x0 (x0 where the lens
+ * centre sees the sample), so that every pixel's exact value is a + b at
+ * its centre.  Reconstructed from the image's samples alone, the pixels
+ * near the border take part of their lens from their own few samples; with
+ * a margin of 10 px traced at a quarter of spp (per-pixel counts, each
+ * margin sample weighing 4) they take it from the views: fewer such
+ * pixels, and a lower RMSE over the border's band. */
+static void margin_case(const dof_camera *cam, int m, int spp, int margin_spp, double *rmse,
+                        size_t *partial)
+{
+    enum { MAXPX = 80 * 64 };
+    static dof_lf_sample smp[MAXPX * 16];
+    static size_t first[MAXPX + 1];
+    static float out[MAXPX * 4];
+    static unsigned char kinds[MAXPX];
+    dof_camera ext;
+    dof_reconstruct_options ro;
+    const double c = 8.0 / (2 * cam->lens_radius), c1 = dof_reconstruct_shift(cam, 1.0);
+    const double z = 1.0 / (c * (1.0 - cam->inv_focus) / c1 + cam->inv_focus);
+    double e2 = 0;
+    uint64_t st = 5;
+    size_t p, i, n = 0;
+    int w, h, x, y;
+    dof_camera_margin(cam, m, &ext);
+    w = ext.width;
+    h = ext.height;
+    first[0] = 0;
+    for (p = 0; p < (size_t)w * h; p++) {
+        int px = (int)(p % (size_t)w), py = (int)(p / (size_t)w);
+        int in = px >= m && px < w - m && py >= m && py < h - m;
+        first[p + 1] = first[p] + (size_t)(in ? spp : margin_spp);
+        for (i = first[p]; i < first[p + 1]; i++, n++) {
+            double l[2];
+            dof_camera_lens_point(&ext, lcg(&st), lcg(&st), l);
+            smp[i].px = (float)(px + lcg(&st));
+            smp[i].py = (float)(py + lcg(&st));
+            smp[i].lx = (float)l[0];
+            smp[i].ly = (float)l[1];
+            smp[i].z = (float)z;
+            /* x0 = px + c lx, in the image's own pixels */
+            smp[i].r = smp[i].g = smp[i].b = (float)(0.2 + 0.01 * (smp[i].px + dof_reconstruct_shift(&ext, z) * smp[i].lx - m));
+            smp[i].fixed = 0;
+        }
+    }
+    memset(&ro, 0, sizeof ro);
+    ro.first = first;
+    ro.views = 16;
+    ro.kinds = kinds;
+    if (dof_reconstruct_rows(&ext, smp, spp, &ro, m, m + cam->height, out, (size_t)w, NULL) != DOF_OK) {
+        EXPECT(0, "margin: reconstruct");
+        return;
+    }
+    /* the image's pixels near the border (the margin's columns are
+     * reconstructed too, and not counted); the band within 8 px of it */
+    *partial = 0;
+    for (y = 0, n = 0; y < cam->height; y++)
+        for (x = 0; x < cam->width; x++) {
+            double want = 0.2 + 0.01 * (x + 0.5), d;
+            unsigned char k = kinds[(size_t)y * w + (size_t)(x + m)];
+            *partial += k == DOF_RECON_PARTIAL || k == DOF_RECON_BORDER;
+            if (x >= 8 && x < cam->width - 8 && y >= 8 && y < cam->height - 8)
+                continue;
+            d = out[4 * ((size_t)y * w + (size_t)(x + m))] - want;
+            e2 += d * d;
+            n++;
+        }
+    *rmse = sqrt(e2 / (double)n);
+}
+
+static void test_margin(void)
+{
+    dof_camera cam;
+    double r0, r1;
+    size_t k0, k1;
+    if (make_camera(&cam, 60, 44, 2) != DOF_OK) {
+        EXPECT(0, "camera");
+        return;
+    }
+    margin_case(&cam, 0, 4, 4, &r0, &k0);
+    margin_case(&cam, 10, 4, 1, &r1, &k1);
+    printf("margin: the border's band of a plane blurred over 8 px: RMSE %.5f without a margin, "
+           "%.5f with 10 px at a quarter of spp; %zu and %zu pixels near the border took part of "
+           "the lens from their own samples\n", r0, r1, k0, k1);
+    EXPECT(k1 * 4 < k0, "margin: %zu pixels still near the border against %zu", k1, k0);
+    EXPECT(r1 < 0.6 * r0, "margin: the border's band RMSE %.5f, not below 0.6 of %.5f", r1, r0);
+}
+
 int main(void)
 {
     test_defaults();
@@ -1073,6 +1162,7 @@ int main(void)
     test_counts_api();
     test_counts_bands();
     test_bands();
+    test_margin();
     test_rule();
     test_stay();
     test_card();
