@@ -69,6 +69,22 @@ NORETURN void bad_item(parser *P, const tok *t, const char *what,
          what, FOUND(t));
 }
 
+/* The '}' of a block after its last item (close_block), else the error:
+ * a keyword outside the subset with what the block supports, anything
+ * else as not the '}' expected after `item`. */
+void close_after(parser *P, const char *what, pos open, const char *supported, const char *item)
+{
+    const tok *t;
+    FOUND_BUF;
+    if (close_block(P, what, open))
+        return;
+    t = peek(P);
+    if (t->type == T_IDENT && t->kw == K_OTHER)
+        fail(P, DOF_ERR_UNSUPPORTED, t->at, "unsupported keyword %s in %s; %s", FOUND(t), what,
+             supported);
+    fail(P, DOF_ERR_SYNTAX, t->at, "expected '}' after %s, found %s", item, FOUND(t));
+}
+
 /* A declared value named at the next token (an identifier, with indices
  * when it is an array): it is read and the value returned; NULL, nothing
  * read, when the name is undeclared. */
@@ -626,7 +642,6 @@ static void parse_light(parser *P)
     pos kat = t->at, open, at;
     dof_light l;
     colour c;
-    FOUND_BUF;
     if (P->nlights >= DOF_MAX_LIGHTS)
         fail(P, DOF_ERR_LIMIT, kat, "more than %d lights (DOF_MAX_LIGHTS)", DOF_MAX_LIGHTS);
     advance(P);
@@ -638,15 +653,8 @@ static void parse_light(parser *P)
     c = colour_arg(P, "the light_source", &at);
     l.color = rgb_of(&c);
     check_rgb(P, l.color, "the light's colour", at);
-    if (!close_block(P, "light_source", open)) {
-        t = peek(P);
-        if (t->type == T_IDENT && t->kw == K_OTHER)
-            fail(P, DOF_ERR_UNSUPPORTED, t->at,
-                 "unsupported keyword %s in light_source; only point lights (a "
-                 "position and a colour) are supported", FOUND(t));
-        fail(P, DOF_ERR_SYNTAX, t->at, "expected '}' after the light's colour, found %s",
-             FOUND(t));
-    }
+    close_after(P, "light_source", open, "only point lights (a position and a colour) are supported",
+                "the light's colour");
     P->lights = grow(P, P->lights, &P->caplights, P->nlights + 1, sizeof *P->lights,
                      DOF_MAX_LIGHTS);
     P->lights[P->nlights++] = l;

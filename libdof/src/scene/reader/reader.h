@@ -368,6 +368,7 @@ typedef struct colour { double c[5]; } colour;   /* r g b filter transmit */
 #define open_block dof__rd_open_block
 #define close_block dof__rd_close_block
 #define bad_item dof__rd_bad_item
+#define close_after dof__rd_close_after
 #define named_value dof__rd_named_value
 #define parse_finish dof__rd_parse_finish
 #define tex_default dof__rd_tex_default
@@ -514,12 +515,14 @@ dof_rgb colour_or_float(parser *P, const char *what, pos *at);
 
 /* objects.c.  A block's '{' (nest_in counted; where it opened) and its
  * '}' (1 when at it, else 0; the end of the input reported where the block
- * opened); an item a block does not take, reported with what it does; a
+ * opened), and the '}' after a block's last item or its error; an item a
+ * block does not take, reported with what it does; a
  * declared value named at the next token (NULL, nothing read, when the
  * name is undeclared). */
 pos open_block(parser *P, const char *what);
 int close_block(parser *P, const char *what, pos open);
 NORETURN void bad_item(parser *P, const tok *t, const char *what, const char *supported);
+void close_after(parser *P, const char *what, pos open, const char *supported, const char *item);
 rval *named_value(parser *P);
 void default_finish(dof_finish *f);
 void parse_scene(parser *P);

@@ -138,15 +138,7 @@ void parse_pigment(parser *P, rtex *x)
     x->filter = c.c[3];
     x->transmit = c.c[4];
     x->has_pigment = 1;
-    if (!close_block(P, "pigment", open)) {
-        t = peek(P);
-        if (t->type == T_IDENT && t->kw == K_OTHER)
-            fail(P, DOF_ERR_UNSUPPORTED, t->at,
-                 "unsupported keyword %s in pigment; only a single colour is "
-                 "supported there", FOUND(t));
-        fail(P, DOF_ERR_SYNTAX, t->at, "expected '}' after the pigment's colour, found %s",
-             FOUND(t));
-    }
+    close_after(P, "pigment", open, "only a single colour is supported there", "the pigment's colour");
 }
 
 /* A texture's start: black (POV-Ray's default pigment) and the #default
