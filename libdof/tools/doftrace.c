@@ -404,6 +404,7 @@ typedef struct render {
     dof_reconstruct_stats rstats;
     double kept_share;        /* dof_reconstruct_kept_share */
     double camera_rays, seconds, recon_seconds;
+    double margin_rays;       /* --margin: the rays of the margin's pixels */
 } render;
 
 static void release(render *r)
@@ -650,8 +651,13 @@ static int prepare(const options *o, render *r)
         size_t k;
         /* the plan's probe is a camera ray a pixel too */
         r->camera_rays = o->adaptive ? (double)npx : 0;
-        for (k = 0; k < npx; k++)
+        for (k = 0; k < npx; k++) {
+            const size_t x = k % (size_t)tw, y = k / (size_t)tw;
             r->camera_rays += r->spp_map[k];
+            if (x < (size_t)r->margin || x >= (size_t)(tw - r->margin) || y < (size_t)r->margin ||
+                y >= (size_t)(th - r->margin))
+                r->margin_rays += r->spp_map[k] + (o->adaptive ? 1 : 0);
+        }
     }
     if (o->reconstruct) {
         /* the plan's counts, laid end to end */
@@ -800,6 +806,23 @@ static int reconstruct(const options *o, render *r)
     r->recon_seconds = now() - t0;
     for (i = 0; i < r->cam.width * r->cam.height; i++)
         r->kind_plane[i] = r->kinds[i];
+    if (r->margin) {
+        /* the kinds counted over the image's pixels alone (the library
+         * counted the margin's columns of the rows too) */
+        int x, yy;
+        r->rstats.pixels = r->rstats.fallback_pixels = r->rstats.sharp_pixels = 0;
+        r->rstats.border_pixels = r->rstats.complex_pixels = r->rstats.partial_pixels = 0;
+        for (yy = r->margin; yy < r->margin + r->cam0.height; yy++)
+            for (x = r->margin; x < r->margin + r->cam0.width; x++) {
+                unsigned char k = r->kinds[(size_t)yy * (size_t)r->cam.width + (size_t)x];
+                r->rstats.pixels++;
+                r->rstats.fallback_pixels += k == DOF_RECON_FIXED;
+                r->rstats.sharp_pixels += k == DOF_RECON_SHARP;
+                r->rstats.border_pixels += k == DOF_RECON_BORDER;
+                r->rstats.complex_pixels += k == DOF_RECON_COMPLEX;
+                r->rstats.partial_pixels += k == DOF_RECON_PARTIAL;
+            }
+    }
     {
         /* over the rows reconstructed (with a margin, its columns too) */
         const size_t p0 = (size_t)r->margin * (size_t)r->cam.width;
@@ -866,8 +889,7 @@ static int write_image(const options *o, const render *r)
     if (!o->quiet && r->margin)
         fprintf(stderr, "%s: traced %d px beyond every border for the reconstruction: %.1f %% "
                 "more camera rays than the image's pixels alone\n", prog, r->margin,
-                100.0 * ((double)(o->width + 2 * r->margin) * (double)(o->height + 2 * r->margin) /
-                         ((double)o->width * (double)o->height) - 1));
+                100.0 * r->margin_rays / (r->camera_rays - r->margin_rays));
     /* what it could gain at most, said where it is little */
     if (!o->quiet && o->reconstruct && r->kept_share > 0)
         fprintf(stderr, "%s: the pixels kept as their own mean hold about %.1f %% of the samples' "
