@@ -326,6 +326,16 @@ run "-t 0" doftrace 2 "^doftrace: -t expects a whole number from 1 to 256, got '
     '"$DT" $C -W 32 -H 24 -t 0 -o "$W/out.exr"'
 run "--sampler bogus" doftrace 2 "^doftrace: --sampler expects jittered or random, got 'bogus'" \
     '"$DT" $C -W 32 -H 24 --sampler bogus -o "$W/out.exr"'
+run "--margin x" doftrace 2 "^doftrace: --margin expects auto or a whole number of pixels from 0 to 16384, got 'x'" \
+    '"$DT" $C -W 32 -H 24 --reconstruct --margin x -o "$W/out.exr"'
+run "--margin without a value" doftrace 2 "^doftrace: --margin expects auto or a whole number of pixels from 0 to 16384, got nothing" \
+    '"$DT" $C -W 32 -H 24 --reconstruct -o "$W/out.exr" --margin'
+run "--margin without --reconstruct" doftrace 2 "^doftrace: --views, --max-views and --margin are for --reconstruct" \
+    '"$DT" $C -W 32 -H 24 --margin 4 -o "$W/out.exr"'
+run "--margin past the side limit" doftrace 2 "^doftrace: --margin 300: the 65600 x 624 pixels traced exceed the limit of 65536 on a side" \
+    '"$DT" $C -W 65000 -H 24 --reconstruct --margin 300 -o "$W/out.exr"'
+run "--margin past the pixel cap" doftrace 2 "^doftrace: --margin 300: the 16600 x 16600 pixels traced exceed the limit of 268435456 pixels" \
+    '"$DT" $C -W 16000 -H 16000 --reconstruct --margin 300 -o "$W/out.exr"'
 run "unknown option" doftrace 2 "^doftrace: unknown option '--bogus'" \
     '"$DT" $C -W 32 -H 24 --bogus -o "$W/out.exr"'
 run "missing -o" doftrace 2 '^doftrace: no output file given: use -o OUT\.exr' \

@@ -791,6 +791,38 @@ static void test_kept_share(void)
                dof_reconstruct_kept_share(s, S, NULL, N) == -1.0 &&
                dof_reconstruct_kept_share(s, 0, kinds, N) == -1.0,
            "NULL or spp 0 accepted");
+    {
+        /* the two sums: their ratio is the share, they add over pixel
+         * ranges (pixels 0-1 and 2-4, spp and per-pixel offsets alike),
+         * and an error leaves them alone */
+        double whole[2], a[2], b[2], c[2] = {7, 7};
+        size_t first[N + 1];
+        for (i = 0; i <= N; i++)
+            first[i] = (size_t)i * S;
+        EXPECT(dof_reconstruct_kept_sums(s, S, NULL, kinds, N, whole) == DOF_OK &&
+                   fabs(whole[0] - (1.0 / 12 + 1)) < 1e-12 &&
+                   fabs(whole[1] - (1.0 / 12 + 1.0 / 3 + 1 + 16.0 / 3)) < 1e-12,
+               "kept sums %.9f, %.9f", whole[0], whole[1]);
+        EXPECT(dof_reconstruct_kept_sums(s, S, NULL, kinds, 2, a) == DOF_OK &&
+                   dof_reconstruct_kept_sums(s + 2 * S, S, NULL, kinds + 2, N - 2, b) == DOF_OK &&
+                   fabs(a[0] + b[0] - whole[0]) < 1e-12 && fabs(a[1] + b[1] - whole[1]) < 1e-12,
+               "kept sums over two ranges do not add to the whole's");
+        EXPECT(dof_reconstruct_kept_sums(s, 0, first, kinds, 2, a) == DOF_OK &&
+                   dof_reconstruct_kept_sums(s, 0, first + 2, kinds + 2, N - 2, b) == DOF_OK &&
+                   fabs(a[0] + b[0] - whole[0]) < 1e-12 && fabs(a[1] + b[1] - whole[1]) < 1e-12,
+               "kept sums from offsets over two ranges do not add to the whole's");
+        EXPECT(dof_reconstruct_kept_sums(s, 1, NULL, kinds, N, a) == DOF_OK && a[0] == 0 &&
+                   a[1] == 0,
+               "one sample a pixel: sums not 0");
+        first[3] = first[2];
+        EXPECT(dof_reconstruct_kept_sums(NULL, S, NULL, kinds, N, c) == DOF_ERR_NULL &&
+                   dof_reconstruct_kept_sums(s, S, NULL, NULL, N, c) == DOF_ERR_NULL &&
+                   dof_reconstruct_kept_sums(s, S, NULL, kinds, N, NULL) == DOF_ERR_NULL &&
+                   dof_reconstruct_kept_sums(s, 0, NULL, kinds, N, c) == DOF_ERR_OUT_OF_RANGE &&
+                   dof_reconstruct_kept_sums(s, 0, first, kinds, N, c) == DOF_ERR_OUT_OF_RANGE &&
+                   c[0] == 7 && c[1] == 7,
+               "kept sums: a NULL, spp 0 or an empty pixel accepted, or the sums touched");
+    }
     /* a radiance saturated to FLT_MAX (as the renderer stores it) tells no
      * variance: that pixel is left out, whichever channel */
     s[2 * S + 1].g = FLT_MAX;

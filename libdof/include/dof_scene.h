@@ -515,6 +515,20 @@ double dof_reconstruct_kept_share(const struct dof_lf_sample *samples, int spp,
 double dof_reconstruct_kept_share_counts(const struct dof_lf_sample *samples, const size_t *first,
                                          const unsigned char *kinds, size_t npixels);
 
+/* The two sums whose ratio is that share: sums[0] the kept pixels'
+ * variance, sums[1] every pixel's (first NULL: spp samples a pixel, as
+ * dof_reconstruct_kept_share; else per-pixel offsets, as
+ * dof_reconstruct_kept_share_counts).  Unlike the share they add over
+ * pixel ranges: a renderer whose image is part of the rows it
+ * reconstructed (a margin traced beyond the border, tiles) calls it for
+ * each row's run of image pixels, adds the sums and divides.  Both 0 where
+ * no pixel's samples vary.  DOF_ERR_NULL for a NULL array;
+ * DOF_ERR_OUT_OF_RANGE for spp < 1 without offsets, or offsets that do not
+ * increase; sums is left alone on an error. */
+dof_status dof_reconstruct_kept_sums(const struct dof_lf_sample *samples, int spp,
+                                     const size_t *first, const unsigned char *kinds,
+                                     size_t npixels, double sums[2]);
+
 /* The options dof_reconstruct_rows uses for `opt` (NULL: all defaults):
  * every field left 0 given its default (views 64; cells 1; depth_tolerance
  * 0.02; sharp_px 1; max_views 256 when views is 0, else views; max_views

@@ -74,7 +74,8 @@ static const char *usage_text =
     "                        at a quarter of spp, so that pixels near it take\n"
     "                        their lens from the views; its rays are counted\n"
     "                        (default auto: the widest blur the pinhole rays\n"
-    "                        near the border see, at most a tenth more rays)\n"
+    "                        near the border see, at most a tenth more rays\n"
+    "                        than uniform sampling of the image at spp)\n"
     "      --views N         virtual lens points for --reconstruct (default 64,\n"
     "                        at most 4096)\n"
     "      --max-views N     views for the largest blurs: a pixel whose samples\n"
@@ -313,10 +314,18 @@ static void parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(a, "--reconstruct")) {
             o->reconstruct = 1;
         } else if (!strcmp(a, "--margin")) {
+            char *end = NULL;
             if (next && !strcmp(next, "auto"))
                 o->margin = -1;
-            else
-                o->margin = parse_int(a, next, 0, DOF_MAX_IMAGE_SIDE / 4);
+            else {
+                errno = 0;
+                o->margin = next ? strtol(next, &end, 10) : -1;
+                if (!next || errno || end == next || *end || o->margin < 0 ||
+                    o->margin > DOF_MAX_IMAGE_SIDE / 4)
+                    die(2, "--margin expects auto or a whole number of pixels from 0 to %d, "
+                        "got %s%s%s", DOF_MAX_IMAGE_SIDE / 4, next ? "'" : "nothing",
+                        next ? next : "", next ? "'" : "");
+            }
             i++;
         } else if (!strcmp(a, "--views")) {
             o->views = parse_int(a, next, 1, 4096);
@@ -384,6 +393,13 @@ static void parse_args(int argc, char **argv, options *o)
     if (o->width * o->height > MAX_PIXELS)
         die(2, "an image of %ld x %ld pixels exceeds the limit of %ld pixels", o->width,
             o->height, MAX_PIXELS);
+    if (o->margin > 0 && (o->width + 2 * o->margin > DOF_MAX_IMAGE_SIDE ||
+                          o->height + 2 * o->margin > DOF_MAX_IMAGE_SIDE))
+        die(2, "--margin %ld: the %ld x %ld pixels traced exceed the limit of %d on a side",
+            o->margin, o->width + 2 * o->margin, o->height + 2 * o->margin, DOF_MAX_IMAGE_SIDE);
+    if (o->margin > 0 && (o->width + 2 * o->margin) * (o->height + 2 * o->margin) > MAX_PIXELS)
+        die(2, "--margin %ld: the %ld x %ld pixels traced exceed the limit of %ld pixels",
+            o->margin, o->width + 2 * o->margin, o->height + 2 * o->margin, MAX_PIXELS);
 }
 
 /* What a render owns; release() frees it, whatever was reached. */
@@ -462,21 +478,31 @@ static int load(const options *o, render *r)
  * pinhole rays see within reach of the image border, outside it as well as
  * inside: a pixel near the border shows, from other lens points, what was
  * traced that far away.  Grown until it holds (at most 8 rounds); at most
- * a quarter of the image's longer side, and at most as wide as a tenth
- * more camera rays than the image's own pay for (the margin's pixels at
- * margin_spp). */
+ * a quarter of the image's longer side, at most as wide as a tenth more
+ * camera rays than uniform sampling of the image at spp pays for (the
+ * margin's pixels at margin_spp, and with --adaptive a probe ray each as
+ * the image's pixels), and within the limits of an image's side and
+ * pixels.  0 for a pinhole lens: nothing moves. */
 static uint32_t margin_spp(int spp);
 
-static int auto_margin(const render *r, int spp)
+static int auto_margin(const render *r, int spp, int adaptive)
 {
     const dof_camera *c0 = &r->cam0;
     const int w = c0->width, h = c0->height;
-    int cap = (w > h ? w : h) / 4;
+    const int longer = w > h ? w : h;
+    int cap = longer / 4;
     const double k = c0->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0;
+    const double per_px = (double)margin_spp(spp) + adaptive, image = (double)spp + adaptive;
     int m = 0, round;
-    /* and at most a tenth more rays than the image's own */
-    while (cap > 0 && ((double)(w + 2 * cap) * (h + 2 * cap) - (double)w * h) * margin_spp(spp) >
-                          0.1 * (double)w * h * spp)
+    if (!(c0->lens_radius > 0))
+        return 0;
+    if (cap > (DOF_MAX_IMAGE_SIDE - longer) / 2)
+        cap = (DOF_MAX_IMAGE_SIDE - longer) / 2;
+    /* and at most a tenth more rays than the image's own, and no more
+     * pixels traced than an image may have */
+    while (cap > 0 && (((double)(w + 2 * cap) * (h + 2 * cap) - (double)w * h) * per_px >
+                           0.1 * (double)w * h * image ||
+                       (double)(w + 2 * cap) * (h + 2 * cap) > (double)MAX_PIXELS))
         cap--;
     for (round = 0; round < 8; round++) {
         dof_camera ext;
@@ -509,9 +535,8 @@ static int auto_margin(const render *r, int spp)
                 if (coc > worst)
                     worst = coc;
             }
-        next = (int)ceil(worst) + 2;
-        if (next > cap)
-            next = cap;
+        /* in double first: a hit at the eye blurs without bound */
+        next = worst + 2 >= cap ? cap : (int)ceil(worst) + 2;
         if (next <= m)
             break;
         m = next;
@@ -526,8 +551,11 @@ static int set_margin(const options *o, render *r)
     dof_status st;
     if (!o->reconstruct || !o->margin)
         return 0;
-    r->margin = o->margin < 0 ? auto_margin(r, (int)(o->spp ? o->spp : dof_scene_default_spp(r->scene, &r->cam0)))
+    r->margin = o->margin < 0 ? auto_margin(r, (int)(o->spp ? o->spp : dof_scene_default_spp(r->scene, &r->cam0)),
+                                            o->adaptive)
                               : (int)o->margin;
+    if (!r->margin)
+        return 0;
     st = dof_camera_margin(&r->cam0, r->margin, &r->cam);
     if (st != DOF_OK) {
         fprintf(stderr, "%s: --margin %d: %s\n", prog, r->margin, dof_status_string(st));
@@ -824,13 +852,24 @@ static int reconstruct(const options *o, render *r)
             }
     }
     {
-        /* over the rows reconstructed (with a margin, its columns too) */
-        const size_t p0 = (size_t)r->margin * (size_t)r->cam.width;
-        const size_t np = (size_t)r->cam.width * (size_t)r->cam0.height;
-        r->kept_share = r->first ? dof_reconstruct_kept_share_counts(r->samples, r->first + p0,
-                                                                     r->kinds + p0, np)
-                                 : dof_reconstruct_kept_share(r->samples + p0 * (size_t)r->j.opt.spp,
-                                                              r->j.opt.spp, r->kinds + p0, np);
+        /* over the image's pixels alone: each row's run of them (with a
+         * margin, the rows' margin columns left out) */
+        double sum[2] = {0, 0}, row[2];
+        int yy;
+        for (yy = r->margin; yy < r->margin + r->cam0.height && status == 0; yy++) {
+            const size_t p0 = (size_t)yy * (size_t)r->cam.width + (size_t)r->margin;
+            const dof_status st =
+                dof_reconstruct_kept_sums(r->first ? r->samples : r->samples + p0 * (size_t)r->j.opt.spp,
+                                          r->j.opt.spp, r->first ? r->first + p0 : NULL,
+                                          r->kinds + p0, (size_t)r->cam0.width, row);
+            if (st != DOF_OK) {
+                fprintf(stderr, "%s: the kept pixels' share: %s\n", prog, dof_status_string(st));
+                status = 1;
+            }
+            sum[0] += row[0];
+            sum[1] += row[1];
+        }
+        r->kept_share = sum[1] > 0 ? sum[0] / sum[1] : 0;
     }
     return status;
 }
@@ -881,11 +920,14 @@ static int write_image(const options *o, const render *r)
                 "pixels; of %zu pixels %zu kept their own "
                 "samples' mean as sharp, %zu as seeing a mirror or glass, %zu as blurred up to "
                 "the border, %zu as seeing more than two surfaces; %zu near the border took part of "
-                "the lens from their own samples; %zu pixel views empty)\n",
+                "the lens from their own samples; %zu pixel views empty%s)\n",
                 prog, r->recon_seconds, o->recon.views, o->recon.max_views,
                 r->rstats.more_view_pixels, r->rstats.pixels,
                 r->rstats.sharp_pixels, r->rstats.fallback_pixels, r->rstats.border_pixels,
-                r->rstats.complex_pixels, r->rstats.partial_pixels, r->rstats.empty_views);
+                r->rstats.complex_pixels, r->rstats.partial_pixels, r->rstats.empty_views,
+                r->margin ? "; the pixels with more views and the empty views counted over the "
+                            "rows reconstructed, the margin's columns included"
+                          : "");
     if (!o->quiet && r->margin)
         fprintf(stderr, "%s: traced %d px beyond every border for the reconstruction: %.1f %% "
                 "more camera rays than the image's pixels alone\n", prog, r->margin,

@@ -24,10 +24,10 @@ double dof_reconstruct_shift(const dof_camera *cam, double z)
     return (1.0 / z - cam->inv_focus) / pitch;
 }
 
-/* The kept pixels' share of the samples' variance: pixel p's n samples
- * from samples + (first ? first[p] : p spp). */
-static double kept_share(const dof_lf_sample *samples, int spp, const size_t *first,
-                         const unsigned char *kinds, size_t npixels)
+/* The kept pixels' variance and every pixel's, added to sums[0] and
+ * sums[1]: pixel p's n samples from samples + (first ? first[p] : p spp). */
+static void kept_sums(const dof_lf_sample *samples, int spp, const size_t *first,
+                      const unsigned char *kinds, size_t npixels, double sums[2])
 {
     double kept = 0, all = 0;
     size_t p;
@@ -56,7 +56,17 @@ static double kept_share(const dof_lf_sample *samples, int spp, const size_t *fi
         if (kinds[p] >= DOF_RECON_FIXED && kinds[p] <= DOF_RECON_COMPLEX)
             kept += v;
     }
-    return all > 0 ? kept / all : 0;
+    sums[0] += kept;
+    sums[1] += all;
+}
+
+/* The kept pixels' share of the samples' variance. */
+static double kept_share(const dof_lf_sample *samples, int spp, const size_t *first,
+                         const unsigned char *kinds, size_t npixels)
+{
+    double sums[2] = {0, 0};
+    kept_sums(samples, spp, first, kinds, npixels, sums);
+    return sums[1] > 0 ? sums[0] / sums[1] : 0;
 }
 
 double dof_reconstruct_kept_share(const dof_lf_sample *samples, int spp,
@@ -79,6 +89,24 @@ double dof_reconstruct_kept_share_counts(const dof_lf_sample *samples, const siz
         if (!(first[p + 1] > first[p]))
             return -1;
     return kept_share(samples, 0, first, kinds, npixels);
+}
+
+dof_status dof_reconstruct_kept_sums(const dof_lf_sample *samples, int spp, const size_t *first,
+                                     const unsigned char *kinds, size_t npixels, double sums[2])
+{
+    size_t p;
+    if (!samples || !kinds || !sums)
+        return DOF_ERR_NULL;
+    if (first) {
+        for (p = 0; p < npixels; p++)
+            if (!(first[p + 1] > first[p]))
+                return DOF_ERR_OUT_OF_RANGE;
+    } else if (spp < 1)
+        return DOF_ERR_OUT_OF_RANGE;
+    sums[0] = sums[1] = 0;
+    if (first || spp > 1)
+        kept_sums(samples, spp, first, kinds, npixels, sums);
+    return DOF_OK;
 }
 
 dof_status dof_reconstruct_defaults(const dof_reconstruct_options *opt,
