@@ -315,6 +315,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) $(DIST_H) clang-check
 	$(B)/tests/replay_scene tests/fuzz/seeds/scene tests/fuzz/regressions/fuzz_scene < /dev/null
 	$(B)/tests/replay_camera tests/fuzz/seeds/camera tests/fuzz/regressions/fuzz_camera
 	tests/badinput.sh $(B)
+	tests/margin.sh $(B)
 	tests/lang.sh $(B)
 	tests/measure_cli.sh $(B)
 	tests/export_check.sh $(B)

@@ -213,6 +213,14 @@ static void colours_and_their_promotions(void)
     /* no pigment: opaque black, as POV-Ray renders it */
     CHECK_RGB(obj(s, 9)->pigment, 0, 0, 0);
     CHECK(obj(s, 9)->filter == 0 && obj(s, 9)->transmit == 0 && obj(s, 9)->ior == 1);
+    /* what reconstruction cannot move: a filter or a transmit (2-7), not
+     * an opaque one (0, 1, 8, 9), nor none */
+    CHECK(!dof_object_fixed(obj(s, 0)) && !dof_object_fixed(obj(s, 1)) &&
+          dof_object_fixed(obj(s, 2)) && dof_object_fixed(obj(s, 3)) &&
+          !dof_object_fixed(obj(s, 4)) && dof_object_fixed(obj(s, 5)) &&
+          dof_object_fixed(obj(s, 6)) && dof_object_fixed(obj(s, 7)) &&
+          !dof_object_fixed(obj(s, 8)) && !dof_object_fixed(obj(s, 9)) &&
+          !dof_object_fixed(NULL));
     dof_scene_free(s);
 }
 
@@ -298,6 +306,9 @@ static void finish_defaults_default_directive_and_interior(void)
     CHECK_RGB(obj(s, 4)->finish.reflection, 0.1, 0.2, 0.3);
     CHECK(obj(s, 4)->finish.diffuse == 0.9);
     CHECK(obj(s, 4)->ior == 2);
+    /* a reflection makes a sample unmovable, an ior alone does not */
+    CHECK(!dof_object_fixed(obj(s, 0)) && !dof_object_fixed(obj(s, 1)) &&
+          dof_object_fixed(obj(s, 3)) && dof_object_fixed(obj(s, 4)));
     dof_scene_free(s);
 }
 

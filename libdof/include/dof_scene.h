@@ -177,6 +177,11 @@ void dof_scene_free(dof_scene *scene);
  * NULL scene) the pointers are NULL and the counts 0. */
 size_t dof_scene_object_count(const dof_scene *scene);
 const dof_object *dof_scene_object(const dof_scene *scene, size_t i);
+/* 1 when a camera sample whose first hit is on `ob` cannot be moved by
+ * reconstruction (dof_lf_sample.fixed): ob reflects or transmits, so what
+ * the sample shows does not lie at the hit's depth; 0 otherwise, and for
+ * NULL. */
+int dof_object_fixed(const dof_object *ob);
 size_t dof_scene_light_count(const dof_scene *scene);
 const dof_light *dof_scene_light(const dof_scene *scene, size_t i);
 /* Files read: [0] the scene, then includes in the order first met. */

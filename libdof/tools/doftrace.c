@@ -482,10 +482,13 @@ static int load(const options *o, render *r)
  * camera rays than uniform sampling of the image at spp pays for (the
  * margin's pixels at margin_spp, and with --adaptive a probe ray each as
  * the image's pixels), and within the limits of an image's side and
- * pixels.  0 for a pinhole lens: nothing moves. */
+ * pixels.  Hits on what cannot move (a mirror, glass) and moves below
+ * sharp_px count as none: those pixels keep their own mean, and no view of
+ * theirs looks past the border.  0 for a pinhole lens, or where nothing
+ * near the border moves. */
 static uint32_t margin_spp(int spp);
 
-static int auto_margin(const render *r, int spp, int adaptive)
+static int auto_margin(const render *r, int spp, int adaptive, double sharp_px)
 {
     const dof_camera *c0 = &r->cam0;
     const int w = c0->width, h = c0->height;
@@ -525,18 +528,24 @@ static int auto_margin(const render *r, int spp, int adaptive)
                     continue;
                 }
                 ray = dof_camera_pinhole_ray(&ext, x + 0.5, y + 0.5);
+                /* what cannot move (a mirror, glass) or moves less than
+                 * sharp_px leaves its pixels their own mean: no view of
+                 * theirs needs the margin */
                 if (dof_scene_intersect(r->scene, &ray, 0, &hit)) {
-                    dof_vec3 q = {ray.origin.x + hit.t * ray.dir.x - c0->eye.x,
-                                  ray.origin.y + hit.t * ray.dir.y - c0->eye.y,
-                                  ray.origin.z + hit.t * ray.dir.z - c0->eye.z};
+                    dof_vec3 q;
+                    if (dof_object_fixed(dof_scene_object(r->scene, hit.object)))
+                        continue;
+                    q.x = ray.origin.x + hit.t * ray.dir.x - c0->eye.x;
+                    q.y = ray.origin.y + hit.t * ray.dir.y - c0->eye.y;
+                    q.z = ray.origin.z + hit.t * ray.dir.z - c0->eye.z;
                     depth = q.x * c0->forward.x + q.y * c0->forward.y + q.z * c0->forward.z;
                 }
                 coc = depth > 0 ? dof_coc_px(&c0->lens, depth, w, h) * k : 0;
-                if (coc > worst)
+                if (coc > worst && !(coc < sharp_px))
                     worst = coc;
             }
         /* in double first: a hit at the eye blurs without bound */
-        next = worst + 2 >= cap ? cap : (int)ceil(worst) + 2;
+        next = worst == 0 ? 0 : worst + 2 >= cap ? cap : (int)ceil(worst) + 2;
         if (next <= m)
             break;
         m = next;
@@ -552,7 +561,7 @@ static int set_margin(const options *o, render *r)
     if (!o->reconstruct || !o->margin)
         return 0;
     r->margin = o->margin < 0 ? auto_margin(r, (int)(o->spp ? o->spp : dof_scene_default_spp(r->scene, &r->cam0)),
-                                            o->adaptive)
+                                            o->adaptive, o->recon.sharp_px)
                               : (int)o->margin;
     if (!r->margin)
         return 0;

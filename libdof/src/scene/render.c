@@ -32,12 +32,10 @@ static dof_rgb lf_trace(const dof_scene *scene, const dof_camera *cam, const dof
     ls->b = to_float(c.b);
     ls->fixed = 0;
     if (hit.t < INFINITY) {
-        const dof_object *ob = &scene->objects[hit.object];
         double z = hit.t * vdot(ray->dir, cam->forward);
         /* a grazing hit at the lens plane still needs a depth > 0 */
         ls->z = z > FLT_MIN ? to_float(z) : FLT_MIN;
-        ls->fixed = ob->filter != 0 || ob->transmit != 0 || ob->finish.reflection.r != 0 ||
-                    ob->finish.reflection.g != 0 || ob->finish.reflection.b != 0;
+        ls->fixed = (uint32_t)dof_object_fixed(&scene->objects[hit.object]);
     } else {
         ls->z = INFINITY;
     }

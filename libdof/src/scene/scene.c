@@ -89,6 +89,12 @@ const dof_object *dof_scene_object(const dof_scene *scene, size_t i)
     return scene && i < scene->n_objects ? &scene->objects[i] : NULL;
 }
 
+int dof_object_fixed(const dof_object *ob)
+{
+    return ob && (ob->filter != 0 || ob->transmit != 0 || ob->finish.reflection.r != 0 ||
+                  ob->finish.reflection.g != 0 || ob->finish.reflection.b != 0);
+}
+
 size_t dof_scene_light_count(const dof_scene *scene)
 {
     return scene ? scene->n_lights : 0;

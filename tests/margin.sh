@@ -1,0 +1,37 @@
+#!/bin/sh
+# doftrace's automatic margin (--reconstruct, --margin auto): traced where
+# the pixels near the border are blurred (seed-spheres: the blurred spheres
+# reach it), none where every pixel near it keeps its own mean anyway
+# (shadow-sharp: an in-focus wall, moves below sharp_px; mirror-blurred: its
+# border sees the mirror or is sharp), and --margin 0 none at all.
+set -eu
+B=${1:-build}
+DT=$B/bin/doftrace
+out=$B/tests/margin
+rm -rf "$out"
+mkdir -p "$out"
+fail=0
+# margin NAME SCENE ARGS...: the margin doftrace reports (0 when none)
+margin() {
+    name=$1; scene=$2; shift 2
+    "$DT" "$scene" -L scenes -W 160 -H 120 --spp 4 --reconstruct --threads 2 \
+        -o "$out/$name.exr" "$@" 2> "$out/$name.log" || { cat "$out/$name.log"; echo "FAIL margin: doftrace $name"; exit 1; }
+    sed -n 's/.*traced \([0-9]*\) px beyond every border.*/\1/p' "$out/$name.log" | grep . || echo 0
+}
+check() { # name, condition, got
+    if [ "$2" ]; then echo "ok   margin.$1 ($3 px)"; else echo "FAIL margin.$1 ($3 px)"; fail=$((fail + 1)); fi
+}
+m=$(margin seed-spheres scenes/seed-spheres.pov); check seed-spheres-traced "$([ "$m" -gt 2 ] && echo y)" "$m"
+m=$(margin seed-spheres-0 scenes/seed-spheres.pov --margin 0); check seed-spheres-margin-0 "$([ "$m" -eq 0 ] && echo y)" "$m"
+m=$(margin shadow-sharp scenes/bench/shadow-sharp.pov); check shadow-sharp-none "$([ "$m" -eq 0 ] && echo y)" "$m"
+m=$(margin mirror-blurred scenes/bench/mirror-blurred.pov); check mirror-blurred-none "$([ "$m" -eq 0 ] && echo y)" "$m"
+# where no margin is traced the render is the one --margin 0 gives, bit for bit
+"$DT" scenes/bench/shadow-sharp.pov -L scenes -W 160 -H 120 --spp 4 --reconstruct --threads 2 \
+    --margin 0 -o "$out/shadow-sharp-0.exr" 2> "$out/shadow-sharp-0.log"
+if scripts/exr-digest.py "$out/shadow-sharp.exr" "$out/shadow-sharp-0.exr" | awk '{print $1}' | uniq | sed -n 2p | grep -q .; then
+    echo "FAIL margin.shadow-sharp-bits: differs from --margin 0"; fail=$((fail + 1))
+else
+    echo "ok   margin.shadow-sharp-bits"
+fi
+[ "$fail" = 0 ] || { echo "margin: $fail failed"; exit 1; }
+echo "margin: all checks passed"
