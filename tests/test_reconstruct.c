@@ -1169,6 +1169,73 @@ static void margin_case(const dof_camera *cam, int m, int spp, int margin_spp, d
     *rmse = sqrt(e2 / (double)n);
 }
 
+/* A render over a margin with sample_dx = sample_dy = m draws, for the
+ * image's pixels, the samples a render of the image alone draws: the same
+ * lens points and radiance, positions moved by m; without the shift they
+ * are others. */
+static int margin_samples_agree(int dx, double *worst_pos)
+{
+    enum { W = 24, H = 16, S = 9, M = 5, TW = W + 2 * M, TH = H + 2 * M };
+    static const char *text =
+        "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 2;\n"
+        "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
+        "#include \"libdof.inc\"\n"
+        "background { rgb 0.2 }\n"
+        "#default { finish { ambient 0 diffuse 0 emission 1 } }\n"
+        "box { <-0.05, -0.03, 0.5>, <0.05, 0.03, 0.501> pigment { rgb <1, 0.5, 0.25> } }\n"
+        "sphere { <0.3, 0.1, 3>, 0.4 pigment { rgb <0.2, 0.9, 0.4> } }\n";
+    static float pix[TW * TH * 4];
+    static uint32_t counts[TW * TH];
+    static size_t first[TW * TH + 1];
+    static dof_lf_sample a[W * H * S], b[TW * TH * S];
+    dof_scene *sc = parse(text, W, H);
+    dof_camera cam, ext;
+    dof_render_options o;
+    int x, y, k, same = 1;
+    *worst_pos = 0;
+    if (dof_scene_make_camera(sc, W, H, &cam) != DOF_OK || dof_camera_margin(&cam, M, &ext) != DOF_OK) {
+        dof_scene_free(sc);
+        return -1;
+    }
+    memset(&o, 0, sizeof o);
+    o.spp = S;
+    o.seed = 11;
+    o.samples = a;
+    if (dof_render_tile(sc, &cam, &o, 0, 0, W, H, pix, W) != DOF_OK) {
+        dof_scene_free(sc);
+        return -1;
+    }
+    first[0] = 0;
+    for (k = 0; k < TW * TH; k++) {
+        x = k % TW;
+        y = k / TW;
+        counts[k] = x >= M && x < M + W && y >= M && y < M + H ? S : 3;
+        first[k + 1] = first[k] + counts[k];
+    }
+    o.adaptive = 1;
+    o.spp_map = counts;
+    o.sample_first = first;
+    o.samples = b;
+    o.sample_dx = o.sample_dy = dx;
+    if (dof_render_tile(sc, &ext, &o, 0, 0, TW, TH, pix, TW) != DOF_OK) {
+        dof_scene_free(sc);
+        return -1;
+    }
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++)
+            for (k = 0; k < S; k++) {
+                const dof_lf_sample *p = a + ((size_t)y * W + (size_t)x) * S + k;
+                const dof_lf_sample *q = b + first[(size_t)(y + M) * TW + (size_t)(x + M)] + k;
+                double dp = fabs(q->px - M - p->px) + fabs(q->py - M - p->py);
+                if (dp > *worst_pos)
+                    *worst_pos = dp;
+                same &= p->lx == q->lx && p->ly == q->ly && p->r == q->r && p->g == q->g &&
+                        p->b == q->b && p->z == q->z && p->fixed == q->fixed;
+            }
+    dof_scene_free(sc);
+    return same;
+}
+
 static void test_margin(void)
 {
     dof_camera cam;
@@ -1177,6 +1244,15 @@ static void test_margin(void)
     if (make_camera(&cam, 60, 44, 2) != DOF_OK) {
         EXPECT(0, "camera");
         return;
+    }
+    {
+        double pos0, pos1;
+        int with = margin_samples_agree(5, &pos1), without = margin_samples_agree(0, &pos0);
+        printf("margin: the image's samples with sample_dx = sample_dy = 5 %s the image's own "
+               "(positions within %.2g of +5); without the shift %s\n",
+               with == 1 ? "are" : "are not", pos1, without == 1 ? "the same" : "others");
+        EXPECT(with == 1 && pos1 < 1e-5, "margin: the shifted sample numbers do not give the image's samples");
+        EXPECT(without == 0, "margin: without the shift the samples are the same (the test cannot tell)");
     }
     margin_case(&cam, 0, 4, 4, &r0, &k0);
     margin_case(&cam, 10, 4, 1, &r1, &k1);

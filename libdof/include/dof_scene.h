@@ -263,6 +263,14 @@ typedef struct dof_render_options {
      * anything is written); DOF_ERR_NULL without it.  NULL: not written. */
     struct dof_lf_sample *samples;
     const size_t *sample_first;
+    /* The pixel numbers the samples are drawn for: pixel (x, y) draws the
+     * jittered samples of pixel (x - sample_dx, y - sample_dy) (wrapping as
+     * uint32, so pixels left of or above that origin draw numbers no pixel
+     * right of and below it draws).  0, 0: its own.  A renderer tracing a
+     * margin of m pixels (dof_camera_margin) sets both to m: the image's
+     * pixels then take the samples they take without the margin, and a
+     * pixel reconstruction keeps as its own mean is that render's pixel. */
+    int sample_dx, sample_dy;
 } dof_render_options;
 
 /*

@@ -620,6 +620,9 @@ static int prepare(const options *o, render *r)
     j->opt.seed = o->seed;
     j->opt.adaptive = o->adaptive;
     j->opt.max_spp = (int)o->max_spp;
+    /* with a margin the image's pixels draw the samples they draw without
+     * one: the margin adds samples, it does not change the image's */
+    j->opt.sample_dx = j->opt.sample_dy = r->margin;
     j->tiles_x = (int)((tw + TILE - 1) / TILE);
     j->tiles_y = (int)((th + TILE - 1) / TILE);
     j->status = DOF_OK;

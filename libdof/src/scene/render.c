@@ -128,7 +128,8 @@ dof_status dof_render_tile(const dof_scene *scene, const dof_camera *cam,
             }
             dof_pixel_sampler ps;
             dof__strata strata;
-            dof_pixel_sampler_init(&ps, o.seed, (uint32_t)x, (uint32_t)y);
+            dof_pixel_sampler_init(&ps, o.seed, (uint32_t)x - (uint32_t)o.sample_dx,
+                                   (uint32_t)y - (uint32_t)o.sample_dy);
             dof__strata_init(&strata, (uint32_t)kk);
             /* Rays a chunk at a time: dof_camera_rays overlaps their long
              * arithmetic (it gives the same bits as one call a ray). */
