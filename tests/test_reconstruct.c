@@ -834,6 +834,16 @@ static void test_kept_share(void)
     EXPECT(fabs(k - want) < 1e-12, "with an infinite radiance: %.9f, want %.9f", k, want);
 }
 
+/* A 50 mm f/1.4 lens focused at 2 m, an emissive card at 0.5 m over a grey
+ * background: the per-pixel-count and margin tests' scene. */
+#define CARD_SCENE \
+        "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 2;\n" \
+        "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n" \
+        "#include \"libdof.inc\"\n" \
+        "background { rgb 0.2 }\n" \
+        "#default { finish { ambient 0 diffuse 0 emission 1 } }\n" \
+        "box { <-0.05, -0.03, 0.5>, <0.05, 0.03, 0.501> pigment { rgb <1, 0.5, 0.25> } }\n"
+
 /* Per-pixel counts through the API: counts all equal to spp give the
  * bits spp gives; the render records an adaptive render's samples where
  * the offsets say (each pixel's mean is its rendered value) and refuses
@@ -842,13 +852,7 @@ static void test_kept_share(void)
 static void test_counts_api(void)
 {
     enum { W = 24, H = 16, S = 9 };
-    static const char *text =
-        "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 2;\n"
-        "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
-        "#include \"libdof.inc\"\n"
-        "background { rgb 0.2 }\n"
-        "#default { finish { ambient 0 diffuse 0 emission 1 } }\n"
-        "box { <-0.05, -0.03, 0.5>, <0.05, 0.03, 0.501> pigment { rgb <1, 0.5, 0.25> } }\n";
+    static const char *text = CARD_SCENE;
     static float uni[W * H * 4], a[W * H * 4], b[W * H * 4];
     static uint32_t counts[W * H];
     static size_t first[W * H + 1];
@@ -1176,13 +1180,7 @@ static void margin_case(const dof_camera *cam, int m, int spp, int margin_spp, d
 static int margin_samples_agree(int dx, double *worst_pos)
 {
     enum { W = 24, H = 16, S = 9, M = 5, TW = W + 2 * M, TH = H + 2 * M };
-    static const char *text =
-        "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 2;\n"
-        "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
-        "#include \"libdof.inc\"\n"
-        "background { rgb 0.2 }\n"
-        "#default { finish { ambient 0 diffuse 0 emission 1 } }\n"
-        "box { <-0.05, -0.03, 0.5>, <0.05, 0.03, 0.501> pigment { rgb <1, 0.5, 0.25> } }\n"
+    static const char *text = CARD_SCENE
         "sphere { <0.3, 0.1, 3>, 0.4 pigment { rgb <0.2, 0.9, 0.4> } }\n";
     static float pix[TW * TH * 4];
     static uint32_t counts[TW * TH];
