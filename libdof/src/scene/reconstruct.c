@@ -163,7 +163,7 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
     rc->tol = o->depth_tolerance;
     rc->sharp_px = o->sharp_px;
     /* the farthest a lens point lies from the centre: a square's corner */
-    rc->lmax = cam->lens_radius * (cam->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0);
+    rc->lmax = lens_reach(cam);
     rc->rule.tol = rc->tol;
     rc->rule.k = 2.0 * rc->lmax / sqrt(vdot(cam->dpx, cam->dpx));
     rc->expect = (double)spp / (rc->cells * rc->cells);

@@ -117,6 +117,13 @@ static inline int same_surface(const same_rule *m, double z1, double z2)
            fabs(1.0 / z1 - 1.0 / z2) * m->k < MERGE_PX;
 }
 
+/* The farthest a lens point lies from the lens centre, m: the lens radius,
+ * sqrt 2 times it at a square aperture's corners. */
+static inline double lens_reach(const dof_camera *cam)
+{
+    return cam->lens_radius * (cam->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0);
+}
+
 /* What dof_reconstruct_rows works on: its arguments, the parameters
  * derived from them, and every work buffer (NULL until allocated, all of
  * them freed by recon_free). */

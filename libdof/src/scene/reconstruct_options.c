@@ -60,37 +60,6 @@ static void kept_sums(const dof_lf_sample *samples, int spp, const size_t *first
     sums[1] += all;
 }
 
-/* The kept pixels' share of the samples' variance. */
-static double kept_share(const dof_lf_sample *samples, int spp, const size_t *first,
-                         const unsigned char *kinds, size_t npixels)
-{
-    double sums[2] = {0, 0};
-    kept_sums(samples, spp, first, kinds, npixels, sums);
-    return sums[1] > 0 ? sums[0] / sums[1] : 0;
-}
-
-double dof_reconstruct_kept_share(const dof_lf_sample *samples, int spp,
-                                  const unsigned char *kinds, size_t npixels)
-{
-    if (!samples || !kinds || spp < 1)
-        return -1;
-    if (spp < 2)
-        return 0;
-    return kept_share(samples, spp, NULL, kinds, npixels);
-}
-
-double dof_reconstruct_kept_share_counts(const dof_lf_sample *samples, const size_t *first,
-                                         const unsigned char *kinds, size_t npixels)
-{
-    size_t p;
-    if (!samples || !first || !kinds)
-        return -1;
-    for (p = 0; p < npixels; p++)
-        if (!(first[p + 1] > first[p]))
-            return -1;
-    return kept_share(samples, 0, first, kinds, npixels);
-}
-
 dof_status dof_reconstruct_kept_sums(const dof_lf_sample *samples, int spp, const size_t *first,
                                      const unsigned char *kinds, size_t npixels, double sums[2])
 {
@@ -107,6 +76,28 @@ dof_status dof_reconstruct_kept_sums(const dof_lf_sample *samples, int spp, cons
     if (first || spp > 1)
         kept_sums(samples, spp, first, kinds, npixels, sums);
     return DOF_OK;
+}
+
+/* The share from the two sums; -1 where they are refused. */
+static double kept_share(const dof_lf_sample *samples, int spp, const size_t *first,
+                         const unsigned char *kinds, size_t npixels)
+{
+    double sums[2];
+    if (dof_reconstruct_kept_sums(samples, spp, first, kinds, npixels, sums) != DOF_OK)
+        return -1;
+    return sums[1] > 0 ? sums[0] / sums[1] : 0;
+}
+
+double dof_reconstruct_kept_share(const dof_lf_sample *samples, int spp,
+                                  const unsigned char *kinds, size_t npixels)
+{
+    return kept_share(samples, spp, NULL, kinds, npixels);
+}
+
+double dof_reconstruct_kept_share_counts(const dof_lf_sample *samples, const size_t *first,
+                                         const unsigned char *kinds, size_t npixels)
+{
+    return first ? kept_share(samples, 0, first, kinds, npixels) : -1;
 }
 
 dof_status dof_reconstruct_defaults(const dof_reconstruct_options *opt,
@@ -187,7 +178,7 @@ dof_status dof_reconstruct_bands(const dof_camera *cam, const dof_lf_sample *sam
     row = malloc((size_t)(y1 > y0 ? y1 - y0 : 1) * sizeof *row);
     if (!row)
         return DOF_ERR_NO_MEMORY;
-    lmax = cam->lens_radius * (cam->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0);
+    lmax = lens_reach(cam);
     pitch = sqrt(vdot(cam->dpx, cam->dpx));
     for (r = y0; r < y1; r++) {
         size_t gp;
