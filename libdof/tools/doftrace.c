@@ -473,6 +473,20 @@ static int load(const options *o, render *r)
     return 0;
 }
 
+/* The samples a pixel takes: -s, or the scene's (the lens alone decides
+ * it, so the image's camera and the one grown by a margin agree). */
+static int scene_spp(const options *o, const render *r)
+{
+    return (int)(o->spp ? o->spp : dof_scene_default_spp(r->scene, &r->cam0));
+}
+
+/* --margin: whether pixel (x, y) of the traced image lies in the margin. */
+static int in_margin(const render *r, size_t x, size_t y)
+{
+    const size_t m = (size_t)r->margin;
+    return x < m || y < m || x >= (size_t)r->cam.width - m || y >= (size_t)r->cam.height - m;
+}
+
 /* --margin auto: the widest move over the lens (the blur's diameter in
  * pixels, sqrt 2 times it at a square aperture's corners) of what the
  * pinhole rays see within reach of the image border, outside it as well as
@@ -497,7 +511,7 @@ static int auto_margin(const render *r, int spp, int adaptive, double sharp_px)
     const double k = c0->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0;
     const double per_px = (double)margin_spp(spp) + adaptive, image = (double)spp + adaptive;
     int m = 0, round;
-    if (!(c0->lens_radius > 0))
+    if (dof_is_pinhole(&c0->lens))
         return 0;
     if (cap > (DOF_MAX_IMAGE_SIDE - longer) / 2)
         cap = (DOF_MAX_IMAGE_SIDE - longer) / 2;
@@ -532,13 +546,11 @@ static int auto_margin(const render *r, int spp, int adaptive, double sharp_px)
                  * sharp_px leaves its pixels their own mean: no view of
                  * theirs needs the margin */
                 if (dof_scene_intersect(r->scene, &ray, 0, &hit)) {
-                    dof_vec3 q;
                     if (dof_object_fixed(dof_scene_object(r->scene, hit.object)))
                         continue;
-                    q.x = ray.origin.x + hit.t * ray.dir.x - c0->eye.x;
-                    q.y = ray.origin.y + hit.t * ray.dir.y - c0->eye.y;
-                    q.z = ray.origin.z + hit.t * ray.dir.z - c0->eye.z;
-                    depth = q.x * c0->forward.x + q.y * c0->forward.y + q.z * c0->forward.z;
+                    /* axial, as the render takes a sample's depth */
+                    depth = hit.t * (ray.dir.x * c0->forward.x + ray.dir.y * c0->forward.y +
+                                     ray.dir.z * c0->forward.z);
                 }
                 coc = depth > 0 ? dof_coc_px(&c0->lens, depth, w, h) * k : 0;
                 if (coc > worst && !(coc < sharp_px))
@@ -560,19 +572,13 @@ static int set_margin(const options *o, render *r)
     dof_status st;
     if (!o->reconstruct || !o->margin)
         return 0;
-    r->margin = o->margin < 0 ? auto_margin(r, (int)(o->spp ? o->spp : dof_scene_default_spp(r->scene, &r->cam0)),
-                                            o->adaptive, o->recon.sharp_px)
+    r->margin = o->margin < 0 ? auto_margin(r, scene_spp(o, r), o->adaptive, o->recon.sharp_px)
                               : (int)o->margin;
     if (!r->margin)
         return 0;
     st = dof_camera_margin(&r->cam0, r->margin, &r->cam);
     if (st != DOF_OK) {
         fprintf(stderr, "%s: --margin %d: %s\n", prog, r->margin, dof_status_string(st));
-        return 1;
-    }
-    if ((double)r->cam.width * r->cam.height > MAX_PIXELS) {
-        fprintf(stderr, "%s: --margin %d: %d x %d pixels traced exceed the limit of %ld\n", prog,
-                r->margin, r->cam.width, r->cam.height, (long)MAX_PIXELS);
         return 1;
     }
     return 0;
@@ -614,7 +620,7 @@ static int prepare(const options *o, render *r)
     dof_status st;
     j->scene = r->scene;
     j->cam = &r->cam;
-    j->opt.spp = (int)(o->spp ? o->spp : dof_scene_default_spp(r->scene, &r->cam));
+    j->opt.spp = scene_spp(o, r);
     j->opt.sampler = o->sampler;
     j->opt.filter = o->filter;
     j->opt.seed = o->seed;
@@ -664,9 +670,7 @@ static int prepare(const options *o, render *r)
             const uint32_t ms = margin_spp(j->opt.spp);
             for (y = 0; y < (size_t)th; y++)
                 for (x = 0; x < (size_t)tw; x++)
-                    if ((x < (size_t)r->margin || x >= (size_t)(tw - r->margin) || y < (size_t)r->margin ||
-                         y >= (size_t)(th - r->margin)) &&
-                        r->spp_map[y * (size_t)tw + x] > ms)
+                    if (in_margin(r, x, y) && r->spp_map[y * (size_t)tw + x] > ms)
                         r->spp_map[y * (size_t)tw + x] = ms;
         }
     } else if (!r->spp_map) {
@@ -679,11 +683,7 @@ static int prepare(const options *o, render *r)
         const uint32_t ms = margin_spp(j->opt.spp);
         for (y = 0; y < (size_t)th; y++)
             for (x = 0; x < (size_t)tw; x++)
-                r->spp_map[y * (size_t)tw + x] =
-                    x < (size_t)r->margin || x >= (size_t)(tw - r->margin) || y < (size_t)r->margin ||
-                            y >= (size_t)(th - r->margin)
-                        ? ms
-                        : (uint32_t)j->opt.spp;
+                r->spp_map[y * (size_t)tw + x] = in_margin(r, x, y) ? ms : (uint32_t)j->opt.spp;
         j->opt.adaptive = 1;
     }
     j->opt.spp_map = r->spp_map;
@@ -692,10 +692,8 @@ static int prepare(const options *o, render *r)
         /* the plan's probe is a camera ray a pixel too */
         r->camera_rays = o->adaptive ? (double)npx : 0;
         for (k = 0; k < npx; k++) {
-            const size_t x = k % (size_t)tw, y = k / (size_t)tw;
             r->camera_rays += r->spp_map[k];
-            if (x < (size_t)r->margin || x >= (size_t)(tw - r->margin) || y < (size_t)r->margin ||
-                y >= (size_t)(th - r->margin))
+            if (in_margin(r, k % (size_t)tw, k / (size_t)tw))
                 r->margin_rays += r->spp_map[k] + (o->adaptive ? 1 : 0);
         }
     }
