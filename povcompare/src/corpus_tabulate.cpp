@@ -380,19 +380,18 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                    << ": RMSE against cost'\n"
                    << "set logscale xy\nset grid\nset key bottom left\nset ylabel 'RMSE against the reference'\n"
                    << "set xlabel 'wall time (s), " << threads << " threads, start-up included'\n";
-            if (!wall_plots.empty()) {
+            // one panel's plot command, none for a panel with nothing in it
+            auto plot = [&script](const std::vector<std::string> &lines) {
+                if (lines.empty())
+                    return;
                 script << "plot ";
-                for (size_t i = 0; i < wall_plots.size(); i++)
-                    script << (i ? ", " : "") << wall_plots[i];
+                for (size_t i = 0; i < lines.size(); i++)
+                    script << (i ? ", " : "") << lines[i];
                 script << "\n";
-            }
+            };
+            plot(wall_plots);
             script << "set xlabel 'camera rays (POV-Ray: from its statistics)'\n";
-            if (!ray_plots.empty()) {
-                script << "plot ";
-                for (size_t i = 0; i < ray_plots.size(); i++)
-                    script << (i ? ", " : "") << ray_plots[i];
-                script << "\n";
-            }
+            plot(ray_plots);
             script << "unset multiplot\n";
             std::string gpfile = out + "/plots/" + sname + "-" + size + ".gp";
             write_file(gpfile, script.str());
