@@ -57,7 +57,7 @@ static int layer_join(layer *l, const splat *s, const same_rule *m)
 /* Adds a sample to a cell: the front's surface joins it; a nearer surface
  * becomes the front and the old front the layer behind; behind it, the
  * nearest surface is kept and farther ones are hidden. */
-static void cell_add(layer *f, layer *b, const splat *s, const same_rule *m)
+static ALWAYS_INLINE void cell_add(layer *f, layer *b, const splat *s, const same_rule *m)
 {
     if (COUNT(*f) && s->z >= f->z && s->z <= f->zfar) {
         /* within the front's depth range: layer_join's first case, the
@@ -205,6 +205,33 @@ static int mark_needed(recon *rc, int t)
                 }
         }
     return any;
+}
+
+/* The lists of tier t's needed cells (in the cells' order) and of its
+ * pixels (in the pixels' order), which each view clears and resolves: a
+ * tier of few pixels costs a view a few cells, not the band's every cell. */
+static dof_status tier_lists(recon *rc, int t)
+{
+    const size_t npx = rc->bh * rc->w;
+    size_t ci, p, nn = 0, np = 0;
+    for (ci = 0; ci < rc->nc; ci++)
+        nn += rc->needed[ci] != 0;
+    for (p = 0; p < npx; p++)
+        np += !rc->fallback[p] && rc->tier[p] == t;
+    free(rc->nlist);
+    free(rc->plist);
+    rc->nlist = malloc((nn ? nn : 1) * sizeof *rc->nlist);
+    rc->plist = malloc((np ? np : 1) * sizeof *rc->plist);
+    if (!rc->nlist || !rc->plist)
+        return DOF_ERR_NO_MEMORY;
+    rc->nneed = rc->npl = 0;
+    for (ci = 0; ci < rc->nc; ci++)
+        if (rc->needed[ci])
+            rc->nlist[rc->nneed++] = (int32_t)ci;
+    for (p = 0; p < npx; p++)
+        if (!rc->fallback[p] && rc->tier[p] == t)
+            rc->plist[rc->npl++] = (int32_t)p;
+    return DOF_OK;
 }
 
 /* 1 when sample s, whose shift is c, may land in a needed cell in a view
@@ -387,7 +414,7 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
     }
     free(rc->sat);
     rc->sat = NULL;
-    rc->cidx = malloc((rc->nsp ? rc->nsp : 1) * sizeof *rc->cidx);
+    rc->cidx = malloc((size_t)rc->ngrid * SPLAT_CHUNK * sizeof *rc->cidx);
     if (!rc->cidx)
         return DOF_ERR_NO_MEMORY;
     return DOF_OK;
@@ -439,35 +466,60 @@ static void box_add(recon *rc, size_t i, const double lv[2], double cw, double c
         }
 }
 
-/* The cells of the view from lens point lv: each sample's cell in this
- * view, without branches, then the samples landing in needed cells join
- * their layers (a list of those first, without a branch, cost more than
- * the branch: about nine in ten land in a needed cell); a sample of
+#if defined(__GNUC__) || defined(__clang__)
+#define PREFETCH(p) __builtin_prefetch((p), 1)
+#else
+#define PREFETCH(p) ((void)0)
+#endif
+#define PREFETCH_AHEAD 24
+
+/* The cells of the nv views from lens points lv (nv at most ngrid), view
+ * k into grid k: a chunk of the splat list at a time, each sample's cell
+ * in each view without branches, then the samples landing in needed cells
+ * join their layers (a list of those first, without a branch, cost more
+ * than the branch: about nine in ten land in a needed cell); a sample of
  * weight other than 1 joins the cells its square covers instead
- * (box_add). */
-static void view_splat(recon *rc, const double lv[2])
+ * (box_add).  Each grid takes its samples in the list's order, so it
+ * holds what one view a pass gave. */
+static void views_splat(recon *rc, const double (*lv)[2], int nv)
 {
     const int cells = rc->cells;
     const double cx0 = -1, cy0 = (double)rc->y0 * cells - 1;
     const double cw = (double)rc->w * cells + 2, ch = (double)rc->bh * cells + 2;
     const int32_t cwn = (int32_t)cw, dump = (int32_t)rc->nc;
     const unsigned char *needed = rc->needed;
-    int32_t *cidx = rc->cidx;
     const splat *sp = rc->sp;
     const same_rule rule = rc->rule;
     const size_t nc = rc->nc, nsp = rc->nsp;
-    layer *fr = rc->fr, *bk = rc->bk;
-    size_t i;
-    for (i = 0; i < nc; i++)
-        fr[i].n = bk[i].n = 0;
-    dof__recon_splat_cells(nsp, rc->nmax, rc->spx, lv[0], lv[1], cells, cx0, cy0, cw, ch, cwn, dump, cidx);
-    for (i = 0; i < nsp; i++) {
-        if (sp[i].w != 1.0f) {
-            box_add(rc, i, lv, cw, ch, cwn);
-            continue;
+    const int32_t *nlist = rc->nlist;
+    const size_t nneed = rc->nneed;
+    size_t i, s0;
+    int k;
+    /* only needed cells are written (below) or read (view_resolve) */
+    for (k = 0; k < nv; k++) {
+        layer *fr = rc->frs + (size_t)k * nc, *bk = rc->bks + (size_t)k * nc;
+        for (i = 0; i < nneed; i++)
+            fr[nlist[i]].n = bk[nlist[i]].n = 0;
+    }
+    for (s0 = 0; s0 < nsp; s0 += SPLAT_CHUNK) {
+        const size_t n = nsp - s0 < SPLAT_CHUNK ? nsp - s0 : SPLAT_CHUNK;
+        for (k = 0; k < nv; k++) {
+            int32_t *cidx = rc->cidx + (size_t)k * SPLAT_CHUNK;
+            layer *fr = rc->frs + (size_t)k * nc, *bk = rc->bks + (size_t)k * nc;
+            dof__recon_splat_cells(n, rc->nmax, rc->spx + s0, lv[k][0], lv[k][1], cells, cx0, cy0,
+                                   cw, ch, cwn, dump, cidx);
+            rc->fr = fr;
+            rc->bk = bk;
+            for (i = 0; i < n; i++) {
+                PREFETCH(&fr[cidx[i + PREFETCH_AHEAD < n ? i + PREFETCH_AHEAD : i]]);
+                if (sp[s0 + i].w != 1.0f) {
+                    box_add(rc, s0 + i, lv[k], cw, ch, cwn);
+                    continue;
+                }
+                if (needed[cidx[i]])
+                    cell_add(&fr[cidx[i]], &bk[cidx[i]], &sp[s0 + i], &rule);
+            }
         }
-        if (needed[cidx[i]])
-            cell_add(&fr[cidx[i]], &bk[cidx[i]], &sp[i], &rule);
     }
 }
 
@@ -601,10 +653,10 @@ static ALWAYS_INLINE void pixel_in_view(recon *rc, int t, const double lv[2], in
  * t), added to its sum: pixel_in_view. */
 static void view_resolve(recon *rc, int t, const double lv[2])
 {
-    int x, y;
-    for (y = 0; y < (int)rc->bh; y++)
-        for (x = 0; x < rc->cam->width; x++)
-            pixel_in_view(rc, t, lv, x, y);
+    const int w = rc->cam->width;
+    size_t i;
+    for (i = 0; i < rc->npl; i++)
+        pixel_in_view(rc, t, lv, rc->plist[i] % w, rc->plist[i] / w);
 }
 
 /* The pass of tier t: its needed cells, its splat list, and each of its
@@ -625,15 +677,26 @@ static dof_status tier_pass(recon *rc, int t)
     rc->nsp = 0;
     if (!mark_needed(rc, t))
         return DOF_OK;
+    status = tier_lists(rc, t);
+    if (status != DOF_OK)
+        return status;
     status = splat_list(rc, vl, tv);
     if (status != DOF_OK)
         return status;
-    for (j = 0; j < tv; j++) {
-        double lv[2];
-        lv[0] = vl[2 * j];
-        lv[1] = vl[2 * j + 1];
-        view_splat(rc, lv);
-        view_resolve(rc, t, lv);
+    for (j = 0; j < tv; j += rc->ngrid) {
+        double lv[VIEW_BLOCK][2];
+        const int nv = tv - j < rc->ngrid ? tv - j : rc->ngrid;
+        int k;
+        for (k = 0; k < nv; k++) {
+            lv[k][0] = vl[2 * (j + k)];
+            lv[k][1] = vl[2 * (j + k) + 1];
+        }
+        views_splat(rc, (const double (*)[2])lv, nv);
+        for (k = 0; k < nv; k++) {
+            rc->fr = rc->frs + (size_t)k * rc->nc;
+            rc->bk = rc->bks + (size_t)k * rc->nc;
+            view_resolve(rc, t, lv[k]);
+        }
     }
     return DOF_OK;
 }
@@ -750,8 +813,10 @@ static void recon_free(recon *rc)
     free(rc->crange);
     free(rc->zrange);
     free(rc->needed);
-    free(rc->fr);
-    free(rc->bk);
+    free(rc->frs);
+    free(rc->bks);
+    free(rc->nlist);
+    free(rc->plist);
     free(rc->own);
     free(rc->blur);
     free(rc->tier);

@@ -121,8 +121,11 @@ static dof_status band_buffers(recon *rc)
     rc->nmax = nsrc;
     if (nc >= (size_t)INT32_MAX || nsrc >= (size_t)UINT32_MAX)
         return DOF_ERR_NO_MEMORY;
-    rc->fr = malloc(nc * sizeof *rc->fr);
-    rc->bk = malloc(nc * sizeof *rc->bk);
+    rc->ngrid = VIEW_BLOCK;
+    while (rc->ngrid > 1 && (size_t)rc->ngrid * nc * 2 * sizeof(layer) > GRID_BYTES)
+        rc->ngrid--;
+    rc->fr = rc->frs = malloc((size_t)rc->ngrid * nc * sizeof *rc->frs);
+    rc->bk = rc->bks = malloc((size_t)rc->ngrid * nc * sizeof *rc->bks);
     rc->own = malloc((nown ? nown : 1) * sizeof *rc->own);
     rc->ofr = calloc(bh * w, sizeof *rc->ofr);
     rc->blur = calloc(bh * w, sizeof *rc->blur);
@@ -134,7 +137,7 @@ static dof_status band_buffers(recon *rc)
     rc->bt = calloc(bh * w, sizeof *rc->bt);
     rc->vpart = calloc(bh * w, sizeof *rc->vpart);
     rc->qlens = malloc(2 * BORDER_Q * BORDER_Q * sizeof *rc->qlens);
-    if (!rc->fr || !rc->bk || !rc->own || !rc->blur || !rc->tier || !rc->ofr || !rc->acc || !rc->nviews ||
+    if (!rc->frs || !rc->bks || !rc->own || !rc->blur || !rc->tier || !rc->ofr || !rc->acc || !rc->nviews ||
         !rc->fallback || !rc->needed || !rc->bt || !rc->vpart || !rc->qlens)
         return DOF_ERR_NO_MEMORY;
     return DOF_OK;

@@ -59,6 +59,17 @@ static inline int sees_traced(const border_test *t, double lx, double ly)
 
 #define MAX_TIERS 8
 
+/* Views splatted in one pass over the splat list, a chunk of it at a time:
+ * the chunk's samples are read from the cache for every view of the pass
+ * after the first, where one view a pass streamed the whole list from
+ * memory for each view ("Costs" in docs/reconstruction.md).  Each view
+ * has its grid of cells, filled in the samples' order as before. */
+#define VIEW_BLOCK 4
+#define SPLAT_CHUNK 2048
+/* the grids of one pass take at most this many bytes (fewer views a pass
+ * where a band's cells are many) */
+#define GRID_BYTES ((size_t)256 << 20)
+
 /* A surface in one cell of one view: its nearest depth, its radiance
  * summed over its samples, and how many (FIXED_BIT: one of them cannot
  * move). */
@@ -160,8 +171,17 @@ typedef struct recon {
     double *qlens;   /* BORDER_Q^2 area-uniform lens points */
     double *vpart;   /* a pixel near the border: the share of the lens
                         whose view shows only traced content */
-    layer *fr, *bk;          /* each cell's front, and its layer behind */
-    int32_t *sat, *cidx;
+    layer *fr, *bk;          /* each cell's front, and its layer behind, in
+                                the view being splatted or resolved: grid
+                                k of frs and bks */
+    layer *frs, *bks;        /* ngrid grids of nc cells each */
+    int ngrid;               /* the views splatted in one pass over the
+                                splat list (VIEW_BLOCK, fewer where their
+                                cells would take too much memory) */
+    int32_t *nlist, *plist;  /* the tier's needed cells and its pixels
+                                (tier_lists) */
+    size_t nneed, npl;
+    int32_t *sat, *cidx;     /* cidx: ngrid chunks' cells (SPLAT_CHUNK) */
     splat *sp;
     float *spx;        /* 5 arrays of the splat list: px, py, lx, ly, c */
     size_t nsp;
