@@ -553,6 +553,81 @@ static void test_card(void)
 /* 4 and 5. A near card in focus over a bright blurred far card. */
 /* 6. The kinds output, on the occlusion scene (the near card's sharp
  * image spans [x0, x1] x [y0, y1]). */
+/* The stats over a column range (dof_reconstruct_options.stats_x0, x1):
+ * each kind counted over those columns of the whole image's kinds (k,
+ * whose stats are all), the three ranges' counts adding up to the whole's,
+ * and ranges off the image refused. */
+static void test_stats_columns(const dof_scene *sc, const dof_camera *cam, const unsigned char *k,
+                               const dof_reconstruct_stats *all)
+{
+    enum { W = 96, H = 64 };
+    static float uni[W * H * 4], rec[W * H * 4];
+    const int cut[4] = {0, 20, 70, W};
+    dof_reconstruct_stats st[3], sum;
+    dof_reconstruct_options ro;
+    dof_lf_sample one = {0};
+    float px[4];
+    int r, x, y, ok = 1, bad = 0;
+    memset(&sum, 0, sizeof sum);
+    for (r = 0; r < 3; r++) {
+        size_t count[6] = {0};
+        memset(&st[r], 0, sizeof st[r]);
+        memset(&ro, 0, sizeof ro);
+        ro.stats_x0 = cut[r];
+        ro.stats_x1 = cut[r + 1];
+        ok = ok && render_both(sc, cam, 16, 0, &ro, 2, uni, rec, &st[r]);
+        for (y = 0; y < H; y++)
+            for (x = cut[r]; x < cut[r + 1]; x++)
+                count[k[(size_t)y * W + (size_t)x]]++;
+        bad += st[r].pixels != (size_t)(H * (cut[r + 1] - cut[r])) ||
+               st[r].fallback_pixels != count[DOF_RECON_FIXED] ||
+               st[r].sharp_pixels != count[DOF_RECON_SHARP] ||
+               st[r].border_pixels != count[DOF_RECON_BORDER] ||
+               st[r].complex_pixels != count[DOF_RECON_COMPLEX] ||
+               st[r].partial_pixels != count[DOF_RECON_PARTIAL];
+        sum.pixels += st[r].pixels;
+        sum.empty_views += st[r].empty_views;
+        sum.more_view_pixels += st[r].more_view_pixels;
+        sum.sharp_pixels += st[r].sharp_pixels;
+    }
+    printf("stats by columns: [0, 20) %zu sharp, %zu on more views; [20, 70) %zu, %zu; "
+           "[70, 96) %zu, %zu\n", st[0].sharp_pixels, st[0].more_view_pixels,
+           st[1].sharp_pixels, st[1].more_view_pixels, st[2].sharp_pixels, st[2].more_view_pixels);
+    EXPECT(ok, "stats by columns: render");
+    EXPECT(bad == 0, "stats by columns: %d ranges count other than their columns' kinds", bad);
+    EXPECT(sum.pixels == all->pixels && sum.empty_views == all->empty_views &&
+               sum.more_view_pixels == all->more_view_pixels &&
+               sum.sharp_pixels == all->sharp_pixels,
+           "stats by columns: the ranges add to %zu pixels, %zu empty views, %zu on more views; "
+           "the whole %zu, %zu, %zu", sum.pixels, sum.empty_views, sum.more_view_pixels,
+           all->pixels, all->empty_views, all->more_view_pixels);
+    EXPECT(st[1].sharp_pixels > 0 && st[0].sharp_pixels + st[2].sharp_pixels > 0,
+           "stats by columns: want sharp pixels inside and outside the middle range");
+    /* off the image, or ending before they start: refused, nothing
+     * written (a 1 x 1 image, so that a range let through reads no sample
+     * it was not given) */
+    {
+        const int bad_range[3][2] = {{-1, 1}, {1, 0}, {0, 2}};
+        dof_camera c1 = *cam;
+        int i;
+        c1.width = 1;
+        c1.height = 1;
+        for (i = 0; i < 3; i++) {
+            memset(&ro, 0, sizeof ro);
+            ro.stats_x0 = bad_range[i][0];
+            ro.stats_x1 = bad_range[i][1];
+            one.px = 0.5f;
+            one.py = 0.5f;
+            one.z = 1.0f;
+            px[0] = -1.0f;
+            EXPECT(dof_reconstruct_rows(&c1, &one, 1, &ro, 0, 1, px, 1, NULL) ==
+                       DOF_ERR_OUT_OF_RANGE && px[0] == -1.0f,
+                   "stats by columns: [%d, %d) of a 1-px image not refused", ro.stats_x0,
+                   ro.stats_x1);
+        }
+    }
+}
+
 static void test_kinds(const dof_scene *sc, const dof_camera *cam, double x0, double y0, double x1,
                        double y1)
 {
@@ -624,6 +699,7 @@ static void test_kinds(const dof_scene *sc, const dof_camera *cam, double x0, do
            "kinds: want resolved and sharp pixels");
     EXPECT(inside > 100 && sharp_inside == inside, "kinds: %d of %d interior pixels sharp",
            sharp_inside, inside);
+    test_stats_columns(sc, cam, k1, &st);
 }
 
 static void test_occlusion(void)

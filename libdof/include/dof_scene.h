@@ -438,6 +438,15 @@ typedef struct dof_reconstruct_options {
                                  surface's coverage of a cell is counted by
                                  those weights; spp is then the count they
                                  are measured in (the plan's S, say) */
+    int stats_x0, stats_x1;   /* the columns [stats_x0, stats_x1) whose pixels
+                                 dof_reconstruct_rows counts in its stats;
+                                 both 0: every column.  A renderer that
+                                 traced a margin beyond its image and
+                                 reconstructs the larger image counts its
+                                 image's columns (its rows it picks by the
+                                 rows it asks for).  0 <= stats_x0 <=
+                                 stats_x1 <= width, else
+                                 DOF_ERR_OUT_OF_RANGE */
 } dof_reconstruct_options;
 
 /* How dof_reconstruct_rows formed a pixel (dof_reconstruct_options.kinds);

@@ -807,6 +807,10 @@ static int reconstruct(const options *o, render *r)
     if (n > r->cam0.height)
         n = r->cam0.height;
     opt.first = r->first;
+    /* the image's pixels alone counted: the rows asked for are the
+     * image's, the columns these (with a margin, its columns left out) */
+    opt.stats_x0 = r->margin;
+    opt.stats_x1 = r->margin + r->cam0.width;
     st = dof_reconstruct_bands(&r->cam, r->samples, r->j.opt.spp, &opt, r->margin,
                                r->margin + r->cam0.height, n, y);
     if (st != DOF_OK) {
@@ -844,23 +848,6 @@ static int reconstruct(const options *o, render *r)
     r->recon_seconds = now() - t0;
     for (i = 0; i < r->cam.width * r->cam.height; i++)
         r->kind_plane[i] = r->kinds[i];
-    if (r->margin) {
-        /* the kinds counted over the image's pixels alone (the library
-         * counted the margin's columns of the rows too) */
-        int x, yy;
-        r->rstats.pixels = r->rstats.fallback_pixels = r->rstats.sharp_pixels = 0;
-        r->rstats.border_pixels = r->rstats.complex_pixels = r->rstats.partial_pixels = 0;
-        for (yy = r->margin; yy < r->margin + r->cam0.height; yy++)
-            for (x = r->margin; x < r->margin + r->cam0.width; x++) {
-                unsigned char k = r->kinds[(size_t)yy * (size_t)r->cam.width + (size_t)x];
-                r->rstats.pixels++;
-                r->rstats.fallback_pixels += k == DOF_RECON_FIXED;
-                r->rstats.sharp_pixels += k == DOF_RECON_SHARP;
-                r->rstats.border_pixels += k == DOF_RECON_BORDER;
-                r->rstats.complex_pixels += k == DOF_RECON_COMPLEX;
-                r->rstats.partial_pixels += k == DOF_RECON_PARTIAL;
-            }
-    }
     {
         /* over the image's pixels alone: each row's run of them (with a
          * margin, the rows' margin columns left out) */
@@ -930,14 +917,11 @@ static int write_image(const options *o, const render *r)
                 "pixels; of %zu pixels %zu kept their own "
                 "samples' mean as sharp, %zu as seeing a mirror or glass, %zu as blurred up to "
                 "the border, %zu as seeing more than two surfaces; %zu near the border took part of "
-                "the lens from their own samples; %zu pixel views empty%s)\n",
+                "the lens from their own samples; %zu pixel views empty)\n",
                 prog, r->recon_seconds, o->recon.views, o->recon.max_views,
                 r->rstats.more_view_pixels, r->rstats.pixels,
                 r->rstats.sharp_pixels, r->rstats.fallback_pixels, r->rstats.border_pixels,
-                r->rstats.complex_pixels, r->rstats.partial_pixels, r->rstats.empty_views,
-                r->margin ? "; the pixels with more views and the empty views counted over the "
-                            "rows reconstructed, the margin's columns included"
-                          : "");
+                r->rstats.complex_pixels, r->rstats.partial_pixels, r->rstats.empty_views);
     if (!o->quiet && r->margin)
         fprintf(stderr, "%s: traced %d px beyond every border for the reconstruction: %.1f %% "
                 "more camera rays than the image's pixels alone\n", prog, r->margin,

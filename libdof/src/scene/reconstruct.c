@@ -10,6 +10,14 @@
 #include <math.h>
 #include <stdlib.h>
 
+/* the cells a view's splat fetches ahead of the sample it joins */
+#if defined(__GNUC__) || defined(__clang__)
+#define PREFETCH(p) __builtin_prefetch((p), 1)
+#else
+#define PREFETCH(p) ((void)0)
+#endif
+#define PREFETCH_AHEAD 24
+
 /* a front over alpha and what lies behind over the rest; radiance summed
  * into floats may have saturated to infinity, which must not become NaN */
 static double mix(double a, double front, double behind)
@@ -79,6 +87,20 @@ static ALWAYS_INLINE void cell_add(layer *f, layer *b, const splat *s, const sam
     } else {
         layer_join(b, s, m);
     }
+}
+
+/* cell_add for a sample of weight 1 (every sample of a uniform render):
+ * the same sums without the products by 1, which change no bit */
+static ALWAYS_INLINE void cell_add_unit(layer *f, layer *b, const splat *s, const same_rule *m)
+{
+    if (COUNT(*f) && s->z >= f->z && s->z <= f->zfar) {
+        f->r += s->r;
+        f->g += s->g;
+        f->b += s->b;
+        f->w += 1.0f;
+        f->n = (f->n + 1) | s->fixed;
+    } else
+        cell_add(f, b, s, m);
 }
 
 /* The share of a pixel's own samples (their depths sorted, n of them) at
@@ -173,6 +195,15 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
     rc->ns = o->first ? o->first[rc->npx] : rc->npx * (size_t)spp;
     rc->own0 = o->first ? o->first[(size_t)y0 * rc->w] : (size_t)y0 * rc->w * (size_t)spp;
     rc->pitch = sqrt(vdot(cam->dpx, cam->dpx));
+    rc->sx0 = o->stats_x0 || o->stats_x1 ? o->stats_x0 : 0;
+    rc->sx1 = o->stats_x0 || o->stats_x1 ? o->stats_x1 : cam->width;
+}
+
+/* The stats a pixel of column x is counted in: NULL outside the columns
+ * asked for. */
+static dof_reconstruct_stats *stats_at(const recon *rc, int x)
+{
+    return x >= rc->sx0 && x < rc->sx1 ? rc->stats : NULL;
 }
 
 /* The cells a view of tier t must fill: those of the pixels that are
@@ -284,6 +315,8 @@ static void splat_append(recon *rc, const dof_lf_sample *s, float c, float weigh
     t->b = s->b;
     t->w = weight;
     t->fixed = s->fixed ? FIXED_BIT : 0;
+    if (weight != 1.0f)
+        rc->cweighted[nsp / SPLAT_CHUNK] = 1;
 }
 
 /* Sample k of the spp that stand in for pixel gp = (x, y) when it has
@@ -372,8 +405,9 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
     }
     sat = rc->sat = calloc((cwi + 1) * (chi + 1), sizeof *rc->sat);
     rc->sp = malloc((rc->nmax ? rc->nmax : 1) * sizeof *rc->sp);
+    rc->cweighted = calloc(rc->nmax / SPLAT_CHUNK + 1, 1);
     rc->spx = malloc(5 * (rc->nmax ? rc->nmax : 1) * sizeof *rc->spx);
-    if (!sat || !rc->sp || !rc->spx)
+    if (!sat || !rc->sp || !rc->spx || !rc->cweighted)
         return DOF_ERR_NO_MEMORY;
     for (v = 0; v < chi; v++)
         for (u = 0; u < cwi; u++)
@@ -414,7 +448,7 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
     }
     free(rc->sat);
     rc->sat = NULL;
-    rc->cidx = malloc((size_t)rc->ngrid * SPLAT_CHUNK * sizeof *rc->cidx);
+    rc->cidx = malloc((size_t)rc->ngrid * (SPLAT_CHUNK + PREFETCH_AHEAD) * sizeof *rc->cidx);
     if (!rc->cidx)
         return DOF_ERR_NO_MEMORY;
     return DOF_OK;
@@ -466,13 +500,6 @@ static void box_add(recon *rc, size_t i, const double lv[2], double cw, double c
         }
 }
 
-#if defined(__GNUC__) || defined(__clang__)
-#define PREFETCH(p) __builtin_prefetch((p), 1)
-#else
-#define PREFETCH(p) ((void)0)
-#endif
-#define PREFETCH_AHEAD 24
-
 /* The cells of the nv views from lens points lv (nv at most ngrid), view
  * k into grid k: a chunk of the splat list at a time, each sample's cell
  * in each view without branches, then the samples landing in needed cells
@@ -504,14 +531,27 @@ static void views_splat(recon *rc, const double (*lv)[2], int nv)
     for (s0 = 0; s0 < nsp; s0 += SPLAT_CHUNK) {
         const size_t n = nsp - s0 < SPLAT_CHUNK ? nsp - s0 : SPLAT_CHUNK;
         for (k = 0; k < nv; k++) {
-            int32_t *cidx = rc->cidx + (size_t)k * SPLAT_CHUNK;
+            int32_t *cidx = rc->cidx + (size_t)k * (SPLAT_CHUNK + PREFETCH_AHEAD);
             layer *fr = rc->frs + (size_t)k * nc, *bk = rc->bks + (size_t)k * nc;
             dof__recon_splat_cells(n, rc->nmax, rc->spx + s0, lv[k][0], lv[k][1], cells, cx0, cy0,
                                    cw, ch, cwn, dump, cidx);
             rc->fr = fr;
             rc->bk = bk;
+            /* past the chunk's last cell, cell 0: fetched ahead, never joined */
+            for (i = n; i < n + PREFETCH_AHEAD; i++)
+                cidx[i] = 0;
+            if (!rc->cweighted[s0 / SPLAT_CHUNK]) {
+                const splat *sc = sp + s0;
+                for (i = 0; i < n; i++) {
+                    const int32_t c = cidx[i];
+                    PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
+                    if (needed[c])
+                        cell_add_unit(&fr[c], &bk[c], &sc[i], &rule);
+                }
+                continue;
+            }
             for (i = 0; i < n; i++) {
-                PREFETCH(&fr[cidx[i + PREFETCH_AHEAD < n ? i + PREFETCH_AHEAD : i]]);
+                PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
                 if (sp[s0 + i].w != 1.0f) {
                     box_add(rc, s0 + i, lv[k], cw, ch, cwn);
                     continue;
@@ -640,7 +680,7 @@ static ALWAYS_INLINE void pixel_in_view(recon *rc, int t, const double lv[2], in
         r = m[0];
         g = m[1];
         b = m[2];
-        if (rc->stats)
+        if (stats_at(rc, x))
             rc->stats->empty_views++;
     }
     rc->acc[p][0] += r / got;
@@ -670,9 +710,11 @@ static dof_status tier_pass(recon *rc, int t)
     memset(rc->needed, 0, rc->nc + 1);
     free(rc->cidx);
     free(rc->sp);
+    free(rc->cweighted);
     free(rc->spx);
     rc->cidx = NULL;
     rc->sp = NULL;
+    rc->cweighted = NULL;
     rc->spx = NULL;
     rc->nsp = 0;
     if (!mark_needed(rc, t))
@@ -705,7 +747,7 @@ static dof_status tier_pass(recon *rc, int t)
  * in the stats. */
 static unsigned char kept_mean(recon *rc, size_t p, const dof_lf_sample *s, double v[3])
 {
-    dof_reconstruct_stats *stats = rc->stats;
+    dof_reconstruct_stats *stats = stats_at(rc, (int)(p % rc->w));
     const unsigned char *fallback = rc->fallback;
     const int spp = pix_count(rc, p + (size_t)rc->y0 * rc->w);
     double m[3] = {0, 0, 0};
@@ -761,7 +803,7 @@ static void partial_value(recon *rc, size_t p, int x, int y, const dof_lf_sample
 static void write_pixel(recon *rc, int x, int y)
 {
     const size_t w = rc->w;
-    dof_reconstruct_stats *stats = rc->stats;
+    dof_reconstruct_stats *stats = stats_at(rc, x);
     size_t p = (size_t)(y - rc->y0) * w + (size_t)x;
     float *out = rc->rgbz + 4 * ((size_t)(y - rc->y0) * rc->stride + (size_t)x);
     double v[3];
@@ -798,7 +840,7 @@ static void write_pixels(recon *rc)
         for (x = 0; x < rc->cam->width; x++)
             write_pixel(rc, x, y);
     if (rc->stats)
-        rc->stats->pixels += rc->bh * rc->w;
+        rc->stats->pixels += rc->bh * (size_t)(rc->sx1 - rc->sx0);
 }
 
 /* Frees every buffer of rc (allocated or NULL). */
@@ -807,6 +849,7 @@ static void recon_free(recon *rc)
     free(rc->sat);
     free(rc->cidx);
     free(rc->sp);
+    free(rc->cweighted);
     free(rc->spx);
     free(rc->shift);
     free(rc->rowmax);
@@ -841,7 +884,8 @@ dof_status dof_reconstruct_rows(const dof_camera *cam, const dof_lf_sample *samp
     if (!cam || !samples || !rgbz)
         return DOF_ERR_NULL;
     if (dof_reconstruct_defaults(opt, &o) != DOF_OK || (o.first && o.first[0] != 0) || spp < 1 || spp > DOF_MAX_SAMPLES ||
-        y0 < 0 || y1 > cam->height || y0 > y1 || stride < (size_t)cam->width)
+        y0 < 0 || y1 > cam->height || y0 > y1 || stride < (size_t)cam->width ||
+        o.stats_x0 < 0 || o.stats_x0 > o.stats_x1 || o.stats_x1 > cam->width)
         return DOF_ERR_OUT_OF_RANGE;
     if (y0 == y1)
         return DOF_OK;

@@ -144,6 +144,7 @@ typedef struct recon {
     const size_t *first;      /* pixel p's samples from first[p] (NULL: p spp) */
     size_t own0;              /* the band's first sample */
     int spp, y0, y1;
+    int sx0, sx1;             /* the columns the stats count */
     float *rgbz;
     size_t stride;
     dof_reconstruct_stats *stats;
@@ -185,6 +186,8 @@ typedef struct recon {
     splat *sp;
     float *spx;        /* 5 arrays of the splat list: px, py, lx, ly, c */
     size_t nsp;
+    unsigned char *cweighted;  /* a chunk of the splat list (SPLAT_CHUNK)
+                                  holds a sample of weight other than 1 */
 } recon;
 
 /* Where pixel gp (of the whole image, row-major) has its first sample,
