@@ -17,7 +17,7 @@ fail() { echo "FAIL corpus: $*"; status=1; }
 "$PC" corpus scenes/seed-spheres.pov --out "$out" --size 80x60 --spp 4,64 --povray-spp 16,256 \
     --povray-grid min=4:max=64:conf=0.9:var=1e-3 --reference-spp 256 --quiet > /dev/null \
     || fail "povcompare corpus exited $?"
-want="scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share,reconstruct_time_ratio,adaptive_reconstruct_ray_ratio,adaptive_reconstruct_time_ratio"
+want="scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share,reconstruct_time_ratio,adaptive_reconstruct_ray_ratio,adaptive_reconstruct_time_ratio,ray_us,reconstruct_breakeven,adaptive_reconstruct_breakeven"
 [ -f "$out/summary.csv" ] || fail "no summary.csv"
 if [ -f "$out/summary.csv" ]; then
     [ "$(head -n 1 "$out/summary.csv")" = "$want" ] || fail "summary.csv header: $(head -n 1 "$out/summary.csv")"
@@ -39,15 +39,27 @@ fi
 # x 2 spp + 2 POV-Ray uniform + 1 adaptive setting
 rows=$(($(wc -l < "$out/points.csv") - 1))
 [ "$rows" -eq 11 ] || fail "points.csv has $rows renders, want 11"
-awk -F, 'NR > 1 && $NF !~ /^[0-9.]+$/ { bad = 1 } END { exit bad }' "$out/points.csv" || fail "points.csv: a row without start-up"
+# start-up on every row; libdof's own render seconds on its rows, its
+# reconstruction seconds on its reconstructing rows alone (by the header's
+# names: the setting before them may hold a comma, the last two may be empty)
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; nf = NF; next }
+    { su = $(NF - nf + col["startup_s"]); rs = $(NF - nf + col["render_s"]); rc = $(NF - nf + col["reconstruct_s"])
+      if (su !~ /^[0-9.]+$/) { print "no start-up: " $0; bad = 1 }
+      lib = $3 == "libdof"; recon = $4 ~ /reconstruct/
+      if (lib != (rs ~ /^[0-9.]+$/)) { print "render_s: " $0; bad = 1 }
+      if ((lib && recon) != (rc ~ /^[0-9.]+$/)) { print "reconstruct_s: " $0; bad = 1 } }
+    END { exit bad }' "$out/points.csv" || fail "points.csv: start-up, render or reconstruction seconds missing or misplaced"
 grep -q 'on_front' "$out/points.csv" || fail "points.csv has no on_front column"
 grep -q "^## 80 × 60" "$out/summary.md" || fail "summary.md has no table for 80 x 60"
 # reconstruction's ratios: at 64 spp it is below uniform's RMSE, alone and
-# from adaptive's samples, so all four read off (rays, the sixth column
-# from the end; wall time, the third; from adaptive's samples, the last
-# two), and its goals are stated
+# from adaptive's samples, so all four read off (rays, the ninth column
+# from the end; wall time, the sixth; from adaptive's samples, the fifth
+# and fourth), doftrace's cost a ray (the third) is a number > 0, and the
+# two break-even factors (the last two) are numbers > 0, bounds ("<=") or
+# "inf"; and its goals are stated
 # (from the end: the POV-Ray setting before them may hold a comma)
-tail -n 1 "$out/summary.csv" | awk -F, '{ split("5 2 1 0", back, " "); for (k = 1; k <= 4; k++) { i = NF - back[k]; if ($i !~ /^[0-9.eE+-]+$/ || $i + 0 <= 0) { print "column " i ": " $i; bad = 1 } } } END { exit bad }' \
+tail -n 1 "$out/summary.csv" | awk -F, '{ split("8 5 4 3 2", back, " "); for (k = 1; k <= 5; k++) { i = NF - back[k]; if ($i !~ /^[0-9.eE+-]+$/ || $i + 0 <= 0) { print "column " i ": " $i; bad = 1 } }
+        for (i = NF - 1; i <= NF; i++) { v = $i; sub(/^<=/, "", v); if (v != "inf" && (v !~ /^[0-9.eE+-]+$/ || v + 0 <= 0)) { print "break-even column " i ": " $i; bad = 1 } } } END { exit bad }' \
     || fail "summary.csv: reconstruction's ratios: $(tail -n 1 "$out/summary.csv")"
 grep -Eq "^- reconstruction never slower than uniform at equal RMSE \(its better way per scene\): (met|not met) \(slower on [0-9]+, not reached on [0-9]+ of 1 scenes\)" "$out/summary.md" \
     && grep -Eq "^- geometric mean of the reconstruct ray ratio ≥ 16 \(per scene the better of reconstruction from uniform's samples and from adaptive's\): (met|not met)" "$out/summary.md" \

@@ -158,8 +158,8 @@ refused() {   # WHAT PATTERN
 }
 head -c 700 "$T/good.json" > "$R"
 refused "a truncated result" "0001-ladder-disk.json: invalid JSON at byte"
-sed 's/"version": 3,/"version": 4,/' "$T/good.json" > "$R"
-refused "a result of another format version" "0001-ladder-disk.json: format version 4; this povcompare reads version 3"
+sed 's/"version": 4,/"version": 5,/' "$T/good.json" > "$R"
+refused "a result of another format version" "0001-ladder-disk.json: format version 5; this povcompare reads version 4"
 sed 's/"format": "povcompare job result"/"format": "something else"/' "$T/good.json" > "$R"
 refused "a file that is not a result" "0001-ladder-disk.json: not a povcompare job result"
 sed 's/"threads": 2/"threads": 3/' "$T/good.json" > "$R"
@@ -212,9 +212,11 @@ done
     ok "compare through parallel -j 2: table.csv (24 cards) and scenes.json equal the serial run's but for times" ||
     bad "compare through parallel: the tables differ from the serial run's"
 for d in corpus-serial corpus-par; do
-    dropcols "$T/$d/points.csv" wall_s wall_s_without_startup cpu_s startup_s on_front > "$T/$d.txt"
+    dropcols "$T/$d/points.csv" wall_s wall_s_without_startup cpu_s startup_s on_front render_s \
+        reconstruct_s > "$T/$d.txt"
     dropcols "$T/$d/summary.csv" libdof_s povray_s povray_best_time_ratio povray_best_setting \
-        reconstruct_time_ratio adaptive_reconstruct_time_ratio >> "$T/$d.txt"
+        reconstruct_time_ratio adaptive_reconstruct_time_ratio ray_us reconstruct_breakeven \
+        adaptive_reconstruct_breakeven >> "$T/$d.txt"
 done
 # 2 scenes x (libdof uniform, adaptive, reconstruct and adaptive-reconstruct
 # at 4 and 64 spp, POV-Ray at 16)

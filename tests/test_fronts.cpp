@@ -135,6 +135,34 @@ void test_cap()
     report(near(c, 1) && !ext, "cap-all-kept-rounded", "%.12g (1), extended %d", c, ext);
 }
 
+// The break-even ray cost on made-up points: rays 100, 400 and extra
+// seconds 1, 4 at errors 0.2, 0.1 (rays and seconds both grow as 1 /
+// error^2); uniform 1600 rays at 1 ms a ray.
+void test_breakeven()
+{
+    const std::vector<pc::ExtraPoint> pts = {{100, 1, 0.2}, {400, 4, 0.1}};
+    pc::Reach r;
+    double f = pc::breakeven_factor(pts, 0.1, 1600, 1e-3, &r);
+    report(near(f, 4.0 / 1.2) && r == pc::Reach::exact, "breakeven-at-point",
+           "4 s over (1600 - 400) rays at 1 ms: %.12g (3.333...)", f);
+    // halfway in log error: 200 rays, 2 s
+    f = pc::breakeven_factor(pts, std::sqrt(0.02), 1600, 1e-3, &r);
+    report(near(f, 2.0 / 1.4) && r == pc::Reach::exact, "breakeven-between",
+           "2 s over 1400 rays at 1 ms: %.12g (1.428...)", f);
+    // dearer rays pay for less: at 2 ms a ray, half the factor
+    double f2 = pc::breakeven_factor(pts, std::sqrt(0.02), 1600, 2e-3, &r);
+    report(near(f2, f / 2), "breakeven-ray-cost", "%.12g (%.12g / 2)", f2, f);
+    // the cheapest point already does better: at most its factor
+    f = pc::breakeven_factor(pts, 0.3, 1600, 1e-3, &r);
+    report(near(f, 1.0 / 1.5) && r == pc::Reach::bound, "breakeven-bound", "%.12g (at most 0.666...)", f);
+    // no fewer rays than uniform: no ray cost makes it pay
+    f = pc::breakeven_factor(pts, 0.1, 400, 1e-3, &r);
+    report(std::isinf(f) && r == pc::Reach::exact, "breakeven-never", "%.12g (inf)", f);
+    // below its lowest error: unreached
+    f = pc::breakeven_factor(pts, 0.05, 1600, 1e-3, &r);
+    report(std::isnan(f) && r == pc::Reach::unreached, "breakeven-unreached", "%.12g (NaN)", f);
+}
+
 } // namespace
 
 int main()
@@ -143,6 +171,7 @@ int main()
     test_front();
     test_geomean();
     test_cap();
+    test_breakeven();
     std::printf("fronts tests: %d passed, %d failed\n", g_passed, g_failed);
     return g_failed ? 1 : 0;
 }

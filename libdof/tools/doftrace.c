@@ -936,6 +936,16 @@ static int write_image(const options *o, const render *r)
     else if (!o->quiet && o->reconstruct && r->kept_share == 0 && r->j.opt.spp > 1)
         fprintf(stderr, "%s: no pixel kept as its own mean has samples that vary: the kept "
                 "pixels set no bound here\n", prog);
+    /* what it costs in time, said where that is more than a quarter of the
+     * render: uniform sampling given the reconstruction's time as well
+     * traces 1 + K times the rays */
+    if (!o->quiet && o->reconstruct && r->seconds > 0 && r->recon_seconds > 0.25 * r->seconds) {
+        double k = r->recon_seconds / r->seconds;
+        fprintf(stderr, "%s: the reconstruction took %.3gx the render's time: it saves wall time "
+                "over uniform sampling only where it reaches uniform's error with more than "
+                "%.3gx fewer camera rays, or where camera rays cost more than here\n",
+                prog, k, 1 + k);
+    }
 #define NUM(nm, v) (meta[n].name = (nm), meta[n].is_string = 0, meta[n].number = (v), n++)
 #define STR(nm, v) (meta[n].name = (nm), meta[n].is_string = 1, meta[n].text = (v), n++)
     STR("software", "doftrace (libdof) " DOF_VERSION_STRING);

@@ -431,6 +431,9 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
                 RunResult r = timed([&] { return render_libdof(doftrace, rs); }, repeat,
                                     "doftrace (" + p.setting + ")");
                 p.rays = read_exr_double_attr(rs.out_exr, "libdofCameraRays");
+                p.render_s = read_exr_double_attr(rs.out_exr, "libdofRenderSeconds");
+                if (method >= 2)
+                    p.recon_s = read_exr_double_attr(rs.out_exr, "libdofReconstructSeconds");
                 score(p, r, rs.out_exr);
             }
         bool pov_rays_trusted = true;
@@ -512,6 +515,7 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
                 s.target_corr = p->rmse_corr;
                 s.uniform_rays = p->rays;
                 s.uniform_s = p->wall;
+                s.ray_s = p->render_s / p->rays;
             }
             if (p->method == "adaptive")
                 adaptive.push_back(p);
@@ -528,6 +532,21 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
         s.reconstruct_ratio = s.uniform_rays / s.reconstruct_rays.v;
         s.reconstruct_s = read_at(wall_curve(reconstruct, true), s.target, true);
         s.reconstruct_time_ratio = s.uniform_s / s.reconstruct_s.v;
+        {
+            // the seconds reconstruction spends beside its rays: its own,
+            // and its render's beyond its rays at uniform's cost a ray
+            // (the samples' recording)
+            auto extra = [&](const std::vector<const Point *> &v) {
+                std::vector<pc::ExtraPoint> e;
+                for (auto *p : v)
+                    e.push_back({p->rays, p->recon_s + std::max(0.0, p->render_s - p->rays * s.ray_s), p->rmse});
+                return e;
+            };
+            s.recon_breakeven.v = pc::breakeven_factor(extra(reconstruct), s.target, s.uniform_rays, s.ray_s,
+                                                       &s.recon_breakeven.reach);
+            s.ar_breakeven.v = pc::breakeven_factor(extra(adaptive_reconstruct), s.target, s.uniform_rays,
+                                                    s.ray_s, &s.ar_breakeven.reach);
+        }
         {
             // the kept pixels of the reconstruct render at the largest spp
             // up to kSummarySpp (the sharp test depends on the samples)
@@ -598,6 +617,23 @@ Reading reading_of(const Json &j)
     return r;
 }
 
+// A break-even factor: a reading that may be infinite (no ray cost makes
+// the method pay), which JSON's numbers cannot hold.
+Json breakeven_json(const Reading &r)
+{
+    Json j = reading_json(r);
+    j["infinite"] = std::isinf(r.v);
+    return j;
+}
+
+Reading breakeven_of(const Json &j)
+{
+    Reading r = reading_of(j);
+    if (jbool(j, "infinite"))
+        r.v = INFINITY;
+    return r;
+}
+
 Json point_json(const Point &p)
 {
     return {{"scene", p.scene},       {"size", p.size},         {"renderer", p.renderer},
@@ -606,7 +642,7 @@ Json point_json(const Point &p)
             {"variance", jval(p.grid.var)}, {"camera_rays", jval(p.rays)}, {"wall_s", jval(p.wall)},
             {"wall_s_without_startup", jval(p.wall_ns)}, {"cpu_s", jval(p.cpu)}, {"startup_s", jval(p.startup)},
             {"rmse", jval(p.rmse)},   {"rmse_corrected", jval(p.rmse_corr)}, {"ref_noise", jval(p.ref_noise)},
-            {"on_front", p.on_front}};
+            {"render_s", jval(p.render_s)}, {"reconstruct_s", jval(p.recon_s)}, {"on_front", p.on_front}};
 }
 
 Point point_of(const Json &j)
@@ -630,6 +666,8 @@ Point point_of(const Json &j)
     p.rmse = jnum(j, "rmse");
     p.rmse_corr = jnum(j, "rmse_corrected");
     p.ref_noise = jnum(j, "ref_noise");
+    p.render_s = jnum(j, "render_s");
+    p.recon_s = jnum(j, "reconstruct_s");
     p.on_front = jbool(j, "on_front");
     return p;
 }
@@ -664,6 +702,9 @@ Json summary_json(const Summary &s)
             {"adaptive_reconstruct_ratio", jval(s.ar_ratio)},
             {"adaptive_reconstruct_s", reading_json(s.ar_s)},
             {"adaptive_reconstruct_time_ratio", jval(s.ar_time_ratio)},
+            {"ray_s", jval(s.ray_s)},
+            {"reconstruct_breakeven", breakeven_json(s.recon_breakeven)},
+            {"adaptive_reconstruct_breakeven", breakeven_json(s.ar_breakeven)},
             {"time_ratio", jval(s.time_ratio)},
             {"time_ratio_ns", jval(s.time_ratio_ns)},
             {"povray_setting", s.povray_setting},
@@ -701,6 +742,9 @@ Summary summary_of(const Json &j)
     s.ar_ratio = jnum(j, "adaptive_reconstruct_ratio");
     s.ar_s = reading_of(jobj(j, "adaptive_reconstruct_s"));
     s.ar_time_ratio = jnum(j, "adaptive_reconstruct_time_ratio");
+    s.ray_s = jnum(j, "ray_s");
+    s.recon_breakeven = breakeven_of(jobj(j, "reconstruct_breakeven"));
+    s.ar_breakeven = breakeven_of(jobj(j, "adaptive_reconstruct_breakeven"));
     s.time_ratio = jnum(j, "time_ratio");
     s.time_ratio_ns = jnum(j, "time_ratio_ns");
     s.povray_setting = jstr(j, "povray_setting");

@@ -39,6 +39,10 @@ struct Point {
     double rays = NAN;        // camera rays; NaN where the renderer does not tell
     double wall = 0, wall_ns = NAN, cpu = 0, startup = 0;
     double rmse = 0, rmse_corr = 0, ref_noise = 0;
+    // libdof's own timings (its EXR's libdofRenderSeconds and
+    // libdofReconstructSeconds; NaN where it does not reconstruct, and for
+    // POV-Ray)
+    double render_s = NAN, recon_s = NAN;
     bool on_front = false;
 };
 
@@ -72,6 +76,12 @@ struct Summary {
     // the same two ratios
     Reading ar_rays, ar_s;
     double ar_ratio = NAN, ar_time_ratio = NAN;
+    // where reconstruction pays at equal wall time (pc::breakeven_factor):
+    // doftrace's own wall seconds a camera ray at kSummarySpp, and how many
+    // times dearer a ray must be for each way of reconstructing to take
+    // less time than uniform at the target
+    double ray_s = NAN;
+    Reading recon_breakeven, ar_breakeven;
     std::string povray_setting, libdof_setting;
 };
 

@@ -33,6 +33,32 @@ namespace pc {
 
 using namespace corpus_detail;
 
+namespace {
+
+// A break-even factor (pc::breakeven_factor) for summary.csv: empty where
+// unreached, "inf" where it never pays, "<=" before a bound.
+std::string breakeven_csv(const Reading &r)
+{
+    if (r.reach == Reach::unreached)
+        return "";
+    if (std::isinf(r.v))
+        return "inf";
+    return (r.reach == Reach::bound ? "<=" : "") + sig(r.v, 4);
+}
+
+// ... and for summary.md: the factor and the ray cost it stands for.
+std::string breakeven_md(const Reading &r, double ray_s)
+{
+    if (r.reach == Reach::unreached)
+        return "—";
+    if (std::isinf(r.v))
+        return "never";
+    return (r.reach == Reach::bound ? "≤ " : "") + fmt(r.v, r.v < 10 ? 2 : 0) + "× (" +
+           sig(r.v * ray_s * 1e6, 2) + " µs)";
+}
+
+} // namespace
+
 // points.csv, the summaries, summary.md and the plots, from every job's
 // points and summary row.
 int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
@@ -91,7 +117,8 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
     // points.csv: every render
     std::ostringstream csv;
     csv << "scene,size,renderer,method,setting,spp,min_samples,max_samples,confidence,variance,camera_rays,"
-           "wall_s,wall_s_without_startup,cpu_s,rmse,rmse_corrected,ref_noise,on_front,startup_s\n";
+           "wall_s,wall_s_without_startup,cpu_s,rmse,rmse_corrected,ref_noise,on_front,startup_s,render_s,"
+           "reconstruct_s\n";
     for (auto &p : points) {
         bool ad = p.renderer == "povray" && p.method == "adaptive";
         csv << p.scene << "," << p.size << "," << p.renderer << "," << p.method << "," << csv_field(p.setting) << ","
@@ -99,7 +126,8 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
             << (ad ? std::to_string(p.grid.max) : "") << "," << (ad ? short_num(p.grid.conf) : "") << ","
             << (ad ? short_num(p.grid.var) : "") << "," << fmt(p.rays, 0) << "," << fmt(p.wall, 3) << ","
             << fmt(p.wall_ns, 3) << "," << fmt(p.cpu, 3) << "," << sig(p.rmse) << "," << sig(p.rmse_corr) << ","
-            << sig(p.ref_noise) << "," << (p.on_front ? 1 : 0) << "," << fmt(p.startup, 3) << "\n";
+            << sig(p.ref_noise) << "," << (p.on_front ? 1 : 0) << "," << fmt(p.startup, 3) << ","
+            << fmt(p.render_s, 3) << "," << fmt(p.recon_s, 3) << "\n";
     }
     write_file(out + "/points.csv", csv.str());
 
@@ -142,7 +170,8 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
         std::ostringstream sc;
         sc << "scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,"
               "povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share,"
-              "reconstruct_time_ratio,adaptive_reconstruct_ray_ratio,adaptive_reconstruct_time_ratio\n";
+              "reconstruct_time_ratio,adaptive_reconstruct_ray_ratio,adaptive_reconstruct_time_ratio,ray_us,"
+              "reconstruct_breakeven,adaptive_reconstruct_breakeven\n";
         md << "## " << sizes[si].first << " × " << sizes[si].second << "\n\n"
            << "At the RMSE uniform libdof reaches at " << kSummarySpp << " spp"
            << (si == 0 ? " (`summary.csv`)" : " (`summary-" + size + ".csv`)") << ":\n\n"
@@ -165,10 +194,18 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
               "And at equal wall time: uniform's at " << kSummarySpp << " spp over reconstruction's at that RMSE "
               "(its own front, start-up included; `reconstruct_time_ratio`).  The last two columns: the same "
               "ratios for reconstruction from adaptive's samples (`--adaptive --reconstruct`, "
-              "`adaptive_reconstruct_ray_ratio` and `adaptive_reconstruct_time_ratio`).\n\n"
+              "`adaptive_reconstruct_ray_ratio` and `adaptive_reconstruct_time_ratio`).  \"Pays once rays cost\": "
+              "how many times dearer than doftrace's own (its render's wall time over its camera rays at "
+           << kSummarySpp << " spp, `ray_us`) a camera ray must be for reconstruction to reach that RMSE in "
+              "less time than uniform: the seconds it spends beside its rays (the reconstruction and the "
+              "recording of its samples) over the rays it saves at doftrace's cost a ray "
+              "(`reconstruct_breakeven`, `adaptive_reconstruct_breakeven`; \"never\" where it saves no "
+              "rays).  A renderer whose camera rays (with all they trace) cost more than that gains time "
+              "too.\n\n"
            << "| scene | reconstruct ray ratio | at most | kept pixels' share of uniform's error | "
-              "uniform time / reconstruction time | from adaptive's samples: ray ratio | time ratio |\n"
-           << "|---|---:|---:|---:|---:|---:|---:|\n";
+              "uniform time / reconstruction time | pays once rays cost | from adaptive's samples: ray ratio | "
+              "time ratio | pays once rays cost |\n"
+           << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
         std::vector<double> recon_time_ratios, recon_best_time, recon_best_rays, ar_ratios;
         int recon_slower = 0, recon_unreached = 0;
         bool every_ray_ratio = true;
@@ -185,7 +222,9 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                << (std::isfinite(s.kept_share) ? sig(s.kept_share, 4) : "") << ","
                << (s.reconstruct_s.reach != Reach::unreached ? sig(s.reconstruct_time_ratio, 4) : "") << ","
                << (s.ar_rays.reach != Reach::unreached ? sig(s.ar_ratio, 4) : "") << ","
-               << (s.ar_s.reach != Reach::unreached ? sig(s.ar_time_ratio, 4) : "") << "\n";
+               << (s.ar_s.reach != Reach::unreached ? sig(s.ar_time_ratio, 4) : "") << ","
+               << (std::isfinite(s.ray_s) ? sig(s.ray_s * 1e6, 4) : "") << "," << breakeven_csv(s.recon_breakeven)
+               << "," << breakeven_csv(s.ar_breakeven) << "\n";
             rc << "| " << s.scene << " | "
                << (s.reconstruct_rays.reach != Reach::unreached ? md_ratio({s.uniform_rays, Reach::exact}, s.reconstruct_rays, s.reconstruct_ratio, 2) : "not reached")
                << " | " << (std::isfinite(s.recon_cap) ? fmt(s.recon_cap, 2) + (s.cap_extended ? " (extended)" : "") : "—")
@@ -193,13 +232,13 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                << (s.reconstruct_s.reach != Reach::unreached
                        ? md_ratio({s.uniform_s, Reach::exact}, s.reconstruct_s, s.reconstruct_time_ratio, 2)
                        : "not reached")
-               << " | "
+               << " | " << breakeven_md(s.recon_breakeven, s.ray_s) << " | "
                << (s.ar_rays.reach != Reach::unreached ? md_ratio({s.uniform_rays, Reach::exact}, s.ar_rays, s.ar_ratio, 2)
                                                        : "not reached")
                << " | "
                << (s.ar_s.reach != Reach::unreached ? md_ratio({s.uniform_s, Reach::exact}, s.ar_s, s.ar_time_ratio, 2)
                                                     : "not reached")
-               << " |\n";
+               << " | " << breakeven_md(s.ar_breakeven, s.ray_s) << " |\n";
             {
                 // the goals take reconstruction's better way per scene: from
                 // uniform's samples (a) or from adaptive's (b); the better

@@ -147,4 +147,23 @@ double reconstruct_cap(const std::vector<std::pair<int, double>> &kept, double t
     return (double)n / m;
 }
 
+double breakeven_factor(const std::vector<ExtraPoint> &pts, double target, double uniform_rays,
+                        double ray_s, Reach *reach)
+{
+    std::vector<CostError> rays, extra;
+    for (auto &p : pts) {
+        rays.push_back({p.rays, p.error});
+        extra.push_back({p.extra_s, p.error});
+    }
+    Reach rr, re;
+    double r = cost_at(rays, target, &rr), e = cost_at(extra, target, &re);
+    *reach = Reach::unreached;
+    if (rr == Reach::unreached || re == Reach::unreached || !(uniform_rays > 0) || !(ray_s > 0))
+        return NAN;
+    *reach = rr == Reach::bound || re == Reach::bound ? Reach::bound : Reach::exact;
+    if (!(r < uniform_rays))
+        return INFINITY;
+    return e / ((uniform_rays - r) * ray_s);
+}
+
 } // namespace pc

@@ -63,4 +63,22 @@ double geometric_mean(const std::vector<double> &v);
 double reconstruct_cap(const std::vector<std::pair<int, double>> &kept, double target, int n,
                        bool &extended);
 
+// Where a method that spends seconds beside its camera rays (reconstruction:
+// its reconstruction, and the recording of its samples) pays at equal wall
+// time.  Each point of the method gives its camera rays, those extra
+// seconds and its error; rays and extra seconds are read at `target` along
+// the points (cost_at).  Were every camera ray `f` times dearer than
+// `ray_s`, uniform sampling would take uniform_rays f ray_s and the method
+// rays f ray_s + extra; the method is the faster once
+//   f > extra / ((uniform_rays - rays) ray_s),
+// which is returned: the break-even factor.  reach: unreached (NaN) where
+// the method does not reach the target; INFINITY where it needs no fewer
+// rays than uniform (no ray cost makes it pay); a bound (at most the value)
+// where either reading is one.
+struct ExtraPoint {
+    double rays = 0, extra_s = 0, error = 0;
+};
+double breakeven_factor(const std::vector<ExtraPoint> &pts, double target, double uniform_rays,
+                        double ray_s, Reach *reach);
+
 } // namespace pc
