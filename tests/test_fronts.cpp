@@ -158,6 +158,9 @@ void test_breakeven()
     // no fewer rays than uniform: no ray cost makes it pay
     f = pc::breakeven_factor(pts, 0.1, 400, 1e-3, &r);
     report(std::isinf(f) && r == pc::Reach::exact, "breakeven-never", "%.12g (inf)", f);
+    // saving a rounding's worth of rays (1e-6 of uniform's) is none
+    f = pc::breakeven_factor(pts, 0.1, 400 * (1 + 1e-6), 1e-3, &r);
+    report(std::isinf(f), "breakeven-rounding", "%.12g (inf)", f);
     // below its lowest error: unreached
     f = pc::breakeven_factor(pts, 0.05, 1600, 1e-3, &r);
     report(std::isnan(f) && r == pc::Reach::unreached, "breakeven-unreached", "%.12g (NaN)", f);

@@ -161,7 +161,7 @@ double breakeven_factor(const std::vector<ExtraPoint> &pts, double target, doubl
     if (rr == Reach::unreached || re == Reach::unreached || !(uniform_rays > 0) || !(ray_s > 0))
         return NAN;
     *reach = rr == Reach::bound || re == Reach::bound ? Reach::bound : Reach::exact;
-    if (!(r < uniform_rays))
+    if (!(r < uniform_rays * (1 - kSavingRel)))
         return INFINITY;
     return e / ((uniform_rays - r) * ray_s);
 }

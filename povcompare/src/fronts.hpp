@@ -72,9 +72,12 @@ double reconstruct_cap(const std::vector<std::pair<int, double>> &kept, double t
 // rays f ray_s + extra; the method is the faster once
 //   f > extra / ((uniform_rays - rays) ray_s),
 // which is returned: the break-even factor.  reach: unreached (NaN) where
-// the method does not reach the target; INFINITY where it needs no fewer
-// rays than uniform (no ray cost makes it pay); a bound (at most the value)
-// where either reading is one.
+// the method does not reach the target; INFINITY where it saves less than
+// kSavingRel of uniform's rays (no ray cost makes it pay: a method that
+// keeps every pixel as uniform's estimator reaches uniform's error with
+// uniform's rays up to the read-off's rounding); a bound (at most the
+// value) where either reading is one.
+constexpr double kSavingRel = 1e-3;
 struct ExtraPoint {
     double rays = 0, extra_s = 0, error = 0;
 };
