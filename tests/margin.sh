@@ -3,7 +3,9 @@
 # the pixels near the border are blurred (seed-spheres: the blurred spheres
 # reach it), none where every pixel near it keeps its own mean anyway
 # (shadow-sharp: an in-focus wall, moves below sharp_px; mirror-blurred: its
-# border sees the mirror or is sharp), and --margin 0 none at all.
+# border sees the mirror or is sharp), and --margin 0 none at all; and
+# what the reconstruction cost said where it took more than a quarter of
+# the render.
 set -eu
 B=${1:-build}
 DT=$B/bin/doftrace
@@ -32,6 +34,25 @@ if scripts/exr-digest.py "$out/shadow-sharp.exr" "$out/shadow-sharp-0.exr" | awk
     echo "FAIL margin.shadow-sharp-bits: differs from --margin 0"; fail=$((fail + 1))
 else
     echo "ok   margin.shadow-sharp-bits"
+fi
+# and where the reconstruction took more than a quarter of the render's
+# time (K times it), doftrace says that it must reach uniform's error with
+# more than 1 + K times fewer rays to save wall time: the message is there
+# whenever the printed times show it must be (the reconstruction at least
+# 0.02 s and half the render: rounding to 0.01 s cannot hide a quarter),
+# and its two figures differ by 1
+log=$out/seed-spheres.log
+rs=$(sed -n 's/.*camera rays (.*), \([0-9.]*\) s$/\1/p' "$log")
+re=$(sed -n 's/.*reconstruction \([0-9.]*\) s (.*/\1/p' "$log")
+k=$(sed -n 's/.*the reconstruction took \([0-9.e+]*\)x the render.*more than \([0-9.e+]*\)x fewer camera rays.*/\1 \2/p' "$log")
+if awk -v rs="$rs" -v re="$re" 'BEGIN { exit !(re >= 0.02 && re >= 0.5 * rs) }'; then
+    if [ -n "$k" ] && echo "$k" | awk '{ exit !($2 > $1 && ($2 - $1 - 1) * ($2 - $1 - 1) < 1e-4 * $2 * $2) }'; then
+        echo "ok   margin.says-the-cost (render $rs s, reconstruction $re s: $k)"
+    else
+        echo "FAIL margin.says-the-cost: render $rs s, reconstruction $re s, message figures '$k'"; fail=$((fail + 1))
+    fi
+else
+    echo "ok   margin.says-the-cost skipped (render $rs s, reconstruction $re s: too close to tell)"
 fi
 [ "$fail" = 0 ] || { echo "margin: $fail failed"; exit 1; }
 echo "margin: all checks passed"
