@@ -209,8 +209,11 @@ static dof_reconstruct_stats *stats_at(const recon *rc, int x)
 /* The cells a view of tier t must fill: those of the pixels that are
  * resolved (not kept at their own mean; marked 2) and, for the surface
  * around a cell, a ring of one cell around them (1).  Samples landing
- * elsewhere are never read, so dropping them changes no bit.  0 when the
- * tier has no such pixel. */
+ * elsewhere are never read, so dropping them changes no bit.  Those pixels
+ * (plist, in the pixels' order) and those cells (nlist, in the cells'
+ * order) are listed too: each view clears and resolves them alone, so a
+ * tier of few pixels costs a view a few cells, not the band's every cell.
+ * 0 when the tier has no such pixel. */
 static int mark_needed(recon *rc, int t)
 {
     const size_t w = rc->w;
@@ -218,13 +221,15 @@ static int mark_needed(recon *rc, int t)
     const size_t cwi = w * (size_t)cells + 2;
     unsigned char *needed = rc->needed;
     size_t ci;
-    int x, y, any = 0;
+    int x, y;
+    rc->npl = rc->nneed = 0;
     for (y = 0; y < (int)rc->bh; y++)
         for (x = 0; x < rc->cam->width; x++) {
+            const size_t p = (size_t)y * w + (size_t)x;
             int cy, cx;
-            if (rc->fallback[(size_t)y * w + (size_t)x] || rc->tier[(size_t)y * w + (size_t)x] != t)
+            if (rc->fallback[p] || rc->tier[p] != t)
                 continue;
-            any = 1;
+            rc->plist[rc->npl++] = (int32_t)p;
             for (cy = 0; cy <= cells + 1; cy++)
                 for (cx = 0; cx <= cells + 1; cx++) {
                     int own_cell = cy >= 1 && cy <= cells && cx >= 1 && cx <= cells;
@@ -235,34 +240,10 @@ static int mark_needed(recon *rc, int t)
                         needed[ci] = 1;
                 }
         }
-    return any;
-}
-
-/* The lists of tier t's needed cells (in the cells' order) and of its
- * pixels (in the pixels' order), which each view clears and resolves: a
- * tier of few pixels costs a view a few cells, not the band's every cell. */
-static dof_status tier_lists(recon *rc, int t)
-{
-    const size_t npx = rc->bh * rc->w;
-    size_t ci, p, nn = 0, np = 0;
     for (ci = 0; ci < rc->nc; ci++)
-        nn += rc->needed[ci] != 0;
-    for (p = 0; p < npx; p++)
-        np += !rc->fallback[p] && rc->tier[p] == t;
-    free(rc->nlist);
-    free(rc->plist);
-    rc->nlist = malloc((nn ? nn : 1) * sizeof *rc->nlist);
-    rc->plist = malloc((np ? np : 1) * sizeof *rc->plist);
-    if (!rc->nlist || !rc->plist)
-        return DOF_ERR_NO_MEMORY;
-    rc->nneed = rc->npl = 0;
-    for (ci = 0; ci < rc->nc; ci++)
-        if (rc->needed[ci])
+        if (needed[ci])
             rc->nlist[rc->nneed++] = (int32_t)ci;
-    for (p = 0; p < npx; p++)
-        if (!rc->fallback[p] && rc->tier[p] == t)
-            rc->plist[rc->npl++] = (int32_t)p;
-    return DOF_OK;
+    return rc->npl > 0;
 }
 
 /* 1 when sample s, whose shift is c, may land in a needed cell in a view
@@ -719,9 +700,6 @@ static dof_status tier_pass(recon *rc, int t)
     rc->nsp = 0;
     if (!mark_needed(rc, t))
         return DOF_OK;
-    status = tier_lists(rc, t);
-    if (status != DOF_OK)
-        return status;
     status = splat_list(rc, vl, tv);
     if (status != DOF_OK)
         return status;
@@ -744,10 +722,10 @@ static dof_status tier_pass(recon *rc, int t)
 }
 
 /* A pixel that keeps its own samples' mean (s), into v; its kind, counted
- * in the stats. */
-static unsigned char kept_mean(recon *rc, size_t p, const dof_lf_sample *s, double v[3])
+ * in stats (write_pixel's: NULL where its column is not counted). */
+static unsigned char kept_mean(recon *rc, size_t p, const dof_lf_sample *s,
+                               dof_reconstruct_stats *stats, double v[3])
 {
-    dof_reconstruct_stats *stats = stats_at(rc, (int)(p % rc->w));
     const unsigned char *fallback = rc->fallback;
     const int spp = pix_count(rc, p + (size_t)rc->y0 * rc->w);
     double m[3] = {0, 0, 0};
@@ -810,7 +788,7 @@ static void write_pixel(recon *rc, int x, int y)
     const dof_lf_sample *s = rc->samples + pix_first(rc, (size_t)y * w + (size_t)x);
     unsigned char kind = DOF_RECON_RESOLVED;
     if (rc->fallback[p] || rc->nviews[p] == 0) {
-        kind = kept_mean(rc, p, s, v);
+        kind = kept_mean(rc, p, s, stats, v);
     } else if (rc->vpart[p] < 1.0) {
         partial_value(rc, p, x, y, s, v);
         kind = DOF_RECON_PARTIAL;

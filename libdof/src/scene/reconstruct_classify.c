@@ -134,11 +134,13 @@ static dof_status band_buffers(recon *rc)
     rc->nviews = calloc(bh * w, sizeof *rc->nviews);
     rc->fallback = calloc(bh * w, 1);
     rc->needed = calloc(nc + 1, 1);   /* and the dump cell, never needed */
+    rc->plist = malloc(bh * w * sizeof *rc->plist);
+    rc->nlist = malloc(nc * sizeof *rc->nlist);
     rc->bt = calloc(bh * w, sizeof *rc->bt);
     rc->vpart = calloc(bh * w, sizeof *rc->vpart);
     rc->qlens = malloc(2 * BORDER_Q * BORDER_Q * sizeof *rc->qlens);
     if (!rc->frs || !rc->bks || !rc->own || !rc->blur || !rc->tier || !rc->ofr || !rc->acc || !rc->nviews ||
-        !rc->fallback || !rc->needed || !rc->bt || !rc->vpart || !rc->qlens)
+        !rc->fallback || !rc->needed || !rc->plist || !rc->nlist || !rc->bt || !rc->vpart || !rc->qlens)
         return DOF_ERR_NO_MEMORY;
     return DOF_OK;
 }

@@ -180,7 +180,7 @@ typedef struct recon {
                                 splat list (VIEW_BLOCK, fewer where their
                                 cells would take too much memory) */
     int32_t *nlist, *plist;  /* the tier's needed cells and its pixels
-                                (tier_lists) */
+                                (mark_needed) */
     size_t nneed, npl;
     int32_t *sat, *cidx;     /* cidx: ngrid chunks' cells (SPLAT_CHUNK) */
     splat *sp;
