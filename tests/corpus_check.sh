@@ -17,7 +17,7 @@ fail() { echo "FAIL corpus: $*"; status=1; }
 "$PC" corpus scenes/seed-spheres.pov --out "$out" --size 80x60 --spp 4,64 --povray-spp 16,256 \
     --povray-grid min=4:max=64:conf=0.9:var=1e-3 --reference-spp 256 --quiet > /dev/null \
     || fail "povcompare corpus exited $?"
-want="scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share,reconstruct_time_ratio,adaptive_reconstruct_ray_ratio,adaptive_reconstruct_time_ratio,ray_us,reconstruct_breakeven,adaptive_reconstruct_breakeven"
+want="scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share,reconstruct_time_ratio,adaptive_reconstruct_ray_ratio,adaptive_reconstruct_time_ratio,ray_us,reconstruct_breakeven,adaptive_reconstruct_breakeven,reconstruct_reach_cap"
 [ -f "$out/summary.csv" ] || fail "no summary.csv"
 if [ -f "$out/summary.csv" ]; then
     [ "$(head -n 1 "$out/summary.csv")" = "$want" ] || fail "summary.csv header: $(head -n 1 "$out/summary.csv")"
@@ -54,15 +54,17 @@ grep -q "^## 80 × 60" "$out/summary.md" || fail "summary.md has no table for 80
 # reconstruction's ratios: at 64 spp it is below uniform's RMSE, alone and
 # from adaptive's samples, so all four read off (rays, the ninth column
 # from the end; wall time, the sixth; from adaptive's samples, the fifth
-# and fourth), doftrace's cost a ray (the third) is a number > 0, and the
-# two break-even factors (the last two) are numbers > 0, bounds ("<=") or
-# "inf"; and its goals are stated
+# and fourth; each one further for the reach cap), doftrace's cost a ray
+# (the fourth) is a number > 0, the two break-even factors (the third and
+# second) are numbers > 0, bounds ("<=") or "inf", and the cap within
+# reach (the last column) is a number >= 1; and its goals are stated
 # (from the end: the POV-Ray setting before them may hold a comma)
-tail -n 1 "$out/summary.csv" | awk -F, '{ split("8 5 4 3 2", back, " "); for (k = 1; k <= 5; k++) { i = NF - back[k]; if ($i !~ /^[0-9.eE+-]+$/ || $i + 0 <= 0) { print "column " i ": " $i; bad = 1 } }
-        for (i = NF - 1; i <= NF; i++) { v = $i; sub(/^<=/, "", v); if (v != "inf" && (v !~ /^[0-9.eE+-]+$/ || v + 0 <= 0)) { print "break-even column " i ": " $i; bad = 1 } } } END { exit bad }' \
+tail -n 1 "$out/summary.csv" | awk -F, '{ split("9 6 5 4 3", back, " "); for (k = 1; k <= 5; k++) { i = NF - back[k]; if ($i !~ /^[0-9.eE+-]+$/ || $i + 0 <= 0) { print "column " i ": " $i; bad = 1 } }
+        if ($NF !~ /^[0-9.eE+-]+$/ || $NF + 0 < 1) { print "reach cap: " $NF; bad = 1 }
+        for (i = NF - 2; i <= NF - 1; i++) { v = $i; sub(/^<=/, "", v); if (v != "inf" && (v !~ /^[0-9.eE+-]+$/ || v + 0 <= 0)) { print "break-even column " i ": " $i; bad = 1 } } } END { exit bad }' \
     || fail "summary.csv: reconstruction's ratios: $(tail -n 1 "$out/summary.csv")"
 grep -Eq "^- reconstruction never slower than uniform at equal RMSE \(its better way per scene\): (met|not met) \(slower on [0-9]+, not reached on [0-9]+ of 1 scenes\)" "$out/summary.md" \
-    && grep -Eq "^- geometric mean of the reconstruct ray ratio ≥ 16 \(per scene the better of reconstruction from uniform's samples and from adaptive's\): (met|not met)" "$out/summary.md" \
+    && grep -Eq "^- geometric mean of the reconstruct ray ratio ≥ 16 \(per scene the better of reconstruction from uniform's samples and from adaptive's\): (met|not met) .*; the samples within each pixel's reach allow at most [0-9.]+ over 1 of 1 scenes" "$out/summary.md" \
     || fail "summary.md: reconstruction's goals not stated"
 [ -s "$out/seed-spheres-80x60.svg" ] || fail "no plot seed-spheres-80x60.svg"
 [ -e "$out/images" ] && fail "rendered images left in $out/images"

@@ -158,8 +158,8 @@ refused() {   # WHAT PATTERN
 }
 head -c 700 "$T/good.json" > "$R"
 refused "a truncated result" "0001-ladder-disk.json: invalid JSON at byte"
-sed 's/"version": 4,/"version": 5,/' "$T/good.json" > "$R"
-refused "a result of another format version" "0001-ladder-disk.json: format version 5; this povcompare reads version 4"
+sed 's/"version": 5,/"version": 6,/' "$T/good.json" > "$R"
+refused "a result of another format version" "0001-ladder-disk.json: format version 6; this povcompare reads version 5"
 sed 's/"format": "povcompare job result"/"format": "something else"/' "$T/good.json" > "$R"
 refused "a file that is not a result" "0001-ladder-disk.json: not a povcompare job result"
 sed 's/"threads": 2/"threads": 3/' "$T/good.json" > "$R"

@@ -166,6 +166,29 @@ void test_breakeven()
     report(std::isnan(f) && r == pc::Reach::unreached, "breakeven-unreached", "%.12g (NaN)", f);
 }
 
+void test_reach_cap()
+{
+    // errors 1 and 3 at reaches 1 and 3: (1 + 3) / (1 + 1) = 2
+    double c = pc::reach_cap({1, 3}, {1, 3});
+    report(near(c, 2), "reach-cap", "%.12g (2)", c);
+    // one reach everywhere: that reach
+    c = pc::reach_cap({0.2, 5, 1e-3}, {7.5, 7.5, 7.5});
+    report(near(c, 7.5), "reach-cap-uniform", "%.12g (7.5)", c);
+    // a reach below 1 or not finite counts as 1: (2 + 2) / (2 + 2 / 4)
+    c = pc::reach_cap({2, 2, 0}, {0.25, 4, NAN});
+    report(near(c, 1.6), "reach-cap-below-1", "%.12g (1.6)", c);
+    c = pc::reach_cap({2, 2}, {INFINITY, 4});
+    report(near(c, 1.6), "reach-cap-infinite", "%.12g (1.6)", c);
+    // a pixel whose noise-corrected error is negative counts as it is
+    c = pc::reach_cap({-1, 3}, {1, 3});
+    report(std::isnan(c), "reach-cap-no-error-within", "%.12g (NaN: 2 / 0)", c);
+    c = pc::reach_cap({-0.5, 3}, {1, 3});
+    report(near(c, 5), "reach-cap-negative", "%.12g (5)", c);
+    // no error: none
+    c = pc::reach_cap({0, 0}, {2, 2});
+    report(std::isnan(c), "reach-cap-none", "%.12g (NaN)", c);
+}
+
 } // namespace
 
 int main()
@@ -175,6 +198,7 @@ int main()
     test_geomean();
     test_cap();
     test_breakeven();
+    test_reach_cap();
     std::printf("fronts tests: %d passed, %d failed\n", g_passed, g_failed);
     return g_failed ? 1 : 0;
 }

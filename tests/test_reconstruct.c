@@ -1337,10 +1337,213 @@ static void test_margin(void)
     EXPECT(r1 < 0.6 * r0, "margin: the border's band RMSE %.5f, not below 0.6 of %.5f", r1, r0);
 }
 
+/* The area of the pixel [0,1)^2 grown by the blur kernel of shift c: the
+ * convex hull (monotone chain) of the pixel's corners each moved by c
+ * times the lens points the camera's own lens map gives on a 97 x 97 grid
+ * of the unit square, its border included: independent of the library's
+ * vertex tables. */
+static int by_xy(const void *a, const void *b)
+{
+    const double *p = a, *q = b;
+    return p[0] < q[0] ? -1 : p[0] > q[0] ? 1 : p[1] < q[1] ? -1 : p[1] > q[1];
+}
+
+static double hull_reach(const dof_camera *cam, double c)
+{
+    enum { M = 97, P = 4 * M * M };
+    static double pt[P][2], h[P + 1][2];
+    int n = 0, i, j, k = 0, lower;
+    double a = 0;
+    for (i = 0; i < M; i++)
+        for (j = 0; j < M; j++) {
+            double u = fmin((double)i / (M - 1), 0x1.fffffffffffffp-1);
+            double v = fmin((double)j / (M - 1), 0x1.fffffffffffffp-1), l[2];
+            int corner;
+            dof_camera_lens_point(cam, u, v, l);
+            for (corner = 0; corner < 4; corner++) {
+                pt[n][0] = (corner & 1) + c * l[0];
+                pt[n][1] = (corner >> 1) + c * l[1];
+                n++;
+            }
+        }
+    qsort(pt, (size_t)n, sizeof pt[0], by_xy);
+#define TURN(o, p, q) (((p)[0] - (o)[0]) * ((q)[1] - (o)[1]) - ((p)[1] - (o)[1]) * ((q)[0] - (o)[0]))
+    for (i = 0; i < n; i++) {
+        while (k >= 2 && TURN(h[k - 2], h[k - 1], pt[i]) <= 0)
+            k--;
+        h[k][0] = pt[i][0];
+        h[k++][1] = pt[i][1];
+    }
+    for (i = n - 2, lower = k + 1; i >= 0; i--) {
+        while (k >= lower && TURN(h[k - 2], h[k - 1], pt[i]) <= 0)
+            k--;
+        h[k][0] = pt[i][0];
+        h[k++][1] = pt[i][1];
+    }
+#undef TURN
+    for (i = 0; i + 1 < k; i++)
+        a += h[i][0] * h[i + 1][1] - h[i + 1][0] * h[i][1];
+    return fabs(a) / 2;
+}
+
+/* dof_reconstruct_pixel_reach and dof_reconstruct_reach_sums: the area
+ * against the hull of the camera's own lens points, for a disk, a turned
+ * square and a turned hexagon; the nearer of two surfaces; the fallbacks
+ * and a pinhole at 1; the sums on samples of known variance. */
+static void test_reach(void)
+{
+    static const dof_aperture_shape shapes[3] = {DOF_APERTURE_DISK, DOF_APERTURE_SQUARE,
+                                                 DOF_APERTURE_POLYGON};
+    static const char *names[3] = {"disk", "square", "hexagon"};
+    enum { S = 4 };
+    dof_lf_sample s[S];
+    int a, i;
+    double worst = 0;
+    memset(s, 0, sizeof s);
+    for (a = 0; a < 3; a++) {
+        dof_camera_desc d;
+        dof_camera cam;
+        double zs[3] = {0.6, 1.1, 7.0}, g, want;
+        int j;
+        memset(&d, 0, sizeof d);
+        d.width = 160;
+        d.height = 120;
+        d.look_at.z = 1;
+        d.lens.focal_length = 0.05;
+        d.lens.f_number = 2.8;
+        d.lens.focus_distance = 2.0;
+        d.lens.aperture = shapes[a];
+        d.lens.blades = a == 2 ? 6 : 0;
+        d.lens.rotation = a ? 0.3 : 0;
+        if (dof_camera_init(&cam, &d) != DOF_OK) {
+            EXPECT(0, "reach: camera %s", names[a]);
+            continue;
+        }
+        for (j = 0; j < 3; j++) {
+            /* one surface, flat */
+            for (i = 0; i < S; i++)
+                s[i].z = (float)zs[j];
+            g = dof_reconstruct_pixel_reach(&cam, s, S, DOF_RECON_RESOLVED);
+            want = hull_reach(&cam, dof_reconstruct_shift(&cam, zs[j]));
+            worst = fmax(worst, fabs(g / want - 1));
+            EXPECT(fabs(g / want - 1) < 1e-4, "reach %s at z %.1f: %.6f, the hull's %.6f", names[a],
+                   zs[j], g, want);
+            EXPECT(dof_reconstruct_pixel_reach(&cam, s, S, DOF_RECON_PARTIAL) == g,
+                   "reach %s: a pixel near the border reaches otherwise", names[a]);
+        }
+        printf("reach %s: %.2f, %.2f, %.2f px at 0.6, 1.1 and 7 m (blurs %.1f, %.1f, %.1f px "
+               "across)\n", names[a], hull_reach(&cam, dof_reconstruct_shift(&cam, 0.6)),
+               hull_reach(&cam, dof_reconstruct_shift(&cam, 1.1)),
+               hull_reach(&cam, dof_reconstruct_shift(&cam, 7.0)),
+               fabs(dof_reconstruct_shift(&cam, 0.6)) * 2 * cam.lens_radius,
+               fabs(dof_reconstruct_shift(&cam, 1.1)) * 2 * cam.lens_radius,
+               fabs(dof_reconstruct_shift(&cam, 7.0)) * 2 * cam.lens_radius);
+        /* two surfaces, the near one less blurred than the far: the near's;
+         * and the near one more blurred: the near's again */
+        s[0].z = s[1].z = 1.5f;
+        s[2].z = s[3].z = 40.0f;
+        g = dof_reconstruct_pixel_reach(&cam, s, S, DOF_RECON_RESOLVED);
+        want = hull_reach(&cam, dof_reconstruct_shift(&cam, 1.5));
+        EXPECT(fabs(g / want - 1) < 1e-4 && g < hull_reach(&cam, dof_reconstruct_shift(&cam, 40.0)),
+               "reach %s, two surfaces: %.4f, the near one's %.4f", names[a], g, want);
+        s[0].z = s[1].z = 0.6f;
+        s[2].z = s[3].z = 2.5f;
+        g = dof_reconstruct_pixel_reach(&cam, s, S, DOF_RECON_RESOLVED);
+        want = hull_reach(&cam, dof_reconstruct_shift(&cam, 0.6));
+        EXPECT(fabs(g / want - 1) < 1e-4, "reach %s, a blurred surface in front: %.4f, want %.4f",
+               names[a], g, want);
+        /* a slanted surface (depths within 2 %): the more blurred end's */
+        s[0].z = s[1].z = 3.0f;
+        s[2].z = s[3].z = 3.05f;
+        g = dof_reconstruct_pixel_reach(&cam, s, S, DOF_RECON_RESOLVED);
+        want = hull_reach(&cam, dof_reconstruct_shift(&cam, 3.05));
+        EXPECT(fabs(g / want - 1) < 1e-4, "reach %s, a slanted surface: %.4f, want %.4f", names[a], g,
+               want);
+        /* in focus: the pixel alone; the kept kinds: 1 */
+        for (i = 0; i < S; i++)
+            s[i].z = 2.0f;
+        g = dof_reconstruct_pixel_reach(&cam, s, S, DOF_RECON_RESOLVED);
+        EXPECT(fabs(g - 1) < 1e-6, "reach %s in focus: %.9f", names[a], g);
+        for (i = 0; i < S; i++)
+            s[i].z = 0.6f;
+        for (i = DOF_RECON_FIXED; i <= DOF_RECON_COMPLEX; i++)
+            EXPECT(dof_reconstruct_pixel_reach(&cam, s, S, (unsigned char)i) == 1.0,
+                   "reach %s: kind %d not 1", names[a], i);
+    }
+    printf("reach: within %.2g of the hull of the camera's lens points\n", worst);
+    {
+        dof_camera pin, cam;
+        dof_camera_desc d;
+        memset(&d, 0, sizeof d);
+        d.width = 64;
+        d.height = 48;
+        d.look_at.z = 1;
+        d.lens.focal_length = 0.05;
+        EXPECT(dof_camera_init(&pin, &d) == DOF_OK &&
+                   dof_reconstruct_pixel_reach(&pin, s, S, DOF_RECON_RESOLVED) == 1.0,
+               "reach: a pinhole not 1");
+        EXPECT(make_camera(&cam, 64, 48, 2.0) == DOF_OK, "reach: camera");
+        EXPECT(dof_reconstruct_pixel_reach(NULL, s, S, 0) == -1 &&
+                   dof_reconstruct_pixel_reach(&cam, NULL, S, 0) == -1 &&
+                   dof_reconstruct_pixel_reach(&cam, s, 0, 0) == -1,
+               "reach: NULL or no sample accepted");
+        for (i = 0; i < S; i++)
+            s[i].z = 0;
+        EXPECT(dof_reconstruct_pixel_reach(&cam, s, S, 0) == 1.0, "reach: no hit not 1");
+        {
+            /* the sums: pixels of known variance, each with its reach */
+            enum { N = 4 };
+            static const float val[N][S] = {{0, 1, 0, 1}, {0, 2, 0, 2}, {0, 0, 0, 4}, {3, 3, 3, 3}};
+            static const float z[N] = {0.5f, 2.0f, 0.4f, 0.5f};
+            static const double var[N] = {1.0 / 12, 1.0 / 3, 1, 0};
+            unsigned char kinds[N] = {DOF_RECON_RESOLVED, DOF_RECON_PARTIAL, DOF_RECON_RESOLVED,
+                                      DOF_RECON_RESOLVED};
+            dof_lf_sample px[N * S];
+            double sums[2], want0 = 0, want1 = 0, lo[2], hi[2], keep[2] = {5, 5};
+            size_t first[N + 1];
+            memset(px, 0, sizeof px);
+            for (i = 0; i < N * S; i++) {
+                px[i].r = px[i].g = px[i].b = val[i / S][i % S];
+                px[i].z = z[i / S];
+            }
+            for (i = 0; i < N; i++) {
+                want1 += var[i];
+                want0 += var[i] / dof_reconstruct_pixel_reach(&cam, px + i * S, S, kinds[i]);
+                first[i] = (size_t)i * S;
+            }
+            first[N] = N * S;
+            EXPECT(dof_reconstruct_reach_sums(&cam, px, S, NULL, kinds, N, sums) == DOF_OK &&
+                       fabs(sums[0] - want0) < 1e-12 && fabs(sums[1] - want1) < 1e-12 &&
+                       sums[0] < 0.5 * sums[1],
+                   "reach sums %.9f, %.9f, want %.9f, %.9f", sums[0], sums[1], want0, want1);
+            printf("reach sums: at most %.3gx fewer rays on four pixels of known variance\n",
+                   sums[1] / sums[0]);
+            EXPECT(dof_reconstruct_reach_sums(&cam, px, 0, first, kinds, 1, lo) == DOF_OK &&
+                       dof_reconstruct_reach_sums(&cam, px, 0, first + 1, kinds + 1, N - 1, hi) == DOF_OK &&
+                       fabs(lo[0] + hi[0] - sums[0]) < 1e-12 && fabs(lo[1] + hi[1] - sums[1]) < 1e-12,
+                   "reach sums over two ranges do not add to the whole's");
+            kinds[0] = DOF_RECON_SHARP;
+            EXPECT(dof_reconstruct_reach_sums(&cam, px, S, NULL, kinds, N, lo) == DOF_OK &&
+                       fabs(lo[0] - (want0 - var[0] / dof_reconstruct_pixel_reach(&cam, px, S, 0) + var[0])) < 1e-12,
+                   "reach sums: a kept pixel not counted at its own variance");
+            first[2] = first[1];
+            EXPECT(dof_reconstruct_reach_sums(NULL, px, S, NULL, kinds, N, keep) == DOF_ERR_NULL &&
+                       dof_reconstruct_reach_sums(&cam, NULL, S, NULL, kinds, N, keep) == DOF_ERR_NULL &&
+                       dof_reconstruct_reach_sums(&cam, px, S, NULL, NULL, N, keep) == DOF_ERR_NULL &&
+                       dof_reconstruct_reach_sums(&cam, px, S, NULL, kinds, N, NULL) == DOF_ERR_NULL &&
+                       dof_reconstruct_reach_sums(&cam, px, 0, NULL, kinds, N, keep) == DOF_ERR_OUT_OF_RANGE &&
+                       dof_reconstruct_reach_sums(&cam, px, 0, first, kinds, N, keep) == DOF_ERR_OUT_OF_RANGE &&
+                       keep[0] == 5 && keep[1] == 5,
+                   "reach sums: a NULL, spp 0 or an empty pixel accepted, or the sums touched");
+        }
+    }
+}
+
 int main(void)
 {
     test_defaults();
     test_kept_share();
+    test_reach();
     test_counts_api();
     test_counts_bands();
     test_bands();

@@ -551,6 +551,43 @@ dof_status dof_reconstruct_kept_sums(const struct dof_lf_sample *samples, int sp
                                      const size_t *first, const unsigned char *kinds,
                                      size_t npixels, double sums[2]);
 
+/* How far reconstruction by the thin-lens rule can reach for one pixel:
+ * the image area, in pixels, of the surface positions its lens integral
+ * sees, over which the traced samples lie at the image's density, so
+ * about that many times its own samples carry anything of its value.  A
+ * surface of shift c (dof_reconstruct_shift) shows the pixel what lies
+ * within its blur kernel, the aperture scaled by |c| px a metre of lens:
+ * the pixel grown by it, of area 1 + kx + ky + A (the kernel's widths
+ * along x and y and its area; pi D^2 / 4 + 2 D + 1 for a disk of D px).
+ * The pixel's n samples (s, as dof_reconstruct_rows reads them) give its
+ * least and greatest shift: one surface (within the default depth
+ * tolerance, or moving alike over the lens) takes the larger area of the
+ * two; two surfaces take the nearer one's, since it decides which lens
+ * points see it and which see what lies behind, and only rays within its
+ * blur of the pixel tell that (a model: an estimator that knew the edge
+ * to be straight could draw on more).  1 for a pixel reconstruction keeps as its own
+ * mean (kind 1-4, dof_reconstruct_kind) or a pinhole camera, and where no
+ * sample hit anything; -1 for NULL or n < 1. */
+double dof_reconstruct_pixel_reach(const dof_camera *cam, const struct dof_lf_sample *s, int n,
+                                   unsigned char kind);
+
+/* The most reconstruction can gain, from the samples themselves: sums[1]
+ * the image's sampling variance (every pixel's, as for
+ * dof_reconstruct_kept_sums), sums[0] the same with each pixel's divided
+ * by its reach (dof_reconstruct_pixel_reach, `kinds` as
+ * dof_reconstruct_options.kinds wrote them).  If a pixel's squared error
+ * falls as one over the samples it draws on (uniform sampling's does at
+ * least that fast), no reconstruction that draws only on the samples
+ * within reach of each pixel gets below sums[0] at the same spp, so it
+ * needs at least sums[0] / sums[1] of uniform's rays for uniform's
+ * error: at most sums[1] / sums[0] times fewer.  The fallbacks are in it
+ * (a kept pixel reaches 1); the kept pixels' share bounds the same more
+ * loosely.  They add over pixel ranges as dof_reconstruct_kept_sums;
+ * errors as there, and DOF_ERR_NULL for a NULL camera. */
+dof_status dof_reconstruct_reach_sums(const dof_camera *cam, const struct dof_lf_sample *samples,
+                                      int spp, const size_t *first, const unsigned char *kinds,
+                                      size_t npixels, double sums[2]);
+
 /* The options dof_reconstruct_rows uses for `opt` (NULL: all defaults):
  * every field left 0 given its default (views 64; cells 1; depth_tolerance
  * 0.02; sharp_px 1; max_views 256 when views is 0, else views; max_views

@@ -67,7 +67,10 @@ static const char *usage_text =
     "                        the EXR gains a channel `kind`: how each pixel was\n"
     "                        formed (0 from the views; its own mean: 1 mirror or\n"
     "                        glass, 2 sharp, 3 blurred up to the border, 4 more\n"
-    "                        than two surfaces; 5 near the border, partly its own).\n"
+    "                        than two surfaces; 5 near the border, partly its own)\n"
+    "                        and a channel `reach`: the image area (px) whose\n"
+    "                        samples can reach the pixel through its blur (1\n"
+    "                        where it keeps its own mean).\n"
     "                        With --adaptive: the plan's counts are traced and\n"
     "                        each sample weighs 1/count of its pixel\n"
     "      --margin N|auto   --reconstruct: also trace N px beyond every border,\n"
@@ -417,8 +420,10 @@ typedef struct render {
                                  samples start (width x height + 1) */
     unsigned char *kinds;     /* --reconstruct: how each pixel was formed */
     float *kind_plane;        /* the same as the EXR channel `kind` */
+    float *reach_plane;       /* the EXR channel `reach`: dof_reconstruct_pixel_reach */
     dof_reconstruct_stats rstats;
     double kept_share;        /* dof_reconstruct_kept_share */
+    double reach_bound;       /* dof_reconstruct_reach_sums: sums[1] / sums[0] */
     double camera_rays, seconds, recon_seconds;
     double margin_rays;       /* --margin: the rays of the margin's pixels */
 } render;
@@ -432,6 +437,7 @@ static void release(render *r)
     free(r->first);
     free(r->kinds);
     free(r->kind_plane);
+    free(r->reach_plane);
     dof_scene_free(r->scene);
 }
 
@@ -647,7 +653,8 @@ static int prepare(const options *o, render *r)
             return 1;
         r->kinds = calloc(npx, 1);
         r->kind_plane = malloc(npx * sizeof *r->kind_plane);
-        if (!r->kinds || !r->kind_plane) {
+        r->reach_plane = malloc(npx * sizeof *r->reach_plane);
+        if (!r->kinds || !r->kind_plane || !r->reach_plane) {
             fprintf(stderr, "%s: out of memory\n", prog);
             return 1;
         }
@@ -846,12 +853,17 @@ static int reconstruct(const options *o, render *r)
         r->rstats.more_view_pixels += bands[i].stats.more_view_pixels;
     }
     r->recon_seconds = now() - t0;
-    for (i = 0; i < r->cam.width * r->cam.height; i++)
+    for (i = 0; i < r->cam.width * r->cam.height; i++) {
+        const size_t p = (size_t)i, spp = (size_t)r->j.opt.spp;
+        const dof_lf_sample *s = r->first ? r->samples + r->first[p] : r->samples + p * spp;
+        const int n = r->first ? (int)(r->first[p + 1] - r->first[p]) : r->j.opt.spp;
         r->kind_plane[i] = r->kinds[i];
+        r->reach_plane[i] = (float)dof_reconstruct_pixel_reach(&r->cam, s, n, r->kinds[i]);
+    }
     {
         /* over the image's pixels alone: each row's run of them (with a
          * margin, the rows' margin columns left out) */
-        double sum[2] = {0, 0}, row[2];
+        double sum[2] = {0, 0}, row[2], reach[2] = {0, 0}, rrow[2];
         int yy;
         for (yy = r->margin; yy < r->margin + r->cam0.height && status == 0; yy++) {
             const size_t p0 = (size_t)yy * (size_t)r->cam.width + (size_t)r->margin;
@@ -859,14 +871,23 @@ static int reconstruct(const options *o, render *r)
                 dof_reconstruct_kept_sums(r->first ? r->samples : r->samples + p0 * (size_t)r->j.opt.spp,
                                           r->j.opt.spp, r->first ? r->first + p0 : NULL,
                                           r->kinds + p0, (size_t)r->cam0.width, row);
-            if (st != DOF_OK) {
-                fprintf(stderr, "%s: the kept pixels' share: %s\n", prog, dof_status_string(st));
+            const dof_status rst =
+                dof_reconstruct_reach_sums(&r->cam, r->first ? r->samples : r->samples + p0 * (size_t)r->j.opt.spp,
+                                           r->j.opt.spp, r->first ? r->first + p0 : NULL,
+                                           r->kinds + p0, (size_t)r->cam0.width, rrow);
+            if (st != DOF_OK || rst != DOF_OK) {
+                fprintf(stderr, "%s: the kept pixels' share: %s\n", prog,
+                        dof_status_string(st != DOF_OK ? st : rst));
                 status = 1;
+                break;
             }
             sum[0] += row[0];
             sum[1] += row[1];
+            reach[0] += rrow[0];
+            reach[1] += rrow[1];
         }
         r->kept_share = sum[1] > 0 ? sum[0] / sum[1] : 0;
+        r->reach_bound = reach[0] > 0 ? reach[1] / reach[0] : 0;
     }
     return status;
 }
@@ -881,8 +902,10 @@ static void crop_margin(render *r)
         const size_t from = (y + m) * tw + m, to = y * w;
         memmove(r->j.pixels + 4 * to, r->j.pixels + 4 * from, 4 * w * sizeof *r->j.pixels);
         memmove(r->ids + to, r->ids + from, w * sizeof *r->ids);
-        if (r->kind_plane)
+        if (r->kind_plane) {
             memmove(r->kind_plane + to, r->kind_plane + from, w * sizeof *r->kind_plane);
+            memmove(r->reach_plane + to, r->reach_plane + from, w * sizeof *r->reach_plane);
+        }
     }
     r->cam = r->cam0;
 }
@@ -904,7 +927,7 @@ static int write_image(const options *o, const render *r)
     const dof_camera *cam = &r->cam;
     const dof_scene_camera *declared = dof_scene_declared_camera(r->scene);
     exr_meta meta[32];
-    exr_plane planes[6];
+    exr_plane planes[7];
     size_t n = 0;
     char msg[1024];
     if (!o->quiet)
@@ -936,6 +959,10 @@ static int write_image(const options *o, const render *r)
     else if (!o->quiet && o->reconstruct && r->kept_share == 0 && r->j.opt.spp > 1)
         fprintf(stderr, "%s: no pixel kept as its own mean has samples that vary: the kept "
                 "pixels set no bound here\n", prog);
+    if (!o->quiet && o->reconstruct && r->reach_bound > 0)
+        fprintf(stderr, "%s: the samples within each pixel's reach (its blur) allow at most "
+                "about %.3gx fewer camera rays than uniform sampling at equal error here, "
+                "with these fallbacks\n", prog, r->reach_bound);
     /* what it costs in time, said where that is more than a quarter of the
      * render: uniform sampling given the reconstruction's time as well
      * traces 1 + K times the rays */
@@ -975,6 +1002,7 @@ static int write_image(const options *o, const render *r)
         NUM("libdofReconstructMaxViews", o->recon.max_views);
         NUM("libdofReconstructFallbackPixels", (double)r->rstats.fallback_pixels);
         NUM("libdofReconstructKeptShare", r->kept_share);
+        NUM("libdofReconstructReachBound", r->reach_bound);
         NUM("libdofReconstructMargin", r->margin);
     }
     STR("libdofSampler", o->sampler == DOF_SAMPLER_RANDOM ? "random" : "jittered");
@@ -989,8 +1017,9 @@ static int write_image(const options *o, const render *r)
     planes[3].name = "Z"; planes[3].base = r->j.pixels + 3; planes[3].stride = 4;
     planes[4].name = "id"; planes[4].base = r->ids; planes[4].stride = 1;
     planes[5].name = "kind"; planes[5].base = r->kind_plane; planes[5].stride = 1;
+    planes[6].name = "reach"; planes[6].base = r->reach_plane; planes[6].stride = 1;
     if (exr_write_planes(o->out_path, (int)o->width, (int)o->height, planes,
-                         o->reconstruct ? 6 : 5, meta, n, msg,
+                         o->reconstruct ? 7 : 5, meta, n, msg,
                          sizeof msg) != 0) {
         fprintf(stderr, "%s: %s: %s\n", prog, o->out_path, msg);
         return 1;

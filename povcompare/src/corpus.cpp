@@ -378,8 +378,9 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
         }
 
         // uniform's squared error per pixel at each spp, the reference's
-        // noise in it; the reconstruct render's `kind` channel at each spp
-        std::vector<std::pair<int, cv::Mat>> uniform_err2, recon_kinds;
+        // noise in it; the reconstruct render's `kind` and `reach` channels
+        // at each spp
+        std::vector<std::pair<int, cv::Mat>> uniform_err2, recon_kinds, recon_reach;
         auto score = [&](Point p, const RunResult &r, const std::string &exr) {
             p.scene = sname;
             p.size = size;
@@ -398,6 +399,11 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
                     throw std::runtime_error(exr + ": no channel `kind` of " + std::to_string(w) + " x " +
                                              std::to_string(h) + (why.empty() ? "" : ": " + why));
                 recon_kinds.push_back({p.spp, k});
+                cv::Mat g = read_exr_channel(exr, "reach", why);
+                if (g.empty() || g.rows != h || g.cols != w)
+                    throw std::runtime_error(exr + ": no channel `reach` of " + std::to_string(w) + " x " +
+                                             std::to_string(h) + (why.empty() ? "" : ": " + why));
+                recon_reach.push_back({p.spp, g});
             }
             p.ref_noise = noise;
             p.rmse_corr = std::sqrt(std::max(0.0, p.rmse * p.rmse - noise * noise));
@@ -550,12 +556,13 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
         {
             // the kept pixels of the reconstruct render at the largest spp
             // up to kSummarySpp (the sharp test depends on the samples)
-            const cv::Mat *kinds = nullptr;
+            const cv::Mat *kinds = nullptr, *reach = nullptr;
             int kinds_spp = 0;
-            for (auto &k : recon_kinds)
-                if (k.first <= kSummarySpp && k.first > kinds_spp) {
-                    kinds = &k.second;
-                    kinds_spp = k.first;
+            for (size_t i = 0; i < recon_kinds.size(); i++)
+                if (recon_kinds[i].first <= kSummarySpp && recon_kinds[i].first > kinds_spp) {
+                    kinds = &recon_kinds[i].second;
+                    reach = &recon_reach[i].second;
+                    kinds_spp = recon_kinds[i].first;
                 }
             if (noise2.empty())
                 noise2 = cv::Mat::zeros(h, w, CV_64F);
@@ -575,6 +582,16 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
                     if (e.first == kSummarySpp) {
                         all = std::max(0.0, cv::sum(own)[0]);
                         s.kept_share = all > 0 ? ks.back().second / all : NAN;
+                        // the samples within each pixel's reach: its error
+                        // at most 1 / reach of uniform's at the same spp
+                        // (pc::reach_cap)
+                        std::vector<double> e2, g;
+                        for (int y = 0; y < h; y++)
+                            for (int x = 0; x < w; x++) {
+                                e2.push_back(own.at<double>(y, x));
+                                g.push_back(reach->at<float>(y, x));
+                            }
+                        s.reach_cap = pc::reach_cap(e2, g);
                     }
                 }
                 s.recon_cap = pc::reconstruct_cap(ks, all, kSummarySpp, s.cap_extended);
@@ -695,6 +712,7 @@ Json summary_json(const Summary &s)
             {"reconstruct_kept_share", jval(s.kept_share)},
             {"reconstruct_cap", jval(s.recon_cap)},
             {"reconstruct_cap_extended", s.cap_extended},
+            {"reconstruct_reach_cap", jval(s.reach_cap)},
             {"uniform_s", jval(s.uniform_s)},
             {"reconstruct_s", reading_json(s.reconstruct_s)},
             {"reconstruct_time_ratio", jval(s.reconstruct_time_ratio)},
@@ -735,6 +753,7 @@ Summary summary_of(const Json &j)
     s.kept_share = jnum(j, "reconstruct_kept_share");
     s.recon_cap = jnum(j, "reconstruct_cap");
     s.cap_extended = jbool(j, "reconstruct_cap_extended");
+    s.reach_cap = jnum(j, "reconstruct_reach_cap");
     s.uniform_s = jnum(j, "uniform_s");
     s.reconstruct_s = reading_of(jobj(j, "reconstruct_s"));
     s.reconstruct_time_ratio = jnum(j, "reconstruct_time_ratio");

@@ -67,6 +67,9 @@ struct Summary {
     // ratio lies beyond uniform's spp list (read on the extended line)
     double kept_share = NAN, recon_cap = NAN;
     bool cap_extended = false;
+    // the cap from the samples within each pixel's reach (pc::reach_cap):
+    // it takes in the kept pixels as well
+    double reach_cap = NAN;
     // reconstruction at equal wall time: uniform's at kSummarySpp (its wall
     // time, start-up included) over reconstruction's front read at the
     // target RMSE

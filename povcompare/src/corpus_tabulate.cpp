@@ -171,7 +171,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
         sc << "scene,rmse,uniform_rays,adaptive_rays,adaptive_ray_ratio,libdof_s,povray_s,povray_best_time_ratio,"
               "povray_best_setting,reconstruct_ray_ratio,reconstruct_ray_cap,reconstruct_kept_share,"
               "reconstruct_time_ratio,adaptive_reconstruct_ray_ratio,adaptive_reconstruct_time_ratio,ray_us,"
-              "reconstruct_breakeven,adaptive_reconstruct_breakeven\n";
+              "reconstruct_breakeven,adaptive_reconstruct_breakeven,reconstruct_reach_cap\n";
         md << "## " << sizes[si].first << " × " << sizes[si].second << "\n\n"
            << "At the RMSE uniform libdof reaches at " << kSummarySpp << " spp"
            << (si == 0 ? " (`summary.csv`)" : " (`summary-" + size + ".csv`)") << ":\n\n"
@@ -183,7 +183,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
            << "| scene | libdof start-up s | POV-Ray start-up s | libdof s | POV-Ray s | POV-Ray / libdof time | "
               "reference renders s | the scene's whole run s |\n"
            << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-        std::vector<double> ray_ratios, time_ratios, time_ratios_ns, recon_ratios, recon_caps;
+        std::vector<double> ray_ratios, time_ratios, time_ratios_ns, recon_ratios, recon_caps, reach_caps;
         std::ostringstream rc;
         rc << "Reconstruction (`--reconstruct`): uniform's camera rays over reconstruction's at that RMSE; the most "
               "that ratio can be, from the pixels reconstruction keeps as their own mean (a mirror or glass, sharp, "
@@ -191,6 +191,11 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
               "uniform's error at its spp; `reconstruct_ray_cap`); and those pixels' share of uniform's squared "
               "error at " << kSummarySpp << " spp, the reference's noise taken out (`reconstruct_kept_share`). "
               "\"extended\": the cap lies below uniform's spp list, read on the line through its two lowest.  "
+              "\"Within reach\": the most any reconstruction by the thin-lens rule could reach with those "
+              "fallbacks, each pixel drawing on the samples within its blur (the `reach` channel: the image "
+              "area its lens integral sees, through the nearest surface where it sees two) and its error "
+              "falling as one over them: uniform's squared error at " << kSummarySpp << " spp summed, over the "
+              "same divided pixel by pixel by the reach (`reconstruct_reach_cap`).  "
               "And at equal wall time: uniform's at " << kSummarySpp << " spp over reconstruction's at that RMSE "
               "(its own front, start-up included; `reconstruct_time_ratio`).  The last two columns: the same "
               "ratios for reconstruction from adaptive's samples (`--adaptive --reconstruct`, "
@@ -202,10 +207,10 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
               "(`reconstruct_breakeven`, `adaptive_reconstruct_breakeven`; \"never\" where it saves no "
               "rays).  A renderer whose camera rays (with all they trace) cost more than that gains time "
               "too.\n\n"
-           << "| scene | reconstruct ray ratio | at most | kept pixels' share of uniform's error | "
+           << "| scene | reconstruct ray ratio | at most | within reach | kept pixels' share of uniform's error | "
               "uniform time / reconstruction time | pays once rays cost | from adaptive's samples: ray ratio | "
               "time ratio | pays once rays cost |\n"
-           << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+           << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
         std::vector<double> recon_time_ratios, recon_best_time, recon_best_rays, ar_ratios;
         int recon_slower = 0, recon_unreached = 0;
         bool every_ray_ratio = true;
@@ -224,10 +229,12 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                << (s.ar_rays.reach != Reach::unreached ? sig(s.ar_ratio, 4) : "") << ","
                << (s.ar_s.reach != Reach::unreached ? sig(s.ar_time_ratio, 4) : "") << ","
                << (std::isfinite(s.ray_s) ? sig(s.ray_s * 1e6, 4) : "") << "," << breakeven_csv(s.recon_breakeven)
-               << "," << breakeven_csv(s.ar_breakeven) << "\n";
+               << "," << breakeven_csv(s.ar_breakeven) << ","
+               << (std::isfinite(s.reach_cap) ? sig(s.reach_cap, 4) : "") << "\n";
             rc << "| " << s.scene << " | "
                << (s.reconstruct_rays.reach != Reach::unreached ? md_ratio({s.uniform_rays, Reach::exact}, s.reconstruct_rays, s.reconstruct_ratio, 2) : "not reached")
                << " | " << (std::isfinite(s.recon_cap) ? fmt(s.recon_cap, 2) + (s.cap_extended ? " (extended)" : "") : "—")
+               << " | " << (std::isfinite(s.reach_cap) ? fmt(s.reach_cap, 2) : "—")
                << " | " << (std::isfinite(s.kept_share) ? fmt(100 * s.kept_share, 1) + " %" : "—") << " | "
                << (s.reconstruct_s.reach != Reach::unreached
                        ? md_ratio({s.uniform_s, Reach::exact}, s.reconstruct_s, s.reconstruct_time_ratio, 2)
@@ -265,6 +272,8 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
             }
             if (std::isfinite(s.recon_cap))
                 recon_caps.push_back(s.recon_cap);
+            if (std::isfinite(s.reach_cap))
+                reach_caps.push_back(s.reach_cap);
             md << "| " << s.scene << " | " << sig(s.target, 4) << " | " << sig(s.ref_noise, 3) << " | "
                << sig(s.target_corr, 4) << " | " << fmt(s.uniform_rays, 0) << " | "
                << (s.adaptive_rays.reach == Reach::bound ? "≤ " : "") << (ad_ok ? fmt(s.adaptive_rays.v, 0) : "not reached")
@@ -310,6 +319,8 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
            << summaries[si].size() << " scenes (`reconstruct_ray_ratio` in the CSV).\n\n"
            << rc.str() << "\nGeometric mean of the reconstruct ray cap: " << fmt(geometric_mean(recon_caps), 2)
            << " over " << recon_caps.size() << " of " << summaries[si].size()
+           << " scenes; of the cap within reach " << fmt(geometric_mean(reach_caps), 2) << " over "
+           << reach_caps.size() << " of " << summaries[si].size()
            << " scenes; of uniform time / reconstruction time " << fmt(geometric_mean(recon_time_ratios), 2)
            << " over " << recon_time_ratios.size() << " of " << summaries[si].size()
            << " scenes; of the ray ratio from adaptive's samples " << fmt(geometric_mean(ar_ratios), 2) << " over "
@@ -333,7 +344,17 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                   "uniform's samples and from adaptive's): "
                << (gm_recon >= 16 && recon_best_rays.size() == summaries[si].size() ? "met" : "not met") << " ("
                << (std::isfinite(gm_recon) ? fmt(gm_recon, 2) : std::string("no scene has a ratio"))
-               << (recon_best_rays.size() < summaries[si].size() ? ", not every scene has a ratio" : "") << ")\n"
+               << (recon_best_rays.size() < summaries[si].size() ? ", not every scene has a ratio" : "") << ")";
+            if (!reach_caps.empty()) {
+                double gm_reach = geometric_mean(reach_caps);
+                md << "; the samples within each pixel's reach allow at most " << fmt(gm_reach, 2) << " over "
+                   << reach_caps.size() << " of " << summaries[si].size() << " scenes ("
+                   << (gm_reach < 16 ? "below the goal: no reconstruction by the thin-lens rule with these fallbacks "
+                                       "reaches it on these scenes"
+                                     : "the goal lies within it")
+                   << ")";
+            }
+            md << "\n"
                << "- reconstruction never slower than uniform at equal RMSE (its better way per scene): "
                << (recon_slower == 0 && recon_unreached == 0 ? "met" : "not met") << " (slower on "
                << recon_slower << ", not reached on " << recon_unreached << " of " << summaries[si].size()

@@ -147,6 +147,17 @@ double reconstruct_cap(const std::vector<std::pair<int, double>> &kept, double t
     return (double)n / m;
 }
 
+double reach_cap(const std::vector<double> &err2, const std::vector<double> &reach)
+{
+    double all = 0, within = 0;
+    for (size_t i = 0; i < err2.size() && i < reach.size(); i++) {
+        double g = std::isfinite(reach[i]) && reach[i] > 1 ? reach[i] : 1.0;
+        all += err2[i];
+        within += err2[i] / g;
+    }
+    return all > 0 && within > 0 ? all / within : NAN;
+}
+
 double breakeven_factor(const std::vector<ExtraPoint> &pts, double target, double uniform_rays,
                         double ray_s, Reach *reach)
 {

@@ -63,6 +63,20 @@ double geometric_mean(const std::vector<double> &v);
 double reconstruct_cap(const std::vector<std::pair<int, double>> &kept, double target, int n,
                        bool &extended);
 
+// The ray ratio any reconstruction by the thin-lens rule can reach at most,
+// from how far each pixel's samples reach (the `reach` channel:
+// dof_reconstruct_pixel_reach, 1 where reconstruction keeps the pixel's own
+// mean).  A pixel whose lens integral sees the image area g (in pixels)
+// draws on about g times its own samples, so with its squared error
+// falling as one over the samples drawn on (uniform sampling's falls at
+// least that fast) reconstruction at M spp has there at least uniform's
+// error at M g, e / g (M / N) for uniform's error e at N.  Uniform's
+// squared error over the image at N is then reached no sooner than at M =
+// N sum(e / g) / sum(e), and the ratio is at most sum(e) / sum(e / g).
+// err2 and reach per pixel, alike in length; a reach below 1 or not finite
+// counts as 1.  NAN where the errors sum to no more than 0.
+double reach_cap(const std::vector<double> &err2, const std::vector<double> &reach);
+
 // Where a method that spends seconds beside its camera rays (reconstruction:
 // its reconstruction, and the recording of its samples) pays at equal wall
 // time.  Each point of the method gives its camera rays, those extra

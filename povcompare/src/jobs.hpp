@@ -25,7 +25,7 @@
 namespace pc {
 
 // The version of the plan and result files; merge refuses any other.
-constexpr int kJobFormatVersion = 4;
+constexpr int kJobFormatVersion = 5;
 
 // One job of a plan: its id (a file name: DIR/jobs/ID.json) and what it
 // renders (its own settings: the scene, a variant, a size).

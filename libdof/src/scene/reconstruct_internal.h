@@ -37,6 +37,8 @@ typedef struct border_test {
 /* two depths whose motions over the lens differ by less than this (px)
  * are one surface (same_surface) */
 #define MERGE_PX 0.5
+/* dof_reconstruct_options.depth_tolerance's default */
+#define DOF_RECON_DEFAULT_TOLERANCE 0.02
 
 #define BORDER_SLACK 1.0
 #define BORDER_Q 32
@@ -240,6 +242,11 @@ void dof__recon_neighbour_shifts(const float *crange, int w, int h, int x, int y
 /* A pixel's spp samples' radiance summed into sum, all of them or (t not
  * NULL) those whose lens points would show what was not traced; how many. */
 int dof__recon_own_sum(const dof_lf_sample *s, int spp, const border_test *t, double sum[3]);
+/* The variance of the mean of n samples' radiance (the unbiased sample
+ * variance of R, G and B over n, averaged over the three) into *v; 0 (and
+ * *v untouched) where it tells none: n < 2, or a radiance saturated to
+ * FLT_MAX. */
+int dof__recon_mean_variance(const dof_lf_sample *s, int n, double *v);
 
 /* dof__recon_own_sum over the pixels at Chebyshev distance ring from
  * (x, y) (pixel p's samples from first[p], or p spp when first is NULL);

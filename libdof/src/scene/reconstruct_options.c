@@ -11,7 +11,7 @@
 #define MAX_VIEWS 4096
 #define MAX_CELLS 4
 #define DEFAULT_MAX_VIEWS DOF_RECONSTRUCT_DEFAULT_MAX_VIEWS
-#define DEFAULT_TOLERANCE 0.02
+#define DEFAULT_TOLERANCE DOF_RECON_DEFAULT_TOLERANCE
 #define DEFAULT_SHARP_PX 1.0
 
 double dof_reconstruct_shift(const dof_camera *cam, double z)
@@ -24,6 +24,29 @@ double dof_reconstruct_shift(const dof_camera *cam, double z)
     return (1.0 / z - cam->inv_focus) / pitch;
 }
 
+int dof__recon_mean_variance(const dof_lf_sample *s, int n, double *v)
+{
+    double m[3] = {0, 0, 0}, q = 0;
+    int k, c, saturated = 0;
+    if (n < 2)
+        return 0;
+    dof__recon_own_sum(s, n, NULL, m);
+    for (c = 0; c < 3; c++)
+        m[c] /= n;
+    /* squares about the mean, not the mean of squares: no cancellation */
+    for (k = 0; k < n; k++) {
+        double dr = s[k].r - m[0], dg = s[k].g - m[1], db = s[k].b - m[2];
+        q += dr * dr + dg * dg + db * db;
+        saturated |= !(s[k].r < FLT_MAX && s[k].g < FLT_MAX && s[k].b < FLT_MAX);
+    }
+    /* a radiance saturated to FLT_MAX (the renderer's float) or beyond
+     * tells no variance, and would swamp every other pixel's */
+    if (saturated)
+        return 0;
+    *v = q / (3.0 * (n - 1) * n);
+    return 1;
+}
+
 /* The kept pixels' variance and every pixel's, added to sums[0] and
  * sums[1]: pixel p's n samples from samples + (first ? first[p] : p spp). */
 static void kept_sums(const dof_lf_sample *samples, int spp, const size_t *first,
@@ -34,24 +57,9 @@ static void kept_sums(const dof_lf_sample *samples, int spp, const size_t *first
     for (p = 0; p < npixels; p++) {
         const dof_lf_sample *s = samples + (first ? first[p] : p * (size_t)spp);
         const int n = first ? (int)(first[p + 1] - first[p]) : spp;
-        double m[3] = {0, 0, 0}, q = 0, v;
-        int k, c, saturated = 0;
-        if (n < 2)
+        double v;
+        if (!dof__recon_mean_variance(s, n, &v))
             continue;
-        dof__recon_own_sum(s, n, NULL, m);
-        for (c = 0; c < 3; c++)
-            m[c] /= n;
-        /* squares about the mean, not the mean of squares: no cancellation */
-        for (k = 0; k < n; k++) {
-            double dr = s[k].r - m[0], dg = s[k].g - m[1], db = s[k].b - m[2];
-            q += dr * dr + dg * dg + db * db;
-            saturated |= !(s[k].r < FLT_MAX && s[k].g < FLT_MAX && s[k].b < FLT_MAX);
-        }
-        /* a radiance saturated to FLT_MAX (the renderer's float) or beyond
-         * tells no variance, and would swamp every other pixel's */
-        if (saturated)
-            continue;
-        v = q / (3.0 * (n - 1) * n);
         all += v;
         if (kinds[p] >= DOF_RECON_FIXED && kinds[p] <= DOF_RECON_COMPLEX)
             kept += v;

@@ -1,0 +1,121 @@
+/* The most any reconstruction by the thin-lens rule can gain: how many
+ * traced samples lie within a pixel's reach (dof_scene.h,
+ * dof_reconstruct_pixel_reach and dof_reconstruct_reach_sums;
+ * docs/reconstruction.md, "What the samples within reach allow"). */
+#include "reconstruct_internal.h"
+
+#include <float.h>
+#include <math.h>
+
+/* The aperture's widths along the image's x and y and its area, in
+ * metres of lens.  A disk is exact; a square or a polygon from its
+ * vertices (rotated as the camera turns them). */
+static void aperture_extent(const dof_camera *cam, double *wx, double *wy, double *area)
+{
+    const double R = cam->lens_radius;
+    double vx[DOF_MAX_BLADES + 1], vy[DOF_MAX_BLADES + 1];
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, a = 0;
+    int n, i;
+    if (cam->lens.aperture == DOF_APERTURE_SQUARE) {
+        static const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+        n = 4;
+        for (i = 0; i < 4; i++) {
+            vx[i] = cam->rot_c * sx[i] - cam->rot_s * sy[i];
+            vy[i] = cam->rot_s * sx[i] + cam->rot_c * sy[i];
+        }
+    } else if (cam->lens.aperture == DOF_APERTURE_POLYGON) {
+        n = cam->poly_n;
+        for (i = 0; i < n; i++) {
+            vx[i] = cam->poly_x[i];
+            vy[i] = cam->poly_y[i];
+        }
+    } else {
+        *wx = *wy = 2 * R;
+        *area = 3.14159265358979323846 * R * R;
+        return;
+    }
+    for (i = 0; i < n; i++) {
+        int j = (i + 1) % n;
+        x0 = vx[i] < x0 ? vx[i] : x0;
+        x1 = vx[i] > x1 ? vx[i] : x1;
+        y0 = vy[i] < y0 ? vy[i] : y0;
+        y1 = vy[i] > y1 ? vy[i] : y1;
+        a += vx[i] * vy[j] - vx[j] * vy[i];
+    }
+    *wx = (x1 - x0) * R;
+    *wy = (y1 - y0) * R;
+    *area = fabs(a) * 0.5 * R * R;
+}
+
+/* The image area (pixels) whose samples one surface of shift c can bring
+ * into a pixel: the pixel (1 x 1) grown by the blur kernel, the aperture
+ * scaled by |c|; for a convex kernel of widths kx, ky and area A that is
+ * 1 + kx + ky + A. */
+static double reach_area(double c, double wx, double wy, double area)
+{
+    c = fabs(c);
+    return 1.0 + c * (wx + wy) + c * c * area;
+}
+
+double dof_reconstruct_pixel_reach(const dof_camera *cam, const dof_lf_sample *s, int n,
+                                   unsigned char kind)
+{
+    double wx, wy, area, cmin = INFINITY, cmax = -INFINITY, zmin = INFINITY, zmax = 0, span;
+    int k;
+    if (!cam || !s || n < 1)
+        return -1;
+    if (kind >= DOF_RECON_FIXED && kind <= DOF_RECON_COMPLEX)
+        return 1;
+    if (cam->lens_radius == 0)
+        return 1;
+    for (k = 0; k < n; k++) {
+        double z = s[k].z, c;
+        if (!(z > 0))
+            continue;
+        c = dof_reconstruct_shift(cam, z);
+        cmin = c < cmin ? c : cmin;
+        cmax = c > cmax ? c : cmax;
+        zmin = z < zmin ? z : zmin;
+        zmax = z > zmax ? z : zmax;
+    }
+    if (!(cmin <= cmax))
+        return 1;
+    aperture_extent(cam, &wx, &wy, &area);
+    span = 2.0 * lens_reach(cam);
+    /* one surface (the larger area of its ends: a slanted surface's samples
+     * reach as far as its most blurred part), else the nearest surface's:
+     * it decides which lens points see it and which see what lies behind,
+     * and only rays within its own blur of the pixel tell that */
+    if ((cmax - cmin) * span < MERGE_PX ||
+        (isfinite(zmax) && zmax <= zmin * (1.0 + DOF_RECON_DEFAULT_TOLERANCE)))
+        return reach_area(fabs(cmin) > fabs(cmax) ? cmin : cmax, wx, wy, area);
+    return reach_area(cmax, wx, wy, area);
+}
+
+dof_status dof_reconstruct_reach_sums(const dof_camera *cam, const dof_lf_sample *samples, int spp,
+                                      const size_t *first, const unsigned char *kinds,
+                                      size_t npixels, double sums[2])
+{
+    double within = 0, all = 0;
+    size_t p;
+    if (!cam || !samples || !kinds || !sums)
+        return DOF_ERR_NULL;
+    if (first) {
+        for (p = 0; p < npixels; p++)
+            if (!(first[p + 1] > first[p]))
+                return DOF_ERR_OUT_OF_RANGE;
+    } else if (spp < 1)
+        return DOF_ERR_OUT_OF_RANGE;
+    for (p = 0; p < npixels; p++) {
+        const dof_lf_sample *s = samples + (first ? first[p] : p * (size_t)spp);
+        const int n = first ? (int)(first[p + 1] - first[p]) : spp;
+        double v;
+        if (!dof__recon_mean_variance(s, n, &v))
+            continue;
+        all += v;
+        within += v / dof_reconstruct_pixel_reach(cam, s, n, kinds[p]);
+    }
+    sums[0] = within;
+    sums[1] = all;
+    return DOF_OK;
+}
