@@ -324,7 +324,7 @@ static double overlap(double a, double b, double lo, double hi)
  * scores only the pixels within band px of the border, over `seeds`
  * renders. */
 static double card_case(double cx0, double cx1, double hy, double zc, int band, int seeds,
-                        int max_views, int check_tiers, int counts_mode)
+                        int max_views, int check_tiers, int counts_mode, double below)
 {
     static uint32_t counts[96 * 64];
     double rays = 0, r1;
@@ -494,7 +494,8 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
          * 480, which tests/blur_metric.sh measures; docs/reconstruction.md,
          * "Per-pixel counts".) */
         EXPECT(!n_in || fabs(m_in / n_in - 1) <= 0.002, "card: interior off by %g", m_in / n_in - 1);
-        EXPECT(e_r < e_u / 2, "card: reconstruction RMSE %g not below half uniform's %g", e_r, e_u);
+        EXPECT(e_r < below * e_u, "card: reconstruction RMSE %g not below %g of uniform's %g", e_r,
+               below, e_u);
         EXPECT(fabs(m_rec / m_ref - 1) <= 0.002, "card: mean off by %g", m_rec / m_ref - 1);
     }
     dof_scene_free(sc);
@@ -504,9 +505,16 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
 static void test_card(void)
 {
     double e64, et, e_uni, e_plan, e_chk, e_32;
-    e_uni = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 0);
+    e_uni = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 0, 0.5);
+    /* A card blurred by 2 px: its edge pixels take the card's coverage
+     * from every ray within its blur, hit or miss (COVER_PX,
+     * reconstruct_cover.c), not from the count of its samples landing in
+     * each view.  Over these 8 seeds RMSE 0.00540 against uniform's
+     * 0.01077 (0.50); counted in the views, 0.00658 (0.61): below 0.56 of
+     * uniform's tells the two apart. */
+    card_case(-0.1, 0.1, 0.07, 1.087, 0, 8, 0, 0, 0, 0.56);
     /* the frame's left edge is at x = -0.18 at 0.5 m */
-    card_case(-0.3, -0.08, 0.035, 0.5, 12, 8, 0, 0, 0);
+    card_case(-0.3, -0.08, 0.035, 0.5, 12, 8, 0, 0, 0, 0.5);
     /* A smaller card at 0.18 m (CoC 24 px; its blur ends 15 px from the
      * border): its edge pixels take 256 views, 1.5 px apart in its edge's
      * motion; with 64 they are 3 px apart and its blur is a sum of 64
@@ -518,8 +526,8 @@ static void test_card(void)
      * stood in for it, the mean was +0.44 %.  The cards are 1 um thick:
      * a 1 mm card's edges, which the exact convolution leaves out, add
      * about +0.15 % of light at this blur (docs/reconstruction.md). */
-    e64 = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 64, 0, 0);
-    et = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 0, 1, 0);
+    e64 = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 64, 0, 0, 0.5);
+    et = card_case(-0.01, 0.01, 0.006, 0.18, 0, 8, 0, 1, 0, 0.5);
     printf("large blur: RMSE with 64 views %.5f, with the default tiers %.5f (%.2f)\n", e64, et,
            et / e64);
     EXPECT(et < 0.8 * e64, "large blur: the tiers' RMSE %g not below 0.8 of 64 views' %g", et, e64);
@@ -527,15 +535,15 @@ static void test_card(void)
      * for 16 spp, and from a checkerboard of 1 and 31 samples, whose
      * one-sample pixels' samples weigh 16 each: the same promises (RMSE
      * below half the adaptive render's, mean within 0.2 %) */
-    e_plan = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 1);
-    e_chk = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 2);
+    e_plan = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 1, 0.5);
+    e_chk = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 2, 0.5);
     /* twice the samples, each weighing half: better than 16, and its mean
      * within 0.2 % (weighed as 1 each, every coverage would double) */
-    e_32 = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 3);
+    e_32 = card_case(-0.05, 0.05, 0.035, 0.5, 0, 8, 0, 0, 3, 0.5);
     EXPECT(e_32 < e_uni, "32 a pixel: RMSE %g not below 16 spp's %g", e_32, e_uni);
     /* a card blurred by 8 px, 70 x 50 px: the plan traces its interior once
      * a pixel */
-    card_case(-0.12, 0.12, 0.085, 0.457, 0, 4, 0, 0, 1);
+    card_case(-0.12, 0.12, 0.085, 0.457, 0, 4, 0, 0, 1, 0.5);
     printf("per-pixel counts: RMSE from the plan %.2f, from the checkerboard %.2f of uniform "
            "reconstruction's at 16 spp\n", e_plan / e_uni, e_chk / e_uni);
     /* The plan traces about a quarter of uniform's rays here (the card's

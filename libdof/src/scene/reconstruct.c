@@ -582,7 +582,8 @@ static ALWAYS_INLINE void cell_behind_own(recon *rc, size_t p, size_t ci, size_t
  * behind).  Behind: the cell's second surface, else the farthest one
  * around (a hole behind a nearer edge shows what lies behind that edge),
  * else the front itself. */
-static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw, double v[3])
+static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw, double v[3],
+                                       view_cover *vc)
 {
     const layer *f = &rc->fr[ci], *behind = &rc->bk[ci], *bk;
     double a, nf = COUNT(*f) ? f->w : 0;
@@ -622,6 +623,29 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     v[0] = mix(a, f->r / nf, bk->r / bk->w);
     v[1] = mix(a, f->g / nf, bk->g / bk->w);
     v[2] = mix(a, f->b / nf, bk->b / bk->w);
+    if (vc) {
+        /* the pixel's own surface: its coverage here, and what lies
+         * behind it; or it is absent, the cell showing what lies beyond
+         * it; or something nearer covers the cell, and the cell tells
+         * nothing of its coverage */
+        if (same_surface(rule, f->z, of->z) || same_surface(rule, f->zfar, of->zfar) ||
+            (f->z >= of->z && f->z <= of->zfar)) {
+            vc->a += a;
+            vc->na++;
+            if (bk != f) {
+                vc->beside[0] += bk->r / bk->w;
+                vc->beside[1] += bk->g / bk->w;
+                vc->beside[2] += bk->b / bk->w;
+                vc->nb++;
+            }
+        } else if (f->z > of->zfar) {
+            vc->na++;
+            vc->beside[0] += v[0];
+            vc->beside[1] += v[1];
+            vc->beside[2] += v[2];
+            vc->nb++;
+        }
+    }
     return 1;
 }
 
@@ -634,6 +658,7 @@ static ALWAYS_INLINE void pixel_in_view(recon *rc, int t, const double lv[2], in
     size_t p = (size_t)y * rc->w + (size_t)x;
     double r = 0, g = 0, b = 0;
     int cy, cx, got = 0;
+    view_cover vc = {0, {0, 0, 0}, 0, 0};
     if (rc->fallback[p] || rc->tier[p] != t)
         return;   /* it keeps its own mean whatever the views show,
                      or takes another tier's views */
@@ -643,7 +668,7 @@ static ALWAYS_INLINE void pixel_in_view(recon *rc, int t, const double lv[2], in
         for (cx = 0; cx < cells; cx++) {
             size_t ci = ((size_t)y * cells + cy + 1) * (size_t)cw + (size_t)x * cells + cx + 1;
             double v[3];
-            if (!cell_in_view(rc, p, ci, (size_t)cw, v))
+            if (!cell_in_view(rc, p, ci, (size_t)cw, v, rc->cover[p] ? &vc : NULL))
                 continue;
             r += v[0];
             g += v[1];
@@ -663,6 +688,21 @@ static ALWAYS_INLINE void pixel_in_view(recon *rc, int t, const double lv[2], in
         b = m[2];
         if (stats_at(rc, x))
             rc->stats->empty_views++;
+    }
+    if (rc->cover[p]) {
+        /* the view's cells averaged, as its value is; a view whose cells
+         * did not all tell the coverage leaves the pixel to its views */
+        view_cover *pc = &rc->vcov[p];
+        if (vc.na == got) {
+            pc->a += vc.a / got;
+            pc->na++;
+        }
+        if (vc.nb) {
+            pc->beside[0] += vc.beside[0] / vc.nb;
+            pc->beside[1] += vc.beside[1] / vc.nb;
+            pc->beside[2] += vc.beside[2] / vc.nb;
+            pc->nb++;
+        }
     }
     rc->acc[p][0] += r / got;
     rc->acc[p][1] += g / got;
@@ -798,6 +838,8 @@ static void write_pixel(recon *rc, int x, int y)
         v[0] = rc->acc[p][0] / rc->nviews[p];
         v[1] = rc->acc[p][1] / rc->nviews[p];
         v[2] = rc->acc[p][2] / rc->nviews[p];
+        if (rc->cover[p] && rc->vcov[p].na == rc->nviews[p] && rc->vcov[p].nb)
+            dof__recon_cover(rc, p, x, y, v);
     }
     out[0] = to_pixel(v[0]);
     out[1] = to_pixel(v[1]);
@@ -845,6 +887,8 @@ static void recon_free(recon *rc)
     free(rc->ofr);
     free(rc->acc);
     free(rc->nviews);
+    free(rc->cover);
+    free(rc->vcov);
     free(rc->fallback);
     free(rc->bt);
     free(rc->vpart);

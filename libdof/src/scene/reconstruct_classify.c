@@ -132,6 +132,8 @@ static dof_status band_buffers(recon *rc)
     rc->tier = calloc(bh * w, 1);
     rc->acc = calloc(bh * w, sizeof *rc->acc);
     rc->nviews = calloc(bh * w, sizeof *rc->nviews);
+    rc->cover = calloc(bh * w, 1);
+    rc->vcov = calloc(bh * w, sizeof *rc->vcov);
     rc->fallback = calloc(bh * w, 1);
     rc->needed = calloc(nc + 1, 1);   /* and the dump cell, never needed */
     rc->plist = malloc(bh * w * sizeof *rc->plist);
@@ -140,7 +142,7 @@ static dof_status band_buffers(recon *rc)
     rc->vpart = calloc(bh * w, sizeof *rc->vpart);
     rc->qlens = malloc(2 * BORDER_Q * BORDER_Q * sizeof *rc->qlens);
     if (!rc->frs || !rc->bks || !rc->own || !rc->blur || !rc->tier || !rc->ofr || !rc->acc || !rc->nviews ||
-        !rc->fallback || !rc->needed || !rc->plist || !rc->nlist || !rc->bt || !rc->vpart || !rc->qlens)
+        !rc->cover || !rc->vcov || !rc->fallback || !rc->needed || !rc->plist || !rc->nlist || !rc->bt || !rc->vpart || !rc->qlens)
         return DOF_ERR_NO_MEMORY;
     return DOF_OK;
 }
@@ -164,6 +166,7 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
     of->z = z[0];
     of->zfar = (float)zfar;
     of->sharp = edge_blur(rc, z[0]) < sharp_px && edge_blur(rc, zfar) < sharp_px;
+    rc->cover[p] = !of->sharp && edge_blur(rc, z[0]) <= COVER_PX && edge_blur(rc, zfar) <= COVER_PX;
     of->a = (double)m / spp;
     for (k = 0; k < spp; k++) {
         double *t = s[k].z <= of->zfar ? of->f : of->rest;

@@ -37,6 +37,10 @@ typedef struct border_test {
 /* two depths whose motions over the lens differ by less than this (px)
  * are one surface (same_surface) */
 #define MERGE_PX 0.5
+/* a pixel whose own surface's edge moves at most this far (px) over the
+ * lens takes that surface's coverage from every ray within its reach,
+ * hit or miss (reconstruct_cover.c) */
+#define COVER_PX 3.0
 /* dof_reconstruct_options.depth_tolerance's default */
 #define DOF_RECON_DEFAULT_TOLERANCE 0.02
 
@@ -112,6 +116,15 @@ typedef struct own_front {
 } own_front;
 #define COUNT(l) ((l).n & ~FIXED_BIT)
 
+/* What a pixel's views said of its own nearest surface (own_front): its
+ * coverage summed over the views (na of them told it), and what lay
+ * beside or behind it, summed over the nb views that saw any
+ * (reconstruct_cover.c). */
+typedef struct view_cover {
+    double a, beside[3];
+    int na, nb;
+} view_cover;
+
 /* When two depths are one surface: within a relative tolerance, or
  * moving alike, their shifts over any two lens points differing by less
  * than MERGE_PX pixels (|1/z1 - 1/z2| k < MERGE_PX, k = the lens's widest
@@ -160,6 +173,9 @@ typedef struct recon {
     /* every buffer */
     double (*acc)[3];
     int *nviews;
+    unsigned char *cover;    /* the pixel takes its coverage from the rays
+                                within reach (COVER_PX) */
+    view_cover *vcov;
     unsigned char *fallback;
     float *shift, *own, *rowmax;
     float *crange;           /* every pixel's least and greatest shift */
@@ -242,6 +258,10 @@ void dof__recon_neighbour_shifts(const float *crange, int w, int h, int x, int y
 /* A pixel's spp samples' radiance summed into sum, all of them or (t not
  * NULL) those whose lens points would show what was not traced; how many. */
 int dof__recon_own_sum(const dof_lf_sample *s, int spp, const border_test *t, double sum[3]);
+/* Pixel p of the band (at x, y of the image), resolved from its views into v, with
+ * its nearest surface's coverage taken from the rays within reach
+ * (reconstruct_cover.c): v gains (a_rays - a_views) (front - beside). */
+void dof__recon_cover(const recon *rc, size_t p, int x, int y, double v[3]);
 /* The variance of the mean of n samples' radiance (the unbiased sample
  * variance of R, G and B over n, averaged over the three) into *v; 0 (and
  * *v untouched) where it tells none: n < 2, or a radiance saturated to
