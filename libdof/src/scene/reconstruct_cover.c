@@ -85,6 +85,11 @@ void dof__recon_cover(const recon *rc, size_t p, int x, int y, double v[3])
     if (!(w > 0))
         return;
     a = hit / w - vc->a / vc->na;
-    for (k = 0; k < 3; k++)
-        v[k] += a * (of->f[k] - vc->beside[k] / vc->nb);
+    for (k = 0; k < 3; k++) {
+        /* a radiance saturated to infinity makes no correction (0 x inf
+         * would be NaN) */
+        const double d = a * (of->f[k] - vc->beside[k] / vc->nb);
+        if (isfinite(d))
+            v[k] += d;
+    }
 }
