@@ -179,11 +179,17 @@ void test_reach_cap()
     report(near(c, 1.6), "reach-cap-below-1", "%.12g (1.6)", c);
     c = pc::reach_cap({2, 2}, {INFINITY, 4});
     report(near(c, 1.6), "reach-cap-infinite", "%.12g (1.6)", c);
-    // a pixel whose noise-corrected error is negative counts as it is
+    // a pixel whose noise-corrected error is negative counts as it is, and
+    // the ratio stays within [1, the widest reach]: 2 / 0 gives 3, 2.5 / 0.5
+    // = 5 gives 3, (0.5 - 0.4) / (0.5 - 0.4 / 4) = 0.1 / 0.4 gives 1
     c = pc::reach_cap({-1, 3}, {1, 3});
-    report(std::isnan(c), "reach-cap-no-error-within", "%.12g (NaN: 2 / 0)", c);
+    report(near(c, 3), "reach-cap-no-error-within", "%.12g (3)", c);
     c = pc::reach_cap({-0.5, 3}, {1, 3});
-    report(near(c, 5), "reach-cap-negative", "%.12g (5)", c);
+    report(near(c, 3), "reach-cap-negative", "%.12g (3)", c);
+    c = pc::reach_cap({0.5, -0.4}, {1, 4});
+    report(near(c, 1), "reach-cap-below-1-clamped", "%.12g (1)", c);
+    c = pc::reach_cap({1, 1, 2}, {2, 4, 8});
+    report(near(c, 4 / 1.0), "reach-cap-inside", "%.12g (4)", c);
     // no error: none
     c = pc::reach_cap({0, 0}, {2, 2});
     report(std::isnan(c), "reach-cap-none", "%.12g (NaN)", c);

@@ -513,6 +513,9 @@ static void test_card(void)
      * 0.01077 (0.50); counted in the views, 0.00658 (0.61): below 0.56 of
      * uniform's tells the two apart. */
     card_case(-0.1, 0.1, 0.07, 1.087, 0, 8, 0, 0, 0, 0.56);
+    card_case(-0.1, 0.1, 0.07, 1.087, 0, 8, 0, 0, 1, 1.0);
+    card_case(-0.1, 0.1, 0.07, 1.087, 0, 8, 0, 0, 2, 1.0);
+    card_case(-0.1, 0.1, 0.07, 1.087, 0, 8, 0, 0, 3, 1.0);
     /* the frame's left edge is at x = -0.18 at 0.5 m */
     card_case(-0.3, -0.08, 0.035, 0.5, 12, 8, 0, 0, 0, 0.5);
     /* A smaller card at 0.18 m (CoC 24 px; its blur ends 15 px from the
@@ -1497,7 +1500,15 @@ static void test_reach(void)
                "reach: NULL or no sample accepted");
         for (i = 0; i < S; i++)
             s[i].z = 0;
-        EXPECT(dof_reconstruct_pixel_reach(&cam, s, S, 0) == 1.0, "reach: no hit not 1");
+        EXPECT(dof_reconstruct_pixel_reach(&cam, s, S, 0) == 1.0, "reach: no valid depth not 1");
+        {
+            /* samples that hit nothing move as at infinity: that blur's area */
+            double g, want = hull_reach(&cam, dof_reconstruct_shift(&cam, INFINITY));
+            for (i = 0; i < S; i++)
+                s[i].z = INFINITY;
+            g = dof_reconstruct_pixel_reach(&cam, s, S, 0);
+            EXPECT(fabs(g / want - 1) < 1e-4 && g > 1, "reach at infinity: %.5f, the hull's %.5f", g, want);
+        }
         {
             /* the sums: pixels of known variance, each with its reach */
             enum { N = 4 };

@@ -560,14 +560,16 @@ dof_status dof_reconstruct_kept_sums(const struct dof_lf_sample *samples, int sp
  * the pixel grown by it, of area 1 + kx + ky + A (the kernel's widths
  * along x and y and its area; pi D^2 / 4 + 2 D + 1 for a disk of D px).
  * The pixel's n samples (s, as dof_reconstruct_rows reads them) give its
- * least and greatest shift: one surface (within the default depth
- * tolerance, or moving alike over the lens) takes the larger area of the
- * two; two surfaces take the nearer one's, since it decides which lens
+ * least and greatest shift: one surface (its depths within the default
+ * depth tolerance of each other, or its shifts moving less than half a
+ * pixel apart over the lens) takes the larger area of the two; two surfaces take the nearer one's, since it decides which lens
  * points see it and which see what lies behind, and only rays within its
  * blur of the pixel tell that (a model: an estimator that knew the edge
  * to be straight could draw on more).  1 for a pixel reconstruction keeps as its own
  * mean (kind 1-4, dof_reconstruct_kind) or a pinhole camera, and where no
- * sample hit anything; -1 for NULL or n < 1. */
+ * sample has a depth > 0 (a sample that hit nothing has depth INFINITY
+ * and reaches as far as the blur at infinity, as the reconstruction moves
+ * it); -1 for NULL or n < 1. */
 double dof_reconstruct_pixel_reach(const dof_camera *cam, const struct dof_lf_sample *s, int n,
                                    unsigned char kind);
 

@@ -876,7 +876,8 @@ static int reconstruct(const options *o, render *r)
                                            r->j.opt.spp, r->first ? r->first + p0 : NULL,
                                            r->kinds + p0, (size_t)r->cam0.width, rrow);
             if (st != DOF_OK || rst != DOF_OK) {
-                fprintf(stderr, "%s: the kept pixels' share: %s\n", prog,
+                fprintf(stderr, "%s: %s: %s\n", prog,
+                        st != DOF_OK ? "the kept pixels' share" : "the bound within reach",
                         dof_status_string(st != DOF_OK ? st : rst));
                 status = 1;
                 break;

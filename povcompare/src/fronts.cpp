@@ -149,13 +149,18 @@ double reconstruct_cap(const std::vector<std::pair<int, double>> &kept, double t
 
 double reach_cap(const std::vector<double> &err2, const std::vector<double> &reach)
 {
-    double all = 0, within = 0;
+    double all = 0, within = 0, gmax = 1;
     for (size_t i = 0; i < err2.size() && i < reach.size(); i++) {
         double g = std::isfinite(reach[i]) && reach[i] > 1 ? reach[i] : 1.0;
         all += err2[i];
         within += err2[i] / g;
+        gmax = std::max(gmax, g);
     }
-    return all > 0 && within > 0 ? all / within : NAN;
+    if (!(all > 0))
+        return NAN;
+    // noise-corrected errors may be negative pixel by pixel: the ratio is
+    // never below 1 nor above the widest reach
+    return within > 0 ? std::min(gmax, std::max(1.0, all / within)) : gmax;
 }
 
 double breakeven_factor(const std::vector<ExtraPoint> &pts, double target, double uniform_rays,

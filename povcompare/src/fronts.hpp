@@ -73,8 +73,11 @@ double reconstruct_cap(const std::vector<std::pair<int, double>> &kept, double t
 // error at M g, e / g (M / N) for uniform's error e at N.  Uniform's
 // squared error over the image at N is then reached no sooner than at M =
 // N sum(e / g) / sum(e), and the ratio is at most sum(e) / sum(e / g).
-// err2 and reach per pixel, alike in length; a reach below 1 or not finite
-// counts as 1.  NAN where the errors sum to no more than 0.
+// err2 and reach per pixel, alike in length (the shorter's length is
+// read); a reach below 1 or not finite counts as 1.  Errors with the
+// reference's noise taken out may be negative pixel by pixel, so the ratio
+// is clamped to [1, the widest reach] (the widest reach where the divided
+// sum is no more than 0).  NAN where the errors sum to no more than 0.
 double reach_cap(const std::vector<double> &err2, const std::vector<double> &reach);
 
 // Where a method that spends seconds beside its camera rays (reconstruction:

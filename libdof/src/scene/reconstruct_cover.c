@@ -25,6 +25,8 @@ void dof__recon_cover(const recon *rc, size_t p, int x, int y, double v[3])
     const int t = rc->tier[p], nv = rc->tcount[t];
     const double *vl = rc->vlens + 2 * (size_t)rc->toff[t];
     const double cf = (1.0 / of->z - rc->cam->inv_focus) / rc->pitch;
+    const double cfar = (1.0 / of->zfar - rc->cam->inv_focus) / rc->pitch;
+    const int own = pix_count(rc, (size_t)y * rc->w + (size_t)x);
     const double x0 = x, x1 = x + 1.0, y0 = y, y1 = y + 1.0;
     double lx0 = INFINITY, lx1 = -INFINITY, ly0 = INFINITY, ly1 = -INFINITY;
     double w = 0, hit = 0, a;
@@ -35,8 +37,10 @@ void dof__recon_cover(const recon *rc, size_t p, int x, int y, double v[3])
         ly0 = fmin(ly0, vl[2 * j + 1]);
         ly1 = fmax(ly1, vl[2 * j + 1]);
     }
-    /* a crossing moves at most |c| 2 lmax between any two lens points */
-    reach = (int)ceil(fabs(cf) * 2.0 * rc->lmax) + 1;
+    /* a crossing moves at most |c| 2 lmax between any two lens points: a
+     * miss by cf, a hit by its own shift, at most the surface's farthest
+     * end's */
+    reach = (int)ceil(fmax(fabs(cf), fabs(cfar)) * 2.0 * rc->lmax) + 1;
     for (qy = y - reach; qy <= y + reach; qy++) {
         if (qy < 0 || qy >= rc->cam->height)
             continue;
@@ -51,7 +55,14 @@ void dof__recon_cover(const recon *rc, size_t p, int x, int y, double v[3])
             first = pix_first(rc, gq);
             s = rc->samples + first;
             n = pix_count(rc, gq);
-            wq = 1.0 / n;   /* the pixel's samples stand for one pixel's rays */
+            /* Each pixel's samples stand for one pixel's rays, so with
+             * per-pixel counts a sample weighs 1/n.  Counts far apart
+             * make a few heavy samples decide the ratio (a checkerboard
+             * of 1 and 31 samples: +0.3 % on a card blurred by 2 px):
+             * then the views' counts stay. */
+            if (2 * n < own || n > 2 * own)
+                return;
+            wq = 1.0 / n;
             for (k = 0; k < n; k++) {
                 const double z = s[k].z;
                 double c, ax, bx, ay, by;

@@ -1,6 +1,7 @@
 /* The reconstruction's public helpers beside dof_reconstruct_rows: a
- * depth's shift, the options it uses, bands of equal work, and the kept
- * pixels' share of the samples' variance (dof_scene.h). */
+ * depth's shift, the options it uses, bands of equal work, and the sums
+ * of the samples' variance behind the kept pixels' share and the bound
+ * within reach (dof_scene.h). */
 #include "reconstruct_internal.h"
 
 #include <float.h>
@@ -47,12 +48,15 @@ int dof__recon_mean_variance(const dof_lf_sample *s, int n, double *v)
     return 1;
 }
 
-/* The kept pixels' variance and every pixel's, added to sums[0] and
- * sums[1]: pixel p's n samples from samples + (first ? first[p] : p spp). */
-static void kept_sums(const dof_lf_sample *samples, int spp, const size_t *first,
-                      const unsigned char *kinds, size_t npixels, double sums[2])
+/* Every pixel's variance of its mean, added to sums[1], and the same
+ * weighted, to sums[0]: by 1 for a kept pixel and 0 for the others
+ * (cam NULL: the kept sums), or by one over its reach (the reach sums).
+ * Pixel p's n samples from samples + (first ? first[p] : p spp). */
+static void variance_sums(const dof_camera *cam, const dof_lf_sample *samples, int spp,
+                          const size_t *first, const unsigned char *kinds, size_t npixels,
+                          double sums[2])
 {
-    double kept = 0, all = 0;
+    double weighted = 0, all = 0;
     size_t p;
     for (p = 0; p < npixels; p++) {
         const dof_lf_sample *s = samples + (first ? first[p] : p * (size_t)spp);
@@ -61,15 +65,19 @@ static void kept_sums(const dof_lf_sample *samples, int spp, const size_t *first
         if (!dof__recon_mean_variance(s, n, &v))
             continue;
         all += v;
-        if (kinds[p] >= DOF_RECON_FIXED && kinds[p] <= DOF_RECON_COMPLEX)
-            kept += v;
+        if (cam)
+            weighted += v / dof_reconstruct_pixel_reach(cam, s, n, kinds[p]);
+        else if (kinds[p] >= DOF_RECON_FIXED && kinds[p] <= DOF_RECON_COMPLEX)
+            weighted += v;
     }
-    sums[0] += kept;
+    sums[0] += weighted;
     sums[1] += all;
 }
 
-dof_status dof_reconstruct_kept_sums(const dof_lf_sample *samples, int spp, const size_t *first,
-                                     const unsigned char *kinds, size_t npixels, double sums[2])
+/* The layout both sums refuse: a NULL array, spp < 1 without offsets, or
+ * offsets that leave a pixel empty. */
+static dof_status sums_layout(const dof_lf_sample *samples, int spp, const size_t *first,
+                              const unsigned char *kinds, size_t npixels, const double *sums)
 {
     size_t p;
     if (!samples || !kinds || !sums)
@@ -80,9 +88,30 @@ dof_status dof_reconstruct_kept_sums(const dof_lf_sample *samples, int spp, cons
                 return DOF_ERR_OUT_OF_RANGE;
     } else if (spp < 1)
         return DOF_ERR_OUT_OF_RANGE;
+    return DOF_OK;
+}
+
+dof_status dof_reconstruct_kept_sums(const dof_lf_sample *samples, int spp, const size_t *first,
+                                     const unsigned char *kinds, size_t npixels, double sums[2])
+{
+    dof_status st = sums_layout(samples, spp, first, kinds, npixels, sums);
+    if (st != DOF_OK)
+        return st;
     sums[0] = sums[1] = 0;
     if (first || spp > 1)
-        kept_sums(samples, spp, first, kinds, npixels, sums);
+        variance_sums(NULL, samples, spp, first, kinds, npixels, sums);
+    return DOF_OK;
+}
+
+dof_status dof_reconstruct_reach_sums(const dof_camera *cam, const dof_lf_sample *samples, int spp,
+                                      const size_t *first, const unsigned char *kinds,
+                                      size_t npixels, double sums[2])
+{
+    dof_status st = cam ? sums_layout(samples, spp, first, kinds, npixels, sums) : DOF_ERR_NULL;
+    if (st != DOF_OK)
+        return st;
+    sums[0] = sums[1] = 0;
+    variance_sums(cam, samples, spp, first, kinds, npixels, sums);
     return DOF_OK;
 }
 

@@ -1,7 +1,8 @@
 /* The most any reconstruction by the thin-lens rule can gain: how many
  * traced samples lie within a pixel's reach (dof_scene.h,
- * dof_reconstruct_pixel_reach and dof_reconstruct_reach_sums;
- * docs/reconstruction.md, "What the samples within reach allow"). */
+ * dof_reconstruct_pixel_reach; its sums over an image are in
+ * reconstruct_options.c; docs/reconstruction.md, "What the samples within
+ * reach allow"). */
 #include "reconstruct_internal.h"
 
 #include <float.h>
@@ -90,32 +91,4 @@ double dof_reconstruct_pixel_reach(const dof_camera *cam, const dof_lf_sample *s
         (isfinite(zmax) && zmax <= zmin * (1.0 + DOF_RECON_DEFAULT_TOLERANCE)))
         return reach_area(fabs(cmin) > fabs(cmax) ? cmin : cmax, wx, wy, area);
     return reach_area(cmax, wx, wy, area);
-}
-
-dof_status dof_reconstruct_reach_sums(const dof_camera *cam, const dof_lf_sample *samples, int spp,
-                                      const size_t *first, const unsigned char *kinds,
-                                      size_t npixels, double sums[2])
-{
-    double within = 0, all = 0;
-    size_t p;
-    if (!cam || !samples || !kinds || !sums)
-        return DOF_ERR_NULL;
-    if (first) {
-        for (p = 0; p < npixels; p++)
-            if (!(first[p + 1] > first[p]))
-                return DOF_ERR_OUT_OF_RANGE;
-    } else if (spp < 1)
-        return DOF_ERR_OUT_OF_RANGE;
-    for (p = 0; p < npixels; p++) {
-        const dof_lf_sample *s = samples + (first ? first[p] : p * (size_t)spp);
-        const int n = first ? (int)(first[p + 1] - first[p]) : spp;
-        double v;
-        if (!dof__recon_mean_variance(s, n, &v))
-            continue;
-        all += v;
-        within += v / dof_reconstruct_pixel_reach(cam, s, n, kinds[p]);
-    }
-    sums[0] = within;
-    sums[1] = all;
-    return DOF_OK;
 }
