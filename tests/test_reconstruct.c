@@ -70,9 +70,11 @@ static dof_scene *parse(const char *text, int w, int h)
     return sc;
 }
 
-/* A w x h camera at the origin looking along +z: 50 mm at f/1.4 on the
- * default film, focused at `focus` m. */
-static dof_status make_camera(dof_camera *cam, int w, int h, double focus)
+/* A w x h camera at the origin looking along +z: 50 mm at f/f_number
+ * (0: a pinhole) on the default film, focused at `focus` m, its aperture
+ * `shape` with `blades` turned by `rotation`. */
+static dof_status make_lens_camera(dof_camera *cam, int w, int h, double f_number, double focus,
+                                   dof_aperture_shape shape, int blades, double rotation)
 {
     dof_camera_desc d;
     memset(&d, 0, sizeof d);
@@ -80,9 +82,18 @@ static dof_status make_camera(dof_camera *cam, int w, int h, double focus)
     d.height = h;
     d.look_at.z = 1;
     d.lens.focal_length = 0.05;
-    d.lens.f_number = 1.4;
+    d.lens.f_number = f_number;
     d.lens.focus_distance = focus;
+    d.lens.aperture = shape;
+    d.lens.blades = blades;
+    d.lens.rotation = rotation;
     return dof_camera_init(cam, &d);
+}
+
+/* The same at f/1.4 with a disk. */
+static dof_status make_camera(dof_camera *cam, int w, int h, double focus)
+{
+    return make_lens_camera(cam, w, h, 1.4, focus, DOF_APERTURE_DISK, 0, 0);
 }
 
 /* 1. The rule against the camera's own rays. */
@@ -1412,21 +1423,11 @@ static void test_reach(void)
     double worst = 0;
     memset(s, 0, sizeof s);
     for (a = 0; a < 3; a++) {
-        dof_camera_desc d;
         dof_camera cam;
         double zs[3] = {0.6, 1.1, 7.0}, g, want;
         int j;
-        memset(&d, 0, sizeof d);
-        d.width = 160;
-        d.height = 120;
-        d.look_at.z = 1;
-        d.lens.focal_length = 0.05;
-        d.lens.f_number = 2.8;
-        d.lens.focus_distance = 2.0;
-        d.lens.aperture = shapes[a];
-        d.lens.blades = a == 2 ? 6 : 0;
-        d.lens.rotation = a ? 0.3 : 0;
-        if (dof_camera_init(&cam, &d) != DOF_OK) {
+        if (make_lens_camera(&cam, 160, 120, 2.8, 2.0, shapes[a], a == 2 ? 6 : 0, a ? 0.3 : 0) !=
+            DOF_OK) {
             EXPECT(0, "reach: camera %s", names[a]);
             continue;
         }
@@ -1484,13 +1485,7 @@ static void test_reach(void)
     printf("reach: within %.2g of the hull of the camera's lens points\n", worst);
     {
         dof_camera pin, cam;
-        dof_camera_desc d;
-        memset(&d, 0, sizeof d);
-        d.width = 64;
-        d.height = 48;
-        d.look_at.z = 1;
-        d.lens.focal_length = 0.05;
-        EXPECT(dof_camera_init(&pin, &d) == DOF_OK &&
+        EXPECT(make_lens_camera(&pin, 64, 48, 0, 0, DOF_APERTURE_DISK, 0, 0) == DOF_OK &&
                    dof_reconstruct_pixel_reach(&pin, s, S, DOF_RECON_RESOLVED) == 1.0,
                "reach: a pinhole not 1");
         EXPECT(make_camera(&cam, 64, 48, 2.0) == DOF_OK, "reach: camera");
