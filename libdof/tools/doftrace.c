@@ -866,15 +866,14 @@ static int reconstruct(const options *o, render *r)
         double sum[2] = {0, 0}, row[2], reach[2] = {0, 0}, rrow[2];
         int yy;
         for (yy = r->margin; yy < r->margin + r->cam0.height && status == 0; yy++) {
+            /* the row's run: its samples and, with per-pixel counts, its offsets */
             const size_t p0 = (size_t)yy * (size_t)r->cam.width + (size_t)r->margin;
-            const dof_status st =
-                dof_reconstruct_kept_sums(r->first ? r->samples : r->samples + p0 * (size_t)r->j.opt.spp,
-                                          r->j.opt.spp, r->first ? r->first + p0 : NULL,
-                                          r->kinds + p0, (size_t)r->cam0.width, row);
-            const dof_status rst =
-                dof_reconstruct_reach_sums(&r->cam, r->first ? r->samples : r->samples + p0 * (size_t)r->j.opt.spp,
-                                           r->j.opt.spp, r->first ? r->first + p0 : NULL,
-                                           r->kinds + p0, (size_t)r->cam0.width, rrow);
+            const dof_lf_sample *rs = r->first ? r->samples : r->samples + p0 * (size_t)r->j.opt.spp;
+            const size_t *rf = r->first ? r->first + p0 : NULL;
+            const dof_status st = dof_reconstruct_kept_sums(rs, r->j.opt.spp, rf, r->kinds + p0,
+                                                            (size_t)r->cam0.width, row);
+            const dof_status rst = dof_reconstruct_reach_sums(&r->cam, rs, r->j.opt.spp, rf, r->kinds + p0,
+                                                              (size_t)r->cam0.width, rrow);
             if (st != DOF_OK || rst != DOF_OK) {
                 fprintf(stderr, "%s: %s: %s\n", prog,
                         st != DOF_OK ? "the kept pixels' share" : "the bound within reach",

@@ -380,7 +380,12 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
         // uniform's squared error per pixel at each spp, the reference's
         // noise in it; the reconstruct render's `kind` and `reach` channels
         // at each spp
-        std::vector<std::pair<int, cv::Mat>> uniform_err2, recon_kinds, recon_reach;
+        struct ReconChannels {
+            int spp;
+            cv::Mat kind, reach;
+        };
+        std::vector<std::pair<int, cv::Mat>> uniform_err2;
+        std::vector<ReconChannels> recon_channels;
         auto score = [&](Point p, const RunResult &r, const std::string &exr) {
             p.scene = sname;
             p.size = size;
@@ -398,12 +403,11 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
                 if (k.empty() || k.rows != h || k.cols != w)
                     throw std::runtime_error(exr + ": no channel `kind` of " + std::to_string(w) + " x " +
                                              std::to_string(h) + (why.empty() ? "" : ": " + why));
-                recon_kinds.push_back({p.spp, k});
                 cv::Mat g = read_exr_channel(exr, "reach", why);
                 if (g.empty() || g.rows != h || g.cols != w)
                     throw std::runtime_error(exr + ": no channel `reach` of " + std::to_string(w) + " x " +
                                              std::to_string(h) + (why.empty() ? "" : ": " + why));
-                recon_reach.push_back({p.spp, g});
+                recon_channels.push_back({p.spp, k, g});
             }
             p.ref_noise = noise;
             p.rmse_corr = std::sqrt(std::max(0.0, p.rmse * p.rmse - noise * noise));
@@ -558,11 +562,11 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
             // up to kSummarySpp (the sharp test depends on the samples)
             const cv::Mat *kinds = nullptr, *reach = nullptr;
             int kinds_spp = 0;
-            for (size_t i = 0; i < recon_kinds.size(); i++)
-                if (recon_kinds[i].first <= kSummarySpp && recon_kinds[i].first > kinds_spp) {
-                    kinds = &recon_kinds[i].second;
-                    reach = &recon_reach[i].second;
-                    kinds_spp = recon_kinds[i].first;
+            for (auto &c : recon_channels)
+                if (c.spp <= kSummarySpp && c.spp > kinds_spp) {
+                    kinds = &c.kind;
+                    reach = &c.reach;
+                    kinds_spp = c.spp;
                 }
             if (noise2.empty())
                 noise2 = cv::Mat::zeros(h, w, CV_64F);
@@ -586,6 +590,8 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
                         // at most 1 / reach of uniform's at the same spp
                         // (pc::reach_cap)
                         std::vector<double> e2, g;
+                        e2.reserve((size_t)w * h);
+                        g.reserve((size_t)w * h);
                         for (int y = 0; y < h; y++)
                             for (int x = 0; x < w; x++) {
                                 e2.push_back(own.at<double>(y, x));

@@ -628,8 +628,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
          * behind it; or it is absent, the cell showing what lies beyond
          * it; or something nearer covers the cell, and the cell tells
          * nothing of its coverage */
-        if (same_surface(rule, f->z, of->z) || same_surface(rule, f->zfar, of->zfar) ||
-            (f->z >= of->z && f->z <= of->zfar)) {
+        if (on_own_front(rule, of, f->z, f->zfar)) {
             vc->a += a;
             vc->na++;
             if (bk != f) {

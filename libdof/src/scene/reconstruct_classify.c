@@ -73,7 +73,7 @@ static dof_status sample_shifts(recon *rc)
             double c;
             if (!sample_ok(s))
                 return DOF_ERR_OUT_OF_RANGE;
-            c = (1.0 / (double)s->z - cam->inv_focus) / rc->pitch;
+            c = depth_shift(rc, s->z);
             shift[i] = s->fixed ? 0.0f : (float)c;
             if (fabs(shift[i]) > *rm)
                 *rm = fabsf(shift[i]);

@@ -24,8 +24,7 @@ void dof__recon_cover(const recon *rc, size_t p, int x, int y, double v[3])
     const view_cover *vc = &rc->vcov[p];
     const int t = rc->tier[p], nv = rc->tcount[t];
     const double *vl = rc->vlens + 2 * (size_t)rc->toff[t];
-    const double cf = (1.0 / of->z - rc->cam->inv_focus) / rc->pitch;
-    const double cfar = (1.0 / of->zfar - rc->cam->inv_focus) / rc->pitch;
+    const double cf = depth_shift(rc, of->z), cfar = depth_shift(rc, of->zfar);
     const int own = pix_count(rc, (size_t)y * rc->w + (size_t)x);
     const double x0 = x, x1 = x + 1.0, y0 = y, y1 = y + 1.0;
     double lx0 = INFINITY, lx1 = -INFINITY, ly0 = INFINITY, ly1 = -INFINITY;
@@ -67,8 +66,7 @@ void dof__recon_cover(const recon *rc, size_t p, int x, int y, double v[3])
                 const double z = s[k].z;
                 double c, ax, bx, ay, by;
                 int label, land = 0;
-                if (same_surface(&rc->rule, z, of->z) || same_surface(&rc->rule, z, of->zfar) ||
-                    (z >= of->z && z <= of->zfar)) {
+                if (on_own_front(&rc->rule, of, z, z)) {
                     label = 1;   /* it hit the surface: moved by its own shift */
                     c = rc->shift[first + (size_t)k];
                 } else if (z > of->zfar) {

@@ -143,6 +143,15 @@ static inline int same_surface(const same_rule *m, double z1, double z2)
            fabs(1.0 / z1 - 1.0 / z2) * m->k < MERGE_PX;
 }
 
+/* Whether depths z .. zfar (a layer's, or one sample's z = zfar) are a
+ * pixel's own nearest surface of: one surface with either of its ends,
+ * or within its depth range. */
+static inline int on_own_front(const same_rule *m, const own_front *of, double z, double zfar)
+{
+    return same_surface(m, z, of->z) || same_surface(m, zfar, of->zfar) ||
+           (z >= of->z && z <= of->zfar);
+}
+
 /* The farthest a lens point lies from the lens centre, m: the lens radius,
  * sqrt 2 times it at a square aperture's corners. */
 static inline double lens_reach(const dof_camera *cam)
@@ -234,11 +243,18 @@ static inline double square_half(const recon *rc, double w)
     return sqrt(w / rc->spp) * rc->cells / 2;
 }
 
+/* The shift of depth z (dof_reconstruct_shift, with the band's pitch):
+ * px a metre of lens offset. */
+static inline double depth_shift(const recon *rc, double z)
+{
+    return (1.0 / z - rc->cam->inv_focus) / rc->pitch;
+}
+
 /* How far (px) a surface at depth z moves between the lens's extremes:
  * the blur of its edge. */
 static inline double edge_blur(const recon *rc, double z)
 {
-    return fabs((1.0 / z - rc->cam->inv_focus) / rc->pitch) * 2.0 * rc->lmax;
+    return fabs(depth_shift(rc, z)) * 2.0 * rc->lmax;
 }
 
 /* The band's work before its views (reconstruct_classify.c): every
