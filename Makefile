@@ -160,10 +160,11 @@ $(SHARE_STAMP): FORCE
 FORCE:
 .PHONY: FORCE
 
-$(DOFTRACE): libdof/tools/doftrace.c libdof/tools/exr_write.c libdof/tools/exr_write.h \
+DOFTRACE_SRC := libdof/tools/doftrace.c libdof/tools/doftrace_recon.c libdof/tools/exr_write.c
+$(DOFTRACE): $(DOFTRACE_SRC) libdof/tools/doftrace.h libdof/tools/exr_write.h \
              $(wildcard libdof/include/*.h) $(LIB_A) $(SHARE_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(TOOL_CFLAGS) $(SEARCH_DEFS) $(PKG_EXR) libdof/tools/doftrace.c libdof/tools/exr_write.c \
+	$(CC) $(TOOL_CFLAGS) $(SEARCH_DEFS) $(PKG_EXR) $(DOFTRACE_SRC) \
 	    $(LIB_A) $(LIBS_EXR) -lpthread -lm $(EXTRA) -o $@
 
 $(B)/obj/pc/%.o: povcompare/src/%.cpp $(PC_HDR) $(wildcard libdof/include/*.h)

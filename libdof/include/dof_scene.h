@@ -460,8 +460,15 @@ typedef enum dof_reconstruct_kind {
                                  (border_pixels) */
     DOF_RECON_COMPLEX = 4,    /* its own mean: more than two surfaces
                                  (complex_pixels) */
-    DOF_RECON_PARTIAL = 5     /* near the border: views and its own samples
+    DOF_RECON_PARTIAL = 5,    /* near the border: views and its own samples
                                  (partial_pixels) */
+    DOF_RECON_UNIFORM = 6     /* its own mean: never written by
+                                 dof_reconstruct_rows; a renderer that skips
+                                 the reconstruction for the whole image,
+                                 because a pilot found little to gain
+                                 (dof_reconstruct_own_kind), marks its
+                                 pixels so.  Kept like kinds 1-4 by the sums
+                                 and the reach below */
 } dof_reconstruct_kind;
 
 typedef struct dof_reconstruct_stats {
@@ -513,7 +520,7 @@ dof_status dof_reconstruct_bands(const dof_camera *cam, const dof_lf_sample *sam
 
 /* What reconstruction can gain at most, from the samples themselves: the
  * share of the image's sampling variance held by the pixels it kept as
- * their own mean (kinds 1-4; `kinds` as dof_reconstruct_options.kinds
+ * their own mean (kinds 1-4 and 6; `kinds` as dof_reconstruct_options.kinds
  * wrote it, npixels of them, the samples laid out as for
  * dof_reconstruct_rows from the same first pixel).  A pixel's variance is
  * that of its own samples' mean (the unbiased sample variance of R, G and B
@@ -566,7 +573,7 @@ dof_status dof_reconstruct_kept_sums(const struct dof_lf_sample *samples, int sp
  * points see it and which see what lies behind, and only rays within its
  * blur of the pixel tell that (a model: an estimator that knew the edge
  * to be straight could draw on more).  1 for a pixel reconstruction keeps as its own
- * mean (kind 1-4, dof_reconstruct_kind) or a pinhole camera, and where no
+ * mean (kind 1-4 or 6, dof_reconstruct_kind) or a pinhole camera, and where no
  * sample has a depth > 0 (a sample that hit nothing has depth INFINITY
  * and reaches as far as the blur at infinity, as the reconstruction moves
  * it); -1 for NULL or n < 1. */
@@ -599,6 +606,23 @@ dof_status dof_reconstruct_reach_sums(const dof_camera *cam, const struct dof_lf
  * bits as with opt. */
 dof_status dof_reconstruct_defaults(const dof_reconstruct_options *opt,
                                     dof_reconstruct_options *out);
+
+/* The kind a pixel's own n samples give it, as dof_reconstruct_rows
+ * decides it with options opt (NULL: the defaults; its sharp_px and
+ * depth_tolerance count): DOF_RECON_FIXED where a sample cannot move,
+ * else DOF_RECON_SHARP where every sample moves less than sharp_px in any
+ * view, else DOF_RECON_COMPLEX where they see more than two surfaces, else
+ * DOF_RECON_RESOLVED.  The border's kinds (3 and 5) depend on the
+ * neighbours and the image's edge and are never given, so over a pilot
+ * (a part of the image traced first) the kinds and
+ * dof_reconstruct_reach_sums bound what reconstruction could gain there
+ * a little loosely, before the rest is traced: a renderer that finds
+ * little (doftrace: below 1.1x) traces the rest without keeping its
+ * samples.  -1 for a NULL camera or samples, n outside 1 ..
+ * DOF_MAX_SAMPLES, an option out of range (dof_reconstruct_defaults) or a
+ * sample that dof_reconstruct_rows would refuse. */
+int dof_reconstruct_own_kind(const dof_camera *cam, const struct dof_lf_sample *s, int n,
+                             const dof_reconstruct_options *opt);
 
 /* The image shift of a sample at axial depth z per metre of lens offset,
  * c(z) above, in pixels per metre (0 on the plane of focus). */

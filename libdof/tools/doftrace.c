@@ -1,7 +1,7 @@
 /* doftrace: render a scene file of the project's POV-Ray subset with libdof
  * and write a float32 linear OpenEXR (R, G, B and axial depth Z). */
 #define _POSIX_C_SOURCE 200809L
-#include "dof_scene.h"
+#include "doftrace.h"
 #include "exr_write.h"
 
 #include <errno.h>
@@ -27,9 +27,6 @@
 #endif
 
 /* Caps checked before allocating: 16 bytes a pixel, so 2^28 pixels is 4 GiB. */
-#define MAX_PIXELS (1L << 28)
-#define MAX_THREADS 256
-#define TILE 16
 
 static const char *usage_text =
     "usage: doftrace SCENE.pov -o OUT.exr [options] [Declare=Name=value ...]\n"
@@ -100,7 +97,7 @@ static const char *usage_text =
     "\n"
     "Exit status: 0 success; 1 the scene or the render failed; 2 bad command line.\n";
 
-static const char *prog = "doftrace";
+const char *prog = "doftrace";
 
 static void die(int code, const char *fmt, ...)
 {
@@ -126,45 +123,41 @@ static long parse_int(const char *opt, const char *s, long lo, long hi)
     return v;
 }
 
-static double now(void)
+double now(void)
 {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-typedef struct job {
-    const dof_scene *scene;
-    const dof_camera *cam;
-    dof_render_options opt;
-    float *pixels;
-    int tiles_x, tiles_y;
-    pthread_mutex_t lock;
-    pthread_cond_t progressed;   /* a tile finished */
-    int next, done;
-    dof_status status;
-} job;
-
 static void *worker(void *arg)
 {
     job *j = arg;
     for (;;) {
         int t, tx, ty, x0, y0, x1, y1;
-        dof_status st;
+        dof_status st = DOF_OK;
         pthread_mutex_lock(&j->lock);
-        t = j->status == DOF_OK && j->next < j->tiles_x * j->tiles_y ? j->next++ : -1;
+        t = j->status == DOF_OK && j->next < j->ntiles ? j->next++ : -1;
         pthread_mutex_unlock(&j->lock);
         if (t < 0)
             return NULL;
+        t = j->order ? j->order[t] : t;
         tx = t % j->tiles_x;
         ty = t / j->tiles_x;
         x0 = tx * TILE;
         y0 = ty * TILE;
         x1 = x0 + TILE < j->cam->width ? x0 + TILE : j->cam->width;
         y1 = y0 + TILE < j->cam->height ? y0 + TILE : j->cam->height;
-        st = dof_render_tile(j->scene, j->cam, &j->opt, x0, y0, x1, y1,
-                             j->pixels + 4 * ((size_t)y0 * (size_t)j->cam->width + (size_t)x0),
-                             (size_t)j->cam->width);
+        if (j->clip[2]) {
+            x0 = x0 > j->clip[0] ? x0 : j->clip[0];
+            y0 = y0 > j->clip[1] ? y0 : j->clip[1];
+            x1 = x1 < j->clip[2] ? x1 : j->clip[2];
+            y1 = y1 < j->clip[3] ? y1 : j->clip[3];
+        }
+        if (x0 < x1 && y0 < y1)
+            st = dof_render_tile(j->scene, j->cam, &j->opt, x0, y0, x1, y1,
+                                 j->pixels + 4 * ((size_t)y0 * (size_t)j->cam->width + (size_t)x0),
+                                 (size_t)j->cam->width);
         pthread_mutex_lock(&j->lock);
         j->done++;
         pthread_cond_signal(&j->progressed);
@@ -223,20 +216,6 @@ static void check_output(const char *path)
             strerror(errno));
 }
 
-/* The command line.  The argument lists live until exit (die() may exit
- * anywhere, and --help and --version exit at once). */
-typedef struct options {
-    const char *scene_path, *out_path;
-    const char **declares, **incs;
-    size_t n_decl, n_inc;
-    long width, height, spp, threads, max_spp, views, max_views;
-    long margin;              /* --margin N; -1: auto */
-    unsigned long long seed;
-    int quiet, adaptive, no_accel, reconstruct;
-    dof_sampler sampler;
-    dof_pixel_filter filter;
-    dof_reconstruct_options recon;   /* --reconstruct: what the library will use */
-} options;
 
 /* The reconstruction's options from the command line, with the library's
  * defaults filled in (the views and max_views it will use): options.recon,
@@ -259,7 +238,7 @@ static void free_args(void)
     free(arg_incs);
 }
 
-static int default_threads(void)
+int default_threads(void)
 {
     long n = sysconf(_SC_NPROCESSORS_ONLN);
     return n < 1 ? 1 : n > MAX_THREADS ? MAX_THREADS : (int)n;
@@ -405,28 +384,6 @@ static void parse_args(int argc, char **argv, options *o)
             o->margin, o->width + 2 * o->margin, o->height + 2 * o->margin, MAX_PIXELS);
 }
 
-/* What a render owns; release() frees it, whatever was reached. */
-typedef struct render {
-    dof_scene *scene;
-    dof_camera cam;           /* the camera traced: the image's, with --margin
-                                 grown by the margin on every side */
-    dof_camera cam0;          /* the image's */
-    int margin;
-    job j;
-    float *ids;               /* the id channel (what each pixel's centre sees) */
-    uint32_t *spp_map;        /* --adaptive: samples per pixel */
-    dof_lf_sample *samples;   /* --reconstruct: every traced sample */
-    size_t *first;            /* --reconstruct --adaptive: where each pixel's
-                                 samples start (width x height + 1) */
-    unsigned char *kinds;     /* --reconstruct: how each pixel was formed */
-    float *kind_plane;        /* the same as the EXR channel `kind` */
-    float *reach_plane;       /* the EXR channel `reach`: dof_reconstruct_pixel_reach */
-    dof_reconstruct_stats rstats;
-    double kept_share;        /* dof_reconstruct_kept_share */
-    double reach_bound;       /* dof_reconstruct_reach_sums: sums[1] / sums[0] */
-    double camera_rays, seconds, recon_seconds;
-    double margin_rays;       /* --margin: the rays of the margin's pixels */
-} render;
 
 static void release(render *r)
 {
@@ -481,138 +438,9 @@ static int load(const options *o, render *r)
 
 /* The samples a pixel takes: -s, or the scene's (the lens alone decides
  * it, so the image's camera and the one grown by a margin agree). */
-static int scene_spp(const options *o, const render *r)
+int scene_spp(const options *o, const render *r)
 {
     return (int)(o->spp ? o->spp : dof_scene_default_spp(r->scene, &r->cam0));
-}
-
-/* --margin: whether pixel (x, y) of the traced image lies in the margin. */
-static int in_margin(const render *r, size_t x, size_t y)
-{
-    const size_t m = (size_t)r->margin;
-    return x < m || y < m || x >= (size_t)r->cam.width - m || y >= (size_t)r->cam.height - m;
-}
-
-/* --margin auto: the widest move over the lens (the blur's diameter in
- * pixels, sqrt 2 times it at a square aperture's corners) of what the
- * pinhole rays see within reach of the image border, outside it as well as
- * inside: a pixel near the border shows, from other lens points, what was
- * traced that far away.  Grown until it holds (at most 8 rounds); at most
- * a quarter of the image's longer side, at most as wide as a tenth more
- * camera rays than uniform sampling of the image at spp pays for (the
- * margin's pixels at margin_spp, and with --adaptive a probe ray each as
- * the image's pixels), and within the limits of an image's side and
- * pixels.  Hits on what cannot move (a mirror, glass) and moves below
- * sharp_px count as none: those pixels keep their own mean, and no view of
- * theirs looks past the border.  0 for a pinhole lens, or where nothing
- * near the border moves. */
-static uint32_t margin_spp(int spp);
-
-static int auto_margin(const render *r, int spp, int adaptive, double sharp_px)
-{
-    const dof_camera *c0 = &r->cam0;
-    const int w = c0->width, h = c0->height;
-    const int longer = w > h ? w : h;
-    int cap = longer / 4;
-    const double k = c0->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0;
-    const double per_px = (double)margin_spp(spp) + adaptive, image = (double)spp + adaptive;
-    int m = 0, round;
-    if (dof_is_pinhole(&c0->lens))
-        return 0;
-    if (cap > (DOF_MAX_IMAGE_SIDE - longer) / 2)
-        cap = (DOF_MAX_IMAGE_SIDE - longer) / 2;
-    /* and at most a tenth more rays than the image's own, and no more
-     * pixels traced than an image may have */
-    while (cap > 0 && (((double)(w + 2 * cap) * (h + 2 * cap) - (double)w * h) * per_px >
-                           0.1 * (double)w * h * image ||
-                       (double)(w + 2 * cap) * (h + 2 * cap) > (double)MAX_PIXELS))
-        cap--;
-    for (round = 0; round < 8; round++) {
-        dof_camera ext;
-        const int reach = m + 2;
-        double worst = 0;
-        int x, y, next;
-        if (dof_camera_margin(c0, m, &ext) != DOF_OK)
-            break;
-        for (y = 0; y < ext.height; y++)
-            for (x = 0; x < ext.width; x++) {
-                int ix = x - m, iy = y - m, in;
-                dof_ray ray;
-                dof_hit_info hit;
-                double depth = INFINITY, coc;
-                in = ix < w - 1 - ix ? ix : w - 1 - ix;
-                in = iy < in ? iy : in;
-                in = h - 1 - iy < in ? h - 1 - iy : in;
-                if (in >= reach) {
-                    x = m + w - reach - 1;   /* across the interior of the row */
-                    continue;
-                }
-                ray = dof_camera_pinhole_ray(&ext, x + 0.5, y + 0.5);
-                /* what cannot move (a mirror, glass) or moves less than
-                 * sharp_px leaves its pixels their own mean: no view of
-                 * theirs needs the margin */
-                if (dof_scene_intersect(r->scene, &ray, 0, &hit)) {
-                    if (dof_object_fixed(dof_scene_object(r->scene, hit.object)))
-                        continue;
-                    /* axial, as the render takes a sample's depth */
-                    depth = hit.t * (ray.dir.x * c0->forward.x + ray.dir.y * c0->forward.y +
-                                     ray.dir.z * c0->forward.z);
-                }
-                coc = depth > 0 ? dof_coc_px(&c0->lens, depth, w, h) * k : 0;
-                if (coc > worst && !(coc < sharp_px))
-                    worst = coc;
-            }
-        /* in double first: a hit at the eye blurs without bound */
-        next = worst == 0 ? 0 : worst + 2 >= cap ? cap : (int)ceil(worst) + 2;
-        if (next <= m)
-            break;
-        m = next;
-    }
-    return m;
-}
-
-/* --margin: the camera traced, grown by the margin.  Returns the exit
- * status. */
-static int set_margin(const options *o, render *r)
-{
-    dof_status st;
-    if (!o->reconstruct || !o->margin)
-        return 0;
-    r->margin = o->margin < 0 ? auto_margin(r, scene_spp(o, r), o->adaptive, o->recon.sharp_px)
-                              : (int)o->margin;
-    if (!r->margin)
-        return 0;
-    st = dof_camera_margin(&r->cam0, r->margin, &r->cam);
-    if (st != DOF_OK) {
-        fprintf(stderr, "%s: --margin %d: %s\n", prog, r->margin, dof_status_string(st));
-        return 1;
-    }
-    return 0;
-}
-
-/* --reconstruct: room for every traced sample, n of them.  Returns the
- * exit status. */
-static int keep_samples(render *r, double n)
-{
-    double bytes = n * (double)sizeof *r->samples;
-    r->samples = bytes <= (double)SIZE_MAX ? malloc((size_t)bytes) : NULL;
-    if (!r->samples) {
-        fprintf(stderr, "%s: out of memory: --reconstruct keeps every sample, %.2f GiB "
-                "for %d x %d at %.2f per pixel\n", prog, bytes / (1024.0 * 1024 * 1024), r->cam.width,
-                r->cam.height, n / ((double)r->cam.width * (double)r->cam.height));
-        return 1;
-    }
-    r->j.opt.samples = r->samples;
-    return 0;
-}
-
-/* --margin: the samples a margin pixel takes, a quarter of spp (rounded
- * up): its samples only fill the views of the pixels near the border,
- * each standing for four (docs/reconstruction.md, "A margin beyond the
- * border"). */
-static uint32_t margin_spp(int spp)
-{
-    return (uint32_t)((spp + 3) / 4);
 }
 
 /* The render's options and every buffer, allocated before the render so
@@ -637,6 +465,7 @@ static int prepare(const options *o, render *r)
     j->opt.sample_dx = j->opt.sample_dy = r->margin;
     j->tiles_x = (int)((tw + TILE - 1) / TILE);
     j->tiles_y = (int)((th + TILE - 1) / TILE);
+    j->ntiles = j->tiles_x * j->tiles_y;
     j->status = DOF_OK;
     j->pixels = malloc(npx * 4 * sizeof(float));
     r->ids = malloc(npx * sizeof(float));
@@ -718,15 +547,17 @@ static int prepare(const options *o, render *r)
     return 0;
 }
 
-/* Renders every tile on the worker threads (on this one if none can be
- * started), with a progress bar on a terminal for renders that last.
- * Returns the exit status. */
-static int render_tiles(const options *o, render *r)
+/* Renders the job's tiles (j->order, j->ntiles of them, clipped to
+ * j->clip) on the worker threads (on this one if none can be started),
+ * with a progress bar on a terminal for renders that last; adds the time
+ * to r->seconds.  Returns the exit status. */
+int render_tiles(const options *o, render *r)
 {
     job *j = &r->j;
     pthread_t tids[MAX_THREADS];
     int started = 0, i, threads = o->threads ? (int)o->threads : default_threads();
     double t0;
+    j->next = j->done = 0;
     pthread_mutex_init(&j->lock, NULL);
     pthread_cond_init(&j->progressed, NULL);
     t0 = now();
@@ -750,22 +581,22 @@ static int render_tiles(const options *o, render *r)
                 until.tv_nsec -= 1000000000L;
             }
             pthread_mutex_lock(&j->lock);
-            if (j->done < j->tiles_x * j->tiles_y && j->status == DOF_OK)
+            if (j->done < j->ntiles && j->status == DOF_OK)
                 pthread_cond_timedwait(&j->progressed, &j->lock, &until);
             done = j->done;
             pthread_mutex_unlock(&j->lock);
-            if (done >= j->tiles_x * j->tiles_y || j->status != DOF_OK)
+            if (done >= j->ntiles || j->status != DOF_OK)
                 break;
             /* A bar only for renders that last; short ones stay silent. */
             if (show && now() - t0 > 1.0) {
-                progress(done, j->tiles_x * j->tiles_y, now() - t0);
+                progress(done, j->ntiles, now() - t0);
                 shown = 1;
             }
         }
         for (i = 0; i < started; i++)
             pthread_join(tids[i], NULL);
         if (shown) {
-            progress(j->tiles_x * j->tiles_y, j->tiles_x * j->tiles_y, now() - t0);
+            progress(j->ntiles, j->ntiles, now() - t0);
             fputc('\n', stderr);
         }
     }
@@ -775,139 +606,8 @@ static int render_tiles(const options *o, render *r)
         fprintf(stderr, "%s: rendering failed: %s\n", prog, dof_status_string(j->status));
         return 1;
     }
-    r->seconds = now() - t0;
+    r->seconds += now() - t0;
     return 0;
-}
-
-/* One band of rows of the reconstruction, on a thread of its own. */
-typedef struct band {
-    const render *r;
-    dof_reconstruct_options opt;
-    int y0, y1;
-    dof_reconstruct_stats stats;
-    dof_status status;
-} band;
-
-static void *band_worker(void *arg)
-{
-    band *b = arg;
-    const render *r = b->r;
-    b->status = dof_reconstruct_rows(&r->cam, r->samples, r->j.opt.spp, &b->opt, b->y0, b->y1,
-                                     r->j.pixels + 4 * (size_t)b->y0 * (size_t)r->cam.width,
-                                     (size_t)r->cam.width, &b->stats);
-    return NULL;
-}
-
-/* --reconstruct: the image again from every traced sample, in bands of
- * rows of about equal work (dof_reconstruct_bands), one a thread (each
- * pixel depends only on the samples, so the image is the same for any
- * number of bands).  Returns the exit status. */
-static int reconstruct(const options *o, render *r)
-{
-    band bands[MAX_THREADS];
-    pthread_t tids[MAX_THREADS];
-    int started[MAX_THREADS], y[MAX_THREADS + 1];
-    int n = o->threads ? (int)o->threads : default_threads(), i, status = 0;
-    dof_reconstruct_options opt = o->recon;
-    dof_status st;
-    double t0 = now();
-    if (n > r->cam0.height)
-        n = r->cam0.height;
-    opt.first = r->first;
-    /* the image's pixels alone counted: the rows asked for are the
-     * image's, the columns these (with a margin, its columns left out) */
-    opt.stats_x0 = r->margin;
-    opt.stats_x1 = r->margin + r->cam0.width;
-    st = dof_reconstruct_bands(&r->cam, r->samples, r->j.opt.spp, &opt, r->margin,
-                               r->margin + r->cam0.height, n, y);
-    if (st != DOF_OK) {
-        fprintf(stderr, "%s: reconstruction failed: %s\n", prog, dof_status_string(st));
-        return 1;
-    }
-    for (i = 0; i < n; i++) {
-        memset(&bands[i], 0, sizeof bands[i]);
-        bands[i].r = r;
-        bands[i].opt = opt;
-        bands[i].y0 = y[i];
-        bands[i].y1 = y[i + 1];
-        bands[i].opt.kinds = r->kinds + (size_t)bands[i].y0 * (size_t)r->cam.width;
-        started[i] = pthread_create(&tids[i], NULL, band_worker, &bands[i]) == 0;
-        if (!started[i])
-            band_worker(&bands[i]);
-    }
-    for (i = 0; i < n; i++) {
-        if (started[i])
-            pthread_join(tids[i], NULL);
-        if (bands[i].status != DOF_OK && status == 0) {
-            fprintf(stderr, "%s: reconstruction failed: %s\n", prog,
-                    dof_status_string(bands[i].status));
-            status = 1;
-        }
-        r->rstats.pixels += bands[i].stats.pixels;
-        r->rstats.fallback_pixels += bands[i].stats.fallback_pixels;
-        r->rstats.sharp_pixels += bands[i].stats.sharp_pixels;
-        r->rstats.border_pixels += bands[i].stats.border_pixels;
-        r->rstats.complex_pixels += bands[i].stats.complex_pixels;
-        r->rstats.empty_views += bands[i].stats.empty_views;
-        r->rstats.partial_pixels += bands[i].stats.partial_pixels;
-        r->rstats.more_view_pixels += bands[i].stats.more_view_pixels;
-    }
-    r->recon_seconds = now() - t0;
-    for (i = 0; i < r->cam.width * r->cam.height; i++) {
-        const size_t p = (size_t)i, spp = (size_t)r->j.opt.spp;
-        const dof_lf_sample *s = r->first ? r->samples + r->first[p] : r->samples + p * spp;
-        const int n = r->first ? (int)(r->first[p + 1] - r->first[p]) : r->j.opt.spp;
-        r->kind_plane[i] = r->kinds[i];
-        r->reach_plane[i] = (float)dof_reconstruct_pixel_reach(&r->cam, s, n, r->kinds[i]);
-    }
-    {
-        /* over the image's pixels alone: each row's run of them (with a
-         * margin, the rows' margin columns left out) */
-        double sum[2] = {0, 0}, row[2], reach[2] = {0, 0}, rrow[2];
-        int yy;
-        for (yy = r->margin; yy < r->margin + r->cam0.height && status == 0; yy++) {
-            /* the row's run: its samples and, with per-pixel counts, its offsets */
-            const size_t p0 = (size_t)yy * (size_t)r->cam.width + (size_t)r->margin;
-            const dof_lf_sample *rs = r->first ? r->samples : r->samples + p0 * (size_t)r->j.opt.spp;
-            const size_t *rf = r->first ? r->first + p0 : NULL;
-            const dof_status st = dof_reconstruct_kept_sums(rs, r->j.opt.spp, rf, r->kinds + p0,
-                                                            (size_t)r->cam0.width, row);
-            const dof_status rst = dof_reconstruct_reach_sums(&r->cam, rs, r->j.opt.spp, rf, r->kinds + p0,
-                                                              (size_t)r->cam0.width, rrow);
-            if (st != DOF_OK || rst != DOF_OK) {
-                fprintf(stderr, "%s: %s: %s\n", prog,
-                        st != DOF_OK ? "the kept pixels' share" : "the bound within reach",
-                        dof_status_string(st != DOF_OK ? st : rst));
-                status = 1;
-                break;
-            }
-            sum[0] += row[0];
-            sum[1] += row[1];
-            reach[0] += rrow[0];
-            reach[1] += rrow[1];
-        }
-        r->kept_share = sum[1] > 0 ? sum[0] / sum[1] : 0;
-        r->reach_bound = reach[0] > 0 ? reach[1] / reach[0] : 0;
-    }
-    return status;
-}
-
-/* --margin: the image's pixels out of the traced ones (in place: each row
- * moves to an earlier place), and its camera back for the EXR. */
-static void crop_margin(render *r)
-{
-    const size_t tw = (size_t)r->cam.width, w = (size_t)r->cam0.width, m = (size_t)r->margin;
-    size_t y;
-    for (y = 0; y < (size_t)r->cam0.height; y++) {
-        const size_t from = (y + m) * tw + m, to = y * w;
-        memmove(r->j.pixels + 4 * to, r->j.pixels + 4 * from, 4 * w * sizeof *r->j.pixels);
-        memmove(r->ids + to, r->ids + from, w * sizeof *r->ids);
-        if (r->kind_plane) {
-            memmove(r->kind_plane + to, r->kind_plane + from, w * sizeof *r->kind_plane);
-            memmove(r->reach_plane + to, r->reach_plane + from, w * sizeof *r->reach_plane);
-        }
-    }
-    r->cam = r->cam0;
 }
 
 /* How the samples were taken, for the messages and the EXR. */

@@ -31,12 +31,6 @@ static void sort_floats(float *z, int n)
     }
 }
 
-static int sample_ok(const dof_lf_sample *s)
-{
-    return isfinite(s->px) && isfinite(s->py) && isfinite(s->lx) && isfinite(s->ly) &&
-           s->z > 0 && !isnan(s->r) && !isnan(s->g) && !isnan(s->b);
-}
-
 /* Every sample's shift per metre of lens offset, each pixel's range of
  * them (crange), and the largest: how
  * far (pixels) any sample can move, which bounds the source rows that
@@ -71,7 +65,7 @@ static dof_status sample_shifts(recon *rc)
         for (i = i0; i < i1; i++) {
             const dof_lf_sample *s = &rc->samples[i];
             double c;
-            if (!sample_ok(s))
+            if (!dof__recon_sample_ok(s))
                 return DOF_ERR_OUT_OF_RANGE;
             c = depth_shift(rc, s->z);
             shift[i] = s->fixed ? 0.0f : (float)c;
@@ -185,14 +179,44 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
         rc->blur[p] = (float)fmax(edge_blur(rc, z[0]), edge_blur(rc, zfar));
 }
 
-/* Pixel (x, y) of the image: whether it keeps its own samples (its
- * fallback kind), its border_test, its own depths sorted, and its
- * own_front.  A pixel with a sample that cannot move keeps its own
- * samples; so does a sharp pixel, whose every sample moves less than
- * sharp_px in any view: other pixels' samples tell it nothing its own do
- * not, and the coverage of a front that barely moves is better counted
- * among its own stratified samples than among the few that cross its
- * border. */
+/* The kind pixel's own n samples s give it (dof_reconstruct_own_kind):
+ * a pixel with a sample that cannot move keeps its own samples; so does a
+ * sharp pixel, whose every sample moves less than sharp_px in any view:
+ * other pixels' samples tell it nothing its own do not, and the coverage
+ * of a front that barely moves is better counted among its own stratified
+ * samples than among the few that cross its border.  shift[k] is sample
+ * k's shift (0 where it cannot move); own has room for n depths and holds
+ * them sorted where the kind is resolved or complex. */
+unsigned char dof__recon_own_kind(const dof_lf_sample *s, const float *shift, int n, double lmax,
+                                  double sharp_px, const same_rule *rule, float *own)
+{
+    int k, sharp = 1, fixed = 0, surfaces = 1;
+    for (k = 0; k < n; k++) {
+        double c = shift[k];
+        double move = fabs(c) * (sqrt((double)s[k].lx * s[k].lx + (double)s[k].ly * s[k].ly) + lmax);
+        if (s[k].fixed)
+            fixed = 1;
+        if (!(move < sharp_px))
+            sharp = 0;
+    }
+    if (fixed)
+        return DOF_RECON_FIXED;
+    if (sharp)
+        return DOF_RECON_SHARP;
+    /* more than two surfaces: a cell keeps two layers, so a third would
+     * be lost in every view */
+    for (k = 0; k < n; k++)
+        own[k] = s[k].z;
+    sort_floats(own, n);
+    for (k = 1; k < n; k++)
+        if (!same_surface(rule, own[k], own[k - 1]))
+            surfaces++;
+    return surfaces > 2 ? DOF_RECON_COMPLEX : DOF_RECON_RESOLVED;
+}
+
+/* Pixel (x, y) of the image: its own kind (dof__recon_own_kind, the
+ * fallback's 1, 2 or 4), its border_test, its own depths sorted, and its
+ * own_front. */
 static void classify_pixel(recon *rc, int x, int y)
 {
     const dof_camera *cam = rc->cam;
@@ -200,23 +224,14 @@ static void classify_pixel(recon *rc, int x, int y)
     const size_t w = rc->w, gp = (size_t)y * w + (size_t)x;
     const int spp = pix_count(rc, gp);
     const double lmax = rc->lmax;
-    unsigned char *fallback = rc->fallback;
-    float *own = own_depths(rc, gp);
     border_test *bt = rc->bt;
     const dof_lf_sample *s = samples + pix_first(rc, gp);
     size_t p = (size_t)(y - rc->y0) * w + (size_t)x;
-    int k, sharp = 1;
     /* its own shift range, which its neighbours' replace below but in a
      * one-pixel image */
     double c0 = rc->crange[2 * ((size_t)y * w + (size_t)x)], c1 = rc->crange[2 * ((size_t)y * w + (size_t)x) + 1];
-    for (k = 0; k < spp; k++) {
-        double c = rc->shift[(size_t)(s - samples) + (size_t)k];
-        double move = fabs(c) * (sqrt((double)s[k].lx * s[k].lx + (double)s[k].ly * s[k].ly) + lmax);
-        if (s[k].fixed)
-            fallback[p] = 1;
-        if (!(move < rc->sharp_px))
-            sharp = 0;
-    }
+    rc->fallback[p] = dof__recon_own_kind(s, rc->shift + (size_t)(s - samples), spp, lmax, rc->sharp_px,
+                                          &rc->rule, own_depths(rc, gp));
     /* Near the border some views would show what lies outside the image,
      * where nothing was traced: such a pixel takes those views' share of
      * the lens from its own samples (border_shares, write_pixel).  Which
@@ -235,24 +250,7 @@ static void classify_pixel(recon *rc, int x, int y)
     bt[p].rad[1] = fabs(c1) * lmax + BORDER_SLACK;
     bt[p].w = cam->width;
     bt[p].h = cam->height;
-    if (sharp && !fallback[p])
-        fallback[p] = 2;
-    /* A pixel whose own samples see more than two surfaces: a cell
-     * keeps two layers, so a third would be lost in every view.  (Only a
-     * pixel that may be resolved reads its sorted depths.) */
-    if (!fallback[p]) {
-        const float *z = own;
-        int surfaces = 1;
-        for (k = 0; k < spp; k++)
-            own[k] = s[k].z;
-        sort_floats(own, spp);
-        for (k = 1; k < spp; k++)
-            if (!same_surface(&rc->rule, z[k], z[k - 1]))
-                surfaces++;
-        if (surfaces > 2)
-            fallback[p] = 4;
-    }
-    if (!fallback[p])
+    if (!rc->fallback[p])
         own_front_of(rc, p, s);
 }
 

@@ -152,6 +152,20 @@ static inline int on_own_front(const same_rule *m, const own_front *of, double z
            (z >= of->z && z <= of->zfar);
 }
 
+/* A sample dof_reconstruct_rows accepts: finite positions, a depth > 0
+ * (INFINITY: nothing hit), no NaN radiance. */
+static inline int dof__recon_sample_ok(const dof_lf_sample *s)
+{
+    return isfinite(s->px) && isfinite(s->py) && isfinite(s->lx) && isfinite(s->ly) &&
+           s->z > 0 && !isnan(s->r) && !isnan(s->g) && !isnan(s->b);
+}
+
+/* A kind whose pixel is its own samples' mean (1-4 and 6). */
+static inline int dof__recon_kept_kind(unsigned char k)
+{
+    return (k >= DOF_RECON_FIXED && k <= DOF_RECON_COMPLEX) || k == DOF_RECON_UNIFORM;
+}
+
 /* The farthest a lens point lies from the lens centre, m: the lens radius,
  * sqrt 2 times it at a square aperture's corners. */
 static inline double lens_reach(const dof_camera *cam)
@@ -261,6 +275,12 @@ static inline double edge_blur(const recon *rc, double z)
  * sample's shift, the band's buffers, each pixel's kind and own front,
  * the tiers' views, the border's shares and each pixel's tier. */
 dof_status dof__recon_prepare(recon *rc);
+
+/* The kind a pixel's own samples give it (reconstruct_classify.c; s its n
+ * samples, shift[k] sample k's shift, 0 where it cannot move; own: room
+ * for n depths, left sorted where the kind is 0 or 4). */
+unsigned char dof__recon_own_kind(const dof_lf_sample *s, const float *shift, int n, double lmax,
+                                  double sharp_px, const same_rule *rule, float *own);
 
 /* The views' lens points, views of them from the seed, into out (x, y
  * pairs, metres on the lens). */

@@ -67,7 +67,7 @@ static void variance_sums(const dof_camera *cam, const dof_lf_sample *samples, i
         all += v;
         if (cam)
             weighted += v / dof_reconstruct_pixel_reach(cam, s, n, kinds[p]);
-        else if (kinds[p] >= DOF_RECON_FIXED && kinds[p] <= DOF_RECON_COMPLEX)
+        else if (dof__recon_kept_kind(kinds[p]))
             weighted += v;
     }
     sums[0] += weighted;

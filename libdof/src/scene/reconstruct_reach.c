@@ -7,6 +7,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stdlib.h>
 
 /* The aperture's widths along the image's x and y and its area, in
  * metres of lens.  A disk is exact; a square or a polygon from its
@@ -65,7 +66,7 @@ double dof_reconstruct_pixel_reach(const dof_camera *cam, const dof_lf_sample *s
     int k;
     if (!cam || !s || n < 1)
         return -1;
-    if (kind >= DOF_RECON_FIXED && kind <= DOF_RECON_COMPLEX)
+    if (dof__recon_kept_kind(kind))
         return 1;
     if (cam->lens_radius == 0)
         return 1;
@@ -91,4 +92,32 @@ double dof_reconstruct_pixel_reach(const dof_camera *cam, const dof_lf_sample *s
         (isfinite(zmax) && zmax <= zmin * (1.0 + DOF_RECON_DEFAULT_TOLERANCE)))
         return reach_area(fabs(cmin) > fabs(cmax) ? cmin : cmax, wx, wy, area);
     return reach_area(cmax, wx, wy, area);
+}
+
+int dof_reconstruct_own_kind(const dof_camera *cam, const dof_lf_sample *s, int n,
+                             const dof_reconstruct_options *opt)
+{
+    dof_reconstruct_options o;
+    float *sh, *own;
+    same_rule rule;
+    double pitch;
+    int k, kind;
+    if (!cam || !s || n < 1 || n > DOF_MAX_SAMPLES || dof_reconstruct_defaults(opt, &o) != DOF_OK)
+        return -1;
+    for (k = 0; k < n; k++)
+        if (!dof__recon_sample_ok(&s[k]))
+            return -1;
+    sh = malloc(2 * (size_t)n * sizeof *sh);
+    if (!sh)
+        return -1;
+    own = sh + n;
+    pitch = sqrt(vdot(cam->dpx, cam->dpx));
+    /* the shifts and the rule as dof_reconstruct_rows takes them */
+    for (k = 0; k < n; k++)
+        sh[k] = s[k].fixed ? 0.0f : (float)((1.0 / s[k].z - cam->inv_focus) / pitch);
+    rule.tol = o.depth_tolerance;
+    rule.k = 2.0 * lens_reach(cam) / pitch;
+    kind = dof__recon_own_kind(s, sh, n, lens_reach(cam), o.sharp_px, &rule, own);
+    free(sh);
+    return kind;
 }
