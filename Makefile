@@ -232,6 +232,11 @@ $(B)/tests/json_render: tests/json_render.cpp $(B)/obj/pc/export_json.o $(B)/obj
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $^ $(LIBS_CV) $(LIBS_EXR) -lm $(EXTRA) -o $@
 
+# Channels and attributes of an EXR, for the shell tests (tests/fallback.sh).
+$(B)/tests/exr_probe: tests/exr_probe.cpp $(B)/obj/pc/exr_channels.o
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS_PC) $(PKG_CV) $(PKG_EXR) $^ $(LIBS_CV) $(LIBS_EXR) $(EXTRA) -o $@
+
 # The fronts of povcompare corpus and their log-log read-off, on made-up points.
 $(B)/tests/test_fronts: tests/test_fronts.cpp tests/tally.hpp $(B)/obj/pc/fronts.o
 	@mkdir -p $(@D)
@@ -279,7 +284,7 @@ TEST_BINS := $(UNIT) $(B)/tests/header_cxx $(B)/tests/test_estimator $(B)/tests/
              $(B)/tests/test_reconstruct \
              $(B)/tests/test_povray_blur $(B)/tests/test_fronts $(B)/tests/oracle \
              $(B)/tests/replay_scene $(B)/tests/replay_camera $(B)/tests/json_render \
-             $(B)/tests/test_exr_write
+             $(B)/tests/test_exr_write $(B)/tests/exr_probe
 
 # Everything that needs only the library.
 test-lib: $(UNIT) $(B)/tests/header_cxx $(DIST_H)
@@ -317,6 +322,7 @@ test: $(TEST_BINS) $(DOFTRACE) $(POVCOMPARE) $(DIST_H) clang-check
 	$(B)/tests/replay_camera tests/fuzz/seeds/camera tests/fuzz/regressions/fuzz_camera
 	tests/badinput.sh $(B)
 	tests/margin.sh $(B)
+	tests/fallback.sh $(B)
 	tests/lang.sh $(B)
 	tests/measure_cli.sh $(B)
 	tests/export_check.sh $(B)

@@ -5,7 +5,8 @@
 # (shadow-sharp: an in-focus wall, moves below sharp_px; mirror-blurred: its
 # border sees the mirror or is sharp), and --margin 0 none at all; and
 # what the reconstruction cost said where it took more than a quarter of
-# the render.
+# the render.  (shadow-sharp and mirror-blurred reconstruct with
+# --fallback-below 0: by default their pilot falls back, tests/fallback.sh.)
 set -eu
 B=${1:-build}
 DT=$B/bin/doftrace
@@ -25,11 +26,11 @@ check() { # name, condition, got
 }
 m=$(margin seed-spheres scenes/seed-spheres.pov); check seed-spheres-traced "$([ "$m" -gt 2 ] && echo y)" "$m"
 m=$(margin seed-spheres-0 scenes/seed-spheres.pov --margin 0); check seed-spheres-margin-0 "$([ "$m" -eq 0 ] && echo y)" "$m"
-m=$(margin shadow-sharp scenes/bench/shadow-sharp.pov); check shadow-sharp-none "$([ "$m" -eq 0 ] && echo y)" "$m"
-m=$(margin mirror-blurred scenes/bench/mirror-blurred.pov); check mirror-blurred-none "$([ "$m" -eq 0 ] && echo y)" "$m"
+m=$(margin shadow-sharp scenes/bench/shadow-sharp.pov --fallback-below 0); check shadow-sharp-none "$([ "$m" -eq 0 ] && echo y)" "$m"
+m=$(margin mirror-blurred scenes/bench/mirror-blurred.pov --fallback-below 0); check mirror-blurred-none "$([ "$m" -eq 0 ] && echo y)" "$m"
 # where no margin is traced the render is the one --margin 0 gives, bit for bit
 "$DT" scenes/bench/shadow-sharp.pov -L scenes -W 160 -H 120 --spp 4 --reconstruct --threads 2 \
-    --margin 0 -o "$out/shadow-sharp-0.exr" 2> "$out/shadow-sharp-0.log"
+    --margin 0 --fallback-below 0 -o "$out/shadow-sharp-0.exr" 2> "$out/shadow-sharp-0.log"
 if scripts/exr-digest.py "$out/shadow-sharp.exr" "$out/shadow-sharp-0.exr" | awk '{print $1}' | uniq | sed -n 2p | grep -q .; then
     echo "FAIL margin.shadow-sharp-bits: differs from --margin 0"; fail=$((fail + 1))
 else

@@ -866,7 +866,7 @@ static void test_kept_share(void)
     unsigned char kinds[N] = {DOF_RECON_SHARP, DOF_RECON_FIXED, DOF_RECON_RESOLVED,
                               DOF_RECON_SHARP, DOF_RECON_PARTIAL};
     unsigned char all[N] = {DOF_RECON_COMPLEX, DOF_RECON_BORDER, DOF_RECON_FIXED, DOF_RECON_SHARP,
-                            DOF_RECON_SHARP};
+                            DOF_RECON_UNIFORM};
     double k, want = (1.0 / 12 + 1) / (1.0 / 12 + 1.0 / 3 + 1 + 16.0 / 3);
     int i;
     memset(s, 0, sizeof s);
@@ -1478,8 +1478,9 @@ static void test_reach(void)
         EXPECT(fabs(g - 1) < 1e-6, "reach %s in focus: %.9f", names[a], g);
         for (i = 0; i < S; i++)
             s[i].z = 0.6f;
-        for (i = DOF_RECON_FIXED; i <= DOF_RECON_COMPLEX; i++)
-            EXPECT(dof_reconstruct_pixel_reach(&cam, s, S, (unsigned char)i) == 1.0,
+        for (i = DOF_RECON_FIXED; i <= DOF_RECON_UNIFORM; i++)
+            EXPECT(dof_reconstruct_pixel_reach(&cam, s, S, (unsigned char)i) == 1.0 ||
+                       i == DOF_RECON_PARTIAL,
                    "reach %s: kind %d not 1", names[a], i);
     }
     printf("reach: within %.2g of the hull of the camera's lens points\n", worst);
@@ -1553,11 +1554,108 @@ static void test_reach(void)
     }
 }
 
+/* dof_reconstruct_own_kind: on made-up samples of six bands of columns
+ * (in focus; one surface blurred; two surfaces; three; one sample that
+ * cannot move; blurred by just over a pixel), every pixel
+ * dof_reconstruct_rows does not judge by the border (kinds 3 and 5) has
+ * the kind the rows gave it, with the default sharp_px and with 40 px;
+ * each band its expected kind; and the refusals. */
+static void test_own_kind(void)
+{
+    enum { W = 48, H = 32, SPP = 16, NB = 6 };
+    static dof_lf_sample s[W * H * SPP];
+    static float out[W * H * 4];
+    static unsigned char kinds[W * H];
+    static const int want[NB] = {DOF_RECON_SHARP, DOF_RECON_RESOLVED, DOF_RECON_RESOLVED,
+                                 DOF_RECON_COMPLEX, DOF_RECON_FIXED, DOF_RECON_RESOLVED};
+    dof_camera cam;
+    dof_reconstruct_options ro;
+    double sharp[2] = {0, 40};
+    int x, y, k, pass, compared[NB] = {0}, bad_band = 0;
+    if (make_camera(&cam, W, H, 2.0) != DOF_OK) {
+        EXPECT(0, "own kind: camera");
+        return;
+    }
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++)
+            for (k = 0; k < SPP; k++) {
+                dof_lf_sample *q = &s[((size_t)y * W + (size_t)x) * SPP + (size_t)k];
+                double u = (k % 4 + 0.5) / 4, v = (k / 4 + 0.5) / 4, r = cam.lens_radius * sqrt(u);
+                int band = x / 8;
+                q->px = (float)(x + u);
+                q->py = (float)(y + v);
+                q->lx = (float)(r * cos(6.283185307179586 * v));
+                q->ly = (float)(r * sin(6.283185307179586 * v));
+                q->r = q->g = q->b = (float)(0.2 + 0.05 * k);
+                q->fixed = 0;
+                /* blurs (px across) 3.6 at 0.5 m, 4.8 at 0.4, 2.2 at 0.7,
+                 * 0.9 at 8 and 9, 1.05 at 1.06: some of its samples move
+                 * more than a pixel over the lens, others less */
+                q->z = band == 0   ? 2.0f
+                       : band == 1 ? 0.5f
+                       : band == 2 ? (k % 2 ? 8.0f : 0.5f)
+                       : band == 3 ? (k % 3 == 0 ? 0.4f : k % 3 == 1 ? 0.7f : 9.0f)
+                       : band == 4 ? 0.5f
+                                   : 1.06f;
+                if (band == 4 && k == 5)
+                    q->fixed = 1;
+            }
+    for (pass = 0; pass < 2; pass++) {
+        int bad = 0, n = 0;
+        memset(&ro, 0, sizeof ro);
+        ro.sharp_px = sharp[pass];
+        ro.kinds = kinds;
+        if (dof_reconstruct_rows(&cam, s, SPP, &ro, 0, H, out, W, NULL) != DOF_OK) {
+            EXPECT(0, "own kind: reconstruction, sharp_px %g", sharp[pass]);
+            return;
+        }
+        ro.kinds = NULL;
+        for (y = 0; y < H; y++)
+            for (x = 0; x < W; x++) {
+                const size_t p = (size_t)y * W + (size_t)x;
+                int own = dof_reconstruct_own_kind(&cam, s + p * SPP, SPP, &ro);
+                if (kinds[p] == DOF_RECON_BORDER || kinds[p] == DOF_RECON_PARTIAL)
+                    continue;
+                n++;
+                bad += own != kinds[p];
+                if (pass == 0) {
+                    compared[x / 8]++;
+                    bad_band += own != want[x / 8];
+                } else
+                    bad_band += own != (x / 8 == 4 ? DOF_RECON_FIXED : DOF_RECON_SHARP);
+            }
+        printf("own kind, sharp_px %g: %d of %d pixels judged as the rows judged them\n",
+               sharp[pass], n - bad, n);
+        EXPECT(bad == 0 && n > W * H / 2, "own kind, sharp_px %g: %d of %d pixels differ from the "
+               "rows' kinds", sharp[pass], bad, n);
+    }
+    for (k = 0; k < NB; k++)
+        EXPECT(compared[k] >= 8 * H / 2, "own kind: band %d has %d pixels judged", k, compared[k]);
+    EXPECT(bad_band == 0, "own kind: %d pixels not of their band's kind", bad_band);
+    /* refusals */
+    EXPECT(dof_reconstruct_own_kind(NULL, s, SPP, NULL) == -1 &&
+           dof_reconstruct_own_kind(&cam, NULL, SPP, NULL) == -1 &&
+           dof_reconstruct_own_kind(&cam, s, 0, NULL) == -1 &&
+           dof_reconstruct_own_kind(&cam, s, DOF_MAX_SAMPLES + 1, NULL) == -1,
+           "own kind: NULL, no samples or too many accepted");
+    memset(&ro, 0, sizeof ro);
+    ro.depth_tolerance = 0.9;
+    EXPECT(dof_reconstruct_own_kind(&cam, s, SPP, &ro) == -1, "own kind: a tolerance of 0.9 accepted");
+    s[3].r = NAN;
+    EXPECT(dof_reconstruct_own_kind(&cam, s, SPP, NULL) == -1, "own kind: a NaN radiance accepted");
+    s[3].r = 0.5f;
+    s[3].z = 0;
+    EXPECT(dof_reconstruct_own_kind(&cam, s, SPP, NULL) == -1, "own kind: depth 0 accepted");
+    s[3].z = 2.0f;
+    EXPECT(dof_reconstruct_own_kind(&cam, s, SPP, NULL) == DOF_RECON_SHARP, "own kind: mended sample");
+}
+
 int main(void)
 {
     test_defaults();
     test_kept_share();
     test_reach();
+    test_own_kind();
     test_counts_api();
     test_counts_bands();
     test_bands();

@@ -64,7 +64,8 @@ static const char *usage_text =
     "                        the EXR gains a channel `kind`: how each pixel was\n"
     "                        formed (0 from the views; its own mean: 1 mirror or\n"
     "                        glass, 2 sharp, 3 blurred up to the border, 4 more\n"
-    "                        than two surfaces; 5 near the border, partly its own)\n"
+    "                        than two surfaces, 6 every pixel: the pilot fell\n"
+    "                        back; 5 near the border, partly its own)\n"
     "                        and a channel `reach`: the image area (px) whose\n"
     "                        samples can reach the pixel through its blur (1\n"
     "                        where it keeps its own mean).\n"
@@ -76,6 +77,14 @@ static const char *usage_text =
     "                        (default auto: the widest blur the pinhole rays\n"
     "                        near the border see, at most a tenth more rays\n"
     "                        than uniform sampling of the image at spp)\n"
+    "      --fallback-below X  --reconstruct: trace every fourth tile along each\n"
+    "                        axis first; where their samples allow at most X\n"
+    "                        times fewer camera rays than uniform sampling\n"
+    "                        (the bound within reach, each pixel's kind from\n"
+    "                        its own samples), trace the rest without keeping\n"
+    "                        samples or a margin: the image is uniform\n"
+    "                        sampling's (--adaptive: the plan's), every pixel\n"
+    "                        its own mean, kind 6 (default 1.1; 0: never)\n"
     "      --views N         virtual lens points for --reconstruct (default 64,\n"
     "                        at most 4096)\n"
     "      --max-views N     views for the largest blurs: a pixel whose samples\n"
@@ -130,11 +139,28 @@ double now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
+/* The camera rays of the pixels [x0, x1) x [y0, y1): the plan's counts, or
+ * spp each (none where the rectangle is empty). */
+static double tile_rays(const job *j, int x0, int y0, int x1, int y1)
+{
+    double n = 0;
+    int x, y;
+    if (x0 >= x1 || y0 >= y1)
+        return 0;
+    if (!j->opt.spp_map)
+        return (double)(x1 - x0) * (double)(y1 - y0) * j->opt.spp;
+    for (y = y0; y < y1; y++)
+        for (x = x0; x < x1; x++)
+            n += j->opt.spp_map[(size_t)y * (size_t)j->cam->width + (size_t)x];
+    return n;
+}
+
 static void *worker(void *arg)
 {
     job *j = arg;
     for (;;) {
         int t, tx, ty, x0, y0, x1, y1;
+        double rays;
         dof_status st = DOF_OK;
         pthread_mutex_lock(&j->lock);
         t = j->status == DOF_OK && j->next < j->ntiles ? j->next++ : -1;
@@ -158,7 +184,9 @@ static void *worker(void *arg)
             st = dof_render_tile(j->scene, j->cam, &j->opt, x0, y0, x1, y1,
                                  j->pixels + 4 * ((size_t)y0 * (size_t)j->cam->width + (size_t)x0),
                                  (size_t)j->cam->width);
+        rays = tile_rays(j, x0, y0, x1, y1);
         pthread_mutex_lock(&j->lock);
+        j->rays += rays;
         j->done++;
         pthread_cond_signal(&j->progressed);
         if (st != DOF_OK && j->status == DOF_OK)
@@ -309,6 +337,16 @@ static void parse_args(int argc, char **argv, options *o)
                         next ? next : "", next ? "'" : "");
             }
             i++;
+        } else if (!strcmp(a, "--fallback-below")) {
+            char *end;
+            errno = 0;
+            o->fallback_below = next ? strtod(next, &end) : -1;
+            if (!next || errno || end == next || *end || !(o->fallback_below >= 0) ||
+                o->fallback_below > 1e6)
+                die(2, "--fallback-below expects a number from 0 to 1e6 (0: never), got '%s'",
+                    next ? next : "");
+            o->fallback_given = 1;
+            i++;
         } else if (!strcmp(a, "--views")) {
             o->views = parse_int(a, next, 1, 4096);
             i++;
@@ -365,8 +403,10 @@ static void parse_args(int argc, char **argv, options *o)
         die(2, "no scene file given (see --help)");
     if (!o->out_path)
         die(2, "no output file given: use -o OUT.exr");
-    if ((o->views || o->max_views || o->margin != -2) && !o->reconstruct)
-        die(2, "--views, --max-views and --margin are for --reconstruct");
+    if ((o->views || o->max_views || o->margin != -2 || o->fallback_given) && !o->reconstruct)
+        die(2, "--views, --max-views, --margin and --fallback-below are for --reconstruct");
+    if (!o->fallback_given)
+        o->fallback_below = DEFAULT_FALLBACK_BELOW;
     if (o->margin == -2)
         o->margin = o->reconstruct ? -1 : 0;
     o->recon = recon_options(o);
@@ -391,6 +431,7 @@ static void release(render *r)
     free(r->ids);
     free(r->spp_map);
     free(r->samples);
+    free(r->order);
     free(r->first);
     free(r->kinds);
     free(r->kind_plane);
@@ -611,9 +652,11 @@ int render_tiles(const options *o, render *r)
 }
 
 /* How the samples were taken, for the messages and the EXR. */
-static const char *sampling_name(const options *o)
+static const char *sampling_name(const options *o, const render *r)
 {
-    return o->adaptive && o->reconstruct ? "adaptive, reconstruct"
+    return r->fell_back && o->adaptive   ? "adaptive: reconstruct fell back"
+           : r->fell_back                ? "uniform: reconstruct fell back"
+           : o->adaptive && o->reconstruct ? "adaptive, reconstruct"
            : o->adaptive                 ? "adaptive"
            : o->reconstruct              ? "reconstruct"
                                          : "uniform";
@@ -626,7 +669,7 @@ static int write_image(const options *o, const render *r)
     static const char *shapes[] = {"disk", "square", "polygon"};
     const dof_camera *cam = &r->cam;
     const dof_scene_camera *declared = dof_scene_declared_camera(r->scene);
-    exr_meta meta[32];
+    exr_meta meta[48];
     exr_plane planes[7];
     size_t n = 0;
     char msg[1024];
@@ -634,8 +677,21 @@ static int write_image(const options *o, const render *r)
         fprintf(stderr, "%s: %ld x %ld, %.0f camera rays (%.2f per pixel, %s), %.2f s\n",
                 prog, o->width, o->height, r->camera_rays,
                 r->camera_rays / ((double)o->width * o->height),
-                sampling_name(o), r->seconds);
-    if (!o->quiet && o->reconstruct)
+                sampling_name(o, r), r->seconds);
+    if (!o->quiet && r->fell_back)
+        fprintf(stderr, "%s: reconstruction skipped: its pilot (every fourth tile along each "
+                "axis, %.1f %% of the image's pixels, traced first) found that the samples within "
+                "each pixel's reach allow at most about %.3gx fewer camera rays than uniform "
+                "sampling here, below --fallback-below %g: the rest was traced without keeping "
+                "samples, and the image is %s sampling's (every pixel its own samples' mean, "
+                "kind 6)\n", prog, 100.0 * (double)r->pilot_px / ((double)o->width * o->height),
+                r->pilot_bound, o->fallback_below, o->adaptive ? "adaptive" : "uniform");
+    if (!o->quiet && o->reconstruct && !r->fell_back && r->pilot_px)
+        fprintf(stderr, "%s: the pilot's tiles (%.1f %% of the image's pixels) allow at most about "
+                "%.3gx fewer camera rays than uniform sampling%s: reconstructed\n", prog,
+                100.0 * (double)r->pilot_px / ((double)o->width * o->height), r->pilot_bound,
+                r->pilot_bound > 0 ? "" : " (none of their samples varies)");
+    if (!o->quiet && o->reconstruct && !r->fell_back)
         fprintf(stderr, "%s: reconstruction %.2f s (%d views, up to %d where blurs are large: %zu "
                 "pixels; of %zu pixels %zu kept their own "
                 "samples' mean as sharp, %zu as seeing a mirror or glass, %zu as blurred up to "
@@ -650,23 +706,24 @@ static int write_image(const options *o, const render *r)
                 "more camera rays than the image's pixels alone\n", prog, r->margin,
                 100.0 * r->margin_rays / (r->camera_rays - r->margin_rays));
     /* what it could gain at most, said where it is little */
-    if (!o->quiet && o->reconstruct && r->kept_share > 0)
+    if (!o->quiet && o->reconstruct && !r->fell_back && r->kept_share > 0)
         fprintf(stderr, "%s: the pixels kept as their own mean hold about %.1f %% of the samples' "
                 "variance: reconstruction can lower the squared error about %.3gx at most "
                 "here%s\n",
                 prog, 100 * r->kept_share, 1 / r->kept_share,
                 r->kept_share > 0.5 ? " (little to gain over uniform sampling)" : "");
-    else if (!o->quiet && o->reconstruct && r->kept_share == 0 && r->j.opt.spp > 1)
+    else if (!o->quiet && o->reconstruct && !r->fell_back && r->kept_share == 0 && r->j.opt.spp > 1)
         fprintf(stderr, "%s: no pixel kept as its own mean has samples that vary: the kept "
                 "pixels set no bound here\n", prog);
-    if (!o->quiet && o->reconstruct && r->reach_bound > 0)
+    if (!o->quiet && o->reconstruct && !r->fell_back && r->reach_bound > 0)
         fprintf(stderr, "%s: the samples within each pixel's reach (its blur) allow at most "
                 "about %.3gx fewer camera rays than uniform sampling at equal error here, "
                 "with these fallbacks\n", prog, r->reach_bound);
     /* what it costs in time, said where that is more than a quarter of the
      * render: uniform sampling given the reconstruction's time as well
      * traces 1 + K times the rays */
-    if (!o->quiet && o->reconstruct && r->seconds > 0 && r->recon_seconds > 0.25 * r->seconds) {
+    if (!o->quiet && o->reconstruct && !r->fell_back && r->seconds > 0 &&
+        r->recon_seconds > 0.25 * r->seconds) {
         double k = r->recon_seconds / r->seconds;
         fprintf(stderr, "%s: the reconstruction took %.3gx the render's time: it saves wall time "
                 "over uniform sampling only where it reaches uniform's error with more than "
@@ -695,7 +752,7 @@ static int write_image(const options *o, const render *r)
     NUM("libdofLookAtZ", declared->look_at.z);
     NUM("libdofSamplesPerPixel", r->j.opt.spp);
     NUM("libdofCameraRays", r->camera_rays);
-    STR("libdofSampling", sampling_name(o));
+    STR("libdofSampling", sampling_name(o, r));
     if (o->reconstruct) {
         NUM("libdofReconstructSeconds", r->recon_seconds);
         NUM("libdofReconstructViews", o->recon.views);
@@ -704,6 +761,9 @@ static int write_image(const options *o, const render *r)
         NUM("libdofReconstructKeptShare", r->kept_share);
         NUM("libdofReconstructReachBound", r->reach_bound);
         NUM("libdofReconstructMargin", r->margin);
+        NUM("libdofReconstructFellBack", r->fell_back);
+        NUM("libdofReconstructPilotBound", r->pilot_bound);
+        NUM("libdofReconstructPilotPixels", (double)r->pilot_px);
     }
     STR("libdofSampler", o->sampler == DOF_SAMPLER_RANDOM ? "random" : "jittered");
     NUM("libdofSeed", (double)o->seed);
@@ -740,9 +800,13 @@ int main(int argc, char **argv)
         status = set_margin(&o, &r);
     if (status == 0)
         status = prepare(&o, &r);
+    if (status == 0 && o.reconstruct)
+        status = pilot(&o, &r);
     if (status == 0)
         status = render_tiles(&o, &r);
-    if (status == 0 && o.reconstruct)
+    if (status == 0 && o.reconstruct && r.fell_back)
+        keep_every_pixel(&o, &r);
+    else if (status == 0 && o.reconstruct)
         status = reconstruct(&o, &r);
     if (status == 0 && r.margin)
         crop_margin(&r);

@@ -13,6 +13,9 @@
 #define MAX_PIXELS (1L << 28)
 #define MAX_THREADS 256
 #define TILE 16
+/* --fallback-below's default: reconstruct only where the pilot allows at
+ * least a tenth fewer rays (docs/reconstruction.md, "Falling back") */
+#define DEFAULT_FALLBACK_BELOW 1.1
 
 extern const char *prog;
 
@@ -32,6 +35,7 @@ typedef struct job {
     int ntiles;
     int clip[4];              /* x0, y0, x1, y1: only these pixels of each
                                  tile (x1 = 0: the whole tile) */
+    double rays;              /* the camera rays the tiles rendered traced */
     dof_status status;
 } job;
 
@@ -44,6 +48,8 @@ typedef struct options {
     size_t n_decl, n_inc;
     long width, height, spp, threads, max_spp, views, max_views;
     long margin;              /* --margin N; -1: auto */
+    double fallback_below;    /* --fallback-below X (0: never) */
+    int fallback_given;
     unsigned long long seed;
     int quiet, adaptive, no_accel, reconstruct;
     dof_sampler sampler;
@@ -72,6 +78,10 @@ typedef struct render {
     double reach_bound;       /* dof_reconstruct_reach_sums: sums[1] / sums[0] */
     double camera_rays, seconds, recon_seconds;
     double margin_rays;       /* --margin: the rays of the margin's pixels */
+    int *order;               /* --reconstruct: the pilot's tiles, then the rest */
+    int fell_back;            /* the pilot found too little to gain: uniform */
+    double pilot_bound;       /* the pilot's bound within reach (0: none) */
+    size_t pilot_px;          /* the image's pixels in the pilot's tiles */
 } render;
 
 /* doftrace.c */
@@ -83,7 +93,9 @@ int in_margin(const render *r, size_t x, size_t y);
 uint32_t margin_spp(int spp);
 int set_margin(const options *o, render *r);
 int keep_samples(render *r, double n);
+int pilot(const options *o, render *r);
 int reconstruct(const options *o, render *r);
+void keep_every_pixel(const options *o, render *r);
 void crop_margin(render *r);
 
 #endif

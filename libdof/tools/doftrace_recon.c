@@ -209,7 +209,7 @@ int reconstruct(const options *o, render *r)
         r->rstats.partial_pixels += bands[i].stats.partial_pixels;
         r->rstats.more_view_pixels += bands[i].stats.more_view_pixels;
     }
-    r->recon_seconds = now() - t0;
+    r->recon_seconds += now() - t0;
     for (i = 0; i < r->cam.width * r->cam.height; i++) {
         const size_t p = (size_t)i, spp = (size_t)r->j.opt.spp;
         const dof_lf_sample *s = r->first ? r->samples + r->first[p] : r->samples + p * spp;
@@ -267,3 +267,144 @@ void crop_margin(render *r)
     r->cam = r->cam0;
 }
 
+
+/* --reconstruct: whether tile (tx, ty) is one of the pilot's: every fourth
+ * along each axis, from the second (the first where there is one). */
+static int pilot_tile(const job *j, int tx, int ty)
+{
+    return tx % 4 == (j->tiles_x > 1) && ty % 4 == (j->tiles_y > 1);
+}
+
+/* The camera rays of pixel p of the traced image. */
+static double pixel_rays(const render *r, size_t p)
+{
+    return r->spp_map ? (double)r->spp_map[p] : (double)r->j.opt.spp;
+}
+
+/* The pilot's bound within reach: sums[0], sums[1] of
+ * dof_reconstruct_reach_sums over the image's pixels of the pilot's
+ * tiles, each pixel of the kind its own samples give it
+ * (dof_reconstruct_own_kind).  Returns the exit status. */
+static int pilot_sums(const options *o, render *r, double sums[2])
+{
+    const job *j = &r->j;
+    const size_t w = (size_t)r->cam.width, h = (size_t)r->cam.height, spp = (size_t)j->opt.spp;
+    size_t x, y;
+    sums[0] = sums[1] = 0;
+    for (y = 0; y < h; y++)
+        for (x = 0; x < w; x++) {
+            const size_t p = y * w + x;
+            const dof_lf_sample *s = r->first ? r->samples + r->first[p] : r->samples + p * spp;
+            const int n = r->first ? (int)(r->first[p + 1] - r->first[p]) : (int)spp;
+            double one[2];
+            int kind;
+            unsigned char k;
+            dof_status st;
+            if (!pilot_tile(j, (int)(x / TILE), (int)(y / TILE)) || in_margin(r, x, y))
+                continue;
+            kind = dof_reconstruct_own_kind(&r->cam, s, n, &o->recon);
+            if (kind < 0) {
+                fprintf(stderr, "%s: reconstruction failed: pixel (%zu, %zu) has a sample it "
+                        "cannot take (a NaN radiance, or no valid depth or position)\n", prog,
+                        x - (size_t)r->margin, y - (size_t)r->margin);
+                return 1;
+            }
+            k = (unsigned char)kind;
+            st = dof_reconstruct_reach_sums(&r->cam, r->first ? r->samples : s, (int)spp,
+                                            r->first ? r->first + p : NULL, &k, 1, one);
+            if (st != DOF_OK) {
+                fprintf(stderr, "%s: the pilot's bound within reach: %s\n", prog, dof_status_string(st));
+                return 1;
+            }
+            sums[0] += one[0];
+            sums[1] += one[1];
+            r->pilot_px++;
+        }
+    return 0;
+}
+
+/* --reconstruct: the pilot.  Every fourth tile along each axis (about a
+ * sixteenth of the image) is traced first, its samples kept; from them
+ * the bound within reach that dof_reconstruct_reach_sums gives, each pixel
+ * of the kind its own samples give it.  Where that bound lies below
+ * --fallback-below, reconstruction could save at most that share of the
+ * rays, less than keeping and moving every sample costs: the rest is
+ * traced without keeping samples (and without the margin beyond the
+ * image's border), and the image is uniform sampling's (with --adaptive,
+ * the plan's), every pixel its own samples' mean.  Otherwise the rest is
+ * traced as before and reconstructed: the pilot's samples are the ones
+ * the render would have taken, so no ray is traced twice and the bits are
+ * those of a render without a pilot.  Leaves r->j.order at the rest.
+ * Returns the exit status. */
+int pilot(const options *o, render *r)
+{
+    job *j = &r->j;
+    const int n = j->tiles_x * j->tiles_y;
+    int t, np = 0, nr = 0, status;
+    double sums[2], t0;
+    if (o->fallback_below <= 0)
+        return 0;
+    r->order = malloc((size_t)n * sizeof *r->order);
+    if (!r->order) {
+        fprintf(stderr, "%s: out of memory\n", prog);
+        return 1;
+    }
+    for (t = 0; t < n; t++)
+        np += pilot_tile(j, t % j->tiles_x, t / j->tiles_x);
+    for (t = 0; t < n; t++) {
+        if (pilot_tile(j, t % j->tiles_x, t / j->tiles_x))
+            r->order[nr++] = t;
+        else
+            r->order[np + t - nr] = t;
+    }
+    j->order = r->order;
+    j->ntiles = np;
+    status = render_tiles(o, r);
+    if (status != 0)
+        return status;
+    t0 = now();
+    status = pilot_sums(o, r, sums);
+    if (status != 0)
+        return status;
+    r->pilot_bound = sums[0] > 0 ? sums[1] / sums[0] : 0;
+    j->order = r->order + np;
+    j->ntiles = n - np;
+    /* no sample that varies tells nothing: reconstruct */
+    if (sums[1] > 0 && r->pilot_bound < o->fallback_below) {
+        r->fell_back = 1;
+        free(r->samples);
+        r->samples = NULL;
+        j->opt.samples = NULL;
+        j->opt.sample_first = NULL;
+        j->clip[0] = j->clip[1] = r->margin;
+        j->clip[2] = r->margin + r->cam0.width;
+        j->clip[3] = r->margin + r->cam0.height;
+    }
+    r->recon_seconds = now() - t0;
+    return 0;
+}
+
+/* The pilot fell back, and the rest is traced: every pixel is its own
+ * samples' mean (kind DOF_RECON_UNIFORM, reach 1), and the rays are those
+ * the tiles traced (the pilot's whole, the rest within the image) and the
+ * plan's probes. */
+void keep_every_pixel(const options *o, render *r)
+{
+    const size_t npx = (size_t)r->cam.width * (size_t)r->cam.height;
+    size_t i, x, y;
+    double image = o->adaptive ? (double)r->cam0.width * r->cam0.height : 0;
+    for (y = 0; y < (size_t)r->cam.height; y++)
+        for (x = 0; x < (size_t)r->cam.width; x++)
+            if (!in_margin(r, x, y))
+                image += pixel_rays(r, y * (size_t)r->cam.width + x);
+    r->camera_rays = (o->adaptive ? (double)npx : 0) + r->j.rays;
+    r->margin_rays = r->camera_rays - image;
+    for (i = 0; i < npx; i++) {
+        r->kinds[i] = DOF_RECON_UNIFORM;
+        r->kind_plane[i] = DOF_RECON_UNIFORM;
+        r->reach_plane[i] = 1;
+    }
+    r->rstats.pixels = (size_t)r->cam0.width * (size_t)r->cam0.height;
+    r->kept_share = 1;
+    r->reach_bound = 1;
+}

@@ -571,7 +571,9 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
             if (noise2.empty())
                 noise2 = cv::Mat::zeros(h, w, CV_64F);
             if (kinds) {
-                cv::Mat kept = (*kinds >= DOF_RECON_FIXED) & (*kinds <= DOF_RECON_COMPLEX);
+                // kinds 1-4, and 6 where the pilot fell back: every pixel its own mean
+                cv::Mat kept = ((*kinds >= DOF_RECON_FIXED) & (*kinds <= DOF_RECON_COMPLEX)) |
+                               (*kinds == DOF_RECON_UNIFORM);
                 double nkept = cv::countNonZero(kept);
                 std::vector<std::pair<int, double>> ks;
                 double all = NAN;

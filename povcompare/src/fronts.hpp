@@ -47,7 +47,7 @@ size_t front_nearest(const std::vector<CostError> &pts, double target);
 double geometric_mean(const std::vector<double> &v);
 
 // The ray ratio reconstruction can reach at most on a scene, from what it
-// cannot help.  A pixel it keeps as its own mean (kinds 1-4 of the `kind`
+// cannot help.  A pixel it keeps as its own mean (kinds 1-4 and 6 of the `kind`
 // channel: a mirror or glass, sharp, blurred past the border, more than two
 // surfaces) is the mean of its own spp samples, exactly uniform's estimator
 // at that spp, so reconstruction at M spp carries there at least uniform's
