@@ -522,9 +522,11 @@ static void test_card(void)
      * reconstruct_cover.c), not from the count of its samples landing in
      * each view.  Over these 8 seeds RMSE 0.00540 against uniform's
      * 0.01077 (0.50); counted in the views, 0.00658 (0.61): below 0.56 of
-     * uniform's tells the two apart. */
+     * uniform's tells the two apart.  From the plan the same (0.00542):
+     * a rule that kept the views' counts wherever counts within reach lay
+     * more than a factor 2 apart read 0.00658 there. */
     card_case(-0.1, 0.1, 0.07, 1.087, 0, 8, 0, 0, 0, 0.56);
-    card_case(-0.1, 0.1, 0.07, 1.087, 0, 8, 0, 0, 1, 1.0);
+    card_case(-0.1, 0.1, 0.07, 1.087, 0, 8, 0, 0, 1, 0.56);
     card_case(-0.1, 0.1, 0.07, 1.087, 0, 8, 0, 0, 2, 1.0);
     card_case(-0.1, 0.1, 0.07, 1.087, 0, 8, 0, 0, 3, 1.0);
     /* the frame's left edge is at x = -0.18 at 0.5 m */

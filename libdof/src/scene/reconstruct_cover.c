@@ -18,6 +18,13 @@
 
 #include <math.h>
 
+/* The share of the crossings' effective number that must remain with the
+ * samples' weights (docs/reconstruction.md, "Coverage from hits and
+ * misses"): 0.9 kept the checkerboard's mean within 0.2 % (+0.112 %) and
+ * the plan's gain on the card (RMSE 0.00542 against the views' counts'
+ * 0.00658); at 0.5, +0.166 %. */
+#define ESS_SHARE 0.9
+
 void dof__recon_cover(const recon *rc, size_t p, int x, int y, double v[3])
 {
     const own_front *of = &rc->ofr[p];
@@ -25,10 +32,9 @@ void dof__recon_cover(const recon *rc, size_t p, int x, int y, double v[3])
     const int t = rc->tier[p], nv = rc->tcount[t];
     const double *vl = rc->vlens + 2 * (size_t)rc->toff[t];
     const double cf = depth_shift(rc, of->z), cfar = depth_shift(rc, of->zfar);
-    const int own = pix_count(rc, (size_t)y * rc->w + (size_t)x);
     const double x0 = x, x1 = x + 1.0, y0 = y, y1 = y + 1.0;
     double lx0 = INFINITY, lx1 = -INFINITY, ly0 = INFINITY, ly1 = -INFINITY;
-    double w = 0, hit = 0, a;
+    double w = 0, w2 = 0, m1 = 0, m2 = 0, hit = 0, a;
     int reach, qx, qy, j, k;
     for (j = 0; j < nv; j++) {
         lx0 = fmin(lx0, vl[2 * j]);
@@ -55,12 +61,8 @@ void dof__recon_cover(const recon *rc, size_t p, int x, int y, double v[3])
             s = rc->samples + first;
             n = pix_count(rc, gq);
             /* Each pixel's samples stand for one pixel's rays, so with
-             * per-pixel counts a sample weighs 1/n.  Counts far apart
-             * make a few heavy samples decide the ratio (a checkerboard
-             * of 1 and 31 samples: +0.3 % on a card blurred by 2 px):
-             * then the views' counts stay. */
-            if (2 * n < own || n > 2 * own)
-                return;
+             * per-pixel counts a sample weighs 1/n (the rule on their
+             * spread is below). */
             wq = 1.0 / n;
             for (k = 0; k < n; k++) {
                 const double z = s[k].z;
@@ -87,11 +89,21 @@ void dof__recon_cover(const recon *rc, size_t p, int x, int y, double v[3])
                     land += mx >= x0 && mx < x1 && my >= y0 && my < y1;
                 }
                 w += land * wq;
+                w2 += land * wq * land * wq;
+                m1 += land;
+                m2 += (double)land * land;
                 hit += label ? land * wq : 0;
             }
         }
     }
     if (!(w > 0))
+        return;
+    /* Weights far apart make a few heavy crossings decide the ratio (a
+     * checkerboard of 1 and 31 samples: +0.23 % on a card blurred by 2 px):
+     * the views' counts stay unless the crossings' effective number,
+     * (sum w)^2 / sum w^2, is at least ESS_SHARE of what it would be with
+     * every sample weighing alike.  With equal counts the two agree. */
+    if (w * w / w2 < ESS_SHARE * m1 * m1 / m2)
         return;
     a = hit / w - vc->a / vc->na;
     for (k = 0; k < 3; k++) {
