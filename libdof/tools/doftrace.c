@@ -529,10 +529,8 @@ static int prepare(const options *o, render *r)
             return 1;
         }
     }
-    if (!o->adaptive && !r->margin) {
-        r->camera_rays = (double)npx * j->opt.spp;
+    if (!o->adaptive && !r->margin)
         return 0;
-    }
     r->spp_map = malloc(npx * sizeof *r->spp_map);
     if (o->adaptive) {
         st = r->spp_map ? dof_adaptive_plan(r->scene, &r->cam, &j->opt, r->spp_map)
@@ -564,16 +562,6 @@ static int prepare(const options *o, render *r)
         j->opt.adaptive = 1;
     }
     j->opt.spp_map = r->spp_map;
-    {
-        size_t k;
-        /* the plan's probe is a camera ray a pixel too */
-        r->camera_rays = o->adaptive ? (double)npx : 0;
-        for (k = 0; k < npx; k++) {
-            r->camera_rays += r->spp_map[k];
-            if (in_margin(r, k % (size_t)tw, k / (size_t)tw))
-                r->margin_rays += r->spp_map[k] + (o->adaptive ? 1 : 0);
-        }
-    }
     if (o->reconstruct) {
         /* the plan's counts, laid end to end */
         r->first = malloc((npx + 1) * sizeof *r->first);
@@ -649,6 +637,24 @@ int render_tiles(const options *o, render *r)
     }
     r->seconds += now() - t0;
     return 0;
+}
+
+/* The camera rays traced: the tiles' (with a fallen-back pilot, the
+ * pilot's tiles whole and the rest within the image) and the plan's probe
+ * a pixel; of them the margin's, those beyond the image's own. */
+void count_rays(const options *o, render *r)
+{
+    const size_t tw = (size_t)r->cam.width, npx = tw * (size_t)r->cam.height;
+    double image = o->adaptive ? (double)r->cam0.width * r->cam0.height : 0;
+    size_t x, y;
+    r->camera_rays = (o->adaptive ? (double)npx : 0) + r->j.rays;
+    if (!r->margin)
+        return;
+    for (y = 0; y < (size_t)r->cam.height; y++)
+        for (x = 0; x < tw; x++)
+            if (!in_margin(r, x, y))
+                image += r->spp_map[y * tw + x];
+    r->margin_rays = r->camera_rays - image;
 }
 
 /* How the samples were taken, for the messages and the EXR. */
@@ -804,8 +810,10 @@ int main(int argc, char **argv)
         status = pilot(&o, &r);
     if (status == 0)
         status = render_tiles(&o, &r);
+    if (status == 0)
+        count_rays(&o, &r);
     if (status == 0 && o.reconstruct && r.fell_back)
-        keep_every_pixel(&o, &r);
+        keep_every_pixel(&r);
     else if (status == 0 && o.reconstruct)
         status = reconstruct(&o, &r);
     if (status == 0 && r.margin)

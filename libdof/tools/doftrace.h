@@ -87,6 +87,7 @@ typedef struct render {
 /* doftrace.c */
 int scene_spp(const options *o, const render *r);
 int render_tiles(const options *o, render *r);
+void count_rays(const options *o, render *r);
 
 /* doftrace_recon.c */
 int in_margin(const render *r, size_t x, size_t y);
@@ -95,7 +96,7 @@ int set_margin(const options *o, render *r);
 int keep_samples(render *r, double n);
 int pilot(const options *o, render *r);
 int reconstruct(const options *o, render *r);
-void keep_every_pixel(const options *o, render *r);
+void keep_every_pixel(render *r);
 void crop_margin(render *r);
 
 #endif

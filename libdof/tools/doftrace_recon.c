@@ -136,6 +136,13 @@ uint32_t margin_spp(int spp)
     return (uint32_t)((spp + 3) / 4);
 }
 
+/* Pixel p of the traced image's samples, *n of them. */
+static const dof_lf_sample *pixel_samples(const render *r, size_t p, int *n)
+{
+    *n = r->first ? (int)(r->first[p + 1] - r->first[p]) : r->j.opt.spp;
+    return r->first ? r->samples + r->first[p] : r->samples + p * (size_t)r->j.opt.spp;
+}
+
 /* One band of rows of the reconstruction, on a thread of its own. */
 typedef struct band {
     const render *r;
@@ -211,9 +218,8 @@ int reconstruct(const options *o, render *r)
     }
     r->recon_seconds += now() - t0;
     for (i = 0; i < r->cam.width * r->cam.height; i++) {
-        const size_t p = (size_t)i, spp = (size_t)r->j.opt.spp;
-        const dof_lf_sample *s = r->first ? r->samples + r->first[p] : r->samples + p * spp;
-        const int n = r->first ? (int)(r->first[p + 1] - r->first[p]) : r->j.opt.spp;
+        int n;
+        const dof_lf_sample *s = pixel_samples(r, (size_t)i, &n);
         r->kind_plane[i] = r->kinds[i];
         r->reach_plane[i] = (float)dof_reconstruct_pixel_reach(&r->cam, s, n, r->kinds[i]);
     }
@@ -275,12 +281,6 @@ static int pilot_tile(const job *j, int tx, int ty)
     return tx % 4 == (j->tiles_x > 1) && ty % 4 == (j->tiles_y > 1);
 }
 
-/* The camera rays of pixel p of the traced image. */
-static double pixel_rays(const render *r, size_t p)
-{
-    return r->spp_map ? (double)r->spp_map[p] : (double)r->j.opt.spp;
-}
-
 /* The pilot's bound within reach: sums[0], sums[1] of
  * dof_reconstruct_reach_sums over the image's pixels of the pilot's
  * tiles, each pixel of the kind its own samples give it
@@ -288,20 +288,20 @@ static double pixel_rays(const render *r, size_t p)
 static int pilot_sums(const options *o, render *r, double sums[2])
 {
     const job *j = &r->j;
-    const size_t w = (size_t)r->cam.width, h = (size_t)r->cam.height, spp = (size_t)j->opt.spp;
+    const size_t w = (size_t)r->cam.width, h = (size_t)r->cam.height;
     size_t x, y;
     sums[0] = sums[1] = 0;
     for (y = 0; y < h; y++)
         for (x = 0; x < w; x++) {
             const size_t p = y * w + x;
-            const dof_lf_sample *s = r->first ? r->samples + r->first[p] : r->samples + p * spp;
-            const int n = r->first ? (int)(r->first[p + 1] - r->first[p]) : (int)spp;
             double one[2];
-            int kind;
+            int kind, n;
+            const dof_lf_sample *s;
             unsigned char k;
             dof_status st;
             if (!pilot_tile(j, (int)(x / TILE), (int)(y / TILE)) || in_margin(r, x, y))
                 continue;
+            s = pixel_samples(r, p, &n);
             kind = dof_reconstruct_own_kind(&r->cam, s, n, &o->recon);
             if (kind < 0) {
                 fprintf(stderr, "%s: reconstruction failed: pixel (%zu, %zu) has a sample it "
@@ -310,7 +310,7 @@ static int pilot_sums(const options *o, render *r, double sums[2])
                 return 1;
             }
             k = (unsigned char)kind;
-            st = dof_reconstruct_reach_sums(&r->cam, r->first ? r->samples : s, (int)spp,
+            st = dof_reconstruct_reach_sums(&r->cam, r->first ? r->samples : s, j->opt.spp,
                                             r->first ? r->first + p : NULL, &k, 1, one);
             if (st != DOF_OK) {
                 fprintf(stderr, "%s: the pilot's bound within reach: %s\n", prog, dof_status_string(st));
@@ -385,20 +385,11 @@ int pilot(const options *o, render *r)
 }
 
 /* The pilot fell back, and the rest is traced: every pixel is its own
- * samples' mean (kind DOF_RECON_UNIFORM, reach 1), and the rays are those
- * the tiles traced (the pilot's whole, the rest within the image) and the
- * plan's probes. */
-void keep_every_pixel(const options *o, render *r)
+ * samples' mean (kind DOF_RECON_UNIFORM, reach 1). */
+void keep_every_pixel(render *r)
 {
     const size_t npx = (size_t)r->cam.width * (size_t)r->cam.height;
-    size_t i, x, y;
-    double image = o->adaptive ? (double)r->cam0.width * r->cam0.height : 0;
-    for (y = 0; y < (size_t)r->cam.height; y++)
-        for (x = 0; x < (size_t)r->cam.width; x++)
-            if (!in_margin(r, x, y))
-                image += pixel_rays(r, y * (size_t)r->cam.width + x);
-    r->camera_rays = (o->adaptive ? (double)npx : 0) + r->j.rays;
-    r->margin_rays = r->camera_rays - image;
+    size_t i;
     for (i = 0; i < npx; i++) {
         r->kinds[i] = DOF_RECON_UNIFORM;
         r->kind_plane[i] = DOF_RECON_UNIFORM;

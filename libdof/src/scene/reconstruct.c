@@ -186,8 +186,7 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
     rc->sharp_px = o->sharp_px;
     /* the farthest a lens point lies from the centre: a square's corner */
     rc->lmax = lens_reach(cam);
-    rc->rule.tol = rc->tol;
-    rc->rule.k = 2.0 * rc->lmax / sqrt(vdot(cam->dpx, cam->dpx));
+    rc->rule = surface_rule(cam, rc->tol);
     rc->expect = (double)spp / (rc->cells * rc->cells);
     rc->w = (size_t)cam->width;
     rc->npx = rc->w * (size_t)cam->height;

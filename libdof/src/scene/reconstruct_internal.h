@@ -173,6 +173,17 @@ static inline double lens_reach(const dof_camera *cam)
     return cam->lens_radius * (cam->lens.aperture == DOF_APERTURE_SQUARE ? sqrt(2.0) : 1.0);
 }
 
+/* The rule for one surface at relative depth tolerance tol, the lens's
+ * widest span over the pixel pitch setting how far merged depths may move
+ * apart (same_surface). */
+static inline same_rule surface_rule(const dof_camera *cam, double tol)
+{
+    same_rule m;
+    m.tol = tol;
+    m.k = 2.0 * lens_reach(cam) / sqrt(vdot(cam->dpx, cam->dpx));
+    return m;
+}
+
 /* What dof_reconstruct_rows works on: its arguments, the parameters
  * derived from them, and every work buffer (NULL until allocated, all of
  * them freed by recon_free). */

@@ -100,7 +100,6 @@ int dof_reconstruct_own_kind(const dof_camera *cam, const dof_lf_sample *s, int 
     dof_reconstruct_options o;
     float *sh, *own;
     same_rule rule;
-    double pitch;
     int k, kind;
     if (!cam || !s || n < 1 || n > DOF_MAX_SAMPLES || dof_reconstruct_defaults(opt, &o) != DOF_OK)
         return -1;
@@ -111,12 +110,10 @@ int dof_reconstruct_own_kind(const dof_camera *cam, const dof_lf_sample *s, int 
     if (!sh)
         return -1;
     own = sh + n;
-    pitch = sqrt(vdot(cam->dpx, cam->dpx));
     /* the shifts and the rule as dof_reconstruct_rows takes them */
     for (k = 0; k < n; k++)
-        sh[k] = s[k].fixed ? 0.0f : (float)((1.0 / s[k].z - cam->inv_focus) / pitch);
-    rule.tol = o.depth_tolerance;
-    rule.k = 2.0 * lens_reach(cam) / pitch;
+        sh[k] = s[k].fixed ? 0.0f : (float)dof_reconstruct_shift(cam, s[k].z);
+    rule = surface_rule(cam, o.depth_tolerance);
     kind = dof__recon_own_kind(s, sh, n, lens_reach(cam), o.sharp_px, &rule, own);
     free(sh);
     return kind;
