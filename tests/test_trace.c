@@ -527,6 +527,76 @@ static void adaptive_single_sample_pixels_see_one_value(void)
     }
 }
 
+/* The plan for reconstruction (dof_adaptive_plan_reconstruct): a small
+ * card blurred over 5 px on the left half, a large one in focus on the
+ * right, both white on black.  Reconstruction draws a blurred pixel from
+ * every pixel within its blur, so the blurred card's band takes fewer
+ * samples and the sharp card's edges no fewer (the plain plan gives both
+ * 16); its plain map is dof_adaptive_plan's, bit for bit; with one view
+ * nothing is drawn from elsewhere, and the counts are the plain plan's. */
+static void adaptive_plan_for_reconstruction_thins_blurred_bands(void)
+{
+    static const char *two_cards =
+        "#version 3.7;\n"
+        "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 2; #declare DOF_Focus = 2;\n"
+        "#declare DOF_Eye = <0,0,0>; #declare DOF_LookAt = <0,0,1>;\n"
+        "#include \"libdof.inc\"\n"
+        "#default { finish { ambient 0 diffuse 0 emission 1 } }\n"
+        "box { <-0.1,-0.02,0>, <-0.07,0.02,0.001> pigment { rgb 1 } translate <0,0,0.5> }\n"
+        "box { <0.05,-0.4,0>, <0.6,0.4,0.001> pigment { rgb 1 } translate <0,0,2> }\n";
+    enum { W = 96, H = 64 };
+    dof_scene *sc = parse(two_cards);
+    dof_camera cam;
+    dof_render_options o;
+    uint32_t *plain = calloc(W * H, sizeof *plain), *ref = calloc(W * H, sizeof *ref);
+    uint32_t *map = calloc(W * H, sizeof *map);
+    double left[2] = {0, 0}, right[2] = {0, 0};
+    int i, fewer_right = 0, ones_changed = 0;
+    if (!sc || !plain || !ref || !map) {
+        CHECK(0);
+        goto done;
+    }
+    CHECK_INT(dof_scene_make_camera(sc, W, H, &cam), DOF_OK);
+    memset(&o, 0, sizeof o);
+    o.spp = 16;
+    CHECK_INT(dof_adaptive_plan(sc, &cam, &o, ref), DOF_OK);
+    CHECK_INT(dof_adaptive_plan_reconstruct(sc, &cam, &o, DOF_RECONSTRUCT_DEFAULT_MAX_VIEWS, map,
+                                            plain), DOF_OK);
+    CHECK(memcmp(plain, ref, W * H * sizeof *ref) == 0);
+    for (i = 0; i < W * H; i++) {
+        double *side = i % W < W / 2 ? left : right;
+        side[0] += ref[i];
+        side[1] += map[i];
+        if (i % W >= W / 2 && map[i] < ref[i])
+            fewer_right++;
+        if (ref[i] == 1 && map[i] != 1)
+            ones_changed++;
+    }
+    printf("    plan for reconstruction: left (blurred) %.0f -> %.0f samples, right (in focus) "
+           "%.0f -> %.0f\n", left[0], left[1], right[0], right[1]);
+    /* the blurred band: at most 0.8 of the plain plan's samples */
+    CHECK(left[0] > W * H / 4 && left[1] <= 0.8 * left[0]);
+    /* the sharp edges: no pixel fewer, and more in all */
+    CHECK_INT(fewer_right, 0);
+    CHECK(right[1] > right[0]);
+    /* nothing varies where the plain plan gives one sample */
+    CHECK_INT(ones_changed, 0);
+    /* one view: every pixel's reach is 1, the plain plan */
+    CHECK_INT(dof_adaptive_plan_reconstruct(sc, &cam, &o, 1, map, NULL), DOF_OK);
+    CHECK(memcmp(map, ref, W * H * sizeof *ref) == 0);
+    CHECK_INT(dof_adaptive_plan_reconstruct(sc, &cam, &o, 0, map, NULL), DOF_ERR_OUT_OF_RANGE);
+    CHECK_INT(dof_adaptive_plan_reconstruct(sc, &cam, &o, DOF_RECONSTRUCT_MAX_VIEWS + 1, map, NULL),
+              DOF_ERR_OUT_OF_RANGE);
+    CHECK_INT(dof_adaptive_plan_reconstruct(sc, &cam, &o, 64, map, map), DOF_ERR_OUT_OF_RANGE);
+    CHECK_INT(dof_adaptive_plan_reconstruct(sc, &cam, &o, 64, NULL, plain), DOF_ERR_NULL);
+    CHECK_INT(dof_adaptive_plan_reconstruct(NULL, &cam, &o, 64, map, plain), DOF_ERR_NULL);
+done:
+    free(plain);
+    free(ref);
+    free(map);
+    dof_scene_free(sc);
+}
+
 void suite_trace(void)
 {
     CHECK_CASES(T(hierarchy_finds_what_brute_force_finds),
@@ -538,6 +608,7 @@ void suite_trace(void)
                 T(adaptive_plan_spends_samples_only_where_blur_is),
                 T(adaptive_single_sample_pixels_see_one_value),
                 T(camera_ray_culling_changes_no_pixel),
-                T(adaptive_plan_sees_what_the_probe_cannot));
+                T(adaptive_plan_sees_what_the_probe_cannot),
+                T(adaptive_plan_for_reconstruction_thins_blurred_bands));
     RUN_SUITE("trace");
 }

@@ -316,6 +316,28 @@ typedef struct dof_render_options {
 dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                              const dof_render_options *opt, uint32_t *spp_map);
 
+/*
+ * The plan for samples that dof_reconstruct_rows will reconstruct (with
+ * at most `views` views: its options' max_views, 1 .. 4096).  A blurred
+ * pixel's value is then drawn from the samples of every pixel within its
+ * blur, about g times its own (g: the pixel grown by the blur kernel, in
+ * pixels, dof_reconstruct_pixel_reach, at most the views), so in the edge
+ * class each pixel's modelled variance C^2 / n^1.5 is divided by sqrt(g):
+ * blurred bands take fewer samples and edges in focus (g = 1) more, for
+ * the same nominal S.  The square root, not g: where a blurred view is
+ * smoothly shaded, reconstruction's error falls more slowly than one over
+ * the samples within reach (its moved samples are not stratified), and
+ * measured on the benchmark corpus the square root gained on every scene
+ * where g lost (docs/reconstruction.md, "A plan for reconstruction").
+ * The other classes are as in dof_adaptive_plan (the smooth class's
+ * budget follows the edge class's).  plain, if not NULL, receives
+ * dof_adaptive_plan's counts from the same probe (for a renderer that may
+ * still decide not to reconstruct); it must not be map.
+ */
+dof_status dof_adaptive_plan_reconstruct(const dof_scene *scene, const dof_camera *cam,
+                                         const dof_render_options *opt, int views,
+                                         uint32_t *spp_map, uint32_t *plain);
+
 /* What a ray sees: the radiance along it, and the distance to the first hit
  * (INFINITY for none). */
 typedef struct dof_hit_info {
@@ -407,6 +429,7 @@ typedef struct dof_lf_sample {
 /* dof_reconstruct_options' defaults for views and max_views (below) */
 #define DOF_RECONSTRUCT_DEFAULT_VIEWS 64
 #define DOF_RECONSTRUCT_DEFAULT_MAX_VIEWS 256
+#define DOF_RECONSTRUCT_MAX_VIEWS 4096       /* views and max_views at most */
 
 typedef struct dof_reconstruct_options {
     int views;                /* virtual lens points, 1 .. 4096; 0 -> 64 */

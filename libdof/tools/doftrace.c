@@ -69,8 +69,13 @@ static const char *usage_text =
     "                        and a channel `reach`: the image area (px) whose\n"
     "                        samples can reach the pixel through its blur (1\n"
     "                        where it keeps its own mean).\n"
-    "                        With --adaptive: the plan's counts are traced and\n"
-    "                        each sample weighs 1/count of its pixel\n"
+    "                        With --adaptive: the plan for reconstruction's\n"
+    "                        counts are traced (fewer in blurred bands, whose\n"
+    "                        pixels draw on the samples within their blur, more\n"
+    "                        at edges in focus) and each sample weighs 1/count\n"
+    "                        of its pixel\n"
+    "      --plain-plan      --adaptive --reconstruct: trace --adaptive's own plan\n"
+    "                        instead of the plan for reconstruction\n"
     "      --margin N|auto   --reconstruct: also trace N px beyond every border,\n"
     "                        at a quarter of spp, so that pixels near it take\n"
     "                        their lens from the views; its rays are counted\n"
@@ -337,6 +342,8 @@ static void parse_args(int argc, char **argv, options *o)
                         next ? next : "", next ? "'" : "");
             }
             i++;
+        } else if (!strcmp(a, "--plain-plan")) {
+            o->plain_plan = 1;
         } else if (!strcmp(a, "--fallback-below")) {
             char *end;
             errno = 0;
@@ -405,6 +412,8 @@ static void parse_args(int argc, char **argv, options *o)
         die(2, "no output file given: use -o OUT.exr");
     if ((o->views || o->max_views || o->margin != -2 || o->fallback_given) && !o->reconstruct)
         die(2, "--views, --max-views, --margin and --fallback-below are for --reconstruct");
+    if (o->plain_plan && !(o->adaptive && o->reconstruct))
+        die(2, "--plain-plan is for --adaptive --reconstruct");
     if (!o->fallback_given)
         o->fallback_below = DEFAULT_FALLBACK_BELOW;
     if (o->margin == -2)
@@ -430,6 +439,7 @@ static void release(render *r)
     free(r->j.pixels);
     free(r->ids);
     free(r->spp_map);
+    free(r->plain_map);
     free(r->samples);
     free(r->order);
     free(r->first);
@@ -533,20 +543,41 @@ static int prepare(const options *o, render *r)
         return 0;
     r->spp_map = malloc(npx * sizeof *r->spp_map);
     if (o->adaptive) {
-        st = r->spp_map ? dof_adaptive_plan(r->scene, &r->cam, &j->opt, r->spp_map)
-                        : DOF_ERR_NO_MEMORY;
+        const int for_recon = o->reconstruct && !o->plain_plan;
+        if (for_recon && o->fallback_below > 0)
+            r->plain_map = malloc(npx * sizeof *r->plain_map);
+        if (!r->spp_map || (for_recon && o->fallback_below > 0 && !r->plain_map))
+            st = DOF_ERR_NO_MEMORY;
+        else if (for_recon) {
+            /* the plan for reconstruction, and the plain plan beside it for
+             * the pilot's tiles and for the rest if the pilot falls back
+             * (docs/reconstruction.md, "A plan for reconstruction") */
+            dof_reconstruct_options ro;
+            st = dof_reconstruct_defaults(&o->recon, &ro);
+            if (st == DOF_OK)
+                st = dof_adaptive_plan_reconstruct(r->scene, &r->cam, &j->opt, ro.max_views,
+                                                   r->spp_map, r->plain_map);
+        } else
+            st = dof_adaptive_plan(r->scene, &r->cam, &j->opt, r->spp_map);
         if (st != DOF_OK) {
             fprintf(stderr, "%s: adaptive sampling plan failed: %s\n", prog, dof_status_string(st));
             return 1;
         }
-        if (r->margin) {
-            /* the margin's pixels at most margin_spp of the plan's */
+        {
+            /* the margin's pixels at most margin_spp of the plan's; the
+             * pilot's tiles the plain plan's */
             size_t x, y;
             const uint32_t ms = margin_spp(j->opt.spp);
             for (y = 0; y < (size_t)th; y++)
-                for (x = 0; x < (size_t)tw; x++)
-                    if (in_margin(r, x, y) && r->spp_map[y * (size_t)tw + x] > ms)
-                        r->spp_map[y * (size_t)tw + x] = ms;
+                for (x = 0; x < (size_t)tw; x++) {
+                    const size_t p = y * (size_t)tw + x;
+                    if (r->plain_map && r->margin && in_margin(r, x, y) && r->plain_map[p] > ms)
+                        r->plain_map[p] = ms;
+                    if (r->plain_map && pilot_tile(j, (int)(x / TILE), (int)(y / TILE)))
+                        r->spp_map[p] = r->plain_map[p];
+                    if (r->margin && in_margin(r, x, y) && r->spp_map[p] > ms)
+                        r->spp_map[p] = ms;
+                }
         }
     } else if (!r->spp_map) {
         fprintf(stderr, "%s: out of memory\n", prog);

@@ -52,6 +52,7 @@ typedef struct options {
     int fallback_given;
     unsigned long long seed;
     int quiet, adaptive, no_accel, reconstruct;
+    int plain_plan;           /* --plain-plan: --adaptive's plan with --reconstruct */
     dof_sampler sampler;
     dof_pixel_filter filter;
     dof_reconstruct_options recon;   /* --reconstruct: what the library will use */
@@ -67,6 +68,10 @@ typedef struct render {
     job j;
     float *ids;               /* the id channel (what each pixel's centre sees) */
     uint32_t *spp_map;        /* --adaptive: samples per pixel */
+    uint32_t *plain_map;      /* --adaptive --reconstruct with the pilot: the
+                                 plan's counts for a render not reconstructed,
+                                 which the pilot's tiles take, and the rest
+                                 where the pilot falls back */
     dof_lf_sample *samples;   /* --reconstruct: every traced sample */
     size_t *first;            /* --reconstruct --adaptive: where each pixel's
                                  samples start (width x height + 1) */
@@ -94,6 +99,7 @@ int in_margin(const render *r, size_t x, size_t y);
 uint32_t margin_spp(int spp);
 int set_margin(const options *o, render *r);
 int keep_samples(render *r, double n);
+int pilot_tile(const job *j, int tx, int ty);
 int pilot(const options *o, render *r);
 int reconstruct(const options *o, render *r);
 void keep_every_pixel(render *r);

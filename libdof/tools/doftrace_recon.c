@@ -276,7 +276,7 @@ void crop_margin(render *r)
 
 /* --reconstruct: whether tile (tx, ty) is one of the pilot's: every fourth
  * along each axis, from the second (the first where there is one). */
-static int pilot_tile(const job *j, int tx, int ty)
+int pilot_tile(const job *j, int tx, int ty)
 {
     return tx % 4 == (j->tiles_x > 1) && ty % 4 == (j->tiles_y > 1);
 }
@@ -372,6 +372,10 @@ int pilot(const options *o, render *r)
     /* no sample that varies tells nothing: reconstruct */
     if (sums[1] > 0 && r->pilot_bound < o->fallback_below) {
         r->fell_back = 1;
+        if (r->plain_map)
+            /* the rest takes the plain plan's counts: the image is --adaptive's */
+            memcpy(r->spp_map, r->plain_map,
+                   (size_t)r->cam.width * (size_t)r->cam.height * sizeof *r->spp_map);
         free(r->samples);
         r->samples = NULL;
         j->opt.samples = NULL;

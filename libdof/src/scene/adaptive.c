@@ -297,8 +297,74 @@ enum { CLASS_ONE = 0, CLASS_FULL, CLASS_EDGE, CLASS_SMOOTH };
  * image blur into it by their radius, so the probe looks that far out. */
 #define PAD_MAX 64
 
-dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
-                             const dof_render_options *opt, uint32_t *map)
+/* The image area (pixels) whose samples reconstruction can bring into a
+ * pixel blurred by reach radius r (the band's: half the circle of
+ * confusion, a square's sqrt 2 times its half-side), capped at the views
+ * it averages: the pixel grown by the blur kernel, 1 + kx + ky + A for a
+ * kernel of widths kx, ky and area A (dof_reconstruct_pixel_reach; a
+ * polygon taken as its circumscribed disk). */
+static double plan_reach(const dof_camera *cam, double r, int views)
+{
+    double g;
+    if (cam->lens.aperture == DOF_APERTURE_SQUARE) {
+        double side = 1.4142135623730951 * r;
+        g = (1 + side) * (1 + side);
+    } else {
+        double d = 2 * r;
+        g = 1 + 2 * d + 0.78539816339744830962 * d * d;
+    }
+    return g < views ? g : (double)views;
+}
+
+/* The classes' counts into map (the edge class's errors each divided by
+ * the square root of its pixel's reach when views > 0: see
+ * dof_adaptive_plan_reconstruct). */
+static void plan_counts(const dof_camera *cam, int iw, int ih, int w, int pad, double spp,
+                        double lo, double hi, int views, const unsigned char *cls,
+                        const float *rangeC, const float *band, const float *lit,
+                        const float *grad2, double *A, size_t *idx, double *scratch,
+                        uint32_t *map)
+{
+    size_t m = 0, j, i;
+    double budget = 0, edge_budget;
+    for (j = 0; j < (size_t)iw * ih; j++)
+        map[j] = cls[j] == CLASS_ONE ? 1u : (uint32_t)spp;
+    /* The edges' counts, then the smooth class's, each keeping its modelled
+     * error at a uniform render's. */
+    for (j = 0; j < (size_t)iw * ih; j++)
+        if (cls[j] == CLASS_EDGE) {
+            double a;
+            i = (j / iw + pad) * (size_t)w + j % iw + pad;
+            a = (double)rangeC[i] * rangeC[i];
+            if (views > 0 && band[i] >= IN_FOCUS_R)
+                a /= sqrt(plan_reach(cam, band[i], views));
+            A[m] = a < 1e300 ? a : 1e300;
+            idx[m++] = j;
+            budget += A[m - 1] * neg_pow(spp, EDGE_P);
+        }
+    edge_budget = budget;
+    allocate(A, idx, m, EDGE_P, budget, lo, hi, scratch, map);
+    m = 0;
+    budget = 0;
+    for (j = 0; j < (size_t)iw * ih; j++)
+        if (cls[j] == CLASS_SMOOTH) {
+            double r, a;
+            i = (j / iw + pad) * (size_t)w + j % iw + pad;
+            r = lit[i] >= IN_FOCUS_R ? lit[i] : 0;
+            a = (double)grad2[i] * (0.25 * r * r + 1.0 / 12.0);
+            A[m] = a < 1e300 ? a : 1e300;
+            idx[m++] = j;
+            budget += A[m - 1] * neg_pow(spp, SMOOTH_P);
+        }
+    budget += SMOOTH_SLACK * edge_budget;
+    allocate(A, idx, m, SMOOTH_P, budget, lo, hi, scratch, map);
+}
+
+/* dof_adaptive_plan (views 0, plain NULL) and
+ * dof_adaptive_plan_reconstruct, from one probe. */
+static dof_status plan(const dof_scene *scene, const dof_camera *cam,
+                       const dof_render_options *opt, int views, uint32_t *map,
+                       uint32_t *plain)
 {
     int w, h, iw, ih, pad = 0, x, y, spp, cap;
     size_t n, i;
@@ -535,39 +601,12 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                 cls[j] = CLASS_SMOOTH;
             else
                 cls[j] = CLASS_ONE;
-            map[j] = cls[j] == CLASS_ONE ? 1u : (uint32_t)spp;
         }
-    /* The edges' counts, then the smooth class's, each keeping its modelled
-     * error at a uniform render's. */
-    {
-        size_t m = 0, j;
-        double budget = 0, edge_budget;
-        for (j = 0; j < (size_t)iw * ih; j++)
-            if (cls[j] == CLASS_EDGE) {
-                double a;
-                i = (j / iw + pad) * (size_t)w + j % iw + pad;
-                a = (double)rangeC[i] * rangeC[i];
-                A[m] = a < 1e300 ? a : 1e300;
-                idx[m++] = j;
-                budget += A[m - 1] * neg_pow(spp, EDGE_P);
-            }
-        edge_budget = budget;
-        allocate(A, idx, m, EDGE_P, budget, lo, hi, scratch, map);
-        m = 0;
-        budget = 0;
-        for (j = 0; j < (size_t)iw * ih; j++)
-            if (cls[j] == CLASS_SMOOTH) {
-                double r, a;
-                i = (j / iw + pad) * (size_t)w + j % iw + pad;
-                r = lit[i] >= IN_FOCUS_R ? lit[i] : 0;
-                a = (double)grad2[i] * (0.25 * r * r + 1.0 / 12.0);
-                A[m] = a < 1e300 ? a : 1e300;
-                idx[m++] = j;
-                budget += A[m - 1] * neg_pow(spp, SMOOTH_P);
-            }
-        budget += SMOOTH_SLACK * edge_budget;
-        allocate(A, idx, m, SMOOTH_P, budget, lo, hi, scratch, map);
-    }
+    plan_counts(cam, iw, ih, w, pad, spp, lo, hi, views, cls, rangeC, band, lit, grad2, A, idx,
+                scratch, map);
+    if (plain)
+        plan_counts(cam, iw, ih, w, pad, spp, lo, hi, 0, cls, rangeC, band, lit, grad2, A, idx,
+                    scratch, plain);
 done:
     free(R);
     free(edgeR);
@@ -595,4 +634,21 @@ done:
     free(pre);
     free(suf);
     return st;
+}
+
+dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
+                             const dof_render_options *opt, uint32_t *map)
+{
+    return plan(scene, cam, opt, 0, map, NULL);
+}
+
+dof_status dof_adaptive_plan_reconstruct(const dof_scene *scene, const dof_camera *cam,
+                                         const dof_render_options *opt, int views,
+                                         uint32_t *map, uint32_t *plain)
+{
+    if (!scene || !cam || !opt || !map)
+        return DOF_ERR_NULL;
+    if (views < 1 || views > DOF_RECONSTRUCT_MAX_VIEWS || plain == map)
+        return DOF_ERR_OUT_OF_RANGE;
+    return plan(scene, cam, opt, views, map, plain);
 }
