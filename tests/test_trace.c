@@ -532,7 +532,7 @@ static void adaptive_single_sample_pixels_see_one_value(void)
  * right, both white on black.  Reconstruction draws a blurred pixel from
  * every pixel within its blur, so the blurred card's band takes fewer
  * samples and the sharp card's edges no fewer (the plain plan gives both
- * 16); its plain map is dof_adaptive_plan's, bit for bit; with one view
+ * 16), the edges' samples at most the plain plan's; its plain map is dof_adaptive_plan's, bit for bit; with one view
  * nothing is drawn from elsewhere, and the counts are the plain plan's. */
 static void adaptive_plan_for_reconstruction_thins_blurred_bands(void)
 {
@@ -576,9 +576,10 @@ static void adaptive_plan_for_reconstruction_thins_blurred_bands(void)
            "%.0f -> %.0f\n", left[0], left[1], right[0], right[1]);
     /* the blurred band: at most 0.8 of the plain plan's samples */
     CHECK(left[0] > W * H / 4 && left[1] <= 0.8 * left[0]);
-    /* the sharp edges: no pixel fewer, and more in all */
+    /* the sharp edges: no pixel fewer; and no more samples in all than
+     * the plain plan's (here the next square, 25, would pass them) */
     CHECK_INT(fewer_right, 0);
-    CHECK(right[1] > right[0]);
+    CHECK(left[1] + right[1] <= left[0] + right[0]);
     /* nothing varies where the plain plan gives one sample */
     CHECK_INT(ones_changed, 0);
     /* one view: every pixel's reach is 1, the plain plan */

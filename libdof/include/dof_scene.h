@@ -318,19 +318,22 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
 
 /*
  * The plan for samples that dof_reconstruct_rows will reconstruct (with
- * at most `views` views: its options' max_views, 1 .. 4096).  A blurred
- * pixel's value is then drawn from the samples of every pixel within its
- * blur, about g times its own (g: the pixel grown by the blur kernel, in
- * pixels, dof_reconstruct_pixel_reach, at most the views), so in the edge
- * class each pixel's modelled variance C^2 / n^1.5 is divided by sqrt(g):
- * blurred bands take fewer samples and edges in focus (g = 1) more, for
- * the same nominal S.  The square root, not g: where a blurred view is
- * smoothly shaded, reconstruction's error falls more slowly than one over
- * the samples within reach (its moved samples are not stratified), and
- * measured on the benchmark corpus the square root gained on every scene
- * where g lost (docs/reconstruction.md, "A plan for reconstruction").
- * The other classes are as in dof_adaptive_plan (the smooth class's
- * budget follows the edge class's).  plain, if not NULL, receives
+ * at most `views` views: its options' max_views, 1 .. 4096): the edge
+ * class's samples of dof_adaptive_plan, at most as many, redistributed
+ * within the class.  Reconstruction draws a blurred pixel's value from the
+ * samples of every pixel within its blur, about g times its own (g: the
+ * pixel grown by the blur kernel, in pixels, as dof_reconstruct_pixel_reach
+ * gives it, at most the views), so each edge pixel's modelled variance
+ * C^2 / n^1.5 is divided by sqrt(g) before the counts are chosen: blurred
+ * bands take fewer samples, edges in focus (g = 1) and little blurred
+ * more.  The square root, not g: where a blurred view is smoothly shaded,
+ * reconstruction's error falls more slowly than one over the samples
+ * within reach (its moved samples are not stratified), and on the
+ * benchmark corpus g itself lost on scenes the square root did not
+ * (docs/reconstruction.md, "A plan for reconstruction").  The other
+ * classes are dof_adaptive_plan's.  Counts are squares (k x k strata), so
+ * where the next square would pass the class's samples the in-focus edges
+ * keep theirs and the class takes fewer.  plain, if not NULL, receives
  * dof_adaptive_plan's counts from the same probe (for a renderer that may
  * still decide not to reconstruct); it must not be map.
  */

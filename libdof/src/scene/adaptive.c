@@ -283,6 +283,48 @@ static void allocate(const double *A, const size_t *idx, size_t m, double p, dou
     }
 }
 
+/* The counts n_i = c w_i, w_i = A_i^(1/(1+p)), rounded up to squares
+ * within [lo, hi], for the largest c (bisection on its logarithm) whose
+ * counts sum to at most `total`: the same weights as allocate, with the
+ * sum of the counts given instead of the modelled error. */
+static void allocate_total(const double *A, const size_t *idx, size_t m, double p, double total,
+                           double lo, double hi, double *w, uint32_t *map)
+{
+    size_t i;
+    int it;
+    double clo, chi, wmin = INFINITY, wmax = 0;
+    if (m == 0)
+        return;
+    for (i = 0; i < m; i++) {
+        w[i] = A[i] > 0 ? pow(A[i], 1.0 / (1.0 + p)) : 0;
+        if (w[i] > 0) {
+            wmin = w[i] < wmin ? w[i] : wmin;
+            wmax = w[i] > wmax ? w[i] : wmax;
+        }
+    }
+    if (!(wmax > 0)) {
+        for (i = 0; i < m; i++)
+            map[idx[i]] = (uint32_t)lo;
+        return;
+    }
+    clo = log(lo / wmax);
+    chi = log(hi / wmin);
+    for (it = 0; it < 40; it++) {
+        double cm = 0.5 * (clo + chi), c = exp(cm), n = 0;
+        for (i = 0; i < m; i++)
+            n += w[i] > 0 ? square_up(c * w[i], lo, hi) : lo;
+        if (n <= total)
+            clo = cm;
+        else
+            chi = cm;
+    }
+    {
+        double c = exp(clo);
+        for (i = 0; i < m; i++)
+            map[idx[i]] = (uint32_t)(w[i] > 0 ? square_up(c * w[i], lo, hi) : lo);
+    }
+}
+
 /* The classes of dof_adaptive_plan. */
 enum { CLASS_ONE = 0, CLASS_FULL, CLASS_EDGE, CLASS_SMOOTH };
 
@@ -336,14 +378,24 @@ static void plan_counts(const dof_camera *cam, int iw, int ih, int w, int pad, d
             double a;
             i = (j / iw + pad) * (size_t)w + j % iw + pad;
             a = (double)rangeC[i] * rangeC[i];
-            if (views > 0 && band[i] >= IN_FOCUS_R)
-                a /= sqrt(plan_reach(cam, band[i], views));
             A[m] = a < 1e300 ? a : 1e300;
             idx[m++] = j;
             budget += A[m - 1] * neg_pow(spp, EDGE_P);
         }
     edge_budget = budget;
     allocate(A, idx, m, EDGE_P, budget, lo, hi, scratch, map);
+    if (views > 0) {
+        /* the same samples, redistributed by the errors reconstruction
+         * leaves: each blurred pixel's divided by sqrt of its reach */
+        double total = 0;
+        for (j = 0; j < m; j++) {
+            total += map[idx[j]];
+            i = (idx[j] / iw + pad) * (size_t)w + idx[j] % iw + pad;
+            if (band[i] >= IN_FOCUS_R)
+                A[j] /= sqrt(plan_reach(cam, band[i], views));
+        }
+        allocate_total(A, idx, m, EDGE_P, total, lo, hi, scratch, map);
+    }
     m = 0;
     budget = 0;
     for (j = 0; j < (size_t)iw * ih; j++)
