@@ -235,11 +235,14 @@ static double square_up(double n, double lo, double hi)
 }
 
 /* The counts n_i = c w_i, w_i = A_i^(1/(1+p)), rounded up to squares
- * within [lo, hi], that minimise their sum subject to sum A_i n_i^-p <=
- * budget (the Lagrange condition), c found by bisection on its logarithm,
- * written to map[idx[i]].  w is scratch of m. */
+ * within [lo, hi], written to map[idx[i]], c found by bisection on its
+ * logarithm: with total 0, the smallest c whose counts keep sum A_i n_i^-p
+ * within budget (they then minimise their sum subject to it: the Lagrange
+ * condition); with total > 0, the largest c whose counts sum to at most
+ * total (the same weights, the samples given instead of the modelled
+ * error).  w is scratch of m. */
 static void allocate(const double *A, const size_t *idx, size_t m, double p, double budget,
-                     double lo, double hi, double *w, uint32_t *map)
+                     double total, double lo, double hi, double *w, uint32_t *map)
 {
     size_t i;
     int it;
@@ -253,7 +256,7 @@ static void allocate(const double *A, const size_t *idx, size_t m, double p, dou
             wmax = w[i] > wmax ? w[i] : wmax;
         }
     }
-    if (!(wmax > 0) || !(budget > 0)) {
+    if (!(wmax > 0) || !(total > 0 || budget > 0)) {
         for (i = 0; i < m; i++)
             map[idx[i]] = (uint32_t)lo;
         return;
@@ -265,63 +268,23 @@ static void allocate(const double *A, const size_t *idx, size_t m, double p, dou
         double cm = 0.5 * (clo + chi), c = exp(cm), v = 0;
         for (i = 0; i < m; i++) {
             double n;
-            if (w[i] == 0)
+            if (w[i] == 0) {
+                v += total > 0 ? lo : 0;
                 continue;
+            }
             n = square_up(c * w[i], lo, hi);
-            v += A[i] * neg_pow(n, p);
+            v += total > 0 ? n : A[i] * neg_pow(n, p);
         }
-        if (v <= budget)
+        if (total > 0 ? v > total : v <= budget)
             chi = cm;
         else
             clo = cm;
     }
     {
-        double c = exp(chi);
+        double c = exp(total > 0 ? clo : chi);
         for (i = 0; i < m; i++) {
             map[idx[i]] = (uint32_t)(w[i] > 0 ? square_up(c * w[i], lo, hi) : lo);
         }
-    }
-}
-
-/* The counts n_i = c w_i, w_i = A_i^(1/(1+p)), rounded up to squares
- * within [lo, hi], for the largest c (bisection on its logarithm) whose
- * counts sum to at most `total`: the same weights as allocate, with the
- * sum of the counts given instead of the modelled error. */
-static void allocate_total(const double *A, const size_t *idx, size_t m, double p, double total,
-                           double lo, double hi, double *w, uint32_t *map)
-{
-    size_t i;
-    int it;
-    double clo, chi, wmin = INFINITY, wmax = 0;
-    if (m == 0)
-        return;
-    for (i = 0; i < m; i++) {
-        w[i] = A[i] > 0 ? pow(A[i], 1.0 / (1.0 + p)) : 0;
-        if (w[i] > 0) {
-            wmin = w[i] < wmin ? w[i] : wmin;
-            wmax = w[i] > wmax ? w[i] : wmax;
-        }
-    }
-    if (!(wmax > 0)) {
-        for (i = 0; i < m; i++)
-            map[idx[i]] = (uint32_t)lo;
-        return;
-    }
-    clo = log(lo / wmax);
-    chi = log(hi / wmin);
-    for (it = 0; it < 40; it++) {
-        double cm = 0.5 * (clo + chi), c = exp(cm), n = 0;
-        for (i = 0; i < m; i++)
-            n += w[i] > 0 ? square_up(c * w[i], lo, hi) : lo;
-        if (n <= total)
-            clo = cm;
-        else
-            chi = cm;
-    }
-    {
-        double c = exp(clo);
-        for (i = 0; i < m; i++)
-            map[idx[i]] = (uint32_t)(w[i] > 0 ? square_up(c * w[i], lo, hi) : lo);
     }
 }
 
@@ -383,7 +346,7 @@ static void plan_counts(const dof_camera *cam, int iw, int ih, int w, int pad, d
             budget += A[m - 1] * neg_pow(spp, EDGE_P);
         }
     edge_budget = budget;
-    allocate(A, idx, m, EDGE_P, budget, lo, hi, scratch, map);
+    allocate(A, idx, m, EDGE_P, budget, 0, lo, hi, scratch, map);
     if (views > 0) {
         /* the same samples, redistributed by the errors reconstruction
          * leaves: each blurred pixel's divided by sqrt of its reach */
@@ -394,7 +357,7 @@ static void plan_counts(const dof_camera *cam, int iw, int ih, int w, int pad, d
             if (band[i] >= IN_FOCUS_R)
                 A[j] /= sqrt(plan_reach(cam, band[i], views));
         }
-        allocate_total(A, idx, m, EDGE_P, total, lo, hi, scratch, map);
+        allocate(A, idx, m, EDGE_P, 0, total, lo, hi, scratch, map);
     }
     m = 0;
     budget = 0;
@@ -409,7 +372,7 @@ static void plan_counts(const dof_camera *cam, int iw, int ih, int w, int pad, d
             budget += A[m - 1] * neg_pow(spp, SMOOTH_P);
         }
     budget += SMOOTH_SLACK * edge_budget;
-    allocate(A, idx, m, SMOOTH_P, budget, lo, hi, scratch, map);
+    allocate(A, idx, m, SMOOTH_P, budget, 0, lo, hi, scratch, map);
 }
 
 /* dof_adaptive_plan (views 0, plain NULL) and
