@@ -140,6 +140,36 @@ static int front_inside(const layer *fr, size_t ci, size_t cw, const layer *f, c
     return 1;
 }
 
+/* 1 when the eight neighbours of cell ci all have one surface in front
+ * (each the same surface as the first, by front_inside's test): their
+ * fronts pooled into *pool (depth range, radiance and weight summed,
+ * counts and the cannot-move bit). */
+static int surface_around(const layer *fr, size_t ci, size_t cw, const same_rule *m, layer *pool)
+{
+    const ptrdiff_t w = (ptrdiff_t)cw;
+    const ptrdiff_t d[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+    const layer *g0 = &fr[(ptrdiff_t)ci + d[0]];
+    uint32_t n = 0, fixed = 0;
+    int k;
+    if (!COUNT(*g0) || !front_inside(fr, ci, cw, g0, m))
+        return 0;
+    *pool = *g0;
+    pool->r = pool->g = pool->b = pool->w = 0;
+    for (k = 0; k < 8; k++) {
+        const layer *g = &fr[(ptrdiff_t)ci + d[k]];
+        pool->z = g->z < pool->z ? g->z : pool->z;
+        pool->zfar = g->zfar > pool->zfar ? g->zfar : pool->zfar;
+        pool->r += g->r;
+        pool->g += g->g;
+        pool->b += g->b;
+        pool->w += g->w;
+        n += COUNT(*g);
+        fixed |= g->n & FIXED_BIT;
+    }
+    pool->n = n | fixed;
+    return 1;
+}
+
 /* No surface: what farthest_around gives where its eight neighbours are
  * all empty. */
 static const layer no_layer = {0, 0, 0, 0, 0, 0, 0};
@@ -585,6 +615,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
                                        view_cover *vc)
 {
     const layer *f = &rc->fr[ci], *behind = &rc->bk[ci], *bk;
+    layer pool;
     double a, nf = COUNT(*f) ? f->w : 0;
     const own_front *of = &rc->ofr[p];
     const same_rule *rule = &rc->rule;
@@ -593,8 +624,13 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
         return 1;
     }
     if (!nf) {
-        /* nothing reached the cell: what lies around */
-        f = farthest_around(rc->fr, rc->bk, ci, cw);
+        /* nothing reached the cell: inside a surface's image in this view
+         * when its eight neighbours all have that surface in front (as
+         * front_inside), which then covers it; else what lies around */
+        if (surface_around(rc->fr, ci, cw, rule, &pool))
+            f = &pool;
+        else
+            f = farthest_around(rc->fr, rc->bk, ci, cw);
         nf = COUNT(*f) ? f->w : 0;
         if (!nf)
             return 0;
