@@ -328,9 +328,9 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
  * bands take fewer samples, edges in focus (g = 1) and little blurred
  * more.  The square root, not g: where a blurred view is smoothly shaded,
  * reconstruction's error falls more slowly than one over the samples
- * within reach (its moved samples are not stratified), and on the
- * benchmark corpus g itself lost on scenes the square root did not
- * (docs/reconstruction.md, "A plan for reconstruction").  The other
+ * within reach (its moved samples are not stratified), and on four
+ * corpus scenes g itself lost more where either lost (docs/reconstruction.md,
+ * "A plan for reconstruction").  The other
  * classes are dof_adaptive_plan's.  Counts are squares (k x k strata), so
  * where the next square would pass the class's samples the in-focus edges
  * keep theirs and the class takes fewer.  plain, if not NULL, receives
