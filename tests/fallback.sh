@@ -3,8 +3,8 @@
 # "Falling back"): where the pilot's tiles allow at most 1.1x fewer rays
 # (shadow-sharp: an in-focus wall) the image is uniform sampling's bit for
 # bit on any thread count, every pixel kind 6, reach 1, and no sample is
-# kept past the pilot; with --adaptive the plan's (--adaptive's own, not
-# the plan for reconstruction, even where the two differ); forced on a scene where
+# kept past the pilot; with --adaptive the plan's (--adaptive's own, also
+# with --reconstruction-plan where the two differ); forced on a scene where
 # reconstruction helps (ladder-disk, a margin traced) the same; where it
 # helps the pilot changes no bit of the reconstruction (against
 # --fallback-below 0, no pilot); and bad values are refused.
@@ -57,24 +57,26 @@ render shadow-sharp-ar scenes/bench/shadow-sharp.pov --adaptive --reconstruct
 fell_back shadow-sharp-ar
 same shadow-sharp-adaptive-bits shadow-sharp-a shadow-sharp-ar R G B Z id
 
-# with --adaptive the pilot's tiles take the plain plan's counts and, when
-# it falls back, the rest too: the image is --adaptive's, though the plan
-# for reconstruction differs on this scene (its blurred walls; without a
-# pilot it is traced everywhere).  No margin: with one, the plan is made
+# with --adaptive --reconstruction-plan the pilot's tiles take the plain
+# plan's counts and, when it falls back, the rest too: the image is
+# --adaptive's, though the plan for reconstruction differs on this scene
+# (its blurred walls; without a pilot it is traced everywhere); without
+# the option the plain plan is traced.  No margin: with one, the plan is made
 # over the grown image.
 render mirror-a scenes/bench/mirror-blurred.pov --adaptive --spp 16
-render mirror-ar scenes/bench/mirror-blurred.pov --adaptive --reconstruct --margin 0 --spp 16
+render mirror-ar scenes/bench/mirror-blurred.pov --adaptive --reconstruct --margin 0 --spp 16 \
+    --reconstruction-plan
 render mirror-a0 scenes/bench/mirror-blurred.pov --adaptive --reconstruct --margin 0 --spp 16 \
-    --fallback-below 0
+    --fallback-below 0 --reconstruction-plan
 fell_back mirror-ar
 same mirror-blurred-adaptive-bits mirror-a mirror-ar R G B Z id
 if [ "$(attr mirror-a0 libdofCameraRays)" != "$(attr mirror-a libdofCameraRays)" ]; then
     ok "mirror-blurred-plans-differ ($(attr mirror-a0 libdofCameraRays) against $(attr mirror-a libdofCameraRays))"
 else bad "mirror-blurred-plans-differ: the plan for reconstruction traced $(attr mirror-a0 libdofCameraRays) rays, the plain plan as many"; fi
 render mirror-pp scenes/bench/mirror-blurred.pov --adaptive --reconstruct --margin 0 --spp 16 \
-    --fallback-below 0 --plain-plan
-if [ "$(attr mirror-pp libdofCameraRays)" = "$(attr mirror-a libdofCameraRays)" ]; then ok "plain-plan"
-else bad "plain-plan: $(attr mirror-pp libdofCameraRays) rays against --adaptive's $(attr mirror-a libdofCameraRays)"; fi
+    --fallback-below 0
+if [ "$(attr mirror-pp libdofCameraRays)" = "$(attr mirror-a libdofCameraRays)" ]; then ok "plain-plan-by-default"
+else bad "plain-plan-by-default: $(attr mirror-pp libdofCameraRays) rays against --adaptive's $(attr mirror-a libdofCameraRays)"; fi
 
 # forced where reconstruction helps: a margin is traced where the pilot's
 # tiles meet it, the rest is clipped to the image (unclipped, the margin
@@ -115,9 +117,9 @@ if "$DT" scenes/ladder-disk.pov -W 16 -H 12 --fallback-below 2 -o "$out/x.exr" 2
     bad "needs-reconstruct: accepted"
 elif grep -q "are for --reconstruct" "$out/bad.log"; then ok "needs-reconstruct"
 else bad "needs-reconstruct: $(cat "$out/bad.log")"; fi
-if "$DT" scenes/ladder-disk.pov -W 16 -H 12 --reconstruct --plain-plan -o "$out/x.exr" 2> "$out/bad.log"; then
-    bad "plain-plan-needs-adaptive: accepted"
-elif grep -q -- "--plain-plan is for --adaptive --reconstruct" "$out/bad.log"; then ok "plain-plan-needs-adaptive"
-else bad "plain-plan-needs-adaptive: $(cat "$out/bad.log")"; fi
+if "$DT" scenes/ladder-disk.pov -W 16 -H 12 --reconstruct --reconstruction-plan -o "$out/x.exr" 2> "$out/bad.log"; then
+    bad "reconstruction-plan-needs-adaptive: accepted"
+elif grep -q -- "--reconstruction-plan is for --adaptive --reconstruct" "$out/bad.log"; then ok "reconstruction-plan-needs-adaptive"
+else bad "reconstruction-plan-needs-adaptive: $(cat "$out/bad.log")"; fi
 [ "$fail" = 0 ] || { echo "fallback: $fail failed"; exit 1; }
 echo "fallback: all checks passed"

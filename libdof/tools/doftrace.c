@@ -69,13 +69,12 @@ static const char *usage_text =
     "                        and a channel `reach`: the image area (px) whose\n"
     "                        samples can reach the pixel through its blur (1\n"
     "                        where it keeps its own mean).\n"
-    "                        With --adaptive: the plan for reconstruction's\n"
-    "                        counts are traced (fewer in blurred bands, whose\n"
+    "                        With --adaptive: the plan's counts are traced and\n"
+    "                        each sample weighs 1/count of its pixel\n"
+    "      --reconstruction-plan  --adaptive --reconstruct: trace the plan for\n"
+    "                        reconstruction (fewer samples in blurred bands, whose\n"
     "                        pixels draw on the samples within their blur, more\n"
-    "                        at edges in focus) and each sample weighs 1/count\n"
-    "                        of its pixel\n"
-    "      --plain-plan      --adaptive --reconstruct: trace --adaptive's own plan\n"
-    "                        instead of the plan for reconstruction\n"
+    "                        at edges in focus) instead of --adaptive's own\n"
     "      --margin N|auto   --reconstruct: also trace N px beyond every border,\n"
     "                        at a quarter of spp, so that pixels near it take\n"
     "                        their lens from the views; its rays are counted\n"
@@ -342,8 +341,8 @@ static void parse_args(int argc, char **argv, options *o)
                         next ? next : "", next ? "'" : "");
             }
             i++;
-        } else if (!strcmp(a, "--plain-plan")) {
-            o->plain_plan = 1;
+        } else if (!strcmp(a, "--reconstruction-plan")) {
+            o->recon_plan = 1;
         } else if (!strcmp(a, "--fallback-below")) {
             char *end;
             errno = 0;
@@ -412,8 +411,8 @@ static void parse_args(int argc, char **argv, options *o)
         die(2, "no output file given: use -o OUT.exr");
     if ((o->views || o->max_views || o->margin != -2 || o->fallback_given) && !o->reconstruct)
         die(2, "--views, --max-views, --margin and --fallback-below are for --reconstruct");
-    if (o->plain_plan && !(o->adaptive && o->reconstruct))
-        die(2, "--plain-plan is for --adaptive --reconstruct");
+    if (o->recon_plan && !(o->adaptive && o->reconstruct))
+        die(2, "--reconstruction-plan is for --adaptive --reconstruct");
     if (!o->fallback_given)
         o->fallback_below = DEFAULT_FALLBACK_BELOW;
     if (o->margin == -2)
@@ -543,7 +542,7 @@ static int prepare(const options *o, render *r)
         return 0;
     r->spp_map = malloc(npx * sizeof *r->spp_map);
     if (o->adaptive) {
-        const int for_recon = o->reconstruct && !o->plain_plan;
+        const int for_recon = o->reconstruct && o->recon_plan;
         if (for_recon && o->fallback_below > 0)
             r->plain_map = malloc(npx * sizeof *r->plain_map);
         if (!r->spp_map || (for_recon && o->fallback_below > 0 && !r->plain_map))

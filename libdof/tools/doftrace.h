@@ -52,7 +52,7 @@ typedef struct options {
     int fallback_given;
     unsigned long long seed;
     int quiet, adaptive, no_accel, reconstruct;
-    int plain_plan;           /* --plain-plan: --adaptive's plan with --reconstruct */
+    int recon_plan;           /* --reconstruction-plan: the plan for reconstruction */
     dof_sampler sampler;
     dof_pixel_filter filter;
     dof_reconstruct_options recon;   /* --reconstruct: what the library will use */

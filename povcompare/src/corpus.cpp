@@ -427,7 +427,7 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
                 static const char *const names[] = {"uniform", "adaptive", "reconstruct", "adaptive-reconstruct"};
                 static const char *const flags[] = {"--sampler jittered", "--sampler jittered --adaptive",
                                                     "--sampler jittered --reconstruct",
-                                                    "--sampler jittered --adaptive --reconstruct"};
+                                                    "--sampler jittered --adaptive --reconstruct --reconstruction-plan"};
                 Point p;
                 p.renderer = "libdof";
                 p.method = names[method];

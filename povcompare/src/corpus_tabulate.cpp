@@ -147,7 +147,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
        << "); RMSE of luminance against the scene's reference.\n\n"
        << "- libdof: `--sampler jittered`, uniform at" << spaced(counts) << " spp, `--adaptive` at"
        << spaced(adaptive_counts) << " spp, `--reconstruct` at" << spaced(reconstruct_counts)
-       << " spp and `--adaptive --reconstruct` at" << spaced(ar_counts)
+       << " spp and `--adaptive --reconstruct --reconstruction-plan` at" << spaced(ar_counts)
        << " spp.\n- POV-Ray: `blur_samples N,N` for N =" << spaced(pov_counts);
     md << "; its adaptive stop (`blur_samples MIN,MAX`, `confidence`, `variance`) "
        << (settings.empty() ? std::string("not run (`--povray-grid none`)")
@@ -198,7 +198,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
               "same divided pixel by pixel by the reach (`reconstruct_reach_cap`).  "
               "And at equal wall time: uniform's at " << kSummarySpp << " spp over reconstruction's at that RMSE "
               "(its own front, start-up included; `reconstruct_time_ratio`).  The last two columns: the same "
-              "ratios for reconstruction from adaptive's samples (`--adaptive --reconstruct`, "
+              "ratios for reconstruction from adaptive's samples (`--adaptive --reconstruct --reconstruction-plan`: the plan for reconstruction; "
               "`adaptive_reconstruct_ray_ratio` and `adaptive_reconstruct_time_ratio`).  \"Pays once rays cost\": "
               "how many times dearer than doftrace's own (its render's wall time over its camera rays at "
            << kSummarySpp << " spp, `ray_us`) a camera ray must be for reconstruction to reach that RMSE in "

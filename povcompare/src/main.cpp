@@ -66,7 +66,7 @@ static const char *usage_text =
     "  reconstruction's at that RMSE; reconstruct_reach_cap: the most any\n"
     "  reconstruction by the thin-lens rule can reach with those fallbacks,\n"
     "  each pixel drawing on the samples within its blur, its `reach`\n"
-    "  channel), --adaptive --reconstruct at each\n"
+    "  channel), --adaptive --reconstruct --reconstruction-plan at each\n"
     "  --adaptive-reconstruct-spp (default: the --reconstruct-spp list;\n"
     "  adaptive_reconstruct_ray_ratio and _time_ratio, the same ratios);\n"
     "  POV-Ray blur_samples N,N at each\n"
