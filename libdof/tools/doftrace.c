@@ -551,11 +551,8 @@ static int prepare(const options *o, render *r)
             /* the plan for reconstruction, and the plain plan beside it for
              * the pilot's tiles and for the rest if the pilot falls back
              * (docs/reconstruction.md, "A plan for reconstruction") */
-            dof_reconstruct_options ro;
-            st = dof_reconstruct_defaults(&o->recon, &ro);
-            if (st == DOF_OK)
-                st = dof_adaptive_plan_reconstruct(r->scene, &r->cam, &j->opt, ro.max_views,
-                                                   r->spp_map, r->plain_map);
+            st = dof_adaptive_plan_reconstruct(r->scene, &r->cam, &j->opt, o->recon.max_views,
+                                               r->spp_map, r->plain_map);
         } else
             st = dof_adaptive_plan(r->scene, &r->cam, &j->opt, r->spp_map);
         if (st != DOF_OK) {
@@ -570,11 +567,12 @@ static int prepare(const options *o, render *r)
             for (y = 0; y < (size_t)th; y++)
                 for (x = 0; x < (size_t)tw; x++) {
                     const size_t p = y * (size_t)tw + x;
-                    if (r->plain_map && r->margin && in_margin(r, x, y) && r->plain_map[p] > ms)
+                    const int margin = r->margin && in_margin(r, x, y);
+                    if (r->plain_map && margin && r->plain_map[p] > ms)
                         r->plain_map[p] = ms;
                     if (r->plain_map && pilot_tile(j, (int)(x / TILE), (int)(y / TILE)))
                         r->spp_map[p] = r->plain_map[p];
-                    if (r->margin && in_margin(r, x, y) && r->spp_map[p] > ms)
+                    if (margin && r->spp_map[p] > ms)
                         r->spp_map[p] = ms;
                 }
         }

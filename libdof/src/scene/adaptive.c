@@ -321,16 +321,19 @@ static double plan_reach(const dof_camera *cam, double r, int views)
     return g < views ? g : (double)views;
 }
 
-/* The classes' counts into map (the edge class's errors each divided by
- * the square root of its pixel's reach when views > 0: see
- * dof_adaptive_plan_reconstruct). */
+/* The classes' counts into map; when views > 0, the edge class's samples
+ * are then redistributed with each pixel's error divided by the square
+ * root of its reach (see dof_adaptive_plan_reconstruct), and plain, if
+ * not NULL, receives the counts before that: dof_adaptive_plan's.  The
+ * smooth class's entries follow the edge class's in A and idx, so the
+ * edge class's are still there for the redistribution. */
 static void plan_counts(const dof_camera *cam, int iw, int ih, int w, int pad, double spp,
                         double lo, double hi, int views, const unsigned char *cls,
                         const float *rangeC, const float *band, const float *lit,
                         const float *grad2, double *A, size_t *idx, double *scratch,
-                        uint32_t *map)
+                        uint32_t *map, uint32_t *plain)
 {
-    size_t m = 0, j, i;
+    size_t m = 0, ms = 0, j, i;
     double budget = 0, edge_budget;
     for (j = 0; j < (size_t)iw * ih; j++)
         map[j] = cls[j] == CLASS_ONE ? 1u : (uint32_t)spp;
@@ -347,6 +350,21 @@ static void plan_counts(const dof_camera *cam, int iw, int ih, int w, int pad, d
         }
     edge_budget = budget;
     allocate(A, idx, m, EDGE_P, budget, 0, lo, hi, scratch, map);
+    budget = 0;
+    for (j = 0; j < (size_t)iw * ih; j++)
+        if (cls[j] == CLASS_SMOOTH) {
+            double r, a;
+            i = (j / iw + pad) * (size_t)w + j % iw + pad;
+            r = lit[i] >= IN_FOCUS_R ? lit[i] : 0;
+            a = (double)grad2[i] * (0.25 * r * r + 1.0 / 12.0);
+            A[m + ms] = a < 1e300 ? a : 1e300;
+            idx[m + ms] = j;
+            budget += A[m + ms++] * neg_pow(spp, SMOOTH_P);
+        }
+    budget += SMOOTH_SLACK * edge_budget;
+    allocate(A + m, idx + m, ms, SMOOTH_P, budget, 0, lo, hi, scratch, map);
+    if (plain)
+        memcpy(plain, map, (size_t)iw * ih * sizeof *map);
     if (views > 0) {
         /* the same samples, redistributed by the errors reconstruction
          * leaves: each blurred pixel's divided by sqrt of its reach */
@@ -359,20 +377,6 @@ static void plan_counts(const dof_camera *cam, int iw, int ih, int w, int pad, d
         }
         allocate(A, idx, m, EDGE_P, 0, total, lo, hi, scratch, map);
     }
-    m = 0;
-    budget = 0;
-    for (j = 0; j < (size_t)iw * ih; j++)
-        if (cls[j] == CLASS_SMOOTH) {
-            double r, a;
-            i = (j / iw + pad) * (size_t)w + j % iw + pad;
-            r = lit[i] >= IN_FOCUS_R ? lit[i] : 0;
-            a = (double)grad2[i] * (0.25 * r * r + 1.0 / 12.0);
-            A[m] = a < 1e300 ? a : 1e300;
-            idx[m++] = j;
-            budget += A[m - 1] * neg_pow(spp, SMOOTH_P);
-        }
-    budget += SMOOTH_SLACK * edge_budget;
-    allocate(A, idx, m, SMOOTH_P, budget, 0, lo, hi, scratch, map);
 }
 
 /* dof_adaptive_plan (views 0, plain NULL) and
@@ -618,10 +622,7 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
                 cls[j] = CLASS_ONE;
         }
     plan_counts(cam, iw, ih, w, pad, spp, lo, hi, views, cls, rangeC, band, lit, grad2, A, idx,
-                scratch, map);
-    if (plain)
-        plan_counts(cam, iw, ih, w, pad, spp, lo, hi, 0, cls, rangeC, band, lit, grad2, A, idx,
-                    scratch, plain);
+                scratch, map, plain);
 done:
     free(R);
     free(edgeR);
