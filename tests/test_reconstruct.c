@@ -9,7 +9,8 @@
  *      the plane of focus does not move (shift exactly 0).
  *   3. A card at a known CoC reconstructs to the exact convolution (card x
  *      disk x pixel box, by quadrature over the lens) with an RMSE below
- *      uniform sampling's at the same spp, and its image mean within 0.2 %.
+ *      uniform sampling's at the same spp, and its image mean within 0.2 %;
+ *      at 4 spp four cards' means within 0.5 % and 1 %.
  *   4. A near card in focus over a bright blurred far card: every pixel of
  *      the near card's interior is exactly the near card's radiance (no far
  *      light through it).
@@ -334,6 +335,11 @@ static double overlap(double a, double b, double lo, double hi)
  * should hide it.  The card is cx0..cx1 (m) wide at 0.5 m; `band` > 0
  * scores only the pixels within band px of the border, over `seeds`
  * renders. */
+/* the samples a pixel card_case traces (uniform, or the plan's for it),
+ * and how far its image mean may lie from the exact convolution's */
+static int card_spp = 16;
+static double card_mean_tol = 0.002;
+
 static double card_case(double cx0, double cx1, double hy, double zc, int band, int seeds,
                         int max_views, int check_tiers, int counts_mode, double below)
 {
@@ -399,10 +405,10 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
     memset(&ro, 0, sizeof ro);
     ro.max_views = max_views;
     if (counts_mode == 1) {
-        /* libdof's plan for 16 spp */
+        /* libdof's plan for card_spp */
         dof_render_options po;
         memset(&po, 0, sizeof po);
-        po.spp = 16;
+        po.spp = card_spp;
         if (dof_adaptive_plan(sc, &cam, &po, counts) != DOF_OK)
             EXPECT(0, "plan");
     } else if (counts_mode == 2) {
@@ -415,7 +421,7 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
             counts[i] = 32;
     }
     for (k = 0; k < seeds; k++) {
-        if (!render_counts(sc, &cam, 16, (uint64_t)k, counts_mode ? counts : NULL, &ro, 1, uni, rec,
+        if (!render_counts(sc, &cam, card_spp, (uint64_t)k, counts_mode ? counts : NULL, &ro, 1, uni, rec,
                            &st, &r1)) {
             EXPECT(0, "render");
             dof_scene_free(sc);
@@ -445,8 +451,8 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
     if (counts_mode) {
         /* the same counts on 1 and 3 bands */
         static float r3[W * H * 4];
-        int same = render_counts(sc, &cam, 16, 0, counts, &ro, 1, uni, rec, NULL, NULL) &&
-                   render_counts(sc, &cam, 16, 0, counts, &ro, 3, uni, r3, NULL, NULL) &&
+        int same = render_counts(sc, &cam, card_spp, 0, counts, &ro, 1, uni, rec, NULL, NULL) &&
+                   render_counts(sc, &cam, card_spp, 0, counts, &ro, 3, uni, r3, NULL, NULL) &&
                    memcmp(rec, r3, sizeof r3) == 0;
         printf("bands: 1 and 3 bands with per-pixel counts %s\n", same ? "bit-identical" : "DIFFER");
         EXPECT(same, "bands differ with per-pixel counts");
@@ -465,11 +471,11 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
     e_u = sqrt(e_u / n);
     e_r = sqrt(e_r / n);
     if (band > 0) {
-        printf("black card across the border over a bright one (CoC %.1f px), its pixels within %d px of the border, %d seeds at 16 spp: "
+        printf("black card across the border over a bright one (CoC %.1f px), its pixels within %d px of the border, %d seeds at %d spp: "
                "RMSE uniform %.5f, reconstruct %.5f; means reference %.5f, uniform %.5f, "
                "reconstruct %.5f (%+.3f %%); %zu pixels took part of the lens from their own "
                "samples, %zu kept their own mean\n",
-               2 * fabs(c) * cam.lens_radius, band, seeds, e_u, e_r, m_ref / n, m_uni / n,
+               2 * fabs(c) * cam.lens_radius, band, seeds, card_spp, e_u, e_r, m_ref / n, m_uni / n,
                m_rec / n, 100 * (m_rec / m_ref - 1), st.partial_pixels / seeds,
                st.border_pixels / seeds);
         EXPECT(st.partial_pixels > 0, "border card: no pixel took part of the lens from its own samples");
@@ -485,9 +491,9 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
                e_r, e_u);
         EXPECT(fabs(m_rec / m_ref - 1) <= 0.005, "border card: mean off by %g", m_rec / m_ref - 1);
     } else {
-        printf("card (CoC %.1f px) at 16 spp%s, %s: RMSE %s %.5f, reconstruct %.5f; means "
+        printf("card (CoC %.1f px) at %d spp%s, %s: RMSE %s %.5f, reconstruct %.5f; means "
                "reference %.5f, %s %.5f, reconstruct %.5f (%+.3f %%); %.2f camera rays a pixel\n",
-               2 * fabs(c) * cam.lens_radius,
+               2 * fabs(c) * cam.lens_radius, card_spp,
                counts_mode == 1   ? " (libdof's plan)"
                : counts_mode == 2 ? " (1 and 31 in a checkerboard)"
                : counts_mode == 3 ? " (32 a pixel)"
@@ -507,7 +513,8 @@ static double card_case(double cx0, double cx1, double hy, double zc, int band, 
         EXPECT(!n_in || fabs(m_in / n_in - 1) <= 0.002, "card: interior off by %g", m_in / n_in - 1);
         EXPECT(e_r < below * e_u, "card: reconstruction RMSE %g not below %g of uniform's %g", e_r,
                below, e_u);
-        EXPECT(fabs(m_rec / m_ref - 1) <= 0.002, "card: mean off by %g", m_rec / m_ref - 1);
+        EXPECT(fabs(m_rec / m_ref - 1) <= card_mean_tol, "card: mean off by %g (at most %g)",
+               m_rec / m_ref - 1, card_mean_tol);
     }
     dof_scene_free(sc);
     return e_r;
@@ -560,6 +567,27 @@ static void test_card(void)
     /* a card blurred by 8 px, 70 x 50 px: the plan traces its interior once
      * a pixel */
     card_case(-0.12, 0.12, 0.085, 0.457, 0, 4, 0, 0, 1, 0.5);
+    /* At 4 spp a cell inside a blurred card's image in a view often
+     * holds no sample of the card, only samples of what lies behind it
+     * (16 seeds each).  Where its eight neighbours have the card in front
+     * it shows the card, as a cell no sample reached does
+     * (nearer_around); before, it showed what lay behind, and the card
+     * blurred over 24 px read -1.08 % (13.5 px -0.46 %), now +0.15 %
+     * (+0.36 %): within 0.5 %.  The cards blurred by 7 and 8 px read
+     * +0.65 % and +0.20 % (+0.20 % and -0.01 % before): a cell whose
+     * neighbour is empty keeps its own count, and a sample that did not
+     * land in the empty neighbour landed around it, so those counts run
+     * high (docs/reconstruction.md, rule 3); within 1 %.  At 16 spp
+     * empty cells are rare and the means are held to 0.2 % above. */
+    card_spp = 4;
+    card_mean_tol = 0.005;
+    card_case(-0.01, 0.01, 0.006, 0.18, 0, 16, 0, 0, 0, 0.5);
+    card_case(-0.03, 0.03, 0.02, 0.3, 0, 16, 0, 0, 0, 0.5);
+    card_mean_tol = 0.01;
+    card_case(-0.05, 0.05, 0.035, 0.5, 0, 16, 0, 0, 0, 0.5);
+    card_case(-0.12, 0.12, 0.085, 0.457, 0, 16, 0, 0, 0, 0.5);
+    card_spp = 16;
+    card_mean_tol = 0.002;
     printf("per-pixel counts: RMSE from the plan %.2f, from the checkerboard %.2f of uniform "
            "reconstruction's at 16 spp\n", e_plan / e_uni, e_chk / e_uni);
     /* The plan traces about a quarter of uniform's rays here (the card's

@@ -170,6 +170,22 @@ static int surface_around(const layer *fr, size_t ci, size_t cw, const same_rule
     return 1;
 }
 
+/* 1 when a surface nearer than the cell's front f (none of its depths
+ * the same surface as f's nearest) is in front of all eight neighbours of
+ * cell ci: the cell lies inside that surface's image in this view (as
+ * front_inside argues), and only samples of what lies behind it reached
+ * the cell.  Their fronts pooled into *pool, as surface_around. */
+static ALWAYS_INLINE int nearer_around(const layer *fr, size_t ci, size_t cw, const layer *f,
+                                       const same_rule *m, layer *pool)
+{
+    const layer *g = &fr[ci - 1];
+    /* one neighbour first: in the common case it is f's own surface */
+    if (!COUNT(*g) || !(g->zfar < f->z) || same_surface(m, g->zfar, f->z))
+        return 0;
+    return surface_around(fr, ci, cw, m, pool) && pool->zfar < f->z &&
+           !same_surface(m, pool->zfar, f->z);
+}
+
 /* No surface: what farthest_around gives where its eight neighbours are
  * all empty. */
 static const layer no_layer = {0, 0, 0, 0, 0, 0, 0};
@@ -616,6 +632,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
 {
     const layer *f = &rc->fr[ci], *behind = &rc->bk[ci], *bk;
     layer pool;
+    int around = 0;
     double a, nf = COUNT(*f) ? f->w : 0;
     const own_front *of = &rc->ofr[p];
     const same_rule *rule = &rc->rule;
@@ -635,6 +652,14 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
         if (!nf)
             return 0;
         bk = f;
+    } else if (nearer_around(rc->fr, ci, cw, f, rule, &pool)) {
+        /* a nearer surface in front of all eight neighbours: the cell lies
+         * inside its image, though only samples of what lies behind it
+         * reached the cell */
+        bk = f;
+        f = &pool;
+        nf = f->w;
+        around = 1;
     } else {
         /* what lies around counts only if it is another surface, behind
          * the front: on one surface alone the front covers the cell */
@@ -651,7 +676,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     else if (edge_blur(rc, f->z) < rc->sharp_px)
         a = own_cover(own_depths(rc, p + (size_t)rc->y0 * rc->w), pix_count(rc, p + (size_t)rc->y0 * rc->w),
                       f->zfar, rule);
-    else if (front_inside(rc->fr, ci, cw, f, rule))
+    else if (around || front_inside(rc->fr, ci, cw, f, rule))
         a = 1.0;
     else
         a = nf / rc->expect;
