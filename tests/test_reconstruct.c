@@ -10,7 +10,8 @@
  *   3. A card at a known CoC reconstructs to the exact convolution (card x
  *      disk x pixel box, by quadrature over the lens) with an RMSE below
  *      uniform sampling's at the same spp, and its image mean within 0.2 %;
- *      at 4 spp four cards' means within 0.5 % and 1 %.
+ *      at 4 spp four cards' means within 0.5 % and their RMSE below
+ *      bounds that the rules for few samples a cell must meet.
  *   4. A near card in focus over a bright blurred far card: every pixel of
  *      the near card's interior is exactly the near card's radiance (no far
  *      light through it).
@@ -568,24 +569,30 @@ static void test_card(void)
      * a pixel */
     card_case(-0.12, 0.12, 0.085, 0.457, 0, 4, 0, 0, 1, 0.5);
     /* At 4 spp a cell inside a blurred card's image in a view often
-     * holds no sample of the card, only samples of what lies behind it
-     * (16 seeds each).  Where its eight neighbours have the card in front
-     * it shows the card, as a cell no sample reached does
-     * (nearer_around); before, it showed what lay behind, and the card
-     * blurred over 24 px read -1.08 % (13.5 px -0.46 %), now +0.15 %
-     * (+0.36 %): within 0.5 %.  The cards blurred by 7 and 8 px read
-     * +0.65 % and +0.20 % (+0.20 % and -0.01 % before): a cell whose
-     * neighbour is empty keeps its own count, and a sample that did not
-     * land in the empty neighbour landed around it, so those counts run
-     * high (docs/reconstruction.md, rule 3); within 1 %.  At 16 spp
-     * empty cells are rare and the means are held to 0.2 % above. */
+     * holds no sample of the card (16 seeds each card).  Two rules
+     * (reconstruct.c, front_inside and nearer_around;
+     * docs/reconstruction.md, rule 3):
+     * - a cell that only samples of what lies behind reached, where its
+     *   neighbours have the card in front, shows the card, as a cell no
+     *   sample reached does.  Without it the card blurred over 24 px read
+     *   -1.08 % (13.5 px: -0.46 %), showing what lay behind;
+     * - where a cell expects few samples, two of its neighbours may lack
+     *   the card (empty, or showing what lies behind) and it still lies
+     *   inside the card's image.  Without it (all eight must have the
+     *   card) the RMSE was 0.092, 0.118, 0.197 and 0.195 of uniform's on
+     *   the four cards, the means +0.15 %, +0.36 %, +0.65 % and +0.20 %;
+     *   now 0.072, 0.081, 0.142 and 0.134, and +0.28 %, +0.08 %, +0.21 %
+     *   and +0.06 %.  The bounds below tell the two apart.
+     * Means within 0.5 %: at 4 spp a cell that keeps its count (a
+     * neighbour lacks the card) counts high, as the samples that missed
+     * the neighbour landed around it.  At 16 spp empty cells are rare,
+     * neither rule allows more, and the means are held to 0.2 % above. */
     card_spp = 4;
     card_mean_tol = 0.005;
-    card_case(-0.01, 0.01, 0.006, 0.18, 0, 16, 0, 0, 0, 0.5);
-    card_case(-0.03, 0.03, 0.02, 0.3, 0, 16, 0, 0, 0, 0.5);
-    card_mean_tol = 0.01;
-    card_case(-0.05, 0.05, 0.035, 0.5, 0, 16, 0, 0, 0, 0.5);
-    card_case(-0.12, 0.12, 0.085, 0.457, 0, 16, 0, 0, 0, 0.5);
+    card_case(-0.01, 0.01, 0.006, 0.18, 0, 16, 0, 0, 0, 0.08);
+    card_case(-0.03, 0.03, 0.02, 0.3, 0, 16, 0, 0, 0, 0.1);
+    card_case(-0.05, 0.05, 0.035, 0.5, 0, 16, 0, 0, 0, 0.17);
+    card_case(-0.12, 0.12, 0.085, 0.457, 0, 16, 0, 0, 0, 0.16);
     card_spp = 16;
     card_mean_tol = 0.002;
     printf("per-pixel counts: RMSE from the plan %.2f, from the checkerboard %.2f of uniform "

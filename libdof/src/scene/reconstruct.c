@@ -119,44 +119,78 @@ static double own_cover(const float *z_sorted, int n, double z, const same_rule 
     return (double)lo / n;
 }
 
-/* 1 when the cell's front surface is also the front of its eight
- * neighbours: the cell lies inside that surface's image in this view (a
- * view is a pinhole image, its edges are sharp), so the surface covers all
- * of it.  Its sample count then only adds noise to a coverage that is 1;
- * a cell on the surface's edge has a neighbour without it. */
-static int front_inside(const layer *fr, size_t ci, size_t cw, const layer *f, const same_rule *m)
+/* The neighbours of a cell inside a surface's image in a view that may
+ * lack the surface in front (empty, or showing what lies behind it) where
+ * a cell expects few samples, INSIDE_EXPECT (spp / cells^2) or fewer: a
+ * neighbour inside the image then holds none of the surface's samples one
+ * time in e^INSIDE_EXPECT (150) or more often.  A straight edge through a
+ * cell leaves at least three of its neighbours on or beyond it.  With
+ * more samples a neighbour without the surface marks its edge, and none
+ * may.  None may either where the surface's layers hold parts of squares
+ * half a cell wide or more (HEAVY_BIT), which carry its image past its
+ * edge. */
+#define INSIDE_OTHERS 2
+#define INSIDE_EXPECT 5.0
+
+/* 1 when f's surface and a neighbour's front g are one surface (f's
+ * depth range meets g's, or either end is the same surface) */
+static int same_front(const layer *f, const layer *g, const same_rule *m)
+{
+    return (g->z <= f->zfar && g->zfar >= f->z) || same_surface(m, g->z, f->z) ||
+           same_surface(m, g->zfar, f->zfar);
+}
+
+/* 1 when cell ci lies inside the image of the surface of f in this view
+ * (a view is a pinhole image, its edges are sharp), which then covers all
+ * of it: none of its eight neighbours has something nearer in front, and
+ * all but at most `others` (0 or INSIDE_OTHERS) have f's surface there,
+ * the others being empty or showing what lies behind it.  A cell's sample
+ * count there only adds noise to a coverage that is 1; a cell on the
+ * surface's edge has more neighbours without it. */
+static int front_inside(const layer *fr, size_t ci, size_t cw, const layer *f, const same_rule *m,
+                        int others)
 {
     const ptrdiff_t w = (ptrdiff_t)cw;
     const ptrdiff_t d[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+    uint32_t heavy = f->n & HEAVY_BIT;
+    int k, lack = 0;
+    for (k = 0; k < 8; k++) {
+        const layer *g = &fr[(ptrdiff_t)ci + d[k]];
+        if (COUNT(*g) && same_front(f, g, m)) {
+            heavy |= g->n & HEAVY_BIT;
+            continue;
+        }
+        if ((COUNT(*g) && g->z < f->z) || ++lack > others)
+            return 0;
+    }
+    return !lack || !heavy;
+}
+
+/* 1 when cell ci lies inside the image of the nearest surface in front of
+ * its eight neighbours (front_inside): their fronts on it pooled into
+ * *pool (depth range, radiance and weight summed, counts and the
+ * cannot-move bit). */
+static int surface_around(const layer *fr, size_t ci, size_t cw, const same_rule *m, int others,
+                          layer *pool)
+{
+    const ptrdiff_t w = (ptrdiff_t)cw;
+    const ptrdiff_t d[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+    const layer *g0 = NULL;
+    uint32_t n = 0, fixed = 0;
     int k;
     for (k = 0; k < 8; k++) {
         const layer *g = &fr[(ptrdiff_t)ci + d[k]];
-        if (!COUNT(*g))
-            return 0;
-        if (!(g->z <= f->zfar && g->zfar >= f->z) && !same_surface(m, g->z, f->z) &&
-            !same_surface(m, g->zfar, f->zfar))
-            return 0;
+        if (COUNT(*g) && (!g0 || g->z < g0->z))
+            g0 = g;
     }
-    return 1;
-}
-
-/* 1 when the eight neighbours of cell ci all have one surface in front
- * (each the same surface as the first, by front_inside's test): their
- * fronts pooled into *pool (depth range, radiance and weight summed,
- * counts and the cannot-move bit). */
-static int surface_around(const layer *fr, size_t ci, size_t cw, const same_rule *m, layer *pool)
-{
-    const ptrdiff_t w = (ptrdiff_t)cw;
-    const ptrdiff_t d[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
-    const layer *g0 = &fr[(ptrdiff_t)ci + d[0]];
-    uint32_t n = 0, fixed = 0;
-    int k;
-    if (!COUNT(*g0) || !front_inside(fr, ci, cw, g0, m))
+    if (!g0 || !front_inside(fr, ci, cw, g0, m, others))
         return 0;
     *pool = *g0;
     pool->r = pool->g = pool->b = pool->w = 0;
     for (k = 0; k < 8; k++) {
         const layer *g = &fr[(ptrdiff_t)ci + d[k]];
+        if (!COUNT(*g) || !same_front(g0, g, m))
+            continue;
         pool->z = g->z < pool->z ? g->z : pool->z;
         pool->zfar = g->zfar > pool->zfar ? g->zfar : pool->zfar;
         pool->r += g->r;
@@ -170,19 +204,20 @@ static int surface_around(const layer *fr, size_t ci, size_t cw, const same_rule
     return 1;
 }
 
-/* 1 when a surface nearer than the cell's front f (none of its depths
- * the same surface as f's nearest) is in front of all eight neighbours of
- * cell ci: the cell lies inside that surface's image in this view (as
- * front_inside argues), and only samples of what lies behind it reached
- * the cell.  Their fronts pooled into *pool, as surface_around. */
+/* 1 when cell ci, whose front f is a farther surface, lies inside the
+ * image of a nearer one (surface_around; none of its depths the same
+ * surface as f's nearest): only samples of what lies behind that surface
+ * reached the cell.  The nearer surface pooled into *pool. */
 static ALWAYS_INLINE int nearer_around(const layer *fr, size_t ci, size_t cw, const layer *f,
-                                       const same_rule *m, layer *pool)
+                                       const same_rule *m, int others, layer *pool)
 {
-    const layer *g = &fr[ci - 1];
-    /* one neighbour first: in the common case it is f's own surface */
-    if (!COUNT(*g) || !(g->zfar < f->z) || same_surface(m, g->zfar, f->z))
-        return 0;
-    return surface_around(fr, ci, cw, m, pool) && pool->zfar < f->z &&
+    /* three neighbours first: inside a nearer surface's image at least one
+     * of them has it in front, and in the common case each is f's own */
+    const layer *g[3] = {&fr[ci - 1], &fr[ci + 1], &fr[ci - cw]};
+    int k, near = 0;
+    for (k = 0; k < 3; k++)
+        near |= COUNT(*g[k]) && g[k]->zfar < f->z && !same_surface(m, g[k]->zfar, f->z);
+    return near && surface_around(fr, ci, cw, m, others, pool) && pool->zfar < f->z &&
            !same_surface(m, pool->zfar, f->z);
 }
 
@@ -234,6 +269,7 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
     rc->lmax = lens_reach(cam);
     rc->rule = surface_rule(cam, rc->tol);
     rc->expect = (double)spp / (rc->cells * rc->cells);
+    rc->inside_others = rc->expect <= INSIDE_EXPECT ? INSIDE_OTHERS : 0;
     rc->w = (size_t)cam->width;
     rc->npx = rc->w * (size_t)cam->height;
     rc->first = o->first;
@@ -522,6 +558,8 @@ static void box_add(recon *rc, size_t i, const double lv[2], double cw, double c
                 continue;
             part = *sp;
             part.w = (float)((double)sp->w * ox * oy / (side * side));
+            if (side >= 0.5)
+                part.fixed |= HEAVY_BIT;
             cell_add(&rc->fr[ci], &rc->bk[ci], &part, &rc->rule);
         }
 }
@@ -642,9 +680,9 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     }
     if (!nf) {
         /* nothing reached the cell: inside a surface's image in this view
-         * when its eight neighbours all have that surface in front (as
-         * front_inside), which then covers it; else what lies around */
-        if (surface_around(rc->fr, ci, cw, rule, &pool))
+         * when its neighbours have that surface in front (front_inside),
+         * which then covers it; else what lies around */
+        if (surface_around(rc->fr, ci, cw, rule, rc->inside_others, &pool))
             f = &pool;
         else
             f = farthest_around(rc->fr, rc->bk, ci, cw);
@@ -652,8 +690,8 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
         if (!nf)
             return 0;
         bk = f;
-    } else if (nearer_around(rc->fr, ci, cw, f, rule, &pool)) {
-        /* a nearer surface in front of all eight neighbours: the cell lies
+    } else if (nearer_around(rc->fr, ci, cw, f, rule, rc->inside_others, &pool)) {
+        /* a nearer surface in front of its neighbours: the cell lies
          * inside its image, though only samples of what lies behind it
          * reached the cell */
         bk = f;
@@ -676,7 +714,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     else if (edge_blur(rc, f->z) < rc->sharp_px)
         a = own_cover(own_depths(rc, p + (size_t)rc->y0 * rc->w), pix_count(rc, p + (size_t)rc->y0 * rc->w),
                       f->zfar, rule);
-    else if (around || front_inside(rc->fr, ci, cw, f, rule))
+    else if (around || front_inside(rc->fr, ci, cw, f, rule, rc->inside_others))
         a = 1.0;
     else
         a = nf / rc->expect;

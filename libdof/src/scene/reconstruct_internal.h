@@ -95,6 +95,10 @@ typedef struct layer {
  * take half the cache. */
 
 #define FIXED_BIT 0x80000000u
+/* a layer holds part of a sample spread over a square half a cell wide or
+ * more (a sample standing for a quarter of its pixel or more: box_add),
+ * which carries its surface's image past the surface's edge */
+#define HEAVY_BIT 0x40000000u
 
 /* What a layer keeps of a sample, packed for the splat (which reads the
  * sample's position, lens point and shift from arrays of their own, so
@@ -102,7 +106,8 @@ typedef struct layer {
 typedef struct splat {
     float z, r, g, b;
     float w;                  /* spp over its pixel's count: 1 at spp */
-    uint32_t fixed;           /* FIXED_BIT or 0 */
+    uint32_t fixed;           /* FIXED_BIT or 0 (and, for part of a square,
+                                 HEAVY_BIT) */
 } splat;
 
 /* A pixel's own nearest surface when it is sharp (it moves less than
@@ -114,7 +119,7 @@ typedef struct own_front {
     double a, f[3], rest[3];
     int has_rest;
 } own_front;
-#define COUNT(l) ((l).n & ~FIXED_BIT)
+#define COUNT(l) ((l).n & ~(FIXED_BIT | HEAVY_BIT))
 
 /* What a pixel's views said of its own nearest surface (own_front): its
  * coverage summed over the views (na of them told it), and what lay
@@ -204,6 +209,8 @@ typedef struct recon {
     double tol, pitch, sharp_px, lmax;
     same_rule rule;
     double expect;
+    int inside_others;       /* the neighbours a cell inside a surface's
+                                image may have without it (front_inside) */
     /* every buffer */
     double (*acc)[3];
     int *nviews;
