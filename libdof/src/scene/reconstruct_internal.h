@@ -96,7 +96,7 @@ typedef struct layer {
 
 #define FIXED_BIT 0x80000000u
 /* a layer holds part of a sample spread over a square half a cell wide or
- * more (a sample standing for a quarter of its pixel or more: box_add),
+ * more (a sample standing for a quarter of a cell or more: box_add),
  * which carries its surface's image past the surface's edge */
 #define HEAVY_BIT 0x40000000u
 
