@@ -40,6 +40,7 @@ static void layer_set(layer *l, const splat *s)
     l->g = s->g * s->w;
     l->b = s->b * s->w;
     l->w = s->w;
+    l->cover = s->cover;
     l->n = 1 | s->fixed;
 }
 
@@ -58,6 +59,7 @@ static int layer_join(layer *l, const splat *s, const same_rule *m)
     l->g += s->g * s->w;
     l->b += s->b * s->w;
     l->w += s->w;
+    l->cover += s->cover;
     l->n = (l->n + 1) | s->fixed;
     return 1;
 }
@@ -74,6 +76,7 @@ static ALWAYS_INLINE void cell_add(layer *f, layer *b, const splat *s, const sam
         f->g += s->g * s->w;
         f->b += s->b * s->w;
         f->w += s->w;
+        f->cover += s->cover;
         f->n = (f->n + 1) | s->fixed;
     } else if (!COUNT(*f)) {
         layer_set(f, s);
@@ -89,8 +92,9 @@ static ALWAYS_INLINE void cell_add(layer *f, layer *b, const splat *s, const sam
     }
 }
 
-/* cell_add for a sample of weight 1 (every sample of a uniform render):
- * the same sums without the products by 1, which change no bit */
+/* cell_add for a sample of weight and coverage weight 1 (most samples of
+ * a uniform render): the same sums without the products by 1, which
+ * change no bit */
 static ALWAYS_INLINE void cell_add_unit(layer *f, layer *b, const splat *s, const same_rule *m)
 {
     if (COUNT(*f) && s->z >= f->z && s->z <= f->zfar) {
@@ -98,6 +102,7 @@ static ALWAYS_INLINE void cell_add_unit(layer *f, layer *b, const splat *s, cons
         f->g += s->g;
         f->b += s->b;
         f->w += 1.0f;
+        f->cover += 1.0f;
         f->n = (f->n + 1) | s->fixed;
     } else
         cell_add(f, b, s, m);
@@ -186,7 +191,7 @@ static int surface_around(const layer *fr, size_t ci, size_t cw, const same_rule
     if (!g0 || !front_inside(fr, ci, cw, g0, m, others))
         return 0;
     *pool = *g0;
-    pool->r = pool->g = pool->b = pool->w = 0;
+    pool->r = pool->g = pool->b = pool->w = pool->cover = 0;
     for (k = 0; k < 8; k++) {
         const layer *g = &fr[(ptrdiff_t)ci + d[k]];
         if (!COUNT(*g) || !same_front(g0, g, m))
@@ -197,6 +202,7 @@ static int surface_around(const layer *fr, size_t ci, size_t cw, const same_rule
         pool->g += g->g;
         pool->b += g->b;
         pool->w += g->w;
+        pool->cover += g->cover;
         n += COUNT(*g);
         fixed |= g->n & FIXED_BIT;
     }
@@ -223,7 +229,7 @@ static ALWAYS_INLINE int nearer_around(const layer *fr, size_t ci, size_t cw, co
 
 /* No surface: what farthest_around gives where its eight neighbours are
  * all empty. */
-static const layer no_layer = {0, 0, 0, 0, 0, 0, 0};
+static const layer no_layer = {0, 0, 0, 0, 0, 0, 0, 0};
 
 /* The farthest surface among the eight neighbours of cell ci (a cell that
  * a resolved pixel reads: never on the grid's outer ring, so all eight
@@ -250,6 +256,7 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
                          const dof_reconstruct_options *o, int y0, int y1, float *rgbz, size_t stride,
                          dof_reconstruct_stats *stats)
 {
+    int k;
     rc->cam = cam;
     rc->samples = samples;
     rc->spp = spp;
@@ -270,6 +277,11 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
     rc->rule = surface_rule(cam, rc->tol);
     rc->expect = (double)spp / (rc->cells * rc->cells);
     rc->inside_others = rc->expect <= INSIDE_EXPECT ? INSIDE_OTHERS : 0;
+    /* seen_weight's probes: a rank-1 lattice over the lens, as the views
+     * (reconstruct_views.c) but unshifted */
+    for (k = 0; k < SEEN_PROBES; k++)
+        dof_camera_lens_point(cam, (k + 0.5) / SEEN_PROBES, fmod(k * 0.61803398874989485 + 0.5, 1.0),
+                              rc->probe[k]);
     rc->w = (size_t)cam->width;
     rc->npx = rc->w * (size_t)cam->height;
     rc->first = o->first;
@@ -358,9 +370,63 @@ static int lands_needed(const recon *rc, const dof_lf_sample *s, double c, doubl
            sat[(y1c + 1) * (cwi + 1) + x0c] + sat[y0c * (cwi + 1) + x0c] != 0;
 }
 
-/* Sample s, whose shift is c, appended to the splat list with its weight:
- * what the splat reads of it. */
-static void splat_append(recon *rc, const dof_lf_sample *s, float c, float weight)
+/* The factor sample s's coverage is weighted by, its shift c: 1 over
+ * the share of the lens that sees its point, at most SEEN_CAP.  Its point
+ * X lies at p + (l - l') c seen from lens point l' (the rule), so the
+ * traced ray through that image position from l' (the sample of that
+ * pixel whose lens point lies nearest l') tells whether something nearer
+ * hides X from l'.  Every traced sample of X's surface lands on X's
+ * position in every view, but only those from the lens points that see
+ * X exist: a surface hidden from part of the lens by a nearer one's blur
+ * reaches the cells of each view where it shows with that share of the
+ * samples an unoccluded one brings, and its coverage counted so reads
+ * low by as much (docs/reconstruction.md, rule 3).  The probes that land
+ * outside the image tell nothing; the sample's own lens point sees X, so
+ * it counts as one more probe that does.  Fixed samples do not move:
+ * 1. */
+static float seen_weight(const recon *rc, const dof_lf_sample *s, double c)
+{
+    const double W = rc->cam->width, H = rc->cam->height;
+    int k, probed = 0, seen = 0;
+    double v;
+    if (s->fixed)
+        return 1.0f;
+    for (k = 0; k < SEEN_PROBES; k++) {
+        const double *l = rc->probe[k];
+        double qx = (double)s->px + ((double)s->lx - l[0]) * c;
+        double qy = (double)s->py + (l[1] - (double)s->ly) * c;
+        size_t q;
+        if (!(qx >= 0 && qx < W && qy >= 0 && qy < H))
+            continue;
+        probed++;
+        q = (size_t)qy * rc->w + (size_t)qx;
+        if (rc->zrange[2 * q] < s->z && !same_surface(&rc->rule, rc->zrange[2 * q], s->z)) {
+            /* something nearer in that pixel: its sample nearest l' */
+            const dof_lf_sample *t = rc->samples + pix_first(rc, q), *best = t;
+            const int n = pix_count(rc, q);
+            double bd = INFINITY;
+            int j;
+            for (j = 0; j < n; j++) {
+                double dx = t[j].lx - l[0], dy = t[j].ly - l[1], d = dx * dx + dy * dy;
+                if (d < bd) {
+                    bd = d;
+                    best = &t[j];
+                }
+            }
+            if (best->z < s->z && !same_surface(&rc->rule, best->z, s->z))
+                continue;
+        }
+        seen++;
+    }
+    if (seen == probed)
+        return 1.0f;
+    v = (seen + 1.0) / (probed + 1.0);
+    return v * SEEN_CAP > 1.0 ? (float)(1.0 / v) : (float)SEEN_CAP;
+}
+
+/* Sample s, whose shift is c, appended to the splat list with its weight
+ * and its coverage factor (seen_weight): what the splat reads of it. */
+static void splat_append(recon *rc, const dof_lf_sample *s, float c, float weight, float seen)
 {
     const size_t nsp = rc->nsp, nmax = rc->nmax;
     float *spx = rc->spx;
@@ -376,8 +442,9 @@ static void splat_append(recon *rc, const dof_lf_sample *s, float c, float weigh
     t->g = s->g;
     t->b = s->b;
     t->w = weight;
+    t->cover = weight * seen;
     t->fixed = s->fixed ? FIXED_BIT : 0;
-    if (weight != 1.0f)
+    if (weight != 1.0f || t->cover != 1.0f)
         rc->cweighted[nsp / SPLAT_CHUNK] = 1;
 }
 
@@ -465,6 +532,12 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
         lya = vl[2 * j + 1] < lya ? vl[2 * j + 1] : lya;
         lyb = vl[2 * j + 1] > lyb ? vl[2 * j + 1] : lyb;
     }
+    if (!rc->seen) {
+        rc->seen0 = pix_first(rc, (size_t)rc->sy0 * w);
+        rc->seen = calloc(pix_first(rc, (size_t)rc->sy1 * w) - rc->seen0 + 1, sizeof *rc->seen);
+        if (!rc->seen)
+            return DOF_ERR_NO_MEMORY;
+    }
     sat = rc->sat = calloc((cwi + 1) * (chi + 1), sizeof *rc->sat);
     rc->sp = malloc((rc->nmax ? rc->nmax : 1) * sizeof *rc->sp);
     rc->cweighted = calloc(rc->nmax / SPLAT_CHUNK + 1, 1);
@@ -499,13 +572,19 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
                     float c;
                     stand_in(rc, gp, k, rc->samples + first, rc->shift + first, n, &t, &c);
                     if (lands_needed(rc, &t, c, lxa, lxb, lya, lyb, 0))
-                        splat_append(rc, &t, c, 1.0f);
+                        splat_append(rc, &t, c, 1.0f, seen_weight(rc, &t, c));
                 }
                 continue;
             }
-            for (i = first; i < last; i++)
-                if (lands_needed(rc, &rc->samples[i], rc->shift[i], lxa, lxb, lya, lyb, margin))
-                    splat_append(rc, &rc->samples[i], rc->shift[i], weight);
+            for (i = first; i < last; i++) {
+                float *seen = &rc->seen[i - rc->seen0];
+                if (!lands_needed(rc, &rc->samples[i], rc->shift[i], lxa, lxb, lya, lyb, margin))
+                    continue;
+                /* the same for every tier: worked out once */
+                if (*seen == 0.0f)
+                    *seen = seen_weight(rc, &rc->samples[i], rc->shift[i]);
+                splat_append(rc, &rc->samples[i], rc->shift[i], weight, *seen);
+            }
         }
     }
     free(rc->sat);
@@ -558,6 +637,7 @@ static void box_add(recon *rc, size_t i, const double lv[2], double cw, double c
                 continue;
             part = *sp;
             part.w = (float)((double)sp->w * ox * oy / (side * side));
+            part.cover = (float)((double)sp->cover * ox * oy / (side * side));
             if (side >= 0.5)
                 part.fixed |= HEAVY_BIT;
             cell_add(&rc->fr[ci], &rc->bk[ci], &part, &rc->rule);
@@ -717,7 +797,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     else if (around || front_inside(rc->fr, ci, cw, f, rule, rc->inside_others))
         a = 1.0;
     else
-        a = nf / rc->expect;
+        a = f->cover / rc->expect;
     v[0] = mix(a, f->r / nf, bk->r / bk->w);
     v[1] = mix(a, f->g / nf, bk->g / bk->w);
     v[2] = mix(a, f->b / nf, bk->b / bk->w);
@@ -963,6 +1043,7 @@ static void write_pixels(recon *rc)
 /* Frees every buffer of rc (allocated or NULL). */
 static void recon_free(recon *rc)
 {
+    free(rc->seen);
     free(rc->sat);
     free(rc->cidx);
     free(rc->sp);

@@ -55,9 +55,8 @@ static dof_status sample_shifts(recon *rc)
     shift = rc->shift = malloc(rc->ns * sizeof *rc->shift);
     rowmax = rc->rowmax = calloc((size_t)cam->height, sizeof *rc->rowmax);
     crange = rc->crange = malloc(2 * rc->npx * sizeof *rc->crange);
-    if (rc->first)
-        rc->zrange = malloc(2 * rc->npx * sizeof *rc->zrange);
-    if (!shift || !rowmax || !crange || (rc->first && !rc->zrange))
+    rc->zrange = malloc(2 * rc->npx * sizeof *rc->zrange);
+    if (!shift || !rowmax || !crange || !rc->zrange)
         return DOF_ERR_NO_MEMORY;
     for (gp = 0; gp < rc->npx; gp++) {
         size_t i0 = pix_first(rc, gp), i1 = i0 + (size_t)pix_count(rc, gp);
@@ -77,9 +76,9 @@ static dof_status sample_shifts(recon *rc)
                 r[0] = shift[i];
             if (i == i0 || shift[i] > r[1])
                 r[1] = shift[i];
-            if (rc->zrange && (i == i0 || s->z < rc->zrange[2 * gp]))
+            if (i == i0 || s->z < rc->zrange[2 * gp])
                 rc->zrange[2 * gp] = s->z;
-            if (rc->zrange && (i == i0 || s->z > rc->zrange[2 * gp + 1]))
+            if (i == i0 || s->z > rc->zrange[2 * gp + 1])
                 rc->zrange[2 * gp + 1] = s->z;
         }
     }

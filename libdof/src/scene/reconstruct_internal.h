@@ -65,6 +65,14 @@ static inline int sees_traced(const border_test *t, double lx, double ly)
 
 #define MAX_TIERS 8
 
+/* A sample's point is hidden from part of the lens where something nearer
+ * crosses it there, and its surface then reaches the cells of every view
+ * with fewer samples than an unoccluded one does; its coverage counts
+ * 1 / (the share of the lens that sees it), that share probed from this
+ * many lens points, and at most SEEN_CAP (reconstruct.c, seen_weight). */
+#define SEEN_PROBES 16
+#define SEEN_CAP 4.0
+
 /* Views splatted in one pass over the splat list, a chunk of it at a time:
  * the chunk's samples are read from the cache for every view of the pass
  * after the first, where one view a pass streamed the whole list from
@@ -85,6 +93,7 @@ typedef struct layer {
                                  its weight */
     float w;                  /* its samples' weights summed: the share of a
                                  pixel they stand for, in 1/spp */
+    float cover;              /* their coverage weights summed (splat) */
     uint32_t n;
 } layer;
 
@@ -106,6 +115,9 @@ typedef struct layer {
 typedef struct splat {
     float z, r, g, b;
     float w;                  /* spp over its pixel's count: 1 at spp */
+    float cover;              /* w over the share of the lens that sees the
+                                 sample's point (seen_weight): what it adds
+                                 to its layer's coverage */
     uint32_t fixed;           /* FIXED_BIT or 0 (and, for part of a square,
                                  HEAVY_BIT) */
 } splat;
@@ -220,8 +232,7 @@ typedef struct recon {
     unsigned char *fallback;
     float *shift, *own, *rowmax;
     float *crange;           /* every pixel's least and greatest shift */
-    float *zrange;           /* with per-pixel counts: every pixel's nearest
-                                and farthest depth */
+    float *zrange;           /* every pixel's nearest and farthest depth */
     float *blur;             /* a pixel's edge blur, px over the lens (0: none) */
     unsigned char *tier;
     unsigned char *needed;
@@ -246,7 +257,12 @@ typedef struct recon {
     float *spx;        /* 5 arrays of the splat list: px, py, lx, ly, c */
     size_t nsp;
     unsigned char *cweighted;  /* a chunk of the splat list (SPLAT_CHUNK)
-                                  holds a sample of weight other than 1 */
+                                  holds a sample of weight or coverage
+                                  weight other than 1 */
+    double probe[SEEN_PROBES][2];  /* the lens points seen_weight probes */
+    float *seen;       /* the coverage factor of each sample of the source
+                          rows [sy0, sy1) (seen_weight), 0 until asked */
+    size_t seen0;      /* the first of those samples */
 } recon;
 
 /* Where pixel gp (of the whole image, row-major) has its first sample,
