@@ -1082,6 +1082,87 @@ static double lcg(uint64_t *st)
     return (double)(*st >> 11) * 0x1p-53;
 }
 
+/* 8. Surfaces hidden from part of the lens: 150 emissive cards at depths
+ * uniform in dioptres from 0.8 to 15 m over a dim background (a sparse
+ * `dense`), 240 x 180 at f/1.4, focus 2.5 m, blurred by up to 11 px.  A
+ * card seen past a nearer card's blurred edge is hidden from part of the
+ * lens, so its traced samples reach the cells of each view where it shows
+ * with that share of an unoccluded card's; counted so, its coverage reads
+ * low and the image dark.  Each sample's coverage counts 1 over the share
+ * of the lens that sees its point (seen_weight).  The image's mean, two
+ * seeds at 16 spp, against a 256-spp uniform render, within 0.1 %:
+ * measured +0.065 % (what remains is the bright bias of a third surface
+ * lost behind the second), -0.163 % with every coverage weight 1.  The
+ * RMSE below 0.8 of uniform's at the same spp (measured 0.67; 0.70 with
+ * the weights 1): the weights must not buy the mean with noise. */
+static void test_hidden(void)
+{
+    enum { W = 240, H = 180, SPP = 16, REF_SPP = 256, CARDS = 150 };
+    static float uni[W * H * 4], rec[W * H * 4], ref[W * H * 4];
+    static char text[CARDS * 120 + 512];
+    dof_scene *sc;
+    dof_camera cam;
+    dof_render_options o;
+    uint64_t st = 5;
+    double sr = 0, su = 0, sx = 0, eu = 0, ex = 0;
+    size_t len, i;
+    int k, seed;
+    len = (size_t)sprintf(text, "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 2.5;\n"
+                                "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
+                                "#include \"libdof.inc\"\n"
+                                "background { rgb 0.05 }\n"
+                                "#default { finish { ambient 0 diffuse 0 emission 1 } }\n");
+    for (k = 0; k < CARDS; k++) {
+        double d = 1.0 / (1.0 / 15 + lcg(&st) * (1.0 / 0.8 - 1.0 / 15));
+        double x = (lcg(&st) * 0.8 - 0.4) * d, y = (lcg(&st) * 0.6 - 0.3) * d;
+        double r = (0.01 + 0.02 * lcg(&st)) * d, g = 0.3 + 0.3 * (double)(int)(lcg(&st) * 3);
+        len += (size_t)sprintf(text + len, "box { <%.4f, %.4f, %.4f>, <%.4f, %.4f, %.4f> pigment { rgb %.2f } }\n",
+                               x - r, y - r, d, x + r, y + r, d + 0.001, g);
+    }
+    sc = parse(text, W, H);
+    if (!sc || dof_scene_make_camera(sc, W, H, &cam) != DOF_OK) {
+        EXPECT(0, "hidden: scene");
+        if (sc)
+            dof_scene_free(sc);
+        return;
+    }
+    memset(&o, 0, sizeof o);
+    o.spp = REF_SPP;
+    o.seed = 99;
+    if (dof_render_tile(sc, &cam, &o, 0, 0, W, H, ref, W) != DOF_OK) {
+        EXPECT(0, "hidden: reference");
+        dof_scene_free(sc);
+        return;
+    }
+    for (seed = 1; seed <= 2; seed++) {
+        if (!render_both(sc, &cam, SPP, (uint64_t)seed, NULL, 1, uni, rec, NULL)) {
+            EXPECT(0, "hidden: render");
+            dof_scene_free(sc);
+            return;
+        }
+        for (i = 0; i < (size_t)W * H; i++)
+            for (k = 0; k < 3; k++) {
+                double e = (double)ref[4 * i + k];
+                sr += e;
+                su += uni[4 * i + k];
+                sx += rec[4 * i + k];
+                eu += (uni[4 * i + k] - e) * (uni[4 * i + k] - e);
+                ex += (rec[4 * i + k] - e) * (rec[4 * i + k] - e);
+            }
+    }
+    sr /= 2;
+    su /= 2;
+    sx /= 2;
+    printf("hidden cards at %d spp: means reference %.5f, uniform %+.3f %%, reconstruct %+.3f %%; "
+           "RMSE uniform %.5f, reconstruct %.5f\n", SPP, sr / (3.0 * W * H), 100 * (su / sr - 1),
+           100 * (sx / sr - 1), sqrt(eu / (6.0 * W * H)), sqrt(ex / (6.0 * W * H)));
+    EXPECT(fabs(sx / sr - 1) < 0.001, "hidden: reconstruction's mean %+.3f %% off the reference",
+           100 * (sx / sr - 1));
+    EXPECT(ex < 0.64 * eu, "hidden: reconstruction's RMSE %.5f not below 0.8 of uniform's %.5f",
+           sqrt(ex / (6.0 * W * H)), sqrt(eu / (6.0 * W * H)));
+    dof_scene_free(sc);
+}
+
 /* Per-pixel counts, one band against a band a row: samples made up for a
  * 24 x 24 camera, each row at a depth whose samples move 0.5 to 2 px (a
  * row within a few of a band reaches its cells only just), some 5 % off
@@ -1701,6 +1782,7 @@ int main(void)
     test_stay();
     test_card();
     test_occlusion();
+    test_hidden();
     if (failed) {
         fprintf(stderr, "test_reconstruct: FAILED\n");
         return 1;
