@@ -370,6 +370,31 @@ static int lands_needed(const recon *rc, const dof_lf_sample *s, double c, doubl
            sat[(y1c + 1) * (cwi + 1) + x0c] + sat[y0c * (cwi + 1) + x0c] != 0;
 }
 
+/* The depths pixel q's samples nearest each of seen_weight's probes see
+ * (SEEN_PROBES of them), worked out when first asked for. */
+static const float *probe_depths(recon *rc, size_t q)
+{
+    float *pz = rc->probe_z + q * SEEN_PROBES;
+    if (!rc->probe_done[q]) {
+        const dof_lf_sample *t = rc->samples + pix_first(rc, q);
+        const int n = pix_count(rc, q);
+        int j, k;
+        for (k = 0; k < SEEN_PROBES; k++) {
+            double bd = INFINITY;
+            for (j = 0; j < n; j++) {
+                double dx = t[j].lx - rc->probe[k][0], dy = t[j].ly - rc->probe[k][1];
+                double d = dx * dx + dy * dy;
+                if (d < bd) {
+                    bd = d;
+                    pz[k] = t[j].z;
+                }
+            }
+        }
+        rc->probe_done[q] = 1;
+    }
+    return pz;
+}
+
 /* The factor sample s's coverage is weighted by, its shift c: 1 over
  * the share of the lens that sees its point, at most SEEN_CAP.  Its point
  * X lies at p + (l - l') c seen from lens point l' (the rule), so the
@@ -384,9 +409,13 @@ static int lands_needed(const recon *rc, const dof_lf_sample *s, double c, doubl
  * outside the image tell nothing; the sample's own lens point sees X, so
  * it counts as one more probe that does.  Fixed samples do not move:
  * 1. */
-static float seen_weight(const recon *rc, const dof_lf_sample *s, double c)
+static float seen_weight(recon *rc, const dof_lf_sample *s, double c)
 {
     const double W = rc->cam->width, H = rc->cam->height;
+    /* a depth below zt is nearer than s and another surface: the depths
+     * z1 < z2 = s->z that same_surface does not join, by its two rules
+     * solved for z1 */
+    const double z2 = s->z, zt = fmin(z2 * (1.0 - rc->rule.tol), 1.0 / (1.0 / z2 + MERGE_PX / rc->rule.k));
     int k, probed = 0, seen = 0;
     double v;
     if (s->fixed)
@@ -399,23 +428,11 @@ static float seen_weight(const recon *rc, const dof_lf_sample *s, double c)
         if (!(qx >= 0 && qx < W && qy >= 0 && qy < H))
             continue;
         probed++;
-        q = (size_t)qy * rc->w + (size_t)qx;
-        if (rc->zrange[2 * q] < s->z && !same_surface(&rc->rule, rc->zrange[2 * q], s->z)) {
-            /* something nearer in that pixel: its sample nearest l' */
-            const dof_lf_sample *t = rc->samples + pix_first(rc, q), *best = t;
-            const int n = pix_count(rc, q);
-            double bd = INFINITY;
-            int j;
-            for (j = 0; j < n; j++) {
-                double dx = t[j].lx - l[0], dy = t[j].ly - l[1], d = dx * dx + dy * dy;
-                if (d < bd) {
-                    bd = d;
-                    best = &t[j];
-                }
-            }
-            if (best->z < s->z && !same_surface(&rc->rule, best->z, s->z))
-                continue;
-        }
+        q = (size_t)(int)qy * rc->w + (size_t)(int)qx;
+        /* something nearer in that pixel: the depth its sample nearest
+         * l' sees */
+        if (rc->zrange[2 * q] < zt && probe_depths(rc, q)[k] < zt)
+            continue;
         seen++;
     }
     if (seen == probed)
@@ -535,7 +552,9 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
     if (!rc->seen) {
         rc->seen0 = pix_first(rc, (size_t)rc->sy0 * w);
         rc->seen = calloc(pix_first(rc, (size_t)rc->sy1 * w) - rc->seen0 + 1, sizeof *rc->seen);
-        if (!rc->seen)
+        rc->probe_z = malloc(rc->npx * SEEN_PROBES * sizeof *rc->probe_z);
+        rc->probe_done = calloc(rc->npx, 1);
+        if (!rc->seen || !rc->probe_z || !rc->probe_done)
             return DOF_ERR_NO_MEMORY;
     }
     sat = rc->sat = calloc((cwi + 1) * (chi + 1), sizeof *rc->sat);
@@ -1044,6 +1063,8 @@ static void write_pixels(recon *rc)
 static void recon_free(recon *rc)
 {
     free(rc->seen);
+    free(rc->probe_z);
+    free(rc->probe_done);
     free(rc->sat);
     free(rc->cidx);
     free(rc->sp);

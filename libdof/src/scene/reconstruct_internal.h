@@ -263,6 +263,9 @@ typedef struct recon {
     float *seen;       /* the coverage factor of each sample of the source
                           rows [sy0, sy1) (seen_weight), 0 until asked */
     size_t seen0;      /* the first of those samples */
+    float *probe_z;    /* each pixel's depths seen from the probes
+                          (probe_depths), SEEN_PROBES a pixel */
+    unsigned char *probe_done;  /* a pixel's probe_z is filled */
 } recon;
 
 /* Where pixel gp (of the whole image, row-major) has its first sample,
