@@ -279,9 +279,18 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
     rc->inside_others = rc->expect <= INSIDE_EXPECT ? INSIDE_OTHERS : 0;
     /* seen_weight's probes: a rank-1 lattice over the lens, as the views
      * (reconstruct_views.c) but unshifted */
-    for (k = 0; k < SEEN_PROBES; k++)
+    for (k = 0; k < SEEN_PROBES; k++) {
         dof_camera_lens_point(cam, (k + 0.5) / SEEN_PROBES, fmod(k * 0.61803398874989485 + 0.5, 1.0),
                               rc->probe[k]);
+        if (!k || rc->probe[k][0] < rc->probe_box[0])
+            rc->probe_box[0] = rc->probe[k][0];
+        if (!k || rc->probe[k][0] > rc->probe_box[1])
+            rc->probe_box[1] = rc->probe[k][0];
+        if (!k || rc->probe[k][1] < rc->probe_box[2])
+            rc->probe_box[2] = rc->probe[k][1];
+        if (!k || rc->probe[k][1] > rc->probe_box[3])
+            rc->probe_box[3] = rc->probe[k][1];
+    }
     rc->w = (size_t)cam->width;
     rc->npx = rc->w * (size_t)cam->height;
     rc->first = o->first;
@@ -370,6 +379,67 @@ static int lands_needed(const recon *rc, const dof_lf_sample *s, double c, doubl
            sat[(y1c + 1) * (cwi + 1) + x0c] + sat[y0c * (cwi + 1) + x0c] != 0;
 }
 
+/* The nearest depth in the image's blocks of 2^L x 2^L pixels, L = 1 ..
+ * while a block is smaller than the image (level 0: the pixels' own,
+ * zrange): what rules out a nearer surface over a region at once. */
+static dof_status build_nearest(recon *rc)
+{
+    int L, bw = rc->cam->width, bh = rc->cam->height;
+    size_t total = 0;
+    for (L = 1; L < MAX_LEVELS && (bw > 1 || bh > 1); L++) {
+        bw = (bw + 1) / 2;
+        bh = (bh + 1) / 2;
+        rc->lw[L] = bw;
+        rc->lh[L] = bh;
+        rc->loff[L] = total;
+        total += (size_t)bw * (size_t)bh;
+    }
+    rc->nlevels = L;
+    rc->lw[0] = rc->cam->width;
+    rc->lh[0] = rc->cam->height;
+    rc->zmip = malloc((total ? total : 1) * sizeof *rc->zmip);
+    if (!rc->zmip)
+        return DOF_ERR_NO_MEMORY;
+    for (L = 1; L < rc->nlevels; L++) {
+        int x, y;
+        for (y = 0; y < rc->lh[L]; y++)
+            for (x = 0; x < rc->lw[L]; x++) {
+                float m = INFINITY;
+                int dx, dy;
+                for (dy = 0; dy < 2; dy++)
+                    for (dx = 0; dx < 2; dx++) {
+                        int sx = 2 * x + dx, sy = 2 * y + dy;
+                        float z;
+                        if (sx >= rc->lw[L - 1] || sy >= rc->lh[L - 1])
+                            continue;
+                        z = L == 1 ? rc->zrange[2 * ((size_t)sy * rc->w + (size_t)sx)]
+                                   : rc->zmip[rc->loff[L - 1] + (size_t)sy * (size_t)rc->lw[L - 1] + (size_t)sx];
+                        m = z < m ? z : m;
+                    }
+                rc->zmip[rc->loff[L] + (size_t)y * (size_t)rc->lw[L] + (size_t)x] = m;
+            }
+    }
+    return DOF_OK;
+}
+
+/* A depth at most the nearest of pixels [x0, x1] x [y0, y1] (within the
+ * image): the blocks of the coarsest level at which the box spans at
+ * most two blocks each way. */
+static float nearest_in(const recon *rc, int x0, int x1, int y0, int y1)
+{
+    int L = 0, x, y;
+    float m = INFINITY;
+    while (L + 1 < rc->nlevels && ((x1 >> L) - (x0 >> L) > 1 || (y1 >> L) - (y0 >> L) > 1))
+        L++;
+    for (y = y0 >> L; y <= y1 >> L; y++)
+        for (x = x0 >> L; x <= x1 >> L; x++) {
+            float z = L == 0 ? rc->zrange[2 * ((size_t)y * rc->w + (size_t)x)]
+                             : rc->zmip[rc->loff[L] + (size_t)y * (size_t)rc->lw[L] + (size_t)x];
+            m = z < m ? z : m;
+        }
+    return m;
+}
+
 /* The depths pixel q's samples nearest each of seen_weight's probes see
  * (SEEN_PROBES of them), worked out when first asked for. */
 static const float *probe_depths(recon *rc, size_t q)
@@ -418,8 +488,34 @@ static float seen_weight(recon *rc, const dof_lf_sample *s, double c)
     const double z2 = s->z, zt = fmin(z2 * (1.0 - rc->rule.tol), 1.0 / (1.0 / z2 + MERGE_PX / rc->rule.k));
     int k, probed = 0, seen = 0;
     double v;
-    if (s->fixed)
-        return 1.0f;
+    if (s->fixed || isinf(s->z))
+        return 1.0f;   /* nothing lies behind what no ray hit: a layer
+                          of it is never counted (cell_in_view) */
+    {
+        /* the pixels the probes can land on: nothing nearer there, and
+         * every probe sees X */
+        double xa = (double)s->px + ((double)s->lx - rc->probe_box[1]) * c;
+        double xb = (double)s->px + ((double)s->lx - rc->probe_box[0]) * c;
+        double ya = (double)s->py + (rc->probe_box[2] - (double)s->ly) * c;
+        double yb = (double)s->py + (rc->probe_box[3] - (double)s->ly) * c;
+        double t;
+        if (xa > xb) {
+            t = xa;
+            xa = xb;
+            xb = t;
+        }
+        if (ya > yb) {
+            t = ya;
+            ya = yb;
+            yb = t;
+        }
+        xa = xa < 0 ? 0 : xa;
+        ya = ya < 0 ? 0 : ya;
+        xb = xb > W - 1 ? W - 1 : xb;
+        yb = yb > H - 1 ? H - 1 : yb;
+        if (!(xa <= xb && ya <= yb) || !(nearest_in(rc, (int)xa, (int)xb, (int)ya, (int)yb) < zt))
+            return 1.0f;
+    }
     for (k = 0; k < SEEN_PROBES; k++) {
         const double *l = rc->probe[k];
         double qx = (double)s->px + ((double)s->lx - l[0]) * c;
@@ -550,6 +646,8 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
         lyb = vl[2 * j + 1] > lyb ? vl[2 * j + 1] : lyb;
     }
     if (!rc->seen) {
+        if (build_nearest(rc) != DOF_OK)
+            return DOF_ERR_NO_MEMORY;
         rc->seen0 = pix_first(rc, (size_t)rc->sy0 * w);
         rc->seen = calloc(pix_first(rc, (size_t)rc->sy1 * w) - rc->seen0 + 1, sizeof *rc->seen);
         rc->probe_z = malloc(rc->npx * SEEN_PROBES * sizeof *rc->probe_z);
@@ -1063,6 +1161,7 @@ static void write_pixels(recon *rc)
 static void recon_free(recon *rc)
 {
     free(rc->seen);
+    free(rc->zmip);
     free(rc->probe_z);
     free(rc->probe_done);
     free(rc->sat);

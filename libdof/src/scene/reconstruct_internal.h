@@ -72,6 +72,9 @@ static inline int sees_traced(const border_test *t, double lx, double ly)
  * many lens points, and at most SEEN_CAP (reconstruct.c, seen_weight). */
 #define SEEN_PROBES 16
 #define SEEN_CAP 4.0
+/* levels of the image's nearest depths (build_nearest): 2^17 > the
+ * largest image side */
+#define MAX_LEVELS 18
 
 /* Views splatted in one pass over the splat list, a chunk of it at a time:
  * the chunk's samples are read from the cache for every view of the pass
@@ -266,6 +269,11 @@ typedef struct recon {
     float *probe_z;    /* each pixel's depths seen from the probes
                           (probe_depths), SEEN_PROBES a pixel */
     unsigned char *probe_done;  /* a pixel's probe_z is filled */
+    double probe_box[4];       /* the probes' least and greatest lens x, y */
+    float *zmip;               /* the nearest depth in blocks of 2^L pixels
+                                  (build_nearest), level L from loff[L] */
+    size_t loff[MAX_LEVELS];
+    int lw[MAX_LEVELS], lh[MAX_LEVELS], nlevels;
 } recon;
 
 /* Where pixel gp (of the whole image, row-major) has its first sample,
