@@ -488,9 +488,14 @@ static float seen_weight(recon *rc, const dof_lf_sample *s, double c)
     const double z2 = s->z, zt = fmin(z2 * (1.0 - rc->rule.tol), 1.0 / (1.0 / z2 + MERGE_PX / rc->rule.k));
     int k, probed = 0, seen = 0;
     double v;
+    /* nothing lies behind what no ray hit, so its coverage is counted
+     * only where the layers' growth has joined it to a nearer front
+     * (depths that move alike, chained: at 160 x 120 `dense`'s spheres
+     * from 12 m on move alike with its background), and there it
+     * counts 1: `dense` at 160 x 120 read the same mean to 1e-6
+     * relative, RMSE within 3e-5, probing it or not */
     if (s->fixed || isinf(s->z))
-        return 1.0f;   /* nothing lies behind what no ray hit: a layer
-                          of it is never counted (cell_in_view) */
+        return 1.0f;
     {
         /* the pixels the probes can land on: nothing nearer there, and
          * every probe sees X */
