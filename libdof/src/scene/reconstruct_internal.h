@@ -69,7 +69,7 @@ static inline int sees_traced(const border_test *t, double lx, double ly)
  * crosses it there, and its surface then reaches the cells of every view
  * with fewer samples than an unoccluded one does; its coverage counts
  * 1 / (the share of the lens that sees it), that share probed from this
- * many lens points, and at most SEEN_CAP (reconstruct.c, seen_weight). */
+ * many lens points, and at most SEEN_CAP (reconstruct_seen.c). */
 #define SEEN_PROBES 16
 #define SEEN_CAP 4.0
 /* levels of the image's nearest depths (build_nearest): 2^17 > the
@@ -119,7 +119,7 @@ typedef struct splat {
     float z, r, g, b;
     float w;                  /* spp over its pixel's count: 1 at spp */
     float cover;              /* w over the share of the lens that sees the
-                                 sample's point (seen_weight): what it adds
+                                 sample's point (dof__recon_seen_weight): what it adds
                                  to its layer's coverage */
     uint32_t fixed;           /* FIXED_BIT or 0 (and, for part of a square,
                                  HEAVY_BIT) */
@@ -262,9 +262,9 @@ typedef struct recon {
     unsigned char *cweighted;  /* a chunk of the splat list (SPLAT_CHUNK)
                                   holds a sample of weight or coverage
                                   weight other than 1 */
-    double probe[SEEN_PROBES][2];  /* the lens points seen_weight probes */
+    double probe[SEEN_PROBES][2];  /* the lens points dof__recon_seen_weight probes */
     float *seen;       /* the coverage factor of each sample of the source
-                          rows [sy0, sy1) (seen_weight), 0 until asked */
+                          rows [sy0, sy1) (dof__recon_seen_weight), 0 until asked */
     size_t seen0;      /* the first of those samples */
     float *probe_z;    /* each pixel's depths seen from the probes
                           (probe_depths), SEEN_PROBES a pixel */
@@ -335,6 +335,14 @@ void dof__recon_view_points(const dof_camera *cam, int views, uint64_t seed, dou
  * greatest shifts (crange: two a pixel), into c0 and c1. */
 void dof__recon_neighbour_shifts(const float *crange, int w, int h, int x, int y, double *c0,
                                  double *c1);
+
+/* The coverage factor of sample s, whose shift is c (reconstruct_seen.c):
+ * 1 over the share of the lens that sees its point, at most SEEN_CAP; 1
+ * for a sample that cannot move or that no ray hit. */
+float dof__recon_seen_weight(recon *rc, const dof_lf_sample *s, double c);
+/* The band's buffers for it (rc->seen and what the probes read), the
+ * first time a splat list is made. */
+dof_status dof__recon_seen_init(recon *rc);
 
 /* A pixel's spp samples' radiance summed into sum, all of them or (t not
  * NULL) those whose lens points would show what was not traced; how many. */
