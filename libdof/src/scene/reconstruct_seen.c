@@ -126,25 +126,12 @@ float dof__recon_seen_weight(recon *rc, const dof_lf_sample *s, double c)
     {
         /* the pixels the probes can land on: nothing nearer there, and
          * every probe sees X */
-        double xa = (double)s->px + ((double)s->lx - rc->probe_box[1]) * c;
-        double xb = (double)s->px + ((double)s->lx - rc->probe_box[0]) * c;
-        double ya = (double)s->py + (rc->probe_box[2] - (double)s->ly) * c;
-        double yb = (double)s->py + (rc->probe_box[3] - (double)s->ly) * c;
-        double t;
-        if (xa > xb) {
-            t = xa;
-            xa = xb;
-            xb = t;
-        }
-        if (ya > yb) {
-            t = ya;
-            ya = yb;
-            yb = t;
-        }
-        xa = xa < 0 ? 0 : xa;
-        ya = ya < 0 ? 0 : ya;
-        xb = xb > W - 1 ? W - 1 : xb;
-        yb = yb > H - 1 ? H - 1 : yb;
+        double x0 = (double)s->px + ((double)s->lx - rc->probe_box[1]) * c;
+        double x1 = (double)s->px + ((double)s->lx - rc->probe_box[0]) * c;
+        double y0 = (double)s->py + (rc->probe_box[2] - (double)s->ly) * c;
+        double y1 = (double)s->py + (rc->probe_box[3] - (double)s->ly) * c;
+        double xa = fmax(fmin(x0, x1), 0), xb = fmin(fmax(x0, x1), W - 1);
+        double ya = fmax(fmin(y0, y1), 0), yb = fmin(fmax(y0, y1), H - 1);
         if (!(xa <= xb && ya <= yb) || !(nearest_in(rc, (int)xa, (int)xb, (int)ya, (int)yb) < zt))
             return 1.0f;
     }
