@@ -92,9 +92,8 @@ static ALWAYS_INLINE void cell_add(layer *f, layer *b, const splat *s, const sam
     }
 }
 
-/* cell_add for a sample of weight and coverage weight 1 (most samples of
- * a uniform render): the same sums without the products by 1, which
- * change no bit */
+/* cell_add for a sample of weight 1 (every sample of a uniform render):
+ * the same sums without the products by 1, which change no bit */
 static ALWAYS_INLINE void cell_add_unit(layer *f, layer *b, const splat *s, const same_rule *m)
 {
     if (COUNT(*f) && s->z >= f->z && s->z <= f->zfar) {
@@ -102,7 +101,7 @@ static ALWAYS_INLINE void cell_add_unit(layer *f, layer *b, const splat *s, cons
         f->g += s->g;
         f->b += s->b;
         f->w += 1.0f;
-        f->cover += 1.0f;
+        f->cover += s->cover;
         f->n = (f->n + 1) | s->fixed;
     } else
         cell_add(f, b, s, m);
@@ -399,7 +398,7 @@ static void splat_append(recon *rc, const dof_lf_sample *s, float c, float weigh
     t->w = weight;
     t->cover = weight * seen;
     t->fixed = s->fixed ? FIXED_BIT : 0;
-    if (weight != 1.0f || t->cover != 1.0f)
+    if (weight != 1.0f)
         rc->cweighted[nsp / SPLAT_CHUNK] = 1;
 }
 

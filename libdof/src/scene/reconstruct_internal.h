@@ -260,8 +260,7 @@ typedef struct recon {
     float *spx;        /* 5 arrays of the splat list: px, py, lx, ly, c */
     size_t nsp;
     unsigned char *cweighted;  /* a chunk of the splat list (SPLAT_CHUNK)
-                                  holds a sample of weight or coverage
-                                  weight other than 1 */
+                                  holds a sample of weight other than 1 */
     double probe[SEEN_PROBES][2];  /* the lens points dof__recon_seen_weight probes */
     float *seen;       /* the coverage factor of each sample of the source
                           rows [sy0, sy1) (dof__recon_seen_weight), 0 until asked */
