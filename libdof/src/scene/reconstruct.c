@@ -255,7 +255,6 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
                          const dof_reconstruct_options *o, int y0, int y1, float *rgbz, size_t stride,
                          dof_reconstruct_stats *stats)
 {
-    int k;
     rc->cam = cam;
     rc->samples = samples;
     rc->spp = spp;
@@ -276,20 +275,6 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
     rc->rule = surface_rule(cam, rc->tol);
     rc->expect = (double)spp / (rc->cells * rc->cells);
     rc->inside_others = rc->expect <= INSIDE_EXPECT ? INSIDE_OTHERS : 0;
-    /* dof__recon_seen_weight's probes: a rank-1 lattice over the lens, as the views
-     * (reconstruct_views.c) but unshifted */
-    for (k = 0; k < SEEN_PROBES; k++) {
-        dof_camera_lens_point(cam, (k + 0.5) / SEEN_PROBES, fmod(k * 0.61803398874989485 + 0.5, 1.0),
-                              rc->probe[k]);
-        if (!k || rc->probe[k][0] < rc->probe_box[0])
-            rc->probe_box[0] = rc->probe[k][0];
-        if (!k || rc->probe[k][0] > rc->probe_box[1])
-            rc->probe_box[1] = rc->probe[k][0];
-        if (!k || rc->probe[k][1] < rc->probe_box[2])
-            rc->probe_box[2] = rc->probe[k][1];
-        if (!k || rc->probe[k][1] > rc->probe_box[3])
-            rc->probe_box[3] = rc->probe[k][1];
-    }
     rc->w = (size_t)cam->width;
     rc->npx = rc->w * (size_t)cam->height;
     rc->first = o->first;
@@ -422,16 +407,10 @@ static void stand_in(const recon *rc, size_t gp, int k, const dof_lf_sample *s, 
     uint64_t h = dof_hash64(rc->o.seed ^ (0xd1b54a32d192ed03ull * (uint64_t)(gp + 1)));
     double s1 = (double)(h >> 11) * 0x1p-53, s2 = (double)(dof_hash64(h + 1) >> 11) * 0x1p-53;
     double s3 = (double)(dof_hash64(h + 2) >> 11) * 0x1p-53, s4 = (double)(dof_hash64(h + 3) >> 11) * 0x1p-53;
-    double l[2], best = INFINITY;
-    int j, nearest = 0;
+    double l[2];
+    int nearest;
     dof_camera_lens_point(rc->cam, fmod((k + 0.5) / spp + s1, 1.0), fmod(k * 0.61803398874989485 + s2, 1.0), l);
-    for (j = 0; j < n; j++) {
-        double dx = s[j].lx - l[0], dy = s[j].ly - l[1], d = dx * dx + dy * dy;
-        if (d < best) {
-            best = d;
-            nearest = j;
-        }
-    }
+    nearest = nearest_lens(s, n, l);
     *out = s[nearest];
     out->lx = (float)l[0];
     out->ly = (float)l[1];

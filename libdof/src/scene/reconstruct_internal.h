@@ -287,6 +287,22 @@ static inline int pix_count(const recon *rc, size_t gp)
     return rc->first ? (int)(rc->first[gp + 1] - rc->first[gp]) : rc->spp;
 }
 
+/* The one of the n samples s whose lens point lies nearest lens point l
+ * (the first of equals). */
+static inline int nearest_lens(const dof_lf_sample *s, int n, const double l[2])
+{
+    double best = INFINITY;
+    int j, nearest = 0;
+    for (j = 0; j < n; j++) {
+        double dx = s[j].lx - l[0], dy = s[j].ly - l[1], d = dx * dx + dy * dy;
+        if (d < best) {
+            best = d;
+            nearest = j;
+        }
+    }
+    return nearest;
+}
+
 /* The band's buffer of pixel gp's own depths (own: sorted by
  * classify_pixel). */
 static inline float *own_depths(const recon *rc, size_t gp)

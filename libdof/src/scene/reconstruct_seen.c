@@ -75,18 +75,9 @@ static const float *probe_depths(recon *rc, size_t q)
     if (!rc->probe_done[q]) {
         const dof_lf_sample *t = rc->samples + pix_first(rc, q);
         const int n = pix_count(rc, q);
-        int j, k;
-        for (k = 0; k < SEEN_PROBES; k++) {
-            double bd = INFINITY;
-            for (j = 0; j < n; j++) {
-                double dx = t[j].lx - rc->probe[k][0], dy = t[j].ly - rc->probe[k][1];
-                double d = dx * dx + dy * dy;
-                if (d < bd) {
-                    bd = d;
-                    pz[k] = t[j].z;
-                }
-            }
-        }
+        int k;
+        for (k = 0; k < SEEN_PROBES; k++)
+            pz[k] = t[nearest_lens(t, n, rc->probe[k])].z;
         rc->probe_done[q] = 1;
     }
     return pz;
@@ -158,6 +149,18 @@ float dof__recon_seen_weight(recon *rc, const dof_lf_sample *s, double c)
 
 dof_status dof__recon_seen_init(recon *rc)
 {
+    int k;
+    /* the probes: a rank-1 lattice over the lens, as the views
+     * (reconstruct_views.c) but unshifted, and their box */
+    for (k = 0; k < SEEN_PROBES; k++) {
+        const double *l = rc->probe[k];
+        dof_camera_lens_point(rc->cam, (k + 0.5) / SEEN_PROBES, fmod(k * 0.61803398874989485 + 0.5, 1.0),
+                              rc->probe[k]);
+        rc->probe_box[0] = k ? fmin(rc->probe_box[0], l[0]) : l[0];
+        rc->probe_box[1] = k ? fmax(rc->probe_box[1], l[0]) : l[0];
+        rc->probe_box[2] = k ? fmin(rc->probe_box[2], l[1]) : l[1];
+        rc->probe_box[3] = k ? fmax(rc->probe_box[3], l[1]) : l[1];
+    }
     if (build_nearest(rc) != DOF_OK)
         return DOF_ERR_NO_MEMORY;
     rc->seen0 = pix_first(rc, (size_t)rc->sy0 * rc->w);
