@@ -58,14 +58,15 @@ fell_back shadow-sharp-ar
 same shadow-sharp-adaptive-bits shadow-sharp-a shadow-sharp-ar R G B Z id
 
 # with --adaptive --reconstruction-plan the pilot's tiles take the plain
-# plan's counts and, when it falls back, the rest too: the image is
+# plan's counts and, when it falls back (forced here: the mirror's samples
+# move), the rest too: the image is
 # --adaptive's, though the plan for reconstruction differs on this scene
 # (its blurred walls; without a pilot it is traced everywhere); without
 # the option the plain plan is traced.  No margin: with one, the plan is made
 # over the grown image.
 render mirror-a scenes/bench/mirror-blurred.pov --adaptive --spp 16
 render mirror-ar scenes/bench/mirror-blurred.pov --adaptive --reconstruct --margin 0 --spp 16 \
-    --reconstruction-plan
+    --reconstruction-plan --fallback-below 1e6
 render mirror-a0 scenes/bench/mirror-blurred.pov --adaptive --reconstruct --margin 0 --spp 16 \
     --fallback-below 0 --reconstruction-plan
 fell_back mirror-ar

@@ -1163,6 +1163,152 @@ static void test_hidden(void)
     dof_scene_free(sc);
 }
 
+/* 9. Flat mirrors.  A camera ray whose first hit is a flat mirror shows
+ * the point its reflected ray meets, which lies, unfolded through the
+ * mirror, on the ray's own line at the ray parameter
+ * dof_scene_mirror_unfold gives: that virtual point moves by the rule at
+ * its own depth.  (a) From another lens point, the camera ray through the
+ * moved position, where it meets the mirror, unfolds to the same virtual
+ * point (to 1e-9 of its depth).  (b) A mirror in focus at 0.8 m showing
+ * emissive bars behind the camera (their virtual image at 2 m, blurred by
+ * 9 px at 240 x 180) over a dim emissive wall at 2 m (blurred as much):
+ * the mirror is a window at its own depth, through which its samples'
+ * virtual points are splatted apart.  Two seeds at 16 spp against a
+ * 256-spp uniform render: the image mean within 0.2 %, the RMSE below half
+ * of uniform's, no pixel left to its own mean for its mirror, and around
+ * the mirror's outline (the wall 1-6 px outside it, where the bars' blur
+ * would spill if what the mirror shows were not bounded by the window) the
+ * mean within 1 % of the reference's. */
+static void test_mirror(void)
+{
+    enum { W = 240, H = 180, SPP = 16, REF_SPP = 256 };
+    static float uni[W * H * 4], rec[W * H * 4], ref[W * H * 4];
+    static const char text[] =
+        "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 0.8;\n"
+        "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
+        "#include \"libdof.inc\"\n"
+        "background { rgb 0 }\n"
+        "#default { finish { ambient 0 diffuse 0 emission 1 } }\n"
+        "plane { z, 2 pigment { rgb 0.2 } }\n"
+        "box { <-0.15, -0.1, 0.8>, <0.15, 0.1, 0.82> pigment { rgb 1 }\n"
+        "  finish { ambient 0 diffuse 0 emission 0 reflection 1 } }\n"
+        "box { <-0.32, -0.3, -0.45>, <-0.28, 0.3, -0.4> pigment { rgb <1, 0.4, 0.2> } }\n"
+        "box { <-0.17, -0.3, -0.45>, <-0.13, 0.3, -0.4> pigment { rgb 1 } }\n"
+        "box { <-0.02, -0.3, -0.45>, <0.02, 0.3, -0.4> pigment { rgb <0.3, 0.6, 2> } }\n"
+        "box { <0.13, -0.3, -0.45>, <0.17, 0.3, -0.4> pigment { rgb 1.5 } }\n"
+        "box { <0.28, -0.3, -0.45>, <0.32, 0.3, -0.4> pigment { rgb <0.4, 1, 0.3> } }\n"
+        "box { <-0.4, 0.18, -0.43>, <0.4, 0.21, -0.38> pigment { rgb 1 } }\n";
+    dof_scene *sc = parse(text, W, H);
+    dof_camera cam;
+    dof_render_options o;
+    dof_reconstruct_stats st;
+    double worst = 0, sr = 0, su = 0, sx = 0, eu = 0, ex = 0, rr = 0, rx = 0;
+    size_t i;
+    int k, seed, tested = 0, nring = 0, x, y;
+    if (!sc || dof_scene_make_camera(sc, W, H, &cam) != DOF_OK) {
+        EXPECT(0, "mirror: scene");
+        if (sc)
+            dof_scene_free(sc);
+        return;
+    }
+    /* (a) the rule through the mirror */
+    for (i = 0; i < 4000; i++) {
+        double a[2], b[2], p[2], l[2], l2[2], q[2], c, t, t2, zv;
+        dof_ray r, r2;
+        dof_hit_info hit, hit2;
+        dof_sample_random(11, (uint32_t)i, 0, 0, DOF_DIM_PIXEL, p);
+        dof_sample_random(11, (uint32_t)i, 0, 0, DOF_DIM_LENS, a);
+        dof_sample_random(11, (uint32_t)i, 0, 1, DOF_DIM_LENS, b);
+        p[0] *= W;
+        p[1] *= H;
+        r = dof_camera_ray(&cam, p[0], p[1], a[0], a[1]);
+        if (!dof_scene_intersect(sc, &r, 0, &hit) || hit.object != 1 ||
+            !dof_scene_mirror_unfold(sc, &r, &hit, &t) || !isfinite(t))
+            continue;
+        zv = t * (r.dir.x * cam.forward.x + r.dir.y * cam.forward.y + r.dir.z * cam.forward.z);
+        dof_camera_lens_point(&cam, a[0], a[1], l);
+        dof_camera_lens_point(&cam, b[0], b[1], l2);
+        c = dof_reconstruct_shift(&cam, zv);
+        q[0] = p[0] + (l[0] - l2[0]) * c;
+        q[1] = p[1] + (l2[1] - l[1]) * c;
+        r2 = dof_camera_ray(&cam, q[0], q[1], b[0], b[1]);
+        if (!dof_scene_intersect(sc, &r2, 0, &hit2) || hit2.object != 1 ||
+            !dof_scene_mirror_unfold(sc, &r2, &hit2, &t2) || !isfinite(t2))
+            continue;   /* from l' the point is seen past the mirror's edge */
+        {
+            double dx = r.origin.x + t * r.dir.x - (r2.origin.x + t2 * r2.dir.x);
+            double dy = r.origin.y + t * r.dir.y - (r2.origin.y + t2 * r2.dir.y);
+            double dz = r.origin.z + t * r.dir.z - (r2.origin.z + t2 * r2.dir.z);
+            double off = sqrt(dx * dx + dy * dy + dz * dz) / zv;
+            worst = off > worst ? off : worst;
+        }
+        tested++;
+    }
+    printf("mirror: %d samples through the mirror moved to another lens point: worst miss %.3g of "
+           "depth\n", tested, worst);
+    EXPECT(tested > 300 && worst <= 1e-9, "mirror rule: %d samples, worst %g", tested, worst);
+    /* (b) the reconstruction */
+    memset(&o, 0, sizeof o);
+    o.spp = REF_SPP;
+    o.seed = 99;
+    if (dof_render_tile(sc, &cam, &o, 0, 0, W, H, ref, W) != DOF_OK) {
+        EXPECT(0, "mirror: reference");
+        dof_scene_free(sc);
+        return;
+    }
+    memset(&st, 0, sizeof st);
+    for (seed = 1; seed <= 2; seed++) {
+        if (!render_both(sc, &cam, SPP, (uint64_t)seed, NULL, 1, uni, rec, &st)) {
+            EXPECT(0, "mirror: render");
+            dof_scene_free(sc);
+            return;
+        }
+        for (i = 0; i < (size_t)W * H; i++)
+            for (k = 0; k < 3; k++) {
+                double e = (double)ref[4 * i + k];
+                sr += e;
+                su += uni[4 * i + k];
+                sx += rec[4 * i + k];
+                eu += (uni[4 * i + k] - e) * (uni[4 * i + k] - e);
+                ex += (rec[4 * i + k] - e) * (rec[4 * i + k] - e);
+            }
+        /* the ring outside the mirror's outline (its front face's
+         * corner projected: the image spans W/2 +- hx, H/2 +- hy) */
+        for (y = 0; y < H; y++)
+            for (x = 0; x < W; x++) {
+                const dof_vec3 corner = {0.15, 0.1, 0.8};
+                double hx, hy, dx, dy, d, zc;
+                if (!dof_camera_project(&cam, corner, &hx, &hy, &zc))
+                    continue;
+                hx = fabs(hx - W / 2.0);
+                hy = fabs(hy - H / 2.0);
+                dx = fabs(x + 0.5 - W / 2.0) - hx;
+                dy = fabs(y + 0.5 - H / 2.0) - hy;
+                d = dx > dy ? dx : dy;
+                if (!(d >= 1 && d <= 6))
+                    continue;
+                for (k = 0; k < 3; k++) {
+                    rr += ref[4 * ((size_t)y * W + x) + k];
+                    rx += rec[4 * ((size_t)y * W + x) + k];
+                }
+                nring++;
+            }
+    }
+    printf("mirror at %d spp: means reference %.5f, uniform %+.3f %%, reconstruct %+.3f %%; "
+           "RMSE uniform %.5f, reconstruct %.5f; around the mirror (%d pixel renders) %+.3f %%; "
+           "%zu pixels kept for a mirror\n", SPP, sr / (3.0 * W * H), 100 * (su / sr - 1),
+           100 * (sx / sr - 1), sqrt(eu / (6.0 * W * H)), sqrt(ex / (6.0 * W * H)), nring,
+           100 * (rx / rr - 1), st.fallback_pixels);
+    EXPECT(fabs(sx / sr - 1) < 0.002, "mirror: reconstruction's mean %+.3f %% off the reference",
+           100 * (sx / sr - 1));
+    EXPECT(ex < 0.25 * eu, "mirror: reconstruction's RMSE %.5f not below half of uniform's %.5f",
+           sqrt(ex / (6.0 * W * H)), sqrt(eu / (6.0 * W * H)));
+    EXPECT(nring > 1000 && fabs(rx / rr - 1) < 0.01, "mirror: around its outline %+.3f %% off",
+           100 * (rx / rr - 1));
+    EXPECT(st.fallback_pixels == 0, "mirror: %zu pixels kept for a mirror", st.fallback_pixels);
+    dof_scene_free(sc);
+}
+
 /* Per-pixel counts, one band against a band a row: samples made up for a
  * 24 x 24 camera, each row at a depth whose samples move 0.5 to 2 px (a
  * row within a few of a band reaches its cells only just), some 5 % off
@@ -1783,6 +1929,7 @@ int main(void)
     test_card();
     test_occlusion();
     test_hidden();
+    test_mirror();
     if (failed) {
         fprintf(stderr, "test_reconstruct: FAILED\n");
         return 1;

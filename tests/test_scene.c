@@ -1186,9 +1186,73 @@ static void errors_format_as_file_line_column(void)
     dof_scene_free(NULL);
 }
 
+/* dof_scene_mirror_unfold: a flat mirror that shows only what it reflects
+ * unfolds to the point its reflected ray meets, on the camera ray's line
+ * (a mirror facing the camera at z = 1 and a card at z = -2 behind the
+ * camera: t = 1 + 3 for a ray along +z); not a curved mirror, nor one
+ * lit diffusely, nor one that shows glass; a reflected ray that meets
+ * nothing unfolds to INFINITY. */
+static void flat_mirrors_unfold_to_what_they_show(void)
+{
+    dof_scene *s = parse(
+        "#version 3.7;\n"
+        "light_source { <0, 5, 0> color rgb 1 }\n"
+        "box { <-1, -1, 1>, <1, 1, 1.1> finish { ambient 0 diffuse 0 reflection 1 } }\n"
+        "box { <-1, -1, -2.1>, <1, 1, -2> pigment { rgb 1 } }\n"
+        "sphere { <5, 0, 3>, 1 finish { ambient 0 diffuse 0 reflection 1 } }\n"
+        "box { <9, -1, 1>, <11, 1, 1.1> finish { ambient 0 diffuse 0.6 reflection 1 } }\n"
+        "box { <19, -1, 1>, <21, 1, 1.1> finish { ambient 0 diffuse 0 reflection 1 } }\n"
+        "box { <19, -1, -2.1>, <21, 1, -2> pigment { rgbf <1, 1, 1, 0.9> } }\n"
+        "plane { y, -30 finish { ambient 0 diffuse 0 reflection 0.5 } }\n");
+    dof_ray r = {{0, 0, 0}, {0, 0, 1}};
+    dof_hit_info hit;
+    double t = -1;
+    if (!s)
+        return;
+    /* the flat mirror: 1, t = 1 + 3 (along a ray of length 2 per unit: 2) */
+    CHECK(dof_scene_intersect(s, &r, 0, &hit) && hit.object == 0);
+    CHECK(dof_scene_mirror_unfold(s, &r, &hit, &t) == 1);
+    CHECK_NEAR(t, 4.0, 1e-9);
+    r.dir.z = 2;
+    CHECK(dof_scene_intersect(s, &r, 0, &hit) && hit.object == 0);
+    CHECK(dof_scene_mirror_unfold(s, &r, &hit, &t) == 1);
+    CHECK_NEAR(t, 2.0, 1e-9);
+    /* the curved one */
+    r.origin.x = 5;
+    r.dir.z = 1;
+    CHECK(dof_scene_intersect(s, &r, 0, &hit) && hit.object == 2);
+    t = -1;
+    CHECK(dof_scene_mirror_unfold(s, &r, &hit, &t) == 0 && t == -1);
+    /* lit diffusely: it shows its own shading as well */
+    r.origin.x = 10;
+    CHECK(dof_scene_intersect(s, &r, 0, &hit) && hit.object == 3);
+    CHECK(dof_scene_mirror_unfold(s, &r, &hit, &t) == 0);
+    /* what it shows is glass */
+    r.origin.x = 20;
+    CHECK(dof_scene_intersect(s, &r, 0, &hit) && hit.object == 4);
+    CHECK(dof_scene_mirror_unfold(s, &r, &hit, &t) == 0);
+    /* a half mirror below: its reflection meets nothing */
+    r.origin.x = 30;
+    r.dir.y = -1;
+    CHECK(dof_scene_intersect(s, &r, 0, &hit) && hit.object == 6);
+    CHECK(dof_scene_mirror_unfold(s, &r, &hit, &t) == 1 && isinf(t));
+    /* not a mirror, and no hit */
+    r.origin.x = 0;
+    r.origin.z = -1.5;
+    r.dir.y = 0;
+    r.dir.z = -1;
+    CHECK(dof_scene_intersect(s, &r, 0, &hit) && hit.object == 1);
+    CHECK(dof_scene_mirror_unfold(s, &r, &hit, &t) == 0);
+    hit.t = INFINITY;
+    CHECK(dof_scene_mirror_unfold(s, &r, &hit, &t) == 0);
+    CHECK(dof_scene_mirror_unfold(NULL, &r, &hit, &t) == 0);
+    dof_scene_free(s);
+}
+
 void suite_scene(void)
 {
     CHECK_CASES(T(objects_parse_to_their_values),
+                T(flat_mirrors_unfold_to_what_they_show),
                 T(a_non_unit_plane_normal_is_normalized_for_any_scale),
                 T(colours_and_their_promotions),
                 T(colour_values_and_items),

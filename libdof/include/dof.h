@@ -96,9 +96,9 @@ extern "C" {
 #endif
 
 #define DOF_VERSION_MAJOR 0
-#define DOF_VERSION_MINOR 3
+#define DOF_VERSION_MINOR 4
 #define DOF_VERSION_PATCH 0
-#define DOF_VERSION_STRING "0.3.0"
+#define DOF_VERSION_STRING "0.4.0"
 
 /* The library's version string, for checking the one linked at run time. */
 const char *dof_version(void);

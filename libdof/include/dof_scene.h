@@ -350,6 +350,18 @@ typedef struct dof_hit_info {
                                  0 entering, 1 leaving; plane: 0 */
 } dof_hit_info;
 
+/* A flat mirror unfolded: 1 when the first hit of ray (hit, from
+ * dof_scene_intersect) lies on a flat mirror (a box's face or a plane)
+ * that shows only what it reflects (no ambient, emission, lit diffuse or
+ * transmission; its reflection traced), and what the reflected ray meets
+ * first lies at its own depth (it neither reflects nor transmits), or the
+ * reflected ray meets nothing.  Then *t is the ray parameter (in units of
+ * ray->dir) of that point unfolded through the mirror, the virtual point
+ * the mirror shows, on the line of ray: hit->t plus the reflected ray's
+ * length; INFINITY when it meets nothing.  0 otherwise (*t untouched). */
+int dof_scene_mirror_unfold(const dof_scene *scene, const dof_ray *ray, const dof_hit_info *hit,
+                            double *t);
+
 /* Intersects a ray with the scene: 1 and the nearest hit with t > tmin, or 0. */
 int dof_scene_intersect(const dof_scene *scene, const dof_ray *ray,
                         double tmin, dof_hit_info *hit);
@@ -410,7 +422,12 @@ size_t dof_sample_offsets(const uint32_t *spp_map, size_t npixels, size_t *first
  * its cells.  Samples that cannot move (their first hit reflects or
  * transmits: what they show lies at another depth) count only at their own
  * pixel: a pixel with such a sample, or whose front in some view is one,
- * keeps the mean of its own samples (a fallback pixel), and so does a
+ * keeps the mean of its own samples (a fallback pixel), but for a sample
+ * whose first hit is a flat mirror (DOF_LF_MIRROR): the mirror is a window
+ * at its depth z, through which the point it shows, at its virtual depth
+ * zv, moves by c(zv); in each view a cell whose front is the window shows
+ * what those points bring to the cell, resolved by their depths as any
+ * cell's (docs/reconstruction.md, "Flat mirrors").  So does a
  * sharp pixel, whose samples all move less than sharp_px, and a pixel
  * whose own samples see more than two surfaces (a cell keeps two).  Near
  * the image border some views of a pixel would show what lies outside the
@@ -426,8 +443,17 @@ typedef struct dof_lf_sample {
     float lx, ly;             /* lens point, m, (right, up): dof_camera_lens_point */
     float z;                  /* axial depth of the first hit, m, > 0; INFINITY: none */
     float r, g, b;            /* radiance */
-    uint32_t fixed;           /* 1: cannot move (the first hit reflects or transmits) */
+    uint32_t fixed;           /* 0: moves by z; DOF_LF_MIRROR: a flat mirror at
+                                 z shows the point at zv; any other nonzero
+                                 (DOF_LF_FIXED): cannot move (the first hit
+                                 reflects or transmits) */
+    float zv;                 /* with DOF_LF_MIRROR: the axial depth of the
+                                 point the mirror shows, unfolded through it
+                                 (dof_scene_mirror_unfold), > 0; INFINITY:
+                                 none.  Else unread. */
 } dof_lf_sample;
+#define DOF_LF_FIXED 1u
+#define DOF_LF_MIRROR 2u
 
 /* dof_reconstruct_options' defaults for views and max_views (below) */
 #define DOF_RECONSTRUCT_DEFAULT_VIEWS 64

@@ -69,17 +69,25 @@ static int auto_margin(const render *r, int spp, int adaptive, double sharp_px)
                     continue;
                 }
                 ray = dof_camera_pinhole_ray(&ext, x + 0.5, y + 0.5);
-                /* what cannot move (a mirror, glass) or moves less than
-                 * sharp_px leaves its pixels their own mean: no view of
-                 * theirs needs the margin */
+                /* what cannot move (glass, a mirror that is not flat) or
+                 * moves less than sharp_px leaves its pixels their own
+                 * mean: no view of theirs needs the margin; a flat mirror
+                 * needs it for itself and for what it shows */
+                double shown = 0, tv;
                 if (dof_scene_intersect(r->scene, &ray, 0, &hit)) {
-                    if (dof_object_fixed(dof_scene_object(r->scene, hit.object)))
-                        continue;
+                    const double fwd = ray.dir.x * c0->forward.x + ray.dir.y * c0->forward.y +
+                                       ray.dir.z * c0->forward.z;
+                    if (dof_object_fixed(dof_scene_object(r->scene, hit.object))) {
+                        if (!dof_scene_mirror_unfold(r->scene, &ray, &hit, &tv))
+                            continue;
+                        shown = tv * fwd;
+                    }
                     /* axial, as the render takes a sample's depth */
-                    depth = hit.t * (ray.dir.x * c0->forward.x + ray.dir.y * c0->forward.y +
-                                     ray.dir.z * c0->forward.z);
+                    depth = hit.t * fwd;
                 }
                 coc = depth > 0 ? dof_coc_px(&c0->lens, depth, w, h) * k : 0;
+                if (shown > 0 && dof_coc_px(&c0->lens, shown, w, h) * k > coc)
+                    coc = dof_coc_px(&c0->lens, shown, w, h) * k;
                 if (coc > worst && !(coc < sharp_px))
                     worst = coc;
             }

@@ -173,7 +173,7 @@ static int front_inside(const layer *fr, size_t ci, size_t cw, const layer *f, c
 /* 1 when cell ci lies inside the image of the nearest surface in front of
  * its eight neighbours (front_inside): their fronts on it pooled into
  * *pool (depth range, radiance and weight summed, counts and the
- * cannot-move bit). */
+ * cannot-move, window and plain bits). */
 static int surface_around(const layer *fr, size_t ci, size_t cw, const same_rule *m, int others,
                           layer *pool)
 {
@@ -203,7 +203,7 @@ static int surface_around(const layer *fr, size_t ci, size_t cw, const same_rule
         pool->w += g->w;
         pool->cover += g->cover;
         n += COUNT(*g);
-        fixed |= g->n & FIXED_BIT;
+        fixed |= g->n & (FIXED_BIT | PORTAL_BIT | PLAIN_BIT);
     }
     pool->n = n | fixed;
     return 1;
@@ -365,26 +365,42 @@ static int lands_needed(const recon *rc, const dof_lf_sample *s, double c, doubl
 
 /* Sample s, whose shift is c, appended to the splat list with its weight
  * and its coverage factor (dof__recon_seen_weight): what the splat reads of it. */
-static void splat_append(recon *rc, const dof_lf_sample *s, float c, float weight, float seen)
+static void list_append(splat *sp, float *spx, size_t nmax, size_t *np, unsigned char *cweighted,
+                        const dof_lf_sample *s, float z, float c, float weight, float seen,
+                        uint32_t bits)
 {
-    const size_t nsp = rc->nsp, nmax = rc->nmax;
-    float *spx = rc->spx;
+    const size_t nsp = *np;
     splat *t;
     spx[nsp] = s->px;
     spx[nsp + nmax] = s->py;
     spx[nsp + 2 * nmax] = s->lx;
     spx[nsp + 3 * nmax] = s->ly;
     spx[nsp + 4 * nmax] = c;
-    t = &rc->sp[rc->nsp++];
-    t->z = s->z;
+    t = &sp[(*np)++];
+    t->z = z;
     t->r = s->r;
     t->g = s->g;
     t->b = s->b;
     t->w = weight;
     t->cover = weight * seen;
-    t->fixed = s->fixed ? FIXED_BIT : 0;
+    t->fixed = bits;
     if (weight != 1.0f)
-        rc->cweighted[nsp / SPLAT_CHUNK] = 1;
+        cweighted[nsp / SPLAT_CHUNK] = 1;
+}
+
+static void splat_append(recon *rc, const dof_lf_sample *s, float c, float weight, float seen)
+{
+    list_append(rc->sp, rc->spx, rc->nmax, &rc->nsp, rc->cweighted, s, s->z, c, weight, seen,
+                dof__recon_fixed(s) ? FIXED_BIT : dof__recon_mirror(s) ? PORTAL_BIT : PLAIN_BIT);
+}
+
+/* What flat mirror's sample s shows, moved by its shift vc, appended to
+ * the content list (at its depth zv; its coverage factor
+ * dof__recon_window_weight's). */
+static void content_append(recon *rc, const dof_lf_sample *s, float vc, float weight)
+{
+    list_append(rc->csp, rc->cspx, rc->ncmax, &rc->ncsp, rc->ccweighted, s, s->zv, vc, weight,
+                dof__recon_window_weight(rc, s, vc), PLAIN_BIT);
 }
 
 /* Sample k of the spp that stand in for pixel gp = (x, y) when it has
@@ -473,6 +489,13 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
     rc->spx = malloc(5 * (rc->nmax ? rc->nmax : 1) * sizeof *rc->spx);
     if (!sat || !rc->sp || !rc->spx || !rc->cweighted)
         return DOF_ERR_NO_MEMORY;
+    if (rc->ncmax) {
+        rc->csp = malloc(rc->ncmax * sizeof *rc->csp);
+        rc->ccweighted = calloc(rc->ncmax / SPLAT_CHUNK + 1, 1);
+        rc->cspx = malloc(5 * rc->ncmax * sizeof *rc->cspx);
+        if (!rc->csp || !rc->cspx || !rc->ccweighted)
+            return DOF_ERR_NO_MEMORY;
+    }
     for (v = 0; v < chi; v++)
         for (u = 0; u < cwi; u++)
             sat[(v + 1) * (cwi + 1) + u + 1] = sat[v * (cwi + 1) + u + 1] +
@@ -502,11 +525,19 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
                     stand_in(rc, gp, k, rc->samples + first, rc->shift + first, n, &t, &c);
                     if (lands_needed(rc, &t, c, lxa, lxb, lya, lyb, 0))
                         splat_append(rc, &t, c, 1.0f, dof__recon_seen_weight(rc, &t, c));
+                    if (dof__recon_mirror(&t)) {
+                        const float vc = (float)depth_shift(rc, t.zv);
+                        if (lands_needed(rc, &t, vc, lxa, lxb, lya, lyb, 0))
+                            content_append(rc, &t, vc, 1.0f);
+                    }
                 }
                 continue;
             }
             for (i = first; i < last; i++) {
                 float *seen = &rc->seen[i - rc->seen0];
+                if (dof__recon_mirror(&rc->samples[i]) &&
+                    lands_needed(rc, &rc->samples[i], rc->vshift[i], lxa, lxb, lya, lyb, margin))
+                    content_append(rc, &rc->samples[i], rc->vshift[i], weight);
                 if (!lands_needed(rc, &rc->samples[i], rc->shift[i], lxa, lxb, lya, lyb, margin))
                     continue;
                 /* the same for every tier: worked out once */
@@ -524,6 +555,17 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
     return DOF_OK;
 }
 
+/* A splat list and the grids it is splatted into: the samples' (rc->sp)
+ * into frs and bks, or what flat mirrors show (rc->csp) into cfrs and
+ * cbks. */
+typedef struct splat_src {
+    const splat *sp;
+    const float *spx;
+    size_t n, nmax;
+    const unsigned char *cweighted;
+    layer *frs, *bks;
+} splat_src;
+
 /* Splat sample i of the list, which stands for more (or less) of its
  * pixel than a uniform sample (a pixel of an adaptive render with fewer
  * samples than spp), over the cells its share of the pixel covers when
@@ -532,11 +574,12 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
  * falls in it.  Spread so, a pixel traced once where nothing varies still
  * covers the cells its whole area moves to, not one cell at full weight
  * and its neighbours at none. */
-static void box_add(recon *rc, size_t i, const double lv[2], double cw, double ch, int32_t cwn)
+static void box_add(recon *rc, const splat_src *src, size_t i, const double lv[2], double cw,
+                    double ch, int32_t cwn, layer *fr, layer *bk)
 {
-    const size_t nmax = rc->nmax;
-    const float *spx = rc->spx;
-    const splat *sp = &rc->sp[i];
+    const size_t nmax = src->nmax;
+    const float *spx = src->spx;
+    const splat *sp = &src->sp[i];
     const int cells = rc->cells;
     double c = spx[i + 4 * nmax];
     /* in cells of the whole image, not of the band's grid: the grid's
@@ -569,7 +612,7 @@ static void box_add(recon *rc, size_t i, const double lv[2], double cw, double c
             part.cover = (float)((double)sp->cover * ox * oy / (side * side));
             if (side >= 0.5)
                 part.fixed |= HEAVY_BIT;
-            cell_add(&rc->fr[ci], &rc->bk[ci], &part, &rc->rule);
+            cell_add(&fr[ci], &bk[ci], &part, &rc->rule);
         }
 }
 
@@ -581,23 +624,23 @@ static void box_add(recon *rc, size_t i, const double lv[2], double cw, double c
  * weight other than 1 joins the cells its square covers instead
  * (box_add).  Each grid takes its samples in the list's order, so it
  * holds what one view a pass gave. */
-static void views_splat(recon *rc, const double (*lv)[2], int nv)
+static void views_splat(recon *rc, const splat_src *src, const double (*lv)[2], int nv)
 {
     const int cells = rc->cells;
     const double cx0 = -1, cy0 = (double)rc->y0 * cells - 1;
     const double cw = (double)rc->w * cells + 2, ch = (double)rc->bh * cells + 2;
     const int32_t cwn = (int32_t)cw, dump = (int32_t)rc->nc;
     const unsigned char *needed = rc->needed;
-    const splat *sp = rc->sp;
+    const splat *sp = src->sp;
     const same_rule rule = rc->rule;
-    const size_t nc = rc->nc, nsp = rc->nsp;
+    const size_t nc = rc->nc, nsp = src->n;
     const int32_t *nlist = rc->nlist;
     const size_t nneed = rc->nneed;
     size_t i, s0;
     int k;
     /* only needed cells are written (below) or read (view_resolve) */
     for (k = 0; k < nv; k++) {
-        layer *fr = rc->frs + (size_t)k * nc, *bk = rc->bks + (size_t)k * nc;
+        layer *fr = src->frs + (size_t)k * nc, *bk = src->bks + (size_t)k * nc;
         for (i = 0; i < nneed; i++)
             fr[nlist[i]].n = bk[nlist[i]].n = 0;
     }
@@ -605,15 +648,13 @@ static void views_splat(recon *rc, const double (*lv)[2], int nv)
         const size_t n = nsp - s0 < SPLAT_CHUNK ? nsp - s0 : SPLAT_CHUNK;
         for (k = 0; k < nv; k++) {
             int32_t *cidx = rc->cidx + (size_t)k * (SPLAT_CHUNK + PREFETCH_AHEAD);
-            layer *fr = rc->frs + (size_t)k * nc, *bk = rc->bks + (size_t)k * nc;
-            dof__recon_splat_cells(n, rc->nmax, rc->spx + s0, lv[k][0], lv[k][1], cells, cx0, cy0,
+            layer *fr = src->frs + (size_t)k * nc, *bk = src->bks + (size_t)k * nc;
+            dof__recon_splat_cells(n, src->nmax, src->spx + s0, lv[k][0], lv[k][1], cells, cx0, cy0,
                                    cw, ch, cwn, dump, cidx);
-            rc->fr = fr;
-            rc->bk = bk;
             /* past the chunk's last cell, cell 0: fetched ahead, never joined */
             for (i = n; i < n + PREFETCH_AHEAD; i++)
                 cidx[i] = 0;
-            if (!rc->cweighted[s0 / SPLAT_CHUNK]) {
+            if (!src->cweighted[s0 / SPLAT_CHUNK]) {
                 const splat *sc = sp + s0;
                 for (i = 0; i < n; i++) {
                     const int32_t c = cidx[i];
@@ -626,13 +667,70 @@ static void views_splat(recon *rc, const double (*lv)[2], int nv)
             for (i = 0; i < n; i++) {
                 PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
                 if (sp[s0 + i].w != 1.0f) {
-                    box_add(rc, s0 + i, lv[k], cw, ch, cwn);
+                    box_add(rc, src, s0 + i, lv[k], cw, ch, cwn, fr, bk);
                     continue;
                 }
                 if (needed[cidx[i]])
                     cell_add(&fr[cidx[i]], &bk[cidx[i]], &sp[s0 + i], &rule);
             }
         }
+    }
+}
+
+/* What flat mirrors show in cell ci (of a grid cw cells wide) of this
+ * view (the content grids): the front over its coverage and what lies
+ * behind it over the rest, as cell_in_view takes a cell's two layers
+ * (behind: the cell's second surface, else the farthest one around if it
+ * lies behind the front); 0 when nothing reached the cell. */
+static ALWAYS_INLINE int content_in(const recon *rc, size_t ci, size_t cw, double v[3])
+{
+    const layer *f, *b;
+    double a;
+    if (!rc->cfr || !COUNT(rc->cfr[ci]))
+        return 0;
+    f = &rc->cfr[ci];
+    b = &rc->cbk[ci];
+    if (!COUNT(*b)) {
+        b = farthest_around(rc->cfr, rc->cbk, ci, cw);
+        if (!COUNT(*b) || !(b->z > f->zfar) || same_surface(&rc->rule, b->z, f->zfar))
+            b = f;
+    }
+    if (b == f) {
+        v[0] = f->r / f->w;
+        v[1] = f->g / f->w;
+        v[2] = f->b / f->w;
+        return 1;
+    }
+    a = f->cover / rc->expect;
+    v[0] = mix(a, f->r / f->w, b->r / b->w);
+    v[1] = mix(a, f->g / f->w, b->g / b->w);
+    v[2] = mix(a, f->b / f->w, b->b / b->w);
+    return 1;
+}
+
+/* The radiance layer l shows in cell ci of this view, into v: its
+ * samples' mean (over nw; 0: over its own weight, in single precision); but a flat mirror's window shows what reached the
+ * cell through it (content_in), and its own samples' mean only where
+ * nothing did; a layer where a window and other samples are one surface
+ * leaves pixel p its own mean (what the window shows cannot be told from
+ * what the rest of it shows). */
+static ALWAYS_INLINE void layer_radiance(recon *rc, size_t p, const layer *l, double nw, size_t ci,
+                                         size_t cw, double v[3])
+{
+    if (l->n & PORTAL_BIT) {
+        if (l->n & PLAIN_BIT)
+            rc->fallback[p] = 1;
+        else if (content_in(rc, ci, cw, v))
+            return;
+    }
+    if (nw == 0) {
+        v[0] = l->r / l->w;
+        v[1] = l->g / l->w;
+        v[2] = l->b / l->w;
+    } else {
+        v[0] = l->r / nw;
+        v[1] = l->g / nw;
+        v[2] = l->b / nw;
     }
 }
 
@@ -654,12 +752,18 @@ static ALWAYS_INLINE void cell_behind_own(recon *rc, size_t p, size_t ci, size_t
         if (COUNT(*cand[q]) && cand[q]->z > of->zfar && !same_surface(&rc->rule, cand[q]->z, of->zfar))
             beh = cand[q];
     }
+    double fv[3], bv[3] = {0, 0, 0};
     if (beh && (beh->n & FIXED_BIT))
         rc->fallback[p] = 1;
+    /* a window in front shows what reached the cell through it */
+    if (!of->portal || !content_in(rc, ci, cw, fv))
+        for (q = 0; q < 3; q++)
+            fv[q] = of->f[q];
+    if (beh)
+        layer_radiance(rc, p, beh, 0, ci, cw, bv);
     for (q = 0; q < 3; q++) {
-        double back = beh ? (q == 0 ? beh->r : q == 1 ? beh->g : beh->b) / beh->w
-                          : of->has_rest ? of->rest[q] : of->f[q];
-        v[q] = mix(of->a, of->f[q], back);
+        double back = beh ? bv[q] : of->has_rest ? of->rest[q] : fv[q];
+        v[q] = mix(of->a, fv[q], back);
     }
 }
 
@@ -680,7 +784,7 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     const layer *f = &rc->fr[ci], *behind = &rc->bk[ci], *bk;
     layer pool;
     int around = 0;
-    double a, nf = COUNT(*f) ? f->w : 0;
+    double a, nf = COUNT(*f) ? f->w : 0, fv[3], bv[3];
     const own_front *of = &rc->ofr[p];
     const same_rule *rule = &rc->rule;
     if (of->sharp && !(nf && f->z < of->z && !same_surface(rule, f->z, of->z))) {
@@ -727,9 +831,16 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
         a = 1.0;
     else
         a = f->cover / rc->expect;
-    v[0] = mix(a, f->r / nf, bk->r / bk->w);
-    v[1] = mix(a, f->g / nf, bk->g / bk->w);
-    v[2] = mix(a, f->b / nf, bk->b / bk->w);
+    layer_radiance(rc, p, f, nf, ci, cw, fv);
+    if (bk == f) {
+        bv[0] = fv[0];
+        bv[1] = fv[1];
+        bv[2] = fv[2];
+    } else
+        layer_radiance(rc, p, bk, 0, ci, cw, bv);
+    v[0] = mix(a, fv[0], bv[0]);
+    v[1] = mix(a, fv[1], bv[1]);
+    v[2] = mix(a, fv[2], bv[2]);
     if (vc) {
         /* the pixel's own surface: its coverage here, and what lies
          * behind it; or it is absent, the cell showing what lies beyond
@@ -739,9 +850,9 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
             vc->a += a;
             vc->na++;
             if (bk != f) {
-                vc->beside[0] += bk->r / bk->w;
-                vc->beside[1] += bk->g / bk->w;
-                vc->beside[2] += bk->b / bk->w;
+                vc->beside[0] += bv[0];
+                vc->beside[1] += bv[1];
+                vc->beside[2] += bv[2];
                 vc->nb++;
             }
         } else if (f->z > of->zfar) {
@@ -839,11 +950,17 @@ static dof_status tier_pass(recon *rc, int t)
     free(rc->sp);
     free(rc->cweighted);
     free(rc->spx);
+    free(rc->csp);
+    free(rc->ccweighted);
+    free(rc->cspx);
     rc->cidx = NULL;
     rc->sp = NULL;
     rc->cweighted = NULL;
     rc->spx = NULL;
-    rc->nsp = 0;
+    rc->csp = NULL;
+    rc->ccweighted = NULL;
+    rc->cspx = NULL;
+    rc->nsp = rc->ncsp = 0;
     if (!mark_needed(rc, t))
         return DOF_OK;
     status = splat_list(rc, vl, tv);
@@ -857,10 +974,20 @@ static dof_status tier_pass(recon *rc, int t)
             lv[k][0] = vl[2 * (j + k)];
             lv[k][1] = vl[2 * (j + k) + 1];
         }
-        views_splat(rc, (const double (*)[2])lv, nv);
+        const splat_src own_list = {rc->sp, rc->spx, rc->nsp, rc->nmax, rc->cweighted, rc->frs, rc->bks};
+        views_splat(rc, &own_list, (const double (*)[2])lv, nv);
+        if (rc->cfrs) {
+            const splat_src content = {rc->csp, rc->cspx, rc->ncsp, rc->ncmax, rc->ccweighted,
+                                       rc->cfrs, rc->cbks};
+            views_splat(rc, &content, (const double (*)[2])lv, nv);
+        }
         for (k = 0; k < nv; k++) {
             rc->fr = rc->frs + (size_t)k * rc->nc;
             rc->bk = rc->bks + (size_t)k * rc->nc;
+            if (rc->cfrs) {
+                rc->cfr = rc->cfrs + (size_t)k * rc->nc;
+                rc->cbk = rc->cbks + (size_t)k * rc->nc;
+            }
             view_resolve(rc, t, lv[k]);
         }
     }
@@ -976,12 +1103,19 @@ static void recon_free(recon *rc)
     free(rc->zmip);
     free(rc->probe_z);
     free(rc->probe_done);
+    free(rc->probe_mirror);
     free(rc->sat);
     free(rc->cidx);
     free(rc->sp);
     free(rc->cweighted);
     free(rc->spx);
     free(rc->shift);
+    free(rc->vshift);
+    free(rc->csp);
+    free(rc->cspx);
+    free(rc->ccweighted);
+    free(rc->cfrs);
+    free(rc->cbks);
     free(rc->rowmax);
     free(rc->crange);
     free(rc->zrange);

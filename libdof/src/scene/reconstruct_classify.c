@@ -42,7 +42,7 @@ static dof_status sample_shifts(recon *rc)
     const dof_camera *cam = rc->cam;
     const size_t w = rc->w;
     const int y0 = rc->y0, y1 = rc->y1;
-    float *shift, *rowmax, *crange;
+    float *shift, *vshift, *rowmax, *crange;
     double cmax = 0, reach;
     size_t i, gp;
     /* every pixel has from 1 to DOF_MAX_SAMPLES samples (checked before
@@ -53,10 +53,11 @@ static dof_status sample_shifts(recon *rc)
                   rc->first[gp + 1] - rc->first[gp] <= DOF_MAX_SAMPLES))
                 return DOF_ERR_OUT_OF_RANGE;
     shift = rc->shift = malloc(rc->ns * sizeof *rc->shift);
+    vshift = rc->vshift = malloc(rc->ns * sizeof *rc->vshift);
     rowmax = rc->rowmax = calloc((size_t)cam->height, sizeof *rc->rowmax);
     crange = rc->crange = malloc(2 * rc->npx * sizeof *rc->crange);
     rc->zrange = malloc(2 * rc->npx * sizeof *rc->zrange);
-    if (!shift || !rowmax || !crange || !rc->zrange)
+    if (!shift || !vshift || !rowmax || !crange || !rc->zrange)
         return DOF_ERR_NO_MEMORY;
     for (gp = 0; gp < rc->npx; gp++) {
         size_t i0 = pix_first(rc, gp), i1 = i0 + (size_t)pix_count(rc, gp);
@@ -64,18 +65,29 @@ static dof_status sample_shifts(recon *rc)
         for (i = i0; i < i1; i++) {
             const dof_lf_sample *s = &rc->samples[i];
             double c;
+            int q;
             if (!dof__recon_sample_ok(s))
                 return DOF_ERR_OUT_OF_RANGE;
             c = depth_shift(rc, s->z);
-            shift[i] = s->fixed ? 0.0f : (float)c;
-            if (fabs(shift[i]) > *rm)
-                *rm = fabsf(shift[i]);
-            if (fabs(c) > cmax && !s->fixed)
+            shift[i] = dof__recon_fixed(s) ? 0.0f : (float)c;
+            if (fabs(c) > cmax && !dof__recon_fixed(s))
                 cmax = fabs(c);
-            if (i == i0 || shift[i] < r[0])
-                r[0] = shift[i];
-            if (i == i0 || shift[i] > r[1])
-                r[1] = shift[i];
+            /* what a flat mirror shows moves by its own depth */
+            vshift[i] = shift[i];
+            if (dof__recon_mirror(s)) {
+                double cv = depth_shift(rc, s->zv);
+                vshift[i] = (float)cv;
+                cmax = fabs(cv) > cmax ? fabs(cv) : cmax;
+            }
+            for (q = 0; q < 2; q++) {
+                const float sh = q ? vshift[i] : shift[i];
+                if (fabsf(sh) > *rm)
+                    *rm = fabsf(sh);
+                if ((i == i0 && !q) || sh < r[0])
+                    r[0] = sh;
+                if ((i == i0 && !q) || sh > r[1])
+                    r[1] = sh;
+            }
             if (i == i0 || s->z < rc->zrange[2 * gp])
                 rc->zrange[2 * gp] = s->z;
             if (i == i0 || s->z > rc->zrange[2 * gp + 1])
@@ -107,18 +119,31 @@ static dof_status band_buffers(recon *rc)
      * rows' samples, a pixel of fewer than spp as spp stand-ins
      * (splat_list) */
     nsrc = 0;
+    rc->ncmax = 0;
     for (gp = (size_t)rc->sy0 * w; gp < (size_t)rc->sy1 * w; gp++) {
-        int n = pix_count(rc, gp);
+        int n = pix_count(rc, gp), k;
+        const dof_lf_sample *s = rc->samples + pix_first(rc, gp);
         nsrc += (size_t)(n > rc->spp ? n : rc->spp);
+        /* and the content list's: its pixels with a flat mirror's sample */
+        for (k = 0; k < n && !dof__recon_mirror(&s[k]); k++)
+            ;
+        if (k < n)
+            rc->ncmax += (size_t)(n > rc->spp ? n : rc->spp);
     }
     rc->nmax = nsrc;
     if (nc >= (size_t)INT32_MAX || nsrc >= (size_t)UINT32_MAX)
         return DOF_ERR_NO_MEMORY;
     rc->ngrid = VIEW_BLOCK;
-    while (rc->ngrid > 1 && (size_t)rc->ngrid * nc * 2 * sizeof(layer) > GRID_BYTES)
+    while (rc->ngrid > 1 && (size_t)rc->ngrid * nc * (rc->ncmax ? 4 : 2) * sizeof(layer) > GRID_BYTES)
         rc->ngrid--;
     rc->fr = rc->frs = malloc((size_t)rc->ngrid * nc * sizeof *rc->frs);
     rc->bk = rc->bks = malloc((size_t)rc->ngrid * nc * sizeof *rc->bks);
+    if (rc->ncmax) {
+        rc->cfr = rc->cfrs = malloc((size_t)rc->ngrid * nc * sizeof *rc->cfrs);
+        rc->cbk = rc->cbks = malloc((size_t)rc->ngrid * nc * sizeof *rc->cbks);
+        if (!rc->cfrs || !rc->cbks)
+            return DOF_ERR_NO_MEMORY;
+    }
     rc->own = malloc((nown ? nown : 1) * sizeof *rc->own);
     rc->ofr = calloc(bh * w, sizeof *rc->ofr);
     rc->blur = calloc(bh * w, sizeof *rc->blur);
@@ -161,8 +186,17 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
     of->sharp = edge_blur(rc, z[0]) < sharp_px && edge_blur(rc, zfar) < sharp_px;
     rc->cover[p] = !of->sharp && edge_blur(rc, z[0]) <= COVER_PX && edge_blur(rc, zfar) <= COVER_PX;
     of->a = (double)m / spp;
+    of->portal = 0;
     for (k = 0; k < spp; k++) {
         double *t = s[k].z <= of->zfar ? of->f : of->rest;
+        if (dof__recon_mirror(&s[k])) {
+            /* what a flat mirror shows has edges of its own, which move
+             * by its depth */
+            double e = edge_blur(rc, s[k].zv);
+            if (e > rc->blur[p])
+                rc->blur[p] = (float)e;
+            of->portal |= s[k].z <= of->zfar;
+        }
         t[0] += s[k].r;
         t[1] += s[k].g;
         t[2] += s[k].b;
@@ -175,7 +209,7 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
     of->has_rest = nr > 0;
     /* two surfaces: the front's edge moves between views */
     if (nr > 0)
-        rc->blur[p] = (float)fmax(edge_blur(rc, z[0]), edge_blur(rc, zfar));
+        rc->blur[p] = (float)fmax(rc->blur[p], fmax(edge_blur(rc, z[0]), edge_blur(rc, zfar)));
 }
 
 /* The kind pixel's own n samples s give it (dof_reconstruct_own_kind):
@@ -186,14 +220,14 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
  * samples than among the few that cross its border.  shift[k] is sample
  * k's shift (0 where it cannot move); own has room for n depths and holds
  * them sorted where the kind is resolved or complex. */
-unsigned char dof__recon_own_kind(const dof_lf_sample *s, const float *shift, int n, double lmax,
-                                  double sharp_px, const same_rule *rule, float *own)
+unsigned char dof__recon_own_kind(const dof_lf_sample *s, const float *shift, const float *vshift,
+                                  int n, double lmax, double sharp_px, const same_rule *rule, float *own)
 {
     int k, sharp = 1, fixed = 0, surfaces = 1;
     for (k = 0; k < n; k++) {
-        double c = shift[k];
+        double c = fabs(shift[k]) > fabs(vshift[k]) ? shift[k] : vshift[k];
         double move = fabs(c) * (sqrt((double)s[k].lx * s[k].lx + (double)s[k].ly * s[k].ly) + lmax);
-        if (s[k].fixed)
+        if (dof__recon_fixed(&s[k]))
             fixed = 1;
         if (!(move < sharp_px))
             sharp = 0;
@@ -229,7 +263,8 @@ static void classify_pixel(recon *rc, int x, int y)
     /* its own shift range, which its neighbours' replace below but in a
      * one-pixel image */
     double c0 = rc->crange[2 * ((size_t)y * w + (size_t)x)], c1 = rc->crange[2 * ((size_t)y * w + (size_t)x) + 1];
-    rc->fallback[p] = dof__recon_own_kind(s, rc->shift + (size_t)(s - samples), spp, lmax, rc->sharp_px,
+    rc->fallback[p] = dof__recon_own_kind(s, rc->shift + (size_t)(s - samples),
+                                          rc->vshift + (size_t)(s - samples), spp, lmax, rc->sharp_px,
                                           &rc->rule, own_depths(rc, gp));
     /* Near the border some views would show what lies outside the image,
      * where nothing was traced: such a pixel takes those views' share of

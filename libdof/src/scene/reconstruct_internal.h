@@ -72,6 +72,9 @@ static inline int sees_traced(const border_test *t, double lx, double ly)
  * many lens points, and at most SEEN_CAP (reconstruct_seen.c). */
 #define SEEN_PROBES 16
 #define SEEN_CAP 4.0
+#if SEEN_PROBES > 16
+#error "probe_mirror keeps a bit a probe in 16"
+#endif
 /* levels of the image's nearest depths (build_nearest): 2^17 > the
  * largest image side */
 #define MAX_LEVELS 18
@@ -111,6 +114,11 @@ typedef struct layer {
  * more (a sample standing for a quarter of a cell or more: box_add),
  * which carries its surface's image past the surface's edge */
 #define HEAVY_BIT 0x40000000u
+/* a layer holds a flat mirror's window (PORTAL_BIT: a DOF_LF_MIRROR
+ * sample at the mirror's depth, what it shows splatted apart into the
+ * content grids) and other samples (PLAIN_BIT) */
+#define PORTAL_BIT 0x20000000u
+#define PLAIN_BIT 0x10000000u
 
 /* What a layer keeps of a sample, packed for the splat (which reads the
  * sample's position, lens point and shift from arrays of their own, so
@@ -121,8 +129,8 @@ typedef struct splat {
     float cover;              /* w over the share of the lens that sees the
                                  sample's point (dof__recon_seen_weight): what it adds
                                  to its layer's coverage */
-    uint32_t fixed;           /* FIXED_BIT or 0 (and, for part of a square,
-                                 HEAVY_BIT) */
+    uint32_t fixed;           /* FIXED_BIT, PORTAL_BIT or PLAIN_BIT (and, for
+                                 part of a square, HEAVY_BIT) */
 } splat;
 
 /* A pixel's own nearest surface when it is sharp (it moves less than
@@ -133,8 +141,9 @@ typedef struct own_front {
     float z, zfar;
     double a, f[3], rest[3];
     int has_rest;
+    int portal;       /* some of the front's own samples are a flat mirror's */
 } own_front;
-#define COUNT(l) ((l).n & ~(FIXED_BIT | HEAVY_BIT))
+#define COUNT(l) ((l).n & ~(FIXED_BIT | HEAVY_BIT | PORTAL_BIT | PLAIN_BIT))
 
 /* What a pixel's views said of its own nearest surface (own_front): its
  * coverage summed over the views (na of them told it), and what lay
@@ -177,7 +186,20 @@ static inline int on_own_front(const same_rule *m, const own_front *of, double z
 static inline int dof__recon_sample_ok(const dof_lf_sample *s)
 {
     return isfinite(s->px) && isfinite(s->py) && isfinite(s->lx) && isfinite(s->ly) &&
-           s->z > 0 && !isnan(s->r) && !isnan(s->g) && !isnan(s->b);
+           s->z > 0 && !isnan(s->r) && !isnan(s->g) && !isnan(s->b) &&
+           (s->fixed != DOF_LF_MIRROR || s->zv > 0);
+}
+
+/* A sample that cannot move (DOF_LF_FIXED or any nonzero mark but a flat
+ * mirror's), and one whose first hit is a flat mirror. */
+static inline int dof__recon_fixed(const dof_lf_sample *s)
+{
+    return s->fixed && s->fixed != DOF_LF_MIRROR;
+}
+
+static inline int dof__recon_mirror(const dof_lf_sample *s)
+{
+    return s->fixed == DOF_LF_MIRROR;
 }
 
 /* A kind whose pixel is its own samples' mean (1-4 and 6). */
@@ -234,6 +256,9 @@ typedef struct recon {
     view_cover *vcov;
     unsigned char *fallback;
     float *shift, *own, *rowmax;
+    float *vshift;           /* a flat mirror's sample: the shift of what it
+                                shows (c(zv)); else its shift */
+    size_t nmirror;          /* the source rows' flat mirrors' samples */
     float *crange;           /* every pixel's least and greatest shift */
     float *zrange;           /* every pixel's nearest and farthest depth */
     float *blur;             /* a pixel's edge blur, px over the lens (0: none) */
@@ -249,6 +274,8 @@ typedef struct recon {
                                 the view being splatted or resolved: grid
                                 k of frs and bks */
     layer *frs, *bks;        /* ngrid grids of nc cells each */
+    layer *cfr, *cbk, *cfrs, *cbks;  /* the same for what flat mirrors show
+                                        (NULL without such samples) */
     int ngrid;               /* the views splatted in one pass over the
                                 splat list (VIEW_BLOCK, fewer where their
                                 cells would take too much memory) */
@@ -261,6 +288,11 @@ typedef struct recon {
     size_t nsp;
     unsigned char *cweighted;  /* a chunk of the splat list (SPLAT_CHUNK)
                                   holds a sample of weight other than 1 */
+    splat *csp;        /* the content list: what the flat mirrors' samples
+                          show, moved by vshift into cfrs and cbks */
+    float *cspx;
+    size_t ncsp, ncmax;
+    unsigned char *ccweighted;
     double probe[SEEN_PROBES][2];  /* the lens points dof__recon_seen_weight probes */
     float *seen;       /* the coverage factor of each sample of the source
                           rows [sy0, sy1) (dof__recon_seen_weight), 0 until asked */
@@ -268,6 +300,8 @@ typedef struct recon {
     float *probe_z;    /* each pixel's depths seen from the probes
                           (probe_depths), SEEN_PROBES a pixel */
     unsigned char *probe_done;  /* a pixel's probe_z is filled */
+    uint16_t *probe_mirror;    /* and bit k of a pixel's: its sample nearest
+                                  probe k sees a flat mirror */
     double probe_box[4];       /* the probes' least and greatest lens x, y */
     float *zmip;               /* the nearest depth in blocks of 2^L pixels
                                   (build_nearest), level L from loff[L] */
@@ -339,7 +373,8 @@ dof_status dof__recon_prepare(recon *rc);
 /* The kind a pixel's own samples give it (reconstruct_classify.c; s its n
  * samples, shift[k] sample k's shift, 0 where it cannot move; own: room
  * for n depths, left sorted where the kind is 0 or 4). */
-unsigned char dof__recon_own_kind(const dof_lf_sample *s, const float *shift, int n, double lmax,
+unsigned char dof__recon_own_kind(const dof_lf_sample *s, const float *shift, const float *vshift,
+                                  int n, double lmax,
                                   double sharp_px, const same_rule *rule, float *own);
 
 /* The views' lens points, views of them from the seed, into out (x, y
@@ -354,6 +389,7 @@ void dof__recon_neighbour_shifts(const float *crange, int w, int h, int x, int y
 /* The coverage factor of sample s, whose shift is c (reconstruct_seen.c):
  * 1 over the share of the lens that sees its point, at most SEEN_CAP; 1
  * for a sample that cannot move or that no ray hit. */
+float dof__recon_window_weight(recon *rc, const dof_lf_sample *s, double vc);
 float dof__recon_seen_weight(recon *rc, const dof_lf_sample *s, double c);
 /* The band's buffers for it (rc->seen and what the probes read), the
  * first time a splat list is made. */

@@ -180,13 +180,18 @@ static double pixel_work(const dof_camera *cam, const dof_lf_sample *s, int n, i
     int k;
     for (k = 0; k < n; k++) {
         double iz, c;
-        if (s[k].fixed)
+        if (dof__recon_fixed(&s[k]))
             return 1;
         if (!(s[k].z > 0))
             continue;   /* left to dof_reconstruct_rows to refuse */
         iz = 1.0 / (double)s[k].z;
         c = fabs((iz - cam->inv_focus) / pitch);
         cmax = c > cmax ? c : cmax;
+        if (dof__recon_mirror(&s[k]) && s[k].zv > 0) {
+            /* and what a flat mirror shows, splatted apart */
+            c = fabs((1.0 / (double)s[k].zv - cam->inv_focus) / pitch);
+            cmax = c > cmax ? c : cmax;
+        }
         izmin = iz < izmin ? iz : izmin;
         izmax = iz > izmax ? iz : izmax;
     }

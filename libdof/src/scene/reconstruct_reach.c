@@ -62,7 +62,8 @@ static double reach_area(double c, double wx, double wy, double area)
 double dof_reconstruct_pixel_reach(const dof_camera *cam, const dof_lf_sample *s, int n,
                                    unsigned char kind)
 {
-    double wx, wy, area, cmin = INFINITY, cmax = -INFINITY, zmin = INFINITY, zmax = 0, span;
+    double wx, wy, area, cmin = INFINITY, cmax = -INFINITY, zmin = INFINITY, zmax = 0, span, g;
+    double cv = 0;   /* what flat mirrors show: the largest shift */
     int k;
     if (!cam || !s || n < 1)
         return -1;
@@ -75,6 +76,10 @@ double dof_reconstruct_pixel_reach(const dof_camera *cam, const dof_lf_sample *s
         if (!(z > 0))
             continue;
         c = dof_reconstruct_shift(cam, z);
+        if (s[k].fixed == DOF_LF_MIRROR && s[k].zv > 0) {
+            double v = dof_reconstruct_shift(cam, s[k].zv);
+            cv = fabs(v) > fabs(cv) ? v : cv;
+        }
         cmin = c < cmin ? c : cmin;
         cmax = c > cmax ? c : cmax;
         zmin = z < zmin ? z : zmin;
@@ -90,8 +95,14 @@ double dof_reconstruct_pixel_reach(const dof_camera *cam, const dof_lf_sample *s
      * and only rays within its own blur of the pixel tell that */
     if ((cmax - cmin) * span < MERGE_PX ||
         (isfinite(zmax) && zmax <= zmin * (1.0 + DOF_RECON_DEFAULT_TOLERANCE)))
-        return reach_area(fabs(cmin) > fabs(cmax) ? cmin : cmax, wx, wy, area);
-    return reach_area(cmax, wx, wy, area);
+        g = reach_area(fabs(cmin) > fabs(cmax) ? cmin : cmax, wx, wy, area);
+    else
+        g = reach_area(cmax, wx, wy, area);
+    /* where a flat mirror's window covers the pixel, what it shows reaches
+     * it from within its own blur */
+    if (cv != 0 && reach_area(cv, wx, wy, area) > g)
+        g = reach_area(cv, wx, wy, area);
+    return g;
 }
 
 int dof_reconstruct_own_kind(const dof_camera *cam, const dof_lf_sample *s, int n,
@@ -106,15 +117,17 @@ int dof_reconstruct_own_kind(const dof_camera *cam, const dof_lf_sample *s, int 
     for (k = 0; k < n; k++)
         if (!dof__recon_sample_ok(&s[k]))
             return -1;
-    sh = malloc(2 * (size_t)n * sizeof *sh);
+    sh = malloc(3 * (size_t)n * sizeof *sh);
     if (!sh)
         return -1;
-    own = sh + n;
+    own = sh + 2 * n;
     /* the shifts and the rule as dof_reconstruct_rows takes them */
-    for (k = 0; k < n; k++)
-        sh[k] = s[k].fixed ? 0.0f : (float)dof_reconstruct_shift(cam, s[k].z);
+    for (k = 0; k < n; k++) {
+        sh[k] = dof__recon_fixed(&s[k]) ? 0.0f : (float)dof_reconstruct_shift(cam, s[k].z);
+        sh[n + k] = dof__recon_mirror(&s[k]) ? (float)dof_reconstruct_shift(cam, s[k].zv) : sh[k];
+    }
     rule = surface_rule(cam, o.depth_tolerance);
-    kind = dof__recon_own_kind(s, sh, n, lens_reach(cam), o.sharp_px, &rule, own);
+    kind = dof__recon_own_kind(s, sh, sh + n, n, lens_reach(cam), o.sharp_px, &rule, own);
     free(sh);
     return kind;
 }

@@ -76,8 +76,13 @@ static const float *probe_depths(recon *rc, size_t q)
         const dof_lf_sample *t = rc->samples + pix_first(rc, q);
         const int n = pix_count(rc, q);
         int k;
-        for (k = 0; k < SEEN_PROBES; k++)
-            pz[k] = t[nearest_lens(t, n, rc->probe[k])].z;
+        uint16_t m = 0;
+        for (k = 0; k < SEEN_PROBES; k++) {
+            const dof_lf_sample *nearest = &t[nearest_lens(t, n, rc->probe[k])];
+            pz[k] = nearest->z;
+            m |= (uint16_t)(dof__recon_mirror(nearest) << k);
+        }
+        rc->probe_mirror[q] = m;
         rc->probe_done[q] = 1;
     }
     return pz;
@@ -112,7 +117,7 @@ float dof__recon_seen_weight(recon *rc, const dof_lf_sample *s, double c)
      * from 12 m on move alike with its background), and there it
      * counts 1: `dense` at 160 x 120 read the same mean to 1e-6
      * relative, RMSE within 3e-5, probing it or not */
-    if (s->fixed || isinf(s->z))
+    if (dof__recon_fixed(s) || isinf(s->z))
         return 1.0f;
     {
         /* the pixels the probes can land on: nothing nearer there, and
@@ -147,6 +152,40 @@ float dof__recon_seen_weight(recon *rc, const dof_lf_sample *s, double c)
     return v * SEEN_CAP > 1.0 ? (float)(1.0 / v) : (float)SEEN_CAP;
 }
 
+/* The factor what flat mirror's sample s shows (its point X', moved by
+ * vc) counts in its coverage: 1 over the share of the lens that sees X'
+ * through a mirror, at most SEEN_CAP.  X' lies at p + (l - l') vc seen
+ * from lens point l', and is seen there when the traced sample of that
+ * pixel whose lens point lies nearest l' meets a flat mirror; past the
+ * mirror's edge (or behind something nearer) it is not.  Near the
+ * window's outline what the mirror shows reaches each view's cells with
+ * that share of the samples it would bring through a larger mirror, and
+ * its coverage counted so would read low (as rule 3's, for a surface
+ * hidden from part of the lens).  Probes outside the image tell nothing;
+ * the sample's own lens point sees X' through the mirror. */
+float dof__recon_window_weight(recon *rc, const dof_lf_sample *s, double vc)
+{
+    const double W = rc->cam->width, H = rc->cam->height;
+    int k, probed = 0, seen = 0;
+    double v;
+    for (k = 0; k < SEEN_PROBES; k++) {
+        const double *l = rc->probe[k];
+        double qx = (double)s->px + ((double)s->lx - l[0]) * vc;
+        double qy = (double)s->py + (l[1] - (double)s->ly) * vc;
+        size_t q;
+        if (!(qx >= 0 && qx < W && qy >= 0 && qy < H))
+            continue;
+        probed++;
+        q = (size_t)(int)qy * rc->w + (size_t)(int)qx;
+        (void)probe_depths(rc, q);
+        seen += (rc->probe_mirror[q] >> k) & 1;
+    }
+    if (seen == probed)
+        return 1.0f;
+    v = (seen + 1.0) / (probed + 1.0);
+    return v * SEEN_CAP > 1.0 ? (float)(1.0 / v) : (float)SEEN_CAP;
+}
+
 dof_status dof__recon_seen_init(recon *rc)
 {
     int k;
@@ -167,5 +206,6 @@ dof_status dof__recon_seen_init(recon *rc)
     rc->seen = calloc(pix_first(rc, (size_t)rc->sy1 * rc->w) - rc->seen0 + 1, sizeof *rc->seen);
     rc->probe_z = malloc(rc->npx * SEEN_PROBES * sizeof *rc->probe_z);
     rc->probe_done = calloc(rc->npx, 1);
-    return rc->seen && rc->probe_z && rc->probe_done ? DOF_OK : DOF_ERR_NO_MEMORY;
+    rc->probe_mirror = malloc(rc->npx * sizeof *rc->probe_mirror);
+    return rc->seen && rc->probe_z && rc->probe_done && rc->probe_mirror ? DOF_OK : DOF_ERR_NO_MEMORY;
 }

@@ -16,13 +16,15 @@ static float to_float(double v)
  * as dof_lf_sample records it (smp: image position and lens sample; l: its
  * lens point, from dof_camera_rays_lens).  A first hit that reflects or
  * transmits shows light from elsewhere, at another depth and blur, so that
- * sample cannot move. */
+ * sample cannot move; but a flat mirror's shows the point it reflects at
+ * that point's depth unfolded through it (DOF_LF_MIRROR, zv). */
 static dof_rgb lf_trace(const dof_scene *scene, const dof_camera *cam, const dof_ray *ray,
                         const double *smp, const double *l, int transparency,
                         const uint32_t *cand, int ncand, dof_lf_sample *ls)
 {
     dof_hit_info hit;
     dof_rgb c = dof__trace_camera_hit(scene, ray, transparency, cand, ncand, &hit);
+    double tv;
     ls->px = (float)smp[0];
     ls->py = (float)smp[1];
     ls->lx = (float)l[0];
@@ -31,11 +33,19 @@ static dof_rgb lf_trace(const dof_scene *scene, const dof_camera *cam, const dof
     ls->g = to_float(c.g);
     ls->b = to_float(c.b);
     ls->fixed = 0;
+    ls->zv = 0;
     if (hit.t < INFINITY) {
         double z = hit.t * vdot(ray->dir, cam->forward);
         /* a grazing hit at the lens plane still needs a depth > 0 */
         ls->z = z > FLT_MIN ? to_float(z) : FLT_MIN;
         ls->fixed = (uint32_t)dof_object_fixed(&scene->objects[hit.object]);
+        /* a flat mirror is a window onto the point it shows, which moves
+         * by that point's depth */
+        if (ls->fixed && dof_scene_mirror_unfold(scene, ray, &hit, &tv)) {
+            double zv = tv * vdot(ray->dir, cam->forward);
+            ls->fixed = DOF_LF_MIRROR;
+            ls->zv = isinf(tv) ? INFINITY : zv > ls->z ? to_float(zv) : ls->z;
+        }
     } else {
         ls->z = INFINITY;
     }

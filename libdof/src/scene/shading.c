@@ -336,6 +336,51 @@ dof_rgb dof__trace_camera_hit(const dof_scene *scene, const dof_ray *ray, int tr
     return saturate(shade(&tr, ray, hit->t, hit->object, hit->face, 1, 1.0, &in));
 }
 
+int dof_scene_mirror_unfold(const dof_scene *scene, const dof_ray *ray, const dof_hit_info *hit,
+                            double *t)
+{
+    const dof_object *ob, *next;
+    int max_level, face;
+    size_t obj;
+    double t2;
+    dof_ray r2;
+    vec3 p, n;
+    if (!scene || !ray || !hit || !t || !(hit->t < INFINITY) || hit->object >= scene->n_objects)
+        return 0;
+    ob = &scene->objects[hit->object];
+    max_level = scene->max_trace_level > 0 ? scene->max_trace_level : 5;
+    /* flat: a box's face or a plane, whatever affine map took it there */
+    if (ob->kind != DOF_BOX && ob->kind != DOF_PLANE)
+        return 0;
+    /* it shows nothing but what it reflects (shade's terms: no ambient or
+     * emission, no lit diffuse, nothing transmitted), and the reflection
+     * is traced (a second level, worth more than adc_bailout) */
+    if (ob->filter != 0 || ob->transmit != 0 || (ob->finish.diffuse != 0 && scene->n_lights > 0) ||
+        ob->pigment.r * (ob->finish.ambient.r * scene->ambient_light.r + ob->finish.emission.r) != 0 ||
+        ob->pigment.g * (ob->finish.ambient.g * scene->ambient_light.g + ob->finish.emission.g) != 0 ||
+        ob->pigment.b * (ob->finish.ambient.b * scene->ambient_light.b + ob->finish.emission.b) != 0 ||
+        max3(ob->finish.reflection) < ADC_BAILOUT || max_level < 2 ||
+        !(max3(ob->finish.reflection) > 0))
+        return 0;
+    p = vadd(ray->origin, vscale(ray->dir, hit->t));
+    n = dof__object_normal(ob, p, hit->face);
+    if (vdot(n, ray->dir) > 0)
+        n = vscale(n, -1.0);
+    r2.origin = p;
+    r2.dir = reflect(ray->dir, n);
+    if (!dof__scene_nearest(scene, &r2, surface_epsilon(ray, hit->t), INFINITY, &obj, &face, &t2)) {
+        *t = INFINITY;
+        return 1;
+    }
+    next = &scene->objects[obj];
+    /* what it shows must itself lie at its depth */
+    if (dof_object_fixed(next))
+        return 0;
+    /* r2.dir is a unit vector, ray->dir need not be */
+    *t = hit->t + t2 / sqrt(vdot(ray->dir, ray->dir));
+    return 1;
+}
+
 dof_rgb dof_trace(const dof_scene *scene, const dof_ray *ray)
 {
     return dof__trace(scene, ray, dof__scene_has_transparency(scene));
