@@ -175,7 +175,7 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
     const float *z = own_depths(rc, gp);
     own_front *of = &rc->ofr[p];
     double zfar = z[0];
-    int k, m = 1, nr = 0;
+    int k, m = 1, nr = 0, windows = 0, plain = 0;
     for (; m < spp; m++) {
         if (!(z[m] <= zfar || same_surface(&rc->rule, z[m], zfar)))
             break;
@@ -186,7 +186,6 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
     of->sharp = edge_blur(rc, z[0]) < sharp_px && edge_blur(rc, zfar) < sharp_px;
     rc->cover[p] = !of->sharp && edge_blur(rc, z[0]) <= COVER_PX && edge_blur(rc, zfar) <= COVER_PX;
     of->a = (double)m / spp;
-    of->portal = 0;
     for (k = 0; k < spp; k++) {
         double *t = s[k].z <= of->zfar ? of->f : of->rest;
         if (dof__recon_mirror(&s[k])) {
@@ -195,7 +194,10 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
             double e = edge_blur(rc, s[k].zv);
             if (e > rc->blur[p])
                 rc->blur[p] = (float)e;
-            of->portal |= s[k].z <= of->zfar;
+        }
+        if (s[k].z <= of->zfar) {
+            windows += dof__recon_mirror(&s[k]);
+            plain += !dof__recon_mirror(&s[k]);
         }
         t[0] += s[k].r;
         t[1] += s[k].g;
@@ -207,6 +209,9 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
         of->rest[k] = nr ? of->rest[k] / nr : 0;
     }
     of->has_rest = nr > 0;
+    /* a front all window shows in each view what reaches it through the
+     * window; one that is part window keeps its own samples' radiance */
+    of->portal = windows > 0 && plain == 0;
     /* two surfaces: the front's edge moves between views */
     if (nr > 0)
         rc->blur[p] = (float)fmax(rc->blur[p], fmax(edge_blur(rc, z[0]), edge_blur(rc, zfar)));
