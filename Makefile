@@ -399,7 +399,7 @@ CORPUS_FLAGS  ?= --spp 4,16,64 --adaptive-spp 4,16,64,256 --reconstruct-spp 1,4,
 CORPUS_NOTE   ?= make bench trims this run to fit its budget of about 40 minutes on 2 cores \
                  (Makefile, CORPUS_FLAGS): libdof uniform at 4, 16 and 64 spp and adaptive at 4 to 256 \
                  (its RMSE at 64 is about that of uniform, so reading it there needs a point beyond), reconstruct at 1, 4, \
-                 16 and 64 (up to 64 as uniform, so that it reads on scenes where it gains nothing; it keeps every sample: 36 bytes each, 2.8 GB at 1280 x 960 and 64 spp), reconstruct from the adaptive plan at 4, 16 and 64, POV-Ray at N = 16, 64, 144 \
+                 16 and 64 (up to 64 as uniform, so that it reads on scenes where it gains nothing; it keeps every sample: 40 bytes each, 3.1 GB at 1280 x 960 and 64 spp), reconstruct from the adaptive plan at 4, 16 and 64, POV-Ray at N = 16, 64, 144 \
                  and 4 of the 24 adaptive settings, one run per time, references at 512 spp, \
                  1280 x 960 for $(CORPUS_LARGE) only.
 bench: deps-compare $(B)/bench/bench_camera

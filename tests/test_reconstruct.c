@@ -1178,7 +1178,7 @@ static void test_hidden(void)
  * of uniform's, no pixel left to its own mean for its mirror, and around
  * the mirror's outline (the wall 1-6 px outside it, where the bars' blur
  * would spill if what the mirror shows were not bounded by the window) the
- * mean within 1 % of the reference's. */
+ * mean within 1 % of the reference's; 1 and 3 bands the same bits. */
 static void test_mirror(void)
 {
     enum { W = 240, H = 180, SPP = 16, REF_SPP = 256 };
@@ -1306,6 +1306,11 @@ static void test_mirror(void)
     EXPECT(nring > 1000 && fabs(rx / rr - 1) < 0.01, "mirror: around its outline %+.3f %% off",
            100 * (rx / rr - 1));
     EXPECT(st.fallback_pixels == 0, "mirror: %zu pixels kept for a mirror", st.fallback_pixels);
+    /* the last seed again in 3 bands: the same bits */
+    if (!render_both(sc, &cam, SPP, 2, NULL, 3, uni, ref, NULL))
+        EXPECT(0, "mirror: render in bands");
+    else
+        EXPECT(memcmp(rec, ref, sizeof rec) == 0, "mirror: 1 and 3 bands differ");
     dof_scene_free(sc);
 }
 
