@@ -178,9 +178,10 @@ void dof_scene_free(dof_scene *scene);
 size_t dof_scene_object_count(const dof_scene *scene);
 const dof_object *dof_scene_object(const dof_scene *scene, size_t i);
 /* 1 when a camera sample whose first hit is on `ob` cannot be moved by
- * reconstruction (dof_lf_sample.fixed): ob reflects or transmits, so what
- * the sample shows does not lie at the hit's depth; 0 otherwise, and for
- * NULL. */
+ * reconstruction at the hit's depth (dof_lf_sample.fixed): ob reflects or
+ * transmits, so what the sample shows does not lie there (a flat mirror's
+ * hit may still move by what it shows: dof_scene_mirror_unfold); 0
+ * otherwise, and for NULL. */
 int dof_object_fixed(const dof_object *ob);
 size_t dof_scene_light_count(const dof_scene *scene);
 const dof_light *dof_scene_light(const dof_scene *scene, size_t i);
