@@ -1082,6 +1082,24 @@ static double lcg(uint64_t *st)
     return (double)(*st >> 11) * 0x1p-53;
 }
 
+/* Over n RGBZ pixels, added to sums: the reference's, uniform's and the
+ * reconstruction's R + G + B, and uniform's and the reconstruction's
+ * squared errors against the reference. */
+static void add_sums(const float *ref, const float *uni, const float *rec, size_t n, double sums[5])
+{
+    size_t i;
+    int k;
+    for (i = 0; i < n; i++)
+        for (k = 0; k < 3; k++) {
+            double e = (double)ref[4 * i + k];
+            sums[0] += e;
+            sums[1] += uni[4 * i + k];
+            sums[2] += rec[4 * i + k];
+            sums[3] += (uni[4 * i + k] - e) * (uni[4 * i + k] - e);
+            sums[4] += (rec[4 * i + k] - e) * (rec[4 * i + k] - e);
+        }
+}
+
 /* 8. Surfaces hidden from part of the lens: 150 emissive cards at depths
  * uniform in dioptres from 0.8 to 15 m over a dim background (a sparse
  * `dense`), 240 x 180 at f/1.4, focus 2.5 m, blurred by up to 11 px.  A
@@ -1104,8 +1122,8 @@ static void test_hidden(void)
     dof_camera cam;
     dof_render_options o;
     uint64_t st = 5;
-    double sr = 0, su = 0, sx = 0, eu = 0, ex = 0;
-    size_t len, i;
+    double sums[5] = {0, 0, 0, 0, 0}, sr, su, sx, eu, ex;
+    size_t len;
     int k, seed;
     len = (size_t)sprintf(text, "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 2.5;\n"
                                 "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
@@ -1140,19 +1158,13 @@ static void test_hidden(void)
             dof_scene_free(sc);
             return;
         }
-        for (i = 0; i < (size_t)W * H; i++)
-            for (k = 0; k < 3; k++) {
-                double e = (double)ref[4 * i + k];
-                sr += e;
-                su += uni[4 * i + k];
-                sx += rec[4 * i + k];
-                eu += (uni[4 * i + k] - e) * (uni[4 * i + k] - e);
-                ex += (rec[4 * i + k] - e) * (rec[4 * i + k] - e);
-            }
+        add_sums(ref, uni, rec, (size_t)W * H, sums);
     }
-    sr /= 2;
-    su /= 2;
-    sx /= 2;
+    sr = sums[0] / 2;
+    su = sums[1] / 2;
+    sx = sums[2] / 2;
+    eu = sums[3];
+    ex = sums[4];
     printf("hidden cards at %d spp: means reference %.5f, uniform %+.3f %%, reconstruct %+.3f %%; "
            "RMSE uniform %.5f, reconstruct %.5f\n", SPP, sr / (3.0 * W * H), 100 * (su / sr - 1),
            100 * (sx / sr - 1), sqrt(eu / (6.0 * W * H)), sqrt(ex / (6.0 * W * H)));
@@ -1202,7 +1214,7 @@ static void test_mirror(void)
     dof_camera cam;
     dof_render_options o;
     dof_reconstruct_stats st;
-    double worst = 0, sr = 0, su = 0, sx = 0, eu = 0, ex = 0, rr = 0, rx = 0;
+    double worst = 0, sums[5] = {0, 0, 0, 0, 0}, sr, su, sx, eu, ex, rr = 0, rx = 0;
     size_t i;
     int k, seed, tested = 0, nring = 0, x, y;
     if (!sc || dof_scene_make_camera(sc, W, H, &cam) != DOF_OK) {
@@ -1263,15 +1275,7 @@ static void test_mirror(void)
             dof_scene_free(sc);
             return;
         }
-        for (i = 0; i < (size_t)W * H; i++)
-            for (k = 0; k < 3; k++) {
-                double e = (double)ref[4 * i + k];
-                sr += e;
-                su += uni[4 * i + k];
-                sx += rec[4 * i + k];
-                eu += (uni[4 * i + k] - e) * (uni[4 * i + k] - e);
-                ex += (rec[4 * i + k] - e) * (rec[4 * i + k] - e);
-            }
+        add_sums(ref, uni, rec, (size_t)W * H, sums);
         /* the ring outside the mirror's outline (its front face's
          * corner projected: the image spans W/2 +- hx, H/2 +- hy) */
         for (y = 0; y < H; y++)
@@ -1294,6 +1298,11 @@ static void test_mirror(void)
                 nring++;
             }
     }
+    sr = sums[0] / 2;
+    su = sums[1] / 2;
+    sx = sums[2] / 2;
+    eu = sums[3];
+    ex = sums[4];
     printf("mirror at %d spp: means reference %.5f, uniform %+.3f %%, reconstruct %+.3f %%; "
            "RMSE uniform %.5f, reconstruct %.5f; around the mirror (%d pixel renders) %+.3f %%; "
            "%zu pixels kept for a mirror\n", SPP, sr / (3.0 * W * H), 100 * (su / sr - 1),

@@ -88,6 +88,32 @@ static const float *probe_depths(recon *rc, size_t q)
     return pz;
 }
 
+/* Probe k of sample s (its shift c): the pixel q where s's point shows
+ * from the probe's lens point l', p + (l - l') c by the rule; 0 when it
+ * lies outside the image. */
+static int probe_pixel(const recon *rc, const dof_lf_sample *s, double c, int k, size_t *q)
+{
+    const double *l = rc->probe[k];
+    double qx = (double)s->px + ((double)s->lx - l[0]) * c;
+    double qy = (double)s->py + (l[1] - (double)s->ly) * c;
+    if (!(qx >= 0 && qx < rc->cam->width && qy >= 0 && qy < rc->cam->height))
+        return 0;
+    *q = (size_t)(int)qy * rc->w + (size_t)(int)qx;
+    return 1;
+}
+
+/* The coverage factor from seen of probed probes: 1 over the share
+ * v = (seen + 1) / (probed + 1) (the sample's own lens point sees its
+ * point: one more probe that does), at most SEEN_CAP. */
+static float share_weight(int seen, int probed)
+{
+    double v;
+    if (seen == probed)
+        return 1.0f;
+    v = (seen + 1.0) / (probed + 1.0);
+    return v * SEEN_CAP > 1.0 ? (float)(1.0 / v) : (float)SEEN_CAP;
+}
+
 /* The factor sample s's coverage is weighted by, its shift c: 1 over
  * the share of the lens that sees its point, at most SEEN_CAP.  Its point
  * X lies at p + (l - l') c seen from lens point l' (the rule), so the
@@ -110,7 +136,6 @@ float dof__recon_seen_weight(recon *rc, const dof_lf_sample *s, double c)
      * solved for z1 */
     const double z2 = s->z, zt = fmin(z2 * (1.0 - rc->rule.tol), 1.0 / (1.0 / z2 + MERGE_PX / rc->rule.k));
     int k, probed = 0, seen = 0;
-    double v;
     /* nothing lies behind what no ray hit, so its coverage is counted
      * only where the layers' growth has joined it to a nearer front
      * (depths that move alike, chained: at 160 x 120 `dense`'s spheres
@@ -132,24 +157,17 @@ float dof__recon_seen_weight(recon *rc, const dof_lf_sample *s, double c)
             return 1.0f;
     }
     for (k = 0; k < SEEN_PROBES; k++) {
-        const double *l = rc->probe[k];
-        double qx = (double)s->px + ((double)s->lx - l[0]) * c;
-        double qy = (double)s->py + (l[1] - (double)s->ly) * c;
         size_t q;
-        if (!(qx >= 0 && qx < W && qy >= 0 && qy < H))
+        if (!probe_pixel(rc, s, c, k, &q))
             continue;
         probed++;
-        q = (size_t)(int)qy * rc->w + (size_t)(int)qx;
         /* something nearer in that pixel: the depth its sample nearest
          * l' sees */
         if (rc->zrange[2 * q] < zt && probe_depths(rc, q)[k] < zt)
             continue;
         seen++;
     }
-    if (seen == probed)
-        return 1.0f;
-    v = (seen + 1.0) / (probed + 1.0);
-    return v * SEEN_CAP > 1.0 ? (float)(1.0 / v) : (float)SEEN_CAP;
+    return share_weight(seen, probed);
 }
 
 /* The factor what flat mirror's sample s shows (its point X', moved by
@@ -165,25 +183,16 @@ float dof__recon_seen_weight(recon *rc, const dof_lf_sample *s, double c)
  * the sample's own lens point sees X' through the mirror. */
 float dof__recon_window_weight(recon *rc, const dof_lf_sample *s, double vc)
 {
-    const double W = rc->cam->width, H = rc->cam->height;
     int k, probed = 0, seen = 0;
-    double v;
     for (k = 0; k < SEEN_PROBES; k++) {
-        const double *l = rc->probe[k];
-        double qx = (double)s->px + ((double)s->lx - l[0]) * vc;
-        double qy = (double)s->py + (l[1] - (double)s->ly) * vc;
         size_t q;
-        if (!(qx >= 0 && qx < W && qy >= 0 && qy < H))
+        if (!probe_pixel(rc, s, vc, k, &q))
             continue;
         probed++;
-        q = (size_t)(int)qy * rc->w + (size_t)(int)qx;
         (void)probe_depths(rc, q);
         seen += (rc->probe_mirror[q] >> k) & 1;
     }
-    if (seen == probed)
-        return 1.0f;
-    v = (seen + 1.0) / (probed + 1.0);
-    return v * SEEN_CAP > 1.0 ? (float)(1.0 / v) : (float)SEEN_CAP;
+    return share_weight(seen, probed);
 }
 
 dof_status dof__recon_seen_init(recon *rc)
