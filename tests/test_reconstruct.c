@@ -1754,6 +1754,38 @@ static void test_reach(void)
             s[i].z = 2.0f;
         g = dof_reconstruct_pixel_reach(&cam, s, S, DOF_RECON_RESOLVED);
         EXPECT(fabs(g - 1) < 1e-6, "reach %s in focus: %.9f", names[a], g);
+        /* a flat mirror's window alone: what it shows, whatever the
+         * window's blur (in focus showing 7 m; at 0.6 m showing what lies
+         * in focus); half the pixel beside a window at 0.6 m showing 7 m:
+         * the larger, what it shows */
+        for (i = 0; i < S; i++) {
+            s[i].fixed = DOF_LF_MIRROR;
+            s[i].zv = 7.0f;
+        }
+        g = dof_reconstruct_pixel_reach(&cam, s, S, DOF_RECON_RESOLVED);
+        want = hull_reach(&cam, dof_reconstruct_shift(&cam, 7.0));
+        EXPECT(fabs(g / want - 1) < 1e-4, "reach %s, a window in focus: %.4f, want %.4f", names[a], g,
+               want);
+        for (i = 0; i < S; i++) {
+            s[i].z = 0.6f;
+            s[i].zv = 2.0f;
+        }
+        g = dof_reconstruct_pixel_reach(&cam, s, S, DOF_RECON_RESOLVED);
+        EXPECT(fabs(g - 1) < 1e-6, "reach %s, a blurred window showing what is in focus: %.6f",
+               names[a], g);
+        s[2].fixed = s[3].fixed = 0;
+        s[2].z = s[3].z = 2.0f;
+        s[0].zv = s[1].zv = 7.0f;
+        g = dof_reconstruct_pixel_reach(&cam, s, S, DOF_RECON_RESOLVED);
+        want = fmax(hull_reach(&cam, dof_reconstruct_shift(&cam, 0.6)),
+                    hull_reach(&cam, dof_reconstruct_shift(&cam, 7.0)));
+        EXPECT(fabs(g / want - 1) < 1e-4, "reach %s, a window's edge: %.4f, want %.4f", names[a], g,
+               want);
+        for (i = 0; i < S; i++) {
+            s[i].fixed = 0;
+            s[i].zv = 0;
+            s[i].z = 2.0f;
+        }
         for (i = 0; i < S; i++)
             s[i].z = 0.6f;
         for (i = DOF_RECON_FIXED; i <= DOF_RECON_UNIFORM; i++)

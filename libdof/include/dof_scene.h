@@ -625,7 +625,10 @@ dof_status dof_reconstruct_kept_sums(const struct dof_lf_sample *samples, int sp
  * pixel apart over the lens) takes the larger area of the two; two surfaces take the nearer one's, since it decides which lens
  * points see it and which see what lies behind, and only rays within its
  * blur of the pixel tell that (a model: an estimator that knew the edge
- * to be straight could draw on more).  1 for a pixel reconstruction keeps as its own
+ * to be straight could draw on more).  A flat mirror's samples
+ * (DOF_LF_MIRROR): a pixel that sees one surface, all of it window, takes
+ * the area of what the mirror shows (its shift at zv), whatever the
+ * window's blur; elsewhere that area counts where it is the larger.  1 for a pixel reconstruction keeps as its own
  * mean (kind 1-4 or 6, dof_reconstruct_kind) or a pinhole camera, and where no
  * sample has a depth > 0 (a sample that hit nothing has depth INFINITY
  * and reaches as far as the blur at infinity, as the reconstruction moves

@@ -64,7 +64,7 @@ double dof_reconstruct_pixel_reach(const dof_camera *cam, const dof_lf_sample *s
 {
     double wx, wy, area, cmin = INFINITY, cmax = -INFINITY, zmin = INFINITY, zmax = 0, span, g;
     double cv = 0;   /* what flat mirrors show: the largest shift */
-    int k;
+    int k, windows = 0, valid = 0;
     if (!cam || !s || n < 1)
         return -1;
     if (dof__recon_kept_kind(kind))
@@ -76,9 +76,11 @@ double dof_reconstruct_pixel_reach(const dof_camera *cam, const dof_lf_sample *s
         if (!(z > 0))
             continue;
         c = dof_reconstruct_shift(cam, z);
+        valid++;
         if (s[k].fixed == DOF_LF_MIRROR && s[k].zv > 0) {
             double v = dof_reconstruct_shift(cam, s[k].zv);
             cv = fabs(v) > fabs(cv) ? v : cv;
+            windows++;
         }
         cmin = c < cmin ? c : cmin;
         cmax = c > cmax ? c : cmax;
@@ -94,12 +96,16 @@ double dof_reconstruct_pixel_reach(const dof_camera *cam, const dof_lf_sample *s
      * it decides which lens points see it and which see what lies behind,
      * and only rays within its own blur of the pixel tell that */
     if ((cmax - cmin) * span < MERGE_PX ||
-        (isfinite(zmax) && zmax <= zmin * (1.0 + DOF_RECON_DEFAULT_TOLERANCE)))
+        (isfinite(zmax) && zmax <= zmin * (1.0 + DOF_RECON_DEFAULT_TOLERANCE))) {
+        /* a flat mirror's window alone: the pixel sees what the mirror
+         * shows, from within that content's blur, whatever the window's */
+        if (windows == valid)
+            return reach_area(cv, wx, wy, area);
         g = reach_area(fabs(cmin) > fabs(cmax) ? cmin : cmax, wx, wy, area);
-    else
+    } else
         g = reach_area(cmax, wx, wy, area);
-    /* where a flat mirror's window covers the pixel, what it shows reaches
-     * it from within its own blur */
+    /* where a window covers part of the pixel, what it shows reaches it
+     * from within its own blur */
     if (cv != 0 && reach_area(cv, wx, wy, area) > g)
         g = reach_area(cv, wx, wy, area);
     return g;
