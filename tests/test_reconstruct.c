@@ -98,6 +98,20 @@ static dof_status make_camera(dof_camera *cam, int w, int h, double focus)
     return make_lens_camera(cam, w, h, 1.4, focus, DOF_APERTURE_DISK, 0, 0);
 }
 
+/* The camera ray from lens sample b through image position p moved by
+ * the rule from lens sample a, for a point at axial depth z:
+ * p + c(z) (l_a - l_b) in the rule's coordinates. */
+static dof_ray moved_ray(const dof_camera *cam, const double p[2], const double a[2],
+                         const double b[2], double z)
+{
+    double l[2], l2[2], q[2], c = dof_reconstruct_shift(cam, z);
+    dof_camera_lens_point(cam, a[0], a[1], l);
+    dof_camera_lens_point(cam, b[0], b[1], l2);
+    q[0] = p[0] + (l[0] - l2[0]) * c;
+    q[1] = p[1] + (l2[1] - l[1]) * c;
+    return dof_camera_ray(cam, q[0], q[1], b[0], b[1]);
+}
+
 /* 1. The rule against the camera's own rays. */
 static void test_rule(void)
 {
@@ -135,7 +149,7 @@ static void test_rule(void)
             continue;
         }
         for (i = 0; i < 2000; i++) {
-            double a[2], b[2], p[2], l[2], l2[2], q[2], c, z, px, py, zz;
+            double a[2], b[2], p[2], z, px, py, zz;
             dof_ray r, r2;
             dof_hit_info hit;
             dof_vec3 x;
@@ -152,12 +166,7 @@ static void test_rule(void)
             x.z = r.origin.z + hit.t * r.dir.z;
             if (!dof_camera_project(&cam, x, &px, &py, &z))
                 continue;
-            dof_camera_lens_point(&cam, a[0], a[1], l);
-            dof_camera_lens_point(&cam, b[0], b[1], l2);
-            c = dof_reconstruct_shift(&cam, z);
-            q[0] = p[0] + (l[0] - l2[0]) * c;
-            q[1] = p[1] + (l2[1] - l[1]) * c;
-            r2 = dof_camera_ray(&cam, q[0], q[1], b[0], b[1]);
+            r2 = moved_ray(&cam, p, a, b, z);
             {
                 /* distance of x from the ray from l' through q */
                 dof_vec3 d = {x.x - r2.origin.x, x.y - r2.origin.y, x.z - r2.origin.z};
@@ -1082,6 +1091,18 @@ static double lcg(uint64_t *st)
     return (double)(*st >> 11) * 0x1p-53;
 }
 
+/* A uniform render of the whole image at spp, seed 99 (the reference the
+ * tests below score against); 0 if it failed. */
+static int render_reference(const dof_scene *sc, const dof_camera *cam, int spp, float *out)
+{
+    dof_render_options o;
+    memset(&o, 0, sizeof o);
+    o.spp = spp;
+    o.seed = 99;
+    return dof_render_tile(sc, cam, &o, 0, 0, cam->width, cam->height, out,
+                           (size_t)cam->width) == DOF_OK;
+}
+
 /* Over n RGBZ pixels, added to sums: the reference's, uniform's and the
  * reconstruction's R + G + B, and uniform's and the reconstruction's
  * squared errors against the reference. */
@@ -1120,9 +1141,8 @@ static void test_hidden(void)
     static char text[CARDS * 120 + 512];
     dof_scene *sc;
     dof_camera cam;
-    dof_render_options o;
     uint64_t st = 5;
-    double sums[5] = {0, 0, 0, 0, 0}, sr, su, sx, eu, ex;
+    double sums[5] = {0, 0, 0, 0, 0};
     size_t len;
     int k, seed;
     len = (size_t)sprintf(text, "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 2.5;\n"
@@ -1144,10 +1164,7 @@ static void test_hidden(void)
             dof_scene_free(sc);
         return;
     }
-    memset(&o, 0, sizeof o);
-    o.spp = REF_SPP;
-    o.seed = 99;
-    if (dof_render_tile(sc, &cam, &o, 0, 0, W, H, ref, W) != DOF_OK) {
+    if (!render_reference(sc, &cam, REF_SPP, ref)) {
         EXPECT(0, "hidden: reference");
         dof_scene_free(sc);
         return;
@@ -1160,18 +1177,17 @@ static void test_hidden(void)
         }
         add_sums(ref, uni, rec, (size_t)W * H, sums);
     }
-    sr = sums[0] / 2;
-    su = sums[1] / 2;
-    sx = sums[2] / 2;
-    eu = sums[3];
-    ex = sums[4];
+    /* the sums over two seeds: reference, uniform, reconstruction, and
+     * the squared errors */
     printf("hidden cards at %d spp: means reference %.5f, uniform %+.3f %%, reconstruct %+.3f %%; "
-           "RMSE uniform %.5f, reconstruct %.5f\n", SPP, sr / (3.0 * W * H), 100 * (su / sr - 1),
-           100 * (sx / sr - 1), sqrt(eu / (6.0 * W * H)), sqrt(ex / (6.0 * W * H)));
-    EXPECT(fabs(sx / sr - 1) < 0.001, "hidden: reconstruction's mean %+.3f %% off the reference",
-           100 * (sx / sr - 1));
-    EXPECT(ex < 0.64 * eu, "hidden: reconstruction's RMSE %.5f not below 0.8 of uniform's %.5f",
-           sqrt(ex / (6.0 * W * H)), sqrt(eu / (6.0 * W * H)));
+           "RMSE uniform %.5f, reconstruct %.5f\n", SPP, sums[0] / (6.0 * W * H),
+           100 * (sums[1] / sums[0] - 1), 100 * (sums[2] / sums[0] - 1),
+           sqrt(sums[3] / (6.0 * W * H)), sqrt(sums[4] / (6.0 * W * H)));
+    EXPECT(fabs(sums[2] / sums[0] - 1) < 0.001,
+           "hidden: reconstruction's mean %+.3f %% off the reference", 100 * (sums[2] / sums[0] - 1));
+    EXPECT(sums[4] < 0.64 * sums[3],
+           "hidden: reconstruction's RMSE %.5f not below 0.8 of uniform's %.5f",
+           sqrt(sums[4] / (6.0 * W * H)), sqrt(sums[3] / (6.0 * W * H)));
     dof_scene_free(sc);
 }
 
@@ -1212,9 +1228,8 @@ static void test_mirror(void)
         "box { <-0.4, 0.18, -0.43>, <0.4, 0.21, -0.38> pigment { rgb 1 } }\n";
     dof_scene *sc = parse(text, W, H);
     dof_camera cam;
-    dof_render_options o;
     dof_reconstruct_stats st;
-    double worst = 0, sums[5] = {0, 0, 0, 0, 0}, sr, su, sx, eu, ex, rr = 0, rx = 0;
+    double worst = 0, sums[5] = {0, 0, 0, 0, 0}, rr = 0, rx = 0;
     size_t i;
     int k, seed, tested = 0, nring = 0, x, y;
     if (!sc || dof_scene_make_camera(sc, W, H, &cam) != DOF_OK) {
@@ -1225,7 +1240,7 @@ static void test_mirror(void)
     }
     /* (a) the rule through the mirror */
     for (i = 0; i < 4000; i++) {
-        double a[2], b[2], p[2], l[2], l2[2], q[2], c, t, t2, zv;
+        double a[2], b[2], p[2], t, t2, zv;
         dof_ray r, r2;
         dof_hit_info hit, hit2;
         dof_sample_random(11, (uint32_t)i, 0, 0, DOF_DIM_PIXEL, p);
@@ -1238,12 +1253,7 @@ static void test_mirror(void)
             !dof_scene_mirror_unfold(sc, &r, &hit, &t) || !isfinite(t))
             continue;
         zv = t * (r.dir.x * cam.forward.x + r.dir.y * cam.forward.y + r.dir.z * cam.forward.z);
-        dof_camera_lens_point(&cam, a[0], a[1], l);
-        dof_camera_lens_point(&cam, b[0], b[1], l2);
-        c = dof_reconstruct_shift(&cam, zv);
-        q[0] = p[0] + (l[0] - l2[0]) * c;
-        q[1] = p[1] + (l2[1] - l[1]) * c;
-        r2 = dof_camera_ray(&cam, q[0], q[1], b[0], b[1]);
+        r2 = moved_ray(&cam, p, a, b, zv);
         if (!dof_scene_intersect(sc, &r2, 0, &hit2) || hit2.object != 1 ||
             !dof_scene_mirror_unfold(sc, &r2, &hit2, &t2) || !isfinite(t2))
             continue;   /* from l' the point is seen past the mirror's edge */
@@ -1260,10 +1270,7 @@ static void test_mirror(void)
            "depth\n", tested, worst);
     EXPECT(tested > 300 && worst <= 1e-9, "mirror rule: %d samples, worst %g", tested, worst);
     /* (b) the reconstruction */
-    memset(&o, 0, sizeof o);
-    o.spp = REF_SPP;
-    o.seed = 99;
-    if (dof_render_tile(sc, &cam, &o, 0, 0, W, H, ref, W) != DOF_OK) {
+    if (!render_reference(sc, &cam, REF_SPP, ref)) {
         EXPECT(0, "mirror: reference");
         dof_scene_free(sc);
         return;
@@ -1298,20 +1305,19 @@ static void test_mirror(void)
                 nring++;
             }
     }
-    sr = sums[0] / 2;
-    su = sums[1] / 2;
-    sx = sums[2] / 2;
-    eu = sums[3];
-    ex = sums[4];
+    /* the sums over two seeds: reference, uniform, reconstruction, and
+     * the squared errors */
     printf("mirror at %d spp: means reference %.5f, uniform %+.3f %%, reconstruct %+.3f %%; "
            "RMSE uniform %.5f, reconstruct %.5f; around the mirror (%d pixel renders) %+.3f %%; "
-           "%zu pixels kept for a mirror\n", SPP, sr / (3.0 * W * H), 100 * (su / sr - 1),
-           100 * (sx / sr - 1), sqrt(eu / (6.0 * W * H)), sqrt(ex / (6.0 * W * H)), nring,
+           "%zu pixels kept for a mirror\n", SPP, sums[0] / (6.0 * W * H),
+           100 * (sums[1] / sums[0] - 1), 100 * (sums[2] / sums[0] - 1),
+           sqrt(sums[3] / (6.0 * W * H)), sqrt(sums[4] / (6.0 * W * H)), nring,
            100 * (rx / rr - 1), st.fallback_pixels);
-    EXPECT(fabs(sx / sr - 1) < 0.002, "mirror: reconstruction's mean %+.3f %% off the reference",
-           100 * (sx / sr - 1));
-    EXPECT(ex < 0.25 * eu, "mirror: reconstruction's RMSE %.5f not below half of uniform's %.5f",
-           sqrt(ex / (6.0 * W * H)), sqrt(eu / (6.0 * W * H)));
+    EXPECT(fabs(sums[2] / sums[0] - 1) < 0.002,
+           "mirror: reconstruction's mean %+.3f %% off the reference", 100 * (sums[2] / sums[0] - 1));
+    EXPECT(sums[4] < 0.25 * sums[3],
+           "mirror: reconstruction's RMSE %.5f not below half of uniform's %.5f",
+           sqrt(sums[4] / (6.0 * W * H)), sqrt(sums[3] / (6.0 * W * H)));
     EXPECT(nring > 1000 && fabs(rx / rr - 1) < 0.01, "mirror: around its outline %+.3f %% off",
            100 * (rx / rr - 1));
     EXPECT(st.fallback_pixels == 0, "mirror: %zu pixels kept for a mirror", st.fallback_pixels);
