@@ -363,8 +363,10 @@ static int lands_needed(const recon *rc, const dof_lf_sample *s, double c, doubl
            sat[(y1c + 1) * (cwi + 1) + x0c] + sat[y0c * (cwi + 1) + x0c] != 0;
 }
 
-/* Sample s, whose shift is c, appended to the splat list with its weight
- * and its coverage factor (dof__recon_seen_weight): what the splat reads of it. */
+/* Sample s at depth z, moved by shift c, appended to a splat list (its
+ * arrays sp and spx of stride nmax, *np entries, the chunks holding a
+ * weight other than 1 marked in cweighted) with its weight, its coverage
+ * factor and the layer bits it brings: what the splat reads of it. */
 static void list_append(splat *sp, float *spx, size_t nmax, size_t *np, unsigned char *cweighted,
                         const dof_lf_sample *s, float z, float c, float weight, float seen,
                         uint32_t bits)
@@ -388,6 +390,8 @@ static void list_append(splat *sp, float *spx, size_t nmax, size_t *np, unsigned
         cweighted[nsp / SPLAT_CHUNK] = 1;
 }
 
+/* Sample s, whose shift is c, appended to the samples' splat list with its
+ * weight and its coverage factor (dof__recon_seen_weight). */
 static void splat_append(recon *rc, const dof_lf_sample *s, float c, float weight, float seen)
 {
     list_append(rc->sp, rc->spx, rc->nmax, &rc->nsp, rc->cweighted, s, s->z, c, weight, seen,

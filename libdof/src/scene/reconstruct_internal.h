@@ -141,7 +141,7 @@ typedef struct own_front {
     float z, zfar;
     double a, f[3], rest[3];
     int has_rest;
-    int portal;       /* some of the front's own samples are a flat mirror's */
+    int portal;       /* the front's own samples are all a flat mirror's window */
 } own_front;
 #define COUNT(l) ((l).n & ~(FIXED_BIT | HEAVY_BIT | PORTAL_BIT | PLAIN_BIT))
 
@@ -258,7 +258,6 @@ typedef struct recon {
     float *shift, *own, *rowmax;
     float *vshift;           /* a flat mirror's sample: the shift of what it
                                 shows (c(zv)); else its shift */
-    size_t nmirror;          /* the source rows' flat mirrors' samples */
     float *crange;           /* every pixel's least and greatest shift */
     float *zrange;           /* every pixel's nearest and farthest depth */
     float *blur;             /* a pixel's edge blur, px over the lens (0: none) */

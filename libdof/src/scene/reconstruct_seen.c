@@ -73,6 +73,7 @@ static const float *probe_depths(recon *rc, size_t q)
 {
     float *pz = rc->probe_z + q * SEEN_PROBES;
     if (!rc->probe_done[q]) {
+        /* and which of those samples meet a flat mirror (probe_mirrors) */
         const dof_lf_sample *t = rc->samples + pix_first(rc, q);
         const int n = pix_count(rc, q);
         int k;
@@ -86,6 +87,14 @@ static const float *probe_depths(recon *rc, size_t q)
         rc->probe_done[q] = 1;
     }
     return pz;
+}
+
+/* Bit k: pixel q's sample nearest probe k meets a flat mirror (kept with
+ * probe_depths). */
+static uint16_t probe_mirrors(recon *rc, size_t q)
+{
+    (void)probe_depths(rc, q);
+    return rc->probe_mirror[q];
 }
 
 /* Probe k of sample s (its shift c): the pixel q where s's point shows
@@ -189,8 +198,7 @@ float dof__recon_window_weight(recon *rc, const dof_lf_sample *s, double vc)
         if (!probe_pixel(rc, s, vc, k, &q))
             continue;
         probed++;
-        (void)probe_depths(rc, q);
-        seen += (rc->probe_mirror[q] >> k) & 1;
+        seen += (probe_mirrors(rc, q) >> k) & 1;
     }
     return share_weight(seen, probed);
 }
