@@ -395,11 +395,11 @@ CORPUS_LARGE  ?= seed-spheres
 CORPUS_FLAGS  ?= --spp 4,16,64 --adaptive-spp 4,16,64,256 --reconstruct-spp 1,4,16,64 \
                  --adaptive-reconstruct-spp 4,16,64 --povray-spp 16,64,144 \
                  --povray-grid min=4:max=64,256:conf=0.9:var=1e-3,1e-4 \
-                 --reference-spp 512 --repeat 1 --threads 2
+                 --reference-spp 512 --repeat 1 --threads 2 --extend 1
 CORPUS_NOTE   ?= make bench trims this run to fit its budget of about 40 minutes on 2 cores \
                  (Makefile, CORPUS_FLAGS): libdof uniform at 4, 16 and 64 spp and adaptive at 4 to 256 \
                  (its RMSE at 64 is about that of uniform, so reading it there needs a point beyond), reconstruct at 1, 4, \
-                 16 and 64 (up to 64 as uniform, so that it reads on scenes where it gains nothing; it keeps every sample: 40 bytes each, 3.1 GB at 1280 x 960 and 64 spp), reconstruct from the adaptive plan at 4, 16 and 64, POV-Ray at N = 16, 64, 144 \
+                 16 and 64 (up to 64 as uniform, so that it reads on scenes where it gains nothing; it keeps every sample: 40 bytes each, 3.1 GB at 1280 x 960 and 64 spp), reconstruct from the adaptive plan at 4, 16 and 64 (each libdof method once more at 4x its largest count where none of its renders reaches uniform'"'"'s 64-spp RMSE: --extend 1), POV-Ray at N = 16, 64, 144 \
                  and 4 of the 24 adaptive settings, one run per time, references at 512 spp, \
                  1280 x 960 for $(CORPUS_LARGE) only.
 bench: deps-compare $(B)/bench/bench_camera

@@ -6,7 +6,8 @@
 # summary's columns and one row whose numbers are finite (a cell may be
 # empty only where a front or curve does not reach the RMSE), points.csv a
 # row a render with on_front 0/1, and the plot must be drawn.  A --spp list
-# without 64 (where the summary is read) must be refused with exit 2.
+# without 64 (where the summary is read) must be refused with exit 2.  A
+# second run checks --extend (below).
 set -eu
 B=${1:-build}
 PC=$B/bin/povcompare
@@ -70,5 +71,33 @@ grep -Eq "^- reconstruction never slower than uniform at equal RMSE \(its better
 [ -e "$out/images" ] && fail "rendered images left in $out/images"
 if "$PC" corpus scenes/seed-spheres.pov --out "$out/bad" --spp 4,16 > /dev/null 2> "$out/bad.log"; then got=0; else got=$?; fi
 [ "$got" -eq 2 ] && grep -q "must hold 64" "$out/bad.log" || fail "--spp without 64: exit $got, $(cat "$out/bad.log")"
-[ $status -eq 0 ] && echo "corpus: summary.csv, points.csv and the plot of an 80x60 run are complete"
+# --extend: lists of one count (4 spp) for the three other libdof methods;
+# a method whose renders all have more error than uniform's 64-spp render
+# renders again at 4x its largest count, up to 3 times.  So per method the
+# counts go 4, 16, 64, ... by 4x, every render but the last is above the
+# target (else it would have stopped), and the last is at or below it
+# unless all 3 extensions ran.
+"$PC" corpus scenes/seed-spheres.pov --out "$out/ext" --size 80x60 --spp 4,64 --adaptive-spp 4 \
+    --reconstruct-spp 4 --adaptive-reconstruct-spp 4 --povray-spp 16 --povray-grid none \
+    --reference-spp 256 --extend 3 > /dev/null 2> "$out/ext.log" \
+    || fail "povcompare corpus --extend exited $?: $(tail -n 3 "$out/ext.log")"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; nf = NF; next }
+    { o = NF - nf; m = $4; spp = $(o + col["spp"]); e = $(o + col["rmse"]) + 0
+      if ($3 == "libdof" && m == "uniform" && spp == 64) target = e
+      if ($3 != "libdof" || m == "uniform") next
+      n[m]++; sp[m, n[m]] = spp; er[m, n[m]] = e }
+    END { if (target == "") { print "no uniform 64-spp render"; exit 1 }
+          split("adaptive reconstruct adaptive-reconstruct", ms, " ")
+          for (k = 1; k <= 3; k++) { m = ms[k]
+              if (!(n[m] >= 1 && n[m] <= 4)) { print m ": " n[m] " renders"; bad = 1; continue }
+              for (i = 1; i <= n[m]; i++) {
+                  if (sp[m, i] != 4 * 4 ^ (i - 1)) { print m ": render " i " at " sp[m, i] " spp"; bad = 1 }
+                  if (i < n[m] && !(er[m, i] > target)) { print m ": extended past a render at the target (" er[m, i] " <= " target ")"; bad = 1 } }
+              if (n[m] < 4 && er[m, n[m]] > target) { print m ": stopped above the target"; bad = 1 }
+              if (n[m] > 1) extended++ }
+          if (!extended) { print "no method was extended: the test tests nothing"; bad = 1 }
+          exit bad }' "$out/ext/points.csv" || fail "--extend: the renders it added are not the ones it should add"
+grep -q -- '--extend renders it at 16 spp' "$out/ext.log" && grep -q '(`--extend`;' "$out/ext/summary.md" \
+    || fail "--extend: not said on stderr or in summary.md"
+[ $status -eq 0 ] && echo "corpus: summary.csv, points.csv and the plot of an 80x60 run are complete; --extend adds the renders it should"
 exit $status

@@ -275,6 +275,7 @@ struct CorpusSettings {
     std::vector<int> counts, adaptive_counts, reconstruct_counts, ar_counts, pov_counts;
     std::vector<Setting> settings;
     int threads = 2, repeat = 1, ref_spp = 0;
+    int extend = 0;   // renders a method may add at 4x its largest count to reach the target
     bool quiet = false, keep = false;
 };
 
@@ -419,33 +420,63 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
         // uniform, adaptive, reconstruct (every sample reused by every
         // pixel that sees it) and reconstruct from adaptive's samples, each
         // at its spp list
+        static const char *const names[] = {"uniform", "adaptive", "reconstruct", "adaptive-reconstruct"};
+        auto libdof_point = [&](int method, int n) {
+            static const char *const flags[] = {"--sampler jittered", "--sampler jittered --adaptive",
+                                                "--sampler jittered --reconstruct",
+                                                "--sampler jittered --adaptive --reconstruct --reconstruction-plan"};
+            Point p;
+            p.renderer = "libdof";
+            p.method = names[method];
+            p.setting = "libdof " + p.method + " " + std::to_string(n) + " spp";
+            p.spp = n;
+            RenderSpec rs = base;
+            rs.spp = n;
+            rs.extra = flags[method];
+            rs.out_exr = stem + "-libdof-" + p.method + "-" + std::to_string(n) + ".exr";
+            say(tag + ": libdof " + p.method + " at " + std::to_string(n) + " spp");
+            RunResult r = timed([&] { return render_libdof(doftrace, rs); }, repeat,
+                                "doftrace (" + p.setting + ")");
+            p.rays = read_exr_double_attr(rs.out_exr, "libdofCameraRays");
+            p.render_s = read_exr_double_attr(rs.out_exr, "libdofRenderSeconds");
+            if (method >= 2) {
+                p.recon_s = read_exr_double_attr(rs.out_exr, "libdofReconstructSeconds");
+                p.fell_back = read_exr_double_attr(rs.out_exr, "libdofReconstructFellBack") == 1;
+            }
+            score(p, r, rs.out_exr);
+        };
         for (int method = 0; method < 4; method++)
             for (int n : method == 1   ? adaptive_counts
                          : method == 2 ? reconstruct_counts
                          : method == 3 ? ar_counts
-                                       : counts) {
-                static const char *const names[] = {"uniform", "adaptive", "reconstruct", "adaptive-reconstruct"};
-                static const char *const flags[] = {"--sampler jittered", "--sampler jittered --adaptive",
-                                                    "--sampler jittered --reconstruct",
-                                                    "--sampler jittered --adaptive --reconstruct --reconstruction-plan"};
-                Point p;
-                p.renderer = "libdof";
-                p.method = names[method];
-                p.setting = "libdof " + p.method + " " + std::to_string(n) + " spp";
-                p.spp = n;
-                RenderSpec rs = base;
-                rs.spp = n;
-                rs.extra = flags[method];
-                rs.out_exr = stem + "-libdof-" + p.method + "-" + std::to_string(n) + ".exr";
-                say(tag + ": libdof " + p.method + " at " + std::to_string(n) + " spp");
-                RunResult r = timed([&] { return render_libdof(doftrace, rs); }, repeat,
-                                    "doftrace (" + p.setting + ")");
-                p.rays = read_exr_double_attr(rs.out_exr, "libdofCameraRays");
-                p.render_s = read_exr_double_attr(rs.out_exr, "libdofRenderSeconds");
-                if (method >= 2)
-                    p.recon_s = read_exr_double_attr(rs.out_exr, "libdofReconstructSeconds");
-                score(p, r, rs.out_exr);
-            }
+                                       : counts)
+                libdof_point(method, n);
+        // --extend: a method none of whose renders reaches uniform's
+        // 64-spp RMSE renders again at 4x its largest count, so that the
+        // summary reads it between two renders instead of "not reached"
+        {
+            double target = NAN;
+            for (auto &p : points)
+                if (p.renderer == "libdof" && p.method == "uniform" && p.spp == kSummarySpp)
+                    target = p.rmse;
+            for (int method = 1; method < 4 && std::isfinite(target); method++)
+                for (int k = 0; k < o.extend; k++) {
+                    std::vector<const Point *> mine;
+                    int most = 0;
+                    for (auto &p : points)
+                        if (p.renderer == "libdof" && p.method == names[method]) {
+                            mine.push_back(&p);
+                            most = std::max(most, p.spp);
+                        }
+                    if (read_at(rays_curve(mine), target, false).reach != Reach::unreached ||
+                        most > DOF_MAX_SAMPLES / 4)
+                        break;
+                    say(tag + ": libdof " + names[method] + " does not reach uniform's " +
+                        std::to_string(kSummarySpp) + "-spp RMSE: --extend renders it at " +
+                        std::to_string(4 * most) + " spp");
+                    libdof_point(method, 4 * most);
+                }
+        }
         bool pov_rays_trusted = true;
         auto povray_point = [&](Point p, RenderSpec rs) {
             rs.povray_stats = rs.out_exr.substr(rs.out_exr.find_last_of('/') + 1) + ".stats.txt";
@@ -529,10 +560,16 @@ CorpusJob corpus_job(const CorpusSettings &o, const std::string &scene, int w, i
             }
             if (p->method == "adaptive")
                 adaptive.push_back(p);
-            if (p->method == "reconstruct")
+            if (p->method == "reconstruct") {
                 reconstruct.push_back(p);
-            if (p->method == "adaptive-reconstruct")
+                s.recon_n++;
+                s.recon_fell += p->fell_back;
+            }
+            if (p->method == "adaptive-reconstruct") {
                 adaptive_reconstruct.push_back(p);
+                s.ar_n++;
+                s.ar_fell += p->fell_back;
+            }
         }
         s.ar_rays = read_at(rays_curve(adaptive_reconstruct), s.target, false);
         s.ar_ratio = s.uniform_rays / s.ar_rays.v;
@@ -667,7 +704,8 @@ Json point_json(const Point &p)
             {"variance", jval(p.grid.var)}, {"camera_rays", jval(p.rays)}, {"wall_s", jval(p.wall)},
             {"wall_s_without_startup", jval(p.wall_ns)}, {"cpu_s", jval(p.cpu)}, {"startup_s", jval(p.startup)},
             {"rmse", jval(p.rmse)},   {"rmse_corrected", jval(p.rmse_corr)}, {"ref_noise", jval(p.ref_noise)},
-            {"render_s", jval(p.render_s)}, {"reconstruct_s", jval(p.recon_s)}, {"on_front", p.on_front}};
+            {"render_s", jval(p.render_s)}, {"reconstruct_s", jval(p.recon_s)}, {"on_front", p.on_front},
+            {"fell_back", p.fell_back}};
 }
 
 Point point_of(const Json &j)
@@ -694,6 +732,7 @@ Point point_of(const Json &j)
     p.render_s = jnum(j, "render_s");
     p.recon_s = jnum(j, "reconstruct_s");
     p.on_front = jbool(j, "on_front");
+    p.fell_back = j.contains("fell_back") && jbool(j, "fell_back");
     return p;
 }
 
@@ -728,6 +767,7 @@ Json summary_json(const Summary &s)
             {"adaptive_reconstruct_ratio", jval(s.ar_ratio)},
             {"adaptive_reconstruct_s", reading_json(s.ar_s)},
             {"adaptive_reconstruct_time_ratio", jval(s.ar_time_ratio)},
+            {"fell_back", {s.recon_fell, s.recon_n, s.ar_fell, s.ar_n}},
             {"ray_s", jval(s.ray_s)},
             {"reconstruct_breakeven", breakeven_json(s.recon_breakeven)},
             {"adaptive_reconstruct_breakeven", breakeven_json(s.ar_breakeven)},
@@ -769,6 +809,13 @@ Summary summary_of(const Json &j)
     s.ar_ratio = jnum(j, "adaptive_reconstruct_ratio");
     s.ar_s = reading_of(jobj(j, "adaptive_reconstruct_s"));
     s.ar_time_ratio = jnum(j, "adaptive_reconstruct_time_ratio");
+    if (j.contains("fell_back")) {
+        const Json &f = jarr(j, "fell_back");
+        s.recon_fell = f.at(0).get<int>();
+        s.recon_n = f.at(1).get<int>();
+        s.ar_fell = f.at(2).get<int>();
+        s.ar_n = f.at(3).get<int>();
+    }
     s.ray_s = jnum(j, "ray_s");
     s.recon_breakeven = breakeven_of(jobj(j, "reconstruct_breakeven"));
     s.ar_breakeven = breakeven_of(jobj(j, "adaptive_reconstruct_breakeven"));
@@ -796,6 +843,7 @@ int cmd_corpus(int argc, char **argv)
     std::vector<int> ar_counts;            // empty: the --reconstruct-spp list
     Grid grid;
     int threads = 2, repeat = 1, ref_spp = 0;   // ref_spp 0: 16 x the largest --spp
+    int extend = 0;
     bool quiet = false, keep = false;
     std::vector<std::string> notes_text;   // --note: paragraphs for summary.md (what a run trimmed)
     Args a(argc, argv);
@@ -838,6 +886,8 @@ int cmd_corpus(int argc, char **argv)
             repeat = a.integer(1, 15);
         else if (a.is("--threads"))
             threads = a.integer(1, 256);
+        else if (a.is("--extend"))
+            extend = a.integer(0, 4);
         else if (a.is("--povray"))
             povray = a.text("a path");
         else if (a.is("--doftrace"))
@@ -919,6 +969,7 @@ int cmd_corpus(int argc, char **argv)
     o.threads = threads;
     o.repeat = repeat;
     o.ref_spp = ref_spp;
+    o.extend = extend;
     o.quiet = quiet;
     o.keep = keep;
 
@@ -941,6 +992,7 @@ int cmd_corpus(int argc, char **argv)
                      {"povray_spp", pov_counts},
                      {"povray_grid", {{"min", grid.mins}, {"max", grid.maxs}, {"conf", grid.confs}, {"var", grid.vars}}},
                      {"reference_spp", ref_spp},
+                     {"extend", extend},
                      {"repeat", repeat},
                      {"threads", threads},
                      {"include_dirs", include_dirs},

@@ -44,6 +44,9 @@ struct Point {
     // POV-Ray)
     double render_s = NAN, recon_s = NAN;
     bool on_front = false;
+    // a reconstruct render whose pilot fell back (its EXR's
+    // libdofReconstructFellBack): uniform's or adaptive's image
+    bool fell_back = false;
 };
 
 // One value read off a curve or front, and where it stands.
@@ -79,6 +82,8 @@ struct Summary {
     // the same two ratios
     Reading ar_rays, ar_s;
     double ar_ratio = NAN, ar_time_ratio = NAN;
+    // how many of each way's renders fell back, of how many
+    int recon_fell = 0, recon_n = 0, ar_fell = 0, ar_n = 0;
     // where reconstruction pays at equal wall time (pc::breakeven_factor):
     // doftrace's own wall seconds a camera ray at kSummarySpp, and how many
     // times dearer a ray must be for each way of reconstructing to take

@@ -68,7 +68,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
     std::vector<std::pair<int, int>> sizes;
     std::vector<int> counts, adaptive_counts, reconstruct_counts, ar_counts, pov_counts;
     Grid grid;
-    int threads = 0, repeat = 0, ref_spp = 0;
+    int threads = 0, repeat = 0, ref_spp = 0, extend = 0;
     bool keep = false, quiet = plan.quiet;
     std::vector<std::string> notes_text;
     try {
@@ -87,6 +87,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
         threads = jint(st, "threads");
         repeat = jint(st, "repeat");
         ref_spp = jint(st, "reference_spp");
+        extend = st.contains("extend") ? jint(st, "extend") : 0;
         keep = jbool(st, "keep_images");
         notes_text = jarr(st, "notes").get<std::vector<std::string>>();
     } catch (const std::exception &e) {
@@ -148,7 +149,12 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
        << "- libdof: `--sampler jittered`, uniform at" << spaced(counts) << " spp, `--adaptive` at"
        << spaced(adaptive_counts) << " spp, `--reconstruct` at" << spaced(reconstruct_counts)
        << " spp and `--adaptive --reconstruct --reconstruction-plan` at" << spaced(ar_counts)
-       << " spp.\n- POV-Ray: `blur_samples N,N` for N =" << spaced(pov_counts);
+       << " spp"
+       << (extend > 0 ? "; a libdof method none of whose renders reached uniform's " + std::to_string(kSummarySpp) +
+                            "-spp RMSE rendered again at 4× its largest count, up to " + std::to_string(extend) + (extend == 1 ? " time" : " times") +
+                            " (`--extend`; `points.csv` lists those renders)"
+                      : std::string())
+       << ".\n- POV-Ray: `blur_samples N,N` for N =" << spaced(pov_counts);
     md << "; its adaptive stop (`blur_samples MIN,MAX`, `confidence`, `variance`) "
        << (settings.empty() ? std::string("not run (`--povray-grid none`)")
                             : "over the grid " + grid_text(grid) + " (" + std::to_string(settings.size()) +
@@ -213,6 +219,8 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
            << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
         std::vector<double> recon_time_ratios, recon_best_time, recon_best_rays, ar_ratios;
         int recon_slower = 0, recon_unreached = 0;
+        std::vector<double> recon_own_rays;   // the better ratios of scenes where reconstruction did not fall back
+        std::vector<std::string> fell_back_scenes;
         bool every_ray_ratio = true;
         for (auto &s : summaries[si]) {
             bool pov_ok = s.povray_s.reach != Reach::unreached && s.libdof_s.reach != Reach::unreached;
@@ -265,8 +273,16 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                     recon_best_time.push_back(t.second);
                 if (s.reconstruct_s.reach != Reach::unreached)
                     recon_time_ratios.push_back(s.reconstruct_time_ratio);
-                if (r.first != Reach::unreached)
+                if (r.first != Reach::unreached) {
                     recon_best_rays.push_back(r.second);
+                    // the better way's renders all fell back: its ratio
+                    // is uniform's (1) or adaptive's, not reconstruction's
+                    bool from_a = r.second == s.reconstruct_ratio && s.reconstruct_rays.reach != Reach::unreached;
+                    if (from_a ? s.recon_fell == s.recon_n : s.ar_fell == s.ar_n)
+                        fell_back_scenes.push_back(s.scene);
+                    else
+                        recon_own_rays.push_back(r.second);
+                }
                 if (s.ar_rays.reach != Reach::unreached)
                     ar_ratios.push_back(s.ar_ratio);
             }
@@ -306,6 +322,11 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
             if (s.povray_s.reach == Reach::bound)
                 notes << "- " << s.scene << ": POV-Ray's cheapest render already does better: its time is an upper "
                          "bound.\n";
+            if (s.recon_fell > 0 || s.ar_fell > 0)
+                notes << "- " << s.scene << ": reconstruction fell back (the pilot found too little to gain: "
+                         "uniform's or adaptive's image) in " << s.recon_fell << " of " << s.recon_n
+                      << " renders from uniform's samples and " << s.ar_fell << " of " << s.ar_n
+                      << " from adaptive's.\n";
             if (s.ref_kind != "exact")
                 notes << "- " << s.scene << ": reference " << s.ref_kind << "; its noise " << sig(s.ref_noise, 3)
                       << " is in every RMSE (corrected: sqrt(max(0, RMSE² − noise²))).\n";
@@ -345,6 +366,15 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
                << (gm_recon >= 16 && recon_best_rays.size() == summaries[si].size() ? "met" : "not met") << " ("
                << (std::isfinite(gm_recon) ? fmt(gm_recon, 2) : std::string("no scene has a ratio"))
                << (recon_best_rays.size() < summaries[si].size() ? ", not every scene has a ratio" : "") << ")";
+            if (!fell_back_scenes.empty()) {
+                md << "; on " << fell_back_scenes.size() << " of them (";
+                for (size_t k = 0; k < fell_back_scenes.size(); k++)
+                    md << (k ? ", " : "") << fell_back_scenes[k];
+                md << ") every render of the better way fell back, so its ratio is uniform's or adaptive's; "
+                      "over the other "
+                   << recon_own_rays.size() << ": "
+                   << (recon_own_rays.empty() ? std::string("none") : fmt(geometric_mean(recon_own_rays), 2));
+            }
             if (!reach_caps.empty()) {
                 double gm_reach = geometric_mean(reach_caps);
                 md << "; the samples within each pixel's reach allow at most " << fmt(gm_reach, 2) << " over "
