@@ -527,6 +527,95 @@ static void adaptive_single_sample_pixels_see_one_value(void)
     }
 }
 
+/* The plan for reconstruction through a flat mirror: an in-focus mirror
+ * box that shows only what it reflects (an emissive bar behind the camera,
+ * blurred at its virtual depth, and nothing around it) beside a curved
+ * mirror (a sphere), in
+ * front of a lit wall.  The plain plan gives both mirrors every sample (it
+ * cannot see what a reflection holds); reconstruction moves what a flat
+ * mirror shows (dof_scene_mirror_unfold), so the plan for it sees through
+ * the flat one: its pixels take fewer samples, never fewer than min(4, S)
+ * (what it shows is not taken as constant: objects narrower than the probe
+ * are not looked for there), more where the bar's edges are than where
+ * the reflection shows nothing; the sphere keeps every sample; plain is
+ * still dof_adaptive_plan's; one view, the plain plan. */
+static void adaptive_plan_for_reconstruction_sees_through_flat_mirrors(void)
+{
+    static const char *mirrors =
+        "#version 3.7;\n"
+        "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 0.8;\n"
+        "#declare DOF_Eye = <0,0,0>; #declare DOF_LookAt = <0,0,1>;\n"
+        "#include \"libdof.inc\"\n"
+        "light_source { <0.6, 1.2, -0.3> color rgb 1 }\n"
+        "plane { z, 3 pigment { rgb 0.7 } }\n"
+        "box { <-0.24,-0.13,0.8>, <0.03,0.13,0.81> pigment { rgb 1 }\n"
+        "      finish { ambient 0 diffuse 0 reflection 1 } }\n"
+        "sphere { <0.16,0,0.8>, 0.08 pigment { rgb 1 } finish { ambient 0 diffuse 0 reflection 1 } }\n"
+        "#declare B = finish { ambient 0 diffuse 0 emission 2 }\n"
+        "box { <-0.4,-0.8,-1.05>, <-0.3,0.8,-1.0> pigment { rgb 1 } finish { B } }\n";
+    enum { W = 96, H = 64, S = 16 };
+    dof_scene *sc = parse(mirrors);
+    dof_camera cam;
+    dof_render_options o;
+    uint32_t *plain = calloc(W * H, sizeof *plain), *ref = calloc(W * H, sizeof *ref);
+    uint32_t *map = calloc(W * H, sizeof *map);
+    double flat[2] = {0, 0};
+    int x, y, nflat = 0, below_floor = 0, sphere_changed = 0, nsphere = 0, most = 0, least = S;
+    if (!sc || !plain || !ref || !map) {
+        CHECK(0);
+        goto done;
+    }
+    CHECK_INT(dof_scene_make_camera(sc, W, H, &cam), DOF_OK);
+    memset(&o, 0, sizeof o);
+    o.spp = S;
+    CHECK_INT(dof_adaptive_plan(sc, &cam, &o, ref), DOF_OK);
+    CHECK_INT(dof_adaptive_plan_reconstruct(sc, &cam, &o, DOF_RECONSTRUCT_DEFAULT_MAX_VIEWS, map,
+                                            plain), DOF_OK);
+    CHECK(memcmp(plain, ref, W * H * sizeof *ref) == 0);
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++) {
+            size_t i = (size_t)y * W + x;
+            /* the pixel centre's pinhole ray: which mirror it meets, 2 px
+             * inside its outline */
+            dof_ray r = dof_camera_pinhole_ray(&cam, x + 0.5, y + 0.5);
+            double px = r.dir.x / r.dir.z * 0.8, py = r.dir.y / r.dir.z * 0.8, m = 2 * 0.8 / 166.7;
+            if (px > -0.24 + m && px < 0.03 - m && py > -0.13 + m && py < 0.13 - m) {
+                nflat++;
+                flat[0] += ref[i];
+                flat[1] += map[i];
+                if (map[i] < 4)
+                    below_floor++;
+                most = map[i] > (uint32_t)most ? (int)map[i] : most;
+                least = map[i] < (uint32_t)least ? (int)map[i] : least;
+            } else if ((px - 0.16) * (px - 0.16) + py * py < (0.08 - m) * (0.08 - m)) {
+                nsphere++;
+                if (map[i] != ref[i] || ref[i] != S)
+                    sphere_changed++;
+            }
+        }
+    printf("    plan for reconstruction through a flat mirror: its %d pixels %.0f -> %.0f samples "
+           "(%d to %d a pixel); the sphere's %d pixels %d changed\n",
+           nflat, flat[0], flat[1], least, most, nsphere, sphere_changed);
+    CHECK(nflat > 600 && nsphere > 150);
+    /* the plain plan: every sample on the flat mirror */
+    CHECK(flat[0] == (double)S * nflat);
+    /* the plan for reconstruction: at most 0.7 of them (measured 0.61: the
+     * bar's band keeps about S), none below 4,
+     * more at the bar's edges than where nothing varies */
+    CHECK(flat[1] <= 0.7 * flat[0]);
+    CHECK_INT(below_floor, 0);
+    CHECK(most > least);
+    CHECK_INT(sphere_changed, 0);
+    /* one view: the plain plan */
+    CHECK_INT(dof_adaptive_plan_reconstruct(sc, &cam, &o, 1, map, NULL), DOF_OK);
+    CHECK(memcmp(map, ref, W * H * sizeof *ref) == 0);
+done:
+    free(plain);
+    free(ref);
+    free(map);
+    dof_scene_free(sc);
+}
+
 /* The plan for reconstruction (dof_adaptive_plan_reconstruct): a small
  * card blurred over 5 px on the left half, a large one in focus on the
  * right, both white on black.  Reconstruction draws a blurred pixel from
@@ -610,6 +699,7 @@ void suite_trace(void)
                 T(adaptive_single_sample_pixels_see_one_value),
                 T(camera_ray_culling_changes_no_pixel),
                 T(adaptive_plan_sees_what_the_probe_cannot),
-                T(adaptive_plan_for_reconstruction_thins_blurred_bands));
+                T(adaptive_plan_for_reconstruction_thins_blurred_bands),
+                T(adaptive_plan_for_reconstruction_sees_through_flat_mirrors));
     RUN_SUITE("trace");
 }

@@ -379,11 +379,25 @@ static void plan_counts(const dof_camera *cam, int iw, int ih, int w, int pad, d
     }
 }
 
+/* The probe's blur radius at axial depth `depth` (px): half the circle of
+ * confusion, a square's sqrt 2 times that (its blur reaches its corners);
+ * 0 behind the lens; a blur past the image's size (w + h) reaches all of
+ * it, and capped there it stays a finite float. */
+static float probe_radius(const dof_camera *cam, double depth, int cap)
+{
+    double c = depth > 0 ? dof_coc_px(&cam->lens, depth, cam->width, cam->height) : 0;
+    c *= cam->lens.aperture == DOF_APERTURE_SQUARE ? 1.4142135623730951 : 1.0;
+    return 0.5 * c < (double)cap ? (float)(0.5 * c) : (float)cap;
+}
+
 /* dof_adaptive_plan (views 0, plain NULL) and
- * dof_adaptive_plan_reconstruct, from one probe. */
+ * dof_adaptive_plan_reconstruct, from one probe.  With views > 1 the
+ * probe sees through flat mirrors (dof__mirror_unfold), and *unfolded is
+ * set when it did: plain then holds this probe's counts, not
+ * dof_adaptive_plan's. */
 static dof_status plan(const dof_scene *scene, const dof_camera *cam,
                        const dof_render_options *opt, int views, uint32_t *map,
-                       uint32_t *plain)
+                       uint32_t *plain, int *unfolded)
 {
     int w, h, iw, ih, pad = 0, x, y, spp, cap;
     size_t n, i;
@@ -393,8 +407,8 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
     double *A = NULL, *scratch = NULL;
     size_t *idx = NULL;
     unsigned char *kind = NULL, *cls = NULL, *isedge = NULL;
-    uint32_t *id = NULL, *sig = NULL;
-    int transparency;
+    uint32_t *id = NULL, *sig = NULL, *via = NULL;
+    int transparency, unfold = views > 1;
     float *tmp = NULL, *pre = NULL, *suf = NULL;
     double lo, hi;
     dof_status st = DOF_OK;
@@ -448,6 +462,7 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
     mask = calloc(n, sizeof *mask);
     id = calloc(n, sizeof *id);
     sig = calloc(n, sizeof *sig);
+    via = calloc(n, sizeof *via);
     kind = calloc(n, 1);
     cls = calloc(n, 1);
     isedge = calloc(n, 1);
@@ -463,7 +478,7 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
     pre = malloc((size_t)(w > h ? w : h) * sizeof *pre);
     suf = malloc((size_t)(w > h ? w : h) * sizeof *suf);
     if (!R || !edgeR || !litR || !secR || !band || !lit || !sec || !small || !mask || !id ||
-        !sig || !kind || !cls || !isedge || !L || !grad2 || !edgeC || !bandC || !rangeC || !A ||
+        !sig || !via || !kind || !cls || !isedge || !L || !grad2 || !edgeC || !bandC || !rangeC || !A ||
         !scratch || !idx || !tmp || !pre || !suf) {
         st = DOF_ERR_NO_MEMORY;
         goto done;
@@ -494,18 +509,39 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
                         if (!(L[k] < 1e30f))
                             L[k] = isnan(L[k]) ? 0.0f : 1e30f;
                         if (dof__nearest_among(scene, &r, cand, nc, &hit)) {
-                            double depth = hit.t * (r.dir.x * cam->forward.x +
-                                                    r.dir.y * cam->forward.y +
-                                                    r.dir.z * cam->forward.z);
-                            double c = depth > 0 ? dof_coc_px(&cam->lens, depth, iw, ih) : 0;
-                            /* a square's blur reaches sqrt 2 times its half-side */
-                            c *= cam->lens.aperture == DOF_APERTURE_SQUARE ? 1.4142135623730951 : 1.0;
-                            /* a blur past the image's size reaches all of it:
-                             * capped there, it stays a finite float */
-                            R[k] = 0.5 * c < (double)(w + h) ? (float)(0.5 * c) : (float)(w + h);
+                            double fwd = r.dir.x * cam->forward.x + r.dir.y * cam->forward.y +
+                                         r.dir.z * cam->forward.z;
+                            dof_ray r2;
+                            dof_hit_info seen;
+                            double tv;
+                            R[k] = probe_radius(cam, hit.t * fwd, w + h);
                             id[k] = (uint32_t)(1 + 8 * hit.object + (size_t)hit.face);
                             kind[k] = (unsigned char)what_it_sees(scene, &scene->objects[hit.object]);
-                            if (kind[k] == SEES_SHADED) {
+                            if (kind[k] == SEES_SECONDARY && unfold &&
+                                dof__mirror_unfold(scene, &r, &hit, &r2, &seen, &tv)) {
+                                /* a flat mirror that shows only what it
+                                 * reflects: the probe sees what it shows,
+                                 * at the virtual point's depth, and the
+                                 * mirror it is seen through; its blur the
+                                 * larger of the window's and the content's */
+                                float rv = probe_radius(cam, tv * fwd, w + h);
+                                via[k] = id[k];
+                                *unfolded = 1;
+                                if (rv > R[k])
+                                    R[k] = rv;
+                                if (seen.t < INFINITY) {
+                                    id[k] = (uint32_t)(1 + 8 * seen.object + (size_t)seen.face);
+                                    kind[k] = (unsigned char)what_it_sees(scene, &scene->objects[seen.object]);
+                                    if (kind[k] == SEES_SHADED) {
+                                        sig[k] = dof__light_signature(scene, &r2, seen.t, seen.object,
+                                                                      seen.face);
+                                        litR[k] = R[k];
+                                    }
+                                } else {
+                                    id[k] = 0;
+                                    kind[k] = SEES_CONSTANT;
+                                }
+                            } else if (kind[k] == SEES_SHADED) {
                                 sig[k] = dof__light_signature(scene, &r, hit.t, hit.object, hit.face);
                                 litR[k] = R[k];
                             } else if (kind[k] == SEES_SECONDARY) {
@@ -534,7 +570,7 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
                     if (xx < 0 || yy < 0 || xx >= w || yy >= h)
                         continue;
                     kk = (size_t)yy * w + xx;
-                    if (id[kk] != id[k] || sig[kk] != sig[k]) {
+                    if (id[kk] != id[k] || sig[kk] != sig[k] || via[kk] != via[k]) {
                         float d = (float)fabs(L[kk] - L[k]);
                         isedge[k] = 1;
                         if (R[kk] > m)
@@ -548,8 +584,8 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
             for (ax = 0; ax < 2; ax++) {
                 int xa = x - (ax == 0), ya = y - (ax == 1), xb = x + (ax == 0), yb = y + (ax == 1);
                 size_t ka = (size_t)ya * w + xa, kb = (size_t)yb * w + xb;
-                int ha = xa >= 0 && ya >= 0 && id[ka] == id[k] && sig[ka] == sig[k];
-                int hb = xb < w && yb < h && id[kb] == id[k] && sig[kb] == sig[k];
+                int ha = xa >= 0 && ya >= 0 && id[ka] == id[k] && sig[ka] == sig[k] && via[ka] == via[k];
+                int hb = xb < w && yb < h && id[kb] == id[k] && sig[kb] == sig[k] && via[kb] == via[k];
                 double d = ha && hb ? 0.5 * ((double)L[kb] - L[ka])
                            : ha     ? (double)L[k] - L[ka]
                            : hb     ? (double)L[kb] - L[k]
@@ -616,7 +652,10 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
                 cls[j] = CLASS_FULL;
             else if (band[i] >= IN_FOCUS_R || isedge[i])
                 cls[j] = CLASS_EDGE;
-            else if (lit[i] >= IN_FOCUS_R || kind[i] == SEES_SHADED)
+            else if (lit[i] >= IN_FOCUS_R || kind[i] == SEES_SHADED || via[i])
+                /* what a flat mirror shows is never taken as constant:
+                 * objects narrower than the probe seen through it are
+                 * not looked for */
                 cls[j] = CLASS_SMOOTH;
             else
                 cls[j] = CLASS_ONE;
@@ -635,6 +674,7 @@ done:
     free(mask);
     free(id);
     free(sig);
+    free(via);
     free(kind);
     free(cls);
     free(isedge);
@@ -655,7 +695,8 @@ done:
 dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
                              const dof_render_options *opt, uint32_t *map)
 {
-    return plan(scene, cam, opt, 0, map, NULL);
+    int unfolded = 0;
+    return plan(scene, cam, opt, 0, map, NULL, &unfolded);
 }
 
 dof_status dof_adaptive_plan_reconstruct(const dof_scene *scene, const dof_camera *cam,
@@ -666,5 +707,13 @@ dof_status dof_adaptive_plan_reconstruct(const dof_scene *scene, const dof_camer
         return DOF_ERR_NULL;
     if (views < 1 || views > DOF_RECONSTRUCT_MAX_VIEWS || plain == map)
         return DOF_ERR_OUT_OF_RANGE;
-    return plan(scene, cam, opt, views, map, plain);
+    {
+        int unfolded = 0;
+        dof_status st = plan(scene, cam, opt, views, map, plain, &unfolded);
+        /* the probe saw through a mirror, where dof_adaptive_plan's does
+         * not: plain is that plan's own */
+        if (st == DOF_OK && plain && unfolded)
+            st = plan(scene, cam, opt, 0, plain, NULL, &unfolded);
+        return st;
+    }
 }

@@ -94,6 +94,12 @@ dof_rgb dof__trace_camera_hit(const dof_scene *scene, const dof_ray *ray, int tr
 uint32_t dof__light_signature(const dof_scene *scene, const dof_ray *ray, double t, size_t obj,
                               int face);
 
+/* dof_scene_mirror_unfold, with the reflected ray (unit direction) and
+ * what it meets (seen->t along it, INFINITY when nothing), when not
+ * NULL. */
+int dof__mirror_unfold(const dof_scene *scene, const dof_ray *ray, const dof_hit_info *hit,
+                       dof_ray *reflected, dof_hit_info *seen, double *t);
+
 /* reader/.  Reads a scene file (load != 0: from the file `name`) or text
  * into `sc`, which must be zeroed: objects, lights, settings, the declared
  * and the built camera, symbols and files, all owned by sc afterwards.  On

@@ -336,8 +336,8 @@ dof_rgb dof__trace_camera_hit(const dof_scene *scene, const dof_ray *ray, int tr
     return saturate(shade(&tr, ray, hit->t, hit->object, hit->face, 1, 1.0, &in));
 }
 
-int dof_scene_mirror_unfold(const dof_scene *scene, const dof_ray *ray, const dof_hit_info *hit,
-                            double *t)
+int dof__mirror_unfold(const dof_scene *scene, const dof_ray *ray, const dof_hit_info *hit,
+                       dof_ray *reflected, dof_hit_info *seen, double *t)
 {
     const dof_object *ob, *next;
     int max_level, face;
@@ -368,7 +368,14 @@ int dof_scene_mirror_unfold(const dof_scene *scene, const dof_ray *ray, const do
         n = vscale(n, -1.0);
     r2.origin = p;
     r2.dir = reflect(ray->dir, n);
+    if (reflected)
+        *reflected = r2;
     if (!dof__scene_nearest(scene, &r2, surface_epsilon(ray, hit->t), INFINITY, &obj, &face, &t2)) {
+        if (seen) {
+            seen->t = INFINITY;
+            seen->object = 0;
+            seen->face = 0;
+        }
         *t = INFINITY;
         return 1;
     }
@@ -376,9 +383,20 @@ int dof_scene_mirror_unfold(const dof_scene *scene, const dof_ray *ray, const do
     /* what it shows must itself lie at its depth */
     if (dof_object_fixed(next))
         return 0;
+    if (seen) {
+        seen->t = t2;
+        seen->object = obj;
+        seen->face = face;
+    }
     /* r2.dir is a unit vector, ray->dir need not be */
     *t = hit->t + t2 / sqrt(vdot(ray->dir, ray->dir));
     return 1;
+}
+
+int dof_scene_mirror_unfold(const dof_scene *scene, const dof_ray *ray, const dof_hit_info *hit,
+                            double *t)
+{
+    return dof__mirror_unfold(scene, ray, hit, NULL, NULL, t);
 }
 
 dof_rgb dof_trace(const dof_scene *scene, const dof_ray *ray)
