@@ -334,9 +334,17 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
  * "A plan for reconstruction").  The other
  * classes are dof_adaptive_plan's.  Counts are squares (k x k strata), so
  * where the next square would pass the class's samples the in-focus edges
- * keep theirs and the class takes fewer.  plain, if not NULL, receives
- * dof_adaptive_plan's counts from the same probe (for a renderer that may
- * still decide not to reconstruct); it must not be map.
+ * keep theirs and the class takes fewer.  With views > 1 the probe also
+ * sees through flat mirrors that dof_scene_mirror_unfold unfolds (their
+ * samples move by the thin-lens rule at the virtual point's depth): such a
+ * pixel is classed by what the mirror shows, its blur the larger of the
+ * window's and the content's, and takes at least min(4, S) (what a mirror
+ * shows is never taken as constant: objects narrower than the probe are
+ * not looked for through it), instead of S as dof_adaptive_plan gives
+ * every pixel within reach of a mirror.  plain, if not NULL, receives
+ * dof_adaptive_plan's counts (from the same probe, or where the probe saw
+ * through a mirror from a second one; for a renderer that may still
+ * decide not to reconstruct); it must not be map.
  */
 dof_status dof_adaptive_plan_reconstruct(const dof_scene *scene, const dof_camera *cam,
                                          const dof_render_options *opt, int views,
