@@ -1191,6 +1191,25 @@ static void test_hidden(void)
     dof_scene_free(sc);
 }
 
+/* test_mirror's scene, focused at FOCUS (a string): a mirror box at 0.8 m
+ * showing emissive bars behind the camera, their virtual image at 2 m,
+ * over a dim emissive wall at 2 m */
+#define MIRROR_SCENE(FOCUS) \
+    "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = " FOCUS ";\n" \
+    "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n" \
+    "#include \"libdof.inc\"\n" \
+    "background { rgb 0 }\n" \
+    "#default { finish { ambient 0 diffuse 0 emission 1 } }\n" \
+    "plane { z, 2 pigment { rgb 0.2 } }\n" \
+    "box { <-0.15, -0.1, 0.8>, <0.15, 0.1, 0.82> pigment { rgb 1 }\n" \
+    "  finish { ambient 0 diffuse 0 emission 0 reflection 1 } }\n" \
+    "box { <-0.32, -0.3, -0.45>, <-0.28, 0.3, -0.4> pigment { rgb <1, 0.4, 0.2> } }\n" \
+    "box { <-0.17, -0.3, -0.45>, <-0.13, 0.3, -0.4> pigment { rgb 1 } }\n" \
+    "box { <-0.02, -0.3, -0.45>, <0.02, 0.3, -0.4> pigment { rgb <0.3, 0.6, 2> } }\n" \
+    "box { <0.13, -0.3, -0.45>, <0.17, 0.3, -0.4> pigment { rgb 1.5 } }\n" \
+    "box { <0.28, -0.3, -0.45>, <0.32, 0.3, -0.4> pigment { rgb <0.4, 1, 0.3> } }\n" \
+    "box { <-0.4, 0.18, -0.43>, <0.4, 0.21, -0.38> pigment { rgb 1 } }\n"
+
 /* 9. Flat mirrors.  A camera ray whose first hit is a flat mirror shows
  * the point its reflected ray meets, which lies, unfolded through the
  * mirror, on the ray's own line at the ray parameter
@@ -1202,7 +1221,7 @@ static void test_hidden(void)
  * 9 px at 240 x 180) over a dim emissive wall at 2 m (blurred as much):
  * the mirror is a window at its own depth, through which its samples'
  * virtual points are splatted apart.  Two seeds at 16 spp against a
- * 256-spp uniform render: the image mean within 0.2 %, the RMSE below half
+ * 256-spp uniform render: the image mean within 0.2 %, the RMSE below 0.3
  * of uniform's, no pixel left to its own mean for its mirror, and around
  * the mirror's outline (the wall 1-6 px outside it, where the bars' blur
  * would spill if what the mirror shows were not bounded by the window) the
@@ -1211,21 +1230,7 @@ static void test_mirror(void)
 {
     enum { W = 240, H = 180, SPP = 16, REF_SPP = 256 };
     static float uni[W * H * 4], rec[W * H * 4], ref[W * H * 4];
-    static const char text[] =
-        "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 0.8;\n"
-        "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
-        "#include \"libdof.inc\"\n"
-        "background { rgb 0 }\n"
-        "#default { finish { ambient 0 diffuse 0 emission 1 } }\n"
-        "plane { z, 2 pigment { rgb 0.2 } }\n"
-        "box { <-0.15, -0.1, 0.8>, <0.15, 0.1, 0.82> pigment { rgb 1 }\n"
-        "  finish { ambient 0 diffuse 0 emission 0 reflection 1 } }\n"
-        "box { <-0.32, -0.3, -0.45>, <-0.28, 0.3, -0.4> pigment { rgb <1, 0.4, 0.2> } }\n"
-        "box { <-0.17, -0.3, -0.45>, <-0.13, 0.3, -0.4> pigment { rgb 1 } }\n"
-        "box { <-0.02, -0.3, -0.45>, <0.02, 0.3, -0.4> pigment { rgb <0.3, 0.6, 2> } }\n"
-        "box { <0.13, -0.3, -0.45>, <0.17, 0.3, -0.4> pigment { rgb 1.5 } }\n"
-        "box { <0.28, -0.3, -0.45>, <0.32, 0.3, -0.4> pigment { rgb <0.4, 1, 0.3> } }\n"
-        "box { <-0.4, 0.18, -0.43>, <0.4, 0.21, -0.38> pigment { rgb 1 } }\n";
+    static const char text[] = MIRROR_SCENE("0.8");
     dof_scene *sc = parse(text, W, H);
     dof_camera cam;
     dof_reconstruct_stats st;
@@ -1315,8 +1320,8 @@ static void test_mirror(void)
            100 * (rx / rr - 1), st.fallback_pixels);
     EXPECT(fabs(sums[2] / sums[0] - 1) < 0.002,
            "mirror: reconstruction's mean %+.3f %% off the reference", 100 * (sums[2] / sums[0] - 1));
-    EXPECT(sums[4] < 0.25 * sums[3],
-           "mirror: reconstruction's RMSE %.5f not below half of uniform's %.5f",
+    EXPECT(sums[4] < 0.09 * sums[3],
+           "mirror: reconstruction's RMSE %.5f not below 0.3 of uniform's %.5f",
            sqrt(sums[4] / (6.0 * W * H)), sqrt(sums[3] / (6.0 * W * H)));
     EXPECT(nring > 1000 && fabs(rx / rr - 1) < 0.01, "mirror: around its outline %+.3f %% off",
            100 * (rx / rr - 1));
@@ -1326,6 +1331,64 @@ static void test_mirror(void)
         EXPECT(0, "mirror: render in bands");
     else
         EXPECT(memcmp(rec, ref, sizeof rec) == 0, "mirror: 1 and 3 bands differ");
+    dof_scene_free(sc);
+}
+
+/* 9 (c). A mirror out of focus that shows what lies in focus:
+ * scenes/bench/mirror-blurred.pov at 160 x 120, whose mirror box turned
+ * 45 degrees shows the lit side wall through its front face and, through
+ * its end face (about a pixel wide, blurred over the mirror's 4-6 px),
+ * the back wall 6.5 m away unfolded: two windows at one depth, whose
+ * contents the content grids hold together.  What the front face shows is
+ * in focus, so a content cell holds the same few samples in every view; a
+ * sharp content front takes its coverage from their count (as a sharp
+ * front in the image takes it from its pixel's own samples), not from
+ * whether its neighbours have it (front_inside: inside its image, covered),
+ * which would hide what the end face shows.  Two seeds at 16 spp against a
+ * 256-spp uniform render: the image mean within 0.2 % and the RMSE below
+ * uniform's. */
+static void test_mirror_blurred(void)
+{
+    enum { W = 160, H = 120, SPP = 16, REF_SPP = 256 };
+    static float uni[W * H * 4], rec[W * H * 4], ref[W * H * 4];
+    static const char *dirs[] = {"scenes"};
+    dof_scene_options so;
+    dof_scene *sc = NULL;
+    dof_error err;
+    dof_camera cam;
+    dof_reconstruct_stats st;
+    double sums[5] = {0, 0, 0, 0, 0};
+    int seed;
+    memset(&so, 0, sizeof so);
+    so.width = W;
+    so.height = H;
+    so.include_dirs = dirs;
+    so.n_include_dirs = 1;
+    if (dof_scene_load("scenes/bench/mirror-blurred.pov", &so, &sc, &err) != DOF_OK)
+        sc = NULL;
+    if (!sc || dof_scene_make_camera(sc, W, H, &cam) != DOF_OK || !render_reference(sc, &cam, REF_SPP, ref)) {
+        EXPECT(0, "blurred mirror: scene or reference");
+        if (sc)
+            dof_scene_free(sc);
+        return;
+    }
+    memset(&st, 0, sizeof st);
+    for (seed = 1; seed <= 2; seed++) {
+        if (!render_both(sc, &cam, SPP, (uint64_t)seed, NULL, 1, uni, rec, &st)) {
+            EXPECT(0, "blurred mirror: render");
+            dof_scene_free(sc);
+            return;
+        }
+        add_sums(ref, uni, rec, (size_t)W * H, sums);
+    }
+    printf("blurred mirror at %d spp: means reference %.5f, uniform %+.3f %%, reconstruct %+.3f %%; "
+           "RMSE uniform %.5f, reconstruct %.5f; %zu pixels kept for a mirror\n", SPP,
+           sums[0] / (6.0 * W * H), 100 * (sums[1] / sums[0] - 1), 100 * (sums[2] / sums[0] - 1),
+           sqrt(sums[3] / (6.0 * W * H)), sqrt(sums[4] / (6.0 * W * H)), st.fallback_pixels);
+    EXPECT(fabs(sums[2] / sums[0] - 1) < 0.002,
+           "blurred mirror: reconstruction's mean %+.3f %% off the reference", 100 * (sums[2] / sums[0] - 1));
+    EXPECT(sums[4] < sums[3], "blurred mirror: reconstruction's RMSE %.5f not below uniform's %.5f",
+           sqrt(sums[4] / (6.0 * W * H)), sqrt(sums[3] / (6.0 * W * H)));
     dof_scene_free(sc);
 }
 
@@ -1982,6 +2045,7 @@ int main(void)
     test_occlusion();
     test_hidden();
     test_mirror();
+    test_mirror_blurred();
     if (failed) {
         fprintf(stderr, "test_reconstruct: FAILED\n");
         return 1;

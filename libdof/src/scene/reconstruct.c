@@ -681,31 +681,68 @@ static void views_splat(recon *rc, const splat_src *src, const double (*lv)[2], 
     }
 }
 
+/* The two layers cell ci of the grids fr (fronts) and bk (the layers
+ * behind them), cw cells wide, shows in this view, as every cell is
+ * resolved: into *fo its front, and into *bo what lies behind it, or the
+ * front itself where the front covers the cell.  The front is the cell's
+ * own, or the surface around it pooled into *pool where no sample reached
+ * the cell and its neighbours have that surface in front (surface_around),
+ * or where only samples of what lies behind a nearer surface did
+ * (nearer_around; *around is then 1, and the cell's own front is what lies
+ * behind); else what lies around.  Behind: the cell's second surface, else
+ * the farthest one around if it is another surface, behind the front (on
+ * one surface alone the front covers the cell).  0 when no sample reached
+ * the cell or lies around it. */
+static ALWAYS_INLINE int cell_layers(const recon *rc, const layer *fr, const layer *bk, size_t ci,
+                                     size_t cw, layer *pool, const layer **fo, const layer **bo,
+                                     int *around)
+{
+    const layer *f = &fr[ci], *behind = &bk[ci];
+    const same_rule *rule = &rc->rule;
+    double nf = COUNT(*f) ? f->w : 0;
+    *around = 0;
+    if (!nf) {
+        if (surface_around(fr, ci, cw, rule, rc->inside_others, pool))
+            f = pool;
+        else
+            f = farthest_around(fr, bk, ci, cw);
+        nf = COUNT(*f) ? f->w : 0;
+        if (!nf)
+            return 0;
+        *bo = f;
+    } else if (nearer_around(fr, ci, cw, f, rule, rc->inside_others, pool)) {
+        *bo = f;
+        f = pool;
+        *around = 1;
+    } else {
+        const layer *ar = COUNT(*behind) ? behind : farthest_around(fr, bk, ci, cw);
+        *bo = COUNT(*behind) ? behind
+              : COUNT(*ar) && ar->z > f->zfar && !same_surface(rule, ar->z, f->zfar)
+                  ? ar
+                  : f;
+    }
+    *fo = f;
+    return 1;
+}
+
 /* What flat mirrors show in cell ci (of a grid cw cells wide) of this
- * view (the content grids): the front over its coverage and what lies
- * behind it over the rest, as cell_in_view takes a cell's two layers
- * (behind: the cell's second surface, else the farthest one around if it
- * lies behind the front); 0 when nothing reached the cell. */
+ * view (the content grids), resolved as any cell (cell_layers): the front
+ * over its coverage (1 inside its surface's image) and what lies behind it
+ * over the rest; 0 when nothing reached the cell or lies around it. */
 static ALWAYS_INLINE int content_in(const recon *rc, size_t ci, size_t cw, double v[3])
 {
     const layer *f, *b;
+    layer pool;
+    int around;
     double a;
-    if (!rc->cfr || !COUNT(rc->cfr[ci]))
+    if (!rc->cfr || !cell_layers(rc, rc->cfr, rc->cbk, ci, cw, &pool, &f, &b, &around))
         return 0;
-    f = &rc->cfr[ci];
-    b = &rc->cbk[ci];
-    if (!COUNT(*b)) {
-        b = farthest_around(rc->cfr, rc->cbk, ci, cw);
-        if (!COUNT(*b) || !(b->z > f->zfar) || same_surface(&rc->rule, b->z, f->zfar))
-            b = f;
-    }
-    if (b == f) {
-        v[0] = f->r / f->w;
-        v[1] = f->g / f->w;
-        v[2] = f->b / f->w;
-        return 1;
-    }
-    a = f->cover / rc->expect;
+    if (f == b || around ||
+        (edge_blur(rc, f->z) >= rc->sharp_px &&
+         front_inside(rc->cfr, ci, cw, f, &rc->rule, rc->inside_others)))
+        a = 1.0;
+    else
+        a = f->cover / rc->expect;
     v[0] = mix(a, f->r / f->w, b->r / b->w);
     v[1] = mix(a, f->g / f->w, b->g / b->w);
     v[2] = mix(a, f->b / f->w, b->b / b->w);
@@ -785,9 +822,9 @@ static ALWAYS_INLINE void cell_behind_own(recon *rc, size_t p, size_t ci, size_t
 static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw, double v[3],
                                        view_cover *vc)
 {
-    const layer *f = &rc->fr[ci], *behind = &rc->bk[ci], *bk;
+    const layer *f = &rc->fr[ci], *bk;
     layer pool;
-    int around = 0;
+    int around;
     double a, nf = COUNT(*f) ? f->w : 0, fv[3], bv[3];
     const own_front *of = &rc->ofr[p];
     const same_rule *rule = &rc->rule;
@@ -795,35 +832,9 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
         cell_behind_own(rc, p, ci, cw, v);
         return 1;
     }
-    if (!nf) {
-        /* nothing reached the cell: inside a surface's image in this view
-         * when its neighbours have that surface in front (front_inside),
-         * which then covers it; else what lies around */
-        if (surface_around(rc->fr, ci, cw, rule, rc->inside_others, &pool))
-            f = &pool;
-        else
-            f = farthest_around(rc->fr, rc->bk, ci, cw);
-        nf = COUNT(*f) ? f->w : 0;
-        if (!nf)
-            return 0;
-        bk = f;
-    } else if (nearer_around(rc->fr, ci, cw, f, rule, rc->inside_others, &pool)) {
-        /* a nearer surface in front of its neighbours: the cell lies
-         * inside its image, though only samples of what lies behind it
-         * reached the cell */
-        bk = f;
-        f = &pool;
-        nf = f->w;
-        around = 1;
-    } else {
-        /* what lies around counts only if it is another surface, behind
-         * the front: on one surface alone the front covers the cell */
-        const layer *ar = COUNT(*behind) ? behind : farthest_around(rc->fr, rc->bk, ci, cw);
-        bk = COUNT(*behind) ? behind
-             : COUNT(*ar) && ar->z > f->zfar && !same_surface(rule, ar->z, f->zfar)
-                 ? ar
-                 : f;
-    }
+    if (!cell_layers(rc, rc->fr, rc->bk, ci, cw, &pool, &f, &bk, &around))
+        return 0;
+    nf = f->w;
     if ((f->n | bk->n) & FIXED_BIT)
         rc->fallback[p] = 1;
     if (f == bk)
