@@ -1933,6 +1933,75 @@ static void test_reach(void)
     }
 }
 
+/* A pixel whose own few samples lie farther apart in depth than one
+ * surface's (a receding floor at 4 spp) is resolved where its eight
+ * neighbours' depths fill the gaps: made-up samples, 4 a pixel, on the
+ * left a surface whose inverse depths step by 0.6 /m within a pixel (from
+ * 0.33 to 1.5 m: more than same_surface's MERGE_PX apart in every view,
+ * 1.9 px a 1/m here), each pixel's steps shifted by a ninth of a step
+ * from its neighbours' (so the nine pixels' depths step by 0.067 /m, well
+ * within it); on the right three surfaces apart in every pixel.
+ * dof_reconstruct_own_kind calls both complex; the rows resolve the left
+ * (every pixel they do not judge by the border) and keep the right (but
+ * its first column, beside the left's depths from 0.33 to 1.5 m, which
+ * join its 0.4 and 0.7 m into one surface). */
+static void test_complex_bridged(void)
+{
+    enum { W = 48, H = 16, SPP = 4 };
+    static dof_lf_sample s[W * H * SPP];
+    static float out[W * H * 4];
+    static unsigned char kinds[W * H];
+    dof_camera cam;
+    dof_reconstruct_options ro;
+    int x, y, k, n[2] = {0, 0}, own_complex[2] = {0, 0}, resolved[2] = {0, 0}, complex[2] = {0, 0};
+    if (make_camera(&cam, W, H, 2.0) != DOF_OK) {
+        EXPECT(0, "bridged: camera");
+        return;
+    }
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++)
+            for (k = 0; k < SPP; k++) {
+                dof_lf_sample *q = &s[((size_t)y * W + (size_t)x) * SPP + (size_t)k];
+                double u = (k % 2 + 0.5) / 2, v = (k / 2 + 0.5) / 2, r = cam.lens_radius * sqrt(u);
+                q->px = (float)(x + u);
+                q->py = (float)(y + v);
+                q->lx = (float)(r * cos(6.283185307179586 * v));
+                q->ly = (float)(r * sin(6.283185307179586 * v));
+                q->r = q->g = q->b = (float)(0.3 + 0.1 * k);
+                q->fixed = 0;
+                q->z = x < W / 2 ? (float)(1.0 / (3.0 - 0.6 * (k + ((x % 3) + 3 * (y % 3)) / 9.0)))
+                                 : (k == 0 ? 0.4f : k == 1 ? 0.7f : 9.0f);
+            }
+    memset(&ro, 0, sizeof ro);
+    ro.kinds = kinds;
+    if (dof_reconstruct_rows(&cam, s, SPP, &ro, 0, H, out, W, NULL) != DOF_OK) {
+        EXPECT(0, "bridged: reconstruction");
+        return;
+    }
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++) {
+            const size_t p = (size_t)y * W + (size_t)x;
+            int side = x >= W / 2;
+            /* the right's first column has the left's depths beside it,
+             * which join its 0.4 and 0.7 m */
+            if (kinds[p] == DOF_RECON_BORDER || kinds[p] == DOF_RECON_PARTIAL || x == W / 2)
+                continue;
+            n[side]++;
+            own_complex[side] += dof_reconstruct_own_kind(&cam, s + p * SPP, SPP, NULL) == DOF_RECON_COMPLEX;
+            resolved[side] += kinds[p] == DOF_RECON_RESOLVED;
+            complex[side] += kinds[p] == DOF_RECON_COMPLEX;
+        }
+    printf("bridged: a surface stepping 0.6 /m within a pixel: %d of %d pixels complex by their own "
+           "samples, %d resolved; three surfaces: %d of %d complex by their own, %d kept complex\n",
+           own_complex[0], n[0], resolved[0], own_complex[1], n[1], complex[1]);
+    EXPECT(n[0] > 100 && own_complex[0] == n[0] && resolved[0] == n[0],
+           "bridged: of %d pixels of the stepped surface %d complex by their own samples, %d resolved",
+           n[0], own_complex[0], resolved[0]);
+    EXPECT(n[1] > 100 && own_complex[1] == n[1] && complex[1] == n[1],
+           "bridged: of %d pixels of three surfaces %d complex by their own samples, %d kept complex",
+           n[1], own_complex[1], complex[1]);
+}
+
 /* dof_reconstruct_own_kind: on made-up samples of six bands of columns
  * (in focus; one surface blurred; two surfaces; three; one sample that
  * cannot move; blurred by just over a pixel), every pixel
@@ -2035,6 +2104,7 @@ int main(void)
     test_kept_share();
     test_reach();
     test_own_kind();
+    test_complex_bridged();
     test_counts_api();
     test_counts_bands();
     test_bands();

@@ -519,7 +519,8 @@ typedef enum dof_reconstruct_kind {
     DOF_RECON_SHARP = 2,      /* its own mean: sharp (sharp_pixels) */
     DOF_RECON_BORDER = 3,     /* its own mean: every view looks past the border
                                  (border_pixels) */
-    DOF_RECON_COMPLEX = 4,    /* its own mean: more than two surfaces
+    DOF_RECON_COMPLEX = 4,    /* its own mean: more than two surfaces,
+                                 with its eight neighbours' depths
                                  (complex_pixels) */
     DOF_RECON_PARTIAL = 5,    /* near the border: views and its own samples
                                  (partial_pixels) */
@@ -676,8 +677,11 @@ dof_status dof_reconstruct_defaults(const dof_reconstruct_options *opt,
  * depth_tolerance count): DOF_RECON_FIXED where a sample cannot move,
  * else DOF_RECON_SHARP where every sample moves less than sharp_px in any
  * view, else DOF_RECON_COMPLEX where they see more than two surfaces, else
- * DOF_RECON_RESOLVED.  The border's kinds (3 and 5) depend on the
- * neighbours and the image's edge and are never given, so over a pilot
+ * DOF_RECON_RESOLVED.  The rows resolve a pixel this calls complex where
+ * its eight neighbours' depths join its own into at most two surfaces (a
+ * slanted or receding surface whose few samples lie farther apart in
+ * depth than one surface's), and the border's kinds (3 and 5) depend on
+ * the neighbours and the image's edge: neither is given here, so over a pilot
  * (a part of the image traced first) the kinds and
  * dof_reconstruct_reach_sums bound what reconstruction could gain there
  * a little loosely, before the rest is traced: a renderer that finds

@@ -252,10 +252,53 @@ unsigned char dof__recon_own_kind(const dof_lf_sample *s, const float *shift, co
     return surfaces > 2 ? DOF_RECON_COMPLEX : DOF_RECON_RESOLVED;
 }
 
+/* 1 when pixel (x, y)'s own depths (sorted, n of them), which see more
+ * than two surfaces, fall into at most two once its eight neighbours'
+ * depths join them: a slanted or receding surface whose few own samples
+ * lie farther apart in depth than one surface's (same_surface) is one
+ * surface where the samples around fill the gaps, as the cells' layers
+ * grow along it (layer_join).  buf has room for the nine pixels'
+ * samples. */
+static int two_surfaces_around(const recon *rc, int x, int y, const float *own, int n, float *buf)
+{
+    const int w = rc->cam->width, h = rc->cam->height;
+    int dx, dy, m = 0, k, i, cluster = 0, last = -1, seen = 0;
+    for (dy = -1; dy <= 1; dy++)
+        for (dx = -1; dx <= 1; dx++) {
+            size_t gq;
+            const dof_lf_sample *q;
+            int c;
+            if (x + dx < 0 || x + dx >= w || y + dy < 0 || y + dy >= h)
+                continue;
+            gq = (size_t)(y + dy) * (size_t)w + (size_t)(x + dx);
+            q = rc->samples + pix_first(rc, gq);
+            c = pix_count(rc, gq);
+            for (k = 0; k < c; k++)
+                buf[m++] = q[k].z;
+        }
+    sort_floats(buf, m);
+    /* each own depth's surface: the chain of the joined depths it lies
+     * in, walked once (both lists ascending) */
+    for (i = 0, k = 0; k < n; k++) {
+        while (i < m && buf[i] < own[k]) {
+            i++;
+            if (i < m && !same_surface(&rc->rule, buf[i], buf[i - 1]))
+                cluster++;
+        }
+        if (cluster != last) {
+            last = cluster;
+            if (++seen > 2)
+                return 0;
+        }
+    }
+    return 1;
+}
+
 /* Pixel (x, y) of the image: its own kind (dof__recon_own_kind, the
- * fallback's 1, 2 or 4), its border_test, its own depths sorted, and its
- * own_front. */
-static void classify_pixel(recon *rc, int x, int y)
+ * fallback's 1, 2 or 4, a 4 resolved where its neighbours' depths join
+ * its own into two surfaces), its border_test, its own depths sorted, and
+ * its own_front. */
+static void classify_pixel(recon *rc, int x, int y, float *buf)
 {
     const dof_camera *cam = rc->cam;
     const dof_lf_sample *samples = rc->samples;
@@ -271,6 +314,9 @@ static void classify_pixel(recon *rc, int x, int y)
     rc->fallback[p] = dof__recon_own_kind(s, rc->shift + (size_t)(s - samples),
                                           rc->vshift + (size_t)(s - samples), spp, lmax, rc->sharp_px,
                                           &rc->rule, own_depths(rc, gp));
+    if (rc->fallback[p] == DOF_RECON_COMPLEX && buf &&
+        two_surfaces_around(rc, x, y, own_depths(rc, gp), spp, buf))
+        rc->fallback[p] = DOF_RECON_RESOLVED;
     /* Near the border some views would show what lies outside the image,
      * where nothing was traced: such a pixel takes those views' share of
      * the lens from its own samples (border_shares, write_pixel).  Which
@@ -293,13 +339,27 @@ static void classify_pixel(recon *rc, int x, int y)
         own_front_of(rc, p, s);
 }
 
-/* Every pixel of the band through classify_pixel. */
-static void classify_pixels(recon *rc)
+/* Every pixel of the band through classify_pixel, with room for nine
+ * pixels' samples (the most any pixel of the rows around has). */
+static dof_status classify_pixels(recon *rc)
 {
-    int x, y;
+    int x, y, most = 0;
+    const int ya = rc->y0 > 0 ? rc->y0 - 1 : 0;
+    const int yb = rc->y1 < rc->cam->height ? rc->y1 + 1 : rc->cam->height;
+    float *buf;
+    for (y = ya; y < yb; y++)
+        for (x = 0; x < rc->cam->width; x++) {
+            int c = pix_count(rc, (size_t)y * (size_t)rc->cam->width + (size_t)x);
+            most = c > most ? c : most;
+        }
+    buf = malloc(9 * (size_t)most * sizeof *buf + 1);
+    if (!buf)
+        return DOF_ERR_NO_MEMORY;
     for (y = rc->y0; y < rc->y1; y++)
         for (x = 0; x < rc->cam->width; x++)
-            classify_pixel(rc, x, y);
+            classify_pixel(rc, x, y, buf);
+    free(buf);
+    return DOF_OK;
 }
 
 /* The tiers' views: tier t has views x 4^t (at most max_views) of its
@@ -394,10 +454,10 @@ dof_status dof__recon_prepare(recon *rc)
     dof_status status = sample_shifts(rc);
     if (status == DOF_OK)
         status = band_buffers(rc);
-    if (status == DOF_OK) {
-        classify_pixels(rc);
+    if (status == DOF_OK)
+        status = classify_pixels(rc);
+    if (status == DOF_OK)
         status = tier_views(rc);
-    }
     if (status == DOF_OK) {
         border_shares(rc);
         choose_tiers(rc);
