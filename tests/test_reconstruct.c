@@ -1191,25 +1191,6 @@ static void test_hidden(void)
     dof_scene_free(sc);
 }
 
-/* test_mirror's scene, focused at FOCUS (a string): a mirror box at 0.8 m
- * showing emissive bars behind the camera, their virtual image at 2 m,
- * over a dim emissive wall at 2 m */
-#define MIRROR_SCENE(FOCUS) \
-    "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = " FOCUS ";\n" \
-    "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n" \
-    "#include \"libdof.inc\"\n" \
-    "background { rgb 0 }\n" \
-    "#default { finish { ambient 0 diffuse 0 emission 1 } }\n" \
-    "plane { z, 2 pigment { rgb 0.2 } }\n" \
-    "box { <-0.15, -0.1, 0.8>, <0.15, 0.1, 0.82> pigment { rgb 1 }\n" \
-    "  finish { ambient 0 diffuse 0 emission 0 reflection 1 } }\n" \
-    "box { <-0.32, -0.3, -0.45>, <-0.28, 0.3, -0.4> pigment { rgb <1, 0.4, 0.2> } }\n" \
-    "box { <-0.17, -0.3, -0.45>, <-0.13, 0.3, -0.4> pigment { rgb 1 } }\n" \
-    "box { <-0.02, -0.3, -0.45>, <0.02, 0.3, -0.4> pigment { rgb <0.3, 0.6, 2> } }\n" \
-    "box { <0.13, -0.3, -0.45>, <0.17, 0.3, -0.4> pigment { rgb 1.5 } }\n" \
-    "box { <0.28, -0.3, -0.45>, <0.32, 0.3, -0.4> pigment { rgb <0.4, 1, 0.3> } }\n" \
-    "box { <-0.4, 0.18, -0.43>, <0.4, 0.21, -0.38> pigment { rgb 1 } }\n"
-
 /* 9. Flat mirrors.  A camera ray whose first hit is a flat mirror shows
  * the point its reflected ray meets, which lies, unfolded through the
  * mirror, on the ray's own line at the ray parameter
@@ -1230,7 +1211,21 @@ static void test_mirror(void)
 {
     enum { W = 240, H = 180, SPP = 16, REF_SPP = 256 };
     static float uni[W * H * 4], rec[W * H * 4], ref[W * H * 4];
-    static const char text[] = MIRROR_SCENE("0.8");
+    static const char text[] =
+        "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 0.8;\n"
+        "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
+        "#include \"libdof.inc\"\n"
+        "background { rgb 0 }\n"
+        "#default { finish { ambient 0 diffuse 0 emission 1 } }\n"
+        "plane { z, 2 pigment { rgb 0.2 } }\n"
+        "box { <-0.15, -0.1, 0.8>, <0.15, 0.1, 0.82> pigment { rgb 1 }\n"
+        "  finish { ambient 0 diffuse 0 emission 0 reflection 1 } }\n"
+        "box { <-0.32, -0.3, -0.45>, <-0.28, 0.3, -0.4> pigment { rgb <1, 0.4, 0.2> } }\n"
+        "box { <-0.17, -0.3, -0.45>, <-0.13, 0.3, -0.4> pigment { rgb 1 } }\n"
+        "box { <-0.02, -0.3, -0.45>, <0.02, 0.3, -0.4> pigment { rgb <0.3, 0.6, 2> } }\n"
+        "box { <0.13, -0.3, -0.45>, <0.17, 0.3, -0.4> pigment { rgb 1.5 } }\n"
+        "box { <0.28, -0.3, -0.45>, <0.32, 0.3, -0.4> pigment { rgb <0.4, 1, 0.3> } }\n"
+        "box { <-0.4, 0.18, -0.43>, <0.4, 0.21, -0.38> pigment { rgb 1 } }\n";
     dof_scene *sc = parse(text, W, H);
     dof_camera cam;
     dof_reconstruct_stats st;
