@@ -52,17 +52,24 @@ static int failed;
         }                                                                   \
     } while (0)
 
-static dof_scene *parse(const char *text, int w, int h)
+/* Options for a w x h image, with the project's include path scenes/. */
+static dof_scene_options sized(int w, int h)
 {
     static const char *dirs[] = {"scenes"};
     dof_scene_options so;
-    dof_scene *sc = NULL;
-    dof_error err;
     memset(&so, 0, sizeof so);
     so.width = w;
     so.height = h;
     so.include_dirs = dirs;
     so.n_include_dirs = 1;
+    return so;
+}
+
+static dof_scene *parse(const char *text, int w, int h)
+{
+    dof_scene_options so = sized(w, h);
+    dof_scene *sc = NULL;
+    dof_error err;
     if (dof_scene_parse("test.pov", text, strlen(text), &so, &sc, &err) != DOF_OK) {
         char line[1200];
         dof_error_format(&err, line, sizeof line);
@@ -1346,19 +1353,13 @@ static void test_mirror_blurred(void)
 {
     enum { W = 160, H = 120, SPP = 16, REF_SPP = 256 };
     static float uni[W * H * 4], rec[W * H * 4], ref[W * H * 4];
-    static const char *dirs[] = {"scenes"};
-    dof_scene_options so;
+    dof_scene_options so = sized(W, H);
     dof_scene *sc = NULL;
     dof_error err;
     dof_camera cam;
     dof_reconstruct_stats st;
     double sums[5] = {0, 0, 0, 0, 0};
     int seed;
-    memset(&so, 0, sizeof so);
-    so.width = W;
-    so.height = H;
-    so.include_dirs = dirs;
-    so.n_include_dirs = 1;
     if (dof_scene_load("scenes/bench/mirror-blurred.pov", &so, &sc, &err) != DOF_OK)
         sc = NULL;
     if (!sc || dof_scene_make_camera(sc, W, H, &cam) != DOF_OK || !render_reference(sc, &cam, REF_SPP, ref)) {
