@@ -725,10 +725,22 @@ static ALWAYS_INLINE int cell_layers(const recon *rc, const layer *fr, const lay
     return 1;
 }
 
+/* 1 when the pixel of cell ci (of the band's grid, cw cells wide) has
+ * spp samples. */
+static ALWAYS_INLINE int even_cell(const recon *rc, size_t ci, size_t cw)
+{
+    const size_t x = (ci % cw - 1) / (size_t)rc->cells, y = (ci / cw - 1) / (size_t)rc->cells;
+    return !rc->first || pix_count(rc, ((size_t)rc->y0 + y) * rc->w + x) == rc->spp;
+}
+
 /* What flat mirrors show in cell ci (of a grid cw cells wide) of this
  * view (the content grids), resolved as any cell (cell_layers): the front
- * over its coverage (1 inside its surface's image) and what lies behind it
- * over the rest; 0 when nothing reached the cell or lies around it. */
+ * over its coverage (1 inside its surface's image, where the cell's pixel
+ * has spp samples: from an adaptive plan's other counts that read the
+ * mirror's content +0.9 % bright on bench/mirror-sharp at 64 spp, cause
+ * not found)
+ * and what lies behind it over the rest; 0 when nothing reached the cell
+ * or lies around it. */
 static ALWAYS_INLINE int content_in(const recon *rc, size_t ci, size_t cw, double v[3])
 {
     const layer *f, *b;
@@ -738,7 +750,7 @@ static ALWAYS_INLINE int content_in(const recon *rc, size_t ci, size_t cw, doubl
     if (!rc->cfr || !cell_layers(rc, rc->cfr, rc->cbk, ci, cw, &pool, &f, &b, &around))
         return 0;
     if (f == b || around ||
-        (edge_blur(rc, f->z) >= rc->sharp_px &&
+        (even_cell(rc, ci, cw) && edge_blur(rc, f->z) >= rc->sharp_px &&
          front_inside(rc->cfr, ci, cw, f, &rc->rule, rc->inside_others)))
         a = 1.0;
     else
