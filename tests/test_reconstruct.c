@@ -1328,6 +1328,35 @@ static void test_mirror(void)
     EXPECT(nring > 1000 && fabs(rx / rr - 1) < 0.01, "mirror: around its outline %+.3f %% off",
            100 * (rx / rr - 1));
     EXPECT(st.fallback_pixels == 0, "mirror: %zu pixels kept for a mirror", st.fallback_pixels);
+    /* from the plan for reconstruction's counts (fewer on the mirror
+     * where it shows nothing, more at the bars' blurred edges): the mean
+     * within 0.2 % too */
+    {
+        static uint32_t map[W * H];
+        static float prec[W * H * 4];
+        dof_render_options po;
+        double pm = 0, pr = 0;
+        memset(&po, 0, sizeof po);
+        po.spp = SPP;
+        if (dof_adaptive_plan_reconstruct(sc, &cam, &po, DOF_RECONSTRUCT_DEFAULT_MAX_VIEWS, map, NULL) !=
+            DOF_OK)
+            EXPECT(0, "mirror: plan");
+        for (seed = 1; seed <= 2; seed++) {
+            if (!render_counts(sc, &cam, SPP, (uint64_t)seed, map, NULL, 1, uni, prec, NULL, NULL)) {
+                EXPECT(0, "mirror: render from the plan");
+                break;
+            }
+            for (i = 0; i < (size_t)W * H; i++)
+                for (k = 0; k < 3; k++) {
+                    pm += prec[4 * i + (size_t)k];
+                    pr += ref[4 * i + (size_t)k];
+                }
+        }
+        printf("mirror from the plan for reconstruction at %d spp: mean %+.3f %%\n", SPP,
+               100 * (pm / pr - 1));
+        EXPECT(fabs(pm / pr - 1) < 0.002, "mirror from the plan: mean %+.3f %% off the reference",
+               100 * (pm / pr - 1));
+    }
     /* the last seed again in 3 bands: the same bits */
     if (!render_both(sc, &cam, SPP, 2, NULL, 3, uni, ref, NULL))
         EXPECT(0, "mirror: render in bands");
