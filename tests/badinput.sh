@@ -330,8 +330,10 @@ run "--margin x" doftrace 2 "^doftrace: --margin expects auto or a whole number 
     '"$DT" $C -W 32 -H 24 --reconstruct --margin x -o "$W/out.exr"'
 run "--margin without a value" doftrace 2 "^doftrace: --margin expects auto or a whole number of pixels from 0 to 16384, got nothing" \
     '"$DT" $C -W 32 -H 24 --reconstruct -o "$W/out.exr" --margin'
-run "--margin without --reconstruct" doftrace 2 "^doftrace: --views, --max-views, --margin and --fallback-below are for --reconstruct" \
+run "--margin without --reconstruct" doftrace 2 "^doftrace: --views, --max-views, --margin, --fallback-below and --first-order are for --reconstruct" \
     '"$DT" $C -W 32 -H 24 --margin 4 -o "$W/out.exr"'
+run "--first-order without --reconstruct" doftrace 2 "^doftrace: --views, --max-views, --margin, --fallback-below and --first-order are for --reconstruct" \
+    '"$DT" $C -W 32 -H 24 --first-order -o "$W/out.exr"'
 run "--margin past the side limit" doftrace 2 "^doftrace: --margin 300: the 65600 x 624 pixels traced exceed the limit of 65536 on a side" \
     '"$DT" $C -W 65000 -H 24 --reconstruct --margin 300 -o "$W/out.exr"'
 run "--margin past the pixel cap" doftrace 2 "^doftrace: --margin 300: the 16600 x 16600 pixels traced exceed the limit of 268435456 pixels" \

@@ -860,7 +860,7 @@ static void test_defaults(void)
     memset(&in, 0, sizeof in);
     EXPECT(dof_reconstruct_defaults(NULL, &out) == DOF_OK && out.views == 64 &&
                out.max_views == 256 && out.cells == 1 && out.depth_tolerance == 0.02 &&
-               out.sharp_px == 1.0 && out.seed == 0 && out.kinds == NULL,
+               out.sharp_px == 1.0 && out.seed == 0 && out.kinds == NULL && out.first_order == 0,
            "defaults of NULL: views %d max %d cells %d tol %g sharp %g", out.views, out.max_views,
            out.cells, out.depth_tolerance, out.sharp_px);
     in.views = 100;
@@ -881,9 +881,10 @@ static void test_defaults(void)
                out.max_views == 1024 && out.depth_tolerance == 0.1 && out.sharp_px == 0.25 &&
                out.cells == 2,
            "given values kept: views %d max %d", out.views, out.max_views);
-    for (i = 0; i < 9; i++) {
+    for (i = 0; i < 10; i++) {
         memset(&in, 0, sizeof in);
         switch (i) {
+        case 8: in.first_order = 2; break;
         case 0: in.views = -1; break;
         case 1: in.views = 4097; break;
         case 2: in.max_views = -1; break;
@@ -898,10 +899,10 @@ static void test_defaults(void)
         if (dof_reconstruct_defaults(&in, &out) != DOF_ERR_OUT_OF_RANGE || out.views != 0x5a5a5a5a)
             bad++;
     }
-    EXPECT(bad == 0, "defaults: %d of 9 out-of-range options accepted or *out written", bad);
+    EXPECT(bad == 0, "defaults: %d of 10 out-of-range options accepted or *out written", bad);
     EXPECT(dof_reconstruct_defaults(NULL, NULL) == DOF_ERR_NULL, "defaults: NULL out");
     printf("defaults: views 64, max_views 256 (views alone: max = views), cells 1, tolerance 0.02, "
-           "sharp 1 px; %d of 9 out-of-range options accepted\n", bad);
+           "sharp 1 px, zeroth order; %d of 10 out-of-range options accepted\n", bad);
 }
 
 /* dof_reconstruct_kept_share on samples of known variance. */
@@ -1414,6 +1415,95 @@ static void test_mirror_blurred(void)
            "blurred mirror: reconstruction's mean %+.3f %% off the reference", 100 * (sums[2] / sums[0] - 1));
     EXPECT(sums[4] < sums[3], "blurred mirror: reconstruction's RMSE %.5f not below uniform's %.5f",
            sqrt(sums[4] / (6.0 * W * H)), sqrt(sums[3] / (6.0 * W * H)));
+    dof_scene_free(sc);
+}
+
+/* 11. Smooth shading (docs/reconstruction.md, "Smooth shading"): a lit
+ * wall turned 60 degrees (bench/falloff's) in focus at its near, right
+ * end and blurred towards its far end, 200 x 150 at f/1.4, focus 1.4 m.
+ * In a view, a cell's radiance is the mean of the samples that landed in
+ * it, which land anywhere in it: where the radiance has a gradient, the
+ * mean scatters with where they fell.  Moved to the cell's centre by the
+ * gradient fitted to the pixel's own samples, it does not.  Two seeds at
+ * 16 spp against a 256-spp uniform render (jittered: its own error a few
+ * hundredths of uniform's at 16): the squared error over the pixels
+ * resolved from the views below a third of the zeroth order's (the
+ * samples' mean alone; measured 0.090), the whole image's below it
+ * (measured 0.89: the pixels kept as their own mean, sharp or near the
+ * border, hold most of it), the image mean within 0.05 % of the
+ * reference's with either; 1 and 3 bands the same bits. */
+static void test_smooth_shading(void)
+{
+    enum { W = 200, H = 150, SPP = 16, REF_SPP = 256 };
+    static float uni[W * H * 4], rec[W * H * 4], rec0[W * H * 4], rec3[W * H * 4],
+        ref[W * H * 4];
+    static unsigned char kinds[W * H];
+    const char *text = "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 1.4;\n"
+                       "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
+                       "#include \"libdof.inc\"\n"
+                       "background { rgb 0 }\n"
+                       "plane { z, 1 pigment { rgb 0.8 } rotate 60 * y }\n"
+                       "light_source { <0.4928, 0.3, 0.7464> color rgb 1.5 }\n";
+    dof_scene *sc = parse(text, W, H);
+    dof_camera cam;
+    dof_reconstruct_options ro;
+    double sums[5] = {0, 0, 0, 0, 0}, sums0[5] = {0, 0, 0, 0, 0}, res = 0, res0 = 0;
+    size_t i, nres = 0;
+    int seed, k, same = 1;
+    if (!sc || dof_scene_make_camera(sc, W, H, &cam) != DOF_OK || !render_reference(sc, &cam, REF_SPP, ref)) {
+        EXPECT(0, "smooth shading: scene or reference");
+        if (sc)
+            dof_scene_free(sc);
+        return;
+    }
+    for (seed = 1; seed <= 2; seed++) {
+        memset(&ro, 0, sizeof ro);
+        ro.kinds = kinds;
+        ro.first_order = 1;
+        if (!render_both(sc, &cam, SPP, (uint64_t)seed, &ro, 1, uni, rec, NULL)) {
+            EXPECT(0, "smooth shading: render");
+            break;
+        }
+        ro.first_order = 0;
+        ro.kinds = NULL;
+        if (!render_both(sc, &cam, SPP, (uint64_t)seed, &ro, 1, uni, rec0, NULL)) {
+            EXPECT(0, "smooth shading: render");
+            break;
+        }
+        add_sums(ref, uni, rec, (size_t)W * H, sums);
+        add_sums(ref, uni, rec0, (size_t)W * H, sums0);
+        for (i = 0; i < (size_t)W * H; i++) {
+            if (kinds[i] != DOF_RECON_RESOLVED)
+                continue;
+            nres++;
+            for (k = 0; k < 3; k++) {
+                double e = rec[4 * i + k] - ref[4 * i + k], e0 = rec0[4 * i + k] - ref[4 * i + k];
+                res += e * e;
+                res0 += e0 * e0;
+            }
+        }
+        if (seed == 1) {
+            memset(&ro, 0, sizeof ro);
+            ro.first_order = 1;
+            if (!render_both(sc, &cam, SPP, 1, &ro, 3, uni, rec3, NULL) ||
+                memcmp(rec3, rec, sizeof rec) != 0)
+                same = 0;
+        }
+    }
+    printf("smooth shading at %d spp: means reference %.5f, first order %+.4f %%, zeroth %+.4f %%; "
+           "RMSE uniform %.3g, first order %.3g, zeroth %.3g; over the %zu resolved pixels "
+           "%.3g against %.3g (ratio %.3f)\n", SPP, sums[0] / (6.0 * W * H),
+           100 * (sums[2] / sums[0] - 1), 100 * (sums0[2] / sums0[0] - 1), sqrt(sums[3] / (6.0 * W * H)),
+           sqrt(sums[4] / (6.0 * W * H)), sqrt(sums0[4] / (6.0 * W * H)), nres, res, res0, res / res0);
+    EXPECT(nres > (size_t)W * H, "smooth shading: only %zu pixels resolved over two renders", nres);
+    EXPECT(res < res0 / 3, "smooth shading: resolved pixels' squared error %.3g not below a third of "
+           "the zeroth order's %.3g", res, res0);
+    EXPECT(sums[4] < sums0[4], "smooth shading: squared error %.3g not below the zeroth order's %.3g",
+           sums[4], sums0[4]);
+    EXPECT(fabs(sums[2] / sums[0] - 1) < 0.0005 && fabs(sums0[2] / sums0[0] - 1) < 0.0005,
+           "smooth shading: means %+.4f %%, %+.4f %% off the reference", 100 * (sums[2] / sums[0] - 1),
+           100 * (sums0[2] / sums0[0] - 1));
+    EXPECT(same, "smooth shading: 1 and 3 bands differ");
     dof_scene_free(sc);
 }
 
@@ -2141,6 +2231,7 @@ int main(void)
     test_hidden();
     test_mirror();
     test_mirror_blurred();
+    test_smooth_shading();
     if (failed) {
         fprintf(stderr, "test_reconstruct: FAILED\n");
         return 1;

@@ -508,6 +508,14 @@ typedef struct dof_reconstruct_options {
                                  rows it asks for).  0 <= stats_x0 <=
                                  stats_x1 <= width, else
                                  DOF_ERR_OUT_OF_RANGE */
+    int first_order;          /* 1: a surface's radiance in a cell it covers
+                                 is its samples' mean moved to the cell's
+                                 centre by the surface's gradient, fitted to
+                                 the samples of the pixel and its neighbours
+                                 (docs/reconstruction.md, "Smooth shading":
+                                 lower error where shading is smooth, about
+                                 40 % more reconstruction time); 0
+                                 (default): the samples' mean */
 } dof_reconstruct_options;
 
 /* How dof_reconstruct_rows formed a pixel (dof_reconstruct_options.kinds);

@@ -96,6 +96,11 @@ static const char *usage_text =
     "                        them (at most N), the fewest that follow the edge\n"
     "                        at most 1.5 px apart (default 256 with the default\n"
     "                        views, else --views: one set for every pixel)\n"
+    "      --first-order     --reconstruct: a surface's radiance in a view's\n"
+    "                        cell is its samples' mean moved to the cell's\n"
+    "                        centre by the surface's gradient: lower error where\n"
+    "                        shading is smooth, about 40 % more reconstruction\n"
+    "                        time (see README)\n"
     "  -L, --include DIR     also search DIR for #include files (POV-Ray: +LDIR);\n"
     "                        after the scene's directory and every -L comes\n"
     "                        " DOF_SHARE_DIR ", then POV-Ray's\n"
@@ -258,6 +263,7 @@ static dof_reconstruct_options recon_options(const options *o)
     in.views = (int)o->views;
     in.max_views = (int)o->max_views;
     in.seed = o->seed;
+    in.first_order = o->first_order;
     if (dof_reconstruct_defaults(&in, &out) != DOF_OK)
         die(2, "--views %ld or --max-views %ld out of range", o->views, o->max_views);
     return out;
@@ -353,6 +359,8 @@ static void parse_args(int argc, char **argv, options *o)
                     next ? next : "");
             o->fallback_given = 1;
             i++;
+        } else if (!strcmp(a, "--first-order")) {
+            o->first_order = 1;
         } else if (!strcmp(a, "--views")) {
             o->views = parse_int(a, next, 1, 4096);
             i++;
@@ -409,8 +417,10 @@ static void parse_args(int argc, char **argv, options *o)
         die(2, "no scene file given (see --help)");
     if (!o->out_path)
         die(2, "no output file given: use -o OUT.exr");
-    if ((o->views || o->max_views || o->margin != -2 || o->fallback_given) && !o->reconstruct)
-        die(2, "--views, --max-views, --margin and --fallback-below are for --reconstruct");
+    if ((o->views || o->max_views || o->margin != -2 || o->fallback_given || o->first_order) &&
+        !o->reconstruct)
+        die(2, "--views, --max-views, --margin, --fallback-below and --first-order are for "
+               "--reconstruct");
     if (o->recon_plan && !(o->adaptive && o->reconstruct))
         die(2, "--reconstruction-plan is for --adaptive --reconstruct");
     if (!o->fallback_given)

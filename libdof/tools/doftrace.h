@@ -50,6 +50,7 @@ typedef struct options {
     long margin;              /* --margin N; -1: auto */
     double fallback_below;    /* --fallback-below X (0: never) */
     int fallback_given;
+    int first_order;            /* --first-order */
     unsigned long long seed;
     int quiet, adaptive, no_accel, reconstruct;
     int recon_plan;           /* --reconstruction-plan: the plan for reconstruction */

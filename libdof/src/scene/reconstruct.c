@@ -66,8 +66,11 @@ static int layer_join(layer *l, const splat *s, const same_rule *m)
 
 /* Adds a sample to a cell: the front's surface joins it; a nearer surface
  * becomes the front and the old front the layer behind; behind it, the
- * nearest surface is kept and farther ones are hidden. */
-static ALWAYS_INLINE void cell_add(layer *f, layer *b, const splat *s, const same_rule *m)
+ * nearest surface is kept and farther ones are hidden.  What became of
+ * the front: JOINED, SET (the sample alone), or 0 (the sample went
+ * behind it). */
+enum { FRONT_JOINED = 1, FRONT_SET = 2 };
+static ALWAYS_INLINE int cell_add(layer *f, layer *b, const splat *s, const same_rule *m)
 {
     if (COUNT(*f) && s->z >= f->z && s->z <= f->zfar) {
         /* within the front's depth range: layer_join's first case, the
@@ -78,23 +81,27 @@ static ALWAYS_INLINE void cell_add(layer *f, layer *b, const splat *s, const sam
         f->w += s->w;
         f->cover += s->cover;
         f->n = (f->n + 1) | s->fixed;
+        return FRONT_JOINED;
     } else if (!COUNT(*f)) {
         layer_set(f, s);
+        return FRONT_SET;
     } else if (layer_join(f, s, m)) {
-        return;
+        return FRONT_JOINED;
     } else if (s->z < f->z) {
         *b = *f;
         layer_set(f, s);
+        return FRONT_SET;
     } else if (!COUNT(*b) || (s->z < b->z && !same_surface(m, s->z, b->z))) {
         layer_set(b, s);
     } else {
         layer_join(b, s, m);
     }
+    return 0;
 }
 
 /* cell_add for a sample of weight 1 (every sample of a uniform render):
  * the same sums without the products by 1, which change no bit */
-static ALWAYS_INLINE void cell_add_unit(layer *f, layer *b, const splat *s, const same_rule *m)
+static ALWAYS_INLINE int cell_add_unit(layer *f, layer *b, const splat *s, const same_rule *m)
 {
     if (COUNT(*f) && s->z >= f->z && s->z <= f->zfar) {
         f->r += s->r;
@@ -103,8 +110,23 @@ static ALWAYS_INLINE void cell_add_unit(layer *f, layer *b, const splat *s, cons
         f->w += 1.0f;
         f->cover += s->cover;
         f->n = (f->n + 1) | s->fixed;
-    } else
-        cell_add(f, b, s, m);
+        return FRONT_JOINED;
+    }
+    return cell_add(f, b, s, m);
+}
+
+/* First order: the front of a cell whose offsets are fo (x, y) took
+ * (how, cell_add's) a sample of weight w that landed (dx, dy) cells from
+ * the cell's centre. */
+static ALWAYS_INLINE void front_offset(float *fo, int how, float w, float dx, float dy)
+{
+    if (how == FRONT_JOINED) {
+        fo[0] += dx * w;
+        fo[1] += dy * w;
+    } else if (how == FRONT_SET) {
+        fo[0] = dx * w;
+        fo[1] = dy * w;
+    }
 }
 
 /* The share of a pixel's own samples (their depths sorted, n of them) at
@@ -274,6 +296,7 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
     rc->lmax = lens_reach(cam);
     rc->rule = surface_rule(cam, rc->tol);
     rc->expect = (double)spp / (rc->cells * rc->cells);
+    rc->first_order = o->first_order;
     rc->inside_others = rc->expect <= INSIDE_EXPECT ? INSIDE_OTHERS : 0;
     rc->w = (size_t)cam->width;
     rc->npx = rc->w * (size_t)cam->height;
@@ -554,7 +577,9 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
     free(rc->sat);
     rc->sat = NULL;
     rc->cidx = malloc((size_t)rc->ngrid * (SPLAT_CHUNK + PREFETCH_AHEAD) * sizeof *rc->cidx);
-    if (!rc->cidx)
+    rc->cfx = malloc((size_t)rc->ngrid * SPLAT_CHUNK * sizeof *rc->cfx);
+    rc->cfy = malloc((size_t)rc->ngrid * SPLAT_CHUNK * sizeof *rc->cfy);
+    if (!rc->cidx || !rc->cfx || !rc->cfy)
         return DOF_ERR_NO_MEMORY;
     return DOF_OK;
 }
@@ -568,6 +593,7 @@ typedef struct splat_src {
     size_t n, nmax;
     const unsigned char *cweighted;
     layer *frs, *bks;
+    float *fos;               /* first order's offsets of the fronts, or NULL */
 } splat_src;
 
 /* Splat sample i of the list, which stands for more (or less) of its
@@ -579,7 +605,7 @@ typedef struct splat_src {
  * covers the cells its whole area moves to, not one cell at full weight
  * and its neighbours at none. */
 static void box_add(recon *rc, const splat_src *src, size_t i, const double lv[2], double cw,
-                    double ch, int32_t cwn, layer *fr, layer *bk)
+                    double ch, int32_t cwn, layer *fr, layer *bk, float *fo)
 {
     const size_t nmax = src->nmax;
     const float *spx = src->spx;
@@ -606,6 +632,7 @@ static void box_add(recon *rc, const splat_src *src, size_t i, const double lv[2
             double oy = (y1 < iy + 1 ? y1 : iy + 1) - (y0 > iy ? y0 : iy);
             size_t ci;
             splat part;
+            int how;
             if (!(ox > 0 && oy > 0) || ix + 1 < 0 || ix + 1 >= cw || iy - gy < 0 || iy - gy >= ch)
                 continue;
             ci = (size_t)(iy - gy) * (size_t)cwn + (size_t)(ix + 1);
@@ -616,7 +643,11 @@ static void box_add(recon *rc, const splat_src *src, size_t i, const double lv[2
             part.cover = (float)((double)sp->cover * ox * oy / (side * side));
             if (side >= 0.5)
                 part.fixed |= HEAVY_BIT;
-            cell_add(&fr[ci], &bk[ci], &part, &rc->rule);
+            how = cell_add(&fr[ci], &bk[ci], &part, &rc->rule);
+            if (fo)   /* the part's centre, from the cell's */
+                front_offset(fo + 2 * ci, how, part.w,
+                             (float)(((x1 < ix + 1 ? x1 : ix + 1) + (x0 > ix ? x0 : ix)) * 0.5 - (ix + 0.5)),
+                             (float)(((y1 < iy + 1 ? y1 : iy + 1) + (y0 > iy ? y0 : iy)) * 0.5 - (iy + 0.5)));
         }
 }
 
@@ -653,29 +684,46 @@ static void views_splat(recon *rc, const splat_src *src, const double (*lv)[2], 
         for (k = 0; k < nv; k++) {
             int32_t *cidx = rc->cidx + (size_t)k * (SPLAT_CHUNK + PREFETCH_AHEAD);
             layer *fr = src->frs + (size_t)k * nc, *bk = src->bks + (size_t)k * nc;
+            /* first order: where in its cell each sample landed */
+            float *fo = src->fos ? src->fos + 2 * (size_t)k * nc : NULL;
+            float *cfx = fo ? rc->cfx + (size_t)k * SPLAT_CHUNK : NULL;
+            float *cfy = fo ? rc->cfy + (size_t)k * SPLAT_CHUNK : NULL;
             dof__recon_splat_cells(n, src->nmax, src->spx + s0, lv[k][0], lv[k][1], cells, cx0, cy0,
-                                   cw, ch, cwn, dump, cidx);
+                                   cw, ch, cwn, dump, cidx, cfx, cfy);
             /* past the chunk's last cell, cell 0: fetched ahead, never joined */
             for (i = n; i < n + PREFETCH_AHEAD; i++)
                 cidx[i] = 0;
             if (!src->cweighted[s0 / SPLAT_CHUNK]) {
                 const splat *sc = sp + s0;
-                for (i = 0; i < n; i++) {
-                    const int32_t c = cidx[i];
-                    PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
-                    if (needed[c])
-                        cell_add_unit(&fr[c], &bk[c], &sc[i], &rule);
-                }
+                if (fo)
+                    for (i = 0; i < n; i++) {
+                        const int32_t c = cidx[i];
+                        PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
+                        if (needed[c])
+                            front_offset(fo + 2 * (size_t)c, cell_add_unit(&fr[c], &bk[c], &sc[i], &rule),
+                                         1.0f, cfx[i], cfy[i]);
+                    }
+                else
+                    for (i = 0; i < n; i++) {
+                        const int32_t c = cidx[i];
+                        PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
+                        if (needed[c])
+                            cell_add_unit(&fr[c], &bk[c], &sc[i], &rule);
+                    }
                 continue;
             }
             for (i = 0; i < n; i++) {
+                const int32_t c = cidx[i];
                 PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
                 if (sp[s0 + i].w != 1.0f) {
-                    box_add(rc, src, s0 + i, lv[k], cw, ch, cwn, fr, bk);
+                    box_add(rc, src, s0 + i, lv[k], cw, ch, cwn, fr, bk, fo);
                     continue;
                 }
-                if (needed[cidx[i]])
-                    cell_add(&fr[cidx[i]], &bk[cidx[i]], &sp[s0 + i], &rule);
+                if (needed[c]) {
+                    const int how = cell_add(&fr[c], &bk[c], &sp[s0 + i], &rule);
+                    if (fo)
+                        front_offset(fo + 2 * (size_t)c, how, 1.0f, cfx[i], cfy[i]);
+                }
             }
         }
     }
@@ -859,6 +907,15 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
     else
         a = f->cover / rc->expect;
     layer_radiance(rc, p, f, nf, ci, cw, fv);
+    if (rc->fo && of->hasg && a == 1.0 && f == &rc->fr[ci] && !(f->n & PORTAL_BIT) &&
+        (same_surface(rule, f->z, of->z) || same_surface(rule, f->zfar, of->zfar) ||
+         (f->z <= of->zfar && f->zfar >= of->z))) {
+        const float *gg = of->gr;
+        double mx = rc->fo[2 * ci] / f->w / rc->cells, my = rc->fo[2 * ci + 1] / f->w / rc->cells;
+        int q;
+        for (q = 0; q < 3; q++)
+            fv[q] -= gg[2 * q] * mx + gg[2 * q + 1] * my;
+    }
     if (bk == f) {
         bv[0] = fv[0];
         bv[1] = fv[1];
@@ -974,6 +1031,8 @@ static dof_status tier_pass(recon *rc, int t)
     int j;
     memset(rc->needed, 0, rc->nc + 1);
     free(rc->cidx);
+    free(rc->cfx);
+    free(rc->cfy);
     free(rc->sp);
     free(rc->cweighted);
     free(rc->spx);
@@ -981,6 +1040,7 @@ static dof_status tier_pass(recon *rc, int t)
     free(rc->ccweighted);
     free(rc->cspx);
     rc->cidx = NULL;
+    rc->cfx = rc->cfy = NULL;
     rc->sp = NULL;
     rc->cweighted = NULL;
     rc->spx = NULL;
@@ -1001,16 +1061,17 @@ static dof_status tier_pass(recon *rc, int t)
             lv[k][0] = vl[2 * (j + k)];
             lv[k][1] = vl[2 * (j + k) + 1];
         }
-        const splat_src own_list = {rc->sp, rc->spx, rc->nsp, rc->nmax, rc->cweighted, rc->frs, rc->bks};
+        const splat_src own_list = {rc->sp, rc->spx, rc->nsp, rc->nmax, rc->cweighted, rc->frs, rc->bks, rc->fos};
         views_splat(rc, &own_list, (const double (*)[2])lv, nv);
         if (rc->cfrs) {
             const splat_src content = {rc->csp, rc->cspx, rc->ncsp, rc->ncmax, rc->ccweighted,
-                                       rc->cfrs, rc->cbks};
+                                       rc->cfrs, rc->cbks, NULL};
             views_splat(rc, &content, (const double (*)[2])lv, nv);
         }
         for (k = 0; k < nv; k++) {
             rc->fr = rc->frs + (size_t)k * rc->nc;
             rc->bk = rc->bks + (size_t)k * rc->nc;
+            rc->fo = rc->fos ? rc->fos + 2 * (size_t)k * rc->nc : NULL;
             if (rc->cfrs) {
                 rc->cfr = rc->cfrs + (size_t)k * rc->nc;
                 rc->cbk = rc->cbks + (size_t)k * rc->nc;
@@ -1133,6 +1194,8 @@ static void recon_free(recon *rc)
     free(rc->probe_mirror);
     free(rc->sat);
     free(rc->cidx);
+    free(rc->cfx);
+    free(rc->cfy);
     free(rc->sp);
     free(rc->cweighted);
     free(rc->spx);
@@ -1147,6 +1210,7 @@ static void recon_free(recon *rc)
     free(rc->crange);
     free(rc->zrange);
     free(rc->needed);
+    free(rc->fos);
     free(rc->frs);
     free(rc->bks);
     free(rc->nlist);

@@ -12,11 +12,12 @@
 static ALWAYS_INLINE void splat_cells_loop(size_t n, size_t nmax, const float *spx, double lv0,
                                            double lv1, int cells, double cx0, double cy0,
                                            double cw, double ch, int32_t cwn, int32_t dump,
-                                           int32_t *cid)
+                                           int32_t *cid, float *fx, float *fy, const int offsets)
 {
     const float *restrict px = spx, *restrict py = spx + nmax, *restrict lx = spx + 2 * nmax,
                           *restrict ly = spx + 3 * nmax, *restrict sc = spx + 4 * nmax;
     int32_t *restrict out = cid;
+    float *restrict ox = fx, *restrict oy = fy;
     size_t i;
     for (i = 0; i < n; i++) {
         double c = sc[i];
@@ -26,6 +27,11 @@ static ALWAYS_INLINE void splat_cells_loop(size_t n, size_t nmax, const float *s
         int in = (qx >= 0) & (qx < cw) & (qy >= 0) & (qy < ch);
         int32_t xi = (int32_t)(in ? qx : 0.0), yi = (int32_t)(in ? qy : 0.0);
         out[i] = in ? yi * cwn + xi : dump;
+        if (offsets) {
+            /* where in the cell it landed, from the cell's centre */
+            ox[i] = in ? (float)(qx - xi - 0.5) : 0.0f;
+            oy[i] = in ? (float)(qy - yi - 0.5) : 0.0f;
+        }
     }
 }
 
@@ -36,30 +42,36 @@ static ALWAYS_INLINE void splat_cells_loop(size_t n, size_t nmax, const float *s
  * two give the same cells. */
 static void splat_cells_generic(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
                                 int cells, double cx0, double cy0, double cw, double ch,
-                                int32_t cwn, int32_t dump, int32_t *cid)
+                                int32_t cwn, int32_t dump, int32_t *cid, float *fx, float *fy)
 {
-    splat_cells_loop(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
+    if (fx)
+        splat_cells_loop(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid, fx, fy, 1);
+    else
+        splat_cells_loop(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid, NULL, NULL, 0);
 }
 
 #if DOF__AVX2_DISPATCH
 __attribute__((target("avx2")))
 static void splat_cells_avx2(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
                              int cells, double cx0, double cy0, double cw, double ch, int32_t cwn,
-                             int32_t dump, int32_t *cid)
+                             int32_t dump, int32_t *cid, float *fx, float *fy)
 {
-    splat_cells_loop(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
+    if (fx)
+        splat_cells_loop(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid, fx, fy, 1);
+    else
+        splat_cells_loop(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid, NULL, NULL, 0);
 }
 #endif
 
 void dof__recon_splat_cells(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
                             int cells, double cx0, double cy0, double cw, double ch, int32_t cwn,
-                            int32_t dump, int32_t *cid)
+                            int32_t dump, int32_t *cid, float *fx, float *fy)
 {
 #if DOF__AVX2_DISPATCH
     if (dof__cpu_has_avx2()) {
-        splat_cells_avx2(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
+        splat_cells_avx2(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid, fx, fy);
         return;
     }
 #endif
-    splat_cells_generic(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid);
+    splat_cells_generic(n, nmax, spx, lv0, lv1, cells, cx0, cy0, cw, ch, cwn, dump, cid, fx, fy);
 }

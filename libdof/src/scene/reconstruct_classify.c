@@ -6,6 +6,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 static int cmp_float(const void *a, const void *b)
 {
@@ -138,6 +139,11 @@ static dof_status band_buffers(recon *rc)
         rc->ngrid--;
     rc->fr = rc->frs = malloc((size_t)rc->ngrid * nc * sizeof *rc->frs);
     rc->bk = rc->bks = malloc((size_t)rc->ngrid * nc * sizeof *rc->bks);
+    if (rc->first_order) {
+        rc->fo = rc->fos = malloc((size_t)rc->ngrid * nc * 2 * sizeof *rc->fos);
+        if (!rc->fos)
+            return DOF_ERR_NO_MEMORY;
+    }
     if (rc->ncmax) {
         rc->cfr = rc->cfrs = malloc((size_t)rc->ngrid * nc * sizeof *rc->cfrs);
         rc->cbk = rc->cbks = malloc((size_t)rc->ngrid * nc * sizeof *rc->cbks);
@@ -163,6 +169,84 @@ static dof_status band_buffers(recon *rc)
         !rc->cover || !rc->vcov || !rc->fallback || !rc->needed || !rc->plist || !rc->nlist || !rc->bt || !rc->vpart || !rc->qlens)
         return DOF_ERR_NO_MEMORY;
     return DOF_OK;
+}
+
+/* The gradient of pixel gp's nearest surface's radiance over image
+ * position seen from the lens centre, u = p + c (l_x, -l_y) for a sample
+ * at p through lens point l moving c px per metre (each view sees the
+ * surface's radiance at u shifted by its own lens point's move): a least
+ * squares plane through the radiance of the samples of the pixel and its
+ * eight neighbours on that surface (of's depth range, or the same
+ * surface as either end), into of->gr; of->hasg = 0 where fewer than
+ * GRAD_MIN samples or a degenerate spread leave it undetermined.  Pooled
+ * over nine pixels the fit is steady at 4 spp, where a pixel's own four
+ * samples gave noise (docs/reconstruction.md, "Smooth shading"). */
+#define GRAD_MIN 8
+static void front_gradient(const recon *rc, size_t gp, own_front *of)
+{
+    const int w = (int)rc->w, h = rc->cam->height;
+    const int x = (int)(gp % rc->w), y = (int)(gp / rc->w);
+    double n = 0, su[2] = {0, 0}, sl[3] = {0, 0, 0}, suu[3] = {0, 0, 0}, sul[2][3];
+    int dx, dy, q;
+    memset(sul, 0, sizeof sul);
+    /* sums about the pixel's centre, so that the squares stay small */
+    for (dy = -1; dy <= 1; dy++)
+        for (dx = -1; dx <= 1; dx++) {
+            const int xx = x + dx, yy = y + dy;
+            size_t np, f;
+            int m, k;
+            const dof_lf_sample *s;
+            const float *sh;
+            if (xx < 0 || xx >= w || yy < 0 || yy >= h)
+                continue;
+            np = (size_t)yy * rc->w + (size_t)xx;
+            f = pix_first(rc, np);
+            m = pix_count(rc, np);
+            s = rc->samples + f;
+            sh = rc->shift + f;
+            for (k = 0; k < m; k++) {
+                double ux, uy;
+                if (dof__recon_fixed(&s[k]) || dof__recon_mirror(&s[k]) ||
+                    !((s[k].z >= of->z && s[k].z <= of->zfar) ||
+                      same_surface(&rc->rule, s[k].z, of->z) ||
+                      same_surface(&rc->rule, s[k].z, of->zfar)))
+                    continue;
+                ux = s[k].px + s[k].lx * (double)sh[k] - (x + 0.5);
+                uy = s[k].py - s[k].ly * (double)sh[k] - (y + 0.5);
+                n++;
+                su[0] += ux;
+                su[1] += uy;
+                suu[0] += ux * ux;
+                suu[1] += ux * uy;
+                suu[2] += uy * uy;
+                sl[0] += s[k].r;
+                sl[1] += s[k].g;
+                sl[2] += s[k].b;
+                sul[0][0] += ux * s[k].r;
+                sul[0][1] += ux * s[k].g;
+                sul[0][2] += ux * s[k].b;
+                sul[1][0] += uy * s[k].r;
+                sul[1][1] += uy * s[k].g;
+                sul[1][2] += uy * s[k].b;
+            }
+        }
+    if (n < GRAD_MIN)
+        return;
+    {
+        /* centred second moments */
+        const double mx = su[0] / n, my = su[1] / n;
+        const double sxx = suu[0] - n * mx * mx, sxy = suu[1] - n * mx * my,
+                     syy = suu[2] - n * my * my, det = sxx * syy - sxy * sxy;
+        /* a spread of at least a tenth of a pixel's (1/12 a side) */
+        if (!(det > 1e-2 * (n / 12) * (n / 12)))
+            return;
+        for (q = 0; q < 3; q++) {
+            const double cx = sul[0][q] - mx * sl[q], cy = sul[1][q] - my * sl[q];
+            of->gr[2 * q] = (float)((syy * cx - sxy * cy) / det);
+            of->gr[2 * q + 1] = (float)((sxx * cy - sxy * cx) / det);
+        }
+        of->hasg = 1;
+    }
 }
 
 /* The nearest surface of pixel p, whose own samples s (their depths
@@ -209,6 +293,9 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
         of->rest[k] = nr ? of->rest[k] / nr : 0;
     }
     of->has_rest = nr > 0;
+    of->hasg = 0;
+    if (rc->first_order)
+        front_gradient(rc, gp, of);
     /* a front all window shows in each view what reaches it through the
      * window; one that is part window keeps its own samples' radiance */
     of->portal = windows > 0 && plain == 0;

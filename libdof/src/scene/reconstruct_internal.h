@@ -142,6 +142,10 @@ typedef struct own_front {
     double a, f[3], rest[3];
     int has_rest;
     int portal;       /* the front's own samples are all a flat mirror's window */
+    int hasg;         /* gr holds the front's radiance gradient: */
+    float gr[6];      /* d/dx, d/dy of R, G, B over image position (px)
+                         seen from the lens centre, fitted to the front's
+                         own samples (first order) */
 } own_front;
 #define COUNT(l) ((l).n & ~(FIXED_BIT | HEAVY_BIT | PORTAL_BIT | PLAIN_BIT))
 
@@ -246,6 +250,7 @@ typedef struct recon {
     double tol, pitch, sharp_px, lmax;
     same_rule rule;
     double expect;
+    int first_order;   /* o->first_order */
     int inside_others;       /* the neighbours a cell inside a surface's
                                 image may have without it (front_inside) */
     /* every buffer */
@@ -273,6 +278,11 @@ typedef struct recon {
                                 the view being splatted or resolved: grid
                                 k of frs and bks */
     layer *frs, *bks;        /* ngrid grids of nc cells each */
+    float *fos, *fo;         /* first order: where each front's samples
+                                landed in its cell, from the cell's centre,
+                                in cells, each times its weight, summed (x,
+                                y); ngrid grids, and this view's; NULL at
+                                zeroth order */
     layer *cfr, *cbk, *cfrs, *cbks;  /* the same for what flat mirrors show
                                         (NULL without such samples) */
     int ngrid;               /* the views splatted in one pass over the
@@ -282,6 +292,7 @@ typedef struct recon {
                                 (mark_needed) */
     size_t nneed, npl;
     int32_t *sat, *cidx;     /* cidx: ngrid chunks' cells (SPLAT_CHUNK) */
+    float *cfx, *cfy;        /* where in their cells the chunks' samples landed */
     splat *sp;
     float *spx;        /* 5 arrays of the splat list: px, py, lx, ly, c */
     size_t nsp;
@@ -417,6 +428,6 @@ int dof__recon_ring_sum(const dof_lf_sample *samples, const size_t *first, int w
  * point (lv0, lv1), into cid (dump where it lands outside the grid). */
 void dof__recon_splat_cells(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
                             int cells, double cx0, double cy0, double cw, double ch, int32_t cwn,
-                            int32_t dump, int32_t *cid);
+                            int32_t dump, int32_t *cid, float *fx, float *fy);
 
 #endif

@@ -148,7 +148,7 @@ dof_status dof_reconstruct_defaults(const dof_reconstruct_options *opt,
     if (o.views < 0 || o.views > MAX_VIEWS || o.max_views < 0 || o.max_views > MAX_VIEWS ||
         o.cells < 0 || o.cells > MAX_CELLS ||
         !(o.depth_tolerance >= 0 && o.depth_tolerance <= 0.5) ||
-        !(o.sharp_px >= 0 && o.sharp_px <= 1e6))
+        !(o.sharp_px >= 0 && o.sharp_px <= 1e6) || (o.first_order != 0 && o.first_order != 1))
         return DOF_ERR_OUT_OF_RANGE;
     if (!o.max_views)
         o.max_views = o.views ? o.views : DEFAULT_MAX_VIEWS;
