@@ -514,7 +514,7 @@ typedef struct dof_reconstruct_options {
                                  the samples of the pixel and its neighbours
                                  (docs/reconstruction.md, "Smooth shading":
                                  lower error where shading is smooth, about
-                                 40 % more reconstruction time); 0
+                                 a quarter more reconstruction time); 0
                                  (default): the samples' mean */
 } dof_reconstruct_options;
 

@@ -577,9 +577,9 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
     free(rc->sat);
     rc->sat = NULL;
     rc->cidx = malloc((size_t)rc->ngrid * (SPLAT_CHUNK + PREFETCH_AHEAD) * sizeof *rc->cidx);
-    rc->cfx = malloc((size_t)rc->ngrid * SPLAT_CHUNK * sizeof *rc->cfx);
-    rc->cfy = malloc((size_t)rc->ngrid * SPLAT_CHUNK * sizeof *rc->cfy);
-    if (!rc->cidx || !rc->cfx || !rc->cfy)
+    if (rc->fos)
+        rc->cfo = malloc((size_t)rc->ngrid * 2 * SPLAT_CHUNK * sizeof *rc->cfo);
+    if (!rc->cidx || (rc->fos && !rc->cfo))
         return DOF_ERR_NO_MEMORY;
     return DOF_OK;
 }
@@ -686,10 +686,10 @@ static void views_splat(recon *rc, const splat_src *src, const double (*lv)[2], 
             layer *fr = src->frs + (size_t)k * nc, *bk = src->bks + (size_t)k * nc;
             /* first order: where in its cell each sample landed */
             float *fo = src->fos ? src->fos + 2 * (size_t)k * nc : NULL;
-            float *cfx = fo ? rc->cfx + (size_t)k * SPLAT_CHUNK : NULL;
-            float *cfy = fo ? rc->cfy + (size_t)k * SPLAT_CHUNK : NULL;
+            float *cfx = fo ? rc->cfo + (size_t)k * 2 * SPLAT_CHUNK : NULL;
+            float *cfy = fo ? cfx + SPLAT_CHUNK : NULL;
             dof__recon_splat_cells(n, src->nmax, src->spx + s0, lv[k][0], lv[k][1], cells, cx0, cy0,
-                                   cw, ch, cwn, dump, cidx, cfx, cfy);
+                                   cw, ch, cwn, dump, cidx, cfx);
             /* past the chunk's last cell, cell 0: fetched ahead, never joined */
             for (i = n; i < n + PREFETCH_AHEAD; i++)
                 cidx[i] = 0;
@@ -1031,8 +1031,7 @@ static dof_status tier_pass(recon *rc, int t)
     int j;
     memset(rc->needed, 0, rc->nc + 1);
     free(rc->cidx);
-    free(rc->cfx);
-    free(rc->cfy);
+    free(rc->cfo);
     free(rc->sp);
     free(rc->cweighted);
     free(rc->spx);
@@ -1040,7 +1039,7 @@ static dof_status tier_pass(recon *rc, int t)
     free(rc->ccweighted);
     free(rc->cspx);
     rc->cidx = NULL;
-    rc->cfx = rc->cfy = NULL;
+    rc->cfo = NULL;
     rc->sp = NULL;
     rc->cweighted = NULL;
     rc->spx = NULL;
@@ -1194,8 +1193,7 @@ static void recon_free(recon *rc)
     free(rc->probe_mirror);
     free(rc->sat);
     free(rc->cidx);
-    free(rc->cfx);
-    free(rc->cfy);
+    free(rc->cfo);
     free(rc->sp);
     free(rc->cweighted);
     free(rc->spx);

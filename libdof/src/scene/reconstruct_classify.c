@@ -294,7 +294,7 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
     }
     of->has_rest = nr > 0;
     of->hasg = 0;
-    if (rc->first_order)
+    if (rc->first_order && !of->sharp)   /* a sharp front keeps its own samples */
         front_gradient(rc, gp, of);
     /* a front all window shows in each view what reaches it through the
      * window; one that is part window keeps its own samples' radiance */

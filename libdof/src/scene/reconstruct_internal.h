@@ -292,7 +292,8 @@ typedef struct recon {
                                 (mark_needed) */
     size_t nneed, npl;
     int32_t *sat, *cidx;     /* cidx: ngrid chunks' cells (SPLAT_CHUNK) */
-    float *cfx, *cfy;        /* where in their cells the chunks' samples landed */
+    float *cfo;              /* first order: where in their cells the chunks'
+                                samples landed, x then y (2 SPLAT_CHUNK a grid) */
     splat *sp;
     float *spx;        /* 5 arrays of the splat list: px, py, lx, ly, c */
     size_t nsp;
@@ -428,6 +429,6 @@ int dof__recon_ring_sum(const dof_lf_sample *samples, const size_t *first, int w
  * point (lv0, lv1), into cid (dump where it lands outside the grid). */
 void dof__recon_splat_cells(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
                             int cells, double cx0, double cy0, double cw, double ch, int32_t cwn,
-                            int32_t dump, int32_t *cid, float *fx, float *fy);
+                            int32_t dump, int32_t *cid, float *fo);
 
 #endif
