@@ -1507,6 +1507,85 @@ static void test_smooth_shading(void)
     dof_scene_free(sc);
 }
 
+/* Stand-ins on smooth shading: the wall of test_smooth_shading traced
+ * with N = 1 and N = 4 samples in every pixel (spp 16; 4 is doftrace's
+ * margin at a quarter of spp) and reconstructed, two seeds, against the
+ * 256-spp uniform render.  Every pixel's neighbourhood sees one surface,
+ * so each is splatted as 16 stand-ins.  A stand-in that took its nearest
+ * sample's radiance unchanged showed the surface at that sample's point,
+ * not its own: the pixels resolved from the views had 0.064 (N = 1) and
+ * 0.097 (N = 4) of the N-sample render's squared error there; moved along
+ * the fitted plane of the surface's radiance, 0.0005 and 0.0019.  The test
+ * asks below a hundredth, the image's mean within 0.05 %, 1 and 3 bands
+ * the same bits. */
+static void standins_case(int n_own)
+{
+    enum { W = 200, H = 150, SPP = 16, REF_SPP = 256 };
+    static float uni[W * H * 4], rec[W * H * 4], rec3[W * H * 4], ref[W * H * 4];
+    static uint32_t counts[W * H];
+    static unsigned char kinds[W * H];
+    const char *text = "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 1.4;\n"
+                       "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
+                       "#include \"libdof.inc\"\n"
+                       "background { rgb 0 }\n"
+                       "plane { z, 1 pigment { rgb 0.8 } rotate 60 * y }\n"
+                       "light_source { <0.4928, 0.3, 0.7464> color rgb 1.5 }\n";
+    dof_scene *sc = parse(text, W, H);
+    dof_camera cam;
+    dof_reconstruct_options ro;
+    double sums[5] = {0, 0, 0, 0, 0}, res = 0, res_own = 0;
+    size_t i, nres = 0;
+    int seed, k, same = 1;
+    if (!sc || dof_scene_make_camera(sc, W, H, &cam) != DOF_OK || !render_reference(sc, &cam, REF_SPP, ref)) {
+        EXPECT(0, "stand-ins: scene or reference");
+        if (sc)
+            dof_scene_free(sc);
+        return;
+    }
+    for (i = 0; i < (size_t)W * H; i++)
+        counts[i] = (uint32_t)n_own;
+    for (seed = 1; seed <= 2; seed++) {
+        memset(&ro, 0, sizeof ro);
+        ro.kinds = kinds;
+        if (!render_counts(sc, &cam, SPP, (uint64_t)seed, counts, &ro, 1, uni, rec, NULL, NULL)) {
+            EXPECT(0, "stand-ins: render");
+            break;
+        }
+        add_sums(ref, uni, rec, (size_t)W * H, sums);
+        for (i = 0; i < (size_t)W * H; i++) {
+            if (kinds[i] != DOF_RECON_RESOLVED)
+                continue;
+            nres++;
+            for (k = 0; k < 3; k++) {
+                double e = rec[4 * i + k] - ref[4 * i + k], eu = uni[4 * i + k] - ref[4 * i + k];
+                res += e * e;
+                res_own += eu * eu;
+            }
+        }
+        if (seed == 1 && (!render_counts(sc, &cam, SPP, 1, counts, NULL, 3, uni, rec3, NULL, NULL) ||
+                          memcmp(rec3, rec, sizeof rec) != 0))
+            same = 0;
+    }
+    printf("stand-ins on smooth shading, %d sample(s) a pixel at spp %d: means reference %.5f, "
+           "the %d-sample render %+.4f %%, reconstruction %+.4f %%; over the %zu resolved pixels "
+           "squared error %.3g against the %d-sample render's %.3g (ratio %.4f)\n",
+           n_own, SPP, sums[0] / (6.0 * W * H), n_own, 100 * (sums[1] / sums[0] - 1),
+           100 * (sums[2] / sums[0] - 1), nres, res, n_own, res_own, res / res_own);
+    EXPECT(nres > (size_t)W * H, "stand-ins: only %zu pixels resolved over two renders", nres);
+    EXPECT(res < res_own / 100, "stand-ins (%d a pixel): resolved pixels' squared error %.3g not below "
+           "a hundredth of the render's own %.3g", n_own, res, res_own);
+    EXPECT(fabs(sums[2] / sums[0] - 1) < 0.0005, "stand-ins: mean %+.4f %% off the reference",
+           100 * (sums[2] / sums[0] - 1));
+    EXPECT(same, "stand-ins: 1 and 3 bands differ");
+    dof_scene_free(sc);
+}
+
+static void test_standins_smooth(void)
+{
+    standins_case(1);
+    standins_case(4);
+}
+
 /* Per-pixel counts, one band against a band a row: samples made up for a
  * 24 x 24 camera, each row at a depth whose samples move 0.5 to 2 px (a
  * row within a few of a band reaches its cells only just), some 5 % off
@@ -2232,6 +2311,7 @@ int main(void)
     test_mirror();
     test_mirror_blurred();
     test_smooth_shading();
+    test_standins_smooth();
     if (failed) {
         fprintf(stderr, "test_reconstruct: FAILED\n");
         return 1;

@@ -434,17 +434,34 @@ static void content_append(recon *rc, const dof_lf_sample *s, float vc, float we
  * only n < spp samples of its own (s, their shifts sc): a lens point and
  * an image position of its own (rank-1 lattices over the lens and the
  * pixel, shifted by numbers drawn from the seed and the pixel), and the
- * depth, radiance and shift of the pixel's own sample whose lens point is
- * nearest.  Moved into a view, a pixel's few samples land far apart (each
- * by its own lens point's offset from the view's), and a surface seen by
- * one sample a pixel is a scatter of points there, holes between them
- * that show what lies behind; spp of these, as a uniform render's
- * stratified samples would, cover it.  Exact where the pixel sees one
- * surface of one radiance from the whole lens (the adaptive plan's one-
- * sample pixels); elsewhere each of its samples stands for the part of
- * the lens nearest it. */
+ * depth and shift of the pixel's own sample whose lens point is nearest;
+ * its radiance that sample's, moved along the surface's gradient pl (a
+ * least-squares plane, dof__recon_plane's, or NULL) from the point that
+ * sample sees to the point the stand-in does, within the range of the
+ * radiance the plane was fitted to.
+ * Moved into a view, a pixel's few samples land far apart (each by its
+ * own lens point's offset from the view's), and a surface seen by one
+ * sample a pixel is a scatter of points there, holes between them that
+ * show what lies behind; spp of these, as a uniform render's stratified
+ * samples would, cover it.  Exact where the pixel sees one surface of one
+ * radiance from the whole lens (the adaptive plan's one-sample pixels),
+ * and to first order where that radiance is a plane over the pixel and
+ * its neighbours (the plane is used where it leaves at most PLANE_FIT of
+ * the radiance's variance, or where the pixel has one sample: a step
+ * across one surface, a shadow's or a texture's, is not a plane;
+ * docs/reconstruction.md, "Per-pixel counts"); elsewhere each of its
+ * samples stands for the part of the lens nearest it. */
+/* the share of the radiance's variance a plane may leave unexplained and
+ * still move a stand-in's radiance (docs/reconstruction.md) */
+#define PLANE_FIT 0.1
+typedef struct plane_fit {
+    float gr[6];      /* d/dx, d/dy of R, G, B over u (px) */
+    float lo[3], hi[3];
+    float fit[3];     /* the share of the variance it leaves */
+} plane_fit;
+
 static void stand_in(const recon *rc, size_t gp, int k, const dof_lf_sample *s, const float *sc,
-                     int n, dof_lf_sample *out, float *c)
+                     int n, const plane_fit *pl, dof_lf_sample *out, float *c)
 {
     const int spp = rc->spp;
     uint64_t h = dof_hash64(rc->o.seed ^ (0xd1b54a32d192ed03ull * (uint64_t)(gp + 1)));
@@ -460,14 +477,32 @@ static void stand_in(const recon *rc, size_t gp, int k, const dof_lf_sample *s, 
     out->px = (float)((double)(gp % rc->w) + fmod(k * 0.75487766624669276 + s3, 1.0));
     out->py = (float)((double)(gp / rc->w) + fmod(k * 0.56984029099805327 + s4, 1.0));
     *c = sc[nearest];
+    if (pl) {
+        const dof_lf_sample *o = &s[nearest];
+        /* u = p + c (l_x, -l_y), the stand-in's less its sample's */
+        const double du = ((double)out->px - o->px) + ((double)out->lx - o->lx) * (double)*c;
+        const double dv = ((double)out->py - o->py) - ((double)out->ly - o->ly) * (double)*c;
+        float *rgb[3];
+        int q;
+        rgb[0] = &out->r;
+        rgb[1] = &out->g;
+        rgb[2] = &out->b;
+        for (q = 0; q < 3; q++) {
+            double v;
+            if (!(pl->hi[q] > pl->lo[q]) || !(n == 1 || pl->fit[q] <= PLANE_FIT))
+                continue;   /* one radiance (the sample's own bits), or not a plane */
+            v = *rgb[q] + pl->gr[2 * q] * du + pl->gr[2 * q + 1] * dv;
+            *rgb[q] = (float)(v < pl->lo[q] ? pl->lo[q] : v > pl->hi[q] ? pl->hi[q] : v);
+        }
+    }
 }
 
 /* 1 when pixel gp = (x, y) and its eight neighbours all see one surface:
- * the nearest and farthest depth among their samples are one by the
- * layers' rule.  A pixel of few samples there sees that surface from its
- * whole lens (its own samples cannot tell: one sample always sees one
- * surface, on a blurred edge as well). */
-static int flat_around(const recon *rc, size_t gp)
+ * the nearest and farthest depth among their samples (into *zlo, *zhi)
+ * are one by the layers' rule.  A pixel of few samples there sees that
+ * surface from its whole lens (its own samples cannot tell: one sample
+ * always sees one surface, on a blurred edge as well). */
+static int flat_around(const recon *rc, size_t gp, float *zlo, float *zhi)
 {
     const int x = (int)(gp % rc->w), y = (int)(gp / rc->w);
     float lo = rc->zrange[2 * gp], hi = rc->zrange[2 * gp + 1];
@@ -481,6 +516,8 @@ static int flat_around(const recon *rc, size_t gp)
             lo = rc->zrange[2 * q] < lo ? rc->zrange[2 * q] : lo;
             hi = rc->zrange[2 * q + 1] > hi ? rc->zrange[2 * q + 1] : hi;
         }
+    *zlo = lo;
+    *zhi = hi;
     return lo == hi || same_surface(&rc->rule, lo, hi);
 }
 
@@ -544,12 +581,15 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
             const float weight = rc->first && n != rc->spp ? (float)((double)rc->spp / n) : 1.0f;
             const double margin = weight != 1.0f ? square_half(rc, weight) + 1 : 0;
             const size_t first = pix_first(rc, gp), last = first + (size_t)n;
-            if (n < rc->spp && flat_around(rc, gp)) {
+            float zlo, zhi;
+            if (n < rc->spp && flat_around(rc, gp, &zlo, &zhi)) {
+                plane_fit pl;
+                const int hasg = dof__recon_plane(rc, gp, zlo, zhi, pl.gr, pl.lo, pl.hi, pl.fit);
                 int k;
                 for (k = 0; k < rc->spp; k++) {
                     dof_lf_sample t;
                     float c;
-                    stand_in(rc, gp, k, rc->samples + first, rc->shift + first, n, &t, &c);
+                    stand_in(rc, gp, k, rc->samples + first, rc->shift + first, n, hasg ? &pl : NULL, &t, &c);
                     if (lands_needed(rc, &t, c, lxa, lxb, lya, lyb, 0))
                         splat_append(rc, &t, c, 1.0f, dof__recon_seen_weight(rc, &t, c));
                     if (dof__recon_mirror(&t)) {

@@ -4,6 +4,7 @@
  * border and each pixel's tier (dof_scene.h; docs/reconstruction.md). */
 #include "reconstruct_internal.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -171,22 +172,27 @@ static dof_status band_buffers(recon *rc)
     return DOF_OK;
 }
 
-/* The gradient of pixel gp's nearest surface's radiance over image
- * position seen from the lens centre, u = p + c (l_x, -l_y) for a sample
- * at p through lens point l moving c px per metre (each view sees the
- * surface's radiance at u shifted by its own lens point's move): a least
- * squares plane through the radiance of the samples of the pixel and its
- * eight neighbours on that surface (of's depth range, or the same
- * surface as either end), into of->gr; of->hasg = 0 where fewer than
- * GRAD_MIN samples or a degenerate spread leave it undetermined.  Pooled
- * over nine pixels the fit is steady at 4 spp, where a pixel's own four
- * samples gave noise (docs/reconstruction.md, "Smooth shading"). */
+/* The gradient of the radiance of a surface (the depths [z, zfar], or the
+ * same surface as either end) over image position seen from the lens
+ * centre, u = p + c (l_x, -l_y) for a sample at p through lens point l
+ * moving c px per metre (each view sees the surface's radiance at u
+ * shifted by its own lens point's move), about the centre of pixel gp: a
+ * least squares plane through the radiance of the samples of the pixel
+ * and its eight neighbours on that surface, into gr (d/dx, d/dy of R, G,
+ * B), the least and greatest radiance among them into lo and hi, and
+ * the share of the radiance's variance the plane leaves unexplained into
+ * fit (each may be NULL).  0 where fewer than GRAD_MIN samples or a degenerate
+ * spread leave it undetermined.  Pooled over nine pixels the fit is steady
+ * at 4 spp, where a pixel's own four samples gave noise
+ * (docs/reconstruction.md, "Smooth shading"). */
 #define GRAD_MIN 8
-static void front_gradient(const recon *rc, size_t gp, own_front *of)
+int dof__recon_plane(const recon *rc, size_t gp, float z, float zfar, float gr[6], float lo[3], float hi[3],
+                     float fit[3])
 {
     const int w = (int)rc->w, h = rc->cam->height;
     const int x = (int)(gp % rc->w), y = (int)(gp / rc->w);
-    double n = 0, su[2] = {0, 0}, sl[3] = {0, 0, 0}, suu[3] = {0, 0, 0}, sul[2][3];
+    double n = 0, su[2] = {0, 0}, sl[3] = {0, 0, 0}, suu[3] = {0, 0, 0}, sul[2][3], sll[3] = {0, 0, 0};
+    float mn[3] = {FLT_MAX, FLT_MAX, FLT_MAX}, mx3[3] = {-FLT_MAX, -FLT_MAX, -FLT_MAX};
     int dx, dy, q;
     memset(sul, 0, sizeof sul);
     /* sums about the pixel's centre, so that the squares stay small */
@@ -207,9 +213,8 @@ static void front_gradient(const recon *rc, size_t gp, own_front *of)
             for (k = 0; k < m; k++) {
                 double ux, uy;
                 if (dof__recon_fixed(&s[k]) || dof__recon_mirror(&s[k]) ||
-                    !((s[k].z >= of->z && s[k].z <= of->zfar) ||
-                      same_surface(&rc->rule, s[k].z, of->z) ||
-                      same_surface(&rc->rule, s[k].z, of->zfar)))
+                    !((s[k].z >= z && s[k].z <= zfar) || same_surface(&rc->rule, s[k].z, z) ||
+                      same_surface(&rc->rule, s[k].z, zfar)))
                     continue;
                 ux = s[k].px + s[k].lx * (double)sh[k] - (x + 0.5);
                 uy = s[k].py - s[k].ly * (double)sh[k] - (y + 0.5);
@@ -222,16 +227,25 @@ static void front_gradient(const recon *rc, size_t gp, own_front *of)
                 sl[0] += s[k].r;
                 sl[1] += s[k].g;
                 sl[2] += s[k].b;
+                sll[0] += (double)s[k].r * s[k].r;
+                sll[1] += (double)s[k].g * s[k].g;
+                sll[2] += (double)s[k].b * s[k].b;
                 sul[0][0] += ux * s[k].r;
                 sul[0][1] += ux * s[k].g;
                 sul[0][2] += ux * s[k].b;
                 sul[1][0] += uy * s[k].r;
                 sul[1][1] += uy * s[k].g;
                 sul[1][2] += uy * s[k].b;
+                mn[0] = s[k].r < mn[0] ? s[k].r : mn[0];
+                mn[1] = s[k].g < mn[1] ? s[k].g : mn[1];
+                mn[2] = s[k].b < mn[2] ? s[k].b : mn[2];
+                mx3[0] = s[k].r > mx3[0] ? s[k].r : mx3[0];
+                mx3[1] = s[k].g > mx3[1] ? s[k].g : mx3[1];
+                mx3[2] = s[k].b > mx3[2] ? s[k].b : mx3[2];
             }
         }
     if (n < GRAD_MIN)
-        return;
+        return 0;
     {
         /* centred second moments */
         const double mx = su[0] / n, my = su[1] / n;
@@ -239,13 +253,24 @@ static void front_gradient(const recon *rc, size_t gp, own_front *of)
                      syy = suu[2] - n * my * my, det = sxx * syy - sxy * sxy;
         /* a spread of at least a tenth of a pixel's (1/12 a side) */
         if (!(det > 1e-2 * (n / 12) * (n / 12)))
-            return;
+            return 0;
         for (q = 0; q < 3; q++) {
             const double cx = sul[0][q] - mx * sl[q], cy = sul[1][q] - my * sl[q];
-            of->gr[2 * q] = (float)((syy * cx - sxy * cy) / det);
-            of->gr[2 * q + 1] = (float)((sxx * cy - sxy * cx) / det);
+            gr[2 * q] = (float)((syy * cx - sxy * cy) / det);
+            gr[2 * q + 1] = (float)((sxx * cy - sxy * cx) / det);
+            if (lo)
+                lo[q] = mn[q];
+            if (hi)
+                hi[q] = mx3[q];
+            if (fit) {
+                /* the share of the radiance's variance about its mean the
+                 * plane leaves: 0 on a plane, 1 where it explains nothing */
+                const double sst = sll[q] - sl[q] * sl[q] / n;
+                const double rss = sst - (gr[2 * q] * cx + gr[2 * q + 1] * cy);
+                fit[q] = sst > 0 ? (float)(rss > 0 ? rss / sst : 0) : 0.0f;
+            }
         }
-        of->hasg = 1;
+        return 1;
     }
 }
 
@@ -295,7 +320,7 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
     of->has_rest = nr > 0;
     of->hasg = 0;
     if (rc->first_order && !of->sharp)   /* a sharp front keeps its own samples */
-        front_gradient(rc, gp, of);
+        of->hasg = dof__recon_plane(rc, gp, of->z, of->zfar, of->gr, NULL, NULL, NULL);
     /* a front all window shows in each view what reaches it through the
      * window; one that is part window keeps its own samples' radiance */
     of->portal = windows > 0 && plain == 0;

@@ -413,6 +413,8 @@ int dof__recon_own_sum(const dof_lf_sample *s, int spp, const border_test *t, do
  * its nearest surface's coverage taken from the rays within reach
  * (reconstruct_cover.c): v gains (a_rays - a_views) (front - beside). */
 void dof__recon_cover(const recon *rc, size_t p, int x, int y, double v[3]);
+int dof__recon_plane(const recon *rc, size_t gp, float z, float zfar, float gr[6], float lo[3], float hi[3],
+                     float fit[3]);
 /* The variance of the mean of n samples' radiance (the unbiased sample
  * variance of R, G and B over n, averaged over the three) into *v; 0 (and
  * *v untouched) where it tells none: n < 2, or a radiance saturated to
