@@ -1586,6 +1586,67 @@ static void test_standins_smooth(void)
     standins_case(4);
 }
 
+/* A far card's blurred edge over what lies beyond it (no hit), which
+ * moves as the card does, so that the two count as one surface: 320 x
+ * 120, the card 50 m away, focus 0.5 m, f/3.5, its edge blurred over
+ * about 7 px; the pixels within 12 px of the edge traced with 4 samples
+ * (spp 16; the rest 16, as where doftrace's margin meets such an edge),
+ * four seeds, against a 256-spp uniform render; each column's mean error
+ * over the rows.  Splatted as stand-ins, each copying the sample nearest
+ * its lens point, those pixels put the step between card and background
+ * at the wrong lens points: the worst column read 0.045 off (and a
+ * doftrace render of such a card whose edge lies on the image's border,
+ * through its margin, up to 0.030 dark).  Their radiance is no plane, so
+ * they are splatted as squares of their share instead: measured 0.0038,
+ * and 0.0046 with every pixel at 16 samples, which is noise.  The test
+ * asks every column within 0.012. */
+static void test_standins_step(void)
+{
+    enum { W = 320, H = 120, SPP = 16, REF_SPP = 256, SEEDS = 4, EDGE = 224, BAND = 12 };
+    static float uni[W * H * 4], rec[W * H * 4], ref[W * H * 4];
+    static uint32_t counts[W * H];
+    static double col[2][W];
+    const char *text = "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 3.5; #declare DOF_Focus = 0.5;\n"
+                       "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
+                       "#include \"libdof.inc\"\n"
+                       "background { rgb 0 }\n"
+                       "#declare S_ = DOF_FilmH / (DOF_Focal * image_height) * 50;\n"
+                       "box { <-100 * S_, -image_height * S_, 50>, <(224 - image_width / 2) * S_, image_height * S_, 50.001>\n"
+                       "  pigment { rgb 1 } finish { ambient 0 diffuse 0 emission 1 } }\n";
+    dof_scene *sc = parse(text, W, H);
+    dof_camera cam;
+    double worst[2] = {0, 0};
+    size_t i;
+    int pass, seed, x, y;
+    if (!sc || dof_scene_make_camera(sc, W, H, &cam) != DOF_OK || !render_reference(sc, &cam, REF_SPP, ref)) {
+        EXPECT(0, "step: scene or reference");
+        if (sc)
+            dof_scene_free(sc);
+        return;
+    }
+    for (pass = 0; pass < 2; pass++) {
+        for (i = 0; i < (size_t)W * H; i++)
+            counts[i] = pass == 0 && abs((int)(i % W) - EDGE) <= BAND ? 4 : SPP;
+        for (seed = 1; seed <= SEEDS; seed++) {
+            if (!render_counts(sc, &cam, SPP, (uint64_t)seed, counts, NULL, 1, uni, rec, NULL, NULL)) {
+                EXPECT(0, "step: render");
+                dof_scene_free(sc);
+                return;
+            }
+            for (y = 0; y < H; y++)
+                for (x = 0; x < W; x++)
+                    col[pass][x] += (rec[4 * ((size_t)y * W + x)] - ref[4 * ((size_t)y * W + x)]) /
+                                    ((double)H * SEEDS);
+        }
+        for (x = EDGE - 2 * BAND; x <= EDGE + 2 * BAND; x++)
+            worst[pass] = fmax(worst[pass], fabs(col[pass][x]));
+    }
+    printf("a far card's edge, pixels of 4 samples around it: worst column %.4f off (every pixel at 16: "
+           "%.4f)\n", worst[0], worst[1]);
+    EXPECT(worst[0] < 0.012, "step: a column %.4f off (every pixel at 16: %.4f)", worst[0], worst[1]);
+    dof_scene_free(sc);
+}
+
 /* Per-pixel counts, one band against a band a row: samples made up for a
  * 24 x 24 camera, each row at a depth whose samples move 0.5 to 2 px (a
  * row within a few of a band reaches its cells only just), some 5 % off
@@ -2312,6 +2373,7 @@ int main(void)
     test_mirror_blurred();
     test_smooth_shading();
     test_standins_smooth();
+    test_standins_step();
     if (failed) {
         fprintf(stderr, "test_reconstruct: FAILED\n");
         return 1;

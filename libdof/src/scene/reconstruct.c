@@ -446,19 +446,31 @@ static void content_append(recon *rc, const dof_lf_sample *s, float vc, float we
  * samples would, cover it.  Exact where the pixel sees one surface of one
  * radiance from the whole lens (the adaptive plan's one-sample pixels),
  * and to first order where that radiance is a plane over the pixel and
- * its neighbours (the plane is used where it leaves at most PLANE_FIT of
- * the radiance's variance, or where the pixel has one sample: a step
- * across one surface, a shadow's or a texture's, is not a plane;
- * docs/reconstruction.md, "Per-pixel counts"); elsewhere each of its
- * samples stands for the part of the lens nearest it. */
+ * its neighbours (docs/reconstruction.md, "Stand-ins on smooth shading").
+ * Only such pixels take stand-ins (splat_list): where the radiance steps
+ * across what the depths call one surface (a far card's edge over the
+ * background, a shadow, a texture), a stand-in copying the sample nearest
+ * its lens point shows the step at the wrong lens points, and the pixel's
+ * own samples are splatted as squares of their share instead. */
 /* the share of the radiance's variance a plane may leave unexplained and
- * still move a stand-in's radiance (docs/reconstruction.md) */
+ * still stand for the radiance around a pixel (docs/reconstruction.md) */
 #define PLANE_FIT 0.1
 typedef struct plane_fit {
     float gr[6];      /* d/dx, d/dy of R, G, B over u (px) */
     float lo[3], hi[3];
     float fit[3];     /* the share of the variance it leaves */
 } plane_fit;
+
+/* 1 when the plane pl leaves at most PLANE_FIT of each channel's variance
+ * (or the channel has one radiance) */
+static int planar(const plane_fit *pl)
+{
+    int q;
+    for (q = 0; q < 3; q++)
+        if (pl->hi[q] > pl->lo[q] && !(pl->fit[q] <= PLANE_FIT))
+            return 0;
+    return 1;
+}
 
 static void stand_in(const recon *rc, size_t gp, int k, const dof_lf_sample *s, const float *sc,
                      int n, const plane_fit *pl, dof_lf_sample *out, float *c)
@@ -489,8 +501,8 @@ static void stand_in(const recon *rc, size_t gp, int k, const dof_lf_sample *s, 
         rgb[2] = &out->b;
         for (q = 0; q < 3; q++) {
             double v;
-            if (!(pl->hi[q] > pl->lo[q]) || !(n == 1 || pl->fit[q] <= PLANE_FIT))
-                continue;   /* one radiance (the sample's own bits), or not a plane */
+            if (!(pl->hi[q] > pl->lo[q]))
+                continue;   /* one radiance: the sample's own bits */
             v = *rgb[q] + pl->gr[2 * q] * du + pl->gr[2 * q + 1] * dv;
             *rgb[q] = (float)(v < pl->lo[q] ? pl->lo[q] : v > pl->hi[q] ? pl->hi[q] : v);
         }
@@ -582,9 +594,12 @@ static dof_status splat_list(recon *rc, const double *vl, int tv)
             const double margin = weight != 1.0f ? square_half(rc, weight) + 1 : 0;
             const size_t first = pix_first(rc, gp), last = first + (size_t)n;
             float zlo, zhi;
-            if (n < rc->spp && flat_around(rc, gp, &zlo, &zhi)) {
-                plane_fit pl;
-                const int hasg = dof__recon_plane(rc, gp, zlo, zhi, pl.gr, pl.lo, pl.hi, pl.fit);
+            plane_fit pl;
+            int hasg = 0;
+            /* stand-ins where the neighbourhood sees one surface whose
+             * radiance is a plane (or too few samples to tell) */
+            if (n < rc->spp && flat_around(rc, gp, &zlo, &zhi) &&
+                (!(hasg = dof__recon_plane(rc, gp, zlo, zhi, pl.gr, pl.lo, pl.hi, pl.fit)) || planar(&pl))) {
                 int k;
                 for (k = 0; k < rc->spp; k++) {
                     dof_lf_sample t;
