@@ -1418,6 +1418,46 @@ static void test_mirror_blurred(void)
     dof_scene_free(sc);
 }
 
+/* The lit wall of the smooth-shading cases (bench/falloff's), parsed for
+ * a w x h camera into *cam, and its uniform reference at ref_spp into
+ * ref; NULL (and a failed check named by what) when that failed. */
+static dof_scene *wall_scene(int w, int h, dof_camera *cam, int ref_spp, float *ref, const char *what)
+{
+    const char *text = "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 1.4;\n"
+                       "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
+                       "#include \"libdof.inc\"\n"
+                       "background { rgb 0 }\n"
+                       "plane { z, 1 pigment { rgb 0.8 } rotate 60 * y }\n"
+                       "light_source { <0.4928, 0.3, 0.7464> color rgb 1.5 }\n";
+    dof_scene *sc = parse(text, w, h);
+    if (!sc || dof_scene_make_camera(sc, w, h, cam) != DOF_OK || !render_reference(sc, cam, ref_spp, ref)) {
+        EXPECT(0, "%s: scene or reference", what);
+        if (sc)
+            dof_scene_free(sc);
+        return NULL;
+    }
+    return sc;
+}
+
+/* Over the n pixels whose kind is DOF_RECON_RESOLVED: the squared errors
+ * of a and b against ref added to *sa and *sb, their count to *nres. */
+static void resolved_sums(const unsigned char *kinds, const float *ref, const float *a, const float *b,
+                          size_t n, double *sa, double *sb, size_t *nres)
+{
+    size_t i;
+    int k;
+    for (i = 0; i < n; i++) {
+        if (kinds[i] != DOF_RECON_RESOLVED)
+            continue;
+        ++*nres;
+        for (k = 0; k < 3; k++) {
+            double ea = a[4 * i + k] - ref[4 * i + k], eb = b[4 * i + k] - ref[4 * i + k];
+            *sa += ea * ea;
+            *sb += eb * eb;
+        }
+    }
+}
+
 /* 11. Smooth shading (docs/reconstruction.md, "Smooth shading"): a lit
  * wall turned 60 degrees (bench/falloff's) in focus at its near, right
  * end and blurred towards its far end, 200 x 150 at f/1.4, focus 1.4 m.
@@ -1438,24 +1478,14 @@ static void test_smooth_shading(void)
     static float uni[W * H * 4], rec[W * H * 4], rec0[W * H * 4], rec3[W * H * 4],
         ref[W * H * 4];
     static unsigned char kinds[W * H];
-    const char *text = "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 1.4;\n"
-                       "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
-                       "#include \"libdof.inc\"\n"
-                       "background { rgb 0 }\n"
-                       "plane { z, 1 pigment { rgb 0.8 } rotate 60 * y }\n"
-                       "light_source { <0.4928, 0.3, 0.7464> color rgb 1.5 }\n";
-    dof_scene *sc = parse(text, W, H);
     dof_camera cam;
+    dof_scene *sc = wall_scene(W, H, &cam, REF_SPP, ref, "smooth shading");
     dof_reconstruct_options ro;
     double sums[5] = {0, 0, 0, 0, 0}, sums0[5] = {0, 0, 0, 0, 0}, res = 0, res0 = 0;
-    size_t i, nres = 0;
-    int seed, k, same = 1;
-    if (!sc || dof_scene_make_camera(sc, W, H, &cam) != DOF_OK || !render_reference(sc, &cam, REF_SPP, ref)) {
-        EXPECT(0, "smooth shading: scene or reference");
-        if (sc)
-            dof_scene_free(sc);
+    size_t nres = 0;
+    int seed, same = 1;
+    if (!sc)
         return;
-    }
     for (seed = 1; seed <= 2; seed++) {
         memset(&ro, 0, sizeof ro);
         ro.kinds = kinds;
@@ -1472,16 +1502,7 @@ static void test_smooth_shading(void)
         }
         add_sums(ref, uni, rec, (size_t)W * H, sums);
         add_sums(ref, uni, rec0, (size_t)W * H, sums0);
-        for (i = 0; i < (size_t)W * H; i++) {
-            if (kinds[i] != DOF_RECON_RESOLVED)
-                continue;
-            nres++;
-            for (k = 0; k < 3; k++) {
-                double e = rec[4 * i + k] - ref[4 * i + k], e0 = rec0[4 * i + k] - ref[4 * i + k];
-                res += e * e;
-                res0 += e0 * e0;
-            }
-        }
+        resolved_sums(kinds, ref, rec, rec0, (size_t)W * H, &res, &res0, &nres);
         if (seed == 1) {
             memset(&ro, 0, sizeof ro);
             ro.first_order = 1;
@@ -1524,24 +1545,14 @@ static void standins_case(int n_own)
     static float uni[W * H * 4], rec[W * H * 4], rec3[W * H * 4], ref[W * H * 4];
     static uint32_t counts[W * H];
     static unsigned char kinds[W * H];
-    const char *text = "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 1.4;\n"
-                       "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
-                       "#include \"libdof.inc\"\n"
-                       "background { rgb 0 }\n"
-                       "plane { z, 1 pigment { rgb 0.8 } rotate 60 * y }\n"
-                       "light_source { <0.4928, 0.3, 0.7464> color rgb 1.5 }\n";
-    dof_scene *sc = parse(text, W, H);
     dof_camera cam;
+    dof_scene *sc = wall_scene(W, H, &cam, REF_SPP, ref, "stand-ins");
     dof_reconstruct_options ro;
     double sums[5] = {0, 0, 0, 0, 0}, res = 0, res_own = 0;
     size_t i, nres = 0;
-    int seed, k, same = 1;
-    if (!sc || dof_scene_make_camera(sc, W, H, &cam) != DOF_OK || !render_reference(sc, &cam, REF_SPP, ref)) {
-        EXPECT(0, "stand-ins: scene or reference");
-        if (sc)
-            dof_scene_free(sc);
+    int seed, same = 1;
+    if (!sc)
         return;
-    }
     for (i = 0; i < (size_t)W * H; i++)
         counts[i] = (uint32_t)n_own;
     for (seed = 1; seed <= 2; seed++) {
@@ -1552,16 +1563,7 @@ static void standins_case(int n_own)
             break;
         }
         add_sums(ref, uni, rec, (size_t)W * H, sums);
-        for (i = 0; i < (size_t)W * H; i++) {
-            if (kinds[i] != DOF_RECON_RESOLVED)
-                continue;
-            nres++;
-            for (k = 0; k < 3; k++) {
-                double e = rec[4 * i + k] - ref[4 * i + k], eu = uni[4 * i + k] - ref[4 * i + k];
-                res += e * e;
-                res_own += eu * eu;
-            }
-        }
+        resolved_sums(kinds, ref, rec, uni, (size_t)W * H, &res, &res_own, &nres);
         if (seed == 1 && (!render_counts(sc, &cam, SPP, 1, counts, NULL, 3, uni, rec3, NULL, NULL) ||
                           memcmp(rec3, rec, sizeof rec) != 0))
             same = 0;
