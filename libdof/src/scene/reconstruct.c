@@ -489,7 +489,9 @@ static void stand_in(const recon *rc, size_t gp, int k, const dof_lf_sample *s, 
     out->px = (float)((double)(gp % rc->w) + fmod(k * 0.75487766624669276 + s3, 1.0));
     out->py = (float)((double)(gp / rc->w) + fmod(k * 0.56984029099805327 + s4, 1.0));
     *c = sc[nearest];
-    if (pl) {
+    /* the plane is the plain samples' (dof__recon_plane): not what a
+     * mirror shows, nor what cannot move */
+    if (pl && !dof__recon_mirror(out) && !dof__recon_fixed(out)) {
         const dof_lf_sample *o = &s[nearest];
         /* u = p + c (l_x, -l_y), the stand-in's less its sample's */
         const double du = ((double)out->px - o->px) + ((double)out->lx - o->lx) * (double)*c;
