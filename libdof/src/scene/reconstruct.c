@@ -296,7 +296,6 @@ static void recon_params(recon *rc, const dof_camera *cam, const dof_lf_sample *
     rc->lmax = lens_reach(cam);
     rc->rule = surface_rule(cam, rc->tol);
     rc->expect = (double)spp / (rc->cells * rc->cells);
-    rc->first_order = o->first_order;
     rc->inside_others = rc->expect <= INSIDE_EXPECT ? INSIDE_OTHERS : 0;
     rc->w = (size_t)cam->width;
     rc->npx = rc->w * (size_t)cam->height;
@@ -492,12 +491,14 @@ static void stand_in(const recon *rc, size_t gp, int k, const dof_lf_sample *s, 
     /* the plane is the plain samples' (dof__recon_plane): not what a
      * mirror shows, nor what cannot move */
     if (pl && !dof__recon_mirror(out) && !dof__recon_fixed(out)) {
-        const dof_lf_sample *o = &s[nearest];
-        /* u = p + c (l_x, -l_y), the stand-in's less its sample's */
-        const double du = ((double)out->px - o->px) + ((double)out->lx - o->lx) * (double)*c;
-        const double dv = ((double)out->py - o->py) - ((double)out->ly - o->ly) * (double)*c;
+        double u[2], us[2], du, dv;
         float *rgb[3];
         int q;
+        /* from the point its sample sees to its own */
+        centre_view(out, *c, u);
+        centre_view(&s[nearest], *c, us);
+        du = u[0] - us[0];
+        dv = u[1] - us[1];
         rgb[0] = &out->r;
         rgb[1] = &out->g;
         rgb[2] = &out->b;

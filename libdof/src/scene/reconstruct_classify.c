@@ -140,7 +140,7 @@ static dof_status band_buffers(recon *rc)
         rc->ngrid--;
     rc->fr = rc->frs = malloc((size_t)rc->ngrid * nc * sizeof *rc->frs);
     rc->bk = rc->bks = malloc((size_t)rc->ngrid * nc * sizeof *rc->bks);
-    if (rc->first_order) {
+    if (rc->o.first_order) {
         rc->fo = rc->fos = malloc((size_t)rc->ngrid * nc * 2 * sizeof *rc->fos);
         if (!rc->fos)
             return DOF_ERR_NO_MEMORY;
@@ -211,13 +211,14 @@ int dof__recon_plane(const recon *rc, size_t gp, float z, float zfar, float gr[6
             s = rc->samples + f;
             sh = rc->shift + f;
             for (k = 0; k < m; k++) {
-                double ux, uy;
+                double u[2], ux, uy;
                 if (dof__recon_fixed(&s[k]) || dof__recon_mirror(&s[k]) ||
                     !((s[k].z >= z && s[k].z <= zfar) || same_surface(&rc->rule, s[k].z, z) ||
                       same_surface(&rc->rule, s[k].z, zfar)))
                     continue;
-                ux = s[k].px + s[k].lx * (double)sh[k] - (x + 0.5);
-                uy = s[k].py - s[k].ly * (double)sh[k] - (y + 0.5);
+                centre_view(&s[k], sh[k], u);
+                ux = u[0] - (x + 0.5);
+                uy = u[1] - (y + 0.5);
                 n++;
                 su[0] += ux;
                 su[1] += uy;
@@ -319,7 +320,7 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
     }
     of->has_rest = nr > 0;
     of->hasg = 0;
-    if (rc->first_order && !of->sharp)   /* a sharp front keeps its own samples */
+    if (rc->o.first_order && !of->sharp)   /* a sharp front keeps its own samples */
         of->hasg = dof__recon_plane(rc, gp, of->z, of->zfar, of->gr, NULL, NULL, NULL);
     /* a front all window shows in each view what reaches it through the
      * window; one that is part window keeps its own samples' radiance */

@@ -144,8 +144,8 @@ typedef struct own_front {
     int portal;       /* the front's own samples are all a flat mirror's window */
     int hasg;         /* gr holds the front's radiance gradient: */
     float gr[6];      /* d/dx, d/dy of R, G, B over image position (px)
-                         seen from the lens centre, fitted to the front's
-                         own samples (first order) */
+                         seen from the lens centre, fitted to the samples
+                         of the pixel and its neighbours (first order) */
 } own_front;
 #define COUNT(l) ((l).n & ~(FIXED_BIT | HEAVY_BIT | PORTAL_BIT | PLAIN_BIT))
 
@@ -174,6 +174,16 @@ static inline int same_surface(const same_rule *m, double z1, double z2)
 {
     return (z1 <= z2 * (1.0 + m->tol) && z1 >= z2 * (1.0 - m->tol)) ||
            fabs(1.0 / z1 - 1.0 / z2) * m->k < MERGE_PX;
+}
+
+/* Where sample s, moving c px per unit of lens coordinate, shows its
+ * surface seen from the lens centre: u = p + c (l_x, -l_y), into u (px;
+ * each view sees the surface's radiance at u shifted by its own lens
+ * point's move). */
+static inline void centre_view(const dof_lf_sample *s, double c, double u[2])
+{
+    u[0] = s->px + s->lx * c;
+    u[1] = s->py - s->ly * c;
 }
 
 /* Whether depths z .. zfar (a layer's, or one sample's z = zfar) are a
@@ -250,7 +260,6 @@ typedef struct recon {
     double tol, pitch, sharp_px, lmax;
     same_rule rule;
     double expect;
-    int first_order;   /* o->first_order */
     int inside_others;       /* the neighbours a cell inside a surface's
                                 image may have without it (front_inside) */
     /* every buffer */
