@@ -1138,10 +1138,16 @@ static void add_sums(const float *ref, const float *uni, const float *rec, size_
  * low and the image dark.  Each sample's coverage counts 1 over the share
  * of the lens that sees its point (seen_weight).  The image's mean, two
  * seeds at 16 spp, against a 256-spp uniform render, within 0.1 %:
- * measured +0.065 % (what remains is the bright bias of a third surface
- * lost behind the second), -0.163 % with every coverage weight 1.  The
- * RMSE below 0.8 of uniform's at the same spp (measured 0.67; 0.70 with
- * the weights 1): the weights must not buy the mean with noise. */
+ * measured +0.081 % (+0.065 % when pixels that see three surfaces kept
+ * their own mean; -0.163 % with every coverage weight 1; +0.157 %, which
+ * fails, with such pixels resolved from a cell's first two layers, the
+ * third surface lost behind the second).  The RMSE below 0.63 of
+ * uniform's at the same spp (measured 0.60; 0.67 with those pixels kept,
+ * which fails; 0.70 with the weights 1): the weights must not buy the
+ * mean with noise, and pixels that see three surfaces are resolved (fewer
+ * than 1 % of the pixels kept as complex: measured 0.35 %; doftrace
+ * --margin 0 kept 5.5 % of this scene's pixels when three surfaces were
+ * complex). */
 static void test_hidden(void)
 {
     enum { W = 240, H = 180, SPP = 16, REF_SPP = 256, CARDS = 150 };
@@ -1151,7 +1157,7 @@ static void test_hidden(void)
     dof_camera cam;
     uint64_t st = 5;
     double sums[5] = {0, 0, 0, 0, 0};
-    size_t len;
+    size_t len, complex = 0;
     int k, seed;
     len = (size_t)sprintf(text, "#declare DOF_Focal = 0.05; #declare DOF_FNumber = 1.4; #declare DOF_Focus = 2.5;\n"
                                 "#declare DOF_Eye = <0, 0, 0>; #declare DOF_LookAt = <0, 0, 1>;\n"
@@ -1178,24 +1184,28 @@ static void test_hidden(void)
         return;
     }
     for (seed = 1; seed <= 2; seed++) {
-        if (!render_both(sc, &cam, SPP, (uint64_t)seed, NULL, 1, uni, rec, NULL)) {
+        dof_reconstruct_stats st;
+        if (!render_both(sc, &cam, SPP, (uint64_t)seed, NULL, 1, uni, rec, &st)) {
             EXPECT(0, "hidden: render");
             dof_scene_free(sc);
             return;
         }
         add_sums(ref, uni, rec, (size_t)W * H, sums);
+        complex += st.complex_pixels;
     }
     /* the sums over two seeds: reference, uniform, reconstruction, and
      * the squared errors */
     printf("hidden cards at %d spp: means reference %.5f, uniform %+.3f %%, reconstruct %+.3f %%; "
-           "RMSE uniform %.5f, reconstruct %.5f\n", SPP, sums[0] / (6.0 * W * H),
-           100 * (sums[1] / sums[0] - 1), 100 * (sums[2] / sums[0] - 1),
-           sqrt(sums[3] / (6.0 * W * H)), sqrt(sums[4] / (6.0 * W * H)));
+           "RMSE uniform %.5f, reconstruct %.5f; %.2f %% of the pixels kept as complex\n", SPP,
+           sums[0] / (6.0 * W * H), 100 * (sums[1] / sums[0] - 1), 100 * (sums[2] / sums[0] - 1),
+           sqrt(sums[3] / (6.0 * W * H)), sqrt(sums[4] / (6.0 * W * H)), 100.0 * complex / (2.0 * W * H));
     EXPECT(fabs(sums[2] / sums[0] - 1) < 0.001,
            "hidden: reconstruction's mean %+.3f %% off the reference", 100 * (sums[2] / sums[0] - 1));
-    EXPECT(sums[4] < 0.64 * sums[3],
-           "hidden: reconstruction's RMSE %.5f not below 0.8 of uniform's %.5f",
+    EXPECT(sums[4] < 0.63 * 0.63 * sums[3],
+           "hidden: reconstruction's RMSE %.5f not below 0.63 of uniform's %.5f",
            sqrt(sums[4] / (6.0 * W * H)), sqrt(sums[3] / (6.0 * W * H)));
+    EXPECT(complex < 0.01 * 2 * W * H, "hidden: %zu of the two renders' pixels kept as seeing more "
+           "than three surfaces", complex);
     dof_scene_free(sc);
 }
 
@@ -2192,25 +2202,29 @@ static void test_reach(void)
 
 /* A pixel whose own few samples lie farther apart in depth than one
  * surface's (a receding floor at 4 spp) is resolved where its eight
- * neighbours' depths fill the gaps: made-up samples, 4 a pixel, on the
- * left a surface whose inverse depths step by 0.6 /m within a pixel (from
- * 0.33 to 1.5 m: more than same_surface's MERGE_PX apart in every view,
- * 1.9 px a 1/m here), each pixel's steps shifted by a ninth of a step
- * from its neighbours' (so the nine pixels' depths step by 0.067 /m, well
- * within it); on the right three surfaces apart in every pixel.
- * dof_reconstruct_own_kind calls both complex; the rows resolve the left
- * (every pixel they do not judge by the border) and keep the right (but
- * its first column, beside the left's depths from 0.33 to 1.5 m, which
- * join its 0.4 and 0.7 m into one surface). */
+ * neighbours' depths fill the gaps: made-up samples, 4 a pixel, in three
+ * parts.  On the left a surface whose inverse depths step by 0.6 /m
+ * within a pixel (from 0.33 to 1.5 m: more than same_surface's MERGE_PX
+ * apart in every view, 1.9 px a 1/m here), each pixel's steps shifted by
+ * a ninth of a step from its neighbours' (so the nine pixels' depths step
+ * by 0.067 /m, well within it); in the middle three surfaces apart in
+ * every pixel (0.4, 0.7 and 9 m), which a cell's three layers hold; on
+ * the right four (0.4, 0.7, 1.2 and 9 m).  dof_reconstruct_own_kind calls
+ * the left and the right complex and the middle not; the rows resolve the
+ * left and the middle (every pixel they do not judge by the border) and
+ * keep the right (but each part's first column, beside the part before
+ * it, whose depths may join its own: the left's from 0.33 to 1.5 m join
+ * 0.4 and 0.7 m into one surface). */
 static void test_complex_bridged(void)
 {
-    enum { W = 48, H = 16, SPP = 4 };
+    enum { W = 72, H = 16, SPP = 4, PART = W / 3 };
     static dof_lf_sample s[W * H * SPP];
     static float out[W * H * 4];
     static unsigned char kinds[W * H];
     dof_camera cam;
     dof_reconstruct_options ro;
-    int x, y, k, n[2] = {0, 0}, own_complex[2] = {0, 0}, resolved[2] = {0, 0}, complex[2] = {0, 0};
+    int x, y, k, n[3] = {0, 0, 0}, own_complex[3] = {0, 0, 0}, resolved[3] = {0, 0, 0},
+                 complex[3] = {0, 0, 0};
     if (make_camera(&cam, W, H, 2.0) != DOF_OK) {
         EXPECT(0, "bridged: camera");
         return;
@@ -2220,14 +2234,16 @@ static void test_complex_bridged(void)
             for (k = 0; k < SPP; k++) {
                 dof_lf_sample *q = &s[((size_t)y * W + (size_t)x) * SPP + (size_t)k];
                 double u = (k % 2 + 0.5) / 2, v = (k / 2 + 0.5) / 2, r = cam.lens_radius * sqrt(u);
+                static const float three[SPP] = {0.4f, 0.7f, 9.0f, 9.0f}, four[SPP] = {0.4f, 0.7f, 1.2f, 9.0f};
                 q->px = (float)(x + u);
                 q->py = (float)(y + v);
                 q->lx = (float)(r * cos(6.283185307179586 * v));
                 q->ly = (float)(r * sin(6.283185307179586 * v));
                 q->r = q->g = q->b = (float)(0.3 + 0.1 * k);
                 q->fixed = 0;
-                q->z = x < W / 2 ? (float)(1.0 / (3.0 - 0.6 * (k + ((x % 3) + 3 * (y % 3)) / 9.0)))
-                                 : (k == 0 ? 0.4f : k == 1 ? 0.7f : 9.0f);
+                q->z = x < PART       ? (float)(1.0 / (3.0 - 0.6 * (k + ((x % 3) + 3 * (y % 3)) / 9.0)))
+                       : x < 2 * PART ? three[k]
+                                      : four[k];
             }
     memset(&ro, 0, sizeof ro);
     ro.kinds = kinds;
@@ -2238,41 +2254,46 @@ static void test_complex_bridged(void)
     for (y = 0; y < H; y++)
         for (x = 0; x < W; x++) {
             const size_t p = (size_t)y * W + (size_t)x;
-            int side = x >= W / 2;
-            /* the right's first column has the left's depths beside it,
-             * which join its 0.4 and 0.7 m */
-            if (kinds[p] == DOF_RECON_BORDER || kinds[p] == DOF_RECON_PARTIAL || x == W / 2)
+            int part = x / PART;
+            if (kinds[p] == DOF_RECON_BORDER || kinds[p] == DOF_RECON_PARTIAL || (part && x % PART == 0))
                 continue;
-            n[side]++;
-            own_complex[side] += dof_reconstruct_own_kind(&cam, s + p * SPP, SPP, NULL) == DOF_RECON_COMPLEX;
-            resolved[side] += kinds[p] == DOF_RECON_RESOLVED;
-            complex[side] += kinds[p] == DOF_RECON_COMPLEX;
+            n[part]++;
+            own_complex[part] += dof_reconstruct_own_kind(&cam, s + p * SPP, SPP, NULL) == DOF_RECON_COMPLEX;
+            resolved[part] += kinds[p] == DOF_RECON_RESOLVED;
+            complex[part] += kinds[p] == DOF_RECON_COMPLEX;
         }
     printf("bridged: a surface stepping 0.6 /m within a pixel: %d of %d pixels complex by their own "
-           "samples, %d resolved; three surfaces: %d of %d complex by their own, %d kept complex\n",
-           own_complex[0], n[0], resolved[0], own_complex[1], n[1], complex[1]);
+           "samples, %d resolved; three surfaces: %d of %d complex by their own, %d resolved; four: "
+           "%d of %d complex by their own, %d kept complex\n",
+           own_complex[0], n[0], resolved[0], own_complex[1], n[1], resolved[1], own_complex[2], n[2],
+           complex[2]);
     EXPECT(n[0] > 100 && own_complex[0] == n[0] && resolved[0] == n[0],
            "bridged: of %d pixels of the stepped surface %d complex by their own samples, %d resolved",
            n[0], own_complex[0], resolved[0]);
-    EXPECT(n[1] > 100 && own_complex[1] == n[1] && complex[1] == n[1],
-           "bridged: of %d pixels of three surfaces %d complex by their own samples, %d kept complex",
-           n[1], own_complex[1], complex[1]);
+    EXPECT(n[1] > 100 && own_complex[1] == 0 && resolved[1] == n[1],
+           "bridged: of %d pixels of three surfaces %d complex by their own samples, %d resolved",
+           n[1], own_complex[1], resolved[1]);
+    EXPECT(n[2] > 100 && own_complex[2] == n[2] && complex[2] == n[2],
+           "bridged: of %d pixels of four surfaces %d complex by their own samples, %d kept complex",
+           n[2], own_complex[2], complex[2]);
 }
 
-/* dof_reconstruct_own_kind: on made-up samples of six bands of columns
+/* dof_reconstruct_own_kind: on made-up samples of seven bands of columns
  * (in focus; one surface blurred; two surfaces; three; one sample that
- * cannot move; blurred by just over a pixel), every pixel
+ * cannot move; four surfaces; blurred by just over a pixel), every pixel
  * dof_reconstruct_rows does not judge by the border (kinds 3 and 5) has
  * the kind the rows gave it, with the default sharp_px and with 40 px;
- * each band its expected kind; and the refusals. */
+ * each band its expected kind (three surfaces resolved, a cell keeping
+ * three layers; four complex); and the refusals. */
 static void test_own_kind(void)
 {
-    enum { W = 48, H = 32, SPP = 16, NB = 6 };
+    enum { W = 56, H = 32, SPP = 16, NB = 7 };
     static dof_lf_sample s[W * H * SPP];
     static float out[W * H * 4];
     static unsigned char kinds[W * H];
     static const int want[NB] = {DOF_RECON_SHARP, DOF_RECON_RESOLVED, DOF_RECON_RESOLVED,
-                                 DOF_RECON_COMPLEX, DOF_RECON_FIXED, DOF_RECON_RESOLVED};
+                                 DOF_RECON_RESOLVED, DOF_RECON_FIXED, DOF_RECON_COMPLEX,
+                                 DOF_RECON_RESOLVED};
     dof_camera cam;
     dof_reconstruct_options ro;
     double sharp[2] = {0, 40};
@@ -2295,12 +2316,14 @@ static void test_own_kind(void)
                 q->fixed = 0;
                 /* blurs (px across) 3.6 at 0.5 m, 4.8 at 0.4, 2.2 at 0.7,
                  * 0.9 at 8 and 9, 1.05 at 1.06: some of its samples move
-                 * more than a pixel over the lens, others less */
+                 * more than a pixel over the lens, others less; 1.2 m
+                 * lies apart from 0.7 and 9 m by more than MERGE_PX */
                 q->z = band == 0   ? 2.0f
                        : band == 1 ? 0.5f
                        : band == 2 ? (k % 2 ? 8.0f : 0.5f)
                        : band == 3 ? (k % 3 == 0 ? 0.4f : k % 3 == 1 ? 0.7f : 9.0f)
                        : band == 4 ? 0.5f
+                       : band == 5 ? (k % 4 == 0 ? 0.4f : k % 4 == 1 ? 0.7f : k % 4 == 2 ? 1.2f : 9.0f)
                                    : 1.06f;
                 if (band == 4 && k == 5)
                     q->fixed = 1;

@@ -438,7 +438,7 @@ size_t dof_sample_offsets(const uint32_t *spp_map, size_t npixels, size_t *first
  * what those points bring to the cell, resolved by their depths as any
  * cell's (docs/reconstruction.md, "Flat mirrors").  So does a
  * sharp pixel, whose samples all move less than sharp_px, and a pixel
- * whose own samples see more than two surfaces (a cell keeps two).  Near
+ * whose own samples see more than three surfaces (a cell keeps three).  Near
  * the image border some views of a pixel would show what lies outside the
  * image, where nothing was traced (judged by the shifts of its
  * neighbours' samples): the pixel takes the views that show only traced
@@ -527,7 +527,7 @@ typedef enum dof_reconstruct_kind {
     DOF_RECON_SHARP = 2,      /* its own mean: sharp (sharp_pixels) */
     DOF_RECON_BORDER = 3,     /* its own mean: every view looks past the border
                                  (border_pixels) */
-    DOF_RECON_COMPLEX = 4,    /* its own mean: more than two surfaces,
+    DOF_RECON_COMPLEX = 4,    /* its own mean: more than three surfaces,
                                  with its eight neighbours' depths
                                  (complex_pixels) */
     DOF_RECON_PARTIAL = 5,    /* near the border: views and its own samples
@@ -550,7 +550,7 @@ typedef struct dof_reconstruct_stats {
                                  show what lies past the image border, where
                                  nothing was traced */
     size_t complex_pixels;    /* kept their own mean: their samples see more than
-                                 two surfaces (a cell keeps two layers) */
+                                 three surfaces (a cell keeps three layers) */
     size_t empty_views;       /* (pixel, view) pairs no sample reached */
     size_t partial_pixels;    /* resolved from the views that show only traced
                                  content, the rest of the lens from their own
@@ -684,11 +684,11 @@ dof_status dof_reconstruct_defaults(const dof_reconstruct_options *opt,
  * decides it with options opt (NULL: the defaults; its sharp_px and
  * depth_tolerance count): DOF_RECON_FIXED where a sample cannot move,
  * else DOF_RECON_SHARP where every sample moves less than sharp_px in any
- * view, else DOF_RECON_COMPLEX where they see more than two surfaces, else
- * DOF_RECON_RESOLVED.  The rows resolve a pixel this calls complex where
- * its eight neighbours' depths join its own into at most two surfaces (a
- * slanted or receding surface whose few samples lie farther apart in
- * depth than one surface's), and the border's kinds (3 and 5) depend on
+ * view, else DOF_RECON_COMPLEX where they see more than three surfaces,
+ * else DOF_RECON_RESOLVED.  The rows resolve a pixel this calls complex
+ * where its eight neighbours' depths join its own into at most three
+ * surfaces (a slanted or receding surface whose few samples lie farther
+ * apart in depth than one surface's), and the border's kinds (3 and 5) depend on
  * the neighbours and the image's edge: neither is given here, so over a pilot
  * (a part of the image traced first) the kinds and
  * dof_reconstruct_reach_sums bound what reconstruction could gain there

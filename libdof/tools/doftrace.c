@@ -64,7 +64,7 @@ static const char *usage_text =
     "                        the EXR gains a channel `kind`: how each pixel was\n"
     "                        formed (0 from the views; its own mean: 1 mirror or\n"
     "                        glass, 2 sharp, 3 blurred up to the border, 4 more\n"
-    "                        than two surfaces, 6 every pixel: the pilot fell\n"
+    "                        than three surfaces, 6 every pixel: the pilot fell\n"
     "                        back; 5 near the border, partly its own)\n"
     "                        and a channel `reach`: the image area (px) whose\n"
     "                        samples can reach the pixel through its blur (1\n"
@@ -739,7 +739,7 @@ static int write_image(const options *o, const render *r)
         fprintf(stderr, "%s: reconstruction %.2f s (%d views, up to %d where blurs are large: %zu "
                 "pixels; of %zu pixels %zu kept their own "
                 "samples' mean as sharp, %zu as seeing a mirror or glass, %zu as blurred up to "
-                "the border, %zu as seeing more than two surfaces; %zu near the border took part of "
+                "the border, %zu as seeing more than three surfaces; %zu near the border took part of "
                 "the lens from their own samples; %zu pixel views empty)\n",
                 prog, r->recon_seconds, o->recon.views, o->recon.max_views,
                 r->rstats.more_view_pixels, r->rstats.pixels,

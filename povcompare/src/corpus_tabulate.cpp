@@ -193,7 +193,7 @@ int corpus_tabulate(const Plan &plan, const std::vector<Json> &results)
         std::ostringstream rc;
         rc << "Reconstruction (`--reconstruct`): uniform's camera rays over reconstruction's at that RMSE; the most "
               "that ratio can be, from the pixels reconstruction keeps as their own mean (a mirror or glass, sharp, "
-              "blurred past the border, more than two surfaces: there it is uniform's estimator, so it carries "
+              "blurred past the border, more than three surfaces: there it is uniform's estimator, so it carries "
               "uniform's error at its spp; `reconstruct_ray_cap`); and those pixels' share of uniform's squared "
               "error at " << kSummarySpp << " spp, the reference's noise taken out (`reconstruct_kept_share`). "
               "\"extended\": the cap lies below uniform's spp list, read on the line through its two lowest.  "

@@ -66,11 +66,13 @@ static int layer_join(layer *l, const splat *s, const same_rule *m)
 
 /* Adds a sample to a cell: the front's surface joins it; a nearer surface
  * becomes the front and the old front the layer behind; behind it, the
- * nearest surface is kept and farther ones are hidden.  What became of
- * the front: JOINED, SET (the sample alone), or 0 (the sample went
- * behind it). */
+ * nearest surface is kept in b and, where b2 is given (a band with pixels
+ * that see three surfaces), the next one in b2; farther ones are hidden.
+ * f and b hold the same whether b2 is given or not.  What became of the
+ * front: JOINED, SET (the sample alone), or 0 (the sample went behind
+ * it). */
 enum { FRONT_JOINED = 1, FRONT_SET = 2 };
-static ALWAYS_INLINE int cell_add(layer *f, layer *b, const splat *s, const same_rule *m)
+static ALWAYS_INLINE int cell_add(layer *f, layer *b, layer *b2, const splat *s, const same_rule *m)
 {
     if (COUNT(*f) && s->z >= f->z && s->z <= f->zfar) {
         /* within the front's depth range: layer_join's first case, the
@@ -88,20 +90,28 @@ static ALWAYS_INLINE int cell_add(layer *f, layer *b, const splat *s, const same
     } else if (layer_join(f, s, m)) {
         return FRONT_JOINED;
     } else if (s->z < f->z) {
+        if (b2)
+            *b2 = *b;
         *b = *f;
         layer_set(f, s);
         return FRONT_SET;
     } else if (!COUNT(*b) || (s->z < b->z && !same_surface(m, s->z, b->z))) {
+        if (b2 && COUNT(*b))
+            *b2 = *b;
         layer_set(b, s);
-    } else {
-        layer_join(b, s, m);
+    } else if (!layer_join(b, s, m) && b2) {
+        /* the third surface: nearer ones than it kept, farther hidden */
+        if (!COUNT(*b2) || (s->z < b2->z && !same_surface(m, s->z, b2->z)))
+            layer_set(b2, s);
+        else
+            layer_join(b2, s, m);
     }
     return 0;
 }
 
 /* cell_add for a sample of weight 1 (every sample of a uniform render):
  * the same sums without the products by 1, which change no bit */
-static ALWAYS_INLINE int cell_add_unit(layer *f, layer *b, const splat *s, const same_rule *m)
+static ALWAYS_INLINE int cell_add_unit(layer *f, layer *b, layer *b2, const splat *s, const same_rule *m)
 {
     if (COUNT(*f) && s->z >= f->z && s->z <= f->zfar) {
         f->r += s->r;
@@ -112,7 +122,7 @@ static ALWAYS_INLINE int cell_add_unit(layer *f, layer *b, const splat *s, const
         f->n = (f->n + 1) | s->fixed;
         return FRONT_JOINED;
     }
-    return cell_add(f, b, s, m);
+    return cell_add(f, b, b2, s, m);
 }
 
 /* First order: the front of a cell whose offsets are fo (x, y) took
@@ -651,6 +661,7 @@ typedef struct splat_src {
     size_t n, nmax;
     const unsigned char *cweighted;
     layer *frs, *bks;
+    layer *b2s;               /* the third layers, or NULL (two a cell) */
     float *fos;               /* first order's offsets of the fronts, or NULL */
 } splat_src;
 
@@ -663,7 +674,7 @@ typedef struct splat_src {
  * covers the cells its whole area moves to, not one cell at full weight
  * and its neighbours at none. */
 static void box_add(recon *rc, const splat_src *src, size_t i, const double lv[2], double cw,
-                    double ch, int32_t cwn, layer *fr, layer *bk, float *fo)
+                    double ch, int32_t cwn, layer *fr, layer *bk, layer *b2, float *fo)
 {
     const size_t nmax = src->nmax;
     const float *spx = src->spx;
@@ -701,7 +712,7 @@ static void box_add(recon *rc, const splat_src *src, size_t i, const double lv[2
             part.cover = (float)((double)sp->cover * ox * oy / (side * side));
             if (side >= 0.5)
                 part.fixed |= HEAVY_BIT;
-            how = cell_add(&fr[ci], &bk[ci], &part, &rc->rule);
+            how = cell_add(&fr[ci], &bk[ci], b2 ? &b2[ci] : NULL, &part, &rc->rule);
             if (fo)   /* the part's centre, from the cell's */
                 front_offset(fo + 2 * ci, how, part.w,
                              (float)(((x1 < ix + 1 ? x1 : ix + 1) + (x0 > ix ? x0 : ix)) * 0.5 - (ix + 0.5)),
@@ -734,14 +745,19 @@ static void views_splat(recon *rc, const splat_src *src, const double (*lv)[2], 
     /* only needed cells are written (below) or read (view_resolve) */
     for (k = 0; k < nv; k++) {
         layer *fr = src->frs + (size_t)k * nc, *bk = src->bks + (size_t)k * nc;
+        layer *b2 = src->b2s ? src->b2s + (size_t)k * nc : NULL;
         for (i = 0; i < nneed; i++)
             fr[nlist[i]].n = bk[nlist[i]].n = 0;
+        if (b2)
+            for (i = 0; i < nneed; i++)
+                b2[nlist[i]].n = 0;
     }
     for (s0 = 0; s0 < nsp; s0 += SPLAT_CHUNK) {
         const size_t n = nsp - s0 < SPLAT_CHUNK ? nsp - s0 : SPLAT_CHUNK;
         for (k = 0; k < nv; k++) {
             int32_t *cidx = rc->cidx + (size_t)k * (SPLAT_CHUNK + PREFETCH_AHEAD);
             layer *fr = src->frs + (size_t)k * nc, *bk = src->bks + (size_t)k * nc;
+            layer *b2 = src->b2s ? src->b2s + (size_t)k * nc : NULL;
             /* first order: where in its cell each sample landed */
             float *fo = src->fos ? src->fos + 2 * (size_t)k * nc : NULL;
             float *cfx = fo ? rc->cfo + (size_t)k * 2 * SPLAT_CHUNK : NULL;
@@ -758,7 +774,8 @@ static void views_splat(recon *rc, const splat_src *src, const double (*lv)[2], 
                         const int32_t c = cidx[i];
                         PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
                         if (needed[c])
-                            front_offset(fo + 2 * (size_t)c, cell_add_unit(&fr[c], &bk[c], &sc[i], &rule),
+                            front_offset(fo + 2 * (size_t)c,
+                                         cell_add_unit(&fr[c], &bk[c], b2 ? &b2[c] : NULL, &sc[i], &rule),
                                          1.0f, cfx[i], cfy[i]);
                     }
                 else
@@ -766,7 +783,7 @@ static void views_splat(recon *rc, const splat_src *src, const double (*lv)[2], 
                         const int32_t c = cidx[i];
                         PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
                         if (needed[c])
-                            cell_add_unit(&fr[c], &bk[c], &sc[i], &rule);
+                            cell_add_unit(&fr[c], &bk[c], b2 ? &b2[c] : NULL, &sc[i], &rule);
                     }
                 continue;
             }
@@ -774,11 +791,11 @@ static void views_splat(recon *rc, const splat_src *src, const double (*lv)[2], 
                 const int32_t c = cidx[i];
                 PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
                 if (sp[s0 + i].w != 1.0f) {
-                    box_add(rc, src, s0 + i, lv[k], cw, ch, cwn, fr, bk, fo);
+                    box_add(rc, src, s0 + i, lv[k], cw, ch, cwn, fr, bk, b2, fo);
                     continue;
                 }
                 if (needed[c]) {
-                    const int how = cell_add(&fr[c], &bk[c], &sp[s0 + i], &rule);
+                    const int how = cell_add(&fr[c], &bk[c], b2 ? &b2[c] : NULL, &sp[s0 + i], &rule);
                     if (fo)
                         front_offset(fo + 2 * (size_t)c, how, 1.0f, cfx[i], cfy[i]);
                 }
@@ -978,8 +995,25 @@ static ALWAYS_INLINE int cell_in_view(recon *rc, size_t p, size_t ci, size_t cw,
         bv[0] = fv[0];
         bv[1] = fv[1];
         bv[2] = fv[2];
-    } else
+    } else {
         layer_radiance(rc, p, bk, 0, ci, cw, bv);
+        if (rc->three[p] && bk == &rc->bk[ci] && COUNT(rc->b2[ci])) {
+            /* a pixel that sees three surfaces, and a third reached
+             * the cell: what lies behind the front is the second
+             * surface over its coverage (its count over expect, the
+             * share of the cell its image covers, independent of the
+             * front's; not clamped at 1, as the front's is not) and the
+             * third over the rest */
+            const layer *l3 = &rc->b2[ci];
+            double ab = bk->cover / rc->expect, cv[3];
+            if (l3->n & FIXED_BIT)
+                rc->fallback[p] = 1;
+            layer_radiance(rc, p, l3, 0, ci, cw, cv);
+            bv[0] = mix(ab, bv[0], cv[0]);
+            bv[1] = mix(ab, bv[1], cv[1]);
+            bv[2] = mix(ab, bv[2], cv[2]);
+        }
+    }
     v[0] = mix(a, fv[0], bv[0]);
     v[1] = mix(a, fv[1], bv[1]);
     v[2] = mix(a, fv[2], bv[2]);
@@ -1118,16 +1152,18 @@ static dof_status tier_pass(recon *rc, int t)
             lv[k][0] = vl[2 * (j + k)];
             lv[k][1] = vl[2 * (j + k) + 1];
         }
-        const splat_src own_list = {rc->sp, rc->spx, rc->nsp, rc->nmax, rc->cweighted, rc->frs, rc->bks, rc->fos};
+        const splat_src own_list = {rc->sp, rc->spx, rc->nsp, rc->nmax, rc->cweighted, rc->frs, rc->bks,
+                                    rc->b2s, rc->fos};
         views_splat(rc, &own_list, (const double (*)[2])lv, nv);
         if (rc->cfrs) {
             const splat_src content = {rc->csp, rc->cspx, rc->ncsp, rc->ncmax, rc->ccweighted,
-                                       rc->cfrs, rc->cbks, NULL};
+                                       rc->cfrs, rc->cbks, NULL, NULL};
             views_splat(rc, &content, (const double (*)[2])lv, nv);
         }
         for (k = 0; k < nv; k++) {
             rc->fr = rc->frs + (size_t)k * rc->nc;
             rc->bk = rc->bks + (size_t)k * rc->nc;
+            rc->b2 = rc->b2s ? rc->b2s + (size_t)k * rc->nc : NULL;
             rc->fo = rc->fos ? rc->fos + 2 * (size_t)k * rc->nc : NULL;
             if (rc->cfrs) {
                 rc->cfr = rc->cfrs + (size_t)k * rc->nc;
@@ -1269,6 +1305,8 @@ static void recon_free(recon *rc)
     free(rc->fos);
     free(rc->frs);
     free(rc->bks);
+    free(rc->b2s);
+    free(rc->three);
     free(rc->nlist);
     free(rc->plist);
     free(rc->own);

@@ -140,6 +140,7 @@ static dof_status band_buffers(recon *rc)
         rc->ngrid--;
     rc->fr = rc->frs = malloc((size_t)rc->ngrid * nc * sizeof *rc->frs);
     rc->bk = rc->bks = malloc((size_t)rc->ngrid * nc * sizeof *rc->bks);
+    rc->three = calloc(bh * w, 1);
     if (rc->o.first_order) {
         rc->fo = rc->fos = malloc((size_t)rc->ngrid * nc * 2 * sizeof *rc->fos);
         if (!rc->fos)
@@ -166,7 +167,7 @@ static dof_status band_buffers(recon *rc)
     rc->bt = calloc(bh * w, sizeof *rc->bt);
     rc->vpart = calloc(bh * w, sizeof *rc->vpart);
     rc->qlens = malloc(2 * BORDER_Q * BORDER_Q * sizeof *rc->qlens);
-    if (!rc->frs || !rc->bks || !rc->own || !rc->blur || !rc->tier || !rc->ofr || !rc->acc || !rc->nviews ||
+    if (!rc->frs || !rc->bks || !rc->three || !rc->own || !rc->blur || !rc->tier || !rc->ofr || !rc->acc || !rc->nviews ||
         !rc->cover || !rc->vcov || !rc->fallback || !rc->needed || !rc->plist || !rc->nlist || !rc->bt || !rc->vpart || !rc->qlens)
         return DOF_ERR_NO_MEMORY;
     return DOF_OK;
@@ -336,10 +337,12 @@ static void own_front_of(recon *rc, size_t p, const dof_lf_sample *s)
  * other pixels' samples tell it nothing its own do not, and the coverage
  * of a front that barely moves is better counted among its own stratified
  * samples than among the few that cross its border.  shift[k] is sample
- * k's shift (0 where it cannot move); own has room for n depths and holds
- * them sorted where the kind is resolved or complex. */
+ * k's shift (0 where it cannot move); complex where they see more than
+ * most surfaces; own has room for n depths and holds them sorted where
+ * the kind is resolved or complex. */
 unsigned char dof__recon_own_kind(const dof_lf_sample *s, const float *shift, const float *vshift,
-                                  int n, double lmax, double sharp_px, const same_rule *rule, float *own)
+                                  int n, double lmax, double sharp_px, const same_rule *rule, int most,
+                                  float *own)
 {
     int k, sharp = 1, fixed = 0, surfaces = 1;
     for (k = 0; k < n; k++) {
@@ -354,25 +357,26 @@ unsigned char dof__recon_own_kind(const dof_lf_sample *s, const float *shift, co
         return DOF_RECON_FIXED;
     if (sharp)
         return DOF_RECON_SHARP;
-    /* more than two surfaces: a cell keeps two layers, so a third would
-     * be lost in every view */
+    /* more than most surfaces: a cell keeps three layers, so a fourth
+     * would be lost in every view (the rows ask for two, then join the
+     * neighbours' depths and count up to three: classify_pixel) */
     for (k = 0; k < n; k++)
         own[k] = s[k].z;
     sort_floats(own, n);
     for (k = 1; k < n; k++)
         if (!same_surface(rule, own[k], own[k - 1]))
             surfaces++;
-    return surfaces > 2 ? DOF_RECON_COMPLEX : DOF_RECON_RESOLVED;
+    return surfaces > most ? DOF_RECON_COMPLEX : DOF_RECON_RESOLVED;
 }
 
-/* 1 when pixel (x, y)'s own depths (sorted, n of them), which see more
- * than two surfaces, fall into at most two once its eight neighbours'
- * depths join them: a slanted or receding surface whose few own samples
- * lie farther apart in depth than one surface's (same_surface) is one
- * surface where the samples around fill the gaps, as the cells' layers
- * grow along it (layer_join).  buf has room for the nine pixels'
- * samples. */
-static int two_surfaces_around(const recon *rc, int x, int y, const float *own, int n, float *buf)
+/* How many surfaces pixel (x, y)'s own depths (sorted, n of them), which
+ * see more than two, fall into once its eight neighbours' depths join
+ * them, counted up to most + 1: a slanted or receding surface whose few
+ * own samples lie farther apart in depth than one surface's
+ * (same_surface) is one surface where the samples around fill the gaps,
+ * as the cells' layers grow along it (layer_join).  buf has room for the
+ * nine pixels' samples. */
+static int surfaces_around(const recon *rc, int x, int y, const float *own, int n, int most, float *buf)
 {
     const int w = rc->cam->width, h = rc->cam->height;
     int dx, dy, m = 0, k, i, cluster = 0, last = -1, seen = 0;
@@ -400,17 +404,18 @@ static int two_surfaces_around(const recon *rc, int x, int y, const float *own, 
         }
         if (cluster != last) {
             last = cluster;
-            if (++seen > 2)
-                return 0;
+            if (++seen > most)
+                return seen;
         }
     }
-    return 1;
+    return seen;
 }
 
 /* Pixel (x, y) of the image: its own kind (dof__recon_own_kind, the
  * fallback's 1, 2 or 4, a 4 resolved where its neighbours' depths join
- * its own into two surfaces), its border_test, its own depths sorted, and
- * its own_front. */
+ * its own into two surfaces, or into three, where its cells then read
+ * their third layer: rc->three), its border_test, its own depths sorted,
+ * and its own_front. */
 static void classify_pixel(recon *rc, int x, int y, float *buf)
 {
     const dof_camera *cam = rc->cam;
@@ -426,10 +431,17 @@ static void classify_pixel(recon *rc, int x, int y, float *buf)
     double c0 = rc->crange[2 * ((size_t)y * w + (size_t)x)], c1 = rc->crange[2 * ((size_t)y * w + (size_t)x) + 1];
     rc->fallback[p] = dof__recon_own_kind(s, rc->shift + (size_t)(s - samples),
                                           rc->vshift + (size_t)(s - samples), spp, lmax, rc->sharp_px,
-                                          &rc->rule, own_depths(rc, gp));
-    if (rc->fallback[p] == DOF_RECON_COMPLEX && buf &&
-        two_surfaces_around(rc, x, y, own_depths(rc, gp), spp, buf))
-        rc->fallback[p] = DOF_RECON_RESOLVED;
+                                          &rc->rule, 2, own_depths(rc, gp));
+    if (rc->fallback[p] == DOF_RECON_COMPLEX && buf) {
+        const int m = surfaces_around(rc, x, y, own_depths(rc, gp), spp, 3, buf);
+        if (m <= 3)
+            rc->fallback[p] = DOF_RECON_RESOLVED;
+        if (m == 3) {
+            /* three surfaces: its cells read the third layer */
+            rc->three[p] = 1;
+            rc->any_three = 1;
+        }
+    }
     /* Near the border some views would show what lies outside the image,
      * where nothing was traced: such a pixel takes those views' share of
      * the lens from its own samples (border_shares, write_pixel).  Which
@@ -472,6 +484,15 @@ static dof_status classify_pixels(recon *rc)
         for (x = 0; x < rc->cam->width; x++)
             classify_pixel(rc, x, y, buf);
     free(buf);
+    if (rc->any_three) {
+        /* the third layers, within the grids' bytes (fewer views a pass:
+         * no bit depends on how many) */
+        while (rc->ngrid > 1 && (size_t)rc->ngrid * rc->nc * (rc->ncmax ? 5 : 3) * sizeof(layer) > GRID_BYTES)
+            rc->ngrid--;
+        rc->b2 = rc->b2s = malloc((size_t)rc->ngrid * rc->nc * sizeof *rc->b2s);
+        if (!rc->b2s)
+            return DOF_ERR_NO_MEMORY;
+    }
     return DOF_OK;
 }
 

@@ -105,9 +105,11 @@ typedef struct layer {
 
 /* A sub-pixel cell of a view holds two layers: the front-most surface,
  * and the one behind it (the front's edge shows it where the front does
- * not cover the whole cell).  The fronts and the layers behind are kept
- * in arrays of their own: most samples join a front, and the fronts alone
- * take half the cache. */
+ * not cover the whole cell); and, in a band with pixels whose samples see
+ * three surfaces, a third, the next one behind (read only by those
+ * pixels).  The fronts and the layers behind are kept in arrays of their
+ * own: most samples join a front, and the fronts alone take half the
+ * cache. */
 
 #define FIXED_BIT 0x80000000u
 /* a layer holds part of a sample spread over a square half a cell wide or
@@ -287,6 +289,12 @@ typedef struct recon {
                                 the view being splatted or resolved: grid
                                 k of frs and bks */
     layer *frs, *bks;        /* ngrid grids of nc cells each */
+    layer *b2, *b2s;         /* the layer behind bk's (a third surface),
+                                the same way; splatted only where a pixel
+                                of the band reads it (any_three) */
+    unsigned char *three;    /* a pixel whose own samples see three
+                                surfaces: its cells read the third layer */
+    int any_three;
     float *fos, *fo;         /* first order: where each front's samples
                                 landed in its cell, from the cell's centre,
                                 in cells, each times its weight, summed (x,
@@ -391,11 +399,12 @@ static inline double edge_blur(const recon *rc, double z)
 dof_status dof__recon_prepare(recon *rc);
 
 /* The kind a pixel's own samples give it (reconstruct_classify.c; s its n
- * samples, shift[k] sample k's shift, 0 where it cannot move; own: room
- * for n depths, left sorted where the kind is 0 or 4). */
+ * samples, shift[k] sample k's shift, 0 where it cannot move; 4 where
+ * they see more than most surfaces; own: room for n depths, left sorted
+ * where the kind is 0 or 4). */
 unsigned char dof__recon_own_kind(const dof_lf_sample *s, const float *shift, const float *vshift,
                                   int n, double lmax,
-                                  double sharp_px, const same_rule *rule, float *own);
+                                  double sharp_px, const same_rule *rule, int most, float *own);
 
 /* The views' lens points, views of them from the seed, into out (x, y
  * pairs, metres on the lens). */

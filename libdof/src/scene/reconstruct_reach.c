@@ -133,7 +133,7 @@ int dof_reconstruct_own_kind(const dof_camera *cam, const dof_lf_sample *s, int 
         sh[n + k] = dof__recon_mirror(&s[k]) ? (float)dof_reconstruct_shift(cam, s[k].zv) : sh[k];
     }
     rule = surface_rule(cam, o.depth_tolerance);
-    kind = dof__recon_own_kind(s, sh, sh + n, n, lens_reach(cam), o.sharp_px, &rule, own);
+    kind = dof__recon_own_kind(s, sh, sh + n, n, lens_reach(cam), o.sharp_px, &rule, 3, own);
     free(sh);
     return kind;
 }
