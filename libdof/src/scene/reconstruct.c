@@ -778,12 +778,19 @@ static void views_splat(recon *rc, const splat_src *src, const double (*lv)[2], 
                                          cell_add_unit(&fr[c], &bk[c], b2 ? &b2[c] : NULL, &sc[i], &rule),
                                          1.0f, cfx[i], cfy[i]);
                     }
-                else
+                else if (b2)
                     for (i = 0; i < n; i++) {
                         const int32_t c = cidx[i];
                         PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
                         if (needed[c])
-                            cell_add_unit(&fr[c], &bk[c], b2 ? &b2[c] : NULL, &sc[i], &rule);
+                            cell_add_unit(&fr[c], &bk[c], &b2[c], &sc[i], &rule);
+                    }
+                else   /* the common case, two layers: its own loop */
+                    for (i = 0; i < n; i++) {
+                        const int32_t c = cidx[i];
+                        PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
+                        if (needed[c])
+                            cell_add_unit(&fr[c], &bk[c], NULL, &sc[i], &rule);
                     }
                 continue;
             }
