@@ -123,6 +123,12 @@ void test_cap()
     // below the list: K(4) = 0.5 under the target 1, slope 1 from 4 and 16
     c = pc::reconstruct_cap({{4, 0.5}, {16, 0.125}, {64, 0.03125}}, 1, 64, ext);
     report(near(c, 32) && ext, "cap-extended", "%.12g (32, M* = 2), extended %d", c, ext);
+    // below the list, K falling more slowly than 1/M from 4 to 16 (slope
+    // 0.05: the kept pixels' error barely falls): read on slope 1, M* =
+    // 4 x 0.5 = 2 and the cap 32 at most (the measured slope would give
+    // 64 / (4 x 0.5^20) = 1.7e7)
+    c = pc::reconstruct_cap({{4, 0.5}, {16, 0.5 * std::pow(4.0, -0.05)}, {64, 0.4}}, 1, 64, ext);
+    report(near(c, 32) && ext, "cap-extended-shallow", "%.12g (32, M* = 2 on slope 1), extended %d", c, ext);
     // nothing kept carries error: no cap
     c = pc::reconstruct_cap({{4, 0}, {16, 0}, {64, 0}}, 1, 64, ext);
     report(std::isnan(c), "cap-none", "%.12g (NaN)", c);

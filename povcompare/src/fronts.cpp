@@ -142,7 +142,12 @@ double reconstruct_cap(const std::vector<std::pair<int, double>> &kept, double t
     if (!(k0 > 0) || !(k1 > 0) || !(k0 > k1))
         return NAN;
     extended = true;
-    double slope = std::log(k0 / k1) / std::log((double)kept[1].first / kept[0].first);
+    // its slope at least 1: uniform's squared error falls at least as one
+    // over the samples, so below the list it rises at least that fast; a
+    // shallower measured slope (the kept pixels' little error, the
+    // reference's noise taken out) would read M* far below a sample a
+    // pixel (seed-spheres once read a cap of 6e62)
+    double slope = std::max(1.0, std::log(k0 / k1) / std::log((double)kept[1].first / kept[0].first));
     double m = kept[0].first * std::pow(k0 / target, 1.0 / slope);
     return (double)n / m;
 }

@@ -48,7 +48,7 @@ double geometric_mean(const std::vector<double> &v);
 
 // The ray ratio reconstruction can reach at most on a scene, from what it
 // cannot help.  A pixel it keeps as its own mean (kinds 1-4 and 6 of the `kind`
-// channel: a mirror or glass, sharp, blurred past the border, more than two
+// channel: a mirror or glass, sharp, blurred past the border, more than three
 // surfaces) is the mean of its own spp samples, exactly uniform's estimator
 // at that spp, so reconstruction at M spp carries there at least uniform's
 // squared error at M over those pixels, K(M).  Reaching uniform's RMSE at
@@ -56,7 +56,10 @@ double geometric_mean(const std::vector<double> &v);
 // whole image: M >= M*, K(M*) = E(N), and the ray ratio N / M <= N / M*.
 // K is measured at uniform's spp list (its squared error summed over the
 // kept pixels, the reference's noise taken out) and read log-log between
-// the list's points, on the line through the two lowest below them.
+// the list's points, on the line through the two lowest below them (its
+// slope at least 1: below the list K rises at least as one over M, as
+// uniform's error does, so the cap read there is at most N E / (M0 K(M0))
+// from the lowest, M0).
 // `kept` is K at each spp, ascending.  Returns the cap (1 when everything
 // is kept; NAN when the kept pixels carry no error, or with fewer than two
 // spp) and sets extended when M* lies below the list.
