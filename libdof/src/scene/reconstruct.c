@@ -720,6 +720,22 @@ static void box_add(recon *rc, const splat_src *src, size_t i, const double lv[2
         }
 }
 
+/* The n samples sc of weight 1 whose cells in a view are cidx (fetched
+ * PREFETCH_AHEAD past n) into that view's layers fr, bk and b2 (NULL: two
+ * a cell), those that land in needed cells; inlined, so that a call with
+ * b2 NULL is the two-layer loop alone. */
+static ALWAYS_INLINE void units_add(layer *fr, layer *bk, layer *b2, const splat *sc, const int32_t *cidx,
+                                    size_t n, const unsigned char *needed, const same_rule *rule)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        const int32_t c = cidx[i];
+        PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
+        if (needed[c])
+            cell_add_unit(&fr[c], &bk[c], b2 ? &b2[c] : NULL, &sc[i], rule);
+    }
+}
+
 /* The cells of the nv views from lens points lv (nv at most ngrid), view
  * k into grid k: a chunk of the splat list at a time, each sample's cell
  * in each view without branches, then the samples landing in needed cells
@@ -779,19 +795,9 @@ static void views_splat(recon *rc, const splat_src *src, const double (*lv)[2], 
                                          1.0f, cfx[i], cfy[i]);
                     }
                 else if (b2)
-                    for (i = 0; i < n; i++) {
-                        const int32_t c = cidx[i];
-                        PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
-                        if (needed[c])
-                            cell_add_unit(&fr[c], &bk[c], &b2[c], &sc[i], &rule);
-                    }
-                else   /* the common case, two layers: its own loop */
-                    for (i = 0; i < n; i++) {
-                        const int32_t c = cidx[i];
-                        PREFETCH(&fr[cidx[i + PREFETCH_AHEAD]]);
-                        if (needed[c])
-                            cell_add_unit(&fr[c], &bk[c], NULL, &sc[i], &rule);
-                    }
+                    units_add(fr, bk, b2, sc, cidx, n, needed, &rule);
+                else   /* the common case, two layers: its own copy of the loop */
+                    units_add(fr, bk, NULL, sc, cidx, n, needed, &rule);
                 continue;
             }
             for (i = 0; i < n; i++) {

@@ -193,7 +193,7 @@ int dof__recon_plane(const recon *rc, size_t gp, float z, float zfar, float gr[6
     const int w = (int)rc->w, h = rc->cam->height;
     const int x = (int)(gp % rc->w), y = (int)(gp / rc->w);
     double n = 0, su[2] = {0, 0}, sl[3] = {0, 0, 0}, suu[3] = {0, 0, 0}, sul[2][3], sll[3] = {0, 0, 0};
-    float mn[3] = {FLT_MAX, FLT_MAX, FLT_MAX}, mx3[3] = {-FLT_MAX, -FLT_MAX, -FLT_MAX};
+    float lo3[3] = {FLT_MAX, FLT_MAX, FLT_MAX}, hi3[3] = {-FLT_MAX, -FLT_MAX, -FLT_MAX};
     int dx, dy, q;
     memset(sul, 0, sizeof sul);
     /* sums about the pixel's centre, so that the squares stay small */
@@ -238,12 +238,12 @@ int dof__recon_plane(const recon *rc, size_t gp, float z, float zfar, float gr[6
                 sul[1][0] += uy * s[k].r;
                 sul[1][1] += uy * s[k].g;
                 sul[1][2] += uy * s[k].b;
-                mn[0] = s[k].r < mn[0] ? s[k].r : mn[0];
-                mn[1] = s[k].g < mn[1] ? s[k].g : mn[1];
-                mn[2] = s[k].b < mn[2] ? s[k].b : mn[2];
-                mx3[0] = s[k].r > mx3[0] ? s[k].r : mx3[0];
-                mx3[1] = s[k].g > mx3[1] ? s[k].g : mx3[1];
-                mx3[2] = s[k].b > mx3[2] ? s[k].b : mx3[2];
+                lo3[0] = s[k].r < lo3[0] ? s[k].r : lo3[0];
+                lo3[1] = s[k].g < lo3[1] ? s[k].g : lo3[1];
+                lo3[2] = s[k].b < lo3[2] ? s[k].b : lo3[2];
+                hi3[0] = s[k].r > hi3[0] ? s[k].r : hi3[0];
+                hi3[1] = s[k].g > hi3[1] ? s[k].g : hi3[1];
+                hi3[2] = s[k].b > hi3[2] ? s[k].b : hi3[2];
             }
         }
     if (n < GRAD_MIN)
@@ -261,9 +261,9 @@ int dof__recon_plane(const recon *rc, size_t gp, float z, float zfar, float gr[6
             gr[2 * q] = (float)((syy * cx - sxy * cy) / det);
             gr[2 * q + 1] = (float)((sxx * cy - sxy * cx) / det);
             if (lo)
-                lo[q] = mn[q];
+                lo[q] = lo3[q];
             if (hi)
-                hi[q] = mx3[q];
+                hi[q] = hi3[q];
             if (fit) {
                 /* the share of the radiance's variance about its mean the
                  * plane leaves: 0 on a plane, 1 where it explains nothing */
@@ -439,7 +439,6 @@ static void classify_pixel(recon *rc, int x, int y, float *buf)
         if (m == 3) {
             /* three surfaces: its cells read the third layer */
             rc->three[p] = 1;
-            rc->any_three = 1;
         }
     }
     /* Near the border some views would show what lies outside the image,
@@ -484,7 +483,7 @@ static dof_status classify_pixels(recon *rc)
         for (x = 0; x < rc->cam->width; x++)
             classify_pixel(rc, x, y, buf);
     free(buf);
-    if (rc->any_three) {
+    if (memchr(rc->three, 1, (size_t)(rc->y1 - rc->y0) * rc->w)) {
         /* the third layers, within the grids' bytes (fewer views a pass:
          * no bit depends on how many) */
         while (rc->ngrid > 1 && (size_t)rc->ngrid * rc->nc * (rc->ncmax ? 5 : 3) * sizeof(layer) > GRID_BYTES)

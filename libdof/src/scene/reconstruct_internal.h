@@ -290,11 +290,11 @@ typedef struct recon {
                                 k of frs and bks */
     layer *frs, *bks;        /* ngrid grids of nc cells each */
     layer *b2, *b2s;         /* the layer behind bk's (a third surface),
-                                the same way; splatted only where a pixel
-                                of the band reads it (any_three) */
+                                the same way; allocated and splatted only
+                                where a pixel of the band reads it (NULL
+                                else) */
     unsigned char *three;    /* a pixel whose own samples see three
                                 surfaces: its cells read the third layer */
-    int any_three;
     float *fos, *fo;         /* first order: where each front's samples
                                 landed in its cell, from the cell's centre,
                                 in cells, each times its weight, summed (x,
@@ -431,6 +431,10 @@ int dof__recon_own_sum(const dof_lf_sample *s, int spp, const border_test *t, do
  * its nearest surface's coverage taken from the rays within reach
  * (reconstruct_cover.c): v gains (a_rays - a_views) (front - beside). */
 void dof__recon_cover(const recon *rc, size_t p, int x, int y, double v[3]);
+/* The least-squares plane of the radiance of a surface (depths z .. zfar)
+ * over the samples of pixel gp and its neighbours, seen from the lens
+ * centre (reconstruct_classify.c): its gradient, the radiance's range and
+ * the share of its variance left; 0 where undetermined. */
 int dof__recon_plane(const recon *rc, size_t gp, float z, float zfar, float gr[6], float lo[3], float hi[3],
                      float fit[3]);
 /* The variance of the mean of n samples' radiance (the unbiased sample
