@@ -1145,7 +1145,7 @@ static void add_sums(const float *ref, const float *uni, const float *rec, size_
  * uniform's at the same spp (measured 0.60; 0.67 with those pixels kept,
  * which fails; 0.70 with the weights 1): the weights must not buy the
  * mean with noise, and pixels that see three surfaces are resolved (fewer
- * than 1 % of the pixels kept as complex: measured 0.35 %; doftrace
+ * than 1 % of the pixels kept as complex: measured 0.23 %; doftrace
  * --margin 0 kept 5.5 % of this scene's pixels when three surfaces were
  * complex). */
 static void test_hidden(void)
@@ -1184,14 +1184,16 @@ static void test_hidden(void)
         return;
     }
     for (seed = 1; seed <= 2; seed++) {
-        dof_reconstruct_stats st;
-        if (!render_both(sc, &cam, SPP, (uint64_t)seed, NULL, 1, uni, rec, &st)) {
+        dof_reconstruct_stats rs;
+        /* dof_reconstruct_rows adds to its stats */
+        memset(&rs, 0, sizeof rs);
+        if (!render_both(sc, &cam, SPP, (uint64_t)seed, NULL, 1, uni, rec, &rs)) {
             EXPECT(0, "hidden: render");
             dof_scene_free(sc);
             return;
         }
         add_sums(ref, uni, rec, (size_t)W * H, sums);
-        complex += st.complex_pixels;
+        complex += rs.complex_pixels;
     }
     /* the sums over two seeds: reference, uniform, reconstruction, and
      * the squared errors */
