@@ -2,9 +2,11 @@
  * (recon) and its cells' layers, the views' lens points
  * (reconstruct_views.c), the geometry of the image border
  * (reconstruct_border.c), each sample's cell in a view
- * (reconstruct_cells.c) and the work before the views
- * (reconstruct_classify.c).  reconstruct.c holds the views' passes that
- * use them; docs/reconstruction.md gives the rule and the choices. */
+ * (reconstruct_cells.c), the work before the views
+ * (reconstruct_classify.c) and the splat into them (reconstruct_splat.c).
+ * reconstruct.c holds the views' passes that use them and resolves them
+ * into the pixels; docs/reconstruction.md gives the rule and the
+ * choices. */
 #ifndef DOF_RECONSTRUCT_INTERNAL_H
 #define DOF_RECONSTRUCT_INTERNAL_H
 
@@ -306,7 +308,7 @@ typedef struct recon {
                                 splat list (VIEW_BLOCK, fewer where their
                                 cells would take too much memory) */
     int32_t *nlist, *plist;  /* the tier's needed cells and its pixels
-                                (mark_needed) */
+                                (dof__recon_mark_needed) */
     size_t nneed, npl;
     int32_t *sat, *cidx;     /* cidx: ngrid chunks' cells (SPLAT_CHUNK) */
     float *cfo;              /* first order: where in their cells the chunks'
@@ -454,5 +456,26 @@ int dof__recon_ring_sum(const dof_lf_sample *samples, const size_t *first, int w
 void dof__recon_splat_cells(size_t n, size_t nmax, const float *spx, double lv0, double lv1,
                             int cells, double cx0, double cy0, double cw, double ch, int32_t cwn,
                             int32_t dump, int32_t *cid, float *fo);
+
+/* A splat list and the grids it is splatted into: the samples' (rc->sp)
+ * into frs and bks, or what flat mirrors show (rc->csp) into cfrs and
+ * cbks. */
+typedef struct splat_src {
+    const splat *sp;
+    const float *spx;
+    size_t n, nmax;
+    const unsigned char *cweighted;
+    layer *frs, *bks;
+    layer *b2s;               /* the third layers, or NULL (two a cell) */
+    float *fos;               /* first order's offsets of the fronts, or NULL */
+} splat_src;
+
+/* reconstruct_splat.c: the cells tier t's views must fill marked in
+ * rc->needed and listed (0 when the tier has no resolved pixel); the
+ * band's splat list for the tier's tv views vl; and the splat of a list
+ * into the grids of nv views from lens points lv (at most rc->ngrid). */
+int dof__recon_mark_needed(recon *rc, int t);
+dof_status dof__recon_splat_list(recon *rc, const double *vl, int tv);
+void dof__recon_views_splat(recon *rc, const splat_src *src, const double (*lv)[2], int nv);
 
 #endif
