@@ -281,6 +281,13 @@ static int planar(const plane_fit *pl)
     return 1;
 }
 
+/* fmod(x, 1.0) for x >= 0, the same bits inline: x - floor(x) is exact
+ * there (the integer part is 0, or at least half of x) */
+static double frac_part(double x)
+{
+    return x - floor(x);
+}
+
 static void stand_in(const recon *rc, size_t gp, int k, const dof_lf_sample *s, const float *sc,
                      int n, const plane_fit *pl, dof_lf_sample *out, float *c)
 {
@@ -290,13 +297,13 @@ static void stand_in(const recon *rc, size_t gp, int k, const dof_lf_sample *s, 
     double s3 = (double)(dof_hash64(h + 2) >> 11) * 0x1p-53, s4 = (double)(dof_hash64(h + 3) >> 11) * 0x1p-53;
     double l[2];
     int nearest;
-    dof_camera_lens_point(rc->cam, fmod((k + 0.5) / spp + s1, 1.0), fmod(k * 0.61803398874989485 + s2, 1.0), l);
+    dof_camera_lens_point(rc->cam, frac_part((k + 0.5) / spp + s1), frac_part(k * 0.61803398874989485 + s2), l);
     nearest = nearest_lens(s, n, l);
     *out = s[nearest];
     out->lx = (float)l[0];
     out->ly = (float)l[1];
-    out->px = (float)((double)(gp % rc->w) + fmod(k * 0.75487766624669276 + s3, 1.0));
-    out->py = (float)((double)(gp / rc->w) + fmod(k * 0.56984029099805327 + s4, 1.0));
+    out->px = (float)((double)(gp % rc->w) + frac_part(k * 0.75487766624669276 + s3));
+    out->py = (float)((double)(gp / rc->w) + frac_part(k * 0.56984029099805327 + s4));
     *c = sc[nearest];
     /* the plane is the plain samples' (dof__recon_plane): not what a
      * mirror shows, nor what cannot move */
@@ -480,24 +487,34 @@ static void box_add(recon *rc, const splat_src *src, size_t i, const double lv[2
     const double gy = (double)rc->y0 * cells - 1;
     double lx = x0 > -1 ? x0 : -1, hx = x1 < cw - 1 ? x1 : cw - 1;
     double ly = y0 > gy ? y0 : gy, hy = y1 < gy + ch ? y1 : gy + ch;
-    double ix, iy;
+    const unsigned char *needed = rc->needed;
+    const double ss = side * side;
+    double fx, iy;
     if (!(hx > lx && hy > ly))
         return;
-    for (iy = floor(ly); iy < hy; iy++)
-        for (ix = floor(lx); ix < hx; ix++) {
-            double ox = (x1 < ix + 1 ? x1 : ix + 1) - (x0 > ix ? x0 : ix);
-            double oy = (y1 < iy + 1 ? y1 : iy + 1) - (y0 > iy ? y0 : iy);
+    /* row by row, in the order the cells are joined; a row or cell the
+     * square does not overlap, or outside the grid, skipped */
+    fx = floor(lx);
+    for (iy = floor(ly); iy < hy; iy++) {
+        const double oy = (y1 < iy + 1 ? y1 : iy + 1) - (y0 > iy ? y0 : iy);
+        double ix;
+        size_t row;
+        if (!(oy > 0) || iy - gy < 0 || iy - gy >= ch)
+            continue;
+        row = (size_t)(iy - gy) * (size_t)cwn;
+        for (ix = fx; ix < hx; ix++) {
+            const double ox = (x1 < ix + 1 ? x1 : ix + 1) - (x0 > ix ? x0 : ix);
             size_t ci;
             splat part;
             int how;
-            if (!(ox > 0 && oy > 0) || ix + 1 < 0 || ix + 1 >= cw || iy - gy < 0 || iy - gy >= ch)
+            if (!(ox > 0) || ix + 1 < 0 || ix + 1 >= cw)
                 continue;
-            ci = (size_t)(iy - gy) * (size_t)cwn + (size_t)(ix + 1);
-            if (!rc->needed[ci])
+            ci = row + (size_t)(ix + 1);
+            if (!needed[ci])
                 continue;
             part = *sp;
-            part.w = (float)((double)sp->w * ox * oy / (side * side));
-            part.cover = (float)((double)sp->cover * ox * oy / (side * side));
+            part.w = (float)((double)sp->w * ox * oy / ss);
+            part.cover = (float)((double)sp->cover * ox * oy / ss);
             if (side >= 0.5)
                 part.fixed |= HEAVY_BIT;
             how = cell_add(&fr[ci], &bk[ci], b2 ? &b2[ci] : NULL, &part, &rc->rule);
@@ -506,6 +523,7 @@ static void box_add(recon *rc, const splat_src *src, size_t i, const double lv[2
                              (float)(((x1 < ix + 1 ? x1 : ix + 1) + (x0 > ix ? x0 : ix)) * 0.5 - (ix + 0.5)),
                              (float)(((y1 < iy + 1 ? y1 : iy + 1) + (y0 > iy ? y0 : iy)) * 0.5 - (iy + 0.5)));
         }
+    }
 }
 
 /* The n samples sc of weight 1 whose cells in a view are cidx (fetched
