@@ -300,7 +300,9 @@ typedef struct dof_camera_desc {
 
 /*
  * A built camera: a plain value.  The fields are readable; change them only
- * through dof_camera_init.  For pixel position (px, py) the pinhole ray's
+ * through dof_camera_init, which sets every byte (what an aperture does not
+ * use is zero), so cameras built from one description compare equal with
+ * memcmp.  For pixel position (px, py) the pinhole ray's
  * direction is d = d00 + px * dpx + py * dpy, whose component along
  * `forward` is exactly 1, so the pinhole ray meets the plane of focus at
  * eye + focus * d.

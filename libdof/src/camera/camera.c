@@ -6,6 +6,7 @@
 #include "camera_internal.h"
 
 #include <math.h>
+#include <string.h>
 
 #define PI 3.14159265358979323846
 
@@ -44,6 +45,9 @@ dof_status dof_camera_init(dof_camera *cam, const dof_camera_desc *desc)
     int i;
     if (!cam || !desc)
         return DOF_ERR_NULL;
+    /* every byte set: the tables an aperture does not use, and padding,
+     * zero (a camera built twice from one description is the same bytes) */
+    memset(&c, 0, sizeof c);
     st = dof_lens_resolve(&desc->lens, &c.lens);
     if (st != DOF_OK)
         return st;
@@ -109,7 +113,7 @@ dof_status dof_camera_init(dof_camera *cam, const dof_camera_desc *desc)
         c.poly_x[c.poly_n] = c.poly_x[0];
         c.poly_y[c.poly_n] = c.poly_y[0];
     }
-    *cam = c;
+    memcpy(cam, &c, sizeof c);
     return DOF_OK;
 }
 
@@ -487,7 +491,7 @@ dof_status dof_camera_margin(const dof_camera *cam, int margin, dof_camera *out)
         return DOF_ERR_OUT_OF_RANGE;
     if (margin > (DOF_MAX_IMAGE_SIDE - cam->width) / 2 || margin > (DOF_MAX_IMAGE_SIDE - cam->height) / 2)
         return DOF_ERR_IMAGE_SIZE;
-    c = *cam;
+    memcpy(&c, cam, sizeof c);   /* byte for byte, padding too */
     c.width = cam->width + 2 * margin;
     c.height = cam->height + 2 * margin;
     sw = (double)c.width / cam->width;
@@ -502,6 +506,6 @@ dof_status dof_camera_margin(const dof_camera *cam, int margin, dof_camera *out)
     c.tan_half_h = cam->tan_half_h * sh;
     c.lens.film_width = cam->lens.film_width * sw;
     c.lens.film_height = cam->lens.film_height * sh;
-    *out = c;
+    memcpy(out, &c, sizeof c);
     return DOF_OK;
 }
