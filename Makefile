@@ -55,7 +55,7 @@ PC_SRC     := $(wildcard povcompare/src/*.cpp povcompare/src/report/*.cpp)
 PC_OBJ     := $(PC_SRC:povcompare/src/%.cpp=$(B)/obj/pc/%.o)
 PC_HDR     := $(wildcard povcompare/src/*.hpp povcompare/src/report/*.hpp)
 
-.PHONY: dist calibration fuzz deps-fuzz clang-check stability compare all lib tools check check-sanitize test test-lib bench install uninstall clean deps-check deps-tools deps-compare
+.PHONY: dist calibration fuzz deps-fuzz clang-check stability compare all lib tools check check-sanitize check-msan check-msan-run test test-lib bench install uninstall clean deps-check deps-tools deps-compare
 
 all: lib tools
 
@@ -354,6 +354,36 @@ check-sanitize: deps-check
 
 check: deps-check
 	$(MAKE) test
+
+# The C library's own tests built with clang's MemorySanitizer, which finds
+# reads of memory never written (a stats struct read before it was cleared
+# reads garbage that ASan does not see).  Not the C++ tools: MemorySanitizer
+# needs all the code it runs instrumented, OpenCV's and OpenEXR's too.
+MSAN_FLAGS := -fsanitize=memory -fsanitize-memory-track-origins -fno-omit-frame-pointer
+MSAN_BINS := $(B)/msan/tests/unit $(B)/msan/tests/test_reconstruct $(B)/msan/tests/test_adaptive \
+             $(B)/msan/tests/replay_scene $(B)/msan/tests/replay_camera
+# MemorySanitizer's runtime needs a memory layout some kernels do not give
+# (high ASLR entropy): a probe program tells, and where it cannot run the
+# target says so and checks nothing.
+check-msan:
+	scripts/deps.sh sanitize
+	@mkdir -p $(B)/msan
+	@echo 'int main(void) { return 0; }' > $(B)/msan/probe.c
+	@if clang $(MSAN_FLAGS) $(B)/msan/probe.c -o $(B)/msan/probe && $(B)/msan/probe; then \
+	    $(MAKE) check-msan-run; \
+	else \
+	    echo "make check-msan: MemorySanitizer cannot run on this machine (the probe above failed): nothing checked"; \
+	fi
+
+check-msan-run:
+	$(MAKE) B=$(B)/msan CC=clang OPT="-O1 -g -fno-math-errno" EXTRA="$(MSAN_FLAGS)" $(MSAN_BINS)
+	MSAN_OPTIONS=halt_on_error=1 $(B)/msan/tests/unit
+	MSAN_OPTIONS=halt_on_error=1 $(B)/msan/tests/replay_scene tests/fuzz/seeds/scene tests/fuzz/regressions/fuzz_scene < /dev/null
+	MSAN_OPTIONS=halt_on_error=1 $(B)/msan/tests/replay_camera tests/fuzz/seeds/camera tests/fuzz/regressions/fuzz_camera
+	MSAN_OPTIONS=halt_on_error=1 $(B)/msan/tests/test_adaptive --reference-spp 2048 \
+	    scenes/bench/shadow-sharp.pov scenes/bench/specks.pov scenes/bench/glass-sharp.pov
+	MSAN_OPTIONS=halt_on_error=1 $(B)/msan/tests/test_reconstruct
+	@echo "make check-msan: the library's tests passed under MemorySanitizer"
 
 # ---------------------------------------------------------------- bench
 

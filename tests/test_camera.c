@@ -465,7 +465,7 @@ static void a_margin_keeps_the_rays_and_the_blur(void)
                 /* the same blur in pixels, and a point projects m px over */
                 double c0 = dof_coc_px(&cam.lens, 0.6, cam.width, cam.height);
                 double c1 = dof_coc_px(&ext.lens, 0.6, ext.width, ext.height);
-                double x0, y0, x1, y1;
+                double x0 = NAN, y0 = NAN, x1 = NAN, y1 = NAN;
                 dof_vec3 q = {0.9, 0.5, 2.0};
                 CHECK_REL(c1, c0, 1e-12);
                 CHECK(dof_camera_project(&cam, q, &x0, &y0, NULL) && dof_camera_project(&ext, q, &x1, &y1, NULL));

@@ -71,11 +71,26 @@ static inline int sees_traced(const border_test *t, double lx, double ly)
  * crosses it there, and its surface then reaches the cells of every view
  * with fewer samples than an unoccluded one does; its coverage counts
  * 1 / (the share of the lens that sees it), that share probed from this
- * many lens points, and at most SEEN_CAP (reconstruct_seen.c). */
+ * many lens points, counted as (seen + SEEN_PRIOR) / (probed +
+ * SEEN_PRIOR), and at most SEEN_CAP (reconstruct_seen.c).  Each may be
+ * set at build time (-DSEEN_PROBES=64) for the measurements of
+ * docs/reconstruction.md; the defaults are the library's. */
+#ifndef SEEN_PROBES
 #define SEEN_PROBES 16
+#endif
+#ifndef SEEN_PRIOR
+#define SEEN_PRIOR 1.0
+#endif
+#ifndef SEEN_CAP
 #define SEEN_CAP 4.0
-#if SEEN_PROBES > 16
-#error "probe_mirror keeps a bit a probe in 16"
+#endif
+/* a bit a probe (probe_mirror) */
+#if SEEN_PROBES <= 16
+typedef uint16_t probe_bits;
+#elif SEEN_PROBES <= 64
+typedef uint64_t probe_bits;
+#else
+#error "probe_mirror keeps a bit a probe in 64"
 #endif
 /* levels of the image's nearest depths (build_nearest): 2^17 > the
  * largest image side */
@@ -330,7 +345,7 @@ typedef struct recon {
     float *probe_z;    /* each pixel's depths seen from the probes
                           (probe_depths), SEEN_PROBES a pixel */
     unsigned char *probe_done;  /* a pixel's probe_z is filled */
-    uint16_t *probe_mirror;    /* and bit k of a pixel's: its sample nearest
+    probe_bits *probe_mirror;  /* and bit k of a pixel's: its sample nearest
                                   probe k sees a flat mirror */
     double probe_box[4];       /* the probes' least and greatest lens x, y */
     float *zmip;               /* the nearest depth in blocks of 2^L pixels

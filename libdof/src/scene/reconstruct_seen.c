@@ -77,11 +77,11 @@ static const float *probe_depths(recon *rc, size_t q)
         const dof_lf_sample *t = rc->samples + pix_first(rc, q);
         const int n = pix_count(rc, q);
         int k;
-        uint16_t m = 0;
+        probe_bits m = 0;
         for (k = 0; k < SEEN_PROBES; k++) {
             const dof_lf_sample *nearest = &t[nearest_lens(t, n, rc->probe[k])];
             pz[k] = nearest->z;
-            m |= (uint16_t)(dof__recon_mirror(nearest) << k);
+            m |= (probe_bits)((probe_bits)dof__recon_mirror(nearest) << k);
         }
         rc->probe_mirror[q] = m;
         rc->probe_done[q] = 1;
@@ -91,7 +91,7 @@ static const float *probe_depths(recon *rc, size_t q)
 
 /* Bit k: pixel q's sample nearest probe k meets a flat mirror (kept with
  * probe_depths). */
-static uint16_t probe_mirrors(recon *rc, size_t q)
+static probe_bits probe_mirrors(recon *rc, size_t q)
 {
     (void)probe_depths(rc, q);
     return rc->probe_mirror[q];
@@ -113,13 +113,14 @@ static int probe_pixel(const recon *rc, const dof_lf_sample *s, double c, int k,
 
 /* The coverage factor from seen of probed probes: 1 over the share
  * v = (seen + 1) / (probed + 1) (the sample's own lens point sees its
- * point: one more probe that does), at most SEEN_CAP. */
+ * point: one more probe that does; SEEN_PRIOR, 1, for that one), at most
+ * SEEN_CAP. */
 static float share_weight(int seen, int probed)
 {
     double v;
     if (seen == probed)
         return 1.0f;
-    v = (seen + 1.0) / (probed + 1.0);
+    v = (seen + SEEN_PRIOR) / (probed + SEEN_PRIOR);
     return v * SEEN_CAP > 1.0 ? (float)(1.0 / v) : (float)SEEN_CAP;
 }
 
