@@ -28,6 +28,18 @@ static void layer_set(layer *l, const splat *s)
     l->n = 1 | s->fixed;
 }
 
+/* A sample's sums added to a layer of its surface (whose depth range
+ * holds it). */
+static ALWAYS_INLINE void layer_add(layer *l, const splat *s)
+{
+    l->r += s->r * s->w;
+    l->g += s->g * s->w;
+    l->b += s->b * s->w;
+    l->w += s->w;
+    l->cover += s->cover;
+    l->n = (l->n + 1) | s->fixed;
+}
+
 /* Joins a sample to a layer if it is the same surface; 1 if it did. */
 static int layer_join(layer *l, const splat *s, const same_rule *m)
 {
@@ -39,12 +51,7 @@ static int layer_join(layer *l, const splat *s, const same_rule *m)
         l->z = s->z;
     if (s->z > l->zfar)
         l->zfar = s->z;
-    l->r += s->r * s->w;
-    l->g += s->g * s->w;
-    l->b += s->b * s->w;
-    l->w += s->w;
-    l->cover += s->cover;
-    l->n = (l->n + 1) | s->fixed;
+    layer_add(l, s);
     return 1;
 }
 
@@ -61,12 +68,7 @@ static ALWAYS_INLINE int cell_add(layer *f, layer *b, layer *b2, const splat *s,
     if (COUNT(*f) && s->z >= f->z && s->z <= f->zfar) {
         /* within the front's depth range: layer_join's first case, the
          * common one, without the call */
-        f->r += s->r * s->w;
-        f->g += s->g * s->w;
-        f->b += s->b * s->w;
-        f->w += s->w;
-        f->cover += s->cover;
-        f->n = (f->n + 1) | s->fixed;
+        layer_add(f, s);
         return FRONT_JOINED;
     } else if (!COUNT(*f)) {
         layer_set(f, s);
