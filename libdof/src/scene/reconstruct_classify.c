@@ -104,6 +104,17 @@ static dof_status sample_shifts(recon *rc)
     return DOF_OK;
 }
 
+/* Fewer views a pass (rc->ngrid, from its current count down to 1) until
+ * their grids of `layers` layers a cell, and two more for what flat
+ * mirrors show where the band has any, take at most GRID_BYTES (no bit
+ * depends on how many views a pass splats). */
+static void fit_grids(recon *rc, int layers)
+{
+    const size_t per = (size_t)(layers + (rc->ncmax ? 2 : 0)) * sizeof(layer);
+    while (rc->ngrid > 1 && (size_t)rc->ngrid * rc->nc * per > GRID_BYTES)
+        rc->ngrid--;
+}
+
 /* The band's rows and cells, and the buffers kept for them. */
 static dof_status band_buffers(recon *rc)
 {
@@ -136,8 +147,7 @@ static dof_status band_buffers(recon *rc)
     if (nc >= (size_t)INT32_MAX || nsrc >= (size_t)UINT32_MAX)
         return DOF_ERR_NO_MEMORY;
     rc->ngrid = VIEW_BLOCK;
-    while (rc->ngrid > 1 && (size_t)rc->ngrid * nc * (rc->ncmax ? 4 : 2) * sizeof(layer) > GRID_BYTES)
-        rc->ngrid--;
+    fit_grids(rc, 2);
     rc->fr = rc->frs = malloc((size_t)rc->ngrid * nc * sizeof *rc->frs);
     rc->bk = rc->bks = malloc((size_t)rc->ngrid * nc * sizeof *rc->bks);
     rc->three = calloc(bh * w, 1);
@@ -484,10 +494,8 @@ static dof_status classify_pixels(recon *rc)
             classify_pixel(rc, x, y, buf);
     free(buf);
     if (memchr(rc->three, 1, (size_t)(rc->y1 - rc->y0) * rc->w)) {
-        /* the third layers, within the grids' bytes (fewer views a pass:
-         * no bit depends on how many) */
-        while (rc->ngrid > 1 && (size_t)rc->ngrid * rc->nc * (rc->ncmax ? 5 : 3) * sizeof(layer) > GRID_BYTES)
-            rc->ngrid--;
+        /* the third layers, within the grids' bytes */
+        fit_grids(rc, 3);
         rc->b2 = rc->b2s = malloc((size_t)rc->ngrid * rc->nc * sizeof *rc->b2s);
         if (!rc->b2s)
             return DOF_ERR_NO_MEMORY;
