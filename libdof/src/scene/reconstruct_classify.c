@@ -508,7 +508,7 @@ static dof_status classify_pixels(recon *rc)
 static dof_status tier_views(recon *rc)
 {
     int j, t, ntiers = 0;
-    for (j = rc->views; ntiers < MAX_TIERS; j = j * 4 > rc->maxv ? rc->maxv : j * 4) {
+    for (j = rc->views; ntiers < MAX_TIERS; j = j * TIER_STEP > rc->maxv ? rc->maxv : j * TIER_STEP) {
         rc->tcount[ntiers] = j;
         rc->toff[ntiers] = ntiers ? rc->toff[ntiers - 1] + rc->tcount[ntiers - 1] : 0;
         ntiers++;

@@ -36,6 +36,9 @@ typedef struct border_test {
 
 /* a pixel takes views at most this far apart in its edge's motion (px) */
 #define TIER_PX 1.5
+#ifndef TIER_STEP
+#define TIER_STEP 4
+#endif
 /* two depths whose motions over the lens differ by less than this (px)
  * are one surface (same_surface) */
 #define MERGE_PX 0.5
@@ -101,7 +104,9 @@ typedef uint64_t probe_bits;
  * after the first, where one view a pass streamed the whole list from
  * memory for each view ("Costs" in docs/reconstruction.md).  Each view
  * has its grid of cells, filled in the samples' order as before. */
+#ifndef VIEW_BLOCK
 #define VIEW_BLOCK 4
+#endif
 #define SPLAT_CHUNK 2048
 /* the grids of one pass take at most this many bytes (fewer views a pass
  * where a band's cells are many) */

@@ -200,7 +200,7 @@ static double pixel_work(const dof_camera *cam, const dof_lf_sample *s, int n, i
         return 1;
     if (izmax > izmin * (1.0 + o->depth_tolerance) && (izmax - izmin) / pitch * 2.0 * lmax >= MERGE_PX)
         while (views < o->max_views && move > TIER_PX * sqrt(views))
-            views = views * 4 < o->max_views ? views * 4 : o->max_views;
+            views = views * TIER_STEP < o->max_views ? views * TIER_STEP : o->max_views;
     return 1 + (double)spp * views;
 }
 
