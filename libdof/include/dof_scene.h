@@ -331,7 +331,11 @@ dof_status dof_adaptive_plan(const dof_scene *scene, const dof_camera *cam,
  * reconstruction's error falls more slowly than one over the samples
  * within reach (its moved samples are not stratified), and on four
  * corpus scenes g itself lost more where either lost (docs/reconstruction.md,
- * "A plan for reconstruction").  The other
+ * "A plan for reconstruction").  An edge pixel's g is its nearer side's
+ * (an edge in focus over a blurred background draws on its own samples
+ * alone, as dof_reconstruct_pixel_reach takes it), and a pixel of g > 1
+ * may fall to 2 samples, where dof_adaptive_plan's floor for a blurred
+ * pixel is 4 (but one seen through a flat mirror, below).  The other
  * classes are dof_adaptive_plan's.  Counts are squares (k x k strata), so
  * where the next square would pass the class's samples the in-focus edges
  * keep theirs and the class takes fewer.  With views > 1 the probe also

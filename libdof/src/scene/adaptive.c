@@ -9,6 +9,13 @@
 #define IN_FOCUS_R 0.25
 /* Fewest samples for a blurred pixel. */
 #define MIN_BLURRED 4
+/* Fewest samples for a pixel of the edge class in the plan for
+ * reconstruction, but one seen through a flat mirror (MIN_BLURRED): the
+ * pixel's value draws on its neighbours' samples (docs/reconstruction.md,
+ * "A plan for reconstruction") */
+#ifndef MIN_RECONSTRUCTED
+#define MIN_RECONSTRUCTED 2
+#endif
 
 /* Running maximum over a window of half-size r along rows (dir 0) or
  * columns (dir 1) of a w x h float image, in place, by the van Herk /
@@ -235,18 +242,21 @@ static double square_up(double n, double lo, double hi)
 }
 
 /* The counts n_i = c w_i, w_i = A_i^(1/(1+p)), rounded up to squares
- * within [lo, hi], written to map[idx[i]], c found by bisection on its
+ * within [lo, hi] (lo_i = lov[i] where lov is given, each at most lo),
+ * written to map[idx[i]], c found by bisection on its
  * logarithm: with total 0, the smallest c whose counts keep sum A_i n_i^-p
  * within budget (they then minimise their sum subject to it: the Lagrange
  * condition); with total > 0, the largest c whose counts sum to at most
  * total (the same weights, the samples given instead of the modelled
  * error).  w is scratch of m. */
 static void allocate(const double *A, const size_t *idx, size_t m, double p, double budget,
-                     double total, double lo, double hi, double *w, uint32_t *map)
+                     double total, double lo, const double *lov, double hi, double *w,
+                     uint32_t *map)
 {
     size_t i;
     int it;
-    double clo, chi, wmin = INFINITY, wmax = 0;
+    double clo, chi, wmin = INFINITY, wmax = 0, lmin = lo;
+#define LO_OF(i) (lov ? lov[i] : lo)
     if (m == 0)
         return;
     for (i = 0; i < m; i++) {
@@ -255,24 +265,26 @@ static void allocate(const double *A, const size_t *idx, size_t m, double p, dou
             wmin = w[i] < wmin ? w[i] : wmin;
             wmax = w[i] > wmax ? w[i] : wmax;
         }
+        lmin = LO_OF(i) < lmin ? LO_OF(i) : lmin;
     }
     if (!(wmax > 0) || !(total > 0 || budget > 0)) {
         for (i = 0; i < m; i++)
-            map[idx[i]] = (uint32_t)lo;
+            map[idx[i]] = (uint32_t)LO_OF(i);
         return;
     }
-    /* at c = lo / wmax every n_i is lo; at c = hi / wmin every n_i is hi */
-    clo = log(lo / wmax);
+    /* at c = lmin / wmax every n_i is its lo_i; at c = hi / wmin every
+     * n_i is hi */
+    clo = log(lmin / wmax);
     chi = log(hi / wmin);
     for (it = 0; it < 40; it++) {
         double cm = 0.5 * (clo + chi), c = exp(cm), v = 0;
         for (i = 0; i < m; i++) {
             double n;
             if (w[i] == 0) {
-                v += total > 0 ? lo : 0;
+                v += total > 0 ? LO_OF(i) : 0;
                 continue;
             }
-            n = square_up(c * w[i], lo, hi);
+            n = square_up(c * w[i], LO_OF(i), hi);
             v += total > 0 ? n : A[i] * neg_pow(n, p);
         }
         if (total > 0 ? v > total : v <= budget)
@@ -283,9 +295,10 @@ static void allocate(const double *A, const size_t *idx, size_t m, double p, dou
     {
         double c = exp(total > 0 ? clo : chi);
         for (i = 0; i < m; i++) {
-            map[idx[i]] = (uint32_t)(w[i] > 0 ? square_up(c * w[i], lo, hi) : lo);
+            map[idx[i]] = (uint32_t)(w[i] > 0 ? square_up(c * w[i], LO_OF(i), hi) : LO_OF(i));
         }
     }
+#undef LO_OF
 }
 
 /* The classes of dof_adaptive_plan. */
@@ -330,8 +343,8 @@ static double plan_reach(const dof_camera *cam, double r, int views)
 static void plan_counts(const dof_camera *cam, int iw, int ih, int w, int pad, double spp,
                         double lo, double hi, int views, const unsigned char *cls,
                         const float *rangeC, const float *band, const float *lit,
-                        const float *grad2, double *A, size_t *idx, double *scratch,
-                        uint32_t *map, uint32_t *plain)
+                        const float *grad2, const uint32_t *via, double *A, size_t *idx,
+                        double *scratch, double *lov, uint32_t *map, uint32_t *plain)
 {
     size_t m = 0, ms = 0, j, i;
     double budget = 0, edge_budget;
@@ -349,7 +362,7 @@ static void plan_counts(const dof_camera *cam, int iw, int ih, int w, int pad, d
             budget += A[m - 1] * neg_pow(spp, EDGE_P);
         }
     edge_budget = budget;
-    allocate(A, idx, m, EDGE_P, budget, 0, lo, hi, scratch, map);
+    allocate(A, idx, m, EDGE_P, budget, 0, lo, NULL, hi, scratch, map);
     budget = 0;
     for (j = 0; j < (size_t)iw * ih; j++)
         if (cls[j] == CLASS_SMOOTH) {
@@ -362,20 +375,27 @@ static void plan_counts(const dof_camera *cam, int iw, int ih, int w, int pad, d
             budget += A[m + ms++] * neg_pow(spp, SMOOTH_P);
         }
     budget += SMOOTH_SLACK * edge_budget;
-    allocate(A + m, idx + m, ms, SMOOTH_P, budget, 0, lo, hi, scratch, map);
+    allocate(A + m, idx + m, ms, SMOOTH_P, budget, 0, lo, NULL, hi, scratch, map);
     if (plain)
         memcpy(plain, map, (size_t)iw * ih * sizeof *map);
     if (views > 0) {
         /* the same samples, redistributed by the errors reconstruction
-         * leaves: each blurred pixel's divided by sqrt of its reach */
+         * leaves: each blurred pixel's divided by sqrt of its reach, and
+         * as few as MIN_RECONSTRUCTED samples where it draws on others'
+         * (a reach above 1) and no flat mirror is seen */
         double total = 0;
         for (j = 0; j < m; j++) {
             total += map[idx[j]];
             i = (idx[j] / iw + pad) * (size_t)w + idx[j] % iw + pad;
-            if (band[i] >= IN_FOCUS_R)
-                A[j] /= sqrt(plan_reach(cam, band[i], views));
+            lov[j] = lo;
+            if (band[i] >= IN_FOCUS_R) {
+                double g = plan_reach(cam, band[i], views);
+                A[j] /= sqrt(g);
+                if (g > 1 && !via[i] && MIN_RECONSTRUCTED < lo)
+                    lov[j] = MIN_RECONSTRUCTED;
+            }
         }
-        allocate(A, idx, m, EDGE_P, 0, total, lo, hi, scratch, map);
+        allocate(A, idx, m, EDGE_P, 0, total, lo, lov, hi, scratch, map);
     }
 }
 
@@ -402,9 +422,10 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
     int w, h, iw, ih, pad = 0, x, y, spp, cap;
     size_t n, i;
     float *R = NULL, *edgeR = NULL, *litR = NULL, *band = NULL, *lit = NULL, *mask = NULL;
+    float *dep = NULL, *nearR = NULL;
     float *L = NULL, *edgeC = NULL, *bandC = NULL, *rangeC = NULL, *secR = NULL, *sec = NULL;
     float *grad2 = NULL, *small = NULL;
-    double *A = NULL, *scratch = NULL;
+    double *A = NULL, *scratch = NULL, *lov = NULL;
     size_t *idx = NULL;
     unsigned char *kind = NULL, *cls = NULL, *isedge = NULL;
     uint32_t *id = NULL, *sig = NULL, *via = NULL;
@@ -456,6 +477,8 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
     litR = calloc(n, sizeof *litR);
     secR = calloc(n, sizeof *secR);
     band = calloc(n, sizeof *band);
+    dep = calloc(n, sizeof *dep);
+    nearR = calloc(n, sizeof *nearR);
     lit = calloc(n, sizeof *lit);
     sec = calloc(n, sizeof *sec);
     small = calloc(n + (size_t)w + 2, sizeof *small);
@@ -472,13 +495,14 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
     bandC = calloc(n, sizeof *bandC);
     rangeC = calloc(n, sizeof *rangeC);
     A = malloc(n * sizeof *A);
+    lov = malloc(n * sizeof *lov);
     scratch = malloc(n * sizeof *scratch);
     idx = malloc(n * sizeof *idx);
     tmp = malloc((size_t)(w > h ? w : h) * sizeof *tmp);
     pre = malloc((size_t)(w > h ? w : h) * sizeof *pre);
     suf = malloc((size_t)(w > h ? w : h) * sizeof *suf);
-    if (!R || !edgeR || !litR || !secR || !band || !lit || !sec || !small || !mask || !id ||
-        !sig || !via || !kind || !cls || !isedge || !L || !grad2 || !edgeC || !bandC || !rangeC || !A ||
+    if (!R || !edgeR || !litR || !secR || !band || !dep || !nearR || !lit || !sec || !small || !mask || !id ||
+        !sig || !via || !kind || !cls || !isedge || !L || !grad2 || !edgeC || !bandC || !rangeC || !A || !lov ||
         !scratch || !idx || !tmp || !pre || !suf) {
         st = DOF_ERR_NO_MEMORY;
         goto done;
@@ -499,6 +523,7 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
                         dof_ray r = dof_camera_pinhole_ray(cam, x - pad + 0.5, y - pad + 0.5);
                         dof_hit_info hit;
                         size_t k = (size_t)y * w + x;
+                        dep[k] = INFINITY;
                         dof_rgb c3 = dof__trace_camera(scene, &r, transparency, cand, nc);
                         /* the radiance the pinhole sees there, for contrasts
                          * and gradients */
@@ -515,6 +540,7 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
                             dof_hit_info seen;
                             double tv;
                             R[k] = probe_radius(cam, hit.t * fwd, w + h);
+                            dep[k] = (float)(hit.t * fwd);
                             id[k] = (uint32_t)(1 + 8 * hit.object + (size_t)hit.face);
                             kind[k] = (unsigned char)what_it_sees(scene, &scene->objects[hit.object]);
                             if (kind[k] == SEES_SECONDARY && unfold &&
@@ -560,7 +586,7 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
         for (x = 0; x < w; x++) {
             size_t k = (size_t)y * w + x;
             int dx, dy, ax;
-            float m = R[k], con = 0;
+            float m = R[k], con = 0, dn = INFINITY;
             double g2 = 0;
             isedge[k] = 0;
             for (dy = -1; dy <= 1; dy++)
@@ -575,11 +601,19 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
                         isedge[k] = 1;
                         if (R[kk] > m)
                             m = R[kk];
+                        /* the nearer side's depth (a flat mirror's
+                         * outline at the mirror's) */
+                        if (dep[k] < dn)
+                            dn = dep[k];
+                        if (dep[kk] < dn)
+                            dn = dep[kk];
                         if (d > con)
                             con = d;
                     }
                 }
             edgeR[k] = isedge[k] ? m : 0;
+            /* the blur of the edge's nearer side, at its own depth */
+            nearR[k] = dn < INFINITY ? probe_radius(cam, dn, w + h) : 0;
             edgeC[k] = isedge[k] ? con : 0;
             for (ax = 0; ax < 2; ax++) {
                 int xa = x - (ax == 0), ya = y - (ax == 1), xb = x + (ax == 0), yb = y + (ax == 1);
@@ -660,14 +694,26 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
             else
                 cls[j] = CLASS_ONE;
         }
-    plan_counts(cam, iw, ih, w, pad, spp, lo, hi, views, cls, rangeC, band, lit, grad2, A, idx,
-                scratch, map, plain);
+    /* An edge's pixels draw on the samples within the blur of its nearer
+     * side, which decides which lens points see it (as
+     * dof_reconstruct_pixel_reach takes it): an edge in focus over a
+     * blurred background gains nothing from its neighbours' samples.  Not
+     * where a flat mirror is seen: what it shows keeps its blur (changing
+     * those pixels' counts brightened bench/mirror-sharp's window at 64
+     * spp, docs/reconstruction.md, "A plan for reconstruction"). */
+    for (i = 0; i < n; i++)
+        if (isedge[i] && !via[i] && nearR[i] < band[i])
+            band[i] = nearR[i];
+    plan_counts(cam, iw, ih, w, pad, spp, lo, hi, views, cls, rangeC, band, lit, grad2, via, A,
+                idx, scratch, lov, map, plain);
 done:
     free(R);
     free(edgeR);
     free(litR);
     free(secR);
     free(band);
+    free(dep);
+    free(nearR);
     free(lit);
     free(sec);
     free(small);
@@ -684,6 +730,7 @@ done:
     free(bandC);
     free(rangeC);
     free(A);
+    free(lov);
     free(scratch);
     free(idx);
     free(tmp);
