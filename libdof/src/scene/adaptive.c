@@ -603,8 +603,6 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
                             m = R[kk];
                         /* the nearer side's depth (a flat mirror's
                          * outline at the mirror's) */
-                        if (dep[k] < dn)
-                            dn = dep[k];
                         if (dep[kk] < dn)
                             dn = dep[kk];
                         if (d > con)
@@ -613,6 +611,7 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
                 }
             edgeR[k] = isedge[k] ? m : 0;
             /* the blur of the edge's nearer side, at its own depth */
+            dn = isedge[k] && dep[k] < dn ? dep[k] : dn;
             nearR[k] = dn < INFINITY ? probe_radius(cam, dn, w + h) : 0;
             edgeC[k] = isedge[k] ? con : 0;
             for (ax = 0; ax < 2; ax++) {
@@ -701,7 +700,7 @@ static dof_status plan(const dof_scene *scene, const dof_camera *cam,
      * where a flat mirror is seen: what it shows keeps its blur (changing
      * those pixels' counts brightened bench/mirror-sharp's window at 64
      * spp, docs/reconstruction.md, "A plan for reconstruction"). */
-    for (i = 0; i < n; i++)
+    for (i = 0; views > 0 && i < n; i++)
         if (isedge[i] && !via[i] && nearR[i] < band[i])
             band[i] = nearR[i];
     plan_counts(cam, iw, ih, w, pad, spp, lo, hi, views, cls, rangeC, band, lit, grad2, via, A,
